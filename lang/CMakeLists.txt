@@ -1,0 +1,31 @@
+# mcl_lang: grammar → syntax tree → AST → semantic model → diagnostics.
+find_package(antlr4-runtime 4.9 REQUIRED)
+find_package(Java COMPONENTS Runtime REQUIRED)
+find_program(ANTLR4_TOOL antlr4 REQUIRED)
+
+# The parser is generated once per build, into the build tree, and compiled into one object
+# library that every consumer reuses. Generated code is never committed.
+set(MCL_GRAMMAR ${CMAKE_CURRENT_SOURCE_DIR}/grammar/MCL.g4)
+set(MCL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(MCL_GEN_SOURCES ${MCL_GEN_DIR}/MCLLexer.cpp ${MCL_GEN_DIR}/MCLParser.cpp)
+add_custom_command(
+  OUTPUT ${MCL_GEN_SOURCES} ${MCL_GEN_DIR}/MCLLexer.h ${MCL_GEN_DIR}/MCLParser.h
+  COMMAND ${ANTLR4_TOOL} -Dlanguage=Cpp -no-listener -no-visitor -package mcl::grammar
+          -o ${MCL_GEN_DIR} -Xexact-output-dir ${MCL_GRAMMAR}
+  DEPENDS ${MCL_GRAMMAR}
+  COMMENT "Generating the MCL parser with ANTLR"
+  VERBATIM)
+
+add_library(mcl_grammar OBJECT ${MCL_GEN_SOURCES})
+target_include_directories(mcl_grammar PUBLIC ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
+target_link_libraries(mcl_grammar PUBLIC antlr4_shared)
+# Generated code: silence its warnings, keep ours strict.
+target_compile_options(mcl_grammar PRIVATE -w)
+set_target_properties(mcl_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB MCL_LANG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(mcl_lang STATIC ${MCL_LANG_SOURCES} $<TARGET_OBJECTS:mcl_grammar>)
+target_include_directories(mcl_lang PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                   PRIVATE ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
+target_link_libraries(mcl_lang PUBLIC antlr4_shared PRIVATE mcl_warnings)
+add_dependencies(mcl_lang mcl_grammar)

@@ -1,0 +1,97 @@
+// The semantic model: a program (a root file and its includes) with every name resolved,
+// every built-in call matched to an overload, and every check of spec §8 run once.
+// checker/, engine/ and lsp/ read MCL only through this API.
+#pragma once
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mcl/lang/ast.h"
+#include "mcl/lang/builtins.h"
+#include "mcl/lang/diagnostic.h"
+#include "mcl/lang/model_info.h"
+#include "mcl/lang/source.h"
+
+namespace mcl {
+
+enum class SymbolKind : unsigned char { Attribute, Model, Rule };
+enum class AttrOrigin : unsigned char { Declared, BuiltIn, ShapeKey };
+
+struct Symbol {
+  SymbolKind kind = SymbolKind::Rule;
+  std::string name;
+  SourceLocation definition;        // the name in its declaration; kNoFile for built-ins
+  const ast::Decl* decl = nullptr;  // null for built-in and shape-key attributes
+  std::vector<SourceLocation> uses; // every reference, in source order, definition excluded
+
+  // Attributes
+  AttrOrigin origin = AttrOrigin::Declared;
+  ast::AttrType type = ast::AttrType::Float;
+  bool hasRange = false;
+  double min = 0, max = 0, defaultValue = 0;
+  // Models
+  std::string resolvedPath;                // absolute path of the part file
+  std::shared_ptr<const ModelInfo> info;   // null without a ModelProvider
+};
+
+struct AnalysisOptions {
+  ModelProvider* models = nullptr;  // null: model-aware checks are skipped
+  std::size_t maxSyntaxErrorsPerFile = 50;
+  std::size_t maxDiagnosticsPerFile = 500;
+};
+
+struct CallSite {
+  const ast::Call* call = nullptr;
+  const ast::Item* item = nullptr;
+  SymbolId caller = kNoSymbol;  // the rule whose body holds the call
+};
+
+class Program {
+ public:
+  // Files: [0] is the root, then includes in the order they were first reached.
+  std::vector<std::unique_ptr<SourceFile>> files;
+  std::vector<ast::File> trees;  // parallel to files
+  std::vector<Symbol> symbols;
+  SymbolId start = kNoSymbol;
+  const ast::StartDecl* startDecl = nullptr;
+  std::vector<Diagnostic> diagnostics;  // sorted (sortDiagnostics)
+
+  // Call graph: for each rule symbol, the calls in its body (in source order).
+  std::vector<std::vector<CallSite>> callsOf;  // indexed by SymbolId; empty for non-rules
+  std::vector<bool> reachable;                 // indexed by SymbolId; rules reachable from start
+
+  const SourceFile& file(FileId id) const { return *files.at(id); }
+  std::optional<FileId> findFile(const std::string& path) const;
+  const Symbol* symbol(SymbolId id) const { return id < symbols.size() ? &symbols[id] : nullptr; }
+  // Lookup by name within a kind (attributes include built-ins and shape keys).
+  SymbolId lookup(SymbolKind kind, const std::string& name) const;
+
+  // The symbol whose definition or use covers `offset` in `file` (cursor after a name counts).
+  struct Hit {
+    SymbolId symbol = kNoSymbol;
+    SourceLocation where;     // the name under the cursor
+    bool isDefinition = false;
+  };
+  std::optional<Hit> symbolAt(FileId file, std::uint32_t offset) const;
+  // The declaration of a model name is found by symbol(); the anchor under the cursor here.
+  struct AnchorHit {
+    SymbolId model = kNoSymbol;
+    std::string anchor;
+    SourceLocation where;
+  };
+  std::optional<AnchorHit> anchorAt(FileId file, std::uint32_t offset) const;
+
+  bool hasErrors() const;
+};
+
+// Reads `rootPath` through `loader`, follows includes, and analyses the whole program.
+std::unique_ptr<Program> analyze(const std::string& rootPath, SourceLoader& loader,
+                                 const AnalysisOptions& options = {});
+
+// Levenshtein-based "did you mean": the closest candidates to `name` (at most `limit`).
+std::vector<std::string> nearestNames(const std::string& name, const std::vector<std::string>& candidates,
+                                      std::size_t limit = 3);
+
+}  // namespace mcl

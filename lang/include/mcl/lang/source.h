@@ -1,0 +1,90 @@
+// Source text, byte ranges and the line index. Positions inside `lang` are byte offsets; line and
+// column (UTF-8 bytes or UTF-16 code units) are derived only where a human or a protocol needs them.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mcl {
+
+using FileId = std::uint32_t;
+inline constexpr FileId kNoFile = ~FileId{0};
+
+// Half-open byte range [begin, end) in one file.
+struct TextRange {
+  std::uint32_t begin = 0;
+  std::uint32_t end = 0;
+  bool contains(std::uint32_t offset) const { return begin <= offset && offset < end; }
+  // Like contains() but also true at the end, where an editor cursor sits after a name.
+  bool touches(std::uint32_t offset) const { return begin <= offset && offset <= end; }
+  std::uint32_t size() const { return end - begin; }
+  bool operator==(const TextRange& o) const { return begin == o.begin && end == o.end; }
+  bool operator!=(const TextRange& o) const { return !(*this == o); }
+};
+
+struct SourceLocation {
+  FileId file = kNoFile;
+  TextRange range;
+  bool operator==(const SourceLocation& o) const { return file == o.file && range == o.range; }
+};
+
+// 0-based line and column. `column` counts UTF-8 bytes or UTF-16 code units, as asked.
+struct LineColumn {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+};
+
+enum class ColumnUnit { Utf8Bytes, Utf16CodeUnits };
+
+class LineIndex {
+ public:
+  LineIndex() = default;
+  explicit LineIndex(std::string_view text);
+  std::uint32_t lineCount() const { return static_cast<std::uint32_t>(lineStarts_.size()); }
+  std::uint32_t lineStart(std::uint32_t line) const;
+  // Offset one past the last character of `line`, before its line break.
+  std::uint32_t lineEnd(std::uint32_t line) const;
+  LineColumn toLineColumn(std::uint32_t offset, ColumnUnit unit) const;
+  // Out-of-range lines and columns are clamped, never an error: editors send stale positions.
+  std::uint32_t toOffset(LineColumn position, ColumnUnit unit) const;
+
+ private:
+  std::string_view text_;
+  std::vector<std::uint32_t> lineStarts_;
+};
+
+// One loaded text with its path (as the user named it, made absolute and normal) and line index.
+struct SourceFile {
+  FileId id = kNoFile;
+  std::string path;
+  std::string text;
+  LineIndex lines;
+  SourceFile(FileId fileId, std::string filePath, std::string fileText)
+      : id(fileId), path(std::move(filePath)), text(std::move(fileText)), lines(text) {}
+  SourceFile(const SourceFile&) = delete;
+  SourceFile& operator=(const SourceFile&) = delete;
+};
+
+// Where the front end gets text from. An editor supplies unsaved buffers; the CLIs read the disk.
+class SourceLoader {
+ public:
+  virtual ~SourceLoader() = default;
+  // Text of the file at `path`, or nullopt when it does not exist or cannot be read.
+  virtual std::optional<std::string> read(const std::string& path) = 0;
+};
+
+class FileSystemLoader final : public SourceLoader {
+ public:
+  std::optional<std::string> read(const std::string& path) override;
+};
+
+// Path helpers shared by every tool so that all resolve `model` and `include` paths alike.
+std::string normalizePath(const std::string& path);
+std::string directoryOf(const std::string& path);
+// `relative` resolved against the folder of `fromFile`; absolute paths are kept.
+std::string resolveRelative(const std::string& fromFile, const std::string& relative);
+
+}  // namespace mcl
