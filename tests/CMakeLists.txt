@@ -21,8 +21,10 @@ function(mcl_add_test name)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(area lang engine checker lsp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+# Every subfolder with a CMakeLists.txt is a test area (lang, collada, generator, checker, lsp, ...).
+file(GLOB MCL_TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area ${MCL_TEST_AREAS})
+  if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()
