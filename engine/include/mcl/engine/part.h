@@ -53,6 +53,9 @@ struct Part {
   void morphedPositions(const std::vector<float>& weights, std::vector<glm::vec3>& out) const;
   // Anchor position for `weights`; false when the part has no anchor of that name.
   bool anchorPosition(const std::string& name, const std::vector<float>& weights, glm::vec3& out) const;
+  // The MORPH_WEIGHTs stored in the file, parallel to shapeKeys.
+  std::vector<float> fileWeights() const;
+  std::size_t triangleCount() const { return indices.size() / 3; }
 };
 
 }  // namespace mcl::engine

@@ -1,0 +1,41 @@
+// COLLADA 1.4/1.5 part loader: reads one .dae file into a Part (all of its geometry, in Y-up
+// metres), with shape keys from <morph> controllers and anchors from colour sets and empty nodes.
+// Never throws and never crashes on bad input: a file that cannot be used gives a LoadError that
+// says what is wrong and where (the front end reports it as MCL011).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "mcl/engine/part.h"
+
+namespace mcl::engine {
+
+struct LoadError {
+  std::string path;      // the file as given to the loader
+  std::string message;   // what is wrong, e.g. "<p> index 12 is out of range (source has 8 positions)"
+  std::uint32_t line = 0;    // 1-based; 0 when the error concerns the whole file
+  std::uint32_t column = 0;  // 1-based; 0 when unknown
+  bool notFound = false;     // the file does not exist (MCL010 rather than MCL011)
+
+  // "path:line:col: message", the location parts left off when unknown.
+  std::string format() const;
+};
+
+struct LoadLimits {
+  std::size_t maxFileBytes = 512u << 20;      // larger files are refused before reading
+  std::size_t maxTriangles = 20'000'000;      // after triangulation, over the whole part
+  std::size_t maxPolygonCorners = 100'000;    // one <polygons>/<polylist> face
+  int maxNodeDepth = 256;                     // node nesting including instance_node
+};
+
+// Loads `path`. On failure returns nullptr and fills `error`.
+std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error,
+                                      const LoadLimits& limits = {});
+
+// Loads a document held in memory; `path` is only used in messages and as Part::path.
+std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& path, LoadError& error,
+                                      const LoadLimits& limits = {});
+
+}  // namespace mcl::engine

@@ -1,0 +1,1248 @@
+// The COLLADA part loader. One pass over the XML tree builds an id index; geometry, sources and
+// controllers are then parsed on demand as the visual scene (or, without one, the libraries)
+// reaches them. Every failure is a LoadFailure thrown at the element that is wrong and turned
+// into a LoadError at the top; nothing else escapes.
+#include "mcl/engine/collada.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "collada_text.h"
+
+namespace mcl::engine {
+
+std::string LoadError::format() const {
+  std::string out = path;
+  if (line > 0) {
+    out += ':' + std::to_string(line);
+    if (column > 0) out += ':' + std::to_string(column);
+  }
+  out += ": " + message;
+  return out;
+}
+
+namespace {
+
+using tinyxml2::XMLElement;
+using namespace collada_detail;
+
+struct LoadFailure {
+  std::string message;
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+};
+
+constexpr float kWhiteLuminance = 0.5f;
+// Marks a corner whose primitive has no value for a colour set or normal.
+constexpr float kAbsent = -1e30f;
+
+// A triangulated <mesh>: positions per COLLADA position index, and per triangle corner the
+// position index and the corner's attributes.
+struct Mesh {
+  struct ColorSet {
+    std::string name;
+    std::vector<glm::vec4> perCorner;  // x == kAbsent where a primitive lacked the set
+  };
+  const XMLElement* element = nullptr;
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> cornerPosition;
+  std::vector<glm::vec3> cornerNormal;  // always filled (computed where the file has none)
+  std::vector<glm::vec2> cornerTexcoord;  // empty when no primitive has TEXCOORD
+  std::vector<ColorSet> colorSets;
+};
+
+struct DeformedKey {
+  std::string name;
+  MorphMethod method = MorphMethod::Normalized;
+  float fileWeight = 0;
+  std::vector<glm::vec3> deltas;  // per position index of the mesh
+};
+
+// A mesh after its controllers: positions possibly skinned, plus the shape keys on it.
+struct Deformed {
+  const Mesh* mesh = nullptr;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::mat3> normalTransforms;  // per position, empty unless skinned
+  std::vector<DeformedKey> keys;
+};
+
+struct Source {
+  const std::vector<float>* values = nullptr;
+  std::size_t count = 0, stride = 1, offset = 0;
+  const XMLElement* element = nullptr;
+  std::string name;  // the source's name attribute, else its id
+  float at(std::size_t item, std::size_t component) const { return (*values)[offset + item * stride + component]; }
+};
+
+struct Input {
+  std::string semantic;
+  const XMLElement* source = nullptr;
+  std::uint32_t offset = 0;
+  int set = 0;
+};
+
+bool isWhite(const glm::vec4& c) {
+  return c.x != kAbsent && 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z >= kWhiteLuminance;
+}
+
+class Loader {
+ public:
+  Loader(std::string_view text, const std::string& path, const LoadLimits& limits)
+      : text_(text), path_(path), limits_(limits) {}
+
+  std::shared_ptr<Part> run();
+
+ private:
+  // --- errors -----------------------------------------------------------------------------
+  [[noreturn]] void fail(const XMLElement* at, const std::string& message) const {
+    LoadFailure failure{message, 0, 0};
+    if (at) {
+      failure.line = std::uint32_t(std::max(at->GetLineNum(), 0));
+      failure.column = columnOf(failure.line, std::string("<") + at->Name());
+    }
+    throw failure;
+  }
+  // For a bad token inside an element's text: the line and column of the token itself.
+  [[noreturn]] void failInText(const XMLElement* at, std::string_view elementText, std::size_t offset,
+                               const std::string& message) const {
+    std::uint32_t line = std::uint32_t(std::max(at->GetLineNum(), 0));
+    line += std::uint32_t(std::count(elementText.begin(), elementText.begin() + std::ptrdiff_t(offset), '\n'));
+    std::size_t tokenEnd = offset;
+    while (tokenEnd < elementText.size() && !std::isspace(static_cast<unsigned char>(elementText[tokenEnd])) &&
+           tokenEnd - offset < 40)
+      ++tokenEnd;
+    const std::string token(elementText.substr(offset, tokenEnd - offset));
+    throw LoadFailure{message + " '" + token + "'", line, columnOf(line, token)};
+  }
+  std::uint32_t columnOf(std::uint32_t line, const std::string& needle) const {
+    if (line == 0) return 0;
+    std::size_t start = 0;
+    for (std::uint32_t l = 1; l < line; ++l) {
+      start = text_.find('\n', start);
+      if (start == std::string_view::npos) return 0;
+      ++start;
+    }
+    const std::size_t end = std::min(text_.find('\n', start), text_.size());
+    const std::size_t at = text_.substr(start, end - start).find(needle);
+    return at == std::string_view::npos ? 0 : std::uint32_t(at + 1);
+  }
+
+  // --- XML helpers --------------------------------------------------------------------------
+  static std::string_view textOf(const XMLElement* e) {
+    const char* t = e->GetText();
+    return t ? std::string_view(t) : std::string_view();
+  }
+  static const char* attr(const XMLElement* e, const char* name) { return e->Attribute(name); }
+  std::size_t unsignedAttr(const XMLElement* e, const char* name, std::size_t fallback) const {
+    const char* value = attr(e, name);
+    if (!value) return fallback;
+    std::vector<std::uint32_t> parsed;
+    std::size_t bad = 0;
+    if (!parseIndexList(value, parsed, bad) || parsed.size() != 1)
+      fail(e, std::string("attribute ") + name + "=\"" + value + "\" is not a non-negative whole number");
+    return parsed[0];
+  }
+  // Resolves a "#id" reference; a reference into another file is refused.
+  const XMLElement* resolve(const XMLElement* from, const char* attributeName, const char* expectedTag) const {
+    const char* url = attr(from, attributeName);
+    if (!url || !*url) fail(from, std::string("<") + from->Name() + "> has no " + attributeName + " attribute");
+    return resolveUrl(from, url, expectedTag);
+  }
+  const XMLElement* resolveUrl(const XMLElement* from, std::string_view url, const char* expectedTag) const {
+    if (url.empty() || url[0] != '#')
+      fail(from, "reference '" + std::string(url) +
+                     "' points outside this file; only references within the file (#id) are followed");
+    return findId(from, url.substr(1), expectedTag);
+  }
+  const XMLElement* findId(const XMLElement* from, std::string_view id, const char* expectedTag) const {
+    auto it = ids_.find(id);
+    if (it == ids_.end())
+      fail(from, "reference to '" + std::string(id) + "', but no element has that id");
+    if (expectedTag && std::strcmp(it->second->Name(), expectedTag) != 0)
+      fail(from, "'" + std::string(id) + "' is a <" + it->second->Name() + ">, expected a <" + expectedTag + ">");
+    return it->second;
+  }
+  void indexIds(const XMLElement* root) {
+    // Iterative walk: the document depth is bounded by tinyxml2, but no recursion is needed here.
+    std::vector<const XMLElement*> stack{root};
+    while (!stack.empty()) {
+      const XMLElement* e = stack.back();
+      stack.pop_back();
+      if (const char* id = e->Attribute("id")) ids_.emplace(std::string_view(id), e);
+      for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+    }
+  }
+
+  // --- arrays and sources -----------------------------------------------------------------
+  const std::vector<float>& floatArray(const XMLElement* array) {
+    auto it = floatArrays_.find(array);
+    if (it != floatArrays_.end()) return it->second;
+    if (std::strcmp(array->Name(), "float_array") != 0)
+      fail(array, std::string("expected a <float_array>, found <") + array->Name() + ">");
+    std::vector<float> values;
+    const std::string_view body = textOf(array);
+    values.reserve(body.size() / 4);
+    std::size_t bad = 0;
+    bool notFinite = false;
+    if (!parseFloatList(body, values, bad, notFinite))
+      failInText(array, body, bad, notFinite ? "NaN or infinite value in <float_array>" : "not a number in <float_array>:");
+    const std::size_t declared = unsignedAttr(array, "count", values.size());
+    if (declared != values.size())
+      fail(array, "<float_array> count=\"" + std::to_string(declared) + "\" but it holds " +
+                      std::to_string(values.size()) + " values");
+    return floatArrays_.emplace(array, std::move(values)).first->second;
+  }
+
+  const Source& source(const XMLElement* sourceElement, std::size_t components) {
+    auto it = sources_.find(sourceElement);
+    if (it == sources_.end()) it = sources_.emplace(sourceElement, readSource(sourceElement)).first;
+    const Source& s = it->second;
+    if (s.stride < components && components != 4)
+      fail(s.element, "accessor stride " + std::to_string(s.stride) + " is too small: " +
+                          std::to_string(components) + " components are needed");
+    return s;
+  }
+
+  Source readSource(const XMLElement* sourceElement) {
+    if (std::strcmp(sourceElement->Name(), "source") != 0)
+      fail(sourceElement, std::string("expected a <source>, found <") + sourceElement->Name() + ">");
+    const XMLElement* technique = sourceElement->FirstChildElement("technique_common");
+    const XMLElement* accessor = technique ? technique->FirstChildElement("accessor") : nullptr;
+    if (!accessor) fail(sourceElement, "<source> has no <technique_common><accessor>");
+    Source s;
+    s.element = accessor;
+    const char* name = attr(sourceElement, "name");
+    const char* id = attr(sourceElement, "id");
+    s.name = name ? name : (id ? id : "");
+    const XMLElement* array = resolve(accessor, "source", nullptr);
+    s.values = &floatArray(array);
+    s.count = unsignedAttr(accessor, "count", 0);
+    s.stride = unsignedAttr(accessor, "stride", 1);
+    s.offset = unsignedAttr(accessor, "offset", 0);
+    if (s.stride == 0) fail(accessor, "accessor stride is 0");
+    std::size_t params = 0;
+    for (const XMLElement* p = accessor->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) ++params;
+    const std::size_t used = std::max<std::size_t>(std::min(params, s.stride), 1);
+    if (s.count > 0 && (s.offset + (s.count - 1) * s.stride + used > s.values->size() ||
+                        s.count > s.values->size()))
+      fail(accessor, "accessor reads past the end of its array: count " + std::to_string(s.count) + " × stride " +
+                         std::to_string(s.stride) + " + offset " + std::to_string(s.offset) + " needs more than the " +
+                         std::to_string(s.values->size()) + " values there");
+    return s;
+  }
+
+  std::vector<std::string> nameArray(const XMLElement* sourceElement) {
+    const XMLElement* array = sourceElement->FirstChildElement("IDREF_array");
+    if (!array) array = sourceElement->FirstChildElement("Name_array");
+    if (!array) fail(sourceElement, "expected an <IDREF_array> or <Name_array> in this <source>");
+    std::vector<std::string> names;
+    std::istringstream words{std::string(textOf(array))};
+    for (std::string w; words >> w;) names.push_back(w);
+    const std::size_t declared = unsignedAttr(array, "count", names.size());
+    if (declared != names.size())
+      fail(array, std::string("<") + array->Name() + "> count=\"" + std::to_string(declared) + "\" but it holds " +
+                      std::to_string(names.size()) + " names");
+    return names;
+  }
+
+  std::vector<Input> inputsOf(const XMLElement* parent) {
+    std::vector<Input> inputs;
+    for (const XMLElement* in = parent->FirstChildElement("input"); in; in = in->NextSiblingElement("input")) {
+      Input input;
+      const char* semantic = attr(in, "semantic");
+      if (!semantic) fail(in, "<input> has no semantic");
+      input.semantic = semantic;
+      input.source = resolve(in, "source", nullptr);
+      const std::size_t offset = unsignedAttr(in, "offset", 0);
+      if (offset > 64) fail(in, "<input> offset " + std::to_string(offset) + " is implausibly large");
+      input.offset = std::uint32_t(offset);
+      input.set = int(std::min<std::size_t>(unsignedAttr(in, "set", 0), 1u << 20));
+      inputs.push_back(std::move(input));
+    }
+    return inputs;
+  }
+
+  // --- meshes -----------------------------------------------------------------------------
+  const Mesh& mesh(const XMLElement* geometry);
+  void readPrimitive(const XMLElement* primitive, const XMLElement* verticesElement, Mesh& mesh);
+  static void triangulate(const std::vector<glm::vec3>& points, std::vector<std::uint32_t>& out);
+
+  // --- controllers and scene ----------------------------------------------------------------
+  Deformed deformed(const XMLElement* from, const char* url, int depth);
+  void applyMorph(const XMLElement* morph, Deformed& base);
+  void applySkin(const XMLElement* skin, const XMLElement* instance, Deformed& base);
+  static glm::mat4 localTransform(const Loader& self, const XMLElement* node);
+  void computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth);
+  void walkNode(const XMLElement* node, const glm::mat4& parent, int depth);
+  void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
+  std::vector<float> floats(const XMLElement* e, std::size_t expected);
+  void finish(Part& part);
+
+  std::string_view text_;
+  std::string path_;
+  LoadLimits limits_;
+  tinyxml2::XMLDocument doc_;
+  std::unordered_map<std::string_view, const XMLElement*> ids_;
+  std::unordered_map<const XMLElement*, std::vector<float>> floatArrays_;
+  std::unordered_map<const XMLElement*, Source> sources_;
+  std::unordered_map<const XMLElement*, Mesh> meshes_;
+  std::unordered_map<const XMLElement*, glm::mat4> nodeWorlds_;
+  std::unordered_set<const XMLElement*> controllersUsedInScene_;
+  std::unordered_set<const XMLElement*> activeMeshes_;
+  glm::mat4 toYUpMetres_{1.0f};
+
+  // The part being assembled.
+  struct VertexKey {
+    std::uint32_t position;
+    glm::vec3 normal;
+    glm::vec4 color;
+    glm::vec2 texcoord;
+    bool operator==(const VertexKey& o) const {
+      return position == o.position && normal == o.normal && color == o.color && texcoord == o.texcoord;
+    }
+  };
+  struct VertexKeyHash {
+    std::size_t operator()(const VertexKey& k) const {
+      std::uint64_t h = 1469598103934665603ull;
+      auto mix = [&h](const void* data, std::size_t size) {
+        const auto* bytes = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+      };
+      mix(&k.position, sizeof k.position);
+      mix(glm::value_ptr(k.normal), sizeof(float) * 3);
+      mix(glm::value_ptr(k.color), sizeof(float) * 4);
+      mix(glm::value_ptr(k.texcoord), sizeof(float) * 2);
+      return std::size_t(h);
+    }
+  };
+  struct KeySegment {
+    std::uint32_t firstPosition;
+    std::vector<glm::vec3> deltas;
+  };
+  struct PartKey {
+    std::string name;
+    float fileWeight = 0;
+    std::vector<KeySegment> segments;
+  };
+  std::vector<glm::vec3> globalPositions_;
+  std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertexIds_;
+  std::vector<VertexKey> vertices_;
+  std::vector<std::uint32_t> indices_;
+  bool anyTexcoord_ = false;
+  std::vector<PartKey> keys_;
+  std::optional<MorphMethod> morphMethod_;
+  std::map<std::string, std::set<std::uint32_t>> anchorPositions_;  // name → white position indices
+  std::vector<std::string> anchorOrder_;
+  std::vector<StaticAnchor> staticAnchors_;
+};
+
+std::vector<float> Loader::floats(const XMLElement* e, std::size_t expected) {
+  std::vector<float> values;
+  const std::string_view body = textOf(e);
+  std::size_t bad = 0;
+  bool notFinite = false;
+  if (!parseFloatList(body, values, bad, notFinite))
+    failInText(e, body, bad, notFinite ? "NaN or infinite value" : "not a number:");
+  if (expected && values.size() != expected)
+    fail(e, std::string("<") + e->Name() + "> needs " + std::to_string(expected) + " numbers, it has " +
+                std::to_string(values.size()));
+  return values;
+}
+
+const Mesh& Loader::mesh(const XMLElement* geometry) {
+  auto found = meshes_.find(geometry);
+  if (found != meshes_.end()) return found->second;
+  Mesh m;
+  m.element = geometry;
+  const XMLElement* meshElement = geometry->FirstChildElement("mesh");
+  if (meshElement) {
+    const XMLElement* vertices = meshElement->FirstChildElement("vertices");
+    if (!vertices) fail(meshElement, "<mesh> has no <vertices>");
+    const XMLElement* positionSource = nullptr;
+    for (const Input& in : inputsOf(vertices))
+      if (in.semantic == "POSITION") positionSource = in.source;
+    if (!positionSource) fail(vertices, "<vertices> has no POSITION input");
+    // Two-component positions (flat outlines) lie in the z = 0 plane.
+    const Source& p = source(positionSource, 2);
+    m.positions.resize(p.count);
+    for (std::size_t i = 0; i < p.count; ++i)
+      m.positions[i] = {p.at(i, 0), p.at(i, 1), p.stride >= 3 ? p.at(i, 2) : 0.0f};
+    for (const XMLElement* prim = meshElement->FirstChildElement(); prim; prim = prim->NextSiblingElement())
+      readPrimitive(prim, vertices, m);
+  }
+  // Normals the file left out: area-weighted per position, so shared positions stay smooth.
+  bool missingNormal = false;
+  for (const auto& n : m.cornerNormal) missingNormal |= n.x == kAbsent;
+  if (missingNormal) {
+    std::vector<glm::vec3> smooth(m.positions.size(), glm::vec3(0.0f));
+    for (std::size_t t = 0; t + 2 < m.cornerPosition.size(); t += 3) {
+      const std::uint32_t a = m.cornerPosition[t], b = m.cornerPosition[t + 1], c = m.cornerPosition[t + 2];
+      const glm::vec3 faceNormal = glm::cross(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
+      smooth[a] += faceNormal;
+      smooth[b] += faceNormal;
+      smooth[c] += faceNormal;
+    }
+    for (std::size_t i = 0; i < m.cornerNormal.size(); ++i) {
+      if (m.cornerNormal[i].x != kAbsent) continue;
+      const glm::vec3 n = smooth[m.cornerPosition[i]];
+      const float length = glm::length(n);
+      m.cornerNormal[i] = length > 1e-20f ? n / length : glm::vec3(0, 1, 0);
+    }
+  }
+  return meshes_.emplace(geometry, std::move(m)).first->second;
+}
+
+void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesElement, Mesh& m) {
+  const std::string kind = prim->Name();
+  const bool polygons = kind == "polygons", polylist = kind == "polylist", triangles = kind == "triangles";
+  const bool fans = kind == "trifans", strips = kind == "tristrips";
+  if (!polygons && !polylist && !triangles && !fans && !strips) return;  // lines, linestrips, vertices, source, extra
+
+  // Channels: where each attribute of a corner comes from.
+  struct Channel {
+    const Source* source = nullptr;
+    std::uint32_t offset = 0;
+    bool perPosition = false;  // declared in <vertices>: indexed by the position index
+  };
+  Channel normal, texcoord;
+  struct ColorChannel {
+    Channel channel;
+    std::size_t set;  // index into m.colorSets
+  };
+  std::vector<ColorChannel> colors;
+  std::uint32_t vertexOffset = 0, maxOffset = 0;
+  bool haveVertex = false;
+  int texcoordSet = 1 << 30;
+
+  auto addAttribute = [&](const Input& in, std::uint32_t offset, bool perPosition) {
+    if (in.semantic == "NORMAL" && !normal.source) {
+      normal = {&source(in.source, 3), offset, perPosition};
+    } else if (in.semantic == "TEXCOORD" && in.set < texcoordSet) {
+      texcoordSet = in.set;
+      texcoord = {&source(in.source, 2), offset, perPosition};
+    } else if (in.semantic == "COLOR") {
+      const Source& s = source(in.source, 3);
+      std::size_t index = 0;
+      while (index < m.colorSets.size() && m.colorSets[index].name != s.name) ++index;
+      if (index == m.colorSets.size())
+        m.colorSets.push_back({s.name, std::vector<glm::vec4>(m.cornerPosition.size(), glm::vec4(kAbsent))});
+      for (const auto& c : colors)
+        if (c.set == index) return;  // the same set twice on one primitive: the first wins
+      colors.push_back({{&s, offset, perPosition}, index});
+    }
+  };
+  for (const Input& in : inputsOf(prim)) {
+    maxOffset = std::max(maxOffset, in.offset);
+    if (in.semantic == "VERTEX") {
+      if (in.source != verticesElement) fail(prim, "the VERTEX input must name this mesh's <vertices>");
+      vertexOffset = in.offset;
+      haveVertex = true;
+    } else {
+      addAttribute(in, in.offset, false);
+    }
+  }
+  if (!haveVertex) fail(prim, "<" + kind + "> has no VERTEX input");
+  for (const Input& in : inputsOf(verticesElement))
+    if (in.semantic != "POSITION") addAttribute(in, vertexOffset, true);
+  const std::uint32_t stride = maxOffset + 1;
+
+  std::vector<std::uint32_t> indices;
+  const XMLElement* currentP = prim;
+  auto readIndices = [&](const XMLElement* p) {
+    currentP = p;
+    indices.clear();
+    const std::string_view body = textOf(p);
+    std::size_t bad = 0;
+    if (!parseIndexList(body, indices, bad)) failInText(p, body, bad, "not a non-negative index in <p>:");
+    if (indices.size() % stride != 0)
+      fail(p, "<p> holds " + std::to_string(indices.size()) + " indices, not a multiple of the " +
+                  std::to_string(stride) + " inputs per corner");
+  };
+
+  // Validates one corner's indices and appends its attributes.
+  auto emitCorner = [&](const std::uint32_t* corner) {
+    const std::uint32_t position = corner[vertexOffset];
+    if (position >= m.positions.size())
+      fail(currentP, "index " + std::to_string(position) + " is out of range: the mesh has " +
+                         std::to_string(m.positions.size()) + " positions");
+    auto itemOf = [&](const Channel& c) {
+      const std::uint32_t item = c.perPosition ? position : corner[c.offset];
+      if (item >= c.source->count)
+        fail(currentP, "index " + std::to_string(item) + " is out of range for source '" + c.source->name +
+                           "' (" + std::to_string(c.source->count) + " entries)");
+      return item;
+    };
+    m.cornerPosition.push_back(position);
+    if (normal.source) {
+      const std::uint32_t i = itemOf(normal);
+      m.cornerNormal.push_back({normal.source->at(i, 0), normal.source->at(i, 1), normal.source->at(i, 2)});
+    } else {
+      m.cornerNormal.push_back(glm::vec3(kAbsent));
+    }
+    if (texcoord.source) {
+      if (m.cornerTexcoord.size() + 1 < m.cornerPosition.size()) m.cornerTexcoord.resize(m.cornerPosition.size() - 1);
+      const std::uint32_t i = itemOf(texcoord);
+      m.cornerTexcoord.push_back({texcoord.source->at(i, 0), texcoord.source->at(i, 1)});
+    } else if (!m.cornerTexcoord.empty()) {
+      m.cornerTexcoord.push_back(glm::vec2(0.0f));
+    }
+    for (auto& set : m.colorSets) set.perCorner.push_back(glm::vec4(kAbsent));
+    for (const auto& c : colors) {
+      const std::uint32_t i = itemOf(c.channel);
+      const Source& s = *c.channel.source;
+      const float alpha = s.stride >= 4 ? s.at(i, 3) : 1.0f;
+      m.colorSets[c.set].perCorner.back() = {s.at(i, 0), s.at(i, 1), s.at(i, 2), alpha};
+    }
+  };
+  auto checkTriangleBudget = [&](std::size_t more) {
+    if (m.cornerPosition.size() / 3 + more > limits_.maxTriangles)
+      fail(prim, "more than " + std::to_string(limits_.maxTriangles) + " triangles");
+  };
+  std::vector<glm::vec3> polygonPoints;
+  std::vector<std::uint32_t> polygonTriangles;
+  // One face of `corners` corners starting at `first` (a corner index into `indices`).
+  auto emitPolygon = [&](std::size_t first, std::size_t corners) {
+    if (corners < 3) return;  // degenerate faces carry no area
+    if (corners > limits_.maxPolygonCorners)
+      fail(currentP, "a polygon with " + std::to_string(corners) + " corners exceeds the limit of " +
+                         std::to_string(limits_.maxPolygonCorners));
+    checkTriangleBudget(corners - 2);
+    if (corners == 3) {
+      for (std::size_t k = 0; k < 3; ++k) emitCorner(&indices[(first + k) * stride]);
+      return;
+    }
+    polygonPoints.clear();
+    for (std::size_t k = 0; k < corners; ++k) {
+      const std::uint32_t position = indices[(first + k) * stride + vertexOffset];
+      if (position >= m.positions.size())
+        fail(currentP, "index " + std::to_string(position) + " is out of range: the mesh has " +
+                           std::to_string(m.positions.size()) + " positions");
+      polygonPoints.push_back(m.positions[position]);
+    }
+    triangulate(polygonPoints, polygonTriangles);
+    for (std::uint32_t k : polygonTriangles) emitCorner(&indices[(first + k) * stride]);
+  };
+
+  const std::size_t declaredCount = unsignedAttr(prim, "count", 0);
+  if (triangles) {
+    std::vector<std::uint32_t> all;
+    for (const XMLElement* p = prim->FirstChildElement("p"); p; p = p->NextSiblingElement("p")) {
+      readIndices(p);
+      all.insert(all.end(), indices.begin(), indices.end());
+    }
+    indices.swap(all);
+    if (indices.size() % (3 * stride) != 0)
+      fail(currentP, "<triangles> <p> holds " + std::to_string(indices.size() / stride) +
+                         " corners, not a multiple of 3");
+    const std::size_t triangleCount = indices.size() / (3 * stride);
+    if (attr(prim, "count") && declaredCount != triangleCount)
+      fail(prim, "<triangles> count=\"" + std::to_string(declaredCount) + "\" but <p> holds " +
+                     std::to_string(triangleCount) + " triangles");
+    checkTriangleBudget(triangleCount);
+    for (std::size_t c = 0; c < triangleCount * 3; ++c) emitCorner(&indices[c * stride]);
+  } else if (polylist) {
+    const XMLElement* vcountElement = prim->FirstChildElement("vcount");
+    const XMLElement* p = prim->FirstChildElement("p");
+    if (!p) {
+      if (declaredCount == 0) return;
+      fail(prim, "<polylist> has no <p>");
+    }
+    std::vector<std::uint32_t> vcount;
+    if (vcountElement) {
+      const std::string_view body = textOf(vcountElement);
+      std::size_t bad = 0;
+      if (!parseIndexList(body, vcount, bad)) failInText(vcountElement, body, bad, "not a corner count in <vcount>:");
+    }
+    if (vcount.size() != declaredCount)
+      fail(vcountElement ? vcountElement : prim, "<polylist> count=\"" + std::to_string(declaredCount) +
+                                                     "\" but <vcount> lists " + std::to_string(vcount.size()) + " faces");
+    readIndices(p);
+    std::size_t totalCorners = 0;
+    for (std::uint32_t n : vcount) totalCorners += n;
+    if (totalCorners * stride != indices.size())
+      fail(p, "<vcount> adds up to " + std::to_string(totalCorners) + " corners but <p> holds " +
+                  std::to_string(indices.size() / stride));
+    std::size_t first = 0;
+    for (std::uint32_t n : vcount) {
+      emitPolygon(first, n);
+      first += n;
+    }
+  } else {
+    // <polygons>, <trifans>, <tristrips>: one <p> per face (or fan, or strip); <ph> wraps a
+    // face with holes, of which the outer boundary is kept.
+    std::size_t faces = 0;
+    for (const XMLElement* child = prim->FirstChildElement(); child; child = child->NextSiblingElement()) {
+      const XMLElement* p = nullptr;
+      if (std::strcmp(child->Name(), "p") == 0) p = child;
+      else if (std::strcmp(child->Name(), "ph") == 0) p = child->FirstChildElement("p");
+      if (!p) continue;
+      ++faces;
+      readIndices(p);
+      const std::size_t corners = indices.size() / stride;
+      if (polygons) {
+        emitPolygon(0, corners);
+      } else if (corners >= 3) {
+        checkTriangleBudget(corners - 2);
+        for (std::size_t k = 0; k + 2 < corners; ++k) {
+          std::size_t a = fans ? 0 : k, b = k + 1, c = k + 2;
+          if (strips && (k % 2 == 1)) std::swap(b, c);  // strips alternate their winding
+          emitCorner(&indices[a * stride]);
+          emitCorner(&indices[b * stride]);
+          emitCorner(&indices[c * stride]);
+        }
+      }
+    }
+    if (attr(prim, "count") && declaredCount != faces)
+      fail(prim, "<" + kind + "> count=\"" + std::to_string(declaredCount) + "\" but it holds " +
+                     std::to_string(faces) + " faces");
+  }
+  if (!m.cornerTexcoord.empty() && m.cornerTexcoord.size() < m.cornerPosition.size())
+    m.cornerTexcoord.resize(m.cornerPosition.size(), glm::vec2(0.0f));
+}
+
+// Ear clipping in the polygon's own plane, so concave faces triangulate without folding over.
+// Falls back to a fan when the outline is degenerate or self-intersecting.
+void Loader::triangulate(const std::vector<glm::vec3>& points, std::vector<std::uint32_t>& out) {
+  out.clear();
+  const std::size_t n = points.size();
+  auto fan = [&](std::vector<std::uint32_t>& remaining) {
+    for (std::size_t k = 1; k + 1 < remaining.size(); ++k) {
+      out.push_back(remaining[0]);
+      out.push_back(remaining[k]);
+      out.push_back(remaining[k + 1]);
+    }
+  };
+  std::vector<std::uint32_t> remaining(n);
+  for (std::size_t i = 0; i < n; ++i) remaining[i] = std::uint32_t(i);
+  // Newell's normal: robust for non-planar and concave outlines.
+  glm::dvec3 normal(0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3 a(points[i]), b(points[(i + 1) % n]);
+    normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  const double length = glm::length(normal);
+  if (length < 1e-30 || n > 512) {  // no plane, or too large for quadratic clipping
+    fan(remaining);
+    return;
+  }
+  normal /= length;
+  // Project onto the plane: u, v span it, and (u, v, normal) is right-handed, so the outline
+  // runs counter-clockwise in (u, v).
+  const glm::dvec3 helper = std::abs(normal.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 u = glm::normalize(glm::cross(helper, normal));
+  const glm::dvec3 v = glm::cross(normal, u);
+  std::vector<glm::dvec2> flat(n);
+  for (std::size_t i = 0; i < n; ++i) flat[i] = {glm::dot(glm::dvec3(points[i]), u), glm::dot(glm::dvec3(points[i]), v)};
+  auto cross2 = [](const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  };
+  std::size_t guard = 0;
+  std::size_t i = 0;
+  while (remaining.size() > 3) {
+    const std::size_t count = remaining.size();
+    const std::uint32_t prev = remaining[(i + count - 1) % count], cur = remaining[i % count],
+                        next = remaining[(i + 1) % count];
+    bool ear = cross2(flat[prev], flat[cur], flat[next]) > 0;
+    for (std::size_t k = 0; ear && k < count; ++k) {
+      const std::uint32_t other = remaining[k];
+      if (other == prev || other == cur || other == next) continue;
+      if (cross2(flat[prev], flat[cur], flat[other]) >= 0 && cross2(flat[cur], flat[next], flat[other]) >= 0 &&
+          cross2(flat[next], flat[prev], flat[other]) >= 0)
+        ear = false;
+    }
+    if (ear) {
+      out.push_back(prev);
+      out.push_back(cur);
+      out.push_back(next);
+      remaining.erase(remaining.begin() + std::ptrdiff_t(i % count));
+      guard = 0;
+      if (i >= remaining.size()) i = 0;
+    } else {
+      i = (i + 1) % count;
+      if (++guard > count) {  // no ear left: degenerate or self-intersecting outline
+        fan(remaining);
+        return;
+      }
+    }
+  }
+  out.push_back(remaining[0]);
+  out.push_back(remaining[1]);
+  out.push_back(remaining[2]);
+}
+
+// --- controllers ------------------------------------------------------------------------------
+
+Deformed Loader::deformed(const XMLElement* from, const char* url, int depth) {
+  if (depth > 32) fail(from, "controllers are nested more than 32 deep (a cycle?)");
+  const XMLElement* target = resolveUrl(from, url ? url : "", nullptr);
+  const std::string tag = target->Name();
+  if (tag == "geometry") {
+    if (activeMeshes_.count(target)) fail(from, "geometry refers to itself");
+    Deformed d;
+    d.mesh = &mesh(target);
+    d.positions = d.mesh->positions;
+    return d;
+  }
+  if (tag != "controller") fail(from, "'" + std::string(url) + "' is a <" + tag + ">, expected a geometry or controller");
+  if (const XMLElement* morph = target->FirstChildElement("morph")) {
+    Deformed d = deformed(morph, attr(morph, "source"), depth + 1);
+    applyMorph(morph, d);
+    return d;
+  }
+  if (const XMLElement* skin = target->FirstChildElement("skin")) {
+    Deformed d = deformed(skin, attr(skin, "source"), depth + 1);
+    applySkin(skin, from, d);
+    return d;
+  }
+  fail(target, "<controller> has neither <morph> nor <skin>");
+}
+
+void Loader::applyMorph(const XMLElement* morph, Deformed& base) {
+  MorphMethod method = MorphMethod::Normalized;
+  if (const char* m = attr(morph, "method")) {
+    if (std::strcmp(m, "RELATIVE") == 0) method = MorphMethod::Relative;
+    else if (std::strcmp(m, "NORMALIZED") != 0)
+      fail(morph, std::string("unknown morph method \"") + m + "\" (NORMALIZED or RELATIVE)");
+  }
+  const XMLElement* targets = morph->FirstChildElement("targets");
+  if (!targets) fail(morph, "<morph> has no <targets>");
+  std::vector<std::string> targetIds;
+  std::vector<float> weights;
+  const XMLElement* weightsAt = targets;
+  for (const Input& in : inputsOf(targets)) {
+    if (in.semantic == "MORPH_TARGET") targetIds = nameArray(in.source);
+    if (in.semantic == "MORPH_WEIGHT") {
+      const Source& s = source(in.source, 1);
+      weightsAt = s.element;
+      for (std::size_t i = 0; i < s.count; ++i) weights.push_back(s.at(i, 0));
+    }
+  }
+  if (weights.size() != targetIds.size())
+    fail(weightsAt, "<morph> has " + std::to_string(targetIds.size()) + " targets but " +
+                        std::to_string(weights.size()) + " weights");
+  for (std::size_t t = 0; t < targetIds.size(); ++t) {
+    const XMLElement* geometry = findId(targets, targetIds[t], "geometry");
+    const Mesh& target = mesh(geometry);
+    if (target.positions.size() < base.positions.size())
+      fail(geometry, "morph target '" + targetIds[t] + "' has " + std::to_string(target.positions.size()) +
+                         " positions, fewer than the " + std::to_string(base.positions.size()) + " of its base");
+    DeformedKey key;
+    const char* name = attr(geometry, "name");
+    key.name = name && *name ? name : targetIds[t];
+    key.method = method;
+    key.fileWeight = weights[t];
+    key.deltas.resize(base.positions.size());
+    // Extra positions in the target have no counterpart in the base and are ignored.
+    for (std::size_t i = 0; i < base.positions.size(); ++i)
+      key.deltas[i] = method == MorphMethod::Relative ? target.positions[i] : target.positions[i] - base.positions[i];
+    base.keys.push_back(std::move(key));
+  }
+}
+
+// Linear blend skinning at the pose the scene gives the joints. The result stays in the space
+// of the node that instances the controller (the conformance suite bakes it that way).
+void Loader::applySkin(const XMLElement* skin, const XMLElement* instance, Deformed& base) {
+  glm::mat4 bindShape(1.0f);
+  if (const XMLElement* bsm = skin->FirstChildElement("bind_shape_matrix"))
+    bindShape = glm::transpose(glm::make_mat4(floats(bsm, 16).data()));
+  const XMLElement* joints = skin->FirstChildElement("joints");
+  const XMLElement* weightsElement = skin->FirstChildElement("vertex_weights");
+  if (!joints || !weightsElement) fail(skin, "<skin> needs <joints> and <vertex_weights>");
+  std::vector<std::string> jointNames;
+  std::vector<glm::mat4> inverseBind;
+  bool namesAreSids = false;
+  for (const Input& in : inputsOf(joints)) {
+    if (in.semantic == "JOINT") {
+      jointNames = nameArray(in.source);
+      namesAreSids = in.source->FirstChildElement("Name_array") != nullptr;
+    } else if (in.semantic == "INV_BIND_MATRIX") {
+      const Source& s = source(in.source, 16);
+      for (std::size_t i = 0; i < s.count; ++i) {
+        float m[16];
+        for (int k = 0; k < 16; ++k) m[k] = s.at(i, std::size_t(k));
+        inverseBind.push_back(glm::transpose(glm::make_mat4(m)));
+      }
+    }
+  }
+  if (inverseBind.size() != jointNames.size())
+    fail(joints, "<joints> names " + std::to_string(jointNames.size()) + " joints but has " +
+                     std::to_string(inverseBind.size()) + " inverse bind matrices");
+  // Joint poses: ids, or sids searched in the whole scene.
+  std::vector<glm::mat4> skinning(jointNames.size());
+  for (std::size_t j = 0; j < jointNames.size(); ++j) {
+    const XMLElement* node = nullptr;
+    if (!namesAreSids) {
+      auto it = ids_.find(jointNames[j]);
+      if (it != ids_.end()) node = it->second;
+    }
+    if (!node)
+      for (const auto& [candidate, world] : nodeWorlds_) {
+        const char* sid = candidate->Attribute("sid");
+        if (sid && jointNames[j] == sid) {
+          node = candidate;
+          break;
+        }
+      }
+    auto world = node ? nodeWorlds_.find(node) : nodeWorlds_.end();
+    if (world == nodeWorlds_.end()) fail(joints, "joint '" + jointNames[j] + "' is not a node of the visual scene");
+    skinning[j] = world->second * inverseBind[j] * bindShape;
+  }
+  std::size_t jointInput = 0, weightInput = 0, stride = 1;
+  const Source* weightSource = nullptr;
+  bool haveJoint = false;
+  for (const Input& in : inputsOf(weightsElement)) {
+    stride = std::max<std::size_t>(stride, in.offset + 1);
+    if (in.semantic == "JOINT") jointInput = in.offset, haveJoint = true;
+    if (in.semantic == "WEIGHT") weightInput = in.offset, weightSource = &source(in.source, 1);
+  }
+  if (!haveJoint || !weightSource) fail(weightsElement, "<vertex_weights> needs JOINT and WEIGHT inputs");
+  const std::size_t count = unsignedAttr(weightsElement, "count", 0);
+  if (count != base.positions.size())
+    fail(weightsElement, "<vertex_weights> count=\"" + std::to_string(count) + "\" but the skinned mesh has " +
+                             std::to_string(base.positions.size()) + " positions");
+  std::vector<std::uint32_t> vcount, v;
+  std::size_t bad = 0;
+  const XMLElement* vcountElement = weightsElement->FirstChildElement("vcount");
+  const XMLElement* vElement = weightsElement->FirstChildElement("v");
+  if (!vcountElement || !vElement) fail(weightsElement, "<vertex_weights> needs <vcount> and <v>");
+  if (!parseIndexList(textOf(vcountElement), vcount, bad)) failInText(vcountElement, textOf(vcountElement), bad, "bad count:");
+  // JOINT index -1 means the bind shape itself; read <v> as signed for that one value.
+  std::vector<long long> pairs;
+  {
+    std::istringstream words{std::string(textOf(vElement))};
+    for (long long value; words >> value;) pairs.push_back(value);
+    if (!words.eof()) fail(vElement, "<v> holds something that is not a whole number");
+  }
+  if (vcount.size() != count) fail(vcountElement, "<vcount> has " + std::to_string(vcount.size()) + " entries, expected " + std::to_string(count));
+  std::size_t cursor = 0;
+  base.normalTransforms.resize(base.positions.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    glm::mat4 blended(0.0f);
+    float total = 0;
+    for (std::uint32_t k = 0; k < vcount[i]; ++k, cursor += stride) {
+      if (cursor + stride > pairs.size()) fail(vElement, "<v> ends before <vcount> says it should");
+      const long long joint = pairs[cursor + jointInput], weightIndex = pairs[cursor + weightInput];
+      if (weightIndex < 0 || std::size_t(weightIndex) >= weightSource->count)
+        fail(vElement, "weight index " + std::to_string(weightIndex) + " is out of range");
+      if (joint >= static_cast<long long>(skinning.size()) || joint < -1)
+        fail(vElement, "joint index " + std::to_string(joint) + " is out of range");
+      const float w = weightSource->at(std::size_t(weightIndex), 0);
+      blended += w * (joint < 0 ? bindShape : skinning[std::size_t(joint)]);
+      total += w;
+    }
+    if (total <= 0) blended = bindShape;
+    const glm::mat3 linear(blended);
+    base.positions[i] = glm::vec3(blended * glm::vec4(base.positions[i], 1.0f));
+    for (auto& key : base.keys) key.deltas[i] = linear * key.deltas[i];
+    base.normalTransforms[i] = glm::inverseTranspose(linear);
+  }
+  (void)instance;
+}
+
+// --- scene ------------------------------------------------------------------------------------
+
+glm::mat4 Loader::localTransform(const Loader& self, const XMLElement* node) {
+  glm::mat4 m(1.0f);
+  auto& loader = const_cast<Loader&>(self);
+  for (const XMLElement* t = node->FirstChildElement(); t; t = t->NextSiblingElement()) {
+    const std::string_view name = t->Name();
+    if (name == "matrix") {
+      m *= glm::transpose(glm::make_mat4(loader.floats(t, 16).data()));
+    } else if (name == "translate") {
+      const auto v = loader.floats(t, 3);
+      m = glm::translate(m, glm::vec3(v[0], v[1], v[2]));
+    } else if (name == "scale") {
+      const auto v = loader.floats(t, 3);
+      m = glm::scale(m, glm::vec3(v[0], v[1], v[2]));
+    } else if (name == "rotate") {
+      const auto v = loader.floats(t, 4);
+      const glm::vec3 axis(v[0], v[1], v[2]);
+      if (glm::length(axis) < 1e-12f) {
+        if (v[3] != 0) self.fail(t, "<rotate> has a zero axis");
+        continue;
+      }
+      m = glm::rotate(m, glm::radians(v[3]), glm::normalize(axis));
+    } else if (name == "lookat") {
+      const auto v = loader.floats(t, 9);
+      m *= glm::inverse(glm::lookAt(glm::vec3(v[0], v[1], v[2]), glm::vec3(v[3], v[4], v[5]), glm::vec3(v[6], v[7], v[8])));
+    }
+  }
+  return m;
+}
+
+void Loader::computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth) {
+  if (depth > limits_.maxNodeDepth) fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep");
+  const glm::mat4 world = parent * localTransform(*this, node);
+  nodeWorlds_[node] = world;
+  for (const XMLElement* child = node->FirstChildElement("node"); child; child = child->NextSiblingElement("node"))
+    computeNodeWorlds(child, world, depth + 1);
+  for (const XMLElement* in = node->FirstChildElement("instance_node"); in; in = in->NextSiblingElement("instance_node"))
+    computeNodeWorlds(resolve(in, "url", "node"), world, depth + 1);
+  for (const XMLElement* ic = node->FirstChildElement("instance_controller"); ic;
+       ic = ic->NextSiblingElement("instance_controller")) {
+    const char* url = attr(ic, "url");
+    if (!url || url[0] != '#') continue;  // reported when the scene is walked
+    // Every controller in the chain counts as used by the scene.
+    auto it = ids_.find(std::string_view(url + 1));
+    for (int guard = 0; it != ids_.end() && guard < 32; ++guard) {
+      const XMLElement* controller = it->second;
+      if (std::strcmp(controller->Name(), "controller") != 0) break;
+      controllersUsedInScene_.insert(controller);
+      const XMLElement* deformer = controller->FirstChildElement("morph");
+      if (!deformer) deformer = controller->FirstChildElement("skin");
+      const char* source = deformer ? attr(deformer, "source") : nullptr;
+      if (!source || source[0] != '#') break;
+      it = ids_.find(std::string_view(source + 1));
+    }
+  }
+}
+
+void Loader::walkNode(const XMLElement* node, const glm::mat4& parent, int depth) {
+  if (depth > limits_.maxNodeDepth)
+    fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep (an instance_node cycle?)");
+  const glm::mat4 world = parent * localTransform(*this, node);
+  bool instancesSomething = false;
+  for (const XMLElement* child = node->FirstChildElement(); child; child = child->NextSiblingElement()) {
+    const std::string_view name = child->Name();
+    if (name.substr(0, 9) == "instance_") instancesSomething = true;
+    if (name == "instance_geometry") {
+      const XMLElement* geometry = resolve(child, "url", "geometry");
+      Deformed d;
+      d.mesh = &mesh(geometry);
+      d.positions = d.mesh->positions;
+      // Shape keys of a morph the scene never instances (Blender's exporter writes this).
+      for (const XMLElement* lib = doc_.RootElement()->FirstChildElement("library_controllers"); lib;
+           lib = lib->NextSiblingElement("library_controllers"))
+        for (const XMLElement* c = lib->FirstChildElement("controller"); c; c = c->NextSiblingElement("controller")) {
+          const XMLElement* morph = c->FirstChildElement("morph");
+          if (!morph || controllersUsedInScene_.count(c)) continue;
+          const char* source = attr(morph, "source");
+          if (source && std::string_view(source) == attr(child, "url")) applyMorph(morph, d);
+        }
+      addInstance(d, world);
+    } else if (name == "instance_controller") {
+      addInstance(deformed(child, attr(child, "url"), 0), world);
+    } else if (name == "instance_node") {
+      walkNode(resolve(child, "url", "node"), world, depth + 1);
+    } else if (name == "node") {
+      walkNode(child, world, depth + 1);
+    }
+  }
+  const char* nodeName = attr(node, "name");
+  const char* type = attr(node, "type");
+  if (!instancesSomething && nodeName && *nodeName && !(type && std::strcmp(type, "JOINT") == 0))
+    staticAnchors_.push_back({nodeName, glm::vec3(toYUpMetres_ * world * glm::vec4(0, 0, 0, 1))});
+}
+
+void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
+  const Mesh& m = *d.mesh;
+  const glm::mat4 world = toYUpMetres_ * nodeWorld;
+  const glm::mat3 linear(world);
+  const glm::mat3 normalMatrix = glm::inverseTranspose(linear);
+  const bool mirrored = glm::determinant(linear) < 0;
+  const auto first = std::uint32_t(globalPositions_.size());
+  if (globalPositions_.size() + d.positions.size() > 0xFFFFFFF0ull) fail(m.element, "too many positions");
+  for (const auto& p : d.positions) globalPositions_.push_back(glm::vec3(world * glm::vec4(p, 1.0f)));
+
+  for (const DeformedKey& key : d.keys) {
+    auto it = std::find_if(keys_.begin(), keys_.end(), [&](const PartKey& k) { return k.name == key.name; });
+    if (it == keys_.end()) {
+      keys_.push_back({key.name, key.fileWeight, {}});
+      it = keys_.end() - 1;
+    }
+    if (!morphMethod_) morphMethod_ = key.method;
+    KeySegment segment{first, {}};
+    segment.deltas.reserve(key.deltas.size());
+    for (const auto& delta : key.deltas) segment.deltas.push_back(linear * delta);
+    it->segments.push_back(std::move(segment));
+  }
+
+  // The paint layer: the set named "paint", else "Col", else the first; the others are anchors.
+  std::size_t paint = m.colorSets.size();
+  for (const char* preferred : {"paint", "Col"})
+    for (std::size_t s = 0; s < m.colorSets.size() && paint == m.colorSets.size(); ++s)
+      if (m.colorSets[s].name == preferred) paint = s;
+  if (paint == m.colorSets.size() && !m.colorSets.empty()) paint = 0;
+  for (std::size_t s = 0; s < m.colorSets.size(); ++s) {
+    if (s == paint) continue;
+    const auto& set = m.colorSets[s];
+    auto [it, inserted] = anchorPositions_.try_emplace(set.name);
+    if (inserted) anchorOrder_.push_back(set.name);
+    for (std::size_t c = 0; c < set.perCorner.size(); ++c)
+      if (isWhite(set.perCorner[c])) it->second.insert(first + m.cornerPosition[c]);
+  }
+
+  if (!m.cornerTexcoord.empty()) anyTexcoord_ = true;
+  vertexIds_.reserve(vertexIds_.size() + m.cornerPosition.size());
+  for (std::size_t t = 0; t + 2 < m.cornerPosition.size(); t += 3) {
+    const std::size_t order[3] = {t, mirrored ? t + 2 : t + 1, mirrored ? t + 1 : t + 2};
+    for (std::size_t c : order) {
+      const std::uint32_t position = m.cornerPosition[c];
+      glm::vec3 n = m.cornerNormal[c];
+      if (!d.normalTransforms.empty()) n = d.normalTransforms[position] * n;
+      n = normalMatrix * n;
+      const float length = glm::length(n);
+      n = length > 1e-20f ? n / length : glm::vec3(0, 1, 0);
+      VertexKey key{first + position, n, glm::vec4(1.0f), glm::vec2(0.0f)};
+      if (paint < m.colorSets.size() && m.colorSets[paint].perCorner[c].x != kAbsent)
+        key.color = glm::clamp(m.colorSets[paint].perCorner[c], 0.0f, 1.0f);
+      if (!m.cornerTexcoord.empty()) key.texcoord = m.cornerTexcoord[c];
+      auto [it, inserted] = vertexIds_.try_emplace(key, std::uint32_t(vertices_.size()));
+      if (inserted) vertices_.push_back(key);
+      indices_.push_back(it->second);
+    }
+  }
+  if (indices_.size() / 3 > limits_.maxTriangles)
+    fail(m.element, "the part has more than " + std::to_string(limits_.maxTriangles) + " triangles");
+}
+
+void Loader::finish(Part& part) {
+  part.path = path_;
+  const std::size_t n = vertices_.size();
+  part.positions.resize(n);
+  part.normals.resize(n);
+  part.colors.resize(n);
+  part.positionIndex.resize(n);
+  if (anyTexcoord_) part.texcoords.resize(n);
+  std::vector<std::uint32_t> firstVertexOfPosition(globalPositions_.size(), UINT32_MAX);
+  for (std::size_t v = 0; v < n; ++v) {
+    const VertexKey& k = vertices_[v];
+    part.positions[v] = globalPositions_[k.position];
+    part.normals[v] = k.normal;
+    part.colors[v] = k.color;
+    part.positionIndex[v] = k.position;
+    if (anyTexcoord_) part.texcoords[v] = k.texcoord;
+    if (firstVertexOfPosition[k.position] == UINT32_MAX) firstVertexOfPosition[k.position] = std::uint32_t(v);
+  }
+  part.indices = std::move(indices_);
+  part.morphMethod = morphMethod_.value_or(MorphMethod::Normalized);
+  std::vector<glm::vec3> perPosition;
+  for (const PartKey& key : keys_) {
+    perPosition.assign(globalPositions_.size(), glm::vec3(0.0f));
+    for (const KeySegment& segment : key.segments)
+      std::copy(segment.deltas.begin(), segment.deltas.end(), perPosition.begin() + segment.firstPosition);
+    ShapeKey shapeKey;
+    shapeKey.name = key.name;
+    shapeKey.fileWeight = key.fileWeight;
+    shapeKey.positionDeltas.resize(n);
+    for (std::size_t v = 0; v < n; ++v) shapeKey.positionDeltas[v] = perPosition[part.positionIndex[v]];
+    part.shapeKeys.push_back(std::move(shapeKey));
+  }
+  for (const std::string& name : anchorOrder_) {
+    ColorAnchor anchor;
+    anchor.name = name;
+    for (std::uint32_t position : anchorPositions_[name])
+      if (firstVertexOfPosition[position] != UINT32_MAX) anchor.vertices.push_back(firstVertexOfPosition[position]);
+    part.colorAnchors.push_back(std::move(anchor));
+  }
+  part.staticAnchors = std::move(staticAnchors_);
+  if (n > 0) {
+    part.boundsMin = part.boundsMax = part.positions[0];
+    for (const auto& p : part.positions) {
+      part.boundsMin = glm::min(part.boundsMin, p);
+      part.boundsMax = glm::max(part.boundsMax, p);
+    }
+  }
+}
+
+std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
+  using tinyxml2::XMLError;
+  std::string what;
+  switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the file is empty (no XML element)";
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "an end tag does not match its start tag"; break;
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "an element is not closed or is malformed"; break;
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute is malformed"; break;
+    case tinyxml2::XML_ERROR_PARSING_TEXT: what = "text is malformed"; break;
+    case tinyxml2::XML_ERROR_PARSING_CDATA: what = "a CDATA section is malformed"; break;
+    case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "a comment is not closed"; break;
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION: what = "an XML declaration is malformed"; break;
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: what = "a <! or <? construct is malformed"; break;
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: what = "elements are nested too deeply"; break;
+    default: what = "the XML is malformed"; break;
+  }
+  std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
+  // tinyxml2's own text names the element or attribute; keep the part after "Line number=N: ".
+  const auto colon = detail.find(": ");
+  if (colon != std::string::npos && colon + 2 < detail.size()) what += " (" + detail.substr(colon + 2) + ")";
+  return "malformed XML: " + what;
+}
+
+std::shared_ptr<Part> Loader::run() {
+  // A document type declaration could declare entities; none is ever expanded or fetched.
+  if (const auto doctype = text_.find("<!DOCTYPE"); doctype != std::string_view::npos) {
+    const auto line = std::uint32_t(1 + std::count(text_.begin(), text_.begin() + std::ptrdiff_t(doctype), '\n'));
+    throw LoadFailure{"document type declarations (<!DOCTYPE>) are not allowed in COLLADA parts", line,
+                      columnOf(line, "<!DOCTYPE")};
+  }
+  doc_.Parse(text_.data(), text_.size());
+  if (doc_.Error()) {
+    const auto line = std::uint32_t(std::max(doc_.ErrorLineNum(), 0));
+    throw LoadFailure{describeXmlError(doc_), line, 0};
+  }
+  const XMLElement* root = doc_.RootElement();
+  if (!root) throw LoadFailure{"the file has no XML element", 0, 0};
+  if (std::strcmp(root->Name(), "COLLADA") != 0)
+    fail(root, std::string("not a COLLADA document: the root element is <") + root->Name() + ">, expected <COLLADA>");
+  indexIds(root);
+
+  // Units and up axis → Y-up metres, +Z front (Blender's −Y front maps to +Z).
+  float metres = 1.0f;
+  glm::mat4 axes(1.0f);
+  if (const XMLElement* asset = root->FirstChildElement("asset")) {
+    if (const XMLElement* unit = asset->FirstChildElement("unit")) {
+      if (const char* meter = attr(unit, "meter")) {
+        // Some exporters write the decimal comma of their locale ("0,01").
+        std::string decimal(meter);
+        std::replace(decimal.begin(), decimal.end(), ',', '.');
+        std::vector<float> value;
+        std::size_t bad = 0;
+        bool notFinite = false;
+        if (!parseFloatList(decimal, value, bad, notFinite) || value.size() != 1 || !(value[0] > 0))
+          fail(unit, std::string("<unit meter=\"") + meter + "\"> is not a positive number");
+        metres = value[0];
+      }
+    }
+    if (const XMLElement* up = asset->FirstChildElement("up_axis")) {
+      std::string axis(textOf(up));
+      axis.erase(0, axis.find_first_not_of(" \t\r\n"));
+      axis.erase(axis.find_last_not_of(" \t\r\n") + 1);
+      if (axis == "Z_UP") axes = glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, -1, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 0, 1));
+      else if (axis == "X_UP") axes = glm::mat4(glm::vec4(0, 1, 0, 0), glm::vec4(-1, 0, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
+      else if (axis != "Y_UP") fail(up, "<up_axis> must be X_UP, Y_UP or Z_UP, not '" + axis + "'");
+    }
+  }
+  toYUpMetres_ = glm::scale(axes, glm::vec3(metres));
+
+  // The scene: the one <scene> instances, else the first visual scene.
+  const XMLElement* visualScene = nullptr;
+  if (const XMLElement* scene = root->FirstChildElement("scene"))
+    if (const XMLElement* ivs = scene->FirstChildElement("instance_visual_scene"))
+      visualScene = resolve(ivs, "url", "visual_scene");
+  if (!visualScene)
+    if (const XMLElement* lib = root->FirstChildElement("library_visual_scenes"))
+      visualScene = lib->FirstChildElement("visual_scene");
+
+  if (visualScene) {
+    for (const XMLElement* node = visualScene->FirstChildElement("node"); node; node = node->NextSiblingElement("node"))
+      computeNodeWorlds(node, glm::mat4(1.0f), 0);
+    for (const XMLElement* node = visualScene->FirstChildElement("node"); node; node = node->NextSiblingElement("node"))
+      walkNode(node, glm::mat4(1.0f), 0);
+  } else {
+    // No scene: every geometry that is not a morph target or a controller's source, with its
+    // morphs; skins need a scene for their joints and are skipped.
+    std::unordered_set<std::string_view> notStandalone;
+    for (const XMLElement* lib = root->FirstChildElement("library_controllers"); lib;
+         lib = lib->NextSiblingElement("library_controllers"))
+      for (const XMLElement* c = lib->FirstChildElement("controller"); c; c = c->NextSiblingElement("controller"))
+        for (const XMLElement* deformer = c->FirstChildElement(); deformer; deformer = deformer->NextSiblingElement()) {
+          if (const char* source = attr(deformer, "source"); source && source[0] == '#') notStandalone.insert(source + 1);
+          if (const XMLElement* targets = deformer->FirstChildElement("targets"))
+            for (const Input& in : inputsOf(targets))
+              if (in.semantic == "MORPH_TARGET")
+                for (const std::string& id : nameArray(in.source)) notStandalone.insert(findId(in.source, id, nullptr)->Attribute("id"));
+        }
+    for (const XMLElement* lib = root->FirstChildElement("library_geometries"); lib;
+         lib = lib->NextSiblingElement("library_geometries"))
+      for (const XMLElement* g = lib->FirstChildElement("geometry"); g; g = g->NextSiblingElement("geometry")) {
+        const char* id = attr(g, "id");
+        if (id && notStandalone.count(id)) continue;
+        Deformed d;
+        d.mesh = &mesh(g);
+        d.positions = d.mesh->positions;
+        addInstance(d, glm::mat4(1.0f));
+      }
+    for (const XMLElement* lib = root->FirstChildElement("library_controllers"); lib;
+         lib = lib->NextSiblingElement("library_controllers"))
+      for (const XMLElement* c = lib->FirstChildElement("controller"); c; c = c->NextSiblingElement("controller")) {
+        const char* id = attr(c, "id");
+        if (!c->FirstChildElement("morph") || (id && notStandalone.count(id))) continue;
+        const std::string url = std::string("#") + (id ? id : "");
+        addInstance(deformed(c, url.c_str(), 0), glm::mat4(1.0f));
+      }
+  }
+  auto part = std::make_shared<Part>();
+  finish(*part);
+  return part;
+}
+
+}  // namespace
+
+std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& path, LoadError& error,
+                                      const LoadLimits& limits) {
+  error = LoadError{};
+  error.path = path;
+  std::string utf8;
+  if (std::string problem = normaliseEncoding(text, utf8); !problem.empty()) {
+    error.message = problem;
+    return nullptr;
+  }
+  try {
+    Loader loader(utf8, path, limits);
+    return loader.run();
+  } catch (const LoadFailure& failure) {
+    error.message = failure.message;
+    error.line = failure.line;
+    error.column = failure.column;
+  } catch (const std::bad_alloc&) {
+    error.message = "out of memory while reading the file";
+  } catch (const std::exception& e) {
+    error.message = std::string("cannot read the file: ") + e.what();
+  }
+  return nullptr;
+}
+
+std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
+  error = LoadError{};
+  error.path = path;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    error.notFound = true;
+    error.message = "file not found";
+    return nullptr;
+  }
+  if (std::filesystem::is_directory(status)) {
+    error.message = "this is a directory, not a COLLADA file";
+    return nullptr;
+  }
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) {
+    error.message = "the file exists but cannot be opened for reading";
+    return nullptr;
+  }
+  const std::streamoff size = in.tellg();
+  if (size < 0) {
+    error.message = "cannot read the file (is it a directory?)";
+    return nullptr;
+  }
+  if (std::size_t(size) > limits.maxFileBytes) {
+    error.message = "the file is " + std::to_string(size) + " bytes, more than the limit of " +
+                    std::to_string(limits.maxFileBytes);
+    return nullptr;
+  }
+  std::string bytes(std::size_t(size), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), size)) {
+    error.message = "cannot read the file";
+    return nullptr;
+  }
+  return loadColladaText(bytes, path, error, limits);
+}
+
+}  // namespace mcl::engine
