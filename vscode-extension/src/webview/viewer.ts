@@ -262,7 +262,7 @@ export class Viewer {
     if (node === undefined) return;
     for (const [mesh, entry] of this.meshNode) {
       if (entry === node) {
-        setEmissive(mesh as THREE.Mesh, 0x3a6ea5);
+        setEmissive(mesh as THREE.Mesh, 0x1c3a5c);
         this.highlighted.push(mesh as THREE.Mesh);
       }
     }

@@ -1,0 +1,260 @@
+/**
+ * The preview page in headless Chromium, outside VS Code: the test plays the host through the
+ * page's message shim, answers its `generate` requests with generated .glb files, and checks
+ * what is on screen. Screenshots go to test-artifacts/.
+ */
+import { test, before, after } from 'node:test';
+import * as assert from 'node:assert/strict';
+import * as fs from 'fs';
+import * as path from 'path';
+import { pathToFileURL } from 'url';
+import { chromium, Browser, Page } from 'playwright-core';
+import type { AttributeInfo, PreviewNode } from '../../src/protocol';
+import type { HostToPage, PageToHost } from '../../src/webview/messages';
+import { buildBoxesGlb, testVehicle } from '../support/glb';
+
+const extensionRoot = path.resolve(__dirname, '../../..');
+const pagePath = path.join(extensionRoot, 'dist/webview/standalone.html');
+const artifacts = path.join(extensionRoot, 'test-artifacts');
+const chromiumPath = process.env.MCL_CHROMIUM ?? '/usr/bin/chromium';
+
+const attributes: AttributeInfo[] = [
+  { name: 'wheel_size', type: 'float', min: 0.3, max: 0.8, default: 0.5, origin: 'declared', group: 'Attributes', doc: 'Wheel diameter.' },
+  { name: 'doors', type: 'int', min: 2, max: 5, default: 4, origin: 'declared', group: 'Attributes' },
+  { name: 'spoiler', type: 'bool', default: false, origin: 'declared', group: 'Attributes' },
+  { name: 'tuning', type: 'float', default: 1.5, origin: 'declared', group: 'Attributes' },
+  { name: 'width', type: 'float', min: 1.2, max: 2.5, default: 1.8, origin: 'builtin', group: 'Dimensions' },
+  { name: 'height', type: 'float', min: 1.0, max: 2.0, default: 1.5, origin: 'builtin', group: 'Dimensions' },
+  { name: 'length', type: 'float', min: 3.0, max: 5.5, default: 4.2, origin: 'builtin', group: 'Dimensions' },
+  { name: 'bulge', type: 'float', min: 0, max: 1, default: 0, origin: 'shapeKey', group: 'Shape keys' },
+];
+
+const range = (line: number, from: number, to: number) => ({ start: { line, character: from }, end: { line, character: to } });
+
+function nodesFor(count: number): PreviewNode[] {
+  return Array.from({ length: count }, (_, i) => ({
+    node: i,
+    name: i === 0 ? 'Body' : 'Wheel',
+    rule: i === 0 ? 'Car' : 'Wheels',
+    range: i === 0 ? range(7, 7, 19) : range(9, 9, 22),
+    ruleRange: i === 0 ? range(7, 0, 30) : range(9, 0, 40),
+  }));
+}
+
+let browser: Browser;
+let page: Page;
+const pageErrors: string[] = [];
+
+async function send(message: HostToPage): Promise<void> {
+  await page.evaluate((m) => window.postMessage(m, '*'), message);
+}
+
+/** Waits for the page's next message of `type` after the first `seen` messages. */
+async function nextOutgoing<T extends PageToHost['type']>(type: T, seen: number): Promise<Extract<PageToHost, { type: T }> & { index: number }> {
+  const handle = await page.waitForFunction(
+    ({ type, seen }) => {
+      const outbox = (window as unknown as { mclPreviewOutbox?: Array<{ type: string }> }).mclPreviewOutbox ?? [];
+      for (let i = seen; i < outbox.length; i++) if (outbox[i].type === type) return { ...outbox[i], index: i };
+      return undefined;
+    },
+    { type, seen },
+    { timeout: 5000 },
+  );
+  return (await handle.jsonValue()) as Extract<PageToHost, { type: T }> & { index: number };
+}
+
+async function outboxLength(): Promise<number> {
+  return page.evaluate(() => (window as unknown as { mclPreviewOutbox?: unknown[] }).mclPreviewOutbox?.length ?? 0);
+}
+
+/** Answers a generate request with the toy car built from its values, and waits until it is shown. */
+async function answer(request: Extract<PageToHost, { type: 'generate' }>): Promise<void> {
+  const boxes = testVehicle(request.params.values);
+  const glb = buildBoxesGlb(boxes).toString('base64');
+  await send({ type: 'preview', requestId: request.requestId, result: { glb, nodes: nodesFor(boxes.length) } });
+  await page.waitForFunction((id) => document.body.dataset.previewRequest === String(id), request.requestId, { timeout: 10000 });
+}
+
+/** Share of pixels in the middle third of the canvas that are the vehicle's red. */
+async function redShareInMiddle(screenshotName: string): Promise<number> {
+  const png = await page.locator('#viewport').screenshot({ path: path.join(artifacts, screenshotName) });
+  return page.evaluate(async (base64) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${base64}`;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const context = canvas.getContext('2d')!;
+    context.drawImage(image, 0, 0);
+    const x0 = Math.floor(image.width / 3);
+    const y0 = Math.floor(image.height / 3);
+    const data = context.getImageData(x0, y0, Math.floor(image.width / 3), Math.floor(image.height / 3)).data;
+    let red = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i] > 60 && data[i] > 2 * data[i + 1] && data[i] > 2 * data[i + 2]) red++;
+    }
+    return red / (data.length / 4);
+  }, png.toString('base64'));
+}
+
+before(async () => {
+  assert.ok(fs.existsSync(pagePath), `${pagePath} is missing: run "npm run build" first`);
+  assert.ok(fs.existsSync(chromiumPath), `Chromium not found at ${chromiumPath}: run scripts/setup.sh (Debian package chromium) or set MCL_CHROMIUM`);
+  fs.mkdirSync(artifacts, { recursive: true });
+  browser = await chromium.launch({
+    executablePath: chromiumPath,
+    args: [
+      '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+      '--disable-sync', '--no-first-run', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    ],
+  });
+  page = await browser.newPage({ viewport: { width: 1000, height: 640 } });
+  page.on('pageerror', (error) => pageErrors.push(error.message));
+  page.on('console', (message) => {
+    if (message.type() === 'error') pageErrors.push(message.text());
+  });
+  await page.goto(pathToFileURL(pagePath).href);
+});
+
+after(async () => {
+  await browser?.close();
+});
+
+test('the preview page builds controls, renders the vehicle and asks again when a control changes', async (t) => {
+  await nextOutgoing('ready', 0);
+  await send({ type: 'options', options: { showContainers: false, wireframe: false, autoGenerate: true } });
+  const seen = await outboxLength();
+  await send({ type: 'attributes', documentName: 'car.mcl', attributes });
+
+  const first = await nextOutgoing('generate', seen);
+  assert.deepEqual(first.params.values, {
+    wheel_size: 0.5, doors: 4, spoiler: false, tuning: 1.5, width: 1.8, height: 1.5, length: 4.2, bulge: 0,
+  });
+
+  await t.test('controls follow the attribute kinds', async () => {
+    assert.equal(await page.locator('[data-attribute="wheel_size"] input[type=range]').count(), 1);
+    assert.equal(await page.locator('[data-attribute="doors"] input[type=range]').getAttribute('step'), '1');
+    assert.equal(await page.locator('[data-attribute="spoiler"] input[type=checkbox]').count(), 1);
+    assert.equal(await page.locator('[data-attribute="tuning"] input[type=range]').count(), 0);
+    assert.equal(await page.locator('[data-attribute="tuning"] input[type=number]').count(), 1);
+    assert.equal(await page.locator('details[data-group="Dimensions"] [data-attribute="length"]').count(), 1);
+    assert.equal(await page.locator('details[data-group="Shape keys"]').evaluate((d) => (d as HTMLDetailsElement).open), false);
+    assert.equal(await page.locator('details[data-group="Attributes"]').evaluate((d) => (d as HTMLDetailsElement).open), true);
+  });
+
+  await answer(first);
+  await t.test('the canvas shows the vehicle', async () => {
+    const share = await redShareInMiddle('01-vehicle.png');
+    assert.ok(share > 0.05, `only ${(share * 100).toFixed(1)}% of the middle is the vehicle's red`);
+  });
+
+  await t.test('moving a slider requests a preview with the new value', async () => {
+    const before = await outboxLength();
+    await page.locator('[data-attribute="wheel_size"] input[type=range]').evaluate((slider) => {
+      const input = slider as HTMLInputElement;
+      input.value = '0.75';
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    const request = await nextOutgoing('generate', before);
+    assert.equal(request.params.values.wheel_size, 0.75);
+    assert.equal(request.params.values.doors, 4, 'other values stay');
+    assert.equal(await page.locator('[data-attribute="wheel_size"] input[type=number]').inputValue(), '0.75');
+    await answer(request);
+    await page.screenshot({ path: path.join(artifacts, '02-big-wheels.png') });
+  });
+
+  await t.test('Randomize draws every attribute in its range and a new seed', async () => {
+    const before = await outboxLength();
+    const outbox = await page.evaluate(() => (window as unknown as { mclPreviewOutbox: PageToHost[] }).mclPreviewOutbox);
+    const previous = outbox.filter((m): m is Extract<PageToHost, { type: 'generate' }> => m.type === 'generate').pop()!;
+    await page.getByRole('button', { name: 'Randomize' }).click();
+    const request = await nextOutgoing('generate', before);
+    const values = request.params.values;
+    for (const attribute of attributes) {
+      const value = values[attribute.name];
+      if (attribute.type === 'bool') {
+        assert.equal(typeof value, 'boolean', attribute.name);
+        continue;
+      }
+      assert.equal(typeof value, 'number', attribute.name);
+      if (attribute.type === 'int') assert.ok(Number.isInteger(value), `${attribute.name} = ${value} is not whole`);
+      if (attribute.min !== undefined && attribute.max !== undefined) {
+        assert.ok((value as number) >= attribute.min && (value as number) <= attribute.max, `${attribute.name} = ${value} outside its range`);
+      }
+    }
+    assert.equal(values.tuning, 1.5, 'an unbounded number keeps its value');
+    const changed = attributes.filter((a) => a.type === 'float' && a.min !== undefined && values[a.name] !== previous.params.values[a.name]);
+    assert.ok(changed.length >= 4, `Randomize changed only ${changed.map((a) => a.name).join(', ')}`);
+    assert.notEqual(request.params.seed, previous.params.seed);
+    assert.equal(
+      Number(await page.locator('[data-attribute="width"] input[type=range]').inputValue()),
+      values.width,
+      'the slider shows the drawn value',
+    );
+    await answer(request);
+    const share = await redShareInMiddle('03-randomized.png');
+    assert.ok(share > 0.03, `after Randomize only ${(share * 100).toFixed(1)}% of the middle is the vehicle`);
+  });
+
+  await t.test('an error keeps the last vehicle under a banner naming the error and its line', async () => {
+    const before = await outboxLength();
+    await page.getByRole('button', { name: 'Generate' }).click();
+    const request = await nextOutgoing('generate', before);
+    await send({
+      type: 'preview',
+      requestId: request.requestId,
+      result: { nodes: [], error: { message: "MCL002 unknown rule 'Wheelz'", range: range(11, 4, 10) } },
+    });
+    const banner = page.locator('#banner');
+    await banner.waitFor({ state: 'visible' });
+    const text = await banner.textContent();
+    assert.match(text ?? '', /MCL002 unknown rule 'Wheelz' \(line 12\)/);
+    const share = await redShareInMiddle('04-error-banner.png');
+    assert.ok(share > 0.03, 'the last good vehicle stays on screen');
+    await answer(await (async () => {
+      const again = await outboxLength();
+      await page.getByRole('button', { name: 'Generate' }).click();
+      return nextOutgoing('generate', again);
+    })());
+    assert.equal(await banner.isHidden(), true, 'the banner goes when the file is good again');
+  });
+
+  await t.test('an answer older than the one on screen is dropped', async () => {
+    const shown = Number(await page.evaluate(() => document.body.dataset.previewRequest));
+    await send({ type: 'preview', requestId: shown - 1, result: { nodes: [], error: { message: 'stale', range: range(0, 0, 1) } } });
+    await page.waitForTimeout(100);
+    assert.equal(await page.locator('#banner').isHidden(), true);
+  });
+
+  await t.test('clicking a part reveals the call that rendered it', async () => {
+    await page.getByRole('button', { name: 'Fit to view' }).click();
+    const before = await outboxLength();
+    const box = (await page.locator('#viewport').boundingBox())!;
+    await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+    const reveal = await nextOutgoing('reveal', before);
+    assert.deepEqual(reveal.range, range(7, 7, 19));
+    assert.match((await page.locator('#selection').textContent()) ?? '', /Body — rendered by rule Car \(line 8\)/);
+  });
+
+  await t.test('clicking empty space clears the selection', async () => {
+    const box = (await page.locator('#viewport').boundingBox())!;
+    await page.mouse.click(box.x + 10, box.y + 10);
+    await page.locator('#selection').waitFor({ state: 'hidden' });
+  });
+
+  await t.test('container boxes and wireframe toggle; Export asks the host', async () => {
+    await page.locator('#show-containers').check();
+    await page.locator('#wireframe').check();
+    await page.screenshot({ path: path.join(artifacts, '05-containers-wireframe.png') });
+    const wireShare = await redShareInMiddle('05-wireframe-canvas.png');
+    await page.locator('#wireframe').uncheck();
+    const solidShare = await redShareInMiddle('06-containers.png');
+    assert.ok(wireShare < solidShare, `wireframe (${wireShare}) should cover less than solid (${solidShare})`);
+    const before = await outboxLength();
+    await page.getByRole('button', { name: 'Export glTF…' }).click();
+    await nextOutgoing('exportGltf', before);
+  });
+
+  assert.deepEqual(pageErrors, []);
+});
