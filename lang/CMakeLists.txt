@@ -17,7 +17,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(mcl_grammar OBJECT ${MCL_GEN_SOURCES})
-target_include_directories(mcl_grammar PUBLIC ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
+target_include_directories(mcl_grammar SYSTEM PUBLIC ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
 target_link_libraries(mcl_grammar PUBLIC antlr4_shared)
 # Generated code: silence its warnings, keep ours strict.
 target_compile_options(mcl_grammar PRIVATE -w)
@@ -25,7 +25,7 @@ set_target_properties(mcl_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB MCL_LANG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mcl_lang STATIC ${MCL_LANG_SOURCES} $<TARGET_OBJECTS:mcl_grammar>)
-target_include_directories(mcl_lang PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                   PRIVATE ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
+target_include_directories(mcl_lang PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mcl_lang SYSTEM PRIVATE ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
 target_link_libraries(mcl_lang PUBLIC antlr4_shared PRIVATE mcl_warnings)
 add_dependencies(mcl_lang mcl_grammar)

@@ -1,10 +1,14 @@
 // MCL 1.1 — the Model Composition Language.
 // Shaped for cheap SLL prediction: expressions are layered by precedence instead of one
-// left-recursive rule, and every construct is decided by its first one or two tokens except the
-// optional condition in front of a rule item.
+// left-recursive rule, and every decision is made on the next one or two tokens. For that the five
+// rule-body built-ins are keywords: an item starting with one is a call, any other item starts
+// with a condition.
 grammar MCL;
 
 file        : declaration* EOF ;
+// The parser front end splits a file into declaration chunks and parses each on its own, so that
+// error recovery never runs past the end of one declaration.
+chunk       : declaration EOF ;
 
 declaration : attrDecl
             | modelDecl
@@ -15,19 +19,24 @@ declaration : attrDecl
 
 // `attr TYPE name;`  `attr TYPE name (min, max[, default]);`  `attr bool name (true);`
 // The argument count is checked by the analyser so that a wrong count gets a precise message.
-attrDecl    : ATTR attrType ident (LPAREN (expr (COMMA expr)*)? RPAREN)? SEMI ;
+attrDecl    : ATTR attrType ident arguments? SEMI ;
 attrType    : INT | FLOAT | BOOL ;
 modelDecl   : MODEL ident STRING SEMI ;
 includeDecl : INCLUDE STRING SEMI ;
 startDecl   : START ident SEMI ;
 ruleDecl    : ident ARROW (item (COMMA item)*)? SEMI ;
 
-// `cond ? call [* n] [: call [* m]]` or `call [* n]`
-item        : expr QUESTION branch (COLON branch)?
-            | branch
+// `call [* n]` or `cond ? call [* n] [: call [* m]]`. A bare expression item is accepted by the
+// grammar so that the AST builder can say what is missing (a '?', or a known built-in).
+item        : builtinCall (STAR quantity=expr)?          # callItem
+            | expr (QUESTION branch (COLON branch)?)?    # conditionalItem
             ;
-branch      : call (STAR quantity=expr)? ;
-call        : ident LPAREN (expr (COMMA expr)*)? RPAREN ;
+branch      : (builtinCall | otherCall) (STAR quantity=expr)? ;
+builtinCall : callee=(CONTAINER | SNAP_CONTAINER | RENDER | MIRROR | SHAPE) arguments ;
+otherCall   : callee=(NAME | VARIABLE) arguments ;     // unknown function: reported by analysis
+// A missing comma between two arguments is accepted here and reported by the AST builder, which
+// knows which argument it follows ("expected ',' after the size arguments") and keeps both.
+arguments   : LPAREN (expr (COMMA? expr)*)? RPAREN ;
 
 // Both spellings are accepted everywhere a name is declared or called so that the analyser can
 // say "rule names start upper case" instead of a bare syntax error.
@@ -54,7 +63,7 @@ primary     : NUMBER                          # numberLiteral
             | PARENT DOT VARIABLE             # parentField
             | NAME DOT VARIABLE               # anchorRef
             | NAME                            # nameRef
-            | VARIABLE LPAREN (expr (COMMA expr)*)? RPAREN  # functionCall
+            | (VARIABLE | NAME) arguments      # functionCall
             | VARIABLE                        # variableRef
             | LPAREN expr RPAREN              # parenthesized
             ;
@@ -73,6 +82,11 @@ AND      : 'and' ;
 OR       : 'or' ;
 NOT      : 'not' ;
 TEXTURE  : 'texture' ;   // reserved by the thesis for a later texture resource
+CONTAINER      : 'container' ;
+SNAP_CONTAINER : 'snap_container' ;
+RENDER         : 'render' ;
+MIRROR         : 'mirror' ;
+SHAPE          : 'shape' ;
 
 ARROW    : '->' ;
 SEMI     : ';' ;
@@ -108,5 +122,6 @@ WS            : [ \t\r\n\f]+ -> channel(HIDDEN) ;
 
 // Error tokens: the lexer never fails; the parser front end turns these into MCL001 messages.
 UNTERMINATED_STRING  : '"' (~["\\\r\n] | '\\' .)* ;
-UNTERMINATED_COMMENT : '/*' .*? EOF ;
+// Cannot run past a '*/', so it never beats BLOCK_COMMENT on length.
+UNTERMINATED_COMMENT : '/*' ( ~'*' | '*'+ ~[*/] )* '*'* EOF ;
 UNKNOWN_CHAR         : . ;

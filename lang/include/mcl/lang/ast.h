@@ -160,6 +160,10 @@ template <> inline const IncludeDecl* as(const Decl& d) { return d.kind == DeclK
 template <> inline const StartDecl* as(const Decl& d) { return d.kind == DeclKind::Start ? static_cast<const StartDecl*>(&d) : nullptr; }
 template <> inline const RuleDecl* as(const Decl& d) { return d.kind == DeclKind::Rule ? static_cast<const RuleDecl*>(&d) : nullptr; }
 
+// A stable, human-readable dump of the tree with byte ranges, for golden tests and debugging:
+// one node per line, indented, e.g. `rule Car [12,40) name=[12,15)`.
+std::string dump(const File& file);
+
 // Calls `fn(expr)` for `root` and every expression below it, parents first.
 template <class Fn>
 void forEachExpr(const Expr& root, Fn&& fn) {

@@ -1,6 +1,7 @@
 // The one signature table of MCL's built-in functions. Overload resolution, hover, completion,
 // signature help and inlay hints all read it; nothing else lists the overloads.
 #pragma once
+#include <string>
 #include <string_view>
 #include <vector>
 

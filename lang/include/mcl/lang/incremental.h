@@ -1,0 +1,38 @@
+// Re-parsing for editors. A file is a sequence of declaration chunks (see splitDeclarations);
+// IncrementalParser caches each chunk's syntax tree by its text, so after an edit only the chunks
+// whose text changed are lexed and parsed again. The result equals mcl::parse() on the same text.
+#pragma once
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "mcl/lang/parser.h"
+
+namespace mcl {
+
+// Byte ranges covering `text` without gaps: each ends after a ';' or just before a token that
+// can only start a new declaration (`attr`, `model`, `include`, `start`, `Name ->`).
+std::vector<TextRange> splitDeclarations(std::string_view text);
+
+class IncrementalParser {
+ public:
+  IncrementalParser();
+  ~IncrementalParser();
+  IncrementalParser(const IncrementalParser&) = delete;
+  IncrementalParser& operator=(const IncrementalParser&) = delete;
+
+  ParseResult parse(FileId file, std::string_view text, const ParseOptions& options = {});
+  // Chunks taken from the cache and chunks parsed anew by the last parse().
+  std::size_t reusedChunks() const { return reused_; }
+  std::size_t parsedChunks() const { return parsed_; }
+
+ private:
+  struct Entry;
+  std::unordered_map<std::string, std::unique_ptr<Entry>> cache_;
+  std::uint64_t generation_ = 0;
+  std::size_t reused_ = 0, parsed_ = 0;
+};
+
+}  // namespace mcl

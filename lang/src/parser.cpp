@@ -1,0 +1,1160 @@
+// Text → AST. The file is first split into declaration chunks (each ends at a ';' or where the
+// next declaration evidently starts), and each chunk is lexed and parsed on its own. This bounds
+// error recovery to one declaration, so a broken rule never swallows the next one, and it lets an
+// editor re-parse only the chunks an edit touched (IncrementalParser).
+#include "mcl/lang/parser.h"
+
+#include <charconv>
+#include <cstring>
+#include <unordered_map>
+
+#include "MCLLexer.h"
+#include "MCLParser.h"
+#include "antlr4-runtime.h"
+#include "mcl/lang/incremental.h"
+
+namespace mcl {
+namespace {
+
+using grammar::MCLLexer;
+using grammar::MCLParser;
+
+// ---------------------------------------------------------------------------------------------
+// Declaration splitting
+
+bool isIdentStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool isIdentChar(char c) { return isIdentStart(c) || (c >= '0' && c <= '9'); }
+
+}  // namespace
+
+std::vector<TextRange> splitDeclarations(std::string_view text) {
+  std::vector<TextRange> chunks;
+  const std::uint32_t n = static_cast<std::uint32_t>(text.size());
+  std::uint32_t chunkStart = 0;
+  bool sawContent = false;
+  std::uint32_t i = 0;
+  auto cut = [&](std::uint32_t at) {
+    if (at > chunkStart) chunks.push_back({chunkStart, at});
+    chunkStart = at;
+    sawContent = false;
+  };
+  while (i < n) {
+    char c = text[i];
+    if (c == '/' && i + 1 < n && text[i + 1] == '/') {
+      while (i < n && text[i] != '\n') ++i;
+    } else if (c == '/' && i + 1 < n && text[i + 1] == '*') {
+      auto close = text.find("*/", i + 2);
+      i = close == std::string_view::npos ? n : static_cast<std::uint32_t>(close) + 2;
+    } else if (c == '"') {
+      sawContent = true;
+      ++i;
+      while (i < n && text[i] != '"' && text[i] != '\n') i += (text[i] == '\\' && i + 1 < n && text[i + 1] != '\n') ? 2 : 1;
+      if (i < n && text[i] == '"') ++i;
+    } else if (isIdentStart(c)) {
+      std::uint32_t start = i;
+      while (i < n && isIdentChar(text[i])) ++i;
+      std::string_view word = text.substr(start, i - start);
+      bool startsDeclaration = word == "attr" || word == "model" || word == "include" || word == "start";
+      if (!startsDeclaration) {
+        std::uint32_t j = i;
+        while (j < n && (text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || text[j] == '\n')) ++j;
+        startsDeclaration = j + 1 < n && text[j] == '-' && text[j + 1] == '>';
+      }
+      if (startsDeclaration && sawContent) cut(start);
+      sawContent = true;
+    } else if (c == ';') {
+      ++i;
+      cut(i);
+    } else {
+      if (c != ' ' && c != '\t' && c != '\r' && c != '\n' && c != '\f') sawContent = true;
+      ++i;
+    }
+  }
+  cut(n);
+  return chunks;
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Offsets: ANTLR indexes code points; the AST uses bytes.
+
+class OffsetMap {
+ public:
+  OffsetMap(std::string_view text, std::uint32_t base) : base_(base) {
+    bool ascii = true;
+    for (unsigned char c : text)
+      if (c >= 0x80) { ascii = false; break; }
+    if (ascii) return;
+    for (std::uint32_t i = 0; i < text.size();) {
+      byteOf_.push_back(i);
+      unsigned char lead = static_cast<unsigned char>(text[i]);
+      i += lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : 4;
+    }
+    byteOf_.push_back(static_cast<std::uint32_t>(text.size()));
+  }
+  std::uint32_t byte(std::size_t codePoint) const {
+    if (byteOf_.empty()) return base_ + static_cast<std::uint32_t>(codePoint);
+    if (codePoint >= byteOf_.size()) return base_ + byteOf_.back();
+    return base_ + byteOf_[codePoint];
+  }
+
+ private:
+  std::uint32_t base_;
+  std::vector<std::uint32_t> byteOf_;  // empty for ASCII text
+};
+
+// Replaces bytes that are not valid UTF-8 by '?' so that ANTLR's decoder cannot throw; byte
+// offsets stay the same. Returns the offsets of the replaced bytes.
+std::vector<std::uint32_t> sanitizeUtf8(std::string& text) {
+  std::vector<std::uint32_t> bad;
+  for (std::uint32_t i = 0; i < text.size();) {
+    unsigned char lead = static_cast<unsigned char>(text[i]);
+    std::uint32_t len = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+    bool ok = len > 0 && i + len <= text.size();
+    for (std::uint32_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    if (ok && len == 2 && lead < 0xC2) ok = false;  // overlong
+    if (!ok) {
+      bad.push_back(i);
+      text[i] = '?';
+      ++i;
+    } else {
+      i += len;
+    }
+  }
+  return bad;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plain-words syntax errors
+
+std::string tokenDisplay(antlr4::Token* token) {
+  if (!token || token->getType() == antlr4::Token::EOF) return "the end of the declaration";
+  std::string text = token->getText();
+  if (text.size() > 24) text = text.substr(0, 21) + "...";
+  return "'" + text + "'";
+}
+
+// What an expected token is called in a message.
+const char* tokenWord(std::size_t type) {
+  switch (type) {
+    case MCLParser::SEMI: return "';'";
+    case MCLParser::COMMA: return "','";
+    case MCLParser::LPAREN: return "'('";
+    case MCLParser::RPAREN: return "')'";
+    case MCLParser::ARROW: return "'->'";
+    case MCLParser::DOT: return "'.'";
+    case MCLParser::QUESTION: return "'?'";
+    case MCLParser::COLON: return "':'";
+    case MCLParser::STRING: return "a path in double quotes";
+    case MCLParser::NAME: return "a name";
+    case MCLParser::VARIABLE: return "a lower-case name";
+    case MCLParser::NUMBER: return "a number";
+    case MCLParser::INT: case MCLParser::FLOAT: case MCLParser::BOOL: return "a type (int, float or bool)";
+    case MCLParser::ATTR: return "'attr'";
+    case MCLParser::MODEL: return "'model'";
+    case MCLParser::INCLUDE: return "'include'";
+    case MCLParser::START: return "'start'";
+    case antlr4::Token::EOF: return "the end of the declaration";
+    default: return nullptr;
+  }
+}
+
+bool isOperator(std::size_t type) {
+  switch (type) {
+    case MCLParser::OR: case MCLParser::AND: case MCLParser::LT: case MCLParser::LE:
+    case MCLParser::GT: case MCLParser::GE: case MCLParser::EQ: case MCLParser::NE:
+    case MCLParser::PLUS: case MCLParser::MINUS: case MCLParser::STAR: case MCLParser::SLASH:
+    case MCLParser::PERCENT:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool startsExpression(std::size_t type) {
+  switch (type) {
+    case MCLParser::NUMBER: case MCLParser::TRUE: case MCLParser::FALSE: case MCLParser::PARENT:
+    case MCLParser::NAME: case MCLParser::VARIABLE: case MCLParser::LPAREN: case MCLParser::MINUS:
+    case MCLParser::NOT:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::string joinWords(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) out += i + 1 == words.size() ? " or " : ", ";
+    out += words[i];
+  }
+  return out;
+}
+
+// Describes an expected-token set without dumping it: operators are dropped when the
+// construct could also end here, expression starts collapse into "an expression".
+std::string describeExpected(const antlr4::misc::IntervalSet& expected) {
+  std::vector<std::size_t> types;
+  for (const auto& interval : expected.getIntervals())
+    for (ssize_t t = interval.a; t <= interval.b; ++t) types.push_back(static_cast<std::size_t>(t));
+  bool hasStructural = false, hasExprStart = false;
+  for (auto t : types) {
+    if (!isOperator(t) && !startsExpression(t)) hasStructural = true;
+    if (startsExpression(t) && t != MCLParser::MINUS) hasExprStart = true;
+  }
+  std::vector<std::string> words;
+  bool saidExpression = false, saidType = false;
+  for (auto t : types) {
+    if (isOperator(t) && (hasStructural || hasExprStart)) continue;
+    if (hasExprStart && startsExpression(t)) {
+      // A lone NAME or VARIABLE (a name slot) is not "an expression".
+      std::size_t exprStarts = 0;
+      for (auto u : types) exprStarts += startsExpression(u) ? 1 : 0;
+      if (exprStarts > 2) {
+        if (!saidExpression) words.push_back("an expression");
+        saidExpression = true;
+        continue;
+      }
+    }
+    if (t == MCLParser::INT || t == MCLParser::FLOAT || t == MCLParser::BOOL) {
+      if (saidType) continue;
+      saidType = true;
+    }
+    if (const char* word = tokenWord(t)) {
+      words.push_back(word);
+    } else if (isOperator(t)) {
+      words.push_back("an operator");
+      break;
+    }
+  }
+  // Collapse "a name or a lower-case name" into "a name".
+  std::vector<std::string> unique;
+  for (auto& w : words) {
+    if (w == "a lower-case name" && std::find(words.begin(), words.end(), "a name") != words.end()) continue;
+    if (std::find(unique.begin(), unique.end(), w) == unique.end()) unique.push_back(w);
+  }
+  if (unique.empty()) return "something else";
+  return joinWords(unique);
+}
+
+// Where in the declaration the parser was, in the author's terms.
+std::string describePlace(antlr4::Parser* parser) {
+  antlr4::ParserRuleContext* ctx = parser->getContext();
+  antlr4::Token* current = parser->getCurrentToken();
+  std::size_t here = current ? current->getTokenIndex() : 0;
+  antlr4::Token* previous = parser->getTokenStream()->LT(-1);
+  if (previous && previous->getType() == MCLParser::STAR) {
+    for (auto* c = ctx; c; c = dynamic_cast<antlr4::ParserRuleContext*>(c->parent)) {
+      if (dynamic_cast<MCLParser::MultiplicativeContext*>(c) && c != ctx) break;
+      if (dynamic_cast<MCLParser::BranchContext*>(c) || dynamic_cast<MCLParser::CallItemContext*>(c))
+        return " after '*' (the number of copies)";
+    }
+    return " after '*'";
+  }
+  for (auto* c = ctx; c; c = dynamic_cast<antlr4::ParserRuleContext*>(c->parent)) {
+    if (auto* args = dynamic_cast<MCLParser::ArgumentsContext*>(c)) {
+      std::size_t count = 0;
+      for (auto* e : args->expr())
+        if (e->getStop() && e->getStop()->getTokenIndex() < here) ++count;
+      std::string callee;
+      if (auto* builtin = dynamic_cast<MCLParser::BuiltinCallContext*>(args->parent)) callee = builtin->callee ? builtin->callee->getText() : "";
+      else if (auto* other = dynamic_cast<MCLParser::OtherCallContext*>(args->parent)) callee = other->callee ? other->callee->getText() : "";
+      else if (auto* fn = dynamic_cast<MCLParser::FunctionCallContext*>(args->parent)) callee = fn->getStart() ? fn->getStart()->getText() : "";
+      else if (dynamic_cast<MCLParser::AttrDeclContext*>(args->parent)) callee = "the attribute's range";
+      if (count == 0) return " in the arguments of " + (callee.empty() ? std::string("the call") : "'" + callee + "'");
+      if ((callee == "container" || callee == "snap_container") && count == 3)
+        return " after the size arguments of '" + callee + "'";
+      return " after argument " + std::to_string(count) + " of " +
+             (callee.rfind("the ", 0) == 0 ? callee : "'" + callee + "'");
+    }
+    if (dynamic_cast<MCLParser::ParenthesizedContext*>(c)) return " in the parenthesised expression";
+    if (auto* item = dynamic_cast<MCLParser::ConditionalItemContext*>(c)) {
+      if (item->QUESTION()) return " in the conditional item";
+      return " after the condition";
+    }
+    if (dynamic_cast<MCLParser::CallItemContext*>(c)) return " after the item";
+    if (auto* rule = dynamic_cast<MCLParser::RuleDeclContext*>(c)) {
+      std::string name = rule->ident() ? rule->ident()->getText() : "";
+      if (!rule->ARROW()) return " after the rule name '" + name + "'";
+      return " in rule '" + name + "'";
+    }
+    if (auto* attr = dynamic_cast<MCLParser::AttrDeclContext*>(c)) {
+      if (!attr->attrType() || attr->attrType()->getStart() == nullptr) return " after 'attr'";
+      return attr->ident() ? " in the declaration of attribute '" + attr->ident()->getText() + "'" : " in the attribute declaration";
+    }
+    if (auto* model = dynamic_cast<MCLParser::ModelDeclContext*>(c))
+      return model->ident() ? " in the declaration of model '" + model->ident()->getText() + "'" : " after 'model'";
+    if (dynamic_cast<MCLParser::IncludeDeclContext*>(c)) return " after 'include'";
+    if (dynamic_cast<MCLParser::StartDeclContext*>(c)) return " after 'start'";
+    if (dynamic_cast<MCLParser::DeclarationContext*>(c) || dynamic_cast<MCLParser::ChunkContext*>(c))
+      return " at the start of a declaration";
+  }
+  return "";
+}
+
+struct SyntaxSink {
+  const OffsetMap* offsets = nullptr;
+  FileId file = kNoFile;
+  std::vector<Diagnostic>* out = nullptr;
+  std::uint32_t chunkEnd = 0;
+
+  TextRange rangeOf(antlr4::Token* token) const {
+    if (!token || token->getType() == antlr4::Token::EOF) return {chunkEnd, chunkEnd};
+    std::uint32_t b = offsets->byte(token->getStartIndex());
+    std::uint32_t e = offsets->byte(token->getStopIndex() + 1);
+    return {b, std::max(b, e)};
+  }
+  void report(TextRange range, std::string message, std::vector<Fix> fixes = {}) {
+    Diagnostic d;
+    d.code = "MCL001";
+    d.severity = Severity::Error;
+    d.where = {file, range};
+    d.message = std::move(message);
+    d.fixes = std::move(fixes);
+    out->push_back(std::move(d));
+  }
+};
+
+class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
+ public:
+  explicit PlainErrorStrategy(SyntaxSink& sink) : sink_(sink) {}
+
+ protected:
+  void reportNoViableAlternative(antlr4::Parser* parser, const antlr4::NoViableAltException& e) override {
+    antlr4::Token* found = e.getOffendingToken();
+    std::string expected = describeExpected(e.getExpectedTokens());
+    report(parser, found, "expected " + expected + describePlace(parser) + ", found " + tokenDisplay(found));
+  }
+  void reportInputMismatch(antlr4::Parser* parser, const antlr4::InputMismatchException& e) override {
+    antlr4::Token* found = e.getOffendingToken();
+    report(parser, found, "expected " + describeExpected(e.getExpectedTokens()) + describePlace(parser) +
+                              ", found " + tokenDisplay(found));
+  }
+  void reportFailedPredicate(antlr4::Parser* parser, const antlr4::FailedPredicateException& e) override {
+    report(parser, e.getOffendingToken(), "unexpected " + tokenDisplay(e.getOffendingToken()));
+  }
+  void reportUnwantedToken(antlr4::Parser* parser) override {
+    if (inErrorRecoveryMode(parser)) return;
+    beginErrorCondition(parser);
+    antlr4::Token* found = parser->getCurrentToken();
+    std::string expected = describeExpected(getExpectedTokens(parser));
+    report(parser, found, "unexpected " + tokenDisplay(found) + describePlace(parser) + "; expected " + expected);
+  }
+  void reportMissingToken(antlr4::Parser* parser) override {
+    if (inErrorRecoveryMode(parser)) return;
+    beginErrorCondition(parser);
+    antlr4::Token* found = parser->getCurrentToken();
+    auto expected = getExpectedTokens(parser);
+    std::string words = describeExpected(expected);
+    // Point just after the previous token: that is where the missing one belongs.
+    antlr4::Token* previous = parser->getTokenStream()->LT(-1);
+    TextRange at = previous ? TextRange{sink_.rangeOf(previous).end, sink_.rangeOf(previous).end} : sink_.rangeOf(found);
+    std::vector<Fix> fixes;
+    if (expected.size() == 1) {
+      const char* word = tokenWord(expected.getSingleElement());
+      std::string literal = parser->getVocabulary().getLiteralName(expected.getSingleElement());
+      if (word && literal.size() >= 3 && literal.front() == '\'')
+        fixes.push_back({"insert " + std::string(word), Applicability::Safe,
+                         {{{sink_.file, at}, literal.substr(1, literal.size() - 2)}}});
+    }
+    sink_.report(widen(at, found), "missing " + words + describePlace(parser) + " before " + tokenDisplay(found),
+                 std::move(fixes));
+  }
+
+ private:
+  // A zero-width range is hard to see in an editor: underline the next token instead when the
+  // missing one would have stood directly before it.
+  TextRange widen(TextRange at, antlr4::Token* found) const {
+    TextRange next = sink_.rangeOf(found);
+    return next.size() > 0 ? next : at;
+  }
+  void report(antlr4::Parser*, antlr4::Token* found, std::string message) { sink_.report(sink_.rangeOf(found), std::move(message)); }
+  SyntaxSink& sink_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Parse tree → AST
+
+class AstBuilder {
+ public:
+  AstBuilder(const SyntaxSink& sink, std::string_view chunkText, std::uint32_t chunkBase)
+      : sink_(sink), text_(chunkText), base_(chunkBase) {}
+
+  std::unique_ptr<ast::Decl> declaration(MCLParser::DeclarationContext* ctx) {
+    if (auto* c = ctx->attrDecl()) return attr(c);
+    if (auto* c = ctx->modelDecl()) return model(c);
+    if (auto* c = ctx->includeDecl()) return include(c);
+    if (auto* c = ctx->startDecl()) return start(c);
+    if (auto* c = ctx->ruleDecl()) return rule(c);
+    return nullptr;
+  }
+  std::vector<Diagnostic> extra;  // syntax errors the builder finds (missing commas)
+
+ private:
+  TextRange range(antlr4::ParserRuleContext* ctx) const {
+    if (!ctx || !ctx->getStart()) return {};
+    TextRange begin = sink_.rangeOf(ctx->getStart());
+    antlr4::Token* stop = ctx->getStop();
+    if (!stop || stop->getTokenIndex() < ctx->getStart()->getTokenIndex() || stop->getStartIndex() == INVALID_INDEX)
+      return {begin.begin, begin.begin};
+    TextRange end = sink_.rangeOf(stop);
+    return {begin.begin, std::max(begin.begin, end.end)};
+  }
+  TextRange range(antlr4::tree::TerminalNode* node) const {
+    if (!node) return {};
+    antlr4::Token* t = node->getSymbol();
+    if (t->getStartIndex() == INVALID_INDEX || t->getTokenIndex() == INVALID_INDEX) return {};  // conjured by recovery
+    return sink_.rangeOf(t);
+  }
+  std::string text(TextRange r) const {
+    if (r.begin < base_ || r.end > base_ + text_.size()) return {};
+    return std::string(text_.substr(r.begin - base_, r.size()));
+  }
+  void name(antlr4::ParserRuleContext* ident, ast::Decl& decl) {
+    if (!ident || !ident->getStart() || ident->children.empty()) return;
+    decl.nameRange = range(ident);
+    decl.name = text(decl.nameRange);
+  }
+
+  std::unique_ptr<ast::Decl> attr(MCLParser::AttrDeclContext* ctx) {
+    auto decl = std::make_unique<ast::AttrDecl>();
+    decl->range = range(ctx);
+    name(ctx->ident(), *decl);
+    if (auto* type = ctx->attrType(); type && type->getStart()) {
+      decl->typeRange = range(type);
+      if (type->INT()) decl->type = ast::AttrType::Int;
+      else if (type->BOOL()) decl->type = ast::AttrType::Bool;
+      else decl->type = ast::AttrType::Float;
+    }
+    if (auto* args = ctx->arguments()) {
+      decl->argsRange = range(args);
+      arguments(args, decl->args, "the attribute's range");
+    }
+    return decl;
+  }
+
+  std::unique_ptr<ast::Decl> model(MCLParser::ModelDeclContext* ctx) {
+    auto decl = std::make_unique<ast::ModelDecl>();
+    decl->range = range(ctx);
+    name(ctx->ident(), *decl);
+    if (auto* s = ctx->STRING()) {
+      decl->pathRange = range(s);
+      decl->path = unquote(s->getText());
+    }
+    return decl;
+  }
+
+  std::unique_ptr<ast::Decl> include(MCLParser::IncludeDeclContext* ctx) {
+    auto decl = std::make_unique<ast::IncludeDecl>();
+    decl->range = range(ctx);
+    if (auto* s = ctx->STRING()) {
+      decl->pathRange = range(s);
+      decl->path = unquote(s->getText());
+    }
+    return decl;
+  }
+
+  std::unique_ptr<ast::Decl> start(MCLParser::StartDeclContext* ctx) {
+    auto decl = std::make_unique<ast::StartDecl>();
+    decl->range = range(ctx);
+    name(ctx->ident(), *decl);
+    return decl;
+  }
+
+  std::unique_ptr<ast::Decl> rule(MCLParser::RuleDeclContext* ctx) {
+    auto decl = std::make_unique<ast::RuleDecl>();
+    decl->range = range(ctx);
+    name(ctx->ident(), *decl);
+    decl->arrowRange = range(ctx->ARROW());
+    for (auto* item : ctx->item()) {
+      if (auto built = this->item(item)) decl->items.push_back(std::move(*built));
+    }
+    return decl;
+  }
+
+  std::optional<ast::Item> item(MCLParser::ItemContext* ctx) {
+    ast::Item item;
+    item.range = range(ctx);
+    if (auto* plain = dynamic_cast<MCLParser::CallItemContext*>(ctx)) {
+      if (!plain->builtinCall()) return std::nullopt;
+      item.then = branch(plain->builtinCall(), plain->quantity, item.range);
+      return item;
+    }
+    auto* conditional = dynamic_cast<MCLParser::ConditionalItemContext*>(ctx);
+    if (!conditional || !conditional->expr()) return std::nullopt;
+    if (!conditional->QUESTION()) return bareExpressionItem(conditional);
+    item.condition = expr(conditional->expr());
+    auto branches = conditional->branch();
+    if (branches.empty()) return std::nullopt;
+    item.then = branch(branches[0]);
+    if (branches.size() > 1) item.otherwise = branch(branches[1]);
+    return item;
+  }
+
+  // An item that is an expression without '?': a call of an unknown function (`rendr(X) * 2`,
+  // kept as a call so that analysis can suggest the built-in) or a condition missing its '?'.
+  std::optional<ast::Item> bareExpressionItem(MCLParser::ConditionalItemContext* ctx) {
+    ast::Item item;
+    item.range = range(ctx);
+    auto e = expr(ctx->expr());
+    std::unique_ptr<ast::Expr> quantity;
+    if (e->kind == ast::ExprKind::Binary && e->binaryOp == ast::BinaryOp::Multiply &&
+        e->operands[0]->kind == ast::ExprKind::Call) {
+      quantity = std::move(e->operands[1]);
+      e = std::move(e->operands[0]);
+    }
+    if (e->kind == ast::ExprKind::Call) {
+      item.then.range = item.range;
+      item.then.call.callee = e->name;
+      item.then.call.calleeRange = e->nameRange;
+      item.then.call.range = e->range;
+      item.then.call.argsRange = {e->nameRange.end, e->range.end};
+      item.then.call.args = std::move(e->operands);
+      item.then.quantity = std::move(quantity);
+      return item;
+    }
+    if (e->kind != ast::ExprKind::Error) {
+      TextRange end{item.range.end, item.range.end};
+      Diagnostic d;
+      d.code = "MCL001";
+      d.severity = Severity::Error;
+      d.where = {sink_.file, item.range};
+      d.message = "expected '?' and a call after this condition, or a call such as render(Model)";
+      (void)end;
+      extra.push_back(std::move(d));
+    }
+    return std::nullopt;
+  }
+
+  ast::Branch branch(MCLParser::BranchContext* ctx) {
+    TextRange r = range(ctx);
+    if (ctx->builtinCall()) return branch(ctx->builtinCall(), ctx->quantity, r);
+    ast::Branch b;
+    b.range = r;
+    if (auto* other = ctx->otherCall()) {
+      b.call.range = range(other);
+      if (other->callee) {
+        b.call.calleeRange = sink_.rangeOf(other->callee);
+        b.call.callee = other->callee->getText();
+      }
+      if (auto* args = other->arguments()) {
+        b.call.argsRange = range(args);
+        arguments(args, b.call.args, b.call.callee);
+      }
+    }
+    if (ctx->quantity) b.quantity = expr(ctx->quantity);
+    return b;
+  }
+
+  ast::Branch branch(MCLParser::BuiltinCallContext* call, MCLParser::ExprContext* quantity, TextRange whole) {
+    ast::Branch b;
+    b.range = whole;
+    b.call.range = range(call);
+    if (call->callee) {
+      b.call.calleeRange = sink_.rangeOf(call->callee);
+      b.call.callee = call->callee->getText();
+    }
+    if (auto* args = call->arguments()) {
+      b.call.argsRange = range(args);
+      arguments(args, b.call.args, b.call.callee);
+    }
+    if (quantity) b.quantity = expr(quantity);
+    return b;
+  }
+
+  // Collects the arguments and reports a missing comma between two of them, keeping both.
+  void arguments(MCLParser::ArgumentsContext* ctx, std::vector<std::unique_ptr<ast::Expr>>& out,
+                 const std::string& callee) {
+    bool previousWasArgument = false;
+    for (auto* child : ctx->children) {
+      if (auto* e = dynamic_cast<MCLParser::ExprContext*>(child)) {
+        if (previousWasArgument && !out.empty()) missingComma(out, callee, e);
+        out.push_back(expr(e));
+        previousWasArgument = true;
+      } else {
+        previousWasArgument = false;
+      }
+    }
+  }
+
+  void missingComma(const std::vector<std::unique_ptr<ast::Expr>>& before, const std::string& callee,
+                    MCLParser::ExprContext* next) {
+    std::size_t count = before.size();
+    std::string place;
+    bool sized = (callee == "container" || callee == "snap_container") && count == 3;
+    if (sized) place = "after the size arguments of '" + callee + "'";
+    else if (callee.rfind("the ", 0) == 0) place = "after argument " + std::to_string(count) + " of " + callee;
+    else place = "after argument " + std::to_string(count) + " of '" + callee + "'";
+    TextRange at = range(next);
+    std::uint32_t insertAt = before.back()->range.end;
+    Diagnostic d;
+    d.code = "MCL001";
+    d.severity = Severity::Error;
+    d.where = {sink_.file, {at.begin, at.begin + static_cast<std::uint32_t>(sink_.rangeOf(next->getStart()).size())}};
+    d.message = "expected ',' or ')' " + place + ", found " + tokenDisplay(next->getStart());
+    d.fixes.push_back({"insert ','", Applicability::Safe, {{{sink_.file, {insertAt, insertAt}}, ","}}});
+    extra.push_back(std::move(d));
+  }
+
+  std::unique_ptr<ast::Expr> error(TextRange r) {
+    auto e = std::make_unique<ast::Expr>();
+    e->kind = ast::ExprKind::Error;
+    e->range = r;
+    return e;
+  }
+
+  std::unique_ptr<ast::Expr> expr(MCLParser::ExprContext* ctx) {
+    if (!ctx || !ctx->orExpr()) return error(range(ctx));
+    return binaryChain(ctx->orExpr());
+  }
+
+  static std::optional<ast::BinaryOp> binaryOpOf(antlr4::tree::ParseTree* node) {
+    antlr4::tree::TerminalNode* terminal = dynamic_cast<antlr4::tree::TerminalNode*>(node);
+    if (!terminal) {
+      auto* rule = dynamic_cast<antlr4::ParserRuleContext*>(node);
+      if (!rule || rule->children.size() != 1) return std::nullopt;
+      terminal = dynamic_cast<antlr4::tree::TerminalNode*>(rule->children[0]);
+      if (!terminal) return std::nullopt;
+    }
+    switch (terminal->getSymbol()->getType()) {
+      case MCLParser::OR: return ast::BinaryOp::Or;
+      case MCLParser::AND: return ast::BinaryOp::And;
+      case MCLParser::LT: return ast::BinaryOp::Less;
+      case MCLParser::LE: return ast::BinaryOp::LessEqual;
+      case MCLParser::GT: return ast::BinaryOp::Greater;
+      case MCLParser::GE: return ast::BinaryOp::GreaterEqual;
+      case MCLParser::EQ: return ast::BinaryOp::Equal;
+      case MCLParser::NE: return ast::BinaryOp::NotEqual;
+      case MCLParser::PLUS: return ast::BinaryOp::Add;
+      case MCLParser::MINUS: return ast::BinaryOp::Subtract;
+      case MCLParser::STAR: return ast::BinaryOp::Multiply;
+      case MCLParser::SLASH: return ast::BinaryOp::Divide;
+      case MCLParser::PERCENT: return ast::BinaryOp::Modulo;
+      default: return std::nullopt;
+    }
+  }
+
+  // orExpr, andExpr, comparison, additive, multiplicative: operand (op operand)*, folded left.
+  std::unique_ptr<ast::Expr> binaryChain(antlr4::ParserRuleContext* ctx) {
+    std::unique_ptr<ast::Expr> left;
+    bool hasPendingOp = false;
+    ast::BinaryOp pendingOp = ast::BinaryOp::Add;
+    TextRange pendingOpRange;
+    for (auto* child : ctx->children) {
+      auto* sub = dynamic_cast<antlr4::ParserRuleContext*>(child);
+      if (sub && !dynamic_cast<MCLParser::CompareOpContext*>(sub) && !dynamic_cast<MCLParser::AddOpContext*>(sub) &&
+          !dynamic_cast<MCLParser::MulOpContext*>(sub)) {
+        auto operand = operandOf(sub);
+        if (!left) {
+          left = std::move(operand);
+        } else if (hasPendingOp) {
+          auto e = std::make_unique<ast::Expr>();
+          e->kind = ast::ExprKind::Binary;
+          e->binaryOp = pendingOp;
+          e->opRange = pendingOpRange;
+          e->range = {left->range.begin, std::max(left->range.begin, operand->range.end)};
+          e->operands.push_back(std::move(left));
+          e->operands.push_back(std::move(operand));
+          left = std::move(e);
+          hasPendingOp = false;
+        }
+      } else if (auto op = binaryOpOf(child)) {
+        pendingOp = *op;
+        hasPendingOp = true;
+        if (auto* t = dynamic_cast<antlr4::tree::TerminalNode*>(child)) pendingOpRange = range(t);
+        else pendingOpRange = range(dynamic_cast<antlr4::ParserRuleContext*>(child));
+      }
+    }
+    if (!left) return error(range(ctx));
+    if (hasPendingOp) {  // `a +` with the right operand missing: keep what was written
+      auto e = std::make_unique<ast::Expr>();
+      e->kind = ast::ExprKind::Binary;
+      e->binaryOp = pendingOp;
+      e->opRange = pendingOpRange;
+      e->range = {left->range.begin, pendingOpRange.end};
+      e->operands.push_back(std::move(left));
+      e->operands.push_back(error({pendingOpRange.end, pendingOpRange.end}));
+      left = std::move(e);
+    }
+    return left;
+  }
+
+  std::unique_ptr<ast::Expr> operandOf(antlr4::ParserRuleContext* ctx) {
+    if (auto* c = dynamic_cast<MCLParser::AndExprContext*>(ctx)) return binaryChain(c);
+    if (auto* c = dynamic_cast<MCLParser::NotExprContext*>(ctx)) return notExpr(c);
+    if (auto* c = dynamic_cast<MCLParser::ComparisonContext*>(ctx)) return binaryChain(c);
+    if (auto* c = dynamic_cast<MCLParser::AdditiveContext*>(ctx)) return binaryChain(c);
+    if (auto* c = dynamic_cast<MCLParser::MultiplicativeContext*>(ctx)) return binaryChain(c);
+    if (auto* c = dynamic_cast<MCLParser::UnaryContext*>(ctx)) return unary(c);
+    return error(range(ctx));
+  }
+
+  std::unique_ptr<ast::Expr> notExpr(MCLParser::NotExprContext* ctx) {
+    if (ctx->NOT()) {
+      auto e = std::make_unique<ast::Expr>();
+      e->kind = ast::ExprKind::Unary;
+      e->unaryOp = ast::UnaryOp::Not;
+      e->opRange = range(ctx->NOT());
+      e->range = range(ctx);
+      e->operands.push_back(ctx->notExpr() ? notExpr(ctx->notExpr()) : error({e->opRange.end, e->opRange.end}));
+      return e;
+    }
+    if (ctx->comparison()) return binaryChain(ctx->comparison());
+    return error(range(ctx));
+  }
+
+  std::unique_ptr<ast::Expr> unary(MCLParser::UnaryContext* ctx) {
+    if (ctx->MINUS()) {
+      auto e = std::make_unique<ast::Expr>();
+      e->kind = ast::ExprKind::Unary;
+      e->unaryOp = ast::UnaryOp::Negate;
+      e->opRange = range(ctx->MINUS());
+      e->range = range(ctx);
+      e->operands.push_back(ctx->unary() ? unary(ctx->unary()) : error({e->opRange.end, e->opRange.end}));
+      return e;
+    }
+    if (ctx->primary()) return primary(ctx->primary());
+    return error(range(ctx));
+  }
+
+  std::unique_ptr<ast::Expr> primary(MCLParser::PrimaryContext* ctx) {
+    auto e = std::make_unique<ast::Expr>();
+    e->range = range(ctx);
+    if (ctx->exception) {
+      e->kind = ast::ExprKind::Error;
+      return e;
+    }
+    if (auto* num = dynamic_cast<MCLParser::NumberLiteralContext*>(ctx)) {
+      e->kind = ast::ExprKind::Number;
+      std::string t = num->getText();
+      double value = 0;
+      auto result = std::from_chars(t.data(), t.data() + t.size(), value);
+      if (result.ec != std::errc()) value = std::strtod(t.c_str(), nullptr);
+      e->number = value;
+    } else if (dynamic_cast<MCLParser::TrueLiteralContext*>(ctx)) {
+      e->kind = ast::ExprKind::Bool;
+      e->boolean = true;
+    } else if (dynamic_cast<MCLParser::FalseLiteralContext*>(ctx)) {
+      e->kind = ast::ExprKind::Bool;
+      e->boolean = false;
+    } else if (auto* parentCtx = dynamic_cast<MCLParser::ParentFieldContext*>(ctx)) {
+      e->kind = ast::ExprKind::ParentField;
+      e->nameRange = range(parentCtx->PARENT());
+      e->name = "parent";
+      e->memberRange = range(parentCtx->VARIABLE());
+      e->member = text(e->memberRange);
+    } else if (auto* anchorCtx = dynamic_cast<MCLParser::AnchorRefContext*>(ctx)) {
+      e->kind = ast::ExprKind::Anchor;
+      e->nameRange = range(anchorCtx->NAME());
+      e->name = text(e->nameRange);
+      e->memberRange = range(anchorCtx->VARIABLE());
+      e->member = text(e->memberRange);
+    } else if (auto* nameCtx = dynamic_cast<MCLParser::NameRefContext*>(ctx)) {
+      e->kind = ast::ExprKind::Name;
+      e->nameRange = range(nameCtx->NAME());
+      e->name = text(e->nameRange);
+    } else if (auto* fnCtx = dynamic_cast<MCLParser::FunctionCallContext*>(ctx)) {
+      e->kind = ast::ExprKind::Call;
+      e->nameRange = sink_.rangeOf(fnCtx->getStart());
+      e->name = text(e->nameRange);
+      if (fnCtx->arguments()) arguments(fnCtx->arguments(), e->operands, e->name);
+    } else if (auto* varCtx = dynamic_cast<MCLParser::VariableRefContext*>(ctx)) {
+      e->kind = ast::ExprKind::Variable;
+      e->nameRange = range(varCtx->VARIABLE());
+      e->name = text(e->nameRange);
+    } else if (auto* parenCtx = dynamic_cast<MCLParser::ParenthesizedContext*>(ctx)) {
+      // Parentheses leave no node; the inner expression keeps its own range.
+      auto inner = expr(parenCtx->expr());
+      return inner;
+    } else {
+      e->kind = ast::ExprKind::Error;
+    }
+    return e;
+  }
+
+  static std::string unquote(const std::string& literal) {
+    std::string out;
+    std::size_t end = literal.size();
+    if (end >= 2 && literal.back() == '"') --end;
+    for (std::size_t i = 1; i < end; ++i) {
+      if (literal[i] == '\\' && i + 1 < end && (literal[i + 1] == '"' || literal[i + 1] == '\\')) ++i;
+      out += literal[i];
+    }
+    return out;
+  }
+
+  const SyntaxSink& sink_;
+  std::string_view text_;
+  std::uint32_t base_;
+};
+
+// ---------------------------------------------------------------------------------------------
+
+void reportLexicalErrors(antlr4::CommonTokenStream& tokens, SyntaxSink& sink) {
+  for (antlr4::Token* token : tokens.getTokens()) {
+    auto* writable = dynamic_cast<antlr4::WritableToken*>(token);
+    switch (token->getType()) {
+      case MCLLexer::UNTERMINATED_STRING: {
+        TextRange r = sink.rangeOf(token);
+        sink.report(r, "unterminated string: the closing '\"' is missing on this line",
+                    {{"insert '\"'", Applicability::Safe, {{{sink.file, {r.end, r.end}}, "\""}}}});
+        if (writable) writable->setType(MCLLexer::STRING);  // parse on as if it were closed
+        break;
+      }
+      case MCLLexer::UNTERMINATED_COMMENT: {
+        TextRange r = sink.rangeOf(token);
+        sink.report({r.begin, r.begin + 2}, "unterminated block comment: '*/' is missing");
+        break;
+      }
+      case MCLLexer::UNKNOWN_CHAR: {
+        std::string text = token->getText();
+        std::string shown = (text.size() == 1 && (static_cast<unsigned char>(text[0]) < 0x20)) ? "a control character" : "'" + text + "'";
+        sink.report(sink.rangeOf(token), "unexpected character " + shown);
+        if (writable) writable->setChannel(antlr4::Token::HIDDEN_CHANNEL);
+        break;
+      }
+      case MCLLexer::TEXTURE: {
+        sink.report(sink.rangeOf(token), "'texture' is reserved for texture resources and cannot be used yet");
+        if (writable) writable->setType(MCLLexer::MODEL);  // read `texture Name "path";` like a model
+        break;
+      }
+      default:
+        break;
+    }
+  }
+}
+
+struct ChunkResult {
+  std::vector<std::unique_ptr<ast::Decl>> decls;
+  std::vector<ast::Comment> comments;
+  std::vector<Diagnostic> diagnostics;
+};
+
+ChunkResult parseChunk(FileId file, std::string_view fullText, TextRange chunk) {
+  ChunkResult result;
+  std::string chunkText(fullText.substr(chunk.begin, chunk.size()));
+  auto bad = sanitizeUtf8(chunkText);
+  OffsetMap offsets(chunkText, chunk.begin);
+  SyntaxSink sink{&offsets, file, &result.diagnostics, chunk.end};
+  for (auto at : bad) sink.report({chunk.begin + at, chunk.begin + at + 1}, "invalid UTF-8 byte: MCL files are UTF-8 text");
+
+  antlr4::ANTLRInputStream input(chunkText);
+  MCLLexer lexer(&input);
+  lexer.removeErrorListeners();
+  antlr4::CommonTokenStream tokens(&lexer);
+  tokens.fill();
+  reportLexicalErrors(tokens, sink);
+  bool hasCode = false;
+  for (antlr4::Token* token : tokens.getTokens()) {
+    if (token->getType() == MCLLexer::LINE_COMMENT || token->getType() == MCLLexer::BLOCK_COMMENT ||
+        token->getType() == MCLLexer::UNTERMINATED_COMMENT) {
+      result.comments.push_back({sink.rangeOf(token), token->getType() != MCLLexer::LINE_COMMENT});
+    } else if (token->getChannel() == antlr4::Token::DEFAULT_CHANNEL && token->getType() != antlr4::Token::EOF) {
+      hasCode = true;
+    }
+  }
+  if (!hasCode) return result;
+
+  MCLParser parser(&tokens);
+  parser.removeErrorListeners();
+  // Two-stage parsing: fast SLL prediction first; only a chunk that fails it is re-parsed with
+  // full LL and error reporting, so a correct file never pays for LL.
+  parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::SLL);
+  parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
+  MCLParser::ChunkContext* tree = nullptr;
+  try {
+    tree = parser.chunk();
+  } catch (const antlr4::ParseCancellationException&) {
+    tree = nullptr;
+  }
+  if (!tree) {
+    tokens.seek(0);
+    parser.reset();
+    parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::LL);
+    parser.setErrorHandler(std::make_shared<PlainErrorStrategy>(sink));
+    tree = parser.chunk();
+  }
+  AstBuilder builder(sink, std::string_view(fullText).substr(chunk.begin, chunk.size()), chunk.begin);
+  if (auto* declaration = tree->declaration()) {
+    if (auto decl = builder.declaration(declaration)) result.decls.push_back(std::move(decl));
+  }
+  for (auto& d : builder.extra) result.diagnostics.push_back(std::move(d));
+  return result;
+}
+
+// The `//` lines or `/* */` block ending on the line directly above `declStart`, markers removed.
+std::string docCommentFor(std::string_view text, const std::vector<ast::Comment>& comments, std::size_t& cursor,
+                          std::uint32_t declStart) {
+  while (cursor < comments.size() && comments[cursor].range.end <= declStart) ++cursor;
+  std::vector<const ast::Comment*> block;
+  std::uint32_t expectBefore = declStart;
+  for (std::size_t k = cursor; k-- > 0;) {
+    const auto& c = comments[k];
+    // Only whitespace with at most one line break between the comment and what follows it.
+    std::string_view gap = text.substr(c.range.end, expectBefore - c.range.end);
+    if (gap.find_first_not_of(" \t\r\n") != std::string_view::npos) break;
+    if (std::count(gap.begin(), gap.end(), '\n') > 1) break;
+    // The comment must start its line (a trailing comment belongs to the code before it).
+    std::uint32_t lineBegin = c.range.begin;
+    while (lineBegin > 0 && text[lineBegin - 1] != '\n') --lineBegin;
+    if (text.substr(lineBegin, c.range.begin - lineBegin).find_first_not_of(" \t") != std::string_view::npos) break;
+    block.insert(block.begin(), &c);
+    expectBefore = lineBegin;
+    if (c.block) break;
+  }
+  std::string doc;
+  for (const auto* c : block) {
+    std::string_view body = text.substr(c->range.begin, c->range.size());
+    if (c->block) {
+      body.remove_prefix(2);
+      if (body.size() >= 2 && body.substr(body.size() - 2) == "*/") body.remove_suffix(2);
+      // Drop leading '*' decorations on each line.
+      std::string out;
+      std::size_t pos = 0;
+      while (pos <= body.size()) {
+        std::size_t nl = body.find('\n', pos);
+        std::string_view line = body.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+        auto first = line.find_first_not_of(" \t*");
+        if (first != std::string_view::npos) {
+          std::string_view trimmed = line.substr(first);
+          while (!trimmed.empty() && (trimmed.back() == ' ' || trimmed.back() == '\r')) trimmed.remove_suffix(1);
+          if (!out.empty()) out += "\n";
+          out += trimmed;
+        }
+        if (nl == std::string_view::npos) break;
+        pos = nl + 1;
+      }
+      if (!doc.empty()) doc += "\n";
+      doc += out;
+    } else {
+      body.remove_prefix(2);
+      if (!body.empty() && body[0] == ' ') body.remove_prefix(1);
+      while (!body.empty() && (body.back() == ' ' || body.back() == '\r')) body.remove_suffix(1);
+      if (!doc.empty()) doc += "\n";
+      doc += body;
+    }
+  }
+  return doc;
+}
+
+void shiftExpr(ast::Expr& e, std::int64_t delta);
+void shiftRange(TextRange& r, std::int64_t delta) {
+  r.begin = static_cast<std::uint32_t>(r.begin + delta);
+  r.end = static_cast<std::uint32_t>(r.end + delta);
+}
+void shiftExpr(ast::Expr& e, std::int64_t delta) {
+  shiftRange(e.range, delta);
+  shiftRange(e.nameRange, delta);
+  shiftRange(e.memberRange, delta);
+  shiftRange(e.opRange, delta);
+  for (auto& child : e.operands)
+    if (child) shiftExpr(*child, delta);
+}
+void shiftBranch(ast::Branch& b, std::int64_t delta) {
+  shiftRange(b.range, delta);
+  shiftRange(b.call.range, delta);
+  shiftRange(b.call.calleeRange, delta);
+  shiftRange(b.call.argsRange, delta);
+  for (auto& a : b.call.args)
+    if (a) shiftExpr(*a, delta);
+  if (b.quantity) shiftExpr(*b.quantity, delta);
+}
+
+// Deep copy of a declaration with every range moved by `delta` (for reusing cached chunks).
+std::unique_ptr<ast::Expr> cloneExpr(const ast::Expr& e, std::int64_t delta) {
+  auto out = std::make_unique<ast::Expr>();
+  out->kind = e.kind;
+  out->range = e.range;
+  out->number = e.number;
+  out->boolean = e.boolean;
+  out->name = e.name;
+  out->nameRange = e.nameRange;
+  out->member = e.member;
+  out->memberRange = e.memberRange;
+  out->unaryOp = e.unaryOp;
+  out->binaryOp = e.binaryOp;
+  out->opRange = e.opRange;
+  for (const auto& child : e.operands) out->operands.push_back(child ? cloneExpr(*child, 0) : nullptr);
+  shiftExpr(*out, delta);
+  return out;
+}
+
+ast::Branch cloneBranch(const ast::Branch& b, std::int64_t delta) {
+  ast::Branch out;
+  out.range = b.range;
+  out.call.callee = b.call.callee;
+  out.call.calleeRange = b.call.calleeRange;
+  out.call.range = b.call.range;
+  out.call.argsRange = b.call.argsRange;
+  for (const auto& a : b.call.args) out.call.args.push_back(cloneExpr(*a, 0));
+  if (b.quantity) out.quantity = cloneExpr(*b.quantity, 0);
+  shiftBranch(out, delta);
+  return out;
+}
+
+std::unique_ptr<ast::Decl> cloneDecl(const ast::Decl& decl, std::int64_t delta) {
+  std::unique_ptr<ast::Decl> out;
+  switch (decl.kind) {
+    case ast::DeclKind::Attr: {
+      const auto& a = static_cast<const ast::AttrDecl&>(decl);
+      auto c = std::make_unique<ast::AttrDecl>();
+      c->type = a.type;
+      c->typeRange = a.typeRange;
+      c->argsRange = a.argsRange;
+      shiftRange(c->typeRange, delta);
+      shiftRange(c->argsRange, delta);
+      for (const auto& arg : a.args) c->args.push_back(cloneExpr(*arg, delta));
+      out = std::move(c);
+      break;
+    }
+    case ast::DeclKind::Model: {
+      const auto& m = static_cast<const ast::ModelDecl&>(decl);
+      auto c = std::make_unique<ast::ModelDecl>();
+      c->path = m.path;
+      c->pathRange = m.pathRange;
+      shiftRange(c->pathRange, delta);
+      out = std::move(c);
+      break;
+    }
+    case ast::DeclKind::Include: {
+      const auto& m = static_cast<const ast::IncludeDecl&>(decl);
+      auto c = std::make_unique<ast::IncludeDecl>();
+      c->path = m.path;
+      c->pathRange = m.pathRange;
+      shiftRange(c->pathRange, delta);
+      out = std::move(c);
+      break;
+    }
+    case ast::DeclKind::Start:
+      out = std::make_unique<ast::StartDecl>();
+      break;
+    case ast::DeclKind::Rule: {
+      const auto& r = static_cast<const ast::RuleDecl&>(decl);
+      auto c = std::make_unique<ast::RuleDecl>();
+      c->arrowRange = r.arrowRange;
+      shiftRange(c->arrowRange, delta);
+      for (const auto& item : r.items) {
+        ast::Item copy;
+        copy.range = item.range;
+        shiftRange(copy.range, delta);
+        if (item.condition) copy.condition = cloneExpr(*item.condition, delta);
+        copy.then = cloneBranch(item.then, delta);
+        if (item.otherwise) copy.otherwise = cloneBranch(*item.otherwise, delta);
+        c->items.push_back(std::move(copy));
+      }
+      out = std::move(c);
+      break;
+    }
+  }
+  out->range = decl.range;
+  out->name = decl.name;
+  out->nameRange = decl.nameRange;
+  shiftRange(out->range, delta);
+  shiftRange(out->nameRange, delta);
+  return out;
+}
+
+void assemble(ParseResult& result, std::string_view text, const ParseOptions& options) {
+  std::size_t cursor = 0;
+  for (auto& decl : result.tree.decls) decl->doc = docCommentFor(text, result.tree.comments, cursor, decl->range.begin);
+  if (result.diagnostics.size() > options.maxSyntaxErrors) {
+    std::size_t dropped = result.diagnostics.size() - options.maxSyntaxErrors;
+    result.diagnostics.resize(options.maxSyntaxErrors);
+    result.diagnostics.back().notes.push_back(
+        {result.diagnostics.back().where, std::to_string(dropped) + " more syntax errors in this file are not shown"});
+  }
+}
+
+}  // namespace
+
+ParseResult parse(FileId file, std::string_view text, const ParseOptions& options) {
+  ParseResult result;
+  result.tree.file = file;
+  for (TextRange chunk : splitDeclarations(text)) {
+    ChunkResult part = parseChunk(file, text, chunk);
+    for (auto& d : part.decls) result.tree.decls.push_back(std::move(d));
+    for (auto& c : part.comments) result.tree.comments.push_back(c);
+    for (auto& d : part.diagnostics) result.diagnostics.push_back(std::move(d));
+  }
+  assemble(result, text, options);
+  return result;
+}
+
+std::size_t countTokens(std::string_view text) {
+  std::string copy(text);
+  sanitizeUtf8(copy);
+  antlr4::ANTLRInputStream input(copy);
+  MCLLexer lexer(&input);
+  lexer.removeErrorListeners();
+  std::size_t count = 0;
+  for (auto token = lexer.nextToken(); token->getType() != antlr4::Token::EOF; token = lexer.nextToken()) ++count;
+  return count;
+}
+
+// ---------------------------------------------------------------------------------------------
+// IncrementalParser: chunks are cached by their text; an unchanged chunk is reused (moved to its
+// new offset) instead of re-lexed and re-parsed.
+
+struct IncrementalParser::Entry {
+  std::vector<std::unique_ptr<ast::Decl>> decls;  // ranges relative to the chunk start
+  std::vector<ast::Comment> comments;
+  std::vector<Diagnostic> diagnostics;
+  std::uint64_t generation = 0;
+};
+
+IncrementalParser::IncrementalParser() = default;
+IncrementalParser::~IncrementalParser() = default;
+
+ParseResult IncrementalParser::parse(FileId file, std::string_view text, const ParseOptions& options) {
+  ++generation_;
+  ParseResult result;
+  result.tree.file = file;
+  reused_ = parsed_ = 0;
+  for (TextRange chunk : splitDeclarations(text)) {
+    std::string key(text.substr(chunk.begin, chunk.size()));
+    auto it = cache_.find(key);
+    if (it == cache_.end()) {
+      ++parsed_;
+      ChunkResult part = parseChunk(file, key, {0, chunk.size()});
+      auto entry = std::make_unique<Entry>();
+      entry->decls = std::move(part.decls);
+      entry->comments = std::move(part.comments);
+      entry->diagnostics = std::move(part.diagnostics);
+      it = cache_.emplace(std::move(key), std::move(entry)).first;
+    } else {
+      ++reused_;
+    }
+    Entry& entry = *it->second;
+    entry.generation = generation_;
+    const std::int64_t delta = chunk.begin;
+    for (const auto& d : entry.decls) result.tree.decls.push_back(cloneDecl(*d, delta));
+    for (auto c : entry.comments) {
+      shiftRange(c.range, delta);
+      result.tree.comments.push_back(c);
+    }
+    for (auto d : entry.diagnostics) {
+      d.where.file = file;
+      shiftRange(d.where.range, delta);
+      for (auto& n : d.notes) {
+        n.where.file = file;
+        shiftRange(n.where.range, delta);
+      }
+      for (auto& f : d.fixes)
+        for (auto& e : f.edits) {
+          e.where.file = file;
+          shiftRange(e.where.range, delta);
+        }
+      result.diagnostics.push_back(std::move(d));
+    }
+  }
+  // Forget chunks that the current text no longer has, so memory follows the document.
+  for (auto it = cache_.begin(); it != cache_.end();) {
+    if (it->second->generation != generation_) it = cache_.erase(it);
+    else ++it;
+  }
+  assemble(result, text, options);
+  return result;
+}
+
+}  // namespace mcl

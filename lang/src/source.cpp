@@ -1,0 +1,121 @@
+#include "mcl/lang/source.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace mcl {
+
+LineIndex::LineIndex(std::string_view text) : text_(text) {
+  lineStarts_.push_back(0);
+  for (std::uint32_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') lineStarts_.push_back(i + 1);
+  }
+}
+
+std::uint32_t LineIndex::lineStart(std::uint32_t line) const {
+  if (lineStarts_.empty()) return 0;
+  if (line >= lineStarts_.size()) return static_cast<std::uint32_t>(text_.size());
+  return lineStarts_[line];
+}
+
+std::uint32_t LineIndex::lineEnd(std::uint32_t line) const {
+  if (lineStarts_.empty()) return 0;
+  std::uint32_t end = line + 1 < lineStarts_.size() ? lineStarts_[line + 1] - 1
+                                                    : static_cast<std::uint32_t>(text_.size());
+  if (end > lineStart(line) && text_[end - 1] == '\r') --end;
+  return std::max(end, lineStart(line));
+}
+
+namespace {
+// Length in bytes of the UTF-8 sequence starting with `lead` (1 for invalid lead bytes, so that
+// broken text still advances one byte per column).
+std::uint32_t utf8Length(unsigned char lead) {
+  if (lead < 0x80) return 1;
+  if ((lead >> 5) == 0x6) return 2;
+  if ((lead >> 4) == 0xE) return 3;
+  if ((lead >> 3) == 0x1E) return 4;
+  return 1;
+}
+}  // namespace
+
+LineColumn LineIndex::toLineColumn(std::uint32_t offset, ColumnUnit unit) const {
+  if (lineStarts_.empty()) return {};
+  offset = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
+  auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
+  std::uint32_t line = static_cast<std::uint32_t>(it - lineStarts_.begin()) - 1;
+  std::uint32_t start = lineStarts_[line];
+  if (unit == ColumnUnit::Utf8Bytes) return {line, offset - start};
+  std::uint32_t column = 0;
+  for (std::uint32_t i = start; i < offset;) {
+    std::uint32_t len = utf8Length(static_cast<unsigned char>(text_[i]));
+    column += len == 4 ? 2 : 1;  // astral characters are surrogate pairs in UTF-16
+    i += len;
+  }
+  return {line, column};
+}
+
+std::uint32_t LineIndex::toOffset(LineColumn position, ColumnUnit unit) const {
+  if (lineStarts_.empty()) return 0;
+  if (position.line >= lineStarts_.size()) return static_cast<std::uint32_t>(text_.size());
+  std::uint32_t start = lineStarts_[position.line];
+  std::uint32_t end = lineEnd(position.line);
+  if (unit == ColumnUnit::Utf8Bytes) return std::min(start + position.column, end);
+  std::uint32_t column = 0, i = start;
+  while (i < end && column < position.column) {
+    std::uint32_t len = utf8Length(static_cast<unsigned char>(text_[i]));
+    column += len == 4 ? 2 : 1;
+    i = std::min(i + len, end);
+  }
+  return i;
+}
+
+std::optional<std::string> FileSystemLoader::read(const std::string& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::string normalizePath(const std::string& path) {
+  std::string absolute = path;
+  if (absolute.empty() || absolute[0] != '/') {
+    char cwd[4096];
+    if (::getcwd(cwd, sizeof cwd)) absolute = std::string(cwd) + "/" + path;
+  }
+  std::vector<std::string> parts;
+  std::size_t i = 0;
+  while (i <= absolute.size()) {
+    std::size_t j = absolute.find('/', i);
+    if (j == std::string::npos) j = absolute.size();
+    std::string part = absolute.substr(i, j - i);
+    if (part == "..") {
+      if (!parts.empty()) parts.pop_back();
+    } else if (!part.empty() && part != ".") {
+      parts.push_back(part);
+    }
+    i = j + 1;
+  }
+  std::string out;
+  for (const auto& part : parts) out += "/" + part;
+  return out.empty() ? "/" : out;
+}
+
+std::string directoryOf(const std::string& path) {
+  auto slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+std::string resolveRelative(const std::string& fromFile, const std::string& relative) {
+  if (!relative.empty() && relative[0] == '/') return normalizePath(relative);
+  return normalizePath(directoryOf(fromFile) + "/" + relative);
+}
+
+}  // namespace mcl
