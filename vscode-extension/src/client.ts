@@ -3,8 +3,6 @@
  * keeps the status bar item current, and sends the preview's custom requests.
  */
 import * as vscode from 'vscode';
-import * as fs from 'fs';
-import * as os from 'os';
 import {
   CloseAction,
   CloseHandlerResult,
@@ -26,34 +24,8 @@ import {
   PreviewResult,
 } from './protocol';
 import type { PreviewBackend } from './previewController';
-import { LocatorEnvironment, ServerLocation, locateServer, SERVER_SETTING } from './serverLocator';
+import { ServerLocation, SERVER_SETTING, locateServer, nodeLocatorEnvironment } from './serverLocator';
 import { ServerStatus } from './serverStatus';
-
-export function nodeLocatorEnvironment(extensionPath: string): LocatorEnvironment {
-  return {
-    platform: process.platform,
-    searchPath: process.env.PATH ?? '',
-    homeDir: os.homedir(),
-    workspaceFolder: vscode.workspace.workspaceFolders?.[0]?.uri.fsPath,
-    extensionPath,
-    isFile: (p) => {
-      try {
-        return fs.statSync(p).isFile();
-      } catch {
-        return false;
-      }
-    },
-    isExecutable: (p) => {
-      if (process.platform === 'win32') return true;
-      try {
-        fs.accessSync(p, fs.constants.X_OK);
-        return true;
-      } catch {
-        return false;
-      }
-    },
-  };
-}
 
 export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
   private client: LanguageClient | undefined;
@@ -68,7 +40,7 @@ export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
 
   locate(): ServerLocation {
     const setting = vscode.workspace.getConfiguration('mcl.server').get<string>('path', '');
-    return locateServer(setting, nodeLocatorEnvironment(this.extensionPath));
+    return locateServer(setting, nodeLocatorEnvironment(this.extensionPath, vscode.workspace.workspaceFolders?.[0]?.uri.fsPath));
   }
 
   async start(): Promise<void> {

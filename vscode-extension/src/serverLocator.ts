@@ -3,6 +3,8 @@
  * extension's `server/` folder, else `PATH`. Pure: the file system and environment come in
  * through `LocatorEnvironment`, so the order and the messages can be tested without VS Code.
  */
+import * as fs from 'fs';
+import * as os from 'os';
 import * as path from 'path';
 
 export interface LocatorEnvironment {
@@ -104,5 +106,32 @@ export function locateServer(setting: string | undefined, env: LocatorEnvironmen
     found: false,
     message: 'The MCL language server (mcl-lsp) was not found: no setting, no bundled copy, not on PATH.',
     fix: BUILD_HINT,
+  };
+}
+
+/** The real file system and environment of this process. */
+export function nodeLocatorEnvironment(extensionPath: string, workspaceFolder: string | undefined): LocatorEnvironment {
+  return {
+    platform: process.platform,
+    searchPath: process.env.PATH ?? '',
+    homeDir: os.homedir(),
+    workspaceFolder,
+    extensionPath,
+    isFile: (p) => {
+      try {
+        return fs.statSync(p).isFile();
+      } catch {
+        return false;
+      }
+    },
+    isExecutable: (p) => {
+      if (process.platform === 'win32') return true;
+      try {
+        fs.accessSync(p, fs.constants.X_OK);
+        return true;
+      } catch {
+        return false;
+      }
+    },
   };
 }
