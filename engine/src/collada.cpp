@@ -879,7 +879,10 @@ glm::mat4 Loader::localTransform(const Loader& self, const XMLElement* node) {
       m = glm::rotate(m, glm::radians(v[3]), glm::normalize(axis));
     } else if (name == "lookat") {
       const auto v = loader.floats(t, 9);
-      m *= glm::inverse(glm::lookAt(glm::vec3(v[0], v[1], v[2]), glm::vec3(v[3], v[4], v[5]), glm::vec3(v[6], v[7], v[8])));
+      const glm::vec3 eye(v[0], v[1], v[2]), interest(v[3], v[4], v[5]), up(v[6], v[7], v[8]);
+      if (glm::length(glm::cross(interest - eye, up)) < 1e-12f)
+        self.fail(t, "<lookat> is degenerate: the eye is at the point of interest or up is parallel to the view");
+      m *= glm::inverse(glm::lookAt(eye, interest, up));
     }
   }
   return m;
@@ -1107,13 +1110,10 @@ std::shared_ptr<Part> Loader::run() {
   if (const XMLElement* asset = root->FirstChildElement("asset")) {
     if (const XMLElement* unit = asset->FirstChildElement("unit")) {
       if (const char* meter = attr(unit, "meter")) {
-        // Some exporters write the decimal comma of their locale ("0,01").
-        std::string decimal(meter);
-        std::replace(decimal.begin(), decimal.end(), ',', '.');
-        std::vector<float> value;
+          std::vector<float> value;
         std::size_t bad = 0;
         bool notFinite = false;
-        if (!parseFloatList(decimal, value, bad, notFinite) || value.size() != 1 || !(value[0] > 0))
+        if (!parseFloatList(meter, value, bad, notFinite) || value.size() != 1 || !(value[0] > 0))
           fail(unit, std::string("<unit meter=\"") + meter + "\"> is not a positive number");
         metres = value[0];
       }

@@ -1,5 +1,6 @@
 #include "collada_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -82,6 +83,19 @@ bool parseFloatList(std::string_view text, std::vector<float>& out, std::size_t&
     if (*p == '+') ++p;  // from_chars rejects a leading '+', COLLADA exporters write it
     float value;
     auto [next, ec] = std::from_chars(p, end, value);
+    if (ec == std::errc() && next < end && *next == ',') {
+      // A locale's decimal comma ("0,5", written by some 3ds Max exporters): reparse a copy.
+      char buffer[64];
+      const char* tokenEnd = next;
+      while (tokenEnd < end && !isSpace(*tokenEnd)) ++tokenEnd;
+      const std::size_t length = std::size_t(tokenEnd - p);
+      if (length < sizeof buffer && std::count(p, tokenEnd, ',') == 1 && std::count(p, tokenEnd, '.') == 0) {
+        std::copy(p, tokenEnd, buffer);
+        std::replace(buffer, buffer + length, ',', '.');
+        auto reparsed = std::from_chars(buffer, buffer + length, value);
+        if (reparsed.ec == std::errc() && reparsed.ptr == buffer + length) next = tokenEnd;
+      }
+    }
     if (ec != std::errc() || (next < end && !isSpace(*next))) {
       badOffset = std::size_t(start - begin);
       return false;
