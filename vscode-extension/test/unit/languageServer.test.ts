@@ -1,0 +1,143 @@
+/**
+ * The preview protocol against a real mcl-lsp, when one is built: the shapes that
+ * src/protocol.ts promises. Skipped when no binary is found ($MCL_LSP, $MCL_BUILD_DIR/lsp,
+ * ../build/lsp), so `npm test` never needs the C++ build.
+ */
+import { test, after } from 'node:test';
+import * as assert from 'node:assert/strict';
+import { spawn, ChildProcess } from 'child_process';
+import * as fs from 'fs';
+import * as os from 'os';
+import * as path from 'path';
+import { pathToFileURL } from 'url';
+import { createMessageConnection, MessageConnection, StreamMessageReader, StreamMessageWriter } from 'vscode-jsonrpc/node';
+import {
+  AttributesRequestMethod,
+  AttributesResult,
+  PreviewRequestMethod,
+  PreviewResult,
+  Range,
+} from '../../src/protocol';
+
+const extensionRoot = path.resolve(__dirname, '../../..');
+const serverName = process.platform === 'win32' ? 'mcl-lsp.exe' : 'mcl-lsp';
+const serverPath = [
+  process.env.MCL_LSP,
+  process.env.MCL_BUILD_DIR && path.join(process.env.MCL_BUILD_DIR, 'lsp', serverName),
+  path.join(extensionRoot, '..', 'build', 'lsp', serverName),
+]
+  .filter((p): p is string => typeof p === 'string' && p !== '')
+  .find((p) => fs.existsSync(p));
+const skip = serverPath === undefined ? 'no built mcl-lsp (set MCL_LSP or build into ../build)' : false;
+
+const goodProgram = `// Wheel diameter in metres.
+attr float wheel_size (0.3, 0.8, 0.5);
+attr bool spoiler (true);
+attr int doors (2, 5, 4);
+attr float width (1.2, 2.5, 2.0);
+start Car;
+Car -> container(1, 0.5, 1, Bottom, Body);
+Body -> ;
+`;
+
+let server: ChildProcess | undefined;
+let connection: MessageConnection | undefined;
+let workDir: string | undefined;
+
+function isRange(value: unknown): value is Range {
+  const r = value as Range;
+  return (
+    typeof r === 'object' && r !== null &&
+    [r.start?.line, r.start?.character, r.end?.line, r.end?.character].every((n) => Number.isInteger(n) && n >= 0)
+  );
+}
+
+async function start(): Promise<MessageConnection> {
+  workDir = fs.mkdtempSync(path.join(os.tmpdir(), 'mcl-lsp-protocol-'));
+  server = spawn(serverPath!, [], { stdio: ['pipe', 'pipe', 'pipe'] });
+  connection = createMessageConnection(new StreamMessageReader(server.stdout!), new StreamMessageWriter(server.stdin!));
+  connection.listen();
+  await connection.sendRequest('initialize', {
+    processId: process.pid,
+    rootUri: pathToFileURL(workDir).href,
+    workspaceFolders: [{ uri: pathToFileURL(workDir).href, name: 'test' }],
+    capabilities: { general: { positionEncodings: ['utf-16'] } },
+  });
+  await connection.sendNotification('initialized', {});
+  return connection;
+}
+
+async function open(c: MessageConnection, name: string, text: string): Promise<string> {
+  const file = path.join(workDir!, name);
+  fs.writeFileSync(file, text);
+  const uri = pathToFileURL(file).href;
+  await c.sendNotification('textDocument/didOpen', { textDocument: { uri, languageId: 'mcl', version: 1, text } });
+  return uri;
+}
+
+after(async () => {
+  if (connection !== undefined) {
+    await Promise.race([connection.sendRequest('shutdown').catch(() => undefined), new Promise((r) => setTimeout(r, 2000))]);
+    await connection.sendNotification('exit').catch(() => undefined);
+    connection.dispose();
+  }
+  server?.kill();
+  if (workDir !== undefined) fs.rmSync(workDir, { recursive: true, force: true });
+});
+
+test('mcl/attributes and mcl/preview answer as src/protocol.ts says', { skip, timeout: 30_000 }, async () => {
+  const c = await start();
+  const uri = await open(c, 'car.mcl', goodProgram);
+
+  const attributes = await c.sendRequest<AttributesResult>(AttributesRequestMethod, { textDocument: { uri } });
+  const byName = new Map(attributes.attributes.map((a) => [a.name, a]));
+  assert.deepEqual(
+    { ...byName.get('wheel_size'), doc: undefined },
+    { name: 'wheel_size', type: 'float', min: 0.3, max: 0.8, default: 0.5, origin: 'declared', group: 'Attributes', doc: undefined },
+  );
+  assert.equal(byName.get('spoiler')?.default, true);
+  assert.equal(byName.get('spoiler')?.min, undefined);
+  assert.equal(byName.get('doors')?.type, 'int');
+  assert.equal(byName.get('width')?.origin, 'declared', 'a redeclared built-in is declared');
+  assert.equal(byName.get('width')?.group, 'Dimensions');
+  for (const name of ['height', 'length']) {
+    assert.equal(byName.get(name)?.origin, 'builtin', name);
+    assert.equal(byName.get(name)?.group, 'Dimensions', name);
+  }
+  const names = attributes.attributes.map((a) => a.name);
+  assert.ok(names.indexOf('wheel_size') < names.indexOf('spoiler') && names.indexOf('spoiler') < names.indexOf('doors'), 'declaration order');
+
+  const preview = await c.sendRequest<PreviewResult>(PreviewRequestMethod, {
+    textDocument: { uri },
+    values: { wheel_size: 0.6, spoiler: false, not_an_attribute: 3 },
+    seed: 42,
+    primaryColor: '#ff0000',
+    secondaryColor: '#000000',
+    originalColors: false,
+  });
+  assert.ok(Array.isArray(preview.nodes));
+  if (preview.error !== undefined) {
+    // A server built without the generator answers with an error; its shape is still the contract.
+    assert.equal(preview.glb, undefined);
+    assert.equal(typeof preview.error.message, 'string');
+    assert.ok(isRange(preview.error.range));
+  } else {
+    const glb = Buffer.from(preview.glb!, 'base64');
+    assert.equal(glb.toString('latin1', 0, 4), 'glTF');
+    assert.equal(glb.readUInt32LE(8), glb.length, 'the .glb length field matches');
+    const json = JSON.parse(glb.toString('utf8', 20, 20 + glb.readUInt32LE(12))) as { nodes?: unknown[] };
+    for (const node of preview.nodes) {
+      assert.ok(node.node >= 0 && node.node < (json.nodes?.length ?? 0), `node ${node.node} is in the .glb`);
+      assert.ok(isRange(node.range) && isRange(node.ruleRange));
+    }
+  }
+
+  // A broken file: the first error with its line, no .glb.
+  const broken = await open(c, 'broken.mcl', 'start Car;\nCar -> container(1, 1, 1, Missing);\n');
+  const failed = await c.sendRequest<PreviewResult>(PreviewRequestMethod, { textDocument: { uri: broken }, values: {}, seed: 1 });
+  assert.equal(failed.glb, undefined);
+  assert.deepEqual(failed.nodes, []);
+  assert.ok(failed.error !== undefined);
+  assert.match(failed.error.message, /MCL002/);
+  assert.equal(failed.error.range.start.line, 1);
+});
