@@ -798,9 +798,18 @@ void Loader::applySkin(const XMLElement* skin, const XMLElement* instance, Defor
           break;
         }
       }
-    auto world = node ? nodeWorlds_.find(node) : nodeWorlds_.end();
-    if (world == nodeWorlds_.end()) fail(joints, "joint '" + jointNames[j] + "' is not a node of the visual scene");
-    skinning[j] = world->second * inverseBind[j] * bindShape;
+    if (!node || std::strcmp(node->Name(), "node") != 0)
+      fail(joints, "joint '" + jointNames[j] + "' is not a node of this file");
+    auto world = nodeWorlds_.find(node);
+    glm::mat4 jointWorld(1.0f);
+    if (world != nodeWorlds_.end()) {
+      jointWorld = world->second;
+    } else {
+      // A joint outside the scene (a skeleton in library_nodes): its own chain of parents.
+      for (const XMLElement* n = node; n && std::strcmp(n->Name(), "node") == 0; n = n->Parent()->ToElement())
+        jointWorld = localTransform(*this, n) * jointWorld;
+    }
+    skinning[j] = jointWorld * inverseBind[j] * bindShape;
   }
   std::size_t jointInput = 0, weightInput = 0, stride = 1;
   const Source* weightSource = nullptr;
