@@ -1,0 +1,366 @@
+// Completion and signature help. Both read the text around the cursor (which is usually broken
+// while the user types) and take names from the last analysis, so they never wait for a re-parse.
+#include <algorithm>
+#include <cctype>
+
+#include "mcl/lang/builtins.h"
+#include "mcl/lsp/workspace.h"
+#include "workspace_internal.h"
+
+namespace mcl::lsp {
+namespace {
+
+struct Token {
+  enum Kind { Word, Number, String, Punct } kind;
+  std::uint32_t begin, end;
+  std::string text;
+};
+
+bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// The tokens of the declaration the cursor is in: from the last top-level `;` before `cursor`
+// up to `cursor`. `insideCommentOrString` is set when the cursor is in one.
+std::vector<Token> tokensBefore(const std::string& text, std::uint32_t cursor, bool& insideCommentOrString) {
+  std::vector<Token> tokens;
+  insideCommentOrString = false;
+  std::uint32_t i = 0;
+  cursor = std::min<std::uint32_t>(cursor, static_cast<std::uint32_t>(text.size()));
+  while (i < cursor) {
+    char c = text[i];
+    if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
+      std::size_t nl = text.find('\n', i);
+      if (nl == std::string::npos || nl >= cursor) {
+        insideCommentOrString = true;
+        return tokens;
+      }
+      i = static_cast<std::uint32_t>(nl);
+      continue;
+    }
+    if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
+      std::size_t close = text.find("*/", i + 2);
+      if (close == std::string::npos || close + 2 > cursor) {
+        insideCommentOrString = true;
+        return tokens;
+      }
+      i = static_cast<std::uint32_t>(close + 2);
+      continue;
+    }
+    if (c == '"') {
+      std::uint32_t j = i + 1;
+      while (j < text.size() && text[j] != '"' && text[j] != '\n') j += text[j] == '\\' ? 2 : 1;
+      if (j >= cursor) {
+        insideCommentOrString = true;
+        return tokens;
+      }
+      tokens.push_back({Token::String, i, j + 1, text.substr(i, j + 1 - i)});
+      i = j + 1;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
+    if (isWordChar(c) || (c == '.' && i + 1 < cursor && std::isdigit(static_cast<unsigned char>(text[i + 1])))) {
+      std::uint32_t j = i;
+      bool digits = std::isdigit(static_cast<unsigned char>(c)) || c == '.';
+      while (j < cursor && (isWordChar(text[j]) || (digits && text[j] == '.'))) ++j;
+      tokens.push_back({digits ? Token::Number : Token::Word, i, j, text.substr(i, j - i)});
+      i = j;
+      continue;
+    }
+    if (c == ';') {
+      tokens.clear();  // a new declaration starts
+      ++i;
+      continue;
+    }
+    std::uint32_t len = (c == '-' && i + 1 < cursor && text[i + 1] == '>') ? 2 : 1;
+    tokens.push_back({Token::Punct, i, i + len, text.substr(i, len)});
+    i += len;
+  }
+  return tokens;
+}
+
+// What an argument already typed looks like, to narrow the overloads.
+ValueKind guessKind(const std::vector<Token>& arg) {
+  if (arg.size() == 1 && arg[0].kind == Token::Word && std::isupper(static_cast<unsigned char>(arg[0].text[0])))
+    return findAlignment(arg[0].text) ? ValueKind::Alignment : ValueKind::Rule;
+  if (arg.size() == 3 && arg[1].text == "." && arg[0].kind == Token::Word &&
+      std::isupper(static_cast<unsigned char>(arg[0].text[0])))
+    return ValueKind::Anchor;
+  return ValueKind::Number;
+}
+
+bool compatible(ValueKind param, ValueKind typed) {
+  if (param == typed) return true;
+  // An upper-case name may be a rule or a model; a lower-case word a number or a shape key.
+  if (typed == ValueKind::Rule && param == ValueKind::Model) return true;
+  if (typed == ValueKind::Number && param == ValueKind::ShapeKey) return true;
+  return false;
+}
+
+struct OpenCall {
+  bool found = false;
+  std::string callee;
+  std::uint32_t argIndex = 0;
+  std::vector<std::vector<Token>> previousArgs;
+};
+
+// The innermost call whose '(' is still open before the cursor.
+OpenCall openCall(const std::vector<Token>& tokens, std::size_t end) {
+  std::vector<std::size_t> stack;
+  for (std::size_t i = 0; i < end; ++i) {
+    if (tokens[i].text == "(") stack.push_back(i);
+    if (tokens[i].text == ")" && !stack.empty()) stack.pop_back();
+  }
+  OpenCall call;
+  if (stack.empty()) return call;
+  std::size_t open = stack.back();
+  if (open == 0 || tokens[open - 1].kind != Token::Word) return call;
+  call.found = true;
+  call.callee = tokens[open - 1].text;
+  std::vector<Token> current;
+  int depth = 0;
+  for (std::size_t i = open + 1; i < end; ++i) {
+    const std::string& t = tokens[i].text;
+    if (t == "(") ++depth;
+    if (t == ")") --depth;
+    if (t == "," && depth == 0) {
+      call.previousArgs.push_back(current);
+      current.clear();
+      ++call.argIndex;
+      continue;
+    }
+    current.push_back(tokens[i]);
+  }
+  return call;
+}
+
+std::vector<const BuiltinOverload*> viableOverloads(const OpenCall& call) {
+  std::vector<const BuiltinOverload*> out;
+  for (const auto* o : overloadsOf(call.callee)) {
+    if (o->params.size() <= call.argIndex) continue;
+    bool ok = true;
+    for (std::size_t i = 0; i < call.previousArgs.size(); ++i)
+      if (!compatible(o->params[i].kind, guessKind(call.previousArgs[i]))) ok = false;
+    if (ok) out.push_back(o);
+  }
+  return out;
+}
+
+std::string snippetFor(const BuiltinOverload& o) {
+  std::string text = std::string(o.callee) + "(";
+  for (std::size_t i = 0; i < o.params.size(); ++i) {
+    if (i) text += ", ";
+    text += "${" + std::to_string(i + 1) + ":" + o.params[i].name + "}";
+  }
+  return text + ")";
+}
+
+std::string snippetFor(const MathFunction& f) {
+  std::string text = std::string(f.name) + "(";
+  for (std::size_t i = 0; i < f.params.size(); ++i) {
+    if (i) text += ", ";
+    text += "${" + std::to_string(i + 1) + ":" + f.params[i] + "}";
+  }
+  return text + ")";
+}
+
+}  // namespace
+
+CompletionList Workspace::complete(const std::string& path, LineColumn at) {
+  CompletionList list;
+  Document* doc = find(path);
+  if (!doc) return list;
+  std::uint32_t cursor = offsetOf(*doc, at);
+  // The last analysis, even if one edit old: names rarely change between keystrokes, and waiting
+  // for a re-analysis would cost more than the whole completion budget.
+  const Program* prog = doc->program.get();
+  if (!prog || doc->files.empty()) prog = covering(*doc);
+  bool quiet = false;
+  std::vector<Token> tokens = tokensBefore(doc->text, cursor, quiet);
+  if (quiet) return list;
+
+  // The word being typed is replaced; context is what precedes it.
+  std::size_t end = tokens.size();
+  std::uint32_t wordBegin = cursor;
+  if (end > 0 && tokens[end - 1].kind == Token::Word && tokens[end - 1].end == cursor) {
+    wordBegin = tokens[end - 1].begin;
+    --end;
+  }
+  list.replace = Span{path, doc->lines.toLineColumn(wordBegin, unit_), at};
+  auto tokenAt = [&](std::size_t back) -> const Token* { return end >= back ? &tokens[end - back] : nullptr; };
+
+  auto add = [&](std::string label, CompletionKind kind, std::string detail = {}, std::string documentation = {},
+                 std::string insert = {}, bool snippet = false) {
+    list.items.push_back({std::move(label), kind, std::move(detail), std::move(documentation), std::move(insert), snippet});
+  };
+  auto symbolsOf = [&](SymbolKind kind, const std::function<void(const Symbol&)>& fn) {
+    if (!prog) return;
+    for (const auto& s : prog->symbols)
+      if (s.kind == kind) fn(s);
+  };
+  auto addRules = [&] {
+    symbolsOf(SymbolKind::Rule, [&](const Symbol& s) {
+      add(s.name, CompletionKind::Rule, "rule", s.decl ? s.decl->doc : std::string());
+    });
+  };
+  auto addModels = [&](bool withDot) {
+    symbolsOf(SymbolKind::Model, [&](const Symbol& s) {
+      add(s.name, CompletionKind::Model, "model " + (s.resolvedPath.empty() ? std::string() : s.resolvedPath),
+          s.decl ? s.decl->doc : std::string(), withDot ? s.name + "." : std::string());
+    });
+  };
+  auto addAlignments = [&] {
+    for (const auto& a : alignmentNames()) add(a.name, CompletionKind::Alignment, "alignment");
+  };
+  auto addShapeKeys = [&] {
+    std::set<std::string> keys;
+    symbolsOf(SymbolKind::Attribute, [&](const Symbol& s) {
+      if (s.origin == AttrOrigin::ShapeKey) keys.insert(s.name);
+    });
+    symbolsOf(SymbolKind::Model, [&](const Symbol& s) {
+      if (s.info)
+        for (const auto& k : s.info->shapeKeys) keys.insert(k);
+    });
+    for (const auto& k : keys) add(k, CompletionKind::ShapeKey, "shape key");
+  };
+  auto addExpression = [&] {
+    symbolsOf(SymbolKind::Attribute, [&](const Symbol& s) {
+      const char* what = s.origin == AttrOrigin::ShapeKey ? "shape key" : ast::attrTypeName(s.type);
+      add(s.name, s.origin == AttrOrigin::ShapeKey ? CompletionKind::ShapeKey : CompletionKind::Attribute, what,
+          s.decl ? s.decl->doc : std::string());
+    });
+    for (const auto& f : mathFunctions()) add(f.name, CompletionKind::Function, "function", f.summary, snippetFor(f), true);
+    add("parent", CompletionKind::Keyword, "the parent container's size", {}, "parent.");
+    add("index", CompletionKind::Keyword, "0 … count-1 inside a quantified call");
+    add("count", CompletionKind::Keyword, "the quantity of a quantified call");
+    for (const char* word : {"true", "false", "not", "and", "or"}) add(word, CompletionKind::Keyword);
+  };
+  auto addCalls = [&] {
+    std::set<std::string> seen;
+    for (const auto& o : builtinOverloads()) {
+      add(o.label(), CompletionKind::Snippet, "built-in", o.summary, snippetFor(o), true);
+      seen.insert(o.callee);
+    }
+  };
+
+  // After `X.`: anchors of model X, or the fields of parent.
+  if (const Token* dot = tokenAt(1); dot && dot->text == ".") {
+    const Token* owner = tokenAt(2);
+    if (owner && owner->text == "parent") {
+      for (const char* field : parentFields()) add(field, CompletionKind::Field, "parent container size (m)");
+      return list;
+    }
+    if (owner && owner->kind == Token::Word && prog) {
+      const Symbol* model = prog->symbol(prog->lookup(SymbolKind::Model, owner->text));
+      if (model && model->info)
+        for (const auto& a : model->info->anchors)
+          add(a.name, CompletionKind::Anchor, "anchor of " + model->name,
+              "(" + std::to_string(a.position[0]) + ", " + std::to_string(a.position[1]) + ", " +
+                  std::to_string(a.position[2]) + ")");
+    }
+    return list;
+  }
+
+  if (end == 0) {  // the start of a declaration
+    add("attr", CompletionKind::Snippet, "attribute", {}, "attr ${1|float,int,bool|} ${2:name} (${3:0}, ${4:1}, ${5:0});", true);
+    add("model", CompletionKind::Snippet, "model part", {}, "model ${1:Name} \"${2:path}\";", true);
+    add("include", CompletionKind::Snippet, "include a file", {}, "include \"${1:file.mcl}\";", true);
+    add("start", CompletionKind::Snippet, "start rule", {}, "start ${1:Rule};", true);
+    add("rule", CompletionKind::Snippet, "rule", {}, "${1:Name} -> ${2:render(${3:Model})};", true);
+    return list;
+  }
+  const std::string& first = tokens[0].text;
+  if (first == "attr") {
+    if (end == 1) {
+      for (const char* type : {"int", "float", "bool"}) add(type, CompletionKind::Type, "attribute type");
+      return list;
+    }
+    if (openCall(tokens, end).found || std::any_of(tokens.begin(), tokens.begin() + end, [](const Token& t) { return t.text == "("; }))
+      addExpression();
+    return list;
+  }
+  if (first == "start") {
+    if (end == 1) addRules();
+    return list;
+  }
+  if (first == "model" || first == "include") return list;
+  std::size_t arrow = end;
+  for (std::size_t i = 0; i < end; ++i)
+    if (tokens[i].text == "->") {
+      arrow = i;
+      break;
+    }
+  if (arrow == end) return list;  // typing a rule's name: nothing to offer
+
+  OpenCall call = openCall(tokens, end);
+  if (call.found && isBuiltinCallee(call.callee)) {
+    std::set<ValueKind> expected;
+    for (const auto* o : viableOverloads(call)) expected.insert(o->params[call.argIndex].kind);
+    if (expected.empty())
+      for (const auto* o : overloadsOf(call.callee))
+        if (o->params.size() > call.argIndex) expected.insert(o->params[call.argIndex].kind);
+    if (expected.count(ValueKind::Rule)) addRules();
+    if (expected.count(ValueKind::Model)) addModels(false);
+    if (expected.count(ValueKind::Anchor)) addModels(true);
+    if (expected.count(ValueKind::Alignment)) addAlignments();
+    if (expected.count(ValueKind::ShapeKey)) addShapeKeys();
+    if (expected.count(ValueKind::Number)) addExpression();
+    return list;
+  }
+  if (call.found) {  // inside a maths function or parentheses of an expression
+    addExpression();
+    return list;
+  }
+  const Token* previous = tokenAt(1);
+  std::string p = previous ? previous->text : std::string();
+  if (p == "->" || p == "," || p == ":") {
+    addCalls();
+    addExpression();  // a condition may start here
+    return list;
+  }
+  if (p == "?") {
+    addCalls();
+    return list;
+  }
+  if (p == ")") return list;  // after a call: `*`, `,`, `;` follow; nothing to complete
+  addExpression();
+  return list;
+}
+
+std::optional<SignatureHelpView> Workspace::signatureHelp(const std::string& path, LineColumn at) {
+  Document* doc = find(path);
+  if (!doc) return std::nullopt;
+  std::uint32_t cursor = offsetOf(*doc, at);
+  bool quiet = false;
+  std::vector<Token> tokens = tokensBefore(doc->text, cursor, quiet);
+  if (quiet) return std::nullopt;
+  OpenCall call = openCall(tokens, tokens.size());
+  if (!call.found) return std::nullopt;
+  SignatureHelpView help;
+  help.activeParameter = call.argIndex;
+  if (isBuiltinCallee(call.callee)) {
+    auto all = overloadsOf(call.callee);
+    auto viable = viableOverloads(call);
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      SignatureView sig{all[i]->label(), all[i]->summary, {}};
+      for (const auto& p : all[i]->params) sig.parameters.push_back(p.name);
+      help.signatures.push_back(std::move(sig));
+      if (!viable.empty() && all[i] == viable.front()) help.activeSignature = static_cast<std::uint32_t>(i);
+    }
+    return help;
+  }
+  if (const MathFunction* f = findMathFunction(call.callee)) {
+    SignatureView sig{std::string(f->name) + "(", f->summary, {}};
+    for (std::size_t i = 0; i < f->params.size(); ++i) {
+      sig.label += (i ? ", " : "") + std::string(f->params[i]);
+      sig.parameters.push_back(f->params[i]);
+    }
+    sig.label += ")";
+    help.signatures.push_back(std::move(sig));
+    return help;
+  }
+  return std::nullopt;
+}
+
+}  // namespace mcl::lsp

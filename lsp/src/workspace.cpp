@@ -1,0 +1,253 @@
+#include "mcl/lsp/workspace.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "workspace_internal.h"
+
+namespace mcl::lsp {
+
+// Open buffers win over the disk, for the root file and for every include.
+class Workspace::OverlayLoader final : public SourceLoader {
+ public:
+  explicit OverlayLoader(const std::map<std::string, std::unique_ptr<Document>>& documents)
+      : documents_(documents) {}
+  std::optional<std::string> read(const std::string& path) override {
+    auto it = documents_.find(path);
+    if (it != documents_.end()) return it->second->text;
+    return disk_.read(path);
+  }
+
+ private:
+  const std::map<std::string, std::unique_ptr<Document>>& documents_;
+  FileSystemLoader disk_;
+};
+
+namespace walk {
+
+void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn) {
+  auto visit = [&](const std::unique_ptr<ast::Expr>& e) {
+    if (e) ast::forEachExpr(*e, fn);
+  };
+  auto visitBranch = [&](const ast::Branch& branch) {
+    for (const auto& arg : branch.call.args) visit(arg);
+    visit(branch.quantity);
+  };
+  for (const auto& decl : tree.decls) {
+    if (const auto* attr = ast::as<ast::AttrDecl>(*decl)) {
+      for (const auto& arg : attr->args) visit(arg);
+    } else if (const auto* rule = ast::as<ast::RuleDecl>(*decl)) {
+      for (const auto& item : rule->items) {
+        visit(item.condition);
+        visitBranch(item.then);
+        if (item.otherwise) visitBranch(*item.otherwise);
+      }
+    }
+  }
+}
+
+void forEachCall(const ast::File& tree, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn) {
+  for (const auto& decl : tree.decls) {
+    const auto* rule = ast::as<ast::RuleDecl>(*decl);
+    if (!rule) continue;
+    for (const auto& item : rule->items) {
+      fn(item.then.call, *rule);
+      if (item.otherwise) fn(item.otherwise->call, *rule);
+    }
+  }
+}
+
+}  // namespace walk
+
+bool isKeyword(const std::string& word) {
+  static const std::set<std::string> keywords = {"attr", "model", "start", "parent", "int", "float", "bool",
+                                                 "true", "false", "include", "and", "or", "not", "texture"};
+  return keywords.count(word) > 0;
+}
+
+Workspace::Workspace(WorkspaceOptions options)
+    : options_(std::move(options)), loader_(std::make_unique<OverlayLoader>(documents_)) {}
+
+Workspace::~Workspace() = default;
+
+Workspace::Document* Workspace::find(const std::string& path) const {
+  auto it = documents_.find(path);
+  return it == documents_.end() ? nullptr : it->second.get();
+}
+
+void Workspace::open(const std::string& path, std::string text, std::int64_t version) {
+  auto& slot = documents_[path];
+  if (!slot) slot = std::make_unique<Document>();
+  slot->path = path;
+  slot->setText(std::move(text));
+  slot->version = version;
+  fileChangedOnDisk(path);  // every program that read this file from disk now reads the buffer
+  slot->dirty = true;
+  stale_.insert(path);
+}
+
+bool Workspace::change(const std::string& path, const std::vector<TextChange>& changes, std::int64_t version) {
+  Document* doc = find(path);
+  if (!doc) return false;
+  for (const auto& c : changes) {
+    if (!c.start || !c.end) {
+      doc->setText(c.text);
+      continue;
+    }
+    std::uint32_t begin = doc->lines.toOffset(*c.start, unit_);
+    std::uint32_t end = doc->lines.toOffset(*c.end, unit_);
+    if (end < begin) std::swap(begin, end);  // a reversed range is read as the range it spans
+    std::string next;
+    next.reserve(doc->text.size() - (end - begin) + c.text.size());
+    next.append(doc->text, 0, begin).append(c.text).append(doc->text, end, std::string::npos);
+    doc->setText(std::move(next));
+  }
+  doc->version = version;
+  fileChangedOnDisk(path);
+  return true;
+}
+
+void Workspace::close(const std::string& path) {
+  if (documents_.erase(path) == 0) return;
+  stale_.erase(path);
+  fileChangedOnDisk(path);  // includers read it from disk again
+}
+
+bool Workspace::isOpen(const std::string& path) const { return find(path) != nullptr; }
+
+const std::string* Workspace::text(const std::string& path) const {
+  Document* doc = find(path);
+  return doc ? &doc->text : nullptr;
+}
+
+std::int64_t Workspace::version(const std::string& path) const {
+  Document* doc = find(path);
+  return doc ? doc->version : 0;
+}
+
+std::vector<std::string> Workspace::openPaths() const {
+  std::vector<std::string> out;
+  for (const auto& entry : documents_) out.push_back(entry.first);
+  return out;
+}
+
+void Workspace::fileChangedOnDisk(const std::string& path) {
+  bool isModel = path.size() > 4 && path.compare(path.size() - 4, 4, ".dae") == 0;
+  if (isModel && options_.forgetModel) options_.forgetModel(path);
+  for (auto& entry : documents_) {
+    Document& doc = *entry.second;
+    if (doc.path == path || doc.files.count(path) || doc.models.count(path)) {
+      doc.dirty = true;
+      stale_.insert(doc.path);
+      // Documents analysed as part of this one are stale too.
+      for (const auto& file : doc.files)
+        if (documents_.count(file)) stale_.insert(file);
+    }
+  }
+}
+
+std::vector<std::string> Workspace::takeStale() {
+  std::vector<std::string> out;
+  for (const auto& path : stale_)
+    if (documents_.count(path)) out.push_back(path);
+  stale_.clear();
+  return out;
+}
+
+void Workspace::analyse(Document& doc) {
+  AnalysisOptions options;
+  options.models = options_.models;
+  doc.program = analyze(doc.path, *loader_, options);
+  doc.dirty = false;
+  doc.files.clear();
+  doc.models.clear();
+  for (const auto& file : doc.program->files) doc.files.insert(file->path);
+  for (const auto& symbol : doc.program->symbols)
+    if (symbol.kind == SymbolKind::Model && !symbol.resolvedPath.empty()) doc.models.insert(symbol.resolvedPath);
+}
+
+const Program* Workspace::covering(Document& doc) {
+  // An open document that includes this one analyses it in context (its start, its models).
+  for (auto& entry : documents_) {
+    Document& other = *entry.second;
+    if (&other == &doc || !other.files.count(doc.path)) continue;
+    if (other.dirty) analyse(other);
+    if (other.files.count(doc.path) && other.program) return other.program.get();
+  }
+  if (doc.dirty || !doc.program) analyse(doc);
+  return doc.program.get();
+}
+
+const Program* Workspace::program(const std::string& path) {
+  Document* doc = find(path);
+  return doc ? covering(*doc) : nullptr;
+}
+
+std::optional<FileId> Workspace::fileIn(const Program& program, const Document& doc) const {
+  return program.findFile(doc.path);
+}
+
+std::uint32_t Workspace::offsetOf(const Document& doc, LineColumn at) const { return doc.lines.toOffset(at, unit_); }
+
+Span Workspace::spanOf(const Program& program, const SourceLocation& where) const {
+  Span span;
+  if (where.file >= program.files.size()) return span;
+  const SourceFile& file = program.file(where.file);
+  span.path = file.path;
+  span.start = file.lines.toLineColumn(where.range.begin, unit_);
+  span.end = file.lines.toLineColumn(where.range.end, unit_);
+  return span;
+}
+
+DiagnosticView Workspace::viewOf(const Program& program, const Diagnostic& d) const {
+  DiagnosticView view;
+  view.code = d.code;
+  view.severity = d.severity;
+  view.span = spanOf(program, d.where);
+  view.message = d.message;
+  for (const auto& note : d.notes) {
+    if (note.where.file == kNoFile) {
+      view.message += "\n" + note.message;  // a note without a place belongs to the message
+      continue;
+    }
+    view.notes.push_back({spanOf(program, note.where), note.message});
+  }
+  for (const auto& fix : d.fixes) {
+    FixView f;
+    f.title = fix.title;
+    f.safe = fix.applicability == Applicability::Safe;
+    for (const auto& edit : fix.edits) f.edits.push_back({spanOf(program, edit.where), edit.newText});
+    view.fixes.push_back(std::move(f));
+  }
+  return view;
+}
+
+std::vector<DiagnosticView> Workspace::diagnostics(const std::string& path) {
+  Document* doc = find(path);
+  if (!doc) return {};
+  const Program* prog = covering(*doc);
+  auto fid = fileIn(*prog, *doc);
+  std::vector<DiagnosticView> out;
+  for (const auto& d : prog->diagnostics) {
+    bool here = fid ? d.where.file == *fid : false;
+    // Findings without a place (no start rule in the whole program) go to the root file.
+    if (d.where.file == kNoFile && fid && *fid == 0) here = true;
+    if (here) out.push_back(viewOf(*prog, d));
+  }
+  return out;
+}
+
+std::vector<DiagnosticView> Workspace::programDiagnostics(const std::string& path) {
+  Document* doc = find(path);
+  if (!doc) return {};
+  const Program* prog = covering(*doc);
+  std::vector<DiagnosticView> out;
+  for (const auto& d : prog->diagnostics) out.push_back(viewOf(*prog, d));
+  std::stable_sort(out.begin(), out.end(), [](const DiagnosticView& a, const DiagnosticView& b) {
+    return static_cast<int>(a.severity) < static_cast<int>(b.severity);
+  });
+  return out;
+}
+
+}  // namespace mcl::lsp

@@ -1,0 +1,41 @@
+// Helpers shared by the Workspace's source files: AST walks and the document record.
+#pragma once
+#include <functional>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mcl/lang/ast.h"
+#include "mcl/lsp/workspace.h"
+
+namespace mcl::lsp {
+
+struct Workspace::Document {
+  std::string path;
+  std::string text;
+  LineIndex lines;  // views `text`: rebuilt after every change
+  std::int64_t version = 0;
+  // Its own analysis as a root file; stays empty while another open document includes it.
+  std::unique_ptr<Program> program;
+  bool dirty = true;
+  std::set<std::string> files;   // every file of its last program (itself and its includes)
+  std::set<std::string> models;  // every model part path its last program resolved
+  void setText(std::string newText) {
+    text = std::move(newText);
+    lines = LineIndex(text);
+  }
+};
+
+namespace walk {
+
+// Every expression of a file, parents first.
+void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn);
+// Every built-in call of every rule body.
+void forEachCall(const ast::File& tree, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn);
+
+}  // namespace walk
+
+bool isKeyword(const std::string& word);
+
+}  // namespace mcl::lsp
