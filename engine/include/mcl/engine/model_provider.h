@@ -1,0 +1,60 @@
+// The engine's implementation of mcl::ModelProvider (lang/include/mcl/lang/model_info.h): a
+// thread-safe cache of parsed parts keyed by path, revalidated by file size and modification
+// time, so the checker, the language server and the generator share one load per file.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+
+#include "mcl/engine/collada.h"
+#include "mcl/engine/part.h"
+#include "mcl/lang/model_info.h"
+
+namespace mcl::engine {
+
+// A shape key moves an anchor's region when some white vertex moves farther than this at weight 1.
+inline constexpr float kRegionMoveThreshold = 1e-6f;
+
+// What the front end sees of a loaded part (shape keys, anchors at weights 0, counts, bounds).
+ModelInfo describePart(const Part& part);
+
+class PartCache : public ModelProvider {
+ public:
+  explicit PartCache(LoadLimits limits = {}) : limits_(limits) {}
+
+  // ModelProvider: never throws; NotFound or Unreadable (with the error's line) on failure.
+  std::shared_ptr<const ModelInfo> describe(const std::string& path) override;
+
+  // The full part for the generator; nullptr with `error` filled (when given) on failure.
+  std::shared_ptr<const Part> part(const std::string& path, LoadError* error = nullptr);
+
+  // Forgets `path` (the language server calls this when the file changes on disk); the next
+  // request reloads it. Files are also reloaded by themselves when their size or mtime changes.
+  void invalidate(const std::string& path);
+  void clear();
+
+  // How many times a file was actually parsed (for tests and statistics).
+  std::size_t loadCount() const;
+
+ private:
+  struct Entry {
+    std::int64_t mtime = 0;
+    std::uintmax_t size = 0;
+    bool exists = false;
+    std::shared_ptr<const Part> part;
+    std::shared_ptr<const ModelInfo> info;
+    LoadError error;
+  };
+  std::shared_ptr<const Entry> entry(const std::string& path);
+
+  LoadLimits limits_;
+  mutable std::mutex mutex_;
+  std::unordered_map<std::string, std::shared_ptr<const Entry>> entries_;
+  std::size_t loads_ = 0;
+};
+
+using PartLibrary = PartCache;
+
+}  // namespace mcl::engine

@@ -1,0 +1,137 @@
+#include "mcl/engine/model_provider.h"
+
+#include <filesystem>
+#include <system_error>
+
+namespace mcl::engine {
+namespace {
+
+std::array<float, 3> toArray(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+struct FileStamp {
+  bool exists = false;
+  std::int64_t mtime = 0;
+  std::uintmax_t size = 0;
+};
+
+FileStamp stampOf(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  FileStamp stamp;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) return stamp;
+  stamp.exists = true;
+  if (fs::is_regular_file(status)) {
+    stamp.size = fs::file_size(path, ec);
+    const auto time = fs::last_write_time(path, ec);
+    if (!ec) stamp.mtime = std::int64_t(time.time_since_epoch().count());
+  }
+  return stamp;
+}
+
+}  // namespace
+
+ModelInfo describePart(const Part& part) {
+  ModelInfo info;
+  info.status = ModelInfo::Status::Ok;
+  info.path = part.path;
+  for (const auto& key : part.shapeKeys) info.shapeKeys.push_back(key.name);
+  for (const auto& anchor : part.colorAnchors) {
+    AnchorInfo a;
+    a.name = anchor.name;
+    a.fromColorSet = true;
+    glm::vec3 position(0.0f);
+    part.anchorPosition(anchor.name, {}, position);
+    a.position = toArray(position);
+    for (const auto& key : part.shapeKeys) {
+      bool moves = false;
+      for (std::uint32_t v : anchor.vertices)
+        if (glm::length(key.positionDeltas[v]) > kRegionMoveThreshold) {
+          moves = true;
+          break;
+        }
+      if (moves) a.keysMovingRegion.push_back(key.name);
+    }
+    info.anchors.push_back(std::move(a));
+  }
+  for (const auto& anchor : part.staticAnchors) {
+    AnchorInfo a;
+    a.name = anchor.name;
+    a.fromColorSet = false;
+    a.position = toArray(anchor.position);
+    info.anchors.push_back(std::move(a));
+  }
+  info.vertexCount = part.positions.size();
+  info.triangleCount = part.triangleCount();
+  info.boundsMin = toArray(part.boundsMin);
+  info.boundsMax = toArray(part.boundsMax);
+  return info;
+}
+
+std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path) {
+  const FileStamp stamp = stampOf(path);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = entries_.find(path);
+    if (it != entries_.end() && it->second->exists == stamp.exists && it->second->mtime == stamp.mtime &&
+        it->second->size == stamp.size)
+      return it->second;
+  }
+  // Parse without holding the lock: other paths stay served meanwhile. Two threads asking for
+  // the same new file may both parse it; the results are equal and the last one is kept.
+  auto fresh = std::make_shared<Entry>();
+  fresh->exists = stamp.exists;
+  fresh->mtime = stamp.mtime;
+  fresh->size = stamp.size;
+  auto info = std::make_shared<ModelInfo>();
+  info->path = path;
+  if (auto loaded = loadColladaFile(path, fresh->error, limits_)) {
+    *info = describePart(*loaded);
+    fresh->part = std::move(loaded);
+  } else {
+    info->status = fresh->error.notFound ? ModelInfo::Status::NotFound : ModelInfo::Status::Unreadable;
+    info->error = fresh->error.message;
+    info->errorLine = fresh->error.line;
+    info->errorColumn = fresh->error.column;
+  }
+  fresh->info = std::move(info);
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++loads_;
+  entries_[path] = fresh;
+  return fresh;
+}
+
+std::shared_ptr<const ModelInfo> PartCache::describe(const std::string& path) {
+  try {
+    return entry(path)->info;
+  } catch (const std::exception& e) {  // out of memory or a filesystem failure: still an answer
+    auto info = std::make_shared<ModelInfo>();
+    info->path = path;
+    info->status = ModelInfo::Status::Unreadable;
+    info->error = e.what();
+    return info;
+  }
+}
+
+std::shared_ptr<const Part> PartCache::part(const std::string& path, LoadError* error) {
+  auto e = entry(path);
+  if (!e->part && error) *error = e->error;
+  return e->part;
+}
+
+void PartCache::invalidate(const std::string& path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  entries_.erase(path);
+}
+
+void PartCache::clear() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  entries_.clear();
+}
+
+std::size_t PartCache::loadCount() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return loads_;
+}
+
+}  // namespace mcl::engine
