@@ -92,6 +92,7 @@ export class Viewer {
     this.nodes = nodes;
     this.containers = containers;
     this.meshNode = this.mapMeshesToNodes(gltf, nodes);
+    this.canvas.dataset.parts = String(this.meshNode.size);
     this.highlighted = [];
     this.vehicle.traverse((object) => {
       const mesh = object as THREE.Mesh;
@@ -217,6 +218,7 @@ export class Viewer {
       disposeObject(this.containerBoxes);
       this.containerBoxes = undefined;
     }
+    this.canvas.dataset.containerBoxes = '0';
     if (!this.showContainers || this.vehicle === undefined) return;
     const group = new THREE.Group();
     if (this.containers !== undefined && this.containers.length > 0) {
@@ -230,8 +232,18 @@ export class Viewer {
         group.add(new THREE.Box3Helper(new THREE.Box3().setFromObject(mesh), CONTAINER_COLORS[0]));
       }
     }
+    // Drawn over the parts, as in the thesis's container view: the boxes are mostly inside them.
+    group.traverse((object) => {
+      const material = (object as THREE.LineSegments).material as THREE.LineBasicMaterial | undefined;
+      if (material === undefined) return;
+      material.depthTest = false;
+      material.transparent = true;
+      material.opacity = 0.85;
+      object.renderOrder = 10;
+    });
     this.containerBoxes = group;
     this.scene.add(group);
+    this.canvas.dataset.containerBoxes = String(group.children.length);
   }
 
   private setupPicking(): void {

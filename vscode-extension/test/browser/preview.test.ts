@@ -251,6 +251,34 @@ test('the preview page builds controls, renders the vehicle and asks again when 
     await page.locator('#wireframe').uncheck();
     const solidShare = await redShareInMiddle('06-containers.png');
     assert.ok(wireShare < solidShare, `wireframe (${wireShare}) should cover less than solid (${solidShare})`);
+    const viewport = page.locator('#viewport');
+    assert.equal(await viewport.getAttribute('data-parts'), '5', 'every mesh maps to its node entry');
+    assert.equal(await viewport.getAttribute('data-container-boxes'), '5', 'without a container tree: one box per part');
+
+    // With the container tree from the server, its boxes are drawn instead.
+    const again = await outboxLength();
+    await page.getByRole('button', { name: 'Generate' }).click();
+    const request = await nextOutgoing('generate', again);
+    const boxes = testVehicle(request.params.values);
+    await send({
+      type: 'preview',
+      requestId: request.requestId,
+      result: {
+        glb: buildBoxesGlb(boxes).toString('base64'),
+        nodes: nodesFor(boxes.length),
+        containers: [
+          { min: [-1, 0, -2.1], max: [1, 1.5, 2.1], rule: 'Car', depth: 0 },
+          { min: [-1, 0, -2.1], max: [1, 0.5, -1], rule: 'Wheels', depth: 1 },
+          { min: [-1, 0, 1], max: [1, 0.5, 2.1], rule: 'Wheels', depth: 1 },
+        ],
+      },
+    });
+    await page.waitForFunction((id) => document.body.dataset.previewRequest === String(id), request.requestId);
+    assert.equal(await viewport.getAttribute('data-container-boxes'), '3');
+    await page.screenshot({ path: path.join(artifacts, '07-container-tree.png') });
+    await page.locator('#show-containers').uncheck();
+    assert.equal(await viewport.getAttribute('data-container-boxes'), '0');
+
     const before = await outboxLength();
     await page.getByRole('button', { name: 'Export glTF…' }).click();
     await nextOutgoing('exportGltf', before);

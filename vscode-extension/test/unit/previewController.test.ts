@@ -2,6 +2,8 @@ import '../support/registerVscode';
 import { test, beforeEach } from 'node:test';
 import * as assert from 'node:assert/strict';
 import * as vscode from 'vscode';
+import * as fs from 'fs';
+import * as path from 'path';
 import { recorded, answers, resetRecorded, Uri as FakeUri } from '../support/vscode';
 import { PreviewBackend, PreviewController } from '../../src/previewController';
 import type { AttributesResult, PreviewParams, PreviewResult } from '../../src/protocol';
@@ -117,6 +119,21 @@ test('edits are debounced into one attributes request', async () => {
   await sleep(60);
   assert.equal(server.attributeCalls.length, 1);
   assert.equal(page.ofType('attributes').length, 1);
+});
+
+test('with the default debounce an edit reaches the page as new attributes well within 200 ms', async () => {
+  const manifest = JSON.parse(fs.readFileSync(path.join(__dirname, '../../../package.json'), 'utf8'));
+  const debounceMs: number = manifest.contributes.configuration.properties['mcl.preview.debounceMs'].default;
+  const { page, controller } = setup(debounceMs);
+  const edited = performance.now();
+  controller.onDocumentChanged();
+  while (page.ofType('attributes').length === 0) {
+    assert.ok(performance.now() - edited < 1000, 'no attributes after an edit');
+    await sleep(2);
+  }
+  const latency = performance.now() - edited;
+  // What is left of the 200 ms is for the server and the page to generate and draw.
+  assert.ok(latency < 160, `attributes arrived ${latency.toFixed(0)} ms after the edit`);
 });
 
 test('an older attributes answer arriving after a newer one is dropped', async () => {
