@@ -39,7 +39,10 @@ const char* attrTypeName(AttrType type) {
 namespace mcl::ast {
 namespace {
 
-void put(std::ostringstream& out, TextRange r) { out << '[' << r.begin << ',' << r.end << ')'; }
+thread_local bool gWithRanges = true;
+void put(std::ostringstream& out, TextRange r) {
+  if (gWithRanges) out << '[' << r.begin << ',' << r.end << ')';
+}
 
 void dumpExpr(std::ostringstream& out, const Expr& e, int depth) {
   out << std::string(static_cast<std::size_t>(depth) * 2, ' ');
@@ -78,7 +81,8 @@ void dumpBranch(std::ostringstream& out, const char* label, const Branch& b, int
 
 }  // namespace
 
-std::string dump(const File& file) {
+std::string dump(const File& file, bool withRanges) {
+  gWithRanges = withRanges;
   std::ostringstream out;
   for (const auto& decl : file.decls) {
     const char* kind = "";

@@ -162,7 +162,8 @@ template <> inline const RuleDecl* as(const Decl& d) { return d.kind == DeclKind
 
 // A stable, human-readable dump of the tree with byte ranges, for golden tests and debugging:
 // one node per line, indented, e.g. `rule Car [12,40) name=[12,15)`.
-std::string dump(const File& file);
+// Without ranges (`withRanges = false`) two trees compare equal when only layout differs.
+std::string dump(const File& file, bool withRanges = true);
 
 // Calls `fn(expr)` for `root` and every expression below it, parents first.
 template <class Fn>

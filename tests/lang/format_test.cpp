@@ -1,0 +1,88 @@
+// The formatter: one canonical layout, comments kept, idempotent, and the AST unchanged —
+// checked on a hand-written case and on every .mcl file in the repository.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mcl/lang/format.h"
+#include "mcl/lang/parser.h"
+
+namespace fs = std::filesystem;
+using namespace mcl;
+
+namespace {
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+}  // namespace
+
+TEST_CASE("the formatter gives the canonical layout and keeps comments", "[format]") {
+  std::string messy =
+      "// Header comment\n"
+      "attr   float power(0,1) ;\n\n\n"
+      "model Hood   \"parts/Hood\";\n"
+      "start Car ;\n"
+      "Car->power>0.7?container( 1,1 , -1*2 ,Left,CarFront ) :render(Hood)*2 , mirror(CarFront);\n"
+      "/* block */\n"
+      "CarFront -> render(Hood), // trailing note\n"
+      "  render(Hood);\n"
+      "Long -> container(1, 1, 1, Left, Front, Top, SomeVeryLongRuleName), container(1, 1, 1, Right, Back, Bottom, AnotherLongRule);\n";
+  auto formatted = formatSource(messy);
+  REQUIRE(formatted);
+  CHECK(*formatted ==
+        "// Header comment\n"
+        "attr float power (0, 1);\n\n"
+        "model Hood \"parts/Hood\";\n"
+        "start Car;\n"
+        "Car -> power > 0.7 ? container(1, 1, -1 * 2, Left, CarFront) : render(Hood) * 2, mirror(CarFront);\n"
+        "/* block */\n"
+        "CarFront ->\n"
+        "    render(Hood), // trailing note\n"
+        "    render(Hood);\n"
+        "Long ->\n"
+        "    container(1, 1, 1, Left, Front, Top, SomeVeryLongRuleName),\n"
+        "    container(1, 1, 1, Right, Back, Bottom, AnotherLongRule);\n");
+  CHECK(formatSource(*formatted) == formatted);
+}
+
+TEST_CASE("the formatter refuses files with syntax errors", "[format]") {
+  CHECK_FALSE(formatSource("A -> render(X"));
+}
+
+TEST_CASE("range formatting touches only the declarations in the range", "[format]") {
+  std::string text = "A->render(X);\nB->render(Y);\nC->render(Z);\n";
+  auto result = formatRange(text, {15, 16});
+  REQUIRE(result);
+  CHECK(text.substr(result->range.begin, result->range.size()) == "B->render(Y);");
+  CHECK(result->newText == "B -> render(Y);");
+}
+
+TEST_CASE("formatting every .mcl in the repository is idempotent and keeps the AST", "[format]") {
+  int checked = 0;
+  fs::path root(MCL_SOURCE_DIR);
+  for (const char* folder : {"examples", "tests"}) {
+    if (!fs::exists(root / folder)) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root / folder)) {
+      if (entry.path().extension() != ".mcl") continue;
+      std::string text = readFile(entry.path());
+      ParseResult before = parse(0, text);
+      if (!before.diagnostics.empty()) continue;  // fixtures for syntax errors
+      INFO(entry.path().string());
+      auto once = formatSource(text);
+      REQUIRE(once);
+      auto twice = formatSource(*once);
+      REQUIRE(twice);
+      CHECK(*twice == *once);
+      ParseResult after = parse(0, *once);
+      CHECK(after.diagnostics.empty());
+      CHECK(ast::dump(after.tree, false) == ast::dump(before.tree, false));
+      ++checked;
+    }
+  }
+  CHECK(checked > 0);
+}
