@@ -1,0 +1,110 @@
+// mcl-part: what a COLLADA part exposes to the rules and where its anchors land, at chosen
+// shape-key weights. Part authors use it to see what the generator will see.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+
+#include "mcl/engine/collada.h"
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
+
+// "path:line:col: error[MCLxxx]: message", the location parts left off when unknown.
+int reportLoadError(const mcl::engine::LoadError& error) {
+  std::string location = error.path;
+  if (error.line > 0) {
+    location += ':' + std::to_string(error.line);
+    if (error.column > 0) location += ':' + std::to_string(error.column);
+  }
+  std::cerr << location << ": error[" << (error.notFound ? "MCL010" : "MCL011") << "]: " << error.message << '\n';
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Shows a COLLADA part's shape keys, anchors and bounds (Y-up metres) at given shape-key weights."};
+  std::string path;
+  std::vector<std::string> weightArgs;
+  bool fileWeights = false, json = false;
+  app.add_option("part", path, "the .dae file")->required();
+  app.add_option("--weight,-w", weightArgs, "shape-key weight key=value (any real number); repeatable");
+  app.add_flag("--file-weights", fileWeights, "start from the MORPH_WEIGHTs stored in the file (default: all 0)");
+  app.add_flag("--json", json, "print JSON");
+  CLI11_PARSE(app, argc, argv);
+
+  mcl::engine::LoadError error;
+  const auto part = mcl::engine::loadColladaFile(path, error);
+  if (!part) return reportLoadError(error);
+
+  std::vector<float> weights = fileWeights ? part->fileWeights() : std::vector<float>(part->shapeKeys.size(), 0.0f);
+  for (const std::string& arg : weightArgs) {
+    const auto equals = arg.find('=');
+    const std::string key = arg.substr(0, equals);
+    float value = 0;
+    const char* begin = equals == std::string::npos ? nullptr : arg.c_str() + equals + 1;
+    const char* end = arg.c_str() + arg.size();
+    const auto parsed = begin ? std::from_chars(begin, end, value) : std::from_chars_result{end, std::errc::invalid_argument};
+    if (!begin || parsed.ec != std::errc() || parsed.ptr != end || !std::isfinite(value)) {
+      std::cerr << "mcl-part: --weight '" << arg << "' must be key=number\n";
+      return 1;
+    }
+    std::size_t index = 0;
+    while (index < part->shapeKeys.size() && part->shapeKeys[index].name != key) ++index;
+    if (index == part->shapeKeys.size()) {
+      std::cerr << path << ": error: the part has no shape key '" << key << "'";
+      if (!part->shapeKeys.empty()) {
+        std::cerr << " (shape keys:";
+        for (const auto& k : part->shapeKeys) std::cerr << ' ' << k.name;
+        std::cerr << ')';
+      }
+      std::cerr << '\n';
+      return 1;
+    }
+    weights[index] = value;
+  }
+
+  std::vector<glm::vec3> positions;
+  part->morphedPositions(weights, positions);
+  glm::vec3 lo(0.0f), hi(0.0f);
+  if (!positions.empty()) {
+    lo = hi = positions[0];
+    for (const auto& p : positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  }
+  Json out;
+  out["shape_keys"] = Json::array();
+  for (const auto& key : part->shapeKeys) out["shape_keys"].push_back(key.name);
+  out["anchors"] = Json::object();
+  for (const auto& anchor : part->colorAnchors) {
+    glm::vec3 at;
+    part->anchorPosition(anchor.name, weights, at);
+    out["anchors"][anchor.name] = vec(at);
+  }
+  out["static_anchors"] = Json::object();
+  for (const auto& anchor : part->staticAnchors) out["static_anchors"][anchor.name] = vec(anchor.position);
+  out["bbox"] = {{"min", vec(lo)}, {"max", vec(hi)}};
+  out["vertices"] = part->positions.size();
+  out["triangles"] = part->triangleCount();
+
+  if (json) {
+    std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+  auto text = [](const Json& v) { return v.dump(); };
+  std::cout << path << ": " << part->positions.size() << " vertices, " << part->triangleCount() << " triangles\n";
+  std::cout << "shape keys:";
+  for (std::size_t k = 0; k < part->shapeKeys.size(); ++k)
+    std::cout << ' ' << part->shapeKeys[k].name << '=' << weights[k];
+  std::cout << (part->shapeKeys.empty() ? " none\n" : "\n");
+  for (const auto& [name, at] : out["anchors"].items()) std::cout << "anchor " << name << ' ' << text(at) << '\n';
+  for (const auto& [name, at] : out["static_anchors"].items())
+    std::cout << "static anchor " << name << ' ' << text(at) << '\n';
+  std::cout << "bbox " << text(out["bbox"]["min"]) << " .. " << text(out["bbox"]["max"]) << '\n';
+  return 0;
+}
