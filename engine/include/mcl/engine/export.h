@@ -1,0 +1,33 @@
+// Scene → files: glTF 2.0 binary (.glb) and JSON (.gltf, buffer embedded as a data URI), and
+// Wavefront OBJ as a fallback. Output depends only on the scene, so equal scenes give equal bytes.
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "mcl/engine/scene.h"
+
+namespace mcl::engine {
+
+enum class OutputFormat { Glb, Gltf, Obj };
+
+// The format a file name asks for (.glb, .gltf, .obj, case-insensitive); false for anything else.
+bool formatFromPath(const std::string& path, OutputFormat& format);
+
+struct ExportOptions {
+  std::string generator = "mcl-gen";  // asset.generator
+};
+
+// Appends the .glb bytes of `scene` to `out` (cleared first).
+void writeGlb(const Scene& scene, const ExportOptions& options, std::string& out);
+// A self-contained .gltf: the binary buffer is embedded as a base64 data URI.
+void writeGltf(const Scene& scene, const ExportOptions& options, std::string& out);
+// OBJ with one `o` per mesh, positions in the vehicle's frame, vertex colours after x y z.
+void writeObj(const Scene& scene, std::string& out);
+
+void writeScene(const Scene& scene, OutputFormat format, const ExportOptions& options, std::string& out);
+
+// Writes `bytes` to a temporary file beside `path`, then renames it over `path`, so a reader
+// never sees half a file. False with `error` set when that fails (the temporary is removed).
+bool writeFileAtomically(const std::string& path, std::string_view bytes, std::string& error);
+
+}  // namespace mcl::engine

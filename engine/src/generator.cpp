@@ -1,0 +1,671 @@
+// Running a compiled program: the container tree of spec §6 and the meshes of its parts.
+//
+// Geometry is computed in "design space", the vehicle's frame as if no mirror() applied; each
+// container also carries the reflection its mirror() ancestors impose (x → sign·x + offset).
+// Snapping uses design-space anchors, so a mirrored subtree is exactly the reflection of the
+// same subtree unmirrored, whether the snapped-to part lies inside or outside of it.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "generator_internal.h"
+#include "mcl/engine/export.h"
+
+namespace mcl::engine {
+namespace {
+
+Diagnostic makeError(const char* code, SourceLocation where, std::string message) {
+  Diagnostic d;
+  d.code = code;
+  d.severity = Severity::Error;
+  d.where = where;
+  d.message = std::move(message);
+  return d;
+}
+
+std::string formatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+bool isWhite(const glm::vec4& c) { return c.r >= 0.99f && c.g >= 0.99f && c.b >= 0.99f; }
+bool isBlack(const glm::vec4& c) { return c.r <= 0.01f && c.g <= 0.01f && c.b <= 0.01f; }
+
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+}  // namespace
+
+bool parseHexColor(const std::string& text, glm::vec3& linear) {
+  if (text.size() != 7 || text[0] != '#') return false;
+  int channels[3];
+  for (int c = 0; c < 3; ++c) {
+    int value = 0;
+    for (int d = 0; d < 2; ++d) {
+      const char ch = text[1 + 2 * c + d];
+      int digit = ch >= '0' && ch <= '9' ? ch - '0' : ch >= 'a' && ch <= 'f' ? ch - 'a' + 10 : ch >= 'A' && ch <= 'F' ? ch - 'A' + 10 : -1;
+      if (digit < 0) return false;
+      value = value * 16 + digit;
+    }
+    channels[c] = value;
+  }
+  linear = glm::vec3(srgbToLinear(channels[0] / 255.0f), srgbToLinear(channels[1] / 255.0f),
+                     srgbToLinear(channels[2] / 255.0f));
+  return true;
+}
+
+bool CompiledProgram::resolveAttributes(const GenerationRequest& request, std::vector<double>& values,
+                                        std::vector<Diagnostic>& errors) const {
+  const auto& slots = data_->attributes;
+  values.resize(slots.size());
+  std::vector<bool> given(slots.size(), false);
+  bool ok = true;
+  for (const AttributeValue& v : request.values) {
+    std::uint32_t slot = kNone;
+    for (std::uint32_t i = 0; i < slots.size(); ++i)
+      if (slots[i].name == v.name) slot = i;
+    if (slot == kNone) {
+      if (request.ignoreUnknownAttributes) continue;
+      std::vector<std::string> names;
+      for (const auto& s : slots) names.push_back(s.name);
+      std::string message = "unknown attribute '" + v.name + "'";
+      const auto near = nearestNames(v.name, names);
+      if (!near.empty()) message += "; did you mean '" + near.front() + "'?";
+      errors.push_back(makeError(codes::kAttributeValue, data_->startLocation, message));
+      ok = false;
+      continue;
+    }
+    const AttributeSlot& s = slots[slot];
+    const SourceLocation where = s.definition.file == kNoFile ? data_->startLocation : s.definition;
+    std::string problem;
+    if (!std::isfinite(v.value)) problem = "is not a finite number";
+    else if (s.type == ast::AttrType::Bool && v.value != 0 && v.value != 1) problem = "must be true or false";
+    else if (s.type == ast::AttrType::Int && v.value != std::floor(v.value)) problem = "must be a whole number (int)";
+    else if (s.hasRange && (v.value < s.min || v.value > s.max))
+      problem = "is outside its range [" + formatNumber(s.min) + ", " + formatNumber(s.max) + "]";
+    if (!problem.empty()) {
+      errors.push_back(makeError(codes::kAttributeValue, where,
+                                 "attribute '" + s.name + "' = " + formatNumber(v.value) + " " + problem));
+      ok = false;
+      continue;
+    }
+    values[slot] = v.value;
+    given[slot] = true;
+  }
+  for (std::uint32_t i = 0; i < slots.size(); ++i) {
+    if (given[i]) continue;
+    const AttributeSlot& s = slots[i];
+    values[i] = s.defaultValue;
+    if (!request.randomize) continue;
+    // Each attribute draws from its own stream of the seed, so adding one leaves the others be.
+    std::uint64_t h = mix64(request.seed ^ 0xA77E1B07E5ull);
+    for (char c : s.name) h = mix64(h ^ static_cast<unsigned char>(c));
+    const double u = unitInterval(h);
+    if (s.type == ast::AttrType::Bool) values[i] = u < 0.5 ? 0 : 1;
+    else if (!s.hasRange) continue;
+    else if (s.type == ast::AttrType::Int) {
+      const double lo = std::ceil(s.min), hi = std::floor(s.max);
+      values[i] = hi < lo ? s.defaultValue : std::min(hi, lo + std::floor(u * (hi - lo + 1)));
+    } else {
+      values[i] = s.min + u * (s.max - s.min);
+    }
+  }
+  return ok;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct Generator::Workspace {
+  // Per container (parallel to scene.nodes).
+  struct Container {
+    glm::dvec3 origin{0.0};  // design space
+    glm::dvec3 size{0.0};
+    glm::dvec3 scale{1.0};
+    double mirrorSign = 1, mirrorOffset = 0;  // world.x = sign · design.x + offset
+    std::uint32_t rule = kNone;
+    std::uint32_t depth = 0;
+    std::uint32_t shapeBegin = 0, shapeEnd = 0;    // into shapes
+    std::uint32_t renderBegin = 0, renderEnd = 0;  // into renders
+  };
+  struct ShapeSetting {
+    std::uint32_t key;
+    double value;
+  };
+  struct RenderRecord {
+    std::uint32_t model;
+    std::uint32_t weightsBegin;  // into weights, part->shapeKeys.size() entries
+  };
+  // What phase 1 decided for an item: which branch, and how many copies.
+  struct Decision {
+    const CompiledCall* call;
+    std::uint32_t copies;
+  };
+
+  std::vector<Container> containers;
+  std::vector<ShapeSetting> shapes;
+  std::vector<RenderRecord> renders;
+  std::vector<float> weights;
+  std::vector<Decision> decisions;
+  std::vector<double> stack;
+  std::vector<double> attributes;
+  std::vector<std::uint64_t> randDraws;  // per rand() call site: how many values it drew
+  std::vector<glm::vec3> morphed;
+  std::vector<float> scratchWeights;
+  std::uint64_t triangles = 0;
+};
+
+namespace {
+
+// State of one generation; the Workspace is reused between generations.
+class Run {
+ public:
+  using W = Generator::Workspace;
+
+  Run(const CompiledProgram& program, const GenerationRequest& request, Scene& scene, W& work,
+      std::vector<Diagnostic>& errors)
+      : data_(program.data()), request_(request), scene_(scene), w_(work), errors_(errors) {}
+
+  bool execute() {
+    w_.containers.clear();
+    w_.shapes.clear();
+    w_.renders.clear();
+    w_.weights.clear();
+    w_.decisions.clear();
+    w_.triangles = 0;
+    w_.randDraws.assign(data_.randSites, 0);
+    w_.stack.resize(data_.maxStack + 4);
+    seedHash_ = mix64(request_.seed);
+
+    const auto& a = w_.attributes;
+    const glm::dvec3 size(a[data_.sizeSlots[0]], a[data_.sizeSlots[1]], a[data_.sizeSlots[2]]);
+    if (!checkSize(size, data_.startLocation, "the vehicle's size (width, height, length)")) return false;
+    const std::uint32_t root = addContainer(kNone, data_.startRule, data_.startLocation);
+    W::Container& c = w_.containers[root];
+    c.size = size;
+    finishNode(root);
+    return runRule(root);
+  }
+
+ private:
+  // ---- expressions ----
+
+  double eval(std::uint32_t exprIndex, std::uint32_t container, double index, double count) {
+    const CompiledExpr& expr = data_.exprs[exprIndex];
+    double* stack = w_.stack.data();
+    int top = -1;
+    const glm::dvec3& parent = w_.containers[container].size;
+    for (std::uint32_t pc = expr.begin; pc < expr.end; ++pc) {
+      const Instruction& in = data_.code[pc];
+      switch (in.op) {
+        case Op::Const: stack[++top] = in.value; break;
+        case Op::Attribute: stack[++top] = w_.attributes[in.arg]; break;
+        case Op::Index: stack[++top] = index; break;
+        case Op::Count: stack[++top] = count; break;
+        case Op::Parent: stack[++top] = parent[static_cast<int>(in.arg)]; break;
+        case Op::Negate: stack[top] = -stack[top]; break;
+        case Op::Not: stack[top] = stack[top] != 0 ? 0 : 1; break;
+        case Op::Abs: stack[top] = std::fabs(stack[top]); break;
+        case Op::Floor: stack[top] = std::floor(stack[top]); break;
+        case Op::Ceil: stack[top] = std::ceil(stack[top]); break;
+        case Op::Round: stack[top] = std::round(stack[top]); break;
+        case Op::Sqrt: stack[top] = std::sqrt(stack[top]); break;
+        case Op::Clamp: top -= 2; stack[top] = std::min(std::max(stack[top], stack[top + 1]), stack[top + 2]); break;
+        case Op::Lerp: top -= 2; stack[top] = stack[top] + (stack[top + 1] - stack[top]) * stack[top + 2]; break;
+        case Op::Rand: {
+          --top;
+          const std::uint64_t draw = w_.randDraws[in.arg]++;
+          const double u = unitInterval(mix64(seedHash_ ^ mix64((std::uint64_t{in.arg} << 32) ^ draw)));
+          stack[top] = stack[top] + (stack[top + 1] - stack[top]) * u;
+          break;
+        }
+        default: {
+          --top;
+          const double l = stack[top], r = stack[top + 1];
+          double v = 0;
+          switch (in.op) {
+            case Op::Or: v = (l != 0 || r != 0) ? 1 : 0; break;
+            case Op::And: v = (l != 0 && r != 0) ? 1 : 0; break;
+            case Op::Less: v = l < r; break;
+            case Op::LessEqual: v = l <= r; break;
+            case Op::Greater: v = l > r; break;
+            case Op::GreaterEqual: v = l >= r; break;
+            case Op::Equal: v = l == r; break;
+            case Op::NotEqual: v = l != r; break;
+            case Op::Add: v = l + r; break;
+            case Op::Subtract: v = l - r; break;
+            case Op::Multiply: v = l * r; break;
+            case Op::Divide: v = l / r; break;
+            case Op::Modulo: v = std::fmod(l, r); break;
+            case Op::Min: v = std::min(l, r); break;
+            case Op::Max: v = std::max(l, r); break;
+            case Op::Pow: v = std::pow(l, r); break;
+            default: break;
+          }
+          stack[top] = v;
+        }
+      }
+    }
+    return top >= 0 ? stack[top] : 0;
+  }
+
+  // ---- errors ----
+
+  bool fail(const char* code, SourceLocation where, const std::string& message, std::uint32_t container) {
+    errors_.push_back(makeError(code, where, message + " (rule chain: " + ruleChain(scene_, container) + ")"));
+    return false;
+  }
+
+  bool checkSize(const glm::dvec3& size, SourceLocation where, const char* what) {
+    for (int axis = 0; axis < 3; ++axis)
+      if (!std::isfinite(size[axis]) || size[axis] < 0) {
+        errors_.push_back(makeError(codes::kNotFinite, where,
+                                    std::string(what) + " must be finite and not negative, got " +
+                                        formatNumber(size[axis]) + " on " + "xyz"[axis]));
+        return false;
+      }
+    return true;
+  }
+
+  // ---- containers ----
+
+  std::uint32_t addContainer(std::uint32_t parent, std::uint32_t rule, SourceLocation call) {
+    const auto index = static_cast<std::uint32_t>(scene_.nodes.size());
+    SceneNode node;
+    node.name = data_.rules[rule].name;
+    node.parent = parent;
+    node.ruleLocation = data_.rules[rule].declaration;
+    node.callLocation = call;
+    scene_.nodes.push_back(std::move(node));
+    W::Container c;
+    c.rule = rule;
+    if (parent != kNone) {
+      const W::Container& p = w_.containers[parent];
+      c.depth = p.depth + 1;
+      c.scale = p.scale;
+      c.mirrorSign = p.mirrorSign;
+      c.mirrorOffset = p.mirrorOffset;
+      scene_.nodes[parent].children.push_back(index);
+    }
+    w_.containers.push_back(c);
+    return index;
+  }
+
+  // Fills the node's frame data from its container once origin, size and reflection are set.
+  void finishNode(std::uint32_t index) {
+    const W::Container& c = w_.containers[index];
+    SceneNode& node = scene_.nodes[index];
+    const auto world = [&](const glm::dvec3& p) {
+      return glm::vec3(static_cast<float>(c.mirrorSign * p.x + c.mirrorOffset), static_cast<float>(p.y),
+                       static_cast<float>(p.z));
+    };
+    node.origin = world(c.origin);
+    const glm::dvec3 lo(c.origin.x - c.size.x / 2, c.origin.y, c.origin.z - c.size.z / 2);
+    const glm::dvec3 hi(c.origin.x + c.size.x / 2, c.origin.y + c.size.y, c.origin.z + c.size.z / 2);
+    node.boxMin = glm::min(world(lo), world(hi));
+    node.boxMax = glm::max(world(lo), world(hi));
+    node.scale = glm::vec3(c.scale);
+    node.mirrored = c.mirrorSign < 0;
+    node.translation = node.parent == kNone ? node.origin : node.origin - scene_.nodes[node.parent].origin;
+  }
+
+  bool checkNewContainer(std::uint32_t parent, const CompiledCall& call) {
+    if (scene_.nodes.size() >= request_.limits.maxContainers)
+      return fail(codes::kContainerLimit, call.location,
+                  "more than " + std::to_string(request_.limits.maxContainers) + " containers", parent);
+    if (w_.containers[parent].depth + 1 > request_.limits.maxDepth)
+      return fail(codes::kRecursionLimit, call.location,
+                  "containers nested deeper than " + std::to_string(request_.limits.maxDepth) + " levels", parent);
+    return true;
+  }
+
+  // ---- rules ----
+
+  bool runRule(std::uint32_t container) {
+    const CompiledRule& rule = data_.rules[w_.containers[container].rule];
+    const auto decisionsBegin = static_cast<std::uint32_t>(w_.decisions.size());
+
+    // Phase 1: conditions and quantities in source order, then shape() and render(), so that
+    // every part of this container is known (and shaped) before any child snaps to it.
+    for (std::uint32_t i = 0; i < rule.itemCount; ++i) {
+      const CompiledItem& item = data_.items[rule.firstItem + i];
+      const CompiledCall* call = &item.then;
+      if (item.condition != kNone && eval(item.condition, container, 0, 1) == 0)
+        call = item.hasOtherwise ? &item.otherwise : nullptr;
+      if (!call) continue;
+      std::uint32_t copies = 1;
+      if (call->quantity != kNone) {
+        const double n = eval(call->quantity, container, 0, 1);
+        if (!(n >= 0)) {
+          return fail(codes::kNegativeQuantity, data_.exprs[call->quantity].location,
+                      "quantifier is " + formatNumber(n) + "; it must not be negative", container);
+        }
+        if (n > request_.limits.maxContainers)
+          return fail(codes::kContainerLimit, data_.exprs[call->quantity].location,
+                      "quantifier " + formatNumber(n) + " exceeds the container limit of " +
+                          std::to_string(request_.limits.maxContainers),
+                      container);
+        copies = static_cast<std::uint32_t>(std::floor(n));
+      }
+      if (copies > 0) w_.decisions.push_back({call, copies});
+    }
+    const auto decisionsEnd = static_cast<std::uint32_t>(w_.decisions.size());
+
+    w_.containers[container].shapeBegin = static_cast<std::uint32_t>(w_.shapes.size());
+    for (std::uint32_t d = decisionsBegin; d < decisionsEnd; ++d) {
+      const W::Decision decision = w_.decisions[d];
+      if (decision.call->function != BuiltinFunction::Shape) continue;
+      for (std::uint32_t copy = 0; copy < decision.copies; ++copy) {
+        const double value = eval(decision.call->shapeValue, container, copy, decision.copies);
+        if (!std::isfinite(value))
+          return fail(codes::kNotFinite, decision.call->location,
+                      "shape key '" + data_.shapeKeys[decision.call->shapeKey].name + "' weight is " +
+                          formatNumber(value), container);
+        w_.shapes.push_back({decision.call->shapeKey, value});
+      }
+    }
+    w_.containers[container].shapeEnd = static_cast<std::uint32_t>(w_.shapes.size());
+
+    w_.containers[container].renderBegin = static_cast<std::uint32_t>(w_.renders.size());
+    for (std::uint32_t d = decisionsBegin; d < decisionsEnd; ++d) {
+      const W::Decision decision = w_.decisions[d];
+      if (decision.call->function != BuiltinFunction::Render) continue;
+      for (std::uint32_t copy = 0; copy < decision.copies; ++copy)
+        if (!render(container, *decision.call)) return false;
+    }
+    w_.containers[container].renderEnd = static_cast<std::uint32_t>(w_.renders.size());
+
+    // Phase 2: child containers in source order.
+    for (std::uint32_t d = decisionsBegin; d < decisionsEnd; ++d) {
+      const W::Decision decision = w_.decisions[d];
+      for (std::uint32_t copy = 0; copy < decision.copies; ++copy) {
+        bool ok = true;
+        switch (decision.call->function) {
+          case BuiltinFunction::Container: ok = childContainer(container, *decision.call, copy, decision.copies); break;
+          case BuiltinFunction::SnapContainer: ok = snapContainer(container, *decision.call, copy, decision.copies); break;
+          case BuiltinFunction::Mirror: ok = mirrorContainer(container, *decision.call); break;
+          default: break;
+        }
+        if (!ok) return false;
+      }
+    }
+    w_.decisions.resize(decisionsBegin);
+    return true;
+  }
+
+  bool scaleFactors(std::uint32_t container, const CompiledCall& call, std::uint32_t copy, std::uint32_t copies,
+                    glm::dvec3& factors) {
+    for (int axis = 0; axis < 3; ++axis) {
+      factors[axis] = call.scale[axis] == kNone ? 1.0 : eval(call.scale[axis], container, copy, copies);
+      if (!std::isfinite(factors[axis]) || factors[axis] < 0)
+        return fail(codes::kNotFinite, call.scale[axis] == kNone ? call.location : data_.exprs[call.scale[axis]].location,
+                    std::string("scale factor ") + "xyz"[axis] + " is " + formatNumber(factors[axis]) +
+                        "; it must be finite and not negative",
+                    container);
+    }
+    return true;
+  }
+
+  bool childContainer(std::uint32_t parent, const CompiledCall& call, std::uint32_t copy, std::uint32_t copies) {
+    glm::dvec3 factors;
+    if (!scaleFactors(parent, call, copy, copies, factors) || !checkNewContainer(parent, call)) return false;
+    const W::Container p = w_.containers[parent];
+    // The parent's box, or for a quantified call the copy's slot of it along z (back to front).
+    glm::dvec3 lo(p.origin.x - p.size.x / 2, p.origin.y, p.origin.z - p.size.z / 2);
+    glm::dvec3 hi(p.origin.x + p.size.x / 2, p.origin.y + p.size.y, p.origin.z + p.size.z / 2);
+    if (call.quantity != kNone && copies > 0) {
+      const double slot = p.size.z / copies;
+      lo.z = lo.z + slot * copy;
+      hi.z = copy + 1 == copies ? hi.z : lo.z + slot;
+    }
+    const glm::dvec3 size = (hi - lo) * factors;
+    glm::dvec3 boxLo;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int side = call.align[axis];
+      boxLo[axis] = side > 0 ? hi[axis] - size[axis] : side < 0 ? lo[axis] : (lo[axis] + hi[axis] - size[axis]) / 2;
+    }
+    const std::uint32_t child = addContainer(parent, call.rule, call.location);
+    W::Container& c = w_.containers[child];
+    c.size = size;
+    c.origin = glm::dvec3(boxLo.x + size.x / 2, boxLo.y, boxLo.z + size.z / 2);
+    c.scale = p.scale * factors;
+    finishNode(child);
+    return runRule(child);
+  }
+
+  bool snapContainer(std::uint32_t parent, const CompiledCall& call, std::uint32_t copy, std::uint32_t copies) {
+    glm::dvec3 factors;
+    if (!scaleFactors(parent, call, copy, copies, factors) || !checkNewContainer(parent, call)) return false;
+    glm::dvec3 anchor;
+    if (!findAnchor(parent, call, anchor)) return false;
+    const W::Container p = w_.containers[parent];
+    const std::uint32_t child = addContainer(parent, call.rule, call.location);
+    W::Container& c = w_.containers[child];
+    c.size = p.size * factors;
+    c.origin = anchor;
+    c.scale = p.scale * factors;
+    finishNode(child);
+    return runRule(child);
+  }
+
+  bool mirrorContainer(std::uint32_t parent, const CompiledCall& call) {
+    if (!checkNewContainer(parent, call)) return false;
+    const W::Container p = w_.containers[parent];
+    const std::uint32_t child = addContainer(parent, call.rule, call.location);
+    W::Container& c = w_.containers[child];
+    c.size = p.size;
+    c.origin = p.origin;
+    // Reflect about the plane x = origin.x (design space), then apply the parent's reflection.
+    c.mirrorSign = -p.mirrorSign;
+    c.mirrorOffset = p.mirrorSign * 2 * p.origin.x + p.mirrorOffset;
+    finishNode(child);
+    return runRule(child);
+  }
+
+  // The design-space anchor of the nearest rendering of call.model in `container` or above.
+  bool findAnchor(std::uint32_t container, const CompiledCall& call, glm::dvec3& out) {
+    const CompiledModel& model = data_.models[call.model];
+    for (std::uint32_t c = container; c != kNone; c = scene_.nodes[c].parent) {
+      const W::Container& holder = w_.containers[c];
+      for (std::uint32_t r = holder.renderBegin; r < holder.renderEnd; ++r) {
+        if (w_.renders[r].model != call.model) continue;
+        const std::size_t keys = model.part->shapeKeys.size();
+        w_.scratchWeights.assign(w_.weights.begin() + w_.renders[r].weightsBegin,
+                                 w_.weights.begin() + w_.renders[r].weightsBegin + keys);
+        glm::vec3 local;
+        if (!model.part->anchorPosition(call.anchor, w_.scratchWeights, local))
+          return fail(codes::kSnapWithoutModel, call.location, "model " + model.name + " has no anchor '" + call.anchor + "'",
+                      container);
+        out = holder.origin + holder.scale * glm::dvec3(local);
+        return true;
+      }
+    }
+    return fail(codes::kSnapWithoutModel, call.location,
+                "snap_container: model " + model.name + " is not rendered in this container or an ancestor", container);
+  }
+
+  // ---- parts ----
+
+  // The weight of `key` for a part rendered in `container`: the innermost shape() in force,
+  // else the attribute of the same name, else 0.
+  double shapeWeight(std::uint32_t container, std::uint32_t key) const {
+    for (std::uint32_t c = container; c != kNone; c = scene_.nodes[c].parent) {
+      const W::Container& holder = w_.containers[c];
+      for (std::uint32_t s = holder.shapeEnd; s > holder.shapeBegin; --s)
+        if (w_.shapes[s - 1].key == key) return w_.shapes[s - 1].value;
+    }
+    const std::uint32_t slot = data_.shapeKeys[key].attributeSlot;
+    return slot == kNone ? 0.0 : w_.attributes[slot];
+  }
+
+  bool render(std::uint32_t container, const CompiledCall& call) {
+    const CompiledModel& model = data_.models[call.model];
+    const Part& part = *model.part;
+    const std::size_t triangles = part.indices.size() / 3;
+    if (w_.triangles + triangles > request_.limits.maxTriangles)
+      return fail(codes::kTriangleLimit, call.location,
+                  "more than " + std::to_string(request_.limits.maxTriangles) + " triangles", container);
+    w_.triangles += triangles;
+
+    W::RenderRecord record{call.model, static_cast<std::uint32_t>(w_.weights.size())};
+    bool anyWeight = false;
+    for (std::uint32_t key : model.keyIds) {
+      const float weight = static_cast<float>(shapeWeight(container, key));
+      anyWeight = anyWeight || weight != 0;
+      w_.weights.push_back(weight);
+    }
+    w_.renders.push_back(record);
+    w_.containers[container].renderEnd = static_cast<std::uint32_t>(w_.renders.size());
+
+    const W::Container& c = w_.containers[container];
+    const glm::vec3 linear(static_cast<float>(c.mirrorSign * c.scale.x), static_cast<float>(c.scale.y),
+                           static_cast<float>(c.scale.z));
+    SceneMesh mesh;
+    mesh.name = model.name;
+    mesh.node = container;
+    mesh.callLocation = call.location;
+    const float* weights = w_.weights.data() + record.weightsBegin;
+    const bool bake = anyWeight && !request_.keepMorphs;
+    const std::vector<glm::vec3>* source = &part.positions;
+    if (bake) {
+      w_.scratchWeights.assign(weights, weights + model.keyIds.size());
+      part.morphedPositions(w_.scratchWeights, w_.morphed);
+      source = &w_.morphed;
+    }
+    const std::size_t n = part.positions.size();
+    mesh.positions.resize(n);
+    for (std::size_t v = 0; v < n; ++v) mesh.positions[v] = linear * (*source)[v];
+
+    // Normals transform with the inverse transpose, which for a diagonal matrix is 1 / scale.
+    glm::vec3 inverse;
+    for (int axis = 0; axis < 3; ++axis)
+      inverse[axis] = linear[axis] == 0 ? 0.0f : 1.0f / linear[axis];
+    mesh.normals.resize(n);
+    const auto transformNormal = [&](glm::vec3 normal) {
+      normal *= inverse;
+      const float length = glm::length(normal);
+      return length > 1e-20f && std::isfinite(length) ? normal / length : glm::vec3(0, 1, 0);
+    };
+    const bool hasNormals = part.normals.size() == n;
+    for (std::size_t v = 0; v < n; ++v) {
+      glm::vec3 normal = hasNormals ? part.normals[v] : glm::vec3(0, 1, 0);
+      if (bake)
+        for (std::size_t k = 0; k < part.shapeKeys.size(); ++k)
+          if (weights[k] != 0 && part.shapeKeys[k].normalDeltas.size() == n)
+            normal += weights[k] * part.shapeKeys[k].normalDeltas[v];
+      mesh.normals[v] = transformNormal(normal);
+    }
+
+    mesh.colors.resize(n);
+    const bool hasColors = part.colors.size() == n;
+    const glm::vec4 primary(request_.colors.primary, 1.0f), secondary(request_.colors.secondary, 1.0f);
+    for (std::size_t v = 0; v < n; ++v) {
+      glm::vec4 color = hasColors ? glm::clamp(part.colors[v], 0.0f, 1.0f) : glm::vec4(1.0f);
+      if (!request_.colors.original) {
+        if (isWhite(color)) color = glm::vec4(glm::vec3(primary), color.a);
+        else if (isBlack(color)) color = glm::vec4(glm::vec3(secondary), color.a);
+      }
+      mesh.colors[v] = color;
+    }
+
+    // An odd number of reflections turns triangles inside out: restore counter-clockwise order.
+    mesh.indices = part.indices;
+    if (linear.x * linear.y * linear.z < 0)
+      for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
+
+    if (request_.keepMorphs) {
+      for (std::size_t k = 0; k < part.shapeKeys.size(); ++k) {
+        const ShapeKey& key = part.shapeKeys[k];
+        MorphTarget target;
+        target.name = key.name;
+        target.weight = weights[k];
+        target.positionDeltas.resize(n);
+        for (std::size_t v = 0; v < n && v < key.positionDeltas.size(); ++v)
+          target.positionDeltas[v] = linear * key.positionDeltas[v];
+        if (hasNormals && key.normalDeltas.size() == n) {
+          target.normalDeltas.resize(n);
+          for (std::size_t v = 0; v < n; ++v)
+            target.normalDeltas[v] = transformNormal(part.normals[v] + key.normalDeltas[v]) - mesh.normals[v];
+        }
+        mesh.morphTargets.push_back(std::move(target));
+      }
+    }
+    scene_.nodes[container].meshes.push_back(static_cast<std::uint32_t>(scene_.meshes.size()));
+    scene_.meshes.push_back(std::move(mesh));
+    return true;
+  }
+
+  const CompiledData& data_;
+  const GenerationRequest& request_;
+  Scene& scene_;
+  W& w_;
+  std::vector<Diagnostic>& errors_;
+  std::uint64_t seedHash_ = 0;
+};
+
+}  // namespace
+
+Generator::Generator(std::shared_ptr<const CompiledProgram> program)
+    : program_(std::move(program)), work_(std::make_unique<Workspace>()) {}
+Generator::~Generator() = default;
+Generator::Generator(Generator&&) noexcept = default;
+
+bool Generator::generate(const GenerationRequest& request, Scene& scene, std::vector<Diagnostic>& errors) {
+  scene.clear();
+  if (!program_->resolveAttributes(request, work_->attributes, errors)) return false;
+  return Run(*program_, request, scene, *work_, errors).execute();
+}
+
+std::string ruleChain(const Scene& scene, std::uint32_t node) {
+  std::vector<const std::string*> names;
+  for (std::uint32_t n = node; n < scene.nodes.size(); n = scene.nodes[n].parent) names.push_back(&scene.nodes[n].name);
+  std::reverse(names.begin(), names.end());
+  // Runs of one rule (deep recursion) are written once with a count: "Car → Segment ×63".
+  std::string out;
+  for (std::size_t i = 0; i < names.size();) {
+    std::size_t run = 1;
+    while (i + run < names.size() && *names[i + run] == *names[i]) ++run;
+    if (!out.empty()) out += " \xE2\x86\x92 ";
+    out += *names[i];
+    if (run > 1) out += " \xC3\x97" + std::to_string(run);
+    i += run;
+  }
+  return out;
+}
+
+PreviewResult generatePreview(const CompiledProgram& program, const GenerationRequest& request) {
+  PreviewResult result;
+  Scene scene;
+  Generator generator(std::shared_ptr<const CompiledProgram>(&program, [](const CompiledProgram*) {}));
+  if (!generator.generate(request, scene, result.errors)) return result;
+  ExportOptions options;
+  options.generator = "mcl preview";
+  writeGlb(scene, options, result.glb);
+  for (std::uint32_t n = 0; n < scene.nodes.size(); ++n) {
+    const SceneNode& node = scene.nodes[n];
+    PreviewNode out;
+    out.node = n;
+    out.name = node.name;
+    out.rule = node.name;
+    out.call = node.callLocation;
+    out.ruleRange = node.ruleLocation;
+    out.depth = node.parent == kNoNode ? 0 : result.nodes[node.parent].depth + 1;
+    out.boxMin = node.boxMin;
+    out.boxMax = node.boxMax;
+    result.nodes.push_back(std::move(out));
+  }
+  for (std::uint32_t m = 0; m < scene.meshes.size(); ++m) {
+    const SceneMesh& mesh = scene.meshes[m];
+    PreviewNode out;
+    out.node = static_cast<std::uint32_t>(scene.nodes.size()) + m;
+    out.isPart = true;
+    out.name = mesh.name;
+    out.rule = scene.nodes[mesh.node].name;
+    out.call = mesh.callLocation;
+    out.ruleRange = scene.nodes[mesh.node].ruleLocation;
+    out.depth = result.nodes[mesh.node].depth + 1;
+    result.nodes.push_back(std::move(out));
+  }
+  return result;
+}
+
+}  // namespace mcl::engine

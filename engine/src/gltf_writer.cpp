@@ -1,0 +1,246 @@
+// glTF 2.0 writer: JSON through nlohmann::ordered_json (stable key order → stable bytes), one
+// binary buffer with two buffer views (vertex data, indices).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <cctype>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "mcl/engine/export.h"
+
+namespace mcl::engine {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr std::uint32_t kArrayBuffer = 34962;
+constexpr std::uint32_t kElementArrayBuffer = 34963;
+constexpr std::uint32_t kFloat = 5126;
+constexpr std::uint32_t kUnsignedInt = 5125;
+constexpr std::uint32_t kTriangles = 4;
+
+bool isWritable(const SceneMesh& mesh) {
+  return !mesh.positions.empty() && mesh.indices.size() >= 3 && mesh.normals.size() == mesh.positions.size() &&
+         mesh.colors.size() == mesh.positions.size();
+}
+
+// Accessors of one element size share a buffer view with that byteStride (glTF requires a
+// stride when several vertex accessors share a view): VEC3 floats, VEC4 floats, then indices.
+class BufferBuilder {
+ public:
+  Json accessors = Json::array();
+
+  // Adds a float accessor of `count` elements with `components` (3 or 4) floats each.
+  std::size_t addFloats(const float* data, std::size_t count, int components, bool withBounds) {
+    std::string& bytes = components == 3 ? vec3Bytes_ : vec4Bytes_;
+    const std::size_t offset = bytes.size();
+    bytes.append(reinterpret_cast<const char*>(data), count * components * sizeof(float));
+    Json accessor = {{"bufferView", components == 3 ? 0 : 1}, {"byteOffset", offset}, {"componentType", kFloat},
+                     {"count", count}, {"type", components == 3 ? "VEC3" : "VEC4"}};
+    if (withBounds) {
+      std::vector<float> lo(components, std::numeric_limits<float>::max());
+      std::vector<float> hi(components, std::numeric_limits<float>::lowest());
+      for (std::size_t i = 0; i < count; ++i)
+        for (int c = 0; c < components; ++c) {
+          lo[c] = std::min(lo[c], data[i * components + c]);
+          hi[c] = std::max(hi[c], data[i * components + c]);
+        }
+      accessor["min"] = lo;
+      accessor["max"] = hi;
+    }
+    accessors.push_back(std::move(accessor));
+    return accessors.size() - 1;
+  }
+
+  std::size_t addIndices(const std::vector<std::uint32_t>& indices) {
+    const std::size_t offset = indexBytes_.size();
+    indexBytes_.append(reinterpret_cast<const char*>(indices.data()), indices.size() * sizeof(std::uint32_t));
+    accessors.push_back({{"bufferView", 2}, {"byteOffset", offset}, {"componentType", kUnsignedInt},
+                         {"count", indices.size()}, {"type", "SCALAR"}});
+    return accessors.size() - 1;
+  }
+
+  // Only called once a mesh was added, so no view is empty.
+  bool empty() const { return indexBytes_.empty(); }
+
+  Json views() const {
+    return Json::array(
+        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", vec3Bytes_.size()}, {"byteStride", 12}, {"target", kArrayBuffer}},
+         {{"buffer", 0}, {"byteOffset", vec3Bytes_.size()}, {"byteLength", vec4Bytes_.size()}, {"byteStride", 16},
+          {"target", kArrayBuffer}},
+         {{"buffer", 0}, {"byteOffset", vec3Bytes_.size() + vec4Bytes_.size()}, {"byteLength", indexBytes_.size()},
+          {"target", kElementArrayBuffer}}});
+  }
+  std::size_t byteLength() const { return vec3Bytes_.size() + vec4Bytes_.size() + indexBytes_.size(); }
+  void appendTo(std::string& out) const {
+    out += vec3Bytes_;
+    out += vec4Bytes_;
+    out += indexBytes_;
+  }
+
+ private:
+  std::string vec3Bytes_, vec4Bytes_, indexBytes_;  // all multiples of 4 bytes
+};
+
+Json meshJson(const SceneMesh& mesh, BufferBuilder& buffer) {
+  Json attributes = {
+      {"POSITION", buffer.addFloats(&mesh.positions[0].x, mesh.positions.size(), 3, true)},
+      {"NORMAL", buffer.addFloats(&mesh.normals[0].x, mesh.normals.size(), 3, false)},
+      {"COLOR_0", buffer.addFloats(&mesh.colors[0].x, mesh.colors.size(), 4, false)}};
+  Json primitive = {{"attributes", std::move(attributes)}, {"indices", buffer.addIndices(mesh.indices)},
+                    {"mode", kTriangles}};
+  Json out = {{"name", mesh.name}};
+  if (!mesh.morphTargets.empty()) {
+    Json targets = Json::array(), weights = Json::array(), names = Json::array();
+    for (const MorphTarget& target : mesh.morphTargets) {
+      Json t = {{"POSITION", buffer.addFloats(&target.positionDeltas[0].x, target.positionDeltas.size(), 3, true)}};
+      if (target.normalDeltas.size() == mesh.normals.size())
+        t["NORMAL"] = buffer.addFloats(&target.normalDeltas[0].x, target.normalDeltas.size(), 3, false);
+      targets.push_back(std::move(t));
+      weights.push_back(target.weight);
+      names.push_back(target.name);
+    }
+    primitive["targets"] = std::move(targets);
+    out["weights"] = std::move(weights);
+    out["extras"] = {{"targetNames", std::move(names)}};
+  }
+  out["primitives"] = Json::array({std::move(primitive)});
+  return out;
+}
+
+// The glTF document for `scene`, filling `buffer`. Node i < nodes.size() is container i; node
+// nodes.size() + m holds mesh m (a child of its container), so the editor maps nodes back to
+// source by index alone.
+Json buildDocument(const Scene& scene, const ExportOptions& options, BufferBuilder& buffer) {
+  Json document;
+  document["asset"] = {{"version", "2.0"}, {"generator", options.generator}};
+  document["scene"] = 0;
+  document["scenes"] = Json::array({{{"nodes", Json::array({0})}}});
+
+  Json nodes = Json::array();
+  for (const SceneNode& node : scene.nodes) {
+    Json out = {{"name", node.name}};
+    if (node.translation != glm::vec3(0.0f))
+      out["translation"] = {node.translation.x, node.translation.y, node.translation.z};
+    Json children = Json::array();
+    for (std::uint32_t child : node.children) children.push_back(child);
+    for (std::uint32_t m : node.meshes) children.push_back(scene.nodes.size() + m);
+    if (!children.empty()) out["children"] = std::move(children);
+    nodes.push_back(std::move(out));
+  }
+  Json meshes = Json::array();
+  for (const SceneMesh& mesh : scene.meshes) {
+    Json out = {{"name", mesh.name}};
+    if (isWritable(mesh)) {
+      out["mesh"] = meshes.size();
+      meshes.push_back(meshJson(mesh, buffer));
+    }
+    nodes.push_back(std::move(out));
+  }
+  if (scene.nodes.empty()) document["scenes"][0].erase("nodes");
+  document["nodes"] = std::move(nodes);
+  if (!meshes.empty()) document["meshes"] = std::move(meshes);
+  if (!buffer.empty()) {
+    document["accessors"] = buffer.accessors;
+    document["bufferViews"] = buffer.views();
+  }
+  return document;
+}
+
+void padTo4(std::string& bytes, char fill) {
+  while (bytes.size() % 4 != 0) bytes.push_back(fill);
+}
+
+void appendU32(std::string& out, std::uint32_t value) {
+  const char bytes[4] = {static_cast<char>(value & 0xff), static_cast<char>((value >> 8) & 0xff),
+                         static_cast<char>((value >> 16) & 0xff), static_cast<char>((value >> 24) & 0xff)};
+  out.append(bytes, 4);
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const std::uint32_t v = (std::uint8_t(bytes[i]) << 16) | (std::uint8_t(bytes[i + 1]) << 8) | std::uint8_t(bytes[i + 2]);
+    out += digits[v >> 18];
+    out += digits[(v >> 12) & 63];
+    out += digits[(v >> 6) & 63];
+    out += digits[v & 63];
+  }
+  if (i < bytes.size()) {
+    std::uint32_t v = std::uint8_t(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= std::uint8_t(bytes[i + 1]) << 8;
+    out += digits[v >> 18];
+    out += digits[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? digits[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+}  // namespace
+
+void writeGlb(const Scene& scene, const ExportOptions& options, std::string& out) {
+  BufferBuilder buffer;
+  Json document = buildDocument(scene, options, buffer);
+  if (!buffer.empty()) document["buffers"] = Json::array({{{"byteLength", buffer.byteLength()}}});
+  std::string json = document.dump();
+  padTo4(json, ' ');
+  const bool hasBin = !buffer.empty();
+  const std::size_t binLength = (buffer.byteLength() + 3) / 4 * 4;
+  const std::size_t total = 12 + 8 + json.size() + (hasBin ? 8 + binLength : 0);
+
+  out.clear();
+  out.reserve(total);
+  out.append("glTF", 4);
+  appendU32(out, 2);
+  appendU32(out, static_cast<std::uint32_t>(total));
+  appendU32(out, static_cast<std::uint32_t>(json.size()));
+  out.append("JSON", 4);
+  out += json;
+  if (hasBin) {
+    appendU32(out, static_cast<std::uint32_t>(binLength));
+    out.append("BIN\0", 4);
+    buffer.appendTo(out);
+    padTo4(out, '\0');
+  }
+}
+
+void writeGltf(const Scene& scene, const ExportOptions& options, std::string& out) {
+  BufferBuilder buffer;
+  Json document = buildDocument(scene, options, buffer);
+  if (!buffer.empty()) {
+    std::string bytes;
+    buffer.appendTo(bytes);
+    document["buffers"] = Json::array(
+        {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}});
+  }
+  out = document.dump(1, '\t');
+  out += '\n';
+}
+
+void writeScene(const Scene& scene, OutputFormat format, const ExportOptions& options, std::string& out) {
+  switch (format) {
+    case OutputFormat::Glb: writeGlb(scene, options, out); return;
+    case OutputFormat::Gltf: writeGltf(scene, options, out); return;
+    case OutputFormat::Obj: writeObj(scene, out); return;
+  }
+}
+
+bool formatFromPath(const std::string& path, OutputFormat& format) {
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == "glb") format = OutputFormat::Glb;
+  else if (ext == "gltf") format = OutputFormat::Gltf;
+  else if (ext == "obj") format = OutputFormat::Obj;
+  else return false;
+  return true;
+}
+
+}  // namespace mcl::engine
