@@ -94,6 +94,9 @@ export class PreviewController implements vscode.Disposable {
     const uri = this.documentUri;
     let result: AttributesResult;
     try {
+      // The server answers only for documents the editor has open; the preview may outlive the
+      // file's editor, so keep the document open.
+      await vscode.workspace.openTextDocument(uri);
       result = await this.backend.attributes({ textDocument: { uri: uri.toString() } });
     } catch (error) {
       if (!this.disposed) await this.post({ type: 'unavailable', message: describeError(error) });

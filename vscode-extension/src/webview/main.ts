@@ -128,7 +128,7 @@ window.addEventListener('message', (event: MessageEvent<HostToPage>) => {
       void showPreview(message.requestId, message.result);
       break;
     case 'unavailable':
-      showBanner(`The MCL language server is not available: ${message.message}`);
+      showBanner(`No preview: ${message.message}`);
       status.textContent = '';
       break;
     case 'options':

@@ -106,6 +106,7 @@ export interface FakeStatusBarItem {
 
 /** Everything the extension did through this module, for the tests to inspect. */
 export const recorded = {
+  openedDocuments: [] as Uri[],
   shownDocuments: [] as Array<{ uri: Uri; options: { selection?: Range; viewColumn?: ViewColumn } }>,
   writtenFiles: [] as Array<{ uri: Uri; content: Uint8Array }>,
   messages: [] as Array<{ level: 'info' | 'warning' | 'error'; text: string }>,
@@ -117,6 +118,7 @@ export const recorded = {
 export const answers = { saveDialog: undefined as Uri | undefined };
 
 export function resetRecorded(): void {
+  recorded.openedDocuments.length = 0;
   recorded.shownDocuments.length = 0;
   recorded.writtenFiles.length = 0;
   recorded.messages.length = 0;
@@ -167,6 +169,10 @@ export const window = {
 };
 
 export const workspace = {
+  openTextDocument(uri: Uri) {
+    recorded.openedDocuments.push(uri);
+    return Promise.resolve({ uri });
+  },
   fs: {
     writeFile(uri: Uri, content: Uint8Array): Promise<void> {
       if (uri.path.includes('/read-only/')) return Promise.reject(new Error('EACCES: permission denied'));

@@ -81,6 +81,7 @@ test('when the page is ready it gets the view options and the attributes of the 
   assert.equal(attributes[0].documentName, 'car.mcl');
   assert.equal(attributes[0].attributes[0].name, 'wheel_size');
   assert.deepEqual(server.attributeCalls, [documentUri.toString()]);
+  assert.deepEqual(recorded.openedDocuments.map(String), [documentUri.toString()], 'the document is kept open for the server');
 });
 
 test('a generate request goes to mcl/preview with the document and comes back with its id', async () => {
