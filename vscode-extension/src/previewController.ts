@@ -123,7 +123,7 @@ export class PreviewController implements vscode.Disposable {
         await this.drainQueue();
         break;
       case 'reveal':
-        await this.reveal(message.range, message.uri);
+        await this.reveal(message.range, message.ruleRange, message.uri);
         break;
       case 'exportGltf':
         await this.exportGltf();
@@ -153,15 +153,16 @@ export class PreviewController implements vscode.Disposable {
     }
   }
 
-  async reveal(range: LspRange, uri?: string): Promise<void> {
+  /** Selects the call that rendered a part, scrolling so that its whole rule is in view if it fits. */
+  async reveal(range: LspRange, ruleRange?: LspRange, uri?: string): Promise<void> {
     const target = uri !== undefined ? vscode.Uri.parse(uri) : this.documentUri;
     const visible = vscode.window.visibleTextEditors.find((e) => e.document.uri.toString() === target.toString());
-    const selection = toVscodeRange(range);
-    await vscode.window.showTextDocument(target, {
-      selection,
+    const editor = await vscode.window.showTextDocument(target, {
+      selection: toVscodeRange(range),
       viewColumn: visible?.viewColumn ?? vscode.ViewColumn.One,
       preserveFocus: false,
     });
+    if (ruleRange !== undefined) editor.revealRange(toVscodeRange(ruleRange), vscode.TextEditorRevealType.InCenterIfOutsideViewport);
   }
 
   async exportGltf(): Promise<vscode.Uri | undefined> {

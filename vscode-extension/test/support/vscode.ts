@@ -86,6 +86,13 @@ export enum ViewColumn {
   Two = 2,
 }
 
+export enum TextEditorRevealType {
+  Default = 0,
+  InCenter = 1,
+  InCenterIfOutsideViewport = 2,
+  AtTop = 3,
+}
+
 export enum StatusBarAlignment {
   Left = 1,
   Right = 2,
@@ -108,6 +115,7 @@ export interface FakeStatusBarItem {
 export const recorded = {
   openedDocuments: [] as Uri[],
   shownDocuments: [] as Array<{ uri: Uri; options: { selection?: Range; viewColumn?: ViewColumn } }>,
+  revealedRanges: [] as Array<{ range: Range; type: TextEditorRevealType }>,
   writtenFiles: [] as Array<{ uri: Uri; content: Uint8Array }>,
   messages: [] as Array<{ level: 'info' | 'warning' | 'error'; text: string }>,
   statusBarItems: [] as FakeStatusBarItem[],
@@ -120,6 +128,7 @@ export const answers = { saveDialog: undefined as Uri | undefined };
 export function resetRecorded(): void {
   recorded.openedDocuments.length = 0;
   recorded.shownDocuments.length = 0;
+  recorded.revealedRanges.length = 0;
   recorded.writtenFiles.length = 0;
   recorded.messages.length = 0;
   recorded.statusBarItems.length = 0;
@@ -139,7 +148,12 @@ export const window = {
   visibleTextEditors: [] as Array<{ document: { uri: Uri }; viewColumn?: ViewColumn }>,
   showTextDocument(uri: Uri, options: { selection?: Range; viewColumn?: ViewColumn }) {
     recorded.shownDocuments.push({ uri, options });
-    return Promise.resolve({});
+    return Promise.resolve({
+      document: { uri },
+      revealRange(range: Range, type: TextEditorRevealType) {
+        recorded.revealedRanges.push({ range, type });
+      },
+    });
   },
   showSaveDialog(options: { defaultUri?: Uri }) {
     recorded.saveDialogs.push(options);

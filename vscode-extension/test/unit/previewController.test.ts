@@ -159,9 +159,15 @@ test('a server that cannot answer is reported to the page', async () => {
 test('clicking a part opens its call in the editor that shows the file', async () => {
   const { page } = setup();
   (vscode.window.visibleTextEditors as unknown as object[]).push({ document: { uri: documentUri }, viewColumn: vscode.ViewColumn.Two });
-  page.send({ type: 'reveal', range: { start: { line: 4, character: 2 }, end: { line: 4, character: 14 } } });
+  page.send({
+    type: 'reveal',
+    range: { start: { line: 4, character: 2 }, end: { line: 4, character: 14 } },
+    ruleRange: { start: { line: 3, character: 0 }, end: { line: 6, character: 1 } },
+  });
+  await tick();
   await tick();
   assert.equal(recorded.shownDocuments.length, 1);
+  assert.deepEqual(recorded.revealedRanges, [{ range: new vscode.Range(3, 0, 6, 1), type: vscode.TextEditorRevealType.InCenterIfOutsideViewport }]);
   const shown = recorded.shownDocuments[0];
   assert.equal(shown.uri.toString(), documentUri.toString());
   assert.equal(shown.options.viewColumn, vscode.ViewColumn.Two);
