@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "mcl/lang/ast.h"
@@ -84,6 +85,21 @@ class Program {
   std::optional<AnchorHit> anchorAt(FileId file, std::uint32_t offset) const;
 
   bool hasErrors() const;
+
+  // Indexes behind lookup(), symbolAt() and anchorAt(), filled by analyze().
+  std::unordered_map<std::string, SymbolId> symbolsByName[3];  // indexed by SymbolKind
+  struct NameRef {
+    TextRange range;
+    SymbolId symbol = kNoSymbol;
+    bool isDefinition = false;
+  };
+  std::vector<std::vector<NameRef>> namesByFile;  // indexed by FileId, sorted by offset
+  struct AnchorRef {
+    TextRange range;  // the anchor name after the dot
+    SymbolId model = kNoSymbol;
+    std::string anchor;
+  };
+  std::vector<std::vector<AnchorRef>> anchorsByFile;  // indexed by FileId, sorted by offset
 };
 
 // Reads `rootPath` through `loader`, follows includes, and analyses the whole program.

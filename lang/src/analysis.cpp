@@ -1,0 +1,238 @@
+// analyze(): loads the root file and its includes, then runs the stages of analysis_internal.h.
+#include "mcl/lang/analysis.h"
+
+#include <algorithm>
+
+#include "analysis_internal.h"
+#include "mcl/lang/parser.h"
+
+namespace mcl {
+namespace detail {
+
+const char* typeName(Type type) {
+  switch (type) {
+    case Type::Number: return "number";
+    case Type::Bool: return "bool";
+    case Type::Error: return "error";
+  }
+  return "?";
+}
+
+Diagnostic& Analyzer::report(const char* code, Severity severity, FileId file, TextRange range,
+                             std::string message) {
+  Diagnostic d;
+  d.code = code;
+  d.severity = severity;
+  d.where = {file, range};
+  d.message = std::move(message);
+  program_.diagnostics.push_back(std::move(d));
+  return program_.diagnostics.back();
+}
+
+void Analyzer::note(Diagnostic& d, FileId file, TextRange range, std::string message) {
+  d.notes.push_back({{file, range}, std::move(message)});
+}
+
+void Analyzer::suggest(Diagnostic& d, const std::string& name, const std::vector<std::string>& candidates,
+                       FileId file, TextRange range) {
+  auto nearest = nearestNames(name, candidates);
+  if (nearest.empty()) return;
+  d.message += "; did you mean ";
+  for (std::size_t i = 0; i < nearest.size(); ++i) {
+    if (i) d.message += i + 1 == nearest.size() ? " or " : ", ";
+    d.message += "'" + nearest[i] + "'";
+  }
+  d.message += "?";
+  // One close candidate is what the author evidently meant; several need a human to choose.
+  const Applicability applicability = nearest.size() == 1 ? Applicability::Safe : Applicability::Unsafe;
+  for (const auto& candidate : nearest)
+    d.fixes.push_back({"replace with '" + candidate + "'", applicability, {{{file, range}, candidate}}});
+}
+
+std::string Analyzer::textOf(FileId file, TextRange range) const {
+  const std::string& text = program_.file(file).text;
+  if (range.begin >= text.size() || range.end <= range.begin) return {};
+  return text.substr(range.begin, std::min<std::size_t>(range.end, text.size()) - range.begin);
+}
+
+std::vector<std::string> Analyzer::namesOfKind(SymbolKind kind) const {
+  std::vector<std::string> names;
+  for (const auto& entry : program_.symbolsByName[static_cast<int>(kind)]) names.push_back(entry.first);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+FileId Analyzer::loadFile(const std::string& path, std::string text) {
+  const FileId id = static_cast<FileId>(program_.files.size());
+  program_.files.push_back(std::make_unique<SourceFile>(id, path, std::move(text)));
+  fileByPath_.emplace(path, id);
+  ParseOptions parseOptions;
+  parseOptions.maxSyntaxErrors = options_.maxSyntaxErrorsPerFile;
+  ParseResult parsed = parse(id, program_.files.back()->text, parseOptions);
+  parsed.tree.file = id;
+  program_.trees.push_back(std::move(parsed.tree));
+  for (auto& d : parsed.diagnostics) program_.diagnostics.push_back(std::move(d));
+  return id;
+}
+
+// Depth first, so that files are numbered in the order a reader meets them. `chain` holds the
+// files being included right now, `via` the include declaration that led to each of them.
+void Analyzer::followIncludes(FileId file, std::vector<FileId>& chain, std::vector<const ast::IncludeDecl*>& via) {
+  chain.push_back(file);
+  // Index loop: loading an include appends to program_.trees; declarations stay put (unique_ptr).
+  for (std::size_t i = 0; i < program_.trees[file].decls.size(); ++i) {
+    const auto* include = ast::as<ast::IncludeDecl>(*program_.trees[file].decls[i]);
+    if (!include) continue;
+    const std::string path = resolveRelative(program_.file(file).path, include->path);
+    auto known = fileByPath_.find(path);
+    if (known != fileByPath_.end()) {
+      auto onChain = std::find(chain.begin(), chain.end(), known->second);
+      if (onChain == chain.end()) continue;  // reached before by another way: its declarations joined once
+      auto& d = report("MCL016", Severity::Error, file, include->pathRange,
+                       "include cycle: '" + include->path + "' is already being included");
+      for (std::size_t k = static_cast<std::size_t>(onChain - chain.begin()) + 1; k < chain.size(); ++k)
+        note(d, chain[k - 1], via[k - 1]->pathRange,
+             "'" + program_.file(chain[k - 1]).path + "' includes '" + program_.file(chain[k]).path + "' here");
+      continue;
+    }
+    if (include->path.empty()) {
+      report("MCL016", Severity::Error, file, include->pathRange, "include path is empty");
+      continue;
+    }
+    std::optional<std::string> text = loader_.read(path);
+    if (!text) {
+      auto& d = report("MCL016", Severity::Error, file, include->pathRange,
+                       "include file '" + include->path + "' not found");
+      note(d, file, include->pathRange, "looked for '" + path + "'");
+      for (std::size_t k = 1; k < chain.size(); ++k)
+        note(d, chain[k - 1], via[k - 1]->pathRange, "included from here");
+      continue;
+    }
+    const FileId included = loadFile(path, std::move(*text));
+    via.push_back(include);
+    followIncludes(included, chain, via);
+    via.pop_back();
+  }
+  chain.pop_back();
+}
+
+void Analyzer::run(const std::string& rootPath) {
+  const std::string path = normalizePath(rootPath);
+  std::optional<std::string> text = loader_.read(path);
+  const FileId root = loadFile(path, text ? std::move(*text) : std::string());
+  if (!text) report("MCL016", Severity::Error, root, {0, 0}, "cannot read '" + rootPath + "'");
+  std::vector<FileId> chain;
+  std::vector<const ast::IncludeDecl*> via;
+  followIncludes(root, chain, via);
+
+  declareBuiltins();
+  declareAll();
+  describeModels();
+  declareShapeKeyAttributes();
+  resolveStart();
+  resolveRules();
+  checkNaming();
+  analyseGraph();
+  reportModelLoadErrors();
+  checkGaps();
+  finish();
+}
+
+void Analyzer::finish() {
+  // Uses in source order, whatever order the stages met them in.
+  for (auto& symbol : program_.symbols)
+    std::sort(symbol.uses.begin(), symbol.uses.end(), [](const SourceLocation& a, const SourceLocation& b) {
+      return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
+    });
+
+  program_.namesByFile.assign(program_.files.size(), {});
+  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    const Symbol& symbol = program_.symbols[id];
+    if (symbol.definition.file != kNoFile)
+      program_.namesByFile[symbol.definition.file].push_back({symbol.definition.range, id, true});
+    for (const auto& use : symbol.uses) program_.namesByFile[use.file].push_back({use.range, id, false});
+  }
+  for (auto& names : program_.namesByFile)
+    std::sort(names.begin(), names.end(), [](const Program::NameRef& a, const Program::NameRef& b) {
+      return a.range.begin < b.range.begin;
+    });
+  program_.anchorsByFile.assign(program_.files.size(), {});
+  for (auto& use : anchorUses_) program_.anchorsByFile[use.file].push_back({use.range, use.model, use.anchor});
+  for (auto& anchors : program_.anchorsByFile)
+    std::sort(anchors.begin(), anchors.end(), [](const Program::AnchorRef& a, const Program::AnchorRef& b) {
+      return a.range.begin < b.range.begin;
+    });
+
+  // Cap per file after sorting, so that the findings kept are the first ones in the text.
+  sortDiagnostics(program_.diagnostics);
+  std::vector<Diagnostic> kept;
+  kept.reserve(program_.diagnostics.size());
+  std::vector<std::size_t> perFile(program_.files.size(), 0);
+  std::vector<std::size_t> dropped(program_.files.size(), 0);
+  std::vector<std::size_t> lastKept(program_.files.size(), SIZE_MAX);
+  for (auto& d : program_.diagnostics) {
+    const FileId file = d.where.file < program_.files.size() ? d.where.file : 0;
+    if (perFile[file] >= options_.maxDiagnosticsPerFile) {
+      ++dropped[file];
+      continue;
+    }
+    ++perFile[file];
+    lastKept[file] = kept.size();
+    kept.push_back(std::move(d));
+  }
+  for (FileId file = 0; file < program_.files.size(); ++file)
+    if (dropped[file] && lastKept[file] != SIZE_MAX)
+      note(kept[lastKept[file]], file, kept[lastKept[file]].where.range,
+           std::to_string(dropped[file]) + " more findings in this file were not reported");
+  program_.diagnostics = std::move(kept);
+}
+
+}  // namespace detail
+
+std::optional<FileId> Program::findFile(const std::string& path) const {
+  const std::string normal = normalizePath(path);
+  for (const auto& file : files)
+    if (file->path == normal) return file->id;
+  return std::nullopt;
+}
+
+SymbolId Program::lookup(SymbolKind kind, const std::string& name) const {
+  const auto& names = symbolsByName[static_cast<int>(kind)];
+  auto it = names.find(name);
+  return it == names.end() ? kNoSymbol : it->second;
+}
+
+std::optional<Program::Hit> Program::symbolAt(FileId file, std::uint32_t offset) const {
+  if (file >= namesByFile.size()) return std::nullopt;
+  const auto& names = namesByFile[file];
+  auto it = std::upper_bound(names.begin(), names.end(), offset,
+                             [](std::uint32_t value, const NameRef& ref) { return value < ref.range.begin; });
+  if (it == names.begin()) return std::nullopt;
+  --it;
+  if (!it->range.touches(offset)) return std::nullopt;
+  return Hit{it->symbol, {file, it->range}, it->isDefinition};
+}
+
+std::optional<Program::AnchorHit> Program::anchorAt(FileId file, std::uint32_t offset) const {
+  if (file >= anchorsByFile.size()) return std::nullopt;
+  const auto& anchors = anchorsByFile[file];
+  auto it = std::upper_bound(anchors.begin(), anchors.end(), offset,
+                             [](std::uint32_t value, const AnchorRef& ref) { return value < ref.range.begin; });
+  if (it == anchors.begin()) return std::nullopt;
+  --it;
+  if (!it->range.touches(offset)) return std::nullopt;
+  return AnchorHit{it->model, it->anchor, {file, it->range}};
+}
+
+bool Program::hasErrors() const {
+  return std::any_of(diagnostics.begin(), diagnostics.end(),
+                     [](const Diagnostic& d) { return d.severity == Severity::Error; });
+}
+
+std::unique_ptr<Program> analyze(const std::string& rootPath, SourceLoader& loader, const AnalysisOptions& options) {
+  auto program = std::make_unique<Program>();
+  detail::Analyzer(*program, loader, options).run(rootPath);
+  return program;
+}
+
+}  // namespace mcl

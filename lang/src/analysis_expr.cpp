@@ -1,0 +1,443 @@
+// Expressions: name resolution, types (number, bool) and interval evaluation over the attributes'
+// ranges, in one pass. Intervals over-approximate the values an expression can take, so "always
+// true", "can be zero" and "can be negative" are only claimed when they are sound.
+#include <algorithm>
+#include <cstdio>
+
+#include "analysis_internal.h"
+
+namespace mcl::detail {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// 0 · ∞ counts as 0: the bounds are limits, and a factor that is exactly 0 stays 0.
+double times(double a, double b) { return a == 0 || b == 0 ? 0 : a * b; }
+
+Interval hull(std::initializer_list<double> values, bool whole) {
+  Interval out{kInf, -kInf, whole};
+  for (double v : values) {
+    if (std::isnan(v)) return {-kInf, kInf, whole};
+    out.lo = std::min(out.lo, v);
+    out.hi = std::max(out.hi, v);
+  }
+  return out;
+}
+
+Interval intervalMin(Interval a, Interval b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi), a.whole && b.whole}; }
+Interval intervalMax(Interval a, Interval b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi), a.whole && b.whole}; }
+
+// At most three attribute names with their ranges, to explain a finding about `expr`.
+std::string attributeRanges(const ast::Expr& expr, const Program& program) {
+  std::vector<SymbolId> seen;
+  std::string text;
+  ast::forEachExpr(expr, [&](const ast::Expr& e) {
+    if (e.role != ast::VariableRole::Attribute || e.symbol == kNoSymbol) return;
+    if (std::find(seen.begin(), seen.end(), e.symbol) != seen.end() || seen.size() >= 3) return;
+    seen.push_back(e.symbol);
+    const Symbol& s = program.symbols[e.symbol];
+    if (!text.empty()) text += ", ";
+    if (s.type == ast::AttrType::Bool)
+      text += s.name + " is true or false";
+    else if (s.hasRange)
+      text += s.name + " is in [" + formatNumber(s.min) + ", " + formatNumber(s.max) + "]";
+    else
+      text += s.name + " has no range";
+  });
+  return text;
+}
+
+}  // namespace
+
+std::string formatNumber(double value) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", value);
+  return buffer;
+}
+
+std::string describeInterval(const Interval& i) {
+  if (i.isConstant()) return "exactly " + formatNumber(i.lo);
+  if (std::isinf(i.lo) && std::isinf(i.hi)) return "any number";
+  if (std::isinf(i.hi)) return "at least " + formatNumber(i.lo);
+  if (std::isinf(i.lo)) return "at most " + formatNumber(i.hi);
+  return "in [" + formatNumber(i.lo) + ", " + formatNumber(i.hi) + "]";
+}
+
+Interval add(Interval a, Interval b) { return hull({a.lo + b.lo, a.hi + b.hi}, a.whole && b.whole); }
+Interval subtract(Interval a, Interval b) { return hull({a.lo - b.hi, a.hi - b.lo}, a.whole && b.whole); }
+Interval negate(Interval a) { return {-a.hi, -a.lo, a.whole}; }
+Interval multiply(Interval a, Interval b) {
+  return hull({times(a.lo, b.lo), times(a.lo, b.hi), times(a.hi, b.lo), times(a.hi, b.hi)}, a.whole && b.whole);
+}
+Interval divide(Interval a, Interval b) {
+  Interval out = hull({a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi}, false);
+  if (out.isConstant()) out.whole = std::floor(out.lo) == out.lo;
+  return out;
+}
+Interval modulo(Interval a, Interval b) {
+  // fmod: |result| < |b|, sign of the dividend.
+  if (a.isConstant() && b.isConstant()) return Interval::exact(std::fmod(a.lo, b.lo));
+  const double limit = std::max(std::fabs(b.lo), std::fabs(b.hi));
+  const bool whole = a.whole && b.whole;
+  if (a.lo >= 0) return {0, std::min(a.hi, limit), whole};
+  if (a.hi <= 0) return {std::max(a.lo, -limit), 0, whole};
+  return {-limit, limit, whole};
+}
+
+void Analyzer::addUse(SymbolId symbol, FileId file, TextRange range) {
+  if (symbol < program_.symbols.size()) program_.symbols[symbol].uses.push_back({file, range});
+}
+
+Interval Analyzer::attributeInterval(const Symbol& s) const {
+  const bool whole = s.type == ast::AttrType::Int;
+  if (s.hasRange) return {s.min, s.max, whole};
+  return {-kInf, kInf, whole};
+}
+
+Value Analyzer::check(ast::Expr& expr, const Scope& scope) {
+  switch (expr.kind) {
+    case ast::ExprKind::Error: return Value::error();
+    case ast::ExprKind::Number: return Value::ofNumber(Interval::exact(expr.number));
+    case ast::ExprKind::Bool: return Value::ofBool(expr.boolean, !expr.boolean);
+    case ast::ExprKind::Variable: return checkVariable(expr, scope);
+    case ast::ExprKind::Name: return checkName(expr, scope);
+    case ast::ExprKind::Anchor: {
+      const SymbolId model = program_.lookup(SymbolKind::Model, expr.name);
+      if (model != kNoSymbol) {
+        expr.symbol = model;
+        addUse(model, scope.file, expr.nameRange);
+      }
+      report("MCL014", Severity::Error, scope.file, expr.range,
+             "'" + expr.name + "." + expr.member +
+                 "' is an anchor (a point on a model), not a value; anchors are arguments of snap_container");
+      return Value::error();
+    }
+    case ast::ExprKind::ParentField: {
+      const auto& fields = parentFields();
+      const bool known = std::any_of(fields.begin(), fields.end(), [&](const char* f) { return expr.member == f; });
+      if (!known) {
+        auto& d = report("MCL004", Severity::Error, scope.file, expr.memberRange,
+                         "'parent' has no field '" + expr.member + "' (it has width, height and length)");
+        suggest(d, expr.member, {fields.begin(), fields.end()}, scope.file, expr.memberRange);
+        return Value::error();
+      }
+      if (scope.startRule) {
+        auto& d = report("MCL007", Severity::Error, scope.file, expr.range,
+                         "'parent." + expr.member + "' in start rule '" + scope.ruleName +
+                             "': the start rule runs in no container; use '" + expr.member +
+                             "', the vehicle's size");
+        d.fixes.push_back({"use '" + expr.member + "'", Applicability::Unsafe, {{{scope.file, expr.range}, expr.member}}});
+        return Value::error();
+      }
+      // Container sizes are taken as positive: a zero factor makes an empty container, which
+      // renders nothing worth dividing by (docs/language.md).
+      return Value::ofNumber({std::numeric_limits<double>::min(), kInf, false});
+    }
+    case ast::ExprKind::Unary: return checkUnary(expr, scope);
+    case ast::ExprKind::Binary: return checkBinary(expr, scope);
+    case ast::ExprKind::Call: return checkMathCall(expr, scope);
+  }
+  return Value::error();
+}
+
+Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
+  if (scope.quantified && (expr.name == "index" || expr.name == "count")) {
+    if (expr.name == "count") {
+      expr.role = ast::VariableRole::Count;
+      return Value::ofNumber(scope.count);
+    }
+    expr.role = ast::VariableRole::Index;
+    return Value::ofNumber({0, std::max(0.0, scope.count.hi - 1), true});
+  }
+  const SymbolId id = program_.lookup(SymbolKind::Attribute, expr.name);
+  if (id != kNoSymbol) {
+    expr.role = ast::VariableRole::Attribute;
+    expr.symbol = id;
+    addUse(id, scope.file, expr.nameRange);
+    const Symbol& s = program_.symbols[id];
+    if (s.type == ast::AttrType::Bool) return Value::ofBool(true, true);
+    return Value::ofNumber(attributeInterval(s));
+  }
+  if (expr.name == "index" || expr.name == "count") {
+    report("MCL004", Severity::Error, scope.file, expr.nameRange,
+           "'" + expr.name + "' is only defined in the arguments of a quantified call, such as "
+           "`container(Slot) * 3`");
+    return Value::error();
+  }
+  auto& d = report("MCL004", Severity::Error, scope.file, expr.nameRange, "unknown variable '" + expr.name + "'");
+  auto candidates = namesOfKind(SymbolKind::Attribute);
+  if (scope.quantified) candidates.insert(candidates.end(), {"index", "count"});
+  suggest(d, expr.name, candidates, scope.file, expr.nameRange);
+  if (!allModelsLoaded())
+    note(d, scope.file, expr.nameRange,
+         "shape keys of models that could not be read are not known; if this is one, load the model");
+  return Value::error();
+}
+
+Value Analyzer::checkName(ast::Expr& expr, const Scope& scope) {
+  // An attribute declared with an upper-case name (MCL018) still resolves, so that its uses do
+  // not pile up follow-on errors.
+  const SymbolId attribute = program_.lookup(SymbolKind::Attribute, expr.name);
+  if (attribute != kNoSymbol) {
+    expr.role = ast::VariableRole::Attribute;
+    expr.symbol = attribute;
+    addUse(attribute, scope.file, expr.nameRange);
+    const Symbol& s = program_.symbols[attribute];
+    if (s.type == ast::AttrType::Bool) return Value::ofBool(true, true);
+    return Value::ofNumber(attributeInterval(s));
+  }
+  const char* what = nullptr;
+  if (findAlignment(expr.name)) {
+    what = "an alignment name";
+  } else if (SymbolId rule = program_.lookup(SymbolKind::Rule, expr.name); rule != kNoSymbol) {
+    expr.symbol = rule;
+    addUse(rule, scope.file, expr.nameRange);
+    what = "a rule name";
+  } else if (SymbolId model = program_.lookup(SymbolKind::Model, expr.name); model != kNoSymbol) {
+    expr.symbol = model;
+    addUse(model, scope.file, expr.nameRange);
+    what = "a model name";
+  }
+  if (what) {
+    report("MCL014", Severity::Error, scope.file, expr.range,
+           "'" + expr.name + "' is " + what + ", not a value; a number or bool is needed here");
+    return Value::error();
+  }
+  auto& d = report("MCL004", Severity::Error, scope.file, expr.nameRange,
+                   "unknown variable '" + expr.name + "' (variables start with a lower-case letter)");
+  suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange);
+  return Value::error();
+}
+
+Value Analyzer::checkUnary(ast::Expr& expr, const Scope& scope) {
+  if (expr.operands.empty() || !expr.operands[0]) return Value::error();
+  ast::Expr& operand = *expr.operands[0];
+  const Value v = check(operand, scope);
+  if (expr.unaryOp == ast::UnaryOp::Negate) {
+    if (v.type == Type::Bool)
+      report("MCL014", Severity::Error, scope.file, operand.range,
+             "'-' needs a number, but '" + textOf(scope.file, operand.range) + "' is a bool");
+    if (v.type != Type::Number) return v.type == Type::Bool ? Value::ofNumber({}) : Value::error();
+    return Value::ofNumber(negate(v.number));
+  }
+  if (v.type == Type::Number)
+    report("MCL014", Severity::Error, scope.file, operand.range,
+           "'not' needs a bool, but '" + textOf(scope.file, operand.range) + "' is a number");
+  if (v.type != Type::Bool) return v.type == Type::Number ? Value::ofBool(true, true) : Value::error();
+  return Value::ofBool(v.canBeFalse, v.canBeTrue);
+}
+
+Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
+  if (expr.operands.size() < 2 || !expr.operands[0] || !expr.operands[1]) return Value::error();
+  ast::Expr& left = *expr.operands[0];
+  ast::Expr& right = *expr.operands[1];
+  const Value a = check(left, scope);
+  const Value b = check(right, scope);
+  const std::string op = ast::opSpelling(expr.binaryOp);
+  auto need = [&](const Value& v, const ast::Expr& operand, Type wanted, const char* why) {
+    if (v.type == Type::Error || v.type == wanted) return v.type == wanted;
+    report("MCL014", Severity::Error, scope.file, operand.range,
+           "'" + op + "' " + why + ", but '" + textOf(scope.file, operand.range) + "' is a " + typeName(v.type));
+    return false;
+  };
+  using Op = ast::BinaryOp;
+  switch (expr.binaryOp) {
+    case Op::Add:
+    case Op::Subtract:
+    case Op::Multiply:
+    case Op::Divide:
+    case Op::Modulo: {
+      const bool okLeft = need(a, left, Type::Number, "is arithmetic on numbers");
+      const bool okRight = need(b, right, Type::Number, "is arithmetic on numbers");
+      if (!okLeft || !okRight) return Value::ofNumber({});
+      if (expr.binaryOp == Op::Add) return Value::ofNumber(add(a.number, b.number));
+      if (expr.binaryOp == Op::Subtract) return Value::ofNumber(subtract(a.number, b.number));
+      if (expr.binaryOp == Op::Multiply) return Value::ofNumber(multiply(a.number, b.number));
+      if (b.number.containsZero()) {
+        const std::string divisor = textOf(scope.file, right.range);
+        std::string message = b.number.isConstant()
+                                  ? "division by zero: '" + divisor + "' is 0"
+                                  : "division by zero possible: '" + divisor + "' can be 0 (it is " +
+                                        describeInterval(b.number) + ")";
+        const std::string ranges = attributeRanges(right, program_);
+        if (!ranges.empty() && !b.number.isConstant()) message += "; " + ranges;
+        report("MCL109", Severity::Warning, scope.file, right.range, message);
+        return Value::ofNumber({});
+      }
+      return Value::ofNumber(expr.binaryOp == Op::Divide ? divide(a.number, b.number) : modulo(a.number, b.number));
+    }
+    case Op::Less:
+    case Op::LessEqual:
+    case Op::Greater:
+    case Op::GreaterEqual: {
+      const bool okLeft = need(a, left, Type::Number, "compares numbers");
+      const bool okRight = need(b, right, Type::Number, "compares numbers");
+      if (!okLeft || !okRight) return Value::ofBool(true, true);
+      const Interval& x = a.number;
+      const Interval& y = b.number;
+      switch (expr.binaryOp) {
+        case Op::Less: return Value::ofBool(x.lo < y.hi, x.hi >= y.lo);
+        case Op::LessEqual: return Value::ofBool(x.lo <= y.hi, x.hi > y.lo);
+        case Op::Greater: return Value::ofBool(x.hi > y.lo, x.lo <= y.hi);
+        default: return Value::ofBool(x.hi >= y.lo, x.lo < y.hi);
+      }
+    }
+    case Op::Equal:
+    case Op::NotEqual: {
+      if (a.type == Type::Error || b.type == Type::Error) return Value::ofBool(true, true);
+      bool canBeEqual, canDiffer;
+      if (a.type != b.type) {
+        report("MCL014", Severity::Error, scope.file, expr.opRange,
+               "'" + op + "' compares a " + typeName(a.type) + " with a " + typeName(b.type));
+        return Value::ofBool(true, true);
+      }
+      if (a.type == Type::Number) {
+        canBeEqual = a.number.lo <= b.number.hi && b.number.lo <= a.number.hi;
+        canDiffer = !(a.number.isConstant() && b.number.isConstant() && a.number.lo == b.number.lo);
+      } else {
+        canBeEqual = (a.canBeTrue && b.canBeTrue) || (a.canBeFalse && b.canBeFalse);
+        canDiffer = (a.canBeTrue && b.canBeFalse) || (a.canBeFalse && b.canBeTrue);
+      }
+      return expr.binaryOp == Op::Equal ? Value::ofBool(canBeEqual, canDiffer) : Value::ofBool(canDiffer, canBeEqual);
+    }
+    case Op::And:
+    case Op::Or: {
+      const bool okLeft = need(a, left, Type::Bool, "needs bools");
+      const bool okRight = need(b, right, Type::Bool, "needs bools");
+      if (!okLeft || !okRight) return Value::ofBool(true, true);
+      if (expr.binaryOp == Op::And) return Value::ofBool(a.canBeTrue && b.canBeTrue, a.canBeFalse || b.canBeFalse);
+      return Value::ofBool(a.canBeTrue || b.canBeTrue, a.canBeFalse && b.canBeFalse);
+    }
+  }
+  return Value::error();
+}
+
+Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
+  std::vector<Value> args;
+  for (auto& operand : expr.operands) args.push_back(operand ? check(*operand, scope) : Value::error());
+  const MathFunction* function = findMathFunction(expr.name);
+  if (!function) {
+    std::string message = "unknown function '" + expr.name + "'";
+    if (isBuiltinCallee(expr.name))
+      message = "'" + expr.name + "' is called in a rule body, not inside an expression";
+    auto& d = report("MCL006", Severity::Error, scope.file, expr.nameRange, message);
+    if (!isBuiltinCallee(expr.name)) {
+      std::vector<std::string> names;
+      for (const auto& f : mathFunctions()) names.push_back(f.name);
+      suggest(d, expr.name, names, scope.file, expr.nameRange);
+    }
+    return Value::error();
+  }
+  expr.function = function;
+  std::string signature = std::string(function->name) + "(";
+  for (std::size_t i = 0; i < function->params.size(); ++i) signature += (i ? ", " : "") + std::string(function->params[i]);
+  signature += ")";
+  if (args.size() != function->params.size()) {
+    report("MCL005", Severity::Error, scope.file, expr.nameRange,
+           "'" + expr.name + "' takes " + std::to_string(function->params.size()) +
+               (function->params.size() == 1 ? " argument" : " arguments") + ", not " + std::to_string(args.size()) +
+               ": " + signature);
+    return Value::ofNumber({});
+  }
+  bool numeric = true;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i].type == Type::Number) continue;
+    numeric = false;
+    if (args[i].type == Type::Bool)
+      report("MCL014", Severity::Error, scope.file, expr.operands[i]->range,
+             "argument " + std::to_string(i + 1) + " of " + signature + " must be a number, but '" +
+                 textOf(scope.file, expr.operands[i]->range) + "' is a bool");
+  }
+  if (!numeric) return Value::ofNumber({});
+  auto arg = [&](std::size_t i) { return args[i].number; };
+  const std::string name = expr.name;
+  if (name == "min") return Value::ofNumber(intervalMin(arg(0), arg(1)));
+  if (name == "max") return Value::ofNumber(intervalMax(arg(0), arg(1)));
+  if (name == "clamp") return Value::ofNumber(intervalMin(intervalMax(arg(0), arg(1)), arg(2)));
+  if (name == "abs") {
+    Interval x = arg(0);
+    if (x.lo >= 0) return Value::ofNumber(x);
+    if (x.hi <= 0) return Value::ofNumber(negate(x));
+    return Value::ofNumber({0, std::max(-x.lo, x.hi), x.whole});
+  }
+  if (name == "floor") return Value::ofNumber({std::floor(arg(0).lo), std::floor(arg(0).hi), true});
+  if (name == "ceil") return Value::ofNumber({std::ceil(arg(0).lo), std::ceil(arg(0).hi), true});
+  if (name == "round") return Value::ofNumber({std::round(arg(0).lo), std::round(arg(0).hi), true});
+  if (name == "sqrt") {
+    Interval x = arg(0);
+    if (x.hi < 0) return Value::ofNumber({});
+    return Value::ofNumber({std::sqrt(std::max(0.0, x.lo)), std::sqrt(x.hi), false});
+  }
+  if (name == "pow") {
+    if (arg(0).isConstant() && arg(1).isConstant()) return Value::ofNumber(Interval::exact(std::pow(arg(0).lo, arg(1).lo)));
+    return Value::ofNumber({});
+  }
+  if (name == "lerp") return Value::ofNumber(add(arg(0), multiply(subtract(arg(1), arg(0)), arg(2))));
+  if (name == "rand") return Value::ofNumber({std::min(arg(0).lo, arg(1).lo), std::max(arg(0).hi, arg(1).hi), false});
+  return Value::ofNumber({});
+}
+
+Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const char* what) {
+  Value v = check(expr, scope);
+  if (v.type == Type::Bool) {
+    report("MCL014", Severity::Error, scope.file, expr.range,
+           std::string(what) + " must be a number, but '" + textOf(scope.file, expr.range) + "' is a bool");
+    return Value::error();
+  }
+  return v;
+}
+
+Value Analyzer::checkBool(ast::Expr& expr, const Scope& scope, const char* what) {
+  Value v = check(expr, scope);
+  if (v.type == Type::Number) {
+    report("MCL014", Severity::Error, scope.file, expr.range,
+           std::string(what) + " must be true or false, but '" + textOf(scope.file, expr.range) +
+               "' is a number; compare it, e.g. '" + textOf(scope.file, expr.range) + " > 0'");
+    return Value::error();
+  }
+  return v;
+}
+
+void Analyzer::checkCondition(ast::Expr& condition, const Scope& scope, Value& value) {
+  value = checkBool(condition, scope, "a condition");
+  if (value.type != Type::Bool || (value.canBeTrue && value.canBeFalse)) return;
+  if (!value.canBeTrue && !value.canBeFalse) return;  // nothing can be said
+  std::string message = "condition '" + textOf(scope.file, condition.range) + "' is always " +
+                        (value.canBeTrue ? "true" : "false") + " over the attributes' ranges";
+  const std::string ranges = attributeRanges(condition, program_);
+  if (!ranges.empty()) message += " (" + ranges + ")";
+  report("MCL104", Severity::Warning, scope.file, condition.range, message);
+}
+
+void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& value) {
+  value = checkNumber(quantity, scope, "a quantifier");
+  if (value.type != Type::Number) return;
+  const Interval& n = value.number;
+  const std::string text = textOf(scope.file, quantity.range);
+  std::string ranges = attributeRanges(quantity, program_);
+  ranges = ranges.empty() ? "" : "; " + ranges;
+  if (n.hi < 0) {
+    report("MCL107", Severity::Warning, scope.file, quantity.range,
+           "quantifier '" + text + "' is always negative (" + describeInterval(n) + "), which is a runtime error" + ranges);
+    return;
+  }
+  if (n.lo < 0) {
+    report("MCL107", Severity::Warning, scope.file, quantity.range,
+           "quantifier '" + text + "' may be negative (it is " + describeInterval(n) + "), which is a runtime error" +
+               ranges);
+    return;
+  }
+  if (!n.whole) {
+    auto& d = report("MCL107", Severity::Warning, scope.file, quantity.range,
+                     "quantifier '" + text + "' is not always a whole number (it is " + describeInterval(n) +
+                         "); the call runs floor(n) times" + ranges);
+    // floor() is what the generator applies anyway: writing it out changes nothing but clarity.
+    d.fixes.push_back({"write floor(" + text + ")", Applicability::Safe,
+                       {{{scope.file, {quantity.range.begin, quantity.range.begin}}, "floor("},
+                        {{scope.file, {quantity.range.end, quantity.range.end}}, ")"}}});
+  }
+}
+
+}  // namespace mcl::detail

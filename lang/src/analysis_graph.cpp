@@ -1,0 +1,274 @@
+// The call graph: reachability from start (MCL101), cycles nothing can stop (MCL017), subtrees
+// that render nothing (MCL110), unused models and attributes (MCL102, MCL103) and snapping to a
+// model that is not rendered above (MCL108). Every pass is linear in rules + calls.
+#include <algorithm>
+#include <deque>
+
+#include "analysis_internal.h"
+
+namespace mcl::detail {
+
+namespace {
+
+// The range of the argument of `call` that names `rule`, or the call's callee.
+TextRange ruleArgRange(const ast::Call& call, SymbolId rule) {
+  for (const auto& arg : call.args)
+    if (arg && arg->symbol == rule && (arg->kind == ast::ExprKind::Name || arg->kind == ast::ExprKind::Variable))
+      return arg->nameRange;
+  return call.calleeRange;
+}
+
+}  // namespace
+
+void Analyzer::analyseGraph() {
+  const std::size_t n = program_.symbols.size();
+  outEdges_.assign(n, {});
+  for (std::size_t e = 0; e < edges_.size(); ++e) outEdges_[edges_[e].from].push_back(e);
+  rendersOfRule_.assign(n, {});
+  for (std::size_t r = 0; r < renders_.size(); ++r)
+    if (renders_[r].rule != kNoSymbol) rendersOfRule_[renders_[r].rule].push_back(r);
+  checkReachability();
+  checkCycles();
+  checkEmptySubtrees();
+  checkUnused();
+  checkSnapOrder();
+}
+
+void Analyzer::checkReachability() {
+  program_.reachable.assign(program_.symbols.size(), false);
+  if (!startIsValid_) return;  // without a start every rule would be "unreachable": MCL009 says it
+  std::vector<SymbolId> queue{program_.start};
+  program_.reachable[program_.start] = true;
+  for (std::size_t head = 0; head < queue.size(); ++head)
+    for (std::size_t e : outEdges_[queue[head]]) {
+      const SymbolId to = edges_[e].to;
+      if (!program_.reachable[to]) {
+        program_.reachable[to] = true;
+        queue.push_back(to);
+      }
+    }
+  const std::string& startName = program_.symbols[program_.start].name;
+  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    const Symbol& s = program_.symbols[id];
+    if (s.kind != SymbolKind::Rule || program_.reachable[id]) continue;
+    report("MCL101", Severity::Warning, s.definition.file, s.definition.range,
+           "rule '" + s.name + "' is not reachable from start rule '" + startName + "'");
+  }
+}
+
+// Tarjan's strongly connected components over the calls that nothing can prevent, iteratively so
+// that a 10 000-rule chain cannot overflow the stack. A component with a cycle recurses forever.
+void Analyzer::checkCycles() {
+  const std::size_t n = program_.symbols.size();
+  std::vector<std::vector<std::size_t>> forced(n);  // unstoppable edges per rule
+  bool any = false;
+  for (std::size_t e = 0; e < edges_.size(); ++e)
+    if (!edges_[e].mayBeSkipped) {
+      forced[edges_[e].from].push_back(e);
+      any = true;
+    }
+  if (!any) return;
+
+  constexpr std::uint32_t kUnvisited = ~std::uint32_t{0};
+  std::vector<std::uint32_t> index(n, kUnvisited), low(n, 0), component(n, kUnvisited);
+  std::vector<bool> onStack(n, false);
+  std::vector<SymbolId> stack;
+  struct Frame {
+    SymbolId node;
+    std::size_t next;
+  };
+  std::vector<Frame> frames;
+  std::uint32_t counter = 0, components = 0;
+  std::vector<std::vector<SymbolId>> members;
+  for (SymbolId root = 0; root < n; ++root) {
+    if (forced[root].empty() || index[root] != kUnvisited) continue;
+    frames.push_back({root, 0});
+    index[root] = low[root] = counter++;
+    stack.push_back(root);
+    onStack[root] = true;
+    while (!frames.empty()) {
+      Frame& frame = frames.back();
+      const SymbolId v = frame.node;
+      if (frame.next < forced[v].size()) {
+        const SymbolId w = edges_[forced[v][frame.next++]].to;
+        if (index[w] == kUnvisited) {
+          index[w] = low[w] = counter++;
+          stack.push_back(w);
+          onStack[w] = true;
+          frames.push_back({w, 0});
+        } else if (onStack[w]) {
+          low[v] = std::min(low[v], index[w]);
+        }
+        continue;
+      }
+      if (low[v] == index[v]) {
+        members.emplace_back();
+        SymbolId w;
+        do {
+          w = stack.back();
+          stack.pop_back();
+          onStack[w] = false;
+          component[w] = components;
+          members.back().push_back(w);
+        } while (w != v);
+        ++components;
+      }
+      frames.pop_back();
+      if (!frames.empty()) low[frames.back().node] = std::min(low[frames.back().node], low[v]);
+    }
+  }
+
+  std::vector<bool> reported(components, false);
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const CallEdge& edge = edges_[e];
+    if (edge.mayBeSkipped) continue;
+    const std::uint32_t c = component[edge.from];
+    if (c == kUnvisited || c != component[edge.to] || reported[c]) continue;
+    if (members[c].size() == 1 && edge.from != edge.to) continue;
+    reported[c] = true;
+    // The shortest way back from the callee to the caller closes the cycle shown in the notes.
+    std::vector<std::size_t> via(n, SIZE_MAX);
+    std::vector<std::size_t> path;
+    if (edge.from != edge.to) {
+      std::deque<SymbolId> queue{edge.to};
+      std::vector<bool> seen(n, false);
+      seen[edge.to] = true;
+      while (!queue.empty() && !seen[edge.from]) {
+        const SymbolId v = queue.front();
+        queue.pop_front();
+        for (std::size_t f : forced[v]) {
+          const SymbolId w = edges_[f].to;
+          if (seen[w] || component[w] != c) continue;
+          seen[w] = true;
+          via[w] = f;
+          queue.push_back(w);
+        }
+      }
+      for (SymbolId v = edge.from; v != edge.to && via[v] != SIZE_MAX; v = edges_[via[v]].from) path.push_back(via[v]);
+      std::reverse(path.begin(), path.end());
+    }
+    std::string chain = program_.symbols[edge.from].name + " -> " + program_.symbols[edge.to].name;
+    for (std::size_t f : path) chain += " -> " + program_.symbols[edges_[f].to].name;
+    auto& d = report("MCL017", Severity::Error, edge.file, ruleArgRange(*edge.call, edge.to),
+                     "rule '" + program_.symbols[edge.from].name + "' recurses without end (" + chain +
+                         "): no condition or quantifier on this cycle can stop it");
+    for (std::size_t f : path)
+      note(d, edges_[f].file, ruleArgRange(*edges_[f].call, edges_[f].to),
+           "'" + program_.symbols[edges_[f].from].name + "' calls '" + program_.symbols[edges_[f].to].name + "' here");
+  }
+}
+
+void Analyzer::checkEmptySubtrees() {
+  const std::size_t n = program_.symbols.size();
+  std::vector<bool> mayRender(n, false);
+  std::vector<std::vector<std::size_t>> callers(n);
+  std::vector<SymbolId> queue;
+  auto mark = [&](SymbolId rule) {
+    if (rule != kNoSymbol && !mayRender[rule]) {
+      mayRender[rule] = true;
+      queue.push_back(rule);
+    }
+  };
+  for (const auto& render : renders_) mark(render.rule);
+  // A container call whose rule is unknown (already an error) may render anything.
+  for (SymbolId id = 0; id < n; ++id)
+    for (const auto& site : program_.callsOf[id])
+      if (site.call->rule == kNoSymbol && site.call->overload &&
+          site.call->overload->function != BuiltinFunction::Render &&
+          site.call->overload->function != BuiltinFunction::Shape)
+        mark(id);
+  for (std::size_t e = 0; e < edges_.size(); ++e) callers[edges_[e].to].push_back(e);
+  for (std::size_t head = 0; head < queue.size(); ++head)
+    for (std::size_t e : callers[queue[head]]) mark(edges_[e].from);
+  for (const auto& edge : edges_) {
+    if (mayRender[edge.to]) continue;
+    const std::string& name = program_.symbols[edge.to].name;
+    report("MCL110", Severity::Warning, edge.file, ruleArgRange(*edge.call, edge.to),
+           "the container made for rule '" + name + "' renders nothing: neither '" + name +
+               "' nor any rule it calls renders a model");
+  }
+}
+
+void Analyzer::checkUnused() {
+  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    const Symbol& s = program_.symbols[id];
+    if (s.kind == SymbolKind::Model && renderCountOfModel_[id] == 0) {
+      report("MCL102", Severity::Warning, s.definition.file, s.definition.range,
+             "model '" + s.name + "' is never rendered" +
+                 (s.uses.empty() ? std::string() : std::string(" (no render(") + s.name + ") anywhere)"));
+    } else if (s.kind == SymbolKind::Attribute && s.origin == AttrOrigin::Declared && s.uses.empty() &&
+               s.name != "width" && s.name != "height" && s.name != "length") {
+      // The sizes are read by the root container even when no rule names them.
+      report("MCL103", Severity::Warning, s.definition.file, s.definition.range,
+             "attribute '" + s.name + "' is never used");
+    }
+  }
+}
+
+// Rule-level approximation of "rendered in this container or an ancestor": a model counts as
+// rendered above a rule when every path from start to the rule passes a rule that renders it
+// (conditional renders count). `available[r]` is that set, as a bitset over the models.
+void Analyzer::checkSnapOrder() {
+  if (snaps_.empty() || !startIsValid_) return;
+  const std::size_t n = program_.symbols.size();
+  std::vector<std::uint32_t> bitOfModel(n, ~0u);
+  std::uint32_t models = 0;
+  for (SymbolId id = 0; id < n; ++id)
+    if (program_.symbols[id].kind == SymbolKind::Model) bitOfModel[id] = models++;
+  const std::size_t words = (models + 63) / 64;
+  if (words == 0) return;
+  auto bits = [&](std::vector<std::uint64_t>& set, SymbolId rule) { return set.data() + rule * words; };
+  std::vector<std::uint64_t> renderedIn(n * words, 0), available(n * words, ~std::uint64_t{0});
+  for (const auto& render : renders_)
+    if (render.rule != kNoSymbol && render.model != kNoSymbol)
+      bits(renderedIn, render.rule)[bitOfModel[render.model] / 64] |= std::uint64_t{1} << (bitOfModel[render.model] % 64);
+  std::fill_n(bits(available, program_.start), words, 0);
+
+  // Sets only shrink, so the work list terminates; each rule is revisited only when a caller's set changed.
+  std::vector<SymbolId> work{program_.start};
+  std::vector<bool> queued(n, false), visited(n, false);
+  queued[program_.start] = visited[program_.start] = true;
+  std::vector<std::uint64_t> flowing(words);
+  for (std::size_t head = 0; head < work.size(); ++head) {
+    const SymbolId from = work[head];
+    queued[from] = false;
+    for (std::size_t w = 0; w < words; ++w) flowing[w] = bits(available, from)[w] | bits(renderedIn, from)[w];
+    for (std::size_t e : outEdges_[from]) {
+      const SymbolId to = edges_[e].to;
+      if (to == program_.start) continue;  // the start's own top level has nothing above it
+      bool changed = false;
+      std::uint64_t* target = bits(available, to);
+      for (std::size_t w = 0; w < words; ++w) {
+        const std::uint64_t next = target[w] & flowing[w];
+        changed = changed || next != target[w];
+        target[w] = next;
+      }
+      if ((changed || !visited[to]) && !queued[to]) {
+        queued[to] = visited[to] = true;
+        work.push_back(to);
+      }
+    }
+    if (work.size() > 64 * n + 64) break;  // cannot happen (sets shrink); a guard against a bug hanging a tool
+  }
+
+  for (const auto& snap : snaps_) {
+    if (snap.rule == kNoSymbol || !program_.reachable[snap.rule] || !snap.anchorArg) continue;
+    const SymbolId model = snap.call->model;
+    const std::uint32_t bit = bitOfModel[model];
+    const std::uint64_t mask = std::uint64_t{1} << (bit % 64);
+    if ((bits(renderedIn, snap.rule)[bit / 64] | bits(available, snap.rule)[bit / 64]) & mask) continue;
+    const std::string& name = program_.symbols[model].name;
+    auto& d = report("MCL108", Severity::Warning, snap.file, snap.anchorArg->range,
+                     "snap to '" + name + "." + snap.anchorArg->member + "', but model '" + name +
+                         "' is not rendered in this container or an ancestor on every path from start; render(" + name +
+                         ") in rule '" + program_.symbols[snap.rule].name + "' or in every rule that leads to it");
+    for (const auto& render : renders_)
+      if (render.model == model && render.rule != kNoSymbol) {
+        note(d, render.file, render.call->range,
+             "'" + name + "' is rendered here, in rule '" + program_.symbols[render.rule].name + "'");
+        break;
+      }
+  }
+}
+
+}  // namespace mcl::detail

@@ -1,0 +1,195 @@
+// Internal state of one analyze() run, shared by the analysis_*.cpp files. Each file implements
+// one stage; analysis.cpp runs them in order:
+//   load (analysis.cpp)           files, includes, parsing
+//   declare (analysis_symbols)    symbols, attribute checks, models, start, naming
+//   resolve (analysis_resolve)    rule bodies: names, overloads, alignments, types, intervals
+//   graph (analysis_graph)        reachability, cycles, unused and empty things, snap order
+//   models (analysis_models)      checks that need part metadata
+#pragma once
+#include <cmath>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "mcl/lang/analysis.h"
+
+namespace mcl::detail {
+
+// A closed interval of possible numeric values; `whole` when every value in it is a whole number.
+struct Interval {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool whole = false;
+
+  static Interval exact(double value) { return {value, value, std::floor(value) == value}; }
+  static Interval unbounded() { return {}; }
+  bool isConstant() const { return lo == hi; }
+  bool containsZero() const { return lo <= 0 && hi >= 0; }
+};
+
+enum class Type : unsigned char { Number, Bool, Error };
+const char* typeName(Type type);
+
+// The result of checking an expression: its type and what it can evaluate to.
+struct Value {
+  Type type = Type::Error;
+  Interval number;         // Number
+  bool canBeTrue = true;   // Bool
+  bool canBeFalse = true;  // Bool
+
+  static Value error() { return {}; }
+  static Value ofNumber(Interval interval) { return {Type::Number, interval, true, true}; }
+  static Value ofBool(bool canBeTrue, bool canBeFalse) { return {Type::Bool, {}, canBeTrue, canBeFalse}; }
+};
+
+// What is in scope while an expression is checked.
+struct Scope {
+  FileId file = kNoFile;
+  bool startRule = false;          // `parent` has no container here (MCL007)
+  bool quantified = false;         // inside the arguments of `call(...) * n`: index and count exist
+  Interval count;                  // possible values of `count` when quantified
+  std::string ruleName;            // for messages
+};
+
+// A call of one rule from another, with whether anything on the way can prevent it.
+struct CallEdge {
+  SymbolId from = kNoSymbol;
+  SymbolId to = kNoSymbol;
+  const ast::Call* call = nullptr;
+  FileId file = kNoFile;
+  bool mayBeSkipped = true;  // a condition that can be false for it, or a quantifier that can be < 1
+};
+
+// One render(Model) call, for MCL102 and the subtree checks.
+struct RenderSite {
+  SymbolId rule = kNoSymbol;
+  SymbolId model = kNoSymbol;
+  const ast::Call* call = nullptr;
+  FileId file = kNoFile;
+};
+
+// One snap_container(..., Model.anchor, Rule) call, for MCL106 and MCL108.
+struct SnapSite {
+  SymbolId rule = kNoSymbol;  // the rule whose body holds the call
+  const ast::Call* call = nullptr;
+  const ast::Expr* anchorArg = nullptr;
+  FileId file = kNoFile;
+};
+
+class Analyzer {
+ public:
+  Analyzer(Program& program, SourceLoader& loader, const AnalysisOptions& options)
+      : program_(program), loader_(loader), options_(options) {}
+  void run(const std::string& rootPath);
+
+  // --- diagnostics (analysis.cpp)
+  Diagnostic& report(const char* code, Severity severity, FileId file, TextRange range, std::string message);
+  static void note(Diagnostic& d, FileId file, TextRange range, std::string message);
+  // Adds "did you mean" to `d` and, when exactly one candidate is close, a fix replacing `range`.
+  static void suggest(Diagnostic& d, const std::string& name, const std::vector<std::string>& candidates,
+                      FileId file, TextRange range);
+  std::string textOf(FileId file, TextRange range) const;
+  std::vector<std::string> namesOfKind(SymbolKind kind) const;
+
+ private:
+  // --- load (analysis.cpp)
+  FileId loadFile(const std::string& path, std::string text);
+  void followIncludes(FileId file, std::vector<FileId>& chain, std::vector<const ast::IncludeDecl*>& via);
+  void finish();
+
+  // --- declare (analysis_symbols.cpp)
+  void declareBuiltins();
+  void declareAll();
+  void declareAttribute(FileId file, ast::AttrDecl& decl);
+  void validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol& symbol);
+  void declareModel(FileId file, ast::ModelDecl& decl);
+  void declareRule(FileId file, ast::RuleDecl& decl);
+  void declareShapeKeyAttributes();
+  void resolveStart();
+  void checkNaming();
+  SymbolId addSymbol(Symbol symbol);
+  bool reportDuplicate(SymbolKind kind, const std::string& name, FileId file, TextRange range);
+
+  // --- resolve (analysis_resolve.cpp)
+  void resolveRules();
+  void resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol);
+  // Returns whether the branch can be skipped at run time (quantifier possibly < 1).
+  bool resolveBranch(ast::Branch& branch, const ast::Item& item, Scope scope, SymbolId ruleSymbol, bool conditionMaySkip);
+  void resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSymbol);
+  void resolveLoosely(ast::Call& call, const Scope& scope);
+  bool resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
+  bool resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
+  bool resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
+  void resolveShapeKeyArg(ast::Expr& arg, const Scope& scope);
+  void addUse(SymbolId symbol, FileId file, TextRange range);
+
+ public:
+  // --- expressions (analysis_expr.cpp): resolves names, checks types, computes intervals.
+  Value check(ast::Expr& expr, const Scope& scope);
+  Value checkNumber(ast::Expr& expr, const Scope& scope, const char* what);
+  Value checkBool(ast::Expr& expr, const Scope& scope, const char* what);
+
+ private:
+  Value checkVariable(ast::Expr& expr, const Scope& scope);
+  Value checkName(ast::Expr& expr, const Scope& scope);
+  Value checkUnary(ast::Expr& expr, const Scope& scope);
+  Value checkBinary(ast::Expr& expr, const Scope& scope);
+  Value checkMathCall(ast::Expr& expr, const Scope& scope);
+  Interval attributeInterval(const Symbol& symbol) const;
+  void checkCondition(ast::Expr& condition, const Scope& scope, Value& value);
+  void checkQuantity(ast::Expr& quantity, const Scope& scope, Value& value);
+
+  // --- graph (analysis_graph.cpp)
+  void analyseGraph();
+  void checkReachability();
+  void checkCycles();
+  void checkEmptySubtrees();
+  void checkUnused();
+  void checkSnapOrder();
+
+  // --- models (analysis_models.cpp)
+  void describeModels();
+  void reportModelLoadErrors();
+  void checkAnchor(ast::Expr& arg, const Scope& scope, SymbolId model);
+  void checkShapeKeyKnown(const ast::Expr& arg, const Scope& scope);
+  void checkGaps();
+  bool allModelsLoaded() const;
+
+  Program& program_;
+  SourceLoader& loader_;
+  const AnalysisOptions& options_;
+
+  std::unordered_map<std::string, FileId> fileByPath_;
+  std::vector<SymbolId> ruleSymbolOfDecl_;  // scratch
+  std::unordered_map<const ast::RuleDecl*, SymbolId> ruleOfDecl_;  // first definitions only
+  std::vector<CallEdge> edges_;
+  std::vector<RenderSite> renders_;
+  std::vector<SnapSite> snaps_;
+  std::vector<std::size_t> renderCountOfModel_;  // indexed by SymbolId
+  std::unordered_set<std::string> knownShapeKeys_;
+  struct AnchorUse {
+    FileId file;
+    TextRange range;
+    SymbolId model;
+    std::string anchor;
+  };
+  std::vector<AnchorUse> anchorUses_;
+  bool startIsValid_ = false;
+  bool allModelsLoaded_ = true;  // false when a model could not be described (or no provider)
+  std::vector<std::vector<std::size_t>> outEdges_;     // per rule: indexes into edges_
+  std::vector<std::vector<std::size_t>> rendersOfRule_;  // per rule: indexes into renders_
+};
+
+// Interval arithmetic, shared by the expression checker and its tests.
+Interval add(Interval a, Interval b);
+Interval subtract(Interval a, Interval b);
+Interval multiply(Interval a, Interval b);
+Interval divide(Interval a, Interval b);  // `b` must not contain 0
+Interval modulo(Interval a, Interval b);  // `b` must not contain 0
+Interval negate(Interval a);
+std::string describeInterval(const Interval& interval);  // "[0, 1]", "any number"
+std::string formatNumber(double value);                  // shortest exact-enough form: 0.5, 1e-06
+
+}  // namespace mcl::detail

@@ -1,0 +1,147 @@
+// Checks that need part metadata from a ModelProvider: model files (MCL010, MCL011), anchors
+// (MCL012), shape keys (MCL105) and the gap check (MCL106). Without a provider they are skipped.
+#include <algorithm>
+#include <unordered_set>
+
+#include "analysis_internal.h"
+
+namespace mcl::detail {
+
+namespace {
+
+std::string joinQuoted(const std::vector<std::string>& names, std::size_t limit = 12) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size() && i < limit; ++i) text += (i ? ", '" : "'") + names[i] + "'";
+  if (names.size() > limit) text += ", … (" + std::to_string(names.size() - limit) + " more)";
+  return text;
+}
+
+std::string baseName(const std::string& path) { return path.substr(path.rfind('/') + 1); }
+
+}  // namespace
+
+bool Analyzer::allModelsLoaded() const { return allModelsLoaded_; }
+
+void Analyzer::describeModels() {
+  for (auto& s : program_.symbols) {
+    if (s.kind != SymbolKind::Model) continue;
+    if (!options_.models || s.resolvedPath.empty()) {
+      allModelsLoaded_ = false;
+      continue;
+    }
+    s.info = options_.models->describe(s.resolvedPath);
+    if (!s.info || s.info->status != ModelInfo::Status::Ok) allModelsLoaded_ = false;
+  }
+}
+
+void Analyzer::reportModelLoadErrors() {
+  for (const auto& s : program_.symbols) {
+    if (s.kind != SymbolKind::Model || !s.decl) continue;
+    const auto& decl = static_cast<const ast::ModelDecl&>(*s.decl);
+    const FileId file = s.definition.file;
+    if (decl.path.empty()) {
+      report("MCL010", Severity::Error, file, decl.pathRange, "model '" + s.name + "' has an empty path");
+      continue;
+    }
+    if (!options_.models) continue;
+    // The path as written, with the `.dae` the loader added, so that the author recognises it.
+    std::string written = decl.path;
+    if (baseName(written).find('.') == std::string::npos) written += ".dae";
+    if (!s.info || s.info->status == ModelInfo::Status::NotFound) {
+      auto& d = report("MCL010", Severity::Error, file, decl.pathRange,
+                       "model file '" + written + "' of model '" + s.name + "' not found");
+      note(d, file, decl.pathRange, "looked for '" + s.resolvedPath + "'");
+    } else if (s.info->status == ModelInfo::Status::Unreadable) {
+      const std::string partFile = s.info->path.empty() ? s.resolvedPath : s.info->path;
+      std::string where = baseName(partFile);
+      if (s.info->errorLine) {
+        where += ":" + std::to_string(s.info->errorLine);
+        if (s.info->errorColumn) where += ":" + std::to_string(s.info->errorColumn);
+      }
+      auto& d = report("MCL011", Severity::Error, file, decl.pathRange,
+                       "model file '" + written + "' cannot be read as COLLADA: " + s.info->error + " (at " + where + ")");
+      std::string location = partFile;
+      if (s.info->errorLine) location += ":" + std::to_string(s.info->errorLine);
+      if (s.info->errorColumn) location += ":" + std::to_string(s.info->errorColumn);
+      note(d, file, decl.pathRange, location + ": " + s.info->error);
+    }
+  }
+}
+
+void Analyzer::checkAnchor(ast::Expr& arg, const Scope& scope, SymbolId model) {
+  const Symbol& s = program_.symbols[model];
+  if (!s.info || s.info->status != ModelInfo::Status::Ok) return;
+  if (s.info->findAnchor(arg.member)) return;
+  std::vector<std::string> names;
+  for (const auto& a : s.info->anchors) names.push_back(a.name);
+  std::string message = "model '" + s.name + "' has no anchor '" + arg.member + "'";
+  if (names.empty()) message += " (it has no anchors)";
+  auto& d = report("MCL012", Severity::Error, scope.file, arg.memberRange, message);
+  suggest(d, arg.member, names, scope.file, arg.memberRange);
+  if (!names.empty()) d.message += " (its anchors: " + joinQuoted(names) + ")";
+}
+
+void Analyzer::checkShapeKeyKnown(const ast::Expr& arg, const Scope& scope) {
+  // Only when every part is known: a key of a part that failed to load is not "found in no model".
+  if (!options_.models || !allModelsLoaded_) return;
+  if (knownShapeKeys_.count(arg.name)) return;
+  auto& d = report("MCL105", Severity::Warning, scope.file, arg.nameRange,
+                   "shape key '" + arg.name + "' is found in no model");
+  std::vector<std::string> keys(knownShapeKeys_.begin(), knownShapeKeys_.end());
+  std::sort(keys.begin(), keys.end());
+  suggest(d, arg.name, keys, scope.file, arg.nameRange);
+}
+
+// For each snap_container(..., A.anchor, R): the models rendered at the first level of R's subtree
+// that renders anything (R itself, else the rules it calls, ...), bounded so that the check stays
+// linear, must have every shape key that moves the anchor's region.
+void Analyzer::checkGaps() {
+  if (!options_.models) return;
+  constexpr std::size_t kMaxLevels = 4, kMaxRules = 256;
+  for (const auto& snap : snaps_) {
+    const ast::Call& call = *snap.call;
+    if (call.rule == kNoSymbol || !snap.anchorArg) continue;
+    const Symbol& anchored = program_.symbols[call.model];
+    if (!anchored.info || anchored.info->status != ModelInfo::Status::Ok) continue;
+    const AnchorInfo* anchor = anchored.info->findAnchor(call.anchor);
+    if (!anchor || anchor->keysMovingRegion.empty()) continue;
+
+    std::vector<SymbolId> level{call.rule}, seen{call.rule};
+    std::vector<std::size_t> rendered;
+    for (std::size_t depth = 0; depth < kMaxLevels && !level.empty() && rendered.empty(); ++depth) {
+      std::vector<SymbolId> next;
+      for (SymbolId rule : level) {
+        for (std::size_t r : rendersOfRule_[rule]) rendered.push_back(r);
+        for (std::size_t e : outEdges_[rule]) {
+          const SymbolId to = edges_[e].to;
+          if (seen.size() < kMaxRules && std::find(seen.begin(), seen.end(), to) == seen.end()) {
+            seen.push_back(to);
+            next.push_back(to);
+          }
+        }
+      }
+      level = std::move(next);
+    }
+
+    std::unordered_set<SymbolId> done;
+    for (std::size_t r : rendered) {
+      const RenderSite& render = renders_[r];
+      if (render.model == kNoSymbol || render.model == call.model || !done.insert(render.model).second) continue;
+      const Symbol& part = program_.symbols[render.model];
+      if (!part.info || part.info->status != ModelInfo::Status::Ok) continue;
+      std::vector<std::string> missing;
+      for (const auto& key : anchor->keysMovingRegion)
+        if (!part.info->hasShapeKey(key)) missing.push_back(key);
+      if (missing.empty()) continue;
+      const bool one = missing.size() == 1;
+      auto& d = report("MCL106", Severity::Warning, snap.file, snap.anchorArg->range,
+                       std::string(one ? "shape key " : "shape keys ") + joinQuoted(missing) + (one ? " moves" : " move") +
+                           " anchor '" + call.anchor + "' of model '" + anchored.name + "', but model '" + part.name +
+                           "', snapped there, has no key of that name: a gap opens when " +
+                           (one ? "it changes" : "they change"));
+      note(d, render.file, render.call->range, "'" + part.name + "' is rendered here");
+    }
+  }
+}
+
+}  // namespace mcl::detail

@@ -1,0 +1,348 @@
+// Rule bodies: every call matched to an overload of the one signature table (builtins.cpp), its
+// rule, model, anchor and alignment arguments resolved, its expressions checked.
+#include <algorithm>
+#include <set>
+
+#include "analysis_internal.h"
+
+namespace mcl::detail {
+
+namespace {
+
+// How an argument looks before it is resolved; overloads are chosen by these shapes.
+enum class Shape { Any, Name, Anchor, Variable, Value };
+
+Shape shapeOf(const ast::Expr& e) {
+  switch (e.kind) {
+    case ast::ExprKind::Error: return Shape::Any;
+    case ast::ExprKind::Name: return Shape::Name;
+    case ast::ExprKind::Anchor: return Shape::Anchor;
+    case ast::ExprKind::Variable: return Shape::Variable;
+    default: return Shape::Value;
+  }
+}
+
+const char* article(ValueKind kind) { return kind == ValueKind::Alignment ? "an" : "a"; }
+
+}  // namespace
+
+void Analyzer::resolveRules() {
+  program_.callsOf.assign(program_.symbols.size(), {});
+  renderCountOfModel_.assign(program_.symbols.size(), 0);
+  for (FileId file = 0; file < program_.trees.size(); ++file) {
+    for (auto& decl : program_.trees[file].decls) {
+      if (decl->kind != ast::DeclKind::Rule) continue;
+      auto& rule = static_cast<ast::RuleDecl&>(*decl);
+      auto it = ruleOfDecl_.find(&rule);
+      // A duplicate definition (MCL008) is still checked for its own errors, outside the graph.
+      resolveRuleBody(file, rule, it == ruleOfDecl_.end() ? kNoSymbol : it->second);
+    }
+  }
+}
+
+void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol) {
+  Scope scope;
+  scope.file = file;
+  scope.startRule = startIsValid_ && ruleSymbol == program_.start;
+  scope.ruleName = rule.name;
+  for (auto& item : rule.items) {
+    bool mayBeFalse = true, mayBeTrue = true;
+    if (item.condition) {
+      Value condition;
+      checkCondition(*item.condition, scope, condition);
+      if (condition.type == Type::Bool) {
+        mayBeFalse = condition.canBeFalse;
+        mayBeTrue = condition.canBeTrue;
+      }
+    }
+    resolveBranch(item.then, item, scope, ruleSymbol, item.condition ? mayBeFalse : false);
+    if (item.otherwise) resolveBranch(*item.otherwise, item, scope, ruleSymbol, mayBeTrue);
+  }
+}
+
+bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope scope, SymbolId ruleSymbol,
+                             bool conditionMaySkip) {
+  bool mayBeSkipped = conditionMaySkip;
+  Scope callScope = scope;
+  if (branch.quantity) {
+    Value quantity;
+    checkQuantity(*branch.quantity, scope, quantity);
+    callScope.quantified = true;
+    if (quantity.type == Type::Number) {
+      const double lo = std::floor(quantity.number.lo), hi = std::floor(quantity.number.hi);
+      // Inside the call at least one copy exists, so count >= 1 there.
+      callScope.count = {std::max(1.0, lo), std::max(1.0, hi), true};
+      mayBeSkipped = mayBeSkipped || !(lo >= 1);
+    } else {
+      callScope.count = {1, std::numeric_limits<double>::infinity(), true};
+      mayBeSkipped = true;
+    }
+  }
+  resolveCall(branch.call, callScope, ruleSymbol);
+  if (ruleSymbol != kNoSymbol) {
+    program_.callsOf[ruleSymbol].push_back({&branch.call, &item, ruleSymbol});
+    if (branch.call.rule != kNoSymbol)
+      edges_.push_back({ruleSymbol, branch.call.rule, &branch.call, scope.file, mayBeSkipped});
+  }
+  return mayBeSkipped;
+}
+
+void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSymbol) {
+  if (call.callee.empty()) return;  // what the parser could not read, it reported
+  const auto overloads = overloadsOf(call.callee);
+  if (overloads.empty()) {
+    std::string message = "unknown function '" + call.callee + "'";
+    const SymbolId rule = program_.lookup(SymbolKind::Rule, call.callee);
+    if (findMathFunction(call.callee))
+      message = "'" + call.callee + "' is a maths function: use it inside an argument, not as an item of a rule";
+    else if (rule != kNoSymbol)
+      message += "; to run rule '" + call.callee + "' in a child container, write container(" + call.callee + ")";
+    auto& d = report("MCL006", Severity::Error, scope.file, call.calleeRange, message);
+    if (rule != kNoSymbol && call.args.empty()) {
+      d.fixes.push_back({"write container(" + call.callee + ")", Applicability::Unsafe,
+                         {{{scope.file, call.range}, "container(" + call.callee + ")"}}});
+    } else if (!findMathFunction(call.callee) && rule == kNoSymbol) {
+      std::vector<std::string> callees;
+      for (const auto& o : builtinOverloads())
+        if (callees.empty() || callees.back() != o.callee) callees.push_back(o.callee);
+      suggest(d, call.callee, callees, scope.file, call.calleeRange);
+    }
+    resolveLoosely(call, scope);
+    // An unknown function may stand for anything; count it as rendering so that MCL110 stays quiet.
+    renders_.push_back({ruleSymbol, kNoSymbol, &call, scope.file});
+    return;
+  }
+
+  auto accepts = [&](ValueKind kind, const ast::Expr& arg) {
+    const Shape shape = shapeOf(arg);
+    if (shape == Shape::Any) return true;
+    switch (kind) {
+      case ValueKind::Number:
+        return shape == Shape::Value || shape == Shape::Variable ||
+               (shape == Shape::Name && program_.lookup(SymbolKind::Attribute, arg.name) != kNoSymbol);
+      case ValueKind::Rule:
+        return shape == Shape::Name ||
+               (shape == Shape::Variable && program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol);
+      case ValueKind::Model:
+        return shape == Shape::Name ||
+               (shape == Shape::Variable && program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol);
+      case ValueKind::Anchor: return shape == Shape::Anchor;
+      case ValueKind::Alignment: return shape == Shape::Name;
+      case ValueKind::ShapeKey: return shape == Shape::Variable;
+      default: return false;
+    }
+  };
+  auto listOverloads = [&](Diagnostic& d) {
+    for (const auto* o : overloads) note(d, scope.file, call.calleeRange, "candidate: " + o->label());
+  };
+
+  const BuiltinOverload* best = nullptr;
+  std::size_t bestMismatches = SIZE_MAX;
+  for (const auto* o : overloads) {
+    if (o->params.size() != call.args.size()) continue;
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < call.args.size(); ++i)
+      if (!call.args[i] || !accepts(o->params[i].kind, *call.args[i])) ++mismatches;
+    if (mismatches < bestMismatches) {
+      best = o;
+      bestMismatches = mismatches;
+    }
+  }
+  if (!best) {
+    std::set<std::size_t> counts;
+    for (const auto* o : overloads) counts.insert(o->params.size());
+    std::string takes;
+    std::size_t k = 0;
+    for (std::size_t c : counts) {
+      if (k++) takes += k == counts.size() ? " or " : ", ";
+      takes += std::to_string(c);
+    }
+    auto& d = report("MCL005", Severity::Error, scope.file, call.calleeRange,
+                     "no overload of '" + call.callee + "' takes " + std::to_string(call.args.size()) +
+                         (call.args.size() == 1 ? " argument" : " arguments") + " (it takes " + takes + ")");
+    listOverloads(d);
+    resolveLoosely(call, scope);
+    if (call.callee == "render") renders_.push_back({ruleSymbol, kNoSymbol, &call, scope.file});
+    return;
+  }
+
+  call.overload = best;
+  bool reported = false;
+  bool seenAxis[3] = {false, false, false};
+  const ast::Expr* axisArg[3] = {nullptr, nullptr, nullptr};
+  bool firstAlignment = true;
+  for (std::size_t i = 0; i < call.args.size(); ++i) {
+    if (!call.args[i]) continue;
+    ast::Expr& arg = *call.args[i];
+    const BuiltinParam& param = best->params[i];
+    if (param.kind == ValueKind::Alignment) {
+      if (firstAlignment) call.firstAlignArg = static_cast<std::uint8_t>(i);
+      firstAlignment = false;
+      ++call.alignCount;
+    }
+    const std::string argName = "argument " + std::to_string(i + 1) + " (" + param.name + ") of '" + call.callee + "'";
+    if (!accepts(param.kind, arg)) {
+      if (!reported) {
+        std::string found = "'" + textOf(scope.file, arg.range) + "'";
+        switch (shapeOf(arg)) {
+          case Shape::Name:
+            found += findAlignment(arg.name) ? " (an alignment)"
+                     : program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol ? " (a rule)"
+                     : program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol ? " (a model)"
+                                                                                  : " (a name)";
+            break;
+          case Shape::Anchor: found += " (an anchor)"; break;
+          case Shape::Variable: found += " (a variable)"; break;
+          default: found += " (a value)"; break;
+        }
+        auto& d = report("MCL005", Severity::Error, scope.file, arg.range,
+                         "no overload of '" + call.callee + "' takes these arguments: " + argName + " must be " +
+                             article(param.kind) + " " + valueKindName(param.kind) + ", found " + found);
+        listOverloads(d);
+        reported = true;
+      }
+      continue;
+    }
+    if (arg.kind == ast::ExprKind::Error) continue;
+    switch (param.kind) {
+      case ValueKind::Number: checkNumber(arg, scope, argName.c_str()); break;
+      case ValueKind::Rule: resolveRuleArg(arg, call, scope); break;
+      case ValueKind::Model: resolveModelArg(arg, call, scope); break;
+      case ValueKind::Anchor: resolveAnchorArg(arg, call, scope); break;
+      case ValueKind::ShapeKey: resolveShapeKeyArg(arg, scope); break;
+      case ValueKind::Alignment: {
+        const AlignmentName* alignment = findAlignment(arg.name);
+        if (!alignment) {
+          auto& d = report("MCL015", Severity::Error, scope.file, arg.range,
+                           "unknown alignment '" + arg.name + "' (alignments are Left, Right, Bottom, Top, Back, "
+                           "Front and Center)");
+          std::vector<std::string> names;
+          for (const auto& a : alignmentNames()) names.push_back(a.name);
+          suggest(d, arg.name, names, scope.file, arg.range);
+          break;
+        }
+        if (alignment->axis < 0) break;  // Center occupies no axis
+        const int axis = alignment->axis;
+        if (seenAxis[axis]) {
+          const ast::Expr& first = *axisArg[axis];
+          const char* axisName = axis == 0 ? "x" : axis == 1 ? "y" : "z";
+          std::string message = first.name == arg.name
+                                    ? "alignment '" + arg.name + "' is given twice"
+                                    : "'" + first.name + "' and '" + arg.name + "' contradict each other: both align the " +
+                                          axisName + " axis, and at most one alignment per axis is allowed";
+          auto& d = report("MCL015", Severity::Error, scope.file, arg.range, message);
+          note(d, scope.file, first.range, "'" + first.name + "' aligns the " + axisName + " axis here");
+          break;
+        }
+        seenAxis[axis] = true;
+        axisArg[axis] = &arg;
+        call.align[axis] = static_cast<std::int8_t>(alignment->side);
+        break;
+      }
+      default: break;
+    }
+  }
+  if (reported) resolveLoosely(call, scope);
+  if (best->function == BuiltinFunction::Render) {
+    renders_.push_back({ruleSymbol, call.model, &call, scope.file});
+    if (call.model != kNoSymbol) ++renderCountOfModel_[call.model];
+  }
+  if (best->function == BuiltinFunction::SnapContainer && call.model != kNoSymbol && !reported) {
+    const ast::Expr* anchorArg = nullptr;
+    for (std::size_t i = 0; i < call.args.size(); ++i)
+      if (best->params[i].kind == ValueKind::Anchor) anchorArg = call.args[i].get();
+    snaps_.push_back({ruleSymbol, &call, anchorArg, scope.file});
+  }
+}
+
+// After an argument mismatch: resolve the names that are known, so that go-to-definition still
+// works, and report nothing about the rest, which the MCL005 already covers.
+void Analyzer::resolveLoosely(ast::Call& call, const Scope& scope) {
+  for (auto& argument : call.args) {
+    if (!argument) continue;
+    ast::Expr& arg = *argument;
+    if (arg.symbol != kNoSymbol || arg.role != ast::VariableRole::Unresolved) continue;  // resolved already
+    switch (arg.kind) {
+      case ast::ExprKind::Name:
+      case ast::ExprKind::Anchor: {
+        SymbolId id = arg.kind == ast::ExprKind::Name ? program_.lookup(SymbolKind::Rule, arg.name) : kNoSymbol;
+        if (id == kNoSymbol) id = program_.lookup(SymbolKind::Model, arg.name);
+        if (id != kNoSymbol) {
+          arg.symbol = id;
+          addUse(id, scope.file, arg.nameRange);
+        }
+        break;
+      }
+      case ast::ExprKind::Variable:
+        if (program_.lookup(SymbolKind::Attribute, arg.name) != kNoSymbol) check(arg, scope);
+        break;
+      case ast::ExprKind::Error: break;
+      default: check(arg, scope); break;
+    }
+  }
+}
+
+bool Analyzer::resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
+  const SymbolId id = program_.lookup(SymbolKind::Rule, arg.name);
+  if (id != kNoSymbol) {
+    arg.symbol = id;
+    call.rule = id;
+    addUse(id, scope.file, arg.nameRange);
+    return true;
+  }
+  std::string message = "unknown rule '" + arg.name + "'";
+  if (findAlignment(arg.name))
+    message += " ('" + arg.name + "' is an alignment; the last argument of '" + call.callee + "' is the rule to run)";
+  else if (program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol)
+    message += " ('" + arg.name + "' is a model; '" + call.callee + "' runs a rule, render(" + arg.name + ") draws the model)";
+  auto& d = report("MCL002", Severity::Error, scope.file, arg.nameRange, message);
+  suggest(d, arg.name, namesOfKind(SymbolKind::Rule), scope.file, arg.nameRange);
+  return false;
+}
+
+bool Analyzer::resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
+  const SymbolId id = program_.lookup(SymbolKind::Model, arg.name);
+  if (id != kNoSymbol) {
+    arg.symbol = id;
+    call.model = id;
+    addUse(id, scope.file, arg.nameRange);
+    return true;
+  }
+  std::string message = "unknown model '" + arg.name + "'";
+  if (program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol)
+    message += " ('" + arg.name + "' is a rule; declare the part with `model " + arg.name + " \"path\";`)";
+  auto& d = report("MCL003", Severity::Error, scope.file, arg.nameRange, message);
+  suggest(d, arg.name, namesOfKind(SymbolKind::Model), scope.file, arg.nameRange);
+  return false;
+}
+
+bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
+  call.anchor = arg.member;
+  const SymbolId id = program_.lookup(SymbolKind::Model, arg.name);
+  if (id == kNoSymbol) {
+    std::string message = "unknown model '" + arg.name + "'";
+    if (program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol)
+      message += " ('" + arg.name + "' is a rule; anchors belong to models)";
+    auto& d = report("MCL003", Severity::Error, scope.file, arg.nameRange, message);
+    suggest(d, arg.name, namesOfKind(SymbolKind::Model), scope.file, arg.nameRange);
+    return false;
+  }
+  arg.symbol = id;
+  call.model = id;
+  addUse(id, scope.file, arg.nameRange);
+  anchorUses_.push_back({scope.file, arg.memberRange, id, arg.member});
+  checkAnchor(arg, scope, id);
+  return true;
+}
+
+void Analyzer::resolveShapeKeyArg(ast::Expr& arg, const Scope& scope) {
+  arg.role = ast::VariableRole::ShapeKeyName;
+  const SymbolId id = program_.lookup(SymbolKind::Attribute, arg.name);
+  if (id != kNoSymbol && program_.symbols[id].origin == AttrOrigin::ShapeKey) {
+    arg.symbol = id;
+    addUse(id, scope.file, arg.nameRange);
+  }
+  checkShapeKeyKnown(arg, scope);
+}
+
+}  // namespace mcl::detail

@@ -1,0 +1,339 @@
+// Declarations: the symbol table, attribute ranges and defaults, models, start, naming convention.
+#include <algorithm>
+#include <cctype>
+
+#include "analysis_internal.h"
+
+namespace mcl::detail {
+
+namespace {
+
+bool isBuiltinSize(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
+
+// The first sub-expression that is not a compile-time constant, or null.
+const ast::Expr* firstNonConstant(const ast::Expr& expr) {
+  const ast::Expr* found = nullptr;
+  ast::forEachExpr(expr, [&](const ast::Expr& e) {
+    if (found) return;
+    switch (e.kind) {
+      case ast::ExprKind::Variable:
+      case ast::ExprKind::Name:
+      case ast::ExprKind::Anchor:
+      case ast::ExprKind::ParentField: found = &e; break;
+      case ast::ExprKind::Call:
+        if (e.name == "rand") found = &e;
+        break;
+      default: break;
+    }
+  });
+  return found;
+}
+
+bool hasErrorNode(const ast::Expr& expr) {
+  bool error = false;
+  ast::forEachExpr(expr, [&](const ast::Expr& e) { error = error || e.kind == ast::ExprKind::Error; });
+  return error;
+}
+
+const char* kindNoun(SymbolKind kind) {
+  switch (kind) {
+    case SymbolKind::Attribute: return "attribute";
+    case SymbolKind::Model: return "model";
+    case SymbolKind::Rule: return "rule";
+  }
+  return "name";
+}
+
+}  // namespace
+
+SymbolId Analyzer::addSymbol(Symbol symbol) {
+  const SymbolId id = static_cast<SymbolId>(program_.symbols.size());
+  program_.symbolsByName[static_cast<int>(symbol.kind)].emplace(symbol.name, id);
+  program_.symbols.push_back(std::move(symbol));
+  return id;
+}
+
+void Analyzer::declareBuiltins() {
+  const std::pair<const char*, double> sizes[] = {{"width", 1.8}, {"height", 1.5}, {"length", 4.2}};
+  for (const auto& [name, defaultValue] : sizes) {
+    Symbol s;
+    s.kind = SymbolKind::Attribute;
+    s.name = name;
+    s.origin = AttrOrigin::BuiltIn;
+    s.type = ast::AttrType::Float;
+    // The spec gives only defaults; a vehicle between 10 cm and 100 m keeps sizes positive, which
+    // the interval checks rely on (docs/language.md).
+    s.hasRange = true;
+    s.min = 0.1;
+    s.max = 100;
+    s.defaultValue = defaultValue;
+    addSymbol(std::move(s));
+  }
+}
+
+bool Analyzer::reportDuplicate(SymbolKind kind, const std::string& name, FileId file, TextRange range) {
+  const SymbolId existing = program_.lookup(kind, name);
+  if (existing == kNoSymbol) return false;
+  const Symbol& first = program_.symbols[existing];
+  if (first.kind == SymbolKind::Attribute && first.origin == AttrOrigin::BuiltIn) return false;
+  auto& d = report("MCL008", Severity::Error, file, range,
+                   std::string(kindNoun(kind)) + " '" + name + "' is defined twice");
+  if (first.definition.file != kNoFile) note(d, first.definition.file, first.definition.range, "first defined here");
+  return true;
+}
+
+void Analyzer::declareAll() {
+  for (FileId file = 0; file < program_.trees.size(); ++file) {
+    for (auto& decl : program_.trees[file].decls) {
+      switch (decl->kind) {
+        case ast::DeclKind::Attr: declareAttribute(file, static_cast<ast::AttrDecl&>(*decl)); break;
+        case ast::DeclKind::Model: declareModel(file, static_cast<ast::ModelDecl&>(*decl)); break;
+        case ast::DeclKind::Rule: declareRule(file, static_cast<ast::RuleDecl&>(*decl)); break;
+        case ast::DeclKind::Include:
+        case ast::DeclKind::Start: break;  // loading and resolveStart()
+      }
+    }
+  }
+}
+
+void Analyzer::declareAttribute(FileId file, ast::AttrDecl& decl) {
+  if (decl.name.empty()) return;  // the parser already reported the missing name
+  if (reportDuplicate(SymbolKind::Attribute, decl.name, file, decl.nameRange)) {
+    Symbol scratch;  // still check its arguments, so that every error shows at once
+    validateAttribute(file, decl, scratch);
+    return;
+  }
+  const SymbolId existing = program_.lookup(SymbolKind::Attribute, decl.name);
+  Symbol* symbol;
+  if (existing != kNoSymbol) {  // a built-in size, redeclared to change its range or default
+    symbol = &program_.symbols[existing];
+  } else {
+    Symbol s;
+    s.kind = SymbolKind::Attribute;
+    s.name = decl.name;
+    symbol = &program_.symbols[addSymbol(std::move(s))];
+  }
+  symbol->origin = AttrOrigin::Declared;
+  symbol->definition = {file, decl.nameRange};
+  symbol->decl = &decl;
+  validateAttribute(file, decl, *symbol);
+}
+
+void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol& s) {
+  const bool size = isBuiltinSize(decl.name);
+  s.type = decl.type;
+  if (!size) {
+    s.hasRange = false;
+    s.min = s.max = s.defaultValue = 0;
+  }  // a redeclared size keeps its built-in range and default unless the declaration gives new ones
+  if (size && decl.type == ast::AttrType::Bool) {
+    report("MCL013", Severity::Error, file, decl.typeRange,
+           "'" + decl.name + "' is the vehicle's size in metres; it cannot be a bool");
+    s.type = ast::AttrType::Float;
+    return;
+  }
+  const auto& args = decl.args;
+  if (decl.argsRange.size() > 0 && args.empty()) {
+    report("MCL013", Severity::Error, file, decl.argsRange,
+           "empty argument list for attribute '" + decl.name +
+               "': write (min, max) or (min, max, default), or leave the parentheses off");
+    return;
+  }
+  for (const auto& arg : args)
+    if (!arg || hasErrorNode(*arg)) return;  // the syntax error says enough
+
+  bool constant = true;
+  for (const auto& arg : args) {
+    if (const ast::Expr* bad = firstNonConstant(*arg)) {
+      report("MCL013", Severity::Error, file, bad->range,
+             "the range and default of attribute '" + decl.name + "' must be constants; '" +
+                 textOf(file, bad->range) + "' is not");
+      constant = false;
+    }
+  }
+  if (!constant) return;
+  Scope scope;
+  scope.file = file;
+  std::vector<Value> values;
+  for (const auto& arg : args) values.push_back(check(*arg, scope));
+
+  if (decl.type == ast::AttrType::Bool) {
+    if (args.size() > 1) {
+      report("MCL013", Severity::Error, file, decl.argsRange,
+             "bool attribute '" + decl.name + "' cannot have a range; write (true) or (false) for a default");
+    } else if (args.size() == 1) {
+      if (values[0].type == Type::Bool) {
+        s.defaultValue = values[0].canBeTrue && !values[0].canBeFalse ? 1 : 0;
+      } else if (values[0].type == Type::Number) {
+        report("MCL013", Severity::Error, file, args[0]->range,
+               "the default of bool attribute '" + decl.name + "' must be true or false");
+      }
+    }
+    return;
+  }
+
+  if (args.size() == 1 || args.size() > 3) {
+    report("MCL013", Severity::Error, file, decl.argsRange,
+           "attribute '" + decl.name + "' takes (min, max) or (min, max, default), not " +
+               std::to_string(args.size()) + (args.size() == 1 ? " argument" : " arguments"));
+    return;
+  }
+  if (args.empty()) return;
+  bool numeric = true;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (values[i].type == Type::Bool) {
+      report("MCL013", Severity::Error, file, args[i]->range,
+             std::string(i == 2 ? "the default" : i == 0 ? "the minimum" : "the maximum") + " of " +
+                 ast::attrTypeName(decl.type) + " attribute '" + decl.name + "' must be a number");
+      numeric = false;
+    } else if (values[i].type != Type::Number) {
+      numeric = false;
+    } else if (decl.type == ast::AttrType::Int && !values[i].number.whole) {
+      report("MCL013", Severity::Error, file, args[i]->range,
+             "int attribute '" + decl.name + "' needs whole numbers; " + formatNumber(values[i].number.lo) +
+                 " is not");
+      numeric = false;
+    }
+  }
+  if (!numeric) return;
+  const double min = values[0].number.lo, max = values[1].number.lo;
+  if (min > max) {
+    report("MCL013", Severity::Error, file, decl.argsRange,
+           "the minimum of attribute '" + decl.name + "' (" + formatNumber(min) + ") is greater than its maximum (" +
+               formatNumber(max) + ")");
+    return;
+  }
+  const double defaultValue = args.size() == 3 ? values[2].number.lo : min;
+  if (defaultValue < min || defaultValue > max) {
+    report("MCL013", Severity::Error, file, args[2]->range,
+           "the default of attribute '" + decl.name + "' (" + formatNumber(defaultValue) + ") is outside its range [" +
+               formatNumber(min) + ", " + formatNumber(max) + "]");
+    return;
+  }
+  s.hasRange = true;
+  s.min = min;
+  s.max = max;
+  s.defaultValue = defaultValue;
+}
+
+void Analyzer::declareModel(FileId file, ast::ModelDecl& decl) {
+  if (decl.name.empty()) return;
+  if (reportDuplicate(SymbolKind::Model, decl.name, file, decl.nameRange)) return;
+  Symbol s;
+  s.kind = SymbolKind::Model;
+  s.name = decl.name;
+  s.definition = {file, decl.nameRange};
+  s.decl = &decl;
+  if (!decl.path.empty()) {
+    s.resolvedPath = resolveRelative(program_.file(file).path, decl.path);
+    const std::string base = s.resolvedPath.substr(s.resolvedPath.rfind('/') + 1);
+    if (base.find('.') == std::string::npos) s.resolvedPath += ".dae";
+  }
+  addSymbol(std::move(s));
+}
+
+void Analyzer::declareRule(FileId file, ast::RuleDecl& decl) {
+  if (decl.name.empty()) return;
+  if (reportDuplicate(SymbolKind::Rule, decl.name, file, decl.nameRange)) return;
+  Symbol s;
+  s.kind = SymbolKind::Rule;
+  s.name = decl.name;
+  s.definition = {file, decl.nameRange};
+  s.decl = &decl;
+  ruleOfDecl_.emplace(&decl, addSymbol(std::move(s)));
+}
+
+void Analyzer::declareShapeKeyAttributes() {
+  const std::size_t modelCount = program_.symbols.size();
+  for (SymbolId id = 0; id < modelCount; ++id) {
+    const Symbol& model = program_.symbols[id];
+    if (model.kind != SymbolKind::Model || !model.info || model.info->status != ModelInfo::Status::Ok) continue;
+    for (const auto& key : model.info->shapeKeys) {
+      knownShapeKeys_.insert(key);
+      if (program_.lookup(SymbolKind::Attribute, key) != kNoSymbol) continue;  // a declared attr wins
+      Symbol s;
+      s.kind = SymbolKind::Attribute;
+      s.name = key;
+      s.origin = AttrOrigin::ShapeKey;
+      s.type = ast::AttrType::Float;
+      s.hasRange = true;
+      s.min = 0;
+      s.max = 1;
+      s.defaultValue = 0;
+      addSymbol(std::move(s));
+    }
+  }
+}
+
+void Analyzer::resolveStart() {
+  const ast::StartDecl* first = nullptr;
+  FileId firstFile = kNoFile;
+  for (FileId file = 0; file < program_.trees.size(); ++file) {
+    for (auto& decl : program_.trees[file].decls) {
+      if (decl->kind != ast::DeclKind::Start || decl->name.empty()) continue;
+      auto& start = static_cast<ast::StartDecl&>(*decl);
+      const SymbolId rule = program_.lookup(SymbolKind::Rule, start.name);
+      if (rule != kNoSymbol) {
+        start.rule = rule;
+        addUse(rule, file, start.nameRange);
+      }
+      if (first) {
+        auto& d = report("MCL009", Severity::Error, file, start.nameRange,
+                         "more than one start declaration: the program already starts with '" + first->name + "'");
+        note(d, firstFile, first->nameRange, "first start declaration");
+        continue;
+      }
+      first = &start;
+      firstFile = file;
+      if (rule == kNoSymbol) {
+        auto& d = report("MCL009", Severity::Error, file, start.nameRange,
+                         "start names unknown rule '" + start.name + "'");
+        suggest(d, start.name, namesOfKind(SymbolKind::Rule), file, start.nameRange);
+      }
+    }
+  }
+  if (first) {
+    program_.startDecl = first;
+    program_.start = first->rule;
+    startIsValid_ = first->rule != kNoSymbol;
+    return;
+  }
+  // No start: point at the first rule, the likeliest start, and offer to declare it.
+  for (FileId file = 0; file < program_.trees.size(); ++file) {
+    for (auto& decl : program_.trees[file].decls) {
+      if (decl->kind != ast::DeclKind::Rule || decl->name.empty()) continue;
+      auto& d = report("MCL009", Severity::Error, file, decl->nameRange,
+                       "the program has no start declaration; add `start " + decl->name + ";` to begin with this rule");
+      d.fixes.push_back({"add `start " + decl->name + ";`", Applicability::Unsafe,
+                         {{{file, {decl->range.begin, decl->range.begin}}, "start " + decl->name + ";\n\n"}}});
+      return;
+    }
+  }
+  const auto end = static_cast<std::uint32_t>(program_.file(0).text.size());
+  report("MCL009", Severity::Error, 0, {end, end}, "the program has no start declaration and no rules");
+}
+
+void Analyzer::checkNaming() {
+  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    const Symbol& s = program_.symbols[id];
+    if (!s.decl || s.name.empty()) continue;
+    const unsigned char first = static_cast<unsigned char>(s.name[0]);
+    const bool upper = std::isupper(first) != 0;
+    const bool wantUpper = s.kind != SymbolKind::Attribute;
+    if (upper == wantUpper) continue;
+    std::string fixed = s.name;
+    fixed[0] = static_cast<char>(wantUpper ? std::toupper(first) : std::tolower(first));
+    if (!std::isalpha(first)) continue;  // `_x` as a rule name: no letter to change, the parser said enough
+    auto& d = report("MCL018", Severity::Error, s.definition.file, s.definition.range,
+                     std::string(kindNoun(s.kind)) + " name '" + s.name + "' must start with " +
+                         (wantUpper ? "an upper-case letter" : "a lower-case letter") +
+                         (wantUpper ? " (names of rules and models are Names)" : " (attributes are variables)"));
+    Fix fix{"rename to '" + fixed + "'", Applicability::Safe, {{s.definition, fixed}}};
+    for (const auto& use : s.uses) fix.edits.push_back({use, fixed});
+    // Renaming onto a name that is already taken would change what other references mean.
+    if (program_.lookup(s.kind, fixed) != kNoSymbol || findAlignment(fixed)) fix.applicability = Applicability::Unsafe;
+    d.fixes.push_back(std::move(fix));
+  }
+}
+
+}  // namespace mcl::detail
