@@ -1,0 +1,216 @@
+// mcl-check: the validator for MCL rule files. Usage and every option: docs/checker.md.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "mcl/checker/check.h"
+#include "mcl/checker/config.h"
+#include "mcl/checker/discovery.h"
+#include "mcl/checker/report.h"
+#include "mcl/engine/model_provider.h"
+#include "mcl/lang/codes.h"
+
+
+#ifndef MCL_VERSION
+#define MCL_VERSION "0.0.0"
+#endif
+#ifndef MCL_DOCS_URL
+#define MCL_DOCS_URL ""
+#endif
+
+namespace {
+
+constexpr int kExitClean = 0;
+constexpr int kExitFindings = 1;
+constexpr int kExitUsage = 2;
+
+std::vector<std::string> splitSelectors(const std::vector<std::string>& values) {
+  std::vector<std::string> selectors;
+  for (const std::string& value : values) {
+    std::stringstream stream(value);
+    std::string item;
+    while (std::getline(stream, item, ',')) {
+      while (!item.empty() && std::isspace(static_cast<unsigned char>(item.back()))) item.pop_back();
+      while (!item.empty() && std::isspace(static_cast<unsigned char>(item.front()))) item.erase(item.begin());
+      if (!item.empty()) selectors.push_back(item);
+    }
+  }
+  return selectors;
+}
+
+void printCodes() {
+  for (const mcl::CodeInfo& info : mcl::diagnosticCodes())
+    std::printf("%s  %-7s  %-28s  %s\n", info.code, mcl::severityName(info.severity), info.name, info.title);
+}
+
+bool colorWanted(const std::string& mode, bool toFile) {
+  if (mode == "always") return true;
+  if (mode == "never" || toFile) return false;
+  const char* noColor = std::getenv("NO_COLOR");
+  const char* term = std::getenv("TERM");
+  return isatty(STDOUT_FILENO) && !(noColor && *noColor) && !(term && std::string(term) == "dumb");
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"mcl-check: checks MCL rule files and reports what is wrong, where, and how to fix it.",
+               "mcl-check"};
+  std::vector<std::string> paths, select, ignore;
+  std::string format = "text", color = "auto", output, configPath, docsUrl = MCL_DOCS_URL;
+  bool werror = false, fix = false, unsafeFixes = false, diff = false, noConfig = false, noModels = false;
+  bool listCodes = false, quiet = false;
+  unsigned jobs = 0;
+  app.add_option("paths", paths, "rule files, folders (every *.mcl below them) and globs");
+  app.add_option("--format", format, "output format: text (default), gcc, json, sarif")
+      ->check(CLI::IsMember({"text", "gcc", "json", "sarif"}));
+  app.add_option("-o,--output", output, "write the report to FILE (atomically) instead of standard output");
+  app.add_option("--color", color, "colour the text report: auto (on a terminal), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
+  app.add_option("--select", select, "report only these codes or code prefixes (comma-separated, repeatable)");
+  app.add_option("--ignore", ignore, "do not report these codes or code prefixes (comma-separated, repeatable)");
+  app.add_flag("--werror", werror, "exit with status 1 on warnings too");
+  app.add_flag("--fix", fix, "apply the safe fixes, write the files, and report what is left");
+  app.add_flag("--unsafe-fixes", unsafeFixes, "with --fix or --diff: apply the unsafe fixes too");
+  app.add_flag("--diff", diff, "print the fixes as a unified diff instead of writing them");
+  app.add_option("-j,--jobs", jobs, "files checked in parallel (default: one per core)")->check(CLI::Range(1u, 1024u));
+  app.add_option("--config", configPath, "use this configuration file for every file instead of searching for .mcl-check.json");
+  app.add_flag("--no-config", noConfig, "ignore every .mcl-check.json");
+  app.add_flag("--no-models", noModels, "do not read model files (skips MCL010-MCL012, MCL105, MCL106, MCL108)");
+  app.add_option("--docs-url", docsUrl, "base URL of the documentation, for the help links in SARIF");
+  app.add_flag("-q,--quiet", quiet, "text format: print the findings without the summary");
+  app.add_flag("--list-codes", listCodes, "list every diagnostic code with its default severity and exit");
+  app.set_version_flag("--version", std::string("mcl-check ") + MCL_VERSION);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "mcl-check: error: " << e.what() << "\n(run 'mcl-check --help' for the options)\n";
+    return kExitUsage;
+  }
+  if (listCodes) {
+    printCodes();
+    return kExitClean;
+  }
+  auto usage = [](const std::string& message) {
+    std::cerr << "mcl-check: error: " << message << "\n";
+    return kExitUsage;
+  };
+  if (paths.empty()) return usage("no files given (usage: mcl-check [OPTIONS] PATH...)");
+  if (unsafeFixes && !fix && !diff) return usage("--unsafe-fixes needs --fix or --diff");
+  if (fix && diff) return usage("--fix and --diff exclude each other (--diff shows what --fix would write)");
+  if (noConfig && !configPath.empty()) return usage("--config and --no-config exclude each other");
+  std::vector<std::string> selectors[2] = {splitSelectors(select), splitSelectors(ignore)};
+  for (const auto& list : selectors)
+    for (const std::string& s : list)
+      if (!mcl::isKnownSelector(s)) return usage("'" + s + "' is not a diagnostic code or a prefix of one (see --list-codes)");
+
+  std::shared_ptr<const mcl::checker::Config> explicitConfig;
+  if (!configPath.empty()) {
+    std::string absolute = mcl::normalizePath(configPath);
+    auto text = mcl::checker::readFile(absolute);
+    if (!text) return usage("cannot read the configuration file '" + configPath + "'");
+    std::string error;
+    explicitConfig = mcl::checker::parseConfig(absolute, *text, error);
+    if (!explicitConfig) return usage(error);
+  }
+  mcl::checker::ConfigResolver configs(explicitConfig, !noConfig);
+
+  mcl::checker::Discovery discovery = mcl::checker::discoverFiles(paths, configs);
+  int status = kExitClean;
+  for (const std::string& error : discovery.errors) {
+    std::cerr << "mcl-check: error: " << error << "\n";
+    status = kExitUsage;
+  }
+  if (discovery.files.empty() && discovery.errors.empty()) {
+    if (discovery.ignoredByConfig == 0) return usage("no .mcl files found");
+  }
+
+  mcl::checker::CheckOptions options;
+  options.select = selectors[0];
+  options.ignore = selectors[1];
+  options.jobs = jobs;
+  options.configs = &configs;
+  mcl::engine::PartCache models;
+  if (!noModels) options.models = &models;
+
+  mcl::checker::OutputOptions out;
+  out.format = *mcl::checker::parseFormat(format);
+  out.color = out.format == mcl::checker::Format::Text && colorWanted(color, !output.empty());
+  out.docsUrl = docsUrl;
+  if (!out.docsUrl.empty() && out.docsUrl.back() != '/') out.docsUrl += '/';
+  std::error_code ec;
+  out.baseDirectory = std::filesystem::current_path(ec).string();
+
+  mcl::checker::Report report;
+  if (fix || diff) {
+    auto policy = unsafeFixes ? mcl::FixPolicy::SafeAndUnsafe : mcl::FixPolicy::SafeOnly;
+    mcl::checker::FixOutcome outcome = mcl::checker::fixFiles(discovery.files, options, policy);
+    for (const std::string& path : outcome.reverted)
+      std::cerr << "mcl-check: warning: '" << mcl::checker::displayPath(path, out.baseDirectory)
+                << "': some fixes were not applied because they introduced errors\n";
+    if (diff) {
+      for (const auto& [path, after] : outcome.fixed)
+        std::cout << mcl::checker::unifiedDiff(mcl::checker::displayPath(path, out.baseDirectory),
+                                               outcome.original.at(path), after);
+      for (const auto& error : outcome.report.ioErrors) std::cerr << "mcl-check: error: " << error << "\n";
+      if (!outcome.report.ioErrors.empty() || status == kExitUsage) return kExitUsage;
+      return outcome.fixed.empty() ? kExitClean : kExitFindings;
+    }
+    for (const auto& [path, after] : outcome.fixed) {
+      std::string error;
+      if (!mcl::checker::writeFileAtomically(path, after, error)) {
+        std::cerr << "mcl-check: error: " << error << "\n";
+        status = kExitUsage;
+      }
+    }
+    out.fixing = true;
+    out.fixesApplied = outcome.fixesApplied;
+    report = std::move(outcome.report);
+  } else {
+    report = mcl::checker::check(discovery.files, options);
+  }
+  for (const std::string& error : configs.errors()) {
+    std::cerr << "mcl-check: error: " << error << "\n";
+    status = kExitUsage;
+  }
+  for (const std::string& error : report.ioErrors) {
+    std::cerr << "mcl-check: error: " << error << "\n";
+    status = kExitUsage;
+  }
+
+  std::ostringstream buffer;
+  std::ostream& sink = output.empty() ? std::cout : static_cast<std::ostream&>(buffer);
+  out.summary = !quiet;
+  mcl::checker::writeReport(sink, report, out);
+  if (!output.empty()) {
+    std::string error;
+    if (!mcl::checker::writeFileAtomically(mcl::normalizePath(output), buffer.str(), error)) {
+      std::cerr << "mcl-check: error: " << error << "\n";
+      return kExitUsage;
+    }
+  }
+  if (status == kExitUsage) return status;
+  bool failing = report.count(mcl::Severity::Error) > 0 || (werror && report.count(mcl::Severity::Warning) > 0);
+  return failing ? kExitFindings : kExitClean;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "mcl-check: internal error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}

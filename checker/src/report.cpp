@@ -1,0 +1,359 @@
+#include "mcl/checker/report.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "mcl/lang/codes.h"
+
+#ifndef MCL_VERSION
+#define MCL_VERSION "0.0.0"
+#endif
+
+namespace mcl::checker {
+namespace {
+
+using nlohmann::ordered_json;
+
+struct Palette {
+  bool on = false;
+  const char* paint(const char* code) const { return on ? code : ""; }
+  const char* bold() const { return paint("\x1b[1m"); }
+  const char* reset() const { return paint("\x1b[0m"); }
+  const char* caret() const { return paint("\x1b[1;32m"); }
+  const char* severity(Severity s) const {
+    switch (s) {
+      case Severity::Error: return paint("\x1b[1;31m");
+      case Severity::Warning: return paint("\x1b[1;35m");
+      default: return paint("\x1b[1;36m");
+    }
+  }
+  const char* note() const { return paint("\x1b[1;36m"); }
+};
+
+std::string plural(std::size_t n, const char* word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
+bool isContinuationByte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+const SourceFile* fileOf(const Report& report, const SourceLocation& where) {
+  return where.file < report.files.size() ? report.files[where.file].get() : nullptr;
+}
+
+// The source line of `range` with a `^~~~` marker under it, gcc style.
+void writeExcerpt(std::ostream& out, const SourceFile& file, TextRange range, const Palette& palette) {
+  std::uint32_t offset = std::min<std::uint32_t>(range.begin, static_cast<std::uint32_t>(file.text.size()));
+  std::uint32_t line = file.lines.toLineColumn(offset, ColumnUnit::Utf8Bytes).line;
+  std::uint32_t start = file.lines.lineStart(line);
+  std::uint32_t end = file.lines.lineEnd(line);
+  std::string_view text = std::string_view(file.text).substr(start, end - start);
+  char gutter[16];
+  std::snprintf(gutter, sizeof gutter, "%5u", line + 1);
+  out << gutter << " | " << text << "\n";
+  out << "      | ";
+  for (std::uint32_t i = start; i < offset; ++i) {
+    char c = file.text[i];
+    if (c == '\t') out << '\t';
+    else if (!isContinuationByte(c)) out << ' ';
+  }
+  std::uint32_t markEnd = std::min(std::max(range.end, offset), end);
+  out << palette.caret() << '^';
+  bool first = true;
+  for (std::uint32_t i = offset; i < markEnd; ++i) {
+    if (isContinuationByte(file.text[i])) continue;
+    if (first) {
+      first = false;  // the caret stands for the first character
+      continue;
+    }
+    out << '~';
+  }
+  out << palette.reset() << "\n";
+}
+
+void writeLocation(std::ostream& out, const Report& report, const SourceLocation& where, const OutputOptions& options) {
+  const SourceFile* file = fileOf(report, where);
+  if (!file) return;
+  Position p = positionOf(*file, where.range.begin);
+  out << displayPath(file->path, options.baseDirectory) << ":" << p.line << ":" << p.column << ": ";
+}
+
+void writeFirstLine(std::ostream& out, const Report& report, const Diagnostic& d, const OutputOptions& options,
+                    const Palette& palette) {
+  out << palette.bold();
+  writeLocation(out, report, d.where, options);
+  out << palette.reset() << palette.severity(d.severity) << severityName(d.severity) << "[" << d.code << "]"
+      << palette.reset() << palette.bold() << ": " << palette.reset() << d.message << "\n";
+}
+
+std::size_t countFixable(const Report& report, Applicability applicability) {
+  return static_cast<std::size_t>(std::count_if(report.diagnostics.begin(), report.diagnostics.end(), [&](const Diagnostic& d) {
+    return !d.fixes.empty() && d.fixes.front().applicability == applicability;
+  }));
+}
+
+void writeText(std::ostream& out, const Report& report, const OutputOptions& options, bool excerpts) {
+  Palette palette{options.color && excerpts};
+  for (const Diagnostic& d : report.diagnostics) {
+    writeFirstLine(out, report, d, options, palette);
+    if (!excerpts) continue;
+    if (const SourceFile* file = fileOf(report, d.where)) writeExcerpt(out, *file, d.where.range, palette);
+    for (const RelatedNote& note : d.notes) {
+      out << palette.bold();
+      writeLocation(out, report, note.where, options);
+      out << palette.reset() << palette.note() << "note" << palette.reset() << ": " << note.message << "\n";
+      if (const SourceFile* file = fileOf(report, note.where)) writeExcerpt(out, *file, note.where.range, palette);
+    }
+    for (const Fix& fix : d.fixes)
+      out << "  " << palette.note() << "help" << palette.reset() << ": " << fix.title << " ("
+          << (fix.applicability == Applicability::Safe ? "safe fix" : "unsafe fix") << ")\n";
+  }
+  if (!excerpts || !options.summary) return;
+  if (options.fixing) out << "fixed " << plural(options.fixesApplied, "finding") << "\n";
+  out << palette.bold() << plural(report.count(Severity::Error), "error") << ", "
+      << plural(report.count(Severity::Warning), "warning") << " in " << plural(report.checkedFiles, "file")
+      << palette.reset() << "\n";
+  if (!options.fixing) {
+    std::size_t safe = countFixable(report, Applicability::Safe);
+    std::size_t unsafe = countFixable(report, Applicability::Unsafe);
+    if (safe) out << plural(safe, "finding") << (safe == 1 ? " has" : " have") << " a safe fix (run with --fix)\n";
+    if (unsafe)
+      out << plural(unsafe, "finding") << (unsafe == 1 ? " has" : " have")
+          << " an unsafe fix (run with --fix --unsafe-fixes)\n";
+  }
+}
+
+ordered_json jsonPosition(const SourceFile& file, std::uint32_t offset) {
+  Position p = positionOf(file, offset);
+  return {{"offset", offset}, {"line", p.line}, {"column", p.column}};
+}
+
+ordered_json jsonLocation(const Report& report, const SourceLocation& where, const OutputOptions& options) {
+  const SourceFile* file = fileOf(report, where);
+  if (!file) return nullptr;
+  return {{"path", displayPath(file->path, options.baseDirectory)},
+          {"range", {{"start", jsonPosition(*file, where.range.begin)}, {"end", jsonPosition(*file, where.range.end)}}}};
+}
+
+void writeJson(std::ostream& out, const Report& report, const OutputOptions& options) {
+  ordered_json files = ordered_json::array();
+  for (const auto& file : report.files) {
+    std::size_t errors = 0, warnings = 0;
+    for (const auto& d : report.diagnostics) {
+      if (d.where.file != file->id) continue;
+      errors += d.severity == Severity::Error;
+      warnings += d.severity == Severity::Warning;
+    }
+    files.push_back({{"path", displayPath(file->path, options.baseDirectory)}, {"errors", errors}, {"warnings", warnings}});
+  }
+  ordered_json diagnostics = ordered_json::array();
+  for (const Diagnostic& d : report.diagnostics) {
+    ordered_json item = {{"code", d.code}, {"severity", severityName(d.severity)}};
+    ordered_json where = jsonLocation(report, d.where, options);
+    item["path"] = where.is_null() ? ordered_json(nullptr) : where["path"];
+    item["range"] = where.is_null() ? ordered_json(nullptr) : where["range"];
+    item["message"] = d.message;
+    ordered_json notes = ordered_json::array();
+    for (const RelatedNote& note : d.notes) {
+      ordered_json n = {{"message", note.message}};
+      ordered_json loc = jsonLocation(report, note.where, options);
+      n["path"] = loc.is_null() ? ordered_json(nullptr) : loc["path"];
+      n["range"] = loc.is_null() ? ordered_json(nullptr) : loc["range"];
+      notes.push_back(std::move(n));
+    }
+    item["notes"] = std::move(notes);
+    ordered_json fixes = ordered_json::array();
+    for (const Fix& fix : d.fixes) {
+      ordered_json edits = ordered_json::array();
+      for (const TextEdit& edit : fix.edits) {
+        ordered_json e = jsonLocation(report, edit.where, options);
+        if (e.is_null()) continue;
+        e["newText"] = edit.newText;
+        edits.push_back(std::move(e));
+      }
+      fixes.push_back({{"title", fix.title},
+                       {"applicability", fix.applicability == Applicability::Safe ? "safe" : "unsafe"},
+                       {"edits", std::move(edits)}});
+    }
+    item["fixes"] = std::move(fixes);
+    diagnostics.push_back(std::move(item));
+  }
+  ordered_json document = {
+      {"version", 1},
+      {"tool", {{"name", "mcl-check"}, {"version", MCL_VERSION}}},
+      {"summary",
+       {{"files", report.checkedFiles},
+        {"errors", report.count(Severity::Error)},
+        {"warnings", report.count(Severity::Warning)},
+        {"infos", report.count(Severity::Info)},
+        {"hints", report.count(Severity::Hint)},
+        {"fixesApplied", options.fixesApplied}}},
+      {"files", std::move(files)},
+      {"diagnostics", std::move(diagnostics)},
+  };
+  out << document.dump(2, ' ', false, ordered_json::error_handler_t::replace) << "\n";
+}
+
+// Percent-encodes what may not stand in a URI path.
+std::string uriEscape(const std::string& path) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : path) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+const char* sarifLevel(Severity s) {
+  switch (s) {
+    case Severity::Error: return "error";
+    case Severity::Warning: return "warning";
+    default: return "note";
+  }
+}
+
+std::string lowerCase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+void writeSarif(std::ostream& out, const Report& report, const OutputOptions& options) {
+  const std::string base = options.baseDirectory.empty() || options.baseDirectory.back() == '/'
+                               ? options.baseDirectory
+                               : options.baseDirectory + "/";
+  auto artifactLocation = [&](const SourceFile& file) -> ordered_json {
+    std::string shown = displayPath(file.path, options.baseDirectory);
+    if (shown != file.path) return {{"uri", uriEscape(shown)}, {"uriBaseId", "SRCROOT"}};
+    return {{"uri", "file://" + uriEscape(file.path)}};
+  };
+  auto region = [&](const SourceFile& file, TextRange range) -> ordered_json {
+    LineColumn a = file.lines.toLineColumn(range.begin, ColumnUnit::Utf16CodeUnits);
+    LineColumn b = file.lines.toLineColumn(range.end, ColumnUnit::Utf16CodeUnits);
+    return {{"startLine", a.line + 1}, {"startColumn", a.column + 1}, {"endLine", b.line + 1}, {"endColumn", b.column + 1}};
+  };
+  auto physical = [&](const SourceLocation& where) -> ordered_json {
+    const SourceFile* file = fileOf(report, where);
+    if (!file) return nullptr;
+    return {{"artifactLocation", artifactLocation(*file)}, {"region", region(*file, where.range)}};
+  };
+
+  ordered_json rules = ordered_json::array();
+  const auto& codes = diagnosticCodes();
+  for (const CodeInfo& info : codes) {
+    std::string help = options.docsUrl + "diagnostics.md#" + lowerCase(info.code);
+    rules.push_back({{"id", info.code},
+                     {"name", info.name},
+                     {"shortDescription", {{"text", std::string(info.title) + "."}}},
+                     {"fullDescription", {{"text", std::string(info.code) + ": " + info.title + ". See " + help + "."}}},
+                     {"helpUri", help},
+                     {"help", {{"text", std::string(info.title) + ": see " + help},
+                               {"markdown", "[" + std::string(info.code) + "](" + help + "): " + info.title}}},
+                     {"defaultConfiguration", {{"level", sarifLevel(info.severity)}}}});
+  }
+  auto ruleIndex = [&](const std::string& code) -> long {
+    for (std::size_t i = 0; i < codes.size(); ++i)
+      if (code == codes[i].code) return static_cast<long>(i);
+    return -1;
+  };
+
+  ordered_json results = ordered_json::array();
+  for (const Diagnostic& d : report.diagnostics) {
+    std::string message = d.message;
+    if (!message.empty() && message.back() != '.' && message.back() != '?' && message.back() != '!') message += ".";
+    ordered_json result = {{"ruleId", d.code}};
+    long index = ruleIndex(d.code);
+    if (index >= 0) result["ruleIndex"] = index;
+    result["level"] = sarifLevel(d.severity);
+    result["message"] = {{"text", message}};
+    ordered_json location = physical(d.where);
+    result["locations"] = ordered_json::array();
+    if (!location.is_null()) result["locations"].push_back({{"physicalLocation", location}});
+    ordered_json related = ordered_json::array();
+    int id = 0;
+    for (const RelatedNote& note : d.notes) {
+      ordered_json loc = physical(note.where);
+      if (loc.is_null()) continue;
+      related.push_back({{"id", id++}, {"physicalLocation", loc}, {"message", {{"text", note.message}}}});
+    }
+    if (!related.empty()) result["relatedLocations"] = std::move(related);
+    ordered_json fixes = ordered_json::array();
+    for (const Fix& fix : d.fixes) {
+      std::map<FileId, ordered_json> changes;
+      for (const TextEdit& edit : fix.edits) {
+        const SourceFile* file = fileOf(report, edit.where);
+        if (!file) continue;
+        ordered_json replacement = {{"deletedRegion", region(*file, edit.where.range)}};
+        if (!edit.newText.empty()) replacement["insertedContent"] = {{"text", edit.newText}};
+        auto& change = changes[file->id];
+        if (change.is_null()) change = {{"artifactLocation", artifactLocation(*file)}, {"replacements", ordered_json::array()}};
+        change["replacements"].push_back(std::move(replacement));
+      }
+      if (changes.empty()) continue;
+      ordered_json artifactChanges = ordered_json::array();
+      for (auto& [fileId, change] : changes) artifactChanges.push_back(std::move(change));
+      std::string title = fix.title + (fix.applicability == Applicability::Safe ? " (safe fix)" : " (unsafe fix)");
+      fixes.push_back({{"description", {{"text", title}}}, {"artifactChanges", std::move(artifactChanges)}});
+    }
+    if (!fixes.empty()) result["fixes"] = std::move(fixes);
+    results.push_back(std::move(result));
+  }
+
+  ordered_json run = {
+      {"tool",
+       {{"driver",
+         {{"name", "mcl-check"},
+          {"version", MCL_VERSION},
+          {"semanticVersion", MCL_VERSION},
+          {"informationUri", options.docsUrl + "checker.md"},
+          {"rules", std::move(rules)}}}}},
+  };
+  if (!base.empty()) run["originalUriBaseIds"] = {{"SRCROOT", {{"uri", "file://" + uriEscape(base)}}}};
+  run["columnKind"] = "utf16CodeUnits";
+  run["results"] = std::move(results);
+  ordered_json document = {
+      {"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
+      {"version", "2.1.0"},
+      {"runs", ordered_json::array({std::move(run)})},
+  };
+  out << document.dump(2, ' ', false, ordered_json::error_handler_t::replace) << "\n";
+}
+
+}  // namespace
+
+std::optional<Format> parseFormat(const std::string& name) {
+  if (name == "text") return Format::Text;
+  if (name == "gcc") return Format::Gcc;
+  if (name == "json") return Format::Json;
+  if (name == "sarif") return Format::Sarif;
+  return std::nullopt;
+}
+
+std::string displayPath(const std::string& path, const std::string& base) {
+  if (base.empty()) return path;
+  std::string prefix = base.back() == '/' ? base : base + "/";
+  if (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0) return path.substr(prefix.size());
+  return path;
+}
+
+Position positionOf(const SourceFile& file, std::uint32_t offset) {
+  LineColumn lc = file.lines.toLineColumn(offset, ColumnUnit::Utf8Bytes);
+  return {lc.line + 1, lc.column + 1};
+}
+
+void writeReport(std::ostream& out, const Report& report, const OutputOptions& options) {
+  switch (options.format) {
+    case Format::Text: writeText(out, report, options, true); break;
+    case Format::Gcc: writeText(out, report, options, false); break;
+    case Format::Json: writeJson(out, report, options); break;
+    case Format::Sarif: writeSarif(out, report, options); break;
+  }
+}
+
+}  // namespace mcl::checker
