@@ -299,6 +299,11 @@ def finish_and_export(part, folder, report):
                 loop[layer] = (1, 1, 1, 1) if loop.vert in verts else (0, 0, 0, 1)
 
     # Into Blender's frame, then shape keys as functions of the vehicle-frame position.
+    bm.verts.index_update()
+    marker_anchor = {}  # vertex index -> the anchor position its marker stands for
+    for (name, verts), (_, pos) in zip(anchor_faces, part.anchors):
+        for v in verts:
+            marker_anchor[v.index] = pos
     local = [Vector(v.co) for v in bm.verts]
     for v in bm.verts:
         v.co = to_blender(v.co)
@@ -312,11 +317,18 @@ def finish_and_export(part, folder, report):
         for name, fn in part.keys:
             sk = obj.shape_key_add(name=name, from_mix=False)
             for i, p in enumerate(local):
-                q = fn(p + part.offset) - part.offset
+                anchor_pos = marker_anchor.get(i)
+                if anchor_pos is None:
+                    q = fn(p + part.offset) - part.offset
+                else:
+                    # Markers move rigidly with their anchor, so a key that leaves the anchor
+                    # where it is does not touch the anchor's vertices at all.
+                    shift = fn(anchor_pos + part.offset) - part.offset - anchor_pos
+                    q = p + (shift if shift.length > 1e-6 else Vector())
                 sk.data[i].co = to_blender(q)
             for aname, pos in part.anchors:
                 d = (fn(pos + part.offset) - part.offset - pos).length
-                if d > 1e-5:
+                if d > 1e-6:
                     moved_anchors.setdefault(aname, []).append(name)
 
     for o in bpy.context.scene.objects:
@@ -811,6 +823,7 @@ def pickup_bed():
     add_rear_anchors(p, outline, c["bed_tail"], c["bed_axle"], plat, spoiler_z=c["bed_tail"] + 0.05,
                      hub_x=c["hub_x"], lamp_y=1.02, lamp_x=0.93)
     p.anchors = [a for a in p.anchors if a[0] != "spoiler"]
+    p.anchor("cargo", Vector((0, 0.86, (lo[2] + hi[2]) / 2)) - off)  # middle of the bed floor
     p.key("wide", plat.wide)
     p.key("long", ramp_z(c["bed_axle"] - 0.40, c["bed_tail"], -0.40))
     return p
@@ -1144,6 +1157,19 @@ def tow_hitch():
     return p
 
 
+def cargo_crate():
+    """A wooden crate, 0.5 m a side, origin at the bottom centre."""
+    p = Part("cargo_crate")
+    wood, dark = (0.62, 0.45, 0.25), (0.42, 0.30, 0.16)
+    p.box((0, 0.25, 0), (0.48, 0.48, 0.48), wood, bevel=0.01, segments=1)
+    for y in (0.08, 0.25, 0.42):  # slats
+        for sgn in (1, -1):
+            p.box((sgn * 0.243, y, 0), (0.012, 0.07, 0.46), dark, bevel=0.003, segments=1)
+            p.box((0, y, sgn * 0.243), (0.46, 0.07, 0.012), dark, bevel=0.003, segments=1)
+    p.key("tall", lambda q: Vector((q.x, q.y * 1.4, q.z)))
+    return p
+
+
 # ---------------------------------------------------------------- trailer (origin: coupling)
 # The trailer is sized for the pickup's tow hitch: the coupling sits this high above the ground.
 TRAILER_COUPLING_Y = 0.58
@@ -1217,6 +1243,7 @@ def all_parts():
     yield roof_rack()
     yield exhaust()
     yield tow_hitch()
+    yield cargo_crate()
     yield trailer()
 
 
