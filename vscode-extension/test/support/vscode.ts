@@ -117,13 +117,35 @@ export const recorded = {
   shownDocuments: [] as Array<{ uri: Uri; options: { selection?: Range; viewColumn?: ViewColumn } }>,
   revealedRanges: [] as Array<{ range: Range; type: TextEditorRevealType }>,
   writtenFiles: [] as Array<{ uri: Uri; content: Uint8Array }>,
-  messages: [] as Array<{ level: 'info' | 'warning' | 'error'; text: string }>,
+  messages: [] as Array<{ level: 'info' | 'warning' | 'error'; text: string; items?: string[] }>,
   statusBarItems: [] as FakeStatusBarItem[],
   saveDialogs: [] as Array<{ defaultUri?: Uri }>,
 };
 
 /** What the next save dialog answers (undefined: the user cancelled). */
-export const answers = { saveDialog: undefined as Uri | undefined };
+export const answers = { saveDialog: undefined as Uri | undefined, messageChoice: undefined as string | undefined };
+
+/** Settings by full key, e.g. "mcl.server.path"; unset keys give the code's fallback. */
+export const settings: { [key: string]: unknown } = {};
+
+export const registeredCommands = new Map<string, (...args: unknown[]) => unknown>();
+export const executedCommands: Array<{ command: string; args: unknown[] }> = [];
+
+export const events = {
+  changeTextDocument: new EventEmitter<unknown>(),
+  saveTextDocument: new EventEmitter<unknown>(),
+  changeConfiguration: new EventEmitter<{ affectsConfiguration(section: string): boolean }>(),
+  changeActiveTextEditor: new EventEmitter<unknown>(),
+};
+
+export interface FakeOutputChannel {
+  name: string;
+  lines: string[];
+  shown: boolean;
+  appendLine(line: string): void;
+  show(): void;
+  dispose(): void;
+}
 
 export function resetRecorded(): void {
   recorded.openedDocuments.length = 0;
@@ -134,18 +156,95 @@ export function resetRecorded(): void {
   recorded.statusBarItems.length = 0;
   recorded.saveDialogs.length = 0;
   answers.saveDialog = undefined;
+  answers.messageChoice = undefined;
   window.visibleTextEditors = [];
+  window.activeTextEditor = undefined;
+  for (const key of Object.keys(settings)) delete settings[key];
+  registeredCommands.clear();
+  panels.length = 0;
+  executedCommands.length = 0;
+  workspace.workspaceFolders = undefined;
 }
 
 function message(level: 'info' | 'warning' | 'error') {
-  return (text: string, ..._items: string[]): Promise<string | undefined> => {
-    recorded.messages.push({ level, text });
-    return Promise.resolve(undefined);
+  return (text: string, ...items: string[]): Promise<string | undefined> => {
+    recorded.messages.push({ level, text, items });
+    return Promise.resolve(answers.messageChoice !== undefined && items.includes(answers.messageChoice) ? answers.messageChoice : undefined);
   };
 }
 
+export interface FakeWebviewPanel {
+  viewType: string;
+  title: string;
+  column: ViewColumn;
+  options: { enableScripts?: boolean; localResourceRoots?: Uri[] };
+  iconPath?: Uri;
+  revealedIn: ViewColumn[];
+  webview: {
+    html: string;
+    cspSource: string;
+    posted: unknown[];
+    asWebviewUri(uri: Uri): Uri;
+    postMessage(message: unknown): Promise<boolean>;
+    onDidReceiveMessage: (listener: (message: unknown) => void) => Disposable;
+    /** Test side: a message from the page. */
+    receive(message: unknown): void;
+  };
+  onDidDispose: (listener: () => void) => Disposable;
+  reveal(column: ViewColumn): void;
+  dispose(): void;
+}
+
+export const panels: FakeWebviewPanel[] = [];
+
 export const window = {
+  createWebviewPanel(
+    viewType: string,
+    title: string,
+    show: { viewColumn: ViewColumn },
+    options: { enableScripts?: boolean; localResourceRoots?: Uri[] },
+  ): FakeWebviewPanel {
+    const received = new EventEmitter<unknown>();
+    const disposed = new EventEmitter<void>();
+    const panel: FakeWebviewPanel = {
+      viewType,
+      title,
+      column: show.viewColumn,
+      options,
+      revealedIn: [],
+      webview: {
+        html: '',
+        cspSource: 'vscode-webview:',
+        posted: [],
+        asWebviewUri: (uri) => uri.with({ scheme: 'vscode-webview' }),
+        postMessage: (message) => {
+          panel.webview.posted.push(message);
+          return Promise.resolve(true);
+        },
+        onDidReceiveMessage: received.event,
+        receive: (message) => received.fire(message),
+      },
+      onDidDispose: disposed.event,
+      reveal: (column) => panel.revealedIn.push(column),
+      dispose: () => disposed.fire(),
+    };
+    panels.push(panel);
+    return panel;
+  },
   visibleTextEditors: [] as Array<{ document: { uri: Uri }; viewColumn?: ViewColumn }>,
+  activeTextEditor: undefined as { document: { uri: Uri; languageId: string } } | undefined,
+  onDidChangeActiveTextEditor: events.changeActiveTextEditor.event,
+  createOutputChannel(name: string): FakeOutputChannel {
+    const channel: FakeOutputChannel = {
+      name,
+      lines: [],
+      shown: false,
+      appendLine: (line) => channel.lines.push(line),
+      show: () => (channel.shown = true),
+      dispose: () => undefined,
+    };
+    return channel;
+  },
   showTextDocument(uri: Uri, options: { selection?: Range; viewColumn?: ViewColumn }) {
     recorded.shownDocuments.push({ uri, options });
     return Promise.resolve({
@@ -194,7 +293,26 @@ export const workspace = {
       return Promise.resolve();
     },
   },
-  getConfiguration() {
-    return { get: <T>(_key: string, fallback: T) => fallback };
+  workspaceFolders: undefined as Array<{ uri: Uri }> | undefined,
+  onDidChangeTextDocument: events.changeTextDocument.event,
+  onDidSaveTextDocument: events.saveTextDocument.event,
+  onDidChangeConfiguration: events.changeConfiguration.event,
+  createFileSystemWatcher(pattern: string) {
+    return { pattern, dispose: () => undefined };
+  },
+  getConfiguration(section: string) {
+    return { get: <T>(key: string, fallback: T): T => (`${section}.${key}` in settings ? (settings[`${section}.${key}`] as T) : fallback) };
+  },
+};
+
+export const commands = {
+  registerCommand(command: string, callback: (...args: unknown[]) => unknown): Disposable {
+    registeredCommands.set(command, callback);
+    return new Disposable(() => registeredCommands.delete(command));
+  },
+  executeCommand(command: string, ...args: unknown[]): Promise<unknown> {
+    executedCommands.push({ command, args });
+    const callback = registeredCommands.get(command);
+    return Promise.resolve(callback?.(...args));
   },
 };

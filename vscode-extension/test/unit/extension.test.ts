@@ -1,0 +1,84 @@
+import '../support/registerVscode';
+import { test, beforeEach, afterEach } from 'node:test';
+import * as assert from 'node:assert/strict';
+import * as fs from 'fs';
+import * as os from 'os';
+import * as path from 'path';
+import * as vscode from 'vscode';
+import { panels, recorded, registeredCommands, resetRecorded, settings, window as fakeWindow } from '../support/vscode';
+import { clients } from '../support/languageclient';
+import { activate, deactivate } from '../../src/extension';
+
+const manifest = JSON.parse(fs.readFileSync(path.resolve(__dirname, '../../../package.json'), 'utf8'));
+let dir: string;
+const settle = () => new Promise((resolve) => setTimeout(resolve, 5));
+
+beforeEach(() => {
+  resetRecorded();
+  clients.length = 0;
+  dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mcl-ext-'));
+  fs.mkdirSync(path.join(dir, 'server'));
+  fs.writeFileSync(path.join(dir, 'server', 'mcl-lsp'), '#!/bin/sh\n');
+  fs.chmodSync(path.join(dir, 'server', 'mcl-lsp'), 0o755);
+});
+
+afterEach(async () => {
+  await deactivate();
+  fs.rmSync(dir, { recursive: true, force: true });
+});
+
+function fakeContext() {
+  return { extensionPath: dir, extensionUri: vscode.Uri.file(dir), subscriptions: [] as Array<{ dispose(): void }> } as unknown as vscode.ExtensionContext;
+}
+
+test('activation registers every contributed command and starts the bundled server', async () => {
+  await activate(fakeContext());
+  const contributed = manifest.contributes.commands.map((c: { command: string }) => c.command).sort();
+  assert.deepEqual([...registeredCommands.keys()].sort(), contributed);
+  assert.equal(clients.length, 1);
+  assert.equal(clients[0].serverOptions.run.command, path.join(dir, 'server', 'mcl-lsp'));
+});
+
+test('Open Preview to the Side needs an .mcl editor', async () => {
+  await activate(fakeContext());
+  await registeredCommands.get('mcl.preview.openToSide')!();
+  assert.equal(panels.length, 0);
+  assert.match(recorded.messages.at(-1)!.text, /open a \.mcl file/);
+});
+
+test('the preview opens beside the editor, loads the page and asks the server for the attributes', async () => {
+  await activate(fakeContext());
+  clients[0].answer = (method) =>
+    method === 'mcl/attributes'
+      ? { attributes: [{ name: 'doors', type: 'int', min: 2, max: 5, default: 4, origin: 'declared', group: 'Attributes' }] }
+      : { nodes: [], glb: 'Z2xURg==' };
+  const document = { uri: vscode.Uri.file('/projects/cars/car.mcl'), languageId: 'mcl' };
+  fakeWindow.activeTextEditor = { document };
+  await registeredCommands.get('mcl.preview.openToSide')!();
+  assert.equal(panels.length, 1);
+  const panel = panels[0];
+  assert.equal(panel.column, vscode.ViewColumn.Beside);
+  assert.equal(panel.title, 'Preview car.mcl');
+  assert.equal(panel.options.enableScripts, true);
+  assert.match(panel.webview.html, /Content-Security-Policy/);
+  assert.match(panel.webview.html, /dist\/webview\/preview\.js/);
+
+  panel.webview.receive({ type: 'ready' });
+  await settle();
+  const request = clients[0].requests.find((r) => r.method === 'mcl/attributes')!;
+  assert.deepEqual(request.params, { textDocument: { uri: document.uri.toString() } });
+  const posted = panel.webview.posted as Array<{ type: string; attributes?: Array<{ name: string }> }>;
+  assert.equal(posted.find((m) => m.type === 'attributes')!.attributes![0].name, 'doors');
+
+  // Running the command again reuses the panel; Export goes to the panel's controller.
+  await registeredCommands.get('mcl.preview.openToSide')!();
+  assert.equal(panels.length, 1);
+  assert.deepEqual(panel.revealedIn, [vscode.ViewColumn.Beside]);
+});
+
+test('Export without a preview says how to open one', async () => {
+  settings['mcl.server.path'] = '';
+  await activate(fakeContext());
+  await registeredCommands.get('mcl.preview.exportGltf')!();
+  assert.match(recorded.messages.at(-1)!.text, /open the preview first/);
+});
