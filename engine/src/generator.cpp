@@ -36,6 +36,15 @@ float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 
 
 }  // namespace
 
+PartSource partSource(PartCache& cache) {
+  return [&cache](const std::string& path, std::string& error) -> std::shared_ptr<const Part> {
+    LoadError loadError;
+    auto part = cache.part(path, &loadError);
+    if (!part) error = loadError.format();
+    return part;
+  };
+}
+
 bool parseHexColor(const std::string& text, glm::vec3& linear) {
   if (text.size() != 7 || text[0] != '#') return false;
   int channels[3];
@@ -341,8 +350,8 @@ class Run {
         }
         if (n > request_.limits.maxContainers)
           return fail(codes::kContainerLimit, data_.exprs[call->quantity].location,
-                      "quantifier " + formatNumber(n) + " exceeds the container limit of " +
-                          std::to_string(request_.limits.maxContainers),
+                      "quantifier " + formatNumber(n) + " exceeds the limit of " +
+                          std::to_string(request_.limits.maxContainers) + " containers",
                       container);
         copies = static_cast<std::uint32_t>(std::floor(n));
       }
@@ -412,12 +421,13 @@ class Run {
     // The parent's box, or for a quantified call the copy's slot of it along z (back to front).
     glm::dvec3 lo(p.origin.x - p.size.x / 2, p.origin.y, p.origin.z - p.size.z / 2);
     glm::dvec3 hi(p.origin.x + p.size.x / 2, p.origin.y + p.size.y, p.origin.z + p.size.z / 2);
+    glm::dvec3 available = p.size;
     if (call.quantity != kNone && copies > 0) {
-      const double slot = p.size.z / copies;
-      lo.z = lo.z + slot * copy;
-      hi.z = copy + 1 == copies ? hi.z : lo.z + slot;
+      available.z = p.size.z / copies;
+      lo.z = lo.z + available.z * copy;
+      hi.z = lo.z + available.z;
     }
-    const glm::dvec3 size = (hi - lo) * factors;
+    const glm::dvec3 size = available * factors;
     glm::dvec3 boxLo;
     for (int axis = 0; axis < 3; ++axis) {
       const int side = call.align[axis];

@@ -16,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include "mcl/engine/model_provider.h"
 #include "mcl/engine/part.h"
 #include "mcl/engine/scene.h"
 #include "mcl/lang/analysis.h"
@@ -39,6 +40,8 @@ inline constexpr const char* kProgramHasErrors = "MCL209";   // the analysis rep
 // Supplies the loaded part for an absolute part path; null with `error` set when it cannot.
 // Called once per model while compiling; the part cache implements it.
 using PartSource = std::function<std::shared_ptr<const Part>(const std::string& path, std::string& error)>;
+// The parts of `cache` (which must outlive the returned function).
+PartSource partSource(PartCache& cache);
 
 struct Limits {
   std::uint32_t maxDepth = 64;            // nested containers below the root

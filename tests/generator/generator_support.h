@@ -1,0 +1,62 @@
+// Loads a fixture rule file the way mcl-gen does (analysis with the part cache, then compile)
+// and generates scenes from it.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mcl/engine/generator.h"
+#include "mcl/engine/model_provider.h"
+
+namespace mcl::test {
+
+struct LoadedProgram {
+  std::unique_ptr<engine::PartCache> parts = std::make_unique<engine::PartCache>();
+  std::unique_ptr<Program> program;
+  std::shared_ptr<const engine::CompiledProgram> compiled;
+  std::vector<Diagnostic> diagnostics;  // the analysis's errors and compile errors
+};
+
+inline std::string fixturePath(const std::string& name) {
+  return std::string(MCL_SOURCE_DIR) + "/tests/generator/fixtures/" + name;
+}
+
+inline LoadedProgram loadFixture(const std::string& name) {
+  LoadedProgram loaded;
+  FileSystemLoader loader;
+  AnalysisOptions options;
+  options.models = loaded.parts.get();
+  loaded.program = analyze(fixturePath(name), loader, options);
+  for (const auto& d : loaded.program->diagnostics)
+    if (d.severity == Severity::Error) loaded.diagnostics.push_back(d);
+  loaded.compiled =
+      engine::CompiledProgram::compile(*loaded.program, engine::partSource(*loaded.parts), loaded.diagnostics);
+  return loaded;
+}
+
+inline std::string describe(const std::vector<Diagnostic>& diagnostics) {
+  std::string out;
+  for (const auto& d : diagnostics) out += d.code + ": " + d.message + "\n";
+  return out;
+}
+
+// Generates or fails the test with the errors.
+inline engine::Scene generateOrFail(const LoadedProgram& loaded, const engine::GenerationRequest& request = {}) {
+  engine::Scene scene;
+  std::vector<Diagnostic> errors;
+  engine::Generator generator(loaded.compiled);
+  const bool ok = generator.generate(request, scene, errors);
+  INFO(describe(errors));
+  REQUIRE(ok);
+  return scene;
+}
+
+// The first container node of rule `name` (index), or fails.
+inline std::uint32_t nodeOf(const engine::Scene& scene, const std::string& name, int occurrence = 0) {
+  for (std::uint32_t i = 0; i < scene.nodes.size(); ++i)
+    if (scene.nodes[i].name == name && occurrence-- == 0) return i;
+  FAIL("no container of rule " << name);
+  return 0;
+}
+
+}  // namespace mcl::test
