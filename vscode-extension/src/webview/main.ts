@@ -2,7 +2,7 @@
  * The preview page: wires the host messages, the control panel and the 3D view together.
  * The page owns the control values and asks the host for a new vehicle whenever they change.
  */
-import type { AttributeInfo, PreviewResult } from '../protocol';
+import type { AttributeInfo, PreviewError, PreviewResult } from '../protocol';
 import { ControlPanel } from './controls';
 import { connectToHost } from './host';
 import type { GenerateParams, HostToPage, ViewOptions } from './messages';
@@ -34,6 +34,8 @@ let nextRequestId = 1;
 /** The newest request whose answer is on screen; older answers arriving late are dropped. */
 let shownRequestId = 0;
 let hasVehicle = false;
+/** The error in the banner; a click on the banner shows it in the editor. */
+let shownError: PreviewError | undefined;
 
 const panel = new ControlPanel(byId('controls'), (name, value) => {
   values[name] = value;
@@ -69,6 +71,7 @@ function generate(): void {
 }
 
 function showBanner(text: string | undefined): void {
+  if (text === undefined) shownError = undefined;
   banner.hidden = text === undefined;
   banner.textContent = text ?? '';
 }
@@ -78,7 +81,9 @@ async function showPreview(requestId: number, result: PreviewResult): Promise<vo
   shownRequestId = requestId;
   if (result.error !== undefined || result.glb === undefined) {
     const error = result.error;
-    const where = error !== undefined ? ` (line ${error.range.start.line + 1})` : '';
+    shownError = error;
+    const file = error?.uri !== undefined ? `${decodeURIComponent(error.uri.split('/').pop() ?? '')} ` : '';
+    const where = error !== undefined ? ` (${file}line ${error.range.start.line + 1})` : '';
     const kept = hasVehicle ? '\nShowing the last vehicle that generated without errors.' : '';
     showBanner(`${error?.message ?? 'The server sent no vehicle.'}${where}${kept}`);
     status.textContent = '';
@@ -129,6 +134,7 @@ window.addEventListener('message', (event: MessageEvent<HostToPage>) => {
       break;
     case 'unavailable':
       showBanner(`No preview: ${message.message}`);
+      shownError = undefined;
       status.textContent = '';
       break;
     case 'options':
@@ -138,6 +144,9 @@ window.addEventListener('message', (event: MessageEvent<HostToPage>) => {
 });
 
 byId('generate').addEventListener('click', () => generate());
+banner.addEventListener('click', () => {
+  if (shownError !== undefined) host.postMessage({ type: 'reveal', range: shownError.range, uri: shownError.uri });
+});
 byId('randomize').addEventListener('click', () => {
   values = randomValues(attributes, values);
   seedField.value = String(randomSeed());

@@ -212,6 +212,21 @@ test('the preview page builds controls, renders the vehicle and asks again when 
     assert.match(text ?? '', /MCL002 unknown rule 'Wheelz' \(line 12\)/);
     const share = await redShareInMiddle('04-error-banner.png');
     assert.ok(share > 0.03, 'the last good vehicle stays on screen');
+    const beforeClick = await outboxLength();
+    await banner.click();
+    const reveal = await nextOutgoing('reveal', beforeClick);
+    assert.deepEqual(reveal.range, range(11, 4, 10), 'a click on the banner shows the error in the editor');
+
+    // An error in an included file names that file.
+    const second = await outboxLength();
+    await page.getByRole('button', { name: 'Generate' }).click();
+    const request2 = await nextOutgoing('generate', second);
+    await send({
+      type: 'preview',
+      requestId: request2.requestId,
+      result: { nodes: [], error: { message: 'MCL003 unknown model', range: range(2, 0, 4), uri: 'file:///cars/common/wheels.mcl' } },
+    });
+    await page.waitForFunction(() => /wheels\.mcl line 3/.test(document.getElementById('banner')!.textContent ?? ''));
     await answer(await (async () => {
       const again = await outboxLength();
       await page.getByRole('button', { name: 'Generate' }).click();
