@@ -242,6 +242,20 @@ test('the preview page builds controls, renders the vehicle and asks again when 
     assert.equal(await page.locator('#banner').isHidden(), true);
   });
 
+  await t.test('a .glb the page cannot read is an error in the banner, not a broken page', async () => {
+    const before = await outboxLength();
+    await page.getByRole('button', { name: 'Generate' }).click();
+    const request = await nextOutgoing('generate', before);
+    await send({ type: 'preview', requestId: request.requestId, result: { glb: Buffer.from('not a glb').toString('base64'), nodes: [] } });
+    await page.waitForFunction(() => /could not be displayed/.test(document.getElementById('banner')!.textContent ?? ''));
+    assert.ok((await redShareInMiddle('05-unreadable-glb.png')) > 0.03, 'the last vehicle stays');
+    await answer(await (async () => {
+      const again = await outboxLength();
+      await page.getByRole('button', { name: 'Generate' }).click();
+      return nextOutgoing('generate', again);
+    })());
+  });
+
   await t.test('clicking a part reveals the call that rendered it', async () => {
     await page.getByRole('button', { name: 'Fit to view' }).click();
     const before = await outboxLength();
