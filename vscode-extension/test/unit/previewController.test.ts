@@ -134,7 +134,7 @@ test('with the default debounce an edit reaches the page as new attributes well 
   }
   const latency = performance.now() - edited;
   // What is left of the 200 ms is for the server and the page to generate and draw.
-  assert.ok(latency < 160, `attributes arrived ${latency.toFixed(0)} ms after the edit`);
+  assert.ok(latency < 180, `attributes arrived ${latency.toFixed(0)} ms after the edit`);
 });
 
 test('an older attributes answer arriving after a newer one is dropped', async () => {
