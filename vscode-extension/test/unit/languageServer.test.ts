@@ -118,8 +118,8 @@ test('mcl/attributes and mcl/preview answer as src/protocol.ts says', { skip, ti
   assert.ok(Array.isArray(preview.nodes));
   if (preview.error !== undefined) {
     // A server built without the generator answers with an error; its shape is still the contract.
+    assert.match(preview.error.message, /without the generator/, 'a name that is not an attribute is ignored');
     assert.equal(preview.glb, undefined);
-    assert.equal(typeof preview.error.message, 'string');
     assert.ok(isRange(preview.error.range));
   } else {
     const glb = Buffer.from(preview.glb!, 'base64');
@@ -130,6 +130,10 @@ test('mcl/attributes and mcl/preview answer as src/protocol.ts says', { skip, ti
       assert.ok(node.node >= 0 && node.node < (json.nodes?.length ?? 0), `node ${node.node} is in the .glb`);
       assert.ok(isRange(node.range) && isRange(node.ruleRange));
     }
+    // A value outside its range is an error, not clamped.
+    const outside = await c.sendRequest<PreviewResult>(PreviewRequestMethod, { textDocument: { uri }, values: { wheel_size: 5 }, seed: 1 });
+    assert.equal(outside.glb, undefined);
+    assert.match(outside.error?.message ?? '', /wheel_size/);
   }
 
   // A broken file: the first error with its line, no .glb.
