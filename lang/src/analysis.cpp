@@ -9,6 +9,10 @@
 namespace mcl {
 namespace detail {
 
+namespace {
+std::string fileName(const std::string& path) { return path.substr(path.rfind('/') + 1); }
+}  // namespace
+
 const char* typeName(Type type) {
   switch (type) {
     case Type::Number: return "number";
@@ -92,7 +96,7 @@ void Analyzer::followIncludes(FileId file, std::vector<FileId>& chain, std::vect
                        "include cycle: '" + include->path + "' is already being included");
       for (std::size_t k = static_cast<std::size_t>(onChain - chain.begin()) + 1; k < chain.size(); ++k)
         note(d, chain[k - 1], via[k - 1]->pathRange,
-             "'" + program_.file(chain[k - 1]).path + "' includes '" + program_.file(chain[k]).path + "' here");
+             "'" + fileName(program_.file(chain[k - 1]).path) + "' includes '" + via[k - 1]->path + "' here");
       continue;
     }
     if (include->path.empty()) {
@@ -105,7 +109,7 @@ void Analyzer::followIncludes(FileId file, std::vector<FileId>& chain, std::vect
                        "include file '" + include->path + "' not found");
       note(d, file, include->pathRange, "looked for '" + path + "'");
       for (std::size_t k = 1; k < chain.size(); ++k)
-        note(d, chain[k - 1], via[k - 1]->pathRange, "included from here");
+        note(d, chain[k - 1], via[k - 1]->pathRange, "'" + fileName(program_.file(chain[k]).path) + "' is included from here");
       continue;
     }
     const FileId included = loadFile(path, std::move(*text));
@@ -120,7 +124,11 @@ void Analyzer::run(const std::string& rootPath) {
   const std::string path = normalizePath(rootPath);
   std::optional<std::string> text = loader_.read(path);
   const FileId root = loadFile(path, text ? std::move(*text) : std::string());
-  if (!text) report("MCL016", Severity::Error, root, {0, 0}, "cannot read '" + rootPath + "'");
+  if (!text) {
+    report("MCL016", Severity::Error, root, {0, 0}, "cannot read '" + rootPath + "'");
+    finish();  // an empty program: "no start" and the like would only be noise
+    return;
+  }
   std::vector<FileId> chain;
   std::vector<const ast::IncludeDecl*> via;
   followIncludes(root, chain, via);

@@ -197,7 +197,10 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
         }
         auto& d = report("MCL005", Severity::Error, scope.file, arg.range,
                          "no overload of '" + call.callee + "' takes these arguments: " + argName + " must be " +
-                             article(param.kind) + " " + valueKindName(param.kind) + ", found " + found);
+                             article(param.kind) + " " + valueKindName(param.kind) + ", found " + found +
+                             (param.kind == ValueKind::Alignment && shapeOf(arg) != Shape::Name
+                                  ? "; sizes come as three numbers (sx, sy, sz) before the alignments"
+                                  : ""));
         listOverloads(d);
         reported = true;
       }
