@@ -91,8 +91,9 @@ async function showPreview(requestId: number, result: PreviewResult): Promise<vo
   }
   const started = performance.now();
   try {
-    await viewer.showGlb(decodeBase64(result.glb), result.nodes ?? [], result.containers);
+    if (!(await viewer.showGlb(decodeBase64(result.glb), result.nodes ?? [], result.containers))) return;
   } catch (error) {
+    if (requestId !== shownRequestId) return; // a newer answer is already being shown
     showBanner(`The generated glTF could not be displayed: ${error instanceof Error ? error.message : String(error)}`);
     status.textContent = '';
     return;

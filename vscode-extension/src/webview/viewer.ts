@@ -38,6 +38,7 @@ export class Viewer {
   private wireframe = false;
   private hasFitted = false;
   private frameRequested = false;
+  private loadCount = 0;
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -80,10 +81,15 @@ export class Viewer {
     this.resize();
   }
 
-  /** Replaces the vehicle. Resolves when it is on screen; rejects when the .glb cannot be read. */
-  async showGlb(glb: ArrayBuffer, nodes: PreviewNode[], containers?: PreviewContainer[]): Promise<void> {
+  /**
+   * Replaces the vehicle. Resolves true when it is on screen, false when a later call overtook
+   * this one while the file was parsed; rejects when the .glb cannot be read.
+   */
+  async showGlb(glb: ArrayBuffer, nodes: PreviewNode[], containers?: PreviewContainer[]): Promise<boolean> {
+    const load = ++this.loadCount;
     const loader = new GLTFLoader();
     const gltf = await new Promise<GLTF>((resolve, reject) => loader.parse(glb, '', resolve, reject));
+    if (load !== this.loadCount) return false;
     if (this.vehicle !== undefined) {
       this.scene.remove(this.vehicle);
       disposeObject(this.vehicle);
@@ -113,6 +119,7 @@ export class Viewer {
       this.hasFitted = true;
     }
     this.render();
+    return true;
   }
 
   get partCount(): number {
