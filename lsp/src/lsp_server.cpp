@@ -232,10 +232,8 @@ Json LspServer::initialize(const Json& params) {
       {"documentLinkProvider", {{"resolveProvider", false}}},
       {"executeCommandProvider", {{"commands", Json::array()}}},
   };
-  if (workspace_.canFormat()) {
-    capabilities["documentFormattingProvider"] = true;
-    capabilities["documentRangeFormattingProvider"] = true;
-  }
+  capabilities["documentFormattingProvider"] = true;
+  capabilities["documentRangeFormattingProvider"] = true;
   return Json{{"capabilities", capabilities}, {"serverInfo", {{"name", "mcl-lsp"}, {"version", "1.1.0"}}}};
 }
 
@@ -509,15 +507,17 @@ void LspServer::registerHandlers() {
   });
   auto formatting = [this](const Json& p) -> Json {
     std::string path = pathOf(requireObject(p, "textDocument"));
+    std::optional<std::pair<LineColumn, LineColumn>> range;
+    if (p.contains("range")) {
+      const Json& r = requireObject(p, "range");
+      range = std::make_pair(positionOf(r.at("start")), positionOf(r.at("end")));
+    }
     Json out = Json::array();
-    for (const auto& e : workspace_.format(path)) out.push_back(Json{{"range", rangeJson(e.span)}, {"newText", e.newText}});
+    for (const auto& e : workspace_.format(path, range)) out.push_back(Json{{"range", rangeJson(e.span)}, {"newText", e.newText}});
     return out;
   };
-  if (workspace_.canFormat()) {
-    d.onRequest("textDocument/formatting", formatting);
-    // The canonical layout is a property of the whole file; a range request formats it all.
-    d.onRequest("textDocument/rangeFormatting", formatting);
-  }
+  d.onRequest("textDocument/formatting", formatting);
+  d.onRequest("textDocument/rangeFormatting", formatting);
   d.onRequest("textDocument/inlayHint", [this](const Json& p) -> Json {
     std::string path = pathOf(requireObject(p, "textDocument"));
     const Json& range = requireObject(p, "range");

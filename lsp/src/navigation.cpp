@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "mcl/lang/builtins.h"
+#include "mcl/lang/fixes.h"
+#include "mcl/lang/format.h"
 #include "mcl/lsp/workspace.h"
 #include "workspace_internal.h"
 
@@ -571,47 +573,48 @@ std::vector<CodeActionView> Workspace::codeActions(const std::string& path, Line
   if (!fid) return {};
   std::uint32_t a = offsetOf(*doc, start), b = offsetOf(*doc, end);
   std::vector<CodeActionView> out;
-  CodeActionView fixAll;
-  fixAll.title = "Fix all safe MCL problems";
-  fixAll.fixAll = true;
-  std::vector<TextRange> taken;  // fix-all skips edits that overlap an earlier one
   for (const auto& d : prog.diagnostics) {
     if (d.where.file != *fid || d.fixes.empty()) continue;
+    if (!(d.where.range.begin <= b && a <= d.where.range.end)) continue;
     DiagnosticView view = viewOf(prog, d);
-    bool inRange = d.where.range.begin <= b && a <= d.where.range.end;
     for (std::size_t i = 0; i < d.fixes.size(); ++i) {
-      const Fix& fix = d.fixes[i];
-      if (inRange) {
-        CodeActionView action;
-        action.title = fix.title;
-        action.preferred = fix.applicability == Applicability::Safe && i == 0;
-        action.edits = view.fixes[i].edits;
-        action.diagnostics.push_back(view);
-        out.push_back(std::move(action));
-      }
-      if (!wantFixAll || fix.applicability != Applicability::Safe) continue;
-      bool overlaps = false;
-      for (const auto& e : fix.edits)
-        for (const auto& t : taken)
-          if (e.where.range.begin < t.end && t.begin < e.where.range.end) overlaps = true;
-      if (overlaps) continue;
-      for (const auto& e : fix.edits) taken.push_back(e.where.range);
-      for (const auto& e : view.fixes[i].edits) fixAll.edits.push_back(e);
-      fixAll.diagnostics.push_back(view);
-      break;  // one fix per diagnostic
+      CodeActionView action;
+      action.title = d.fixes[i].title;
+      action.preferred = d.fixes[i].applicability == Applicability::Safe && i == 0;
+      action.edits = view.fixes[i].edits;
+      action.diagnostics.push_back(view);
+      out.push_back(std::move(action));
     }
   }
-  if (wantFixAll && !fixAll.edits.empty()) out.push_back(std::move(fixAll));
+  if (wantFixAll) {
+    // The fixes mcl-check --fix would apply in one round, limited to this document.
+    std::vector<ChosenFix> chosen = chooseFixes(prog.diagnostics, FixPolicy::SafeOnly);
+    CodeActionView fixAll;
+    fixAll.title = "Fix all safe MCL problems";
+    fixAll.fixAll = true;
+    for (const TextEdit& e : editsForFile(chosen, *fid)) fixAll.edits.push_back({spanOf(prog, e.where), e.newText});
+    for (const auto& c : chosen)
+      if (prog.diagnostics[c.diagnostic].where.file == *fid) fixAll.diagnostics.push_back(viewOf(prog, prog.diagnostics[c.diagnostic]));
+    if (!fixAll.edits.empty()) out.push_back(std::move(fixAll));
+  }
   return out;
 }
 
-std::vector<Edit> Workspace::format(const std::string& path) {
+std::vector<Edit> Workspace::format(const std::string& path, std::optional<std::pair<LineColumn, LineColumn>> range) {
   Document* doc = find(path);
-  if (!doc || !options_.format) return {};
-  std::string formatted = options_.format(doc->text);
-  if (formatted == doc->text) return {};
+  if (!doc) return {};
+  if (range) {
+    TextRange bytes{offsetOf(*doc, range->first), offsetOf(*doc, range->second)};
+    if (bytes.end < bytes.begin) std::swap(bytes.begin, bytes.end);
+    auto result = formatRange(doc->text, bytes);
+    if (!result || doc->text.compare(result->range.begin, result->range.size(), result->newText) == 0) return {};
+    return {Edit{Span{path, doc->lines.toLineColumn(result->range.begin, unit_), doc->lines.toLineColumn(result->range.end, unit_)},
+                 result->newText}};
+  }
+  std::optional<std::string> formatted = formatSource(doc->text);
+  if (!formatted || *formatted == doc->text) return {};
   LineColumn end = doc->lines.toLineColumn(static_cast<std::uint32_t>(doc->text.size()), unit_);
-  return {Edit{Span{path, {0, 0}, end}, formatted}};
+  return {Edit{Span{path, {0, 0}, end}, *formatted}};
 }
 
 std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineColumn start, LineColumn end) {

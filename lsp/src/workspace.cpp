@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mcl/lang/suppressions.h"
 #include "workspace_internal.h"
 
 namespace mcl::lsp {
@@ -159,6 +160,9 @@ void Workspace::analyse(Document& doc) {
   AnalysisOptions options;
   options.models = options_.models;
   doc.program = analyze(doc.path, *loader_, options);
+  // The same post-processing as mcl-check, so that both report the same findings.
+  applySuppressions(doc.program->files, doc.program->trees, doc.program->diagnostics);
+  if (options_.configure) options_.configure(*doc.program, doc.program->diagnostics);
   doc.dirty = false;
   doc.files.clear();
   doc.models.clear();

@@ -4,6 +4,9 @@
 #include <iostream>
 #include <string>
 
+#include "mcl/checker/config.h"
+#include "mcl/engine/generator.h"
+#include "mcl/engine/model_provider.h"
 #include "mcl/lsp/lsp_server.h"
 #include "mcl/lsp/workspace.h"
 
@@ -64,10 +67,101 @@ int check(const std::string& file, mcl::lsp::Workspace& workspace) {
   return errors ? 1 : 0;
 }
 
+// The folder configuration mcl-check reads (severity overrides, ignored paths), applied the
+// same way so that the editor shows what CI reports.
+void configure(mcl::checker::ConfigResolver& configs, const mcl::Program& program,
+               std::vector<mcl::Diagnostic>& diagnostics) {
+  std::vector<mcl::Diagnostic> kept;
+  for (auto& d : diagnostics) {
+    if (d.where.file < program.files.size()) {
+      const std::string& path = program.file(d.where.file).path;
+      if (auto config = configs.forFile(path)) {
+        if (config->ignores(path)) continue;
+        auto severity = config->severityFor(d.code, d.severity);
+        if (!severity) continue;
+        d.severity = *severity;
+      }
+    }
+    kept.push_back(std::move(d));
+  }
+  diagnostics = std::move(kept);
+}
+
+// mcl/preview: the generator mcl-gen runs, on the editor's current program.
+mcl::lsp::PreviewOutcome preview(mcl::engine::PartCache& parts, const mcl::Program& program,
+                                 const mcl::lsp::PreviewRequest& request) {
+  using namespace mcl;
+  lsp::PreviewOutcome outcome;
+  auto firstError = [&](const std::vector<Diagnostic>& diagnostics) {
+    for (const auto& d : diagnostics)
+      if (d.severity == Severity::Error) {
+        outcome.error = d.code + " " + d.message;
+        outcome.errorWhere = d.where;
+        return true;
+      }
+    return false;
+  };
+  std::vector<Diagnostic> diagnostics;
+  auto source = [&parts](const std::string& path, std::string& error) {
+    engine::LoadError loadError;
+    auto part = parts.part(path, &loadError);
+    if (!part) error = loadError.message;
+    return part;
+  };
+  auto compiled = engine::CompiledProgram::compile(program, source, diagnostics);
+  if (!compiled) {
+    if (!firstError(diagnostics)) outcome.error = "the program cannot be generated";
+    return outcome;
+  }
+  engine::GenerationRequest generation;
+  generation.seed = request.seed;
+  generation.ignoreUnknownAttributes = true;  // the panel may be one edit behind the file
+  for (const auto& [name, value] : request.values)
+    generation.values.push_back({name, value.is_boolean() ? (value.get<bool>() ? 1.0 : 0.0) : value.get<double>()});
+  generation.colors.original = request.originalColors;
+  if (!request.primaryColor.empty() && !engine::parseHexColor(request.primaryColor, generation.colors.primary)) {
+    outcome.error = "primaryColor must be #rrggbb, not \"" + request.primaryColor + "\"";
+    return outcome;
+  }
+  if (!request.secondaryColor.empty() && !engine::parseHexColor(request.secondaryColor, generation.colors.secondary)) {
+    outcome.error = "secondaryColor must be #rrggbb, not \"" + request.secondaryColor + "\"";
+    return outcome;
+  }
+  engine::PreviewResult result = engine::generatePreview(*compiled, generation);
+  if (firstError(result.errors)) return outcome;
+  outcome.glb = std::move(result.glb);
+  for (const auto& node : result.nodes) {
+    if (node.isPart) {
+      outcome.parts.push_back({node.node, node.name, node.rule, node.call, node.ruleRange});
+    } else {
+      lsp::PreviewBox box;
+      for (int i = 0; i < 3; ++i) {
+        box.min[i] = node.boxMin[i];
+        box.max[i] = node.boxMax[i];
+      }
+      box.rule = node.rule.empty() ? node.name : node.rule;
+      box.depth = node.depth;
+      box.call = node.call;
+      outcome.boxes.push_back(box);
+    }
+  }
+  return outcome;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcl::engine::PartCache parts;
+  mcl::checker::ConfigResolver configs;
   mcl::lsp::WorkspaceOptions options;
+  options.models = &parts;
+  options.forgetModel = [&parts](const std::string& path) { parts.invalidate(path); };
+  options.configure = [&configs](const mcl::Program& program, std::vector<mcl::Diagnostic>& diagnostics) {
+    configure(configs, program, diagnostics);
+  };
+  mcl::lsp::PreviewGenerator generator = [&parts](const mcl::Program& program, const mcl::lsp::PreviewRequest& request) {
+    return preview(parts, program, request);
+  };
   if (argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
     std::cout << kUsage;
     return 0;
@@ -94,7 +188,7 @@ int main(int argc, char** argv) {
   }
   std::ios::sync_with_stdio(false);
   mcl::lsp::Workspace workspace(options);
-  int status = mcl::lsp::runServer(std::cin, std::cout, workspace);
+  int status = mcl::lsp::runServer(std::cin, std::cout, workspace, generator);
   std::cout.flush();
   // The reader thread may still be blocked on stdin; leave without waiting for it.
   std::_Exit(status);

@@ -157,7 +157,9 @@ struct AttributeView {
 struct WorkspaceOptions {
   ModelProvider* models = nullptr;              // null: model-aware checks are skipped
   std::function<void(const std::string& path)> forgetModel;  // drops a cached part after it changed
-  std::function<std::string(const std::string& text)> format;  // empty: formatting unsupported
+  // Per-folder configuration of the checker (severity overrides, ignored paths), applied after
+  // suppressions exactly as mcl-check applies it. Empty: diagnostics as the analysis gives them.
+  std::function<void(const Program& program, std::vector<Diagnostic>& diagnostics)> configure;
 };
 
 class Workspace {
@@ -203,8 +205,9 @@ class Workspace {
   std::vector<Span> selectionChain(const std::string& path, LineColumn at);  // innermost first
   std::vector<CodeActionView> codeActions(const std::string& path, LineColumn start, LineColumn end,
                                           bool wantFixAll);
-  bool canFormat() const { return static_cast<bool>(options_.format); }
-  std::vector<Edit> format(const std::string& path);
+  // The canonical layout (lang's formatter). Empty when the text is already formatted or has
+  // syntax errors (the formatter guesses nothing). `range` limits it to the declarations it touches.
+  std::vector<Edit> format(const std::string& path, std::optional<std::pair<LineColumn, LineColumn>> range = {});
   std::vector<InlayHintView> inlayHints(const std::string& path, LineColumn start, LineColumn end);
   std::vector<LinkView> documentLinks(const std::string& path);
   std::vector<AttributeView> attributes(const std::string& path);
