@@ -1,0 +1,135 @@
+"""Renders generated vehicles (.glb files written by mcl-gen) to PNG images for docs/gallery.md.
+
+Run headless (scripts/make-gallery.sh does this):
+    blender -b --factory-startup -P examples/render_gallery.py -- <image folder> <a.glb> [<b.glb> ...]
+
+Writes one image per file (same base name, .png) and `collage.png` with every vehicle on one
+grid, three-quarter view from the front left, with Blender's Workbench renderer (no GPU needed).
+The vehicles are imported exactly as mcl-gen wrote them; nothing is moved apart from placing
+each one on its own grid cell for the collage.
+"""
+import math
+import os
+import sys
+
+import bpy
+from mathutils import Vector
+
+IMAGE_SIZE = (640, 400)
+COLLAGE_COLUMNS = 4
+CELL = (8.0, 6.5)  # metres between vehicles on the collage grid (x, depth)
+
+
+def reset_scene():
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    scene = bpy.context.scene
+    scene.render.engine = 'BLENDER_WORKBENCH'
+    shading = scene.display.shading
+    shading.light = 'STUDIO'
+    shading.color_type = 'VERTEX'
+    shading.show_shadows = True
+    shading.shadow_intensity = 0.45
+    shading.show_cavity = True
+    shading.cavity_type = 'WORLD'
+    shading.background_type = 'VIEWPORT'
+    shading.background_color = (0.93, 0.94, 0.96)
+    scene.display.light_direction = (0.45, -0.35, 0.85)
+    scene.render.film_transparent = False
+    scene.render.image_settings.file_format = 'PNG'
+    scene.render.image_settings.color_mode = 'RGB'
+    scene.render.image_settings.compression = 90
+    scene.view_settings.view_transform = 'Standard'
+    return scene
+
+
+def import_vehicle(path):
+    """Imports one .glb; returns its mesh objects. Colour attributes become the active colours
+    so that Workbench shows the paint mcl-gen baked into the vertices."""
+    before = set(bpy.data.objects)
+    bpy.ops.import_scene.gltf(filepath=path)
+    new = set(bpy.data.objects) - before
+    meshes = [o for o in new if o.type == 'MESH']
+    for obj in meshes:
+        attrs = obj.data.color_attributes
+        if len(attrs):
+            attrs.active_color = attrs[0]
+    return [o for o in new if o.parent is None], meshes
+
+
+def bounds(objects):
+    lo = Vector((math.inf,) * 3)
+    hi = Vector((-math.inf,) * 3)
+    for obj in objects:
+        for corner in obj.bound_box:
+            p = obj.matrix_world @ Vector(corner)
+            lo = Vector(map(min, lo, p))
+            hi = Vector(map(max, hi, p))
+    return lo, hi
+
+
+def add_ground(scene, size, centre):
+    bpy.ops.mesh.primitive_plane_add(size=size, location=(centre.x, centre.y, 0.0))
+    ground = bpy.context.active_object
+    ground.data.color_attributes.new("Col", 'BYTE_COLOR', 'CORNER')
+    for item in ground.data.color_attributes["Col"].data:
+        item.color = (0.80, 0.81, 0.83, 1.0)
+    return ground
+
+
+def aim_camera(scene, lo, hi, lens=50.0):
+    """Three-quarter view from the vehicle's front left (glTF +Z front is Blender -Y)."""
+    cam = scene.camera
+    if cam is None:
+        cam = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
+        scene.collection.objects.link(cam)
+        scene.camera = cam
+    cam.data.lens = lens
+    centre = (lo + hi) / 2
+    radius = max((hi - lo).length / 2, 1.0)
+    direction = Vector((0.95, -1.0, 0.42)).normalized()
+    distance = radius / math.tan(math.atan(18.0 / lens)) * 1.08
+    cam.location = centre + direction * distance
+    cam.rotation_euler = (centre - cam.location).to_track_quat('-Z', 'Y').to_euler()
+    cam.data.clip_end = distance * 4
+
+
+def render(scene, path, size):
+    scene.render.resolution_x, scene.render.resolution_y = size
+    scene.render.filepath = path
+    bpy.ops.render.render(write_still=True)
+
+
+def main():
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    if len(argv) < 2:
+        sys.exit("usage: render_gallery.py -- <image folder> <vehicle.glb>...")
+    folder, files = argv[0], argv[1:]
+    os.makedirs(folder, exist_ok=True)
+
+    for path in files:
+        scene = reset_scene()
+        _, meshes = import_vehicle(path)
+        lo, hi = bounds(meshes)
+        add_ground(scene, 60.0, (lo + hi) / 2)
+        aim_camera(scene, lo, hi)
+        name = os.path.splitext(os.path.basename(path))[0]
+        render(scene, os.path.join(folder, name + ".png"), IMAGE_SIZE)
+
+    # The collage: every vehicle on its own grid cell, seen from the same angle.
+    scene = reset_scene()
+    everything = []
+    for i, path in enumerate(files):
+        roots, meshes = import_vehicle(path)
+        col, row = i % COLLAGE_COLUMNS, i // COLLAGE_COLUMNS
+        offset = Vector((col * CELL[0] - row * 2.0, row * CELL[1], 0.0))
+        for obj in roots:
+            obj.location += offset
+        bpy.context.view_layer.update()
+        everything += meshes
+    lo, hi = bounds(everything)
+    add_ground(scene, 200.0, (lo + hi) / 2)
+    aim_camera(scene, lo, hi, lens=42.0)
+    render(scene, os.path.join(folder, "collage.png"), (1600, 1000))
+
+
+main()
