@@ -54,6 +54,12 @@ class Compiler {
       if (s.kind != SymbolKind::Attribute) continue;
       (s.origin == AttrOrigin::Declared ? declared : s.origin == AttrOrigin::BuiltIn ? builtIn : shapeKeys).push_back(id);
     }
+    // Declared ones in source order (the analysis may list redeclared built-ins first).
+    std::stable_sort(declared.begin(), declared.end(), [&](SymbolId a, SymbolId b) {
+      const SourceLocation& x = program_.symbols[a].definition;
+      const SourceLocation& y = program_.symbols[b].definition;
+      return x.file != y.file ? x.file < y.file : x.range.begin < y.range.begin;
+    });
     std::sort(shapeKeys.begin(), shapeKeys.end(),
               [&](SymbolId a, SymbolId b) { return program_.symbols[a].name < program_.symbols[b].name; });
     slotOfSymbol_.assign(program_.symbols.size(), kNone);
