@@ -7,6 +7,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -316,20 +317,6 @@ class Loader {
       return position == o.position && normal == o.normal && color == o.color && texcoord == o.texcoord;
     }
   };
-  struct VertexKeyHash {
-    std::size_t operator()(const VertexKey& k) const {
-      std::uint64_t h = 1469598103934665603ull;
-      auto mix = [&h](const void* data, std::size_t size) {
-        const auto* bytes = static_cast<const unsigned char*>(data);
-        for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-      };
-      mix(&k.position, sizeof k.position);
-      mix(glm::value_ptr(k.normal), sizeof(float) * 3);
-      mix(glm::value_ptr(k.color), sizeof(float) * 4);
-      mix(glm::value_ptr(k.texcoord), sizeof(float) * 2);
-      return std::size_t(h);
-    }
-  };
   struct KeySegment {
     std::uint32_t firstPosition;
     std::vector<glm::vec3> deltas;
@@ -340,8 +327,11 @@ class Loader {
     std::vector<KeySegment> segments;
   };
   std::vector<glm::vec3> globalPositions_;
-  std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertexIds_;
+  // Render vertices, deduplicated per position: the corners of one position are few, so a
+  // chain per position beats hashing every corner.
   std::vector<VertexKey> vertices_;
+  std::vector<std::uint32_t> firstVertexOfPosition_;  // UINT32_MAX: none yet
+  std::vector<std::uint32_t> nextVertexOfPosition_;   // parallel to vertices_
   std::vector<std::uint32_t> indices_;
   bool anyTexcoord_ = false;
   std::vector<PartKey> keys_;
@@ -833,9 +823,21 @@ void Loader::applySkin(const XMLElement* skin, const XMLElement* instance, Defor
   // JOINT index -1 means the bind shape itself; read <v> as signed for that one value.
   std::vector<long long> pairs;
   {
-    std::istringstream words{std::string(textOf(vElement))};
-    for (long long value; words >> value;) pairs.push_back(value);
-    if (!words.eof()) fail(vElement, "<v> holds something that is not a whole number");
+    const std::string_view body = textOf(vElement);
+    const char* p = body.data();
+    const char* const end = p + body.size();
+    while (p < end) {
+      if (std::isspace(static_cast<unsigned char>(*p))) {
+        ++p;
+        continue;
+      }
+      long long value = 0;
+      const auto [next, ec] = std::from_chars(p, end, value);
+      if (ec != std::errc() || (next < end && !std::isspace(static_cast<unsigned char>(*next))))
+        failInText(vElement, body, std::size_t(p - body.data()), "not a whole number in <v>:");
+      pairs.push_back(value);
+      p = next;
+    }
   }
   if (vcount.size() != count) fail(vcountElement, "<vcount> has " + std::to_string(vcount.size()) + " entries, expected " + std::to_string(count));
   std::size_t cursor = 0;
@@ -1000,7 +1002,8 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
   }
 
   if (!m.cornerTexcoord.empty()) anyTexcoord_ = true;
-  vertexIds_.reserve(vertexIds_.size() + m.cornerPosition.size());
+  firstVertexOfPosition_.resize(globalPositions_.size(), UINT32_MAX);
+  vertices_.reserve(vertices_.size() + d.positions.size());
   for (std::size_t t = 0; t + 2 < m.cornerPosition.size(); t += 3) {
     const std::size_t order[3] = {t, mirrored ? t + 2 : t + 1, mirrored ? t + 1 : t + 2};
     for (std::size_t c : order) {
@@ -1014,9 +1017,15 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
       if (paint < m.colorSets.size() && m.colorSets[paint].perCorner[c].x != kAbsent)
         key.color = glm::clamp(m.colorSets[paint].perCorner[c], 0.0f, 1.0f);
       if (!m.cornerTexcoord.empty()) key.texcoord = m.cornerTexcoord[c];
-      auto [it, inserted] = vertexIds_.try_emplace(key, std::uint32_t(vertices_.size()));
-      if (inserted) vertices_.push_back(key);
-      indices_.push_back(it->second);
+      std::uint32_t id = firstVertexOfPosition_[key.position];
+      while (id != UINT32_MAX && !(vertices_[id] == key)) id = nextVertexOfPosition_[id];
+      if (id == UINT32_MAX) {
+        id = std::uint32_t(vertices_.size());
+        vertices_.push_back(key);
+        nextVertexOfPosition_.push_back(firstVertexOfPosition_[key.position]);
+        firstVertexOfPosition_[key.position] = id;
+      }
+      indices_.push_back(id);
     }
   }
   if (indices_.size() / 3 > limits_.maxTriangles)

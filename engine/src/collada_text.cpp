@@ -71,6 +71,61 @@ std::string normaliseEncoding(std::string_view bytes, std::string& out) {
   return {};
 }
 
+namespace {
+
+// Exactly representable powers of ten: one multiplication or division by them rounds correctly.
+constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                   1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The common case of a mesh array, "-12.345e-3": digits with an optional fraction ('.' or a
+// locale's ',') and exponent, up to 19 significant digits. Returns nullptr when the token is
+// anything else (then std::from_chars decides), else the end of the token.
+const char* parseSimpleFloat(const char* p, const char* end, float& out) {
+  bool negative = false;
+  if (p < end && (*p == '-' || *p == '+')) negative = *p++ == '-';
+  std::uint64_t mantissa = 0;
+  int digits = 0, exponent = 0;
+  const char* const digitsStart = p;
+  while (p < end && *p >= '0' && *p <= '9') {
+    if (digits < 19) mantissa = mantissa * 10 + std::uint64_t(*p - '0'), digits += mantissa != 0;
+    else ++exponent;
+    ++p;
+  }
+  bool anyDigit = p != digitsStart;
+  if (p < end && (*p == '.' || *p == ',')) {
+    ++p;
+    const char* const fractionStart = p;
+    while (p < end && *p >= '0' && *p <= '9') {
+      if (digits < 19) mantissa = mantissa * 10 + std::uint64_t(*p - '0'), digits += mantissa != 0, --exponent;
+      ++p;
+    }
+    anyDigit |= p != fractionStart;
+  }
+  if (!anyDigit) return nullptr;
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    bool negativeExponent = false;
+    if (p < end && (*p == '-' || *p == '+')) negativeExponent = *p++ == '-';
+    const char* const exponentStart = p;
+    int written = 0;
+    while (p < end && *p >= '0' && *p <= '9') {
+      if (written < 10000) written = written * 10 + (*p - '0');
+      ++p;
+    }
+    if (p == exponentStart) return nullptr;
+    exponent += negativeExponent ? -written : written;
+  }
+  if (p < end && !isSpace(*p)) return nullptr;
+  if (mantissa >= (1ull << 53) || exponent < -22 || exponent > 22) return nullptr;
+  double value = double(mantissa);
+  value = exponent < 0 ? value / kPowersOfTen[-exponent] : value * kPowersOfTen[exponent];
+  if (value > 3.4028234663852886e38) return nullptr;  // out of float range: from_chars reports it
+  out = float(negative ? -value : value);
+  return p;
+}
+
+}  // namespace
+
 bool parseFloatList(std::string_view text, std::vector<float>& out, std::size_t& badOffset, bool& notFinite) {
   const char* const begin = text.data();
   const char* p = begin;
@@ -80,22 +135,14 @@ bool parseFloatList(std::string_view text, std::vector<float>& out, std::size_t&
     while (p < end && isSpace(*p)) ++p;
     if (p == end) return true;
     const char* start = p;
-    if (*p == '+') ++p;  // from_chars rejects a leading '+', COLLADA exporters write it
     float value;
-    auto [next, ec] = std::from_chars(p, end, value);
-    if (ec == std::errc() && next < end && *next == ',') {
-      // A locale's decimal comma ("0,5", written by some 3ds Max exporters): reparse a copy.
-      char buffer[64];
-      const char* tokenEnd = next;
-      while (tokenEnd < end && !isSpace(*tokenEnd)) ++tokenEnd;
-      const std::size_t length = std::size_t(tokenEnd - p);
-      if (length < sizeof buffer && std::count(p, tokenEnd, ',') == 1 && std::count(p, tokenEnd, '.') == 0) {
-        std::copy(p, tokenEnd, buffer);
-        std::replace(buffer, buffer + length, ',', '.');
-        auto reparsed = std::from_chars(buffer, buffer + length, value);
-        if (reparsed.ec == std::errc() && reparsed.ptr == buffer + length) next = tokenEnd;
-      }
+    if (const char* next = parseSimpleFloat(p, end, value)) {
+      out.push_back(value);
+      p = next;
+      continue;
     }
+    if (*p == '+') ++p;  // from_chars rejects a leading '+', COLLADA exporters write it
+    auto [next, ec] = std::from_chars(p, end, value);
     if (ec != std::errc() || (next < end && !isSpace(*next))) {
       badOffset = std::size_t(start - begin);
       return false;

@@ -220,3 +220,34 @@ TEST_CASE("colour sets in <vertices>, RGBA and RGB, name their anchors", "[colla
   CHECK(near(at, {0.5f, 0.5f, 0}));  // positions 0 and 3
   for (const auto& c : part->colors) CHECK(near(glm::vec3(c), {0, 0, 1}));
 }
+
+TEST_CASE("numbers parse exactly as the C library reads them, decimal commas included", "[collada]") {
+  const std::vector<std::string> tokens = {"0.1", "-2.5e-3", "+7", "1e+2", "3.14159265358979", "-0", ".5", "5.",
+                                           "123456789012345678901234", "1.17549435e-38", "0.000001234567", "2E3"};
+  std::string values;
+  for (const auto& t : tokens) values += t + " ";
+  values += "1,25 0 0";  // a 3ds Max locale writes commas; the last token is padding for the triple
+  const std::size_t count = tokens.size() + 3;
+  const std::string body = R"(
+<library_geometries><geometry id="g"><mesh>
+  <source id="p"><float_array id="pa" count=")" + std::to_string(count) + R"(">)" + values + R"(</float_array>
+    <technique_common><accessor source="#pa" count=")" + std::to_string(count / 3) + R"(" stride="3"/></technique_common></source>
+  <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+  <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+  <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>3 4 0</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+<scene><instance_visual_scene url="#s"/></scene>)";
+  mcl::engine::LoadError error;
+  const auto part = mcl::engine::loadColladaText(document(body), "numbers.dae", error);
+  INFO(error.format());
+  REQUIRE(part);
+  std::vector<float> parsed(count, 0.0f);
+  for (std::size_t v = 0; v < part->positions.size(); ++v)
+    for (int c = 0; c < 3; ++c) parsed[part->positionIndex[v] * 3 + std::size_t(c)] = part->positions[v][c];
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    INFO(tokens[i]);
+    CHECK(parsed[i] == std::strtof(tokens[i].c_str(), nullptr));
+  }
+  CHECK(parsed[tokens.size()] == 1.25f);
+}
