@@ -5,18 +5,21 @@
  */
 import { test, before, after } from 'node:test';
 import * as assert from 'node:assert/strict';
-import * as fs from 'fs';
 import * as path from 'path';
-import { pathToFileURL } from 'url';
-import { chromium, Browser, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import type { AttributeInfo, PreviewNode } from '../../src/protocol';
 import type { HostToPage, PageToHost } from '../../src/webview/messages';
 import { buildBoxesGlb, testVehicle } from '../support/glb';
-
-const extensionRoot = path.resolve(__dirname, '../../..');
-const pagePath = path.join(extensionRoot, 'dist/webview/standalone.html');
-const artifacts = path.join(extensionRoot, 'test-artifacts');
-const chromiumPath = process.env.MCL_CHROMIUM ?? '/usr/bin/chromium';
+import {
+  OpenPage,
+  artifacts,
+  nextOutgoing as nextPageMessage,
+  openPreviewPage,
+  outboxLength as pageOutboxLength,
+  redShareInMiddle as pageRedShare,
+  send as sendToPage,
+  waitUntilShown,
+} from '../support/previewPage';
 
 const attributes: AttributeInfo[] = [
   { name: 'wheel_size', type: 'float', min: 0.3, max: 0.8, default: 0.5, origin: 'declared', group: 'Attributes', doc: 'Wheel diameter.' },
@@ -41,84 +44,29 @@ function nodesFor(count: number): PreviewNode[] {
   }));
 }
 
-let browser: Browser;
+let open: OpenPage;
 let page: Page;
-const pageErrors: string[] = [];
 
-async function send(message: HostToPage): Promise<void> {
-  await page.evaluate((m) => window.postMessage(m, '*'), message);
-}
-
-/** Waits for the page's next message of `type` after the first `seen` messages. */
-async function nextOutgoing<T extends PageToHost['type']>(type: T, seen: number): Promise<Extract<PageToHost, { type: T }> & { index: number }> {
-  const handle = await page.waitForFunction(
-    ({ type, seen }) => {
-      const outbox = (window as unknown as { mclPreviewOutbox?: Array<{ type: string }> }).mclPreviewOutbox ?? [];
-      for (let i = seen; i < outbox.length; i++) if (outbox[i].type === type) return { ...outbox[i], index: i };
-      return undefined;
-    },
-    { type, seen },
-    { timeout: 5000 },
-  );
-  return (await handle.jsonValue()) as Extract<PageToHost, { type: T }> & { index: number };
-}
-
-async function outboxLength(): Promise<number> {
-  return page.evaluate(() => (window as unknown as { mclPreviewOutbox?: unknown[] }).mclPreviewOutbox?.length ?? 0);
-}
+const send = (message: HostToPage) => sendToPage(page, message);
+const outboxLength = () => pageOutboxLength(page);
+const nextOutgoing = <T extends PageToHost['type']>(type: T, seen: number) => nextPageMessage(page, type, seen);
+const redShareInMiddle = (screenshotName: string) => pageRedShare(page, screenshotName);
 
 /** Answers a generate request with the toy car built from its values, and waits until it is shown. */
 async function answer(request: Extract<PageToHost, { type: 'generate' }>): Promise<void> {
   const boxes = testVehicle(request.params.values);
   const glb = buildBoxesGlb(boxes).toString('base64');
   await send({ type: 'preview', requestId: request.requestId, result: { glb, nodes: nodesFor(boxes.length) } });
-  await page.waitForFunction((id) => document.body.dataset.previewRequest === String(id), request.requestId, { timeout: 10000 });
-}
-
-/** Share of pixels in the middle third of the canvas that are the vehicle's red. */
-async function redShareInMiddle(screenshotName: string): Promise<number> {
-  const png = await page.locator('#viewport').screenshot({ path: path.join(artifacts, screenshotName) });
-  return page.evaluate(async (base64) => {
-    const image = new Image();
-    image.src = `data:image/png;base64,${base64}`;
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const context = canvas.getContext('2d')!;
-    context.drawImage(image, 0, 0);
-    const x0 = Math.floor(image.width / 3);
-    const y0 = Math.floor(image.height / 3);
-    const data = context.getImageData(x0, y0, Math.floor(image.width / 3), Math.floor(image.height / 3)).data;
-    let red = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (data[i] > 60 && data[i] > 2 * data[i + 1] && data[i] > 2 * data[i + 2]) red++;
-    }
-    return red / (data.length / 4);
-  }, png.toString('base64'));
+  await waitUntilShown(page, request.requestId);
 }
 
 before(async () => {
-  assert.ok(fs.existsSync(pagePath), `${pagePath} is missing: run "npm run build" first`);
-  assert.ok(fs.existsSync(chromiumPath), `Chromium not found at ${chromiumPath}: run scripts/setup.sh (Debian package chromium) or set MCL_CHROMIUM`);
-  fs.mkdirSync(artifacts, { recursive: true });
-  browser = await chromium.launch({
-    executablePath: chromiumPath,
-    args: [
-      '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-      '--disable-sync', '--no-first-run', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-    ],
-  });
-  page = await browser.newPage({ viewport: { width: 1000, height: 640 } });
-  page.on('pageerror', (error) => pageErrors.push(error.message));
-  page.on('console', (message) => {
-    if (message.type() === 'error') pageErrors.push(message.text());
-  });
-  await page.goto(pathToFileURL(pagePath).href);
+  open = await openPreviewPage();
+  page = open.page;
 });
 
 after(async () => {
-  await browser?.close();
+  await open?.browser.close();
 });
 
 test('the preview page builds controls, renders the vehicle and asks again when a control changes', async (t) => {
@@ -302,7 +250,7 @@ test('the preview page builds controls, renders the vehicle and asks again when 
         ],
       },
     });
-    await page.waitForFunction((id) => document.body.dataset.previewRequest === String(id), request.requestId);
+    await waitUntilShown(page, request.requestId);
     assert.equal(await viewport.getAttribute('data-container-boxes'), '3');
     await page.screenshot({ path: path.join(artifacts, '07-container-tree.png') });
     await page.locator('#show-containers').uncheck();
@@ -313,5 +261,5 @@ test('the preview page builds controls, renders the vehicle and asks again when 
     await nextOutgoing('exportGltf', before);
   });
 
-  assert.deepEqual(pageErrors, []);
+  assert.deepEqual(open.errors, []);
 });
