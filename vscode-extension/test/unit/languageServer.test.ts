@@ -35,9 +35,32 @@ attr float wheel_size (0.3, 0.8, 0.5);
 attr bool spoiler (true);
 attr int doors (2, 5, 4);
 attr float width (1.2, 2.5, 2.0);
+model Plate "plate";
 start Car;
 Car -> container(1, 0.5, 1, Bottom, Body);
-Body -> ;
+Body -> render(Plate);
+`;
+const renderLine = 8;
+
+/** The smallest part: one quad, Y up, metres. */
+const plateCollada = `<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_geometries><geometry id="quad" name="quad"><mesh>
+    <source id="quad-positions">
+      <float_array id="quad-positions-array" count="12">-0.5 0 -1 0.5 0 -1 0.5 0 1 -0.5 0 1</float_array>
+      <technique_common><accessor source="#quad-positions-array" count="4" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common>
+    </source>
+    <vertices id="quad-vertices"><input semantic="POSITION" source="#quad-positions"/></vertices>
+    <triangles count="2"><input semantic="VERTEX" source="#quad-vertices" offset="0"/><p>0 2 1 0 3 2</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="scene">
+    <node id="quad-node" name="quad"><instance_geometry url="#quad"/></node>
+  </visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
 `;
 
 let server: ChildProcess | undefined;
@@ -87,6 +110,7 @@ after(async () => {
 
 test('mcl/attributes and mcl/preview answer as src/protocol.ts says', { skip, timeout: 30_000 }, async () => {
   const c = await start();
+  fs.writeFileSync(path.join(workDir!, 'plate.dae'), plateCollada);
   const uri = await open(c, 'car.mcl', goodProgram);
 
   const attributes = await c.sendRequest<AttributesResult>(AttributesRequestMethod, { textDocument: { uri } });
@@ -125,10 +149,21 @@ test('mcl/attributes and mcl/preview answer as src/protocol.ts says', { skip, ti
     const glb = Buffer.from(preview.glb!, 'base64');
     assert.equal(glb.toString('latin1', 0, 4), 'glTF');
     assert.equal(glb.readUInt32LE(8), glb.length, 'the .glb length field matches');
-    const json = JSON.parse(glb.toString('utf8', 20, 20 + glb.readUInt32LE(12))) as { nodes?: unknown[] };
-    for (const node of preview.nodes) {
-      assert.ok(node.node >= 0 && node.node < (json.nodes?.length ?? 0), `node ${node.node} is in the .glb`);
-      assert.ok(isRange(node.range) && isRange(node.ruleRange));
+    const json = JSON.parse(glb.toString('utf8', 20, 20 + glb.readUInt32LE(12))) as { nodes?: Array<{ mesh?: number }> };
+    assert.equal(preview.nodes.length, 1, 'one part rendered');
+    const [part] = preview.nodes;
+    assert.equal(part.name, 'Plate');
+    assert.equal(part.rule, 'Body');
+    assert.ok(part.node >= 0 && part.node < (json.nodes?.length ?? 0), `node ${part.node} is in the .glb`);
+    assert.ok(isRange(part.range) && isRange(part.ruleRange));
+    assert.equal(part.range.start.line, renderLine, 'the range is the render call');
+    assert.equal(part.range.start.character, goodProgram.split('\n')[renderLine].indexOf('render'));
+    assert.equal(part.ruleRange.start.line, renderLine);
+    assert.equal(part.ruleRange.start.character, 0);
+    for (const container of preview.containers ?? []) {
+      assert.equal(container.min.length, 3);
+      assert.ok(container.min.every((v, axis) => v <= container.max[axis]), `container of ${container.rule} has min <= max`);
+      assert.ok(Number.isInteger(container.depth) && container.depth >= 0);
     }
     // A value outside its range is an error, not clamped.
     const outside = await c.sendRequest<PreviewResult>(PreviewRequestMethod, { textDocument: { uri }, values: { wheel_size: 5 }, seed: 1 });
