@@ -42,21 +42,14 @@ arguments   : LPAREN (expr (COMMA? expr)*)? RPAREN ;
 // say "rule names start upper case" instead of a bare syntax error.
 ident       : NAME | VARIABLE ;
 
-expr        : orExpr ;
-orExpr      : andExpr (OR andExpr)* ;
-andExpr     : notExpr (AND notExpr)* ;
-notExpr     : NOT notExpr
-            | comparison
-            ;
-comparison  : additive (compareOp additive)* ;
-compareOp   : LT | LE | GT | GE | EQ | NE ;
-additive    : multiplicative (addOp multiplicative)* ;
-addOp       : PLUS | MINUS ;
-multiplicative : unary (mulOp unary)* ;
-mulOp       : STAR | SLASH | PERCENT ;
-unary       : MINUS unary
-            | primary
-            ;
+// Expressions are flat: operands separated by binary operators. Precedence (or < and < not <
+// comparisons < + - < * / % < unary minus) is applied by the AST builder, which keeps the parse
+// tree shallow; a layered or left-recursive expression grammar costs several rule invocations
+// and predictions per operand.
+expr        : operand (binaryOp operand)* ;
+operand     : prefixOp* primary ;
+prefixOp    : MINUS | NOT ;
+binaryOp    : OR | AND | LT | LE | GT | GE | EQ | NE | PLUS | MINUS | STAR | SLASH | PERCENT ;
 primary     : NUMBER                          # numberLiteral
             | TRUE                            # trueLiteral
             | FALSE                           # falseLiteral

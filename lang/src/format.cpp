@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "MCLLexer.h"
-#include "antlr4-runtime.h"
+#include "lexer.h"
 #include "mcl/lang/incremental.h"
 #include "mcl/lang/parser.h"
 
@@ -24,28 +24,13 @@ struct Token {
 };
 
 std::vector<Token> lexAll(std::string_view text) {
-  std::string copy(text);
-  antlr4::ANTLRInputStream input(copy);
-  MCLLexer lexer(&input);
-  lexer.removeErrorListeners();
   std::vector<Token> tokens;
   std::uint32_t previousEnd = 0;
-  // Only ASCII offsets are needed to slice: ANTLR indexes code points, so map them back.
-  std::vector<std::uint32_t> byteOf;
-  for (std::uint32_t i = 0; i < text.size();) {
-    byteOf.push_back(i);
-    unsigned char lead = static_cast<unsigned char>(text[i]);
-    i += lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : 4;
-  }
-  byteOf.push_back(static_cast<std::uint32_t>(text.size()));
-  auto byte = [&](std::size_t cp) { return cp < byteOf.size() ? byteOf[cp] : byteOf.back(); };
-  for (auto t = lexer.nextToken(); t->getType() != antlr4::Token::EOF; t = lexer.nextToken()) {
-    if (t->getType() == MCLLexer::WS) continue;
-    std::uint32_t b = byte(t->getStartIndex()), e = byte(t->getStopIndex() + 1);
+  for (const auto& t : lexer::lex(text)) {
     unsigned newlines = 0;
-    for (std::uint32_t i = previousEnd; i < b; ++i) newlines += text[i] == '\n';
-    tokens.push_back({t->getType(), text.substr(b, e - b), b, e, newlines});
-    previousEnd = e;
+    for (std::uint32_t i = previousEnd; i < t.begin; ++i) newlines += text[i] == '\n';
+    tokens.push_back({t.type, text.substr(t.begin, t.end - t.begin), t.begin, t.end, newlines});
+    previousEnd = t.end;
   }
   return tokens;
 }

@@ -11,6 +11,7 @@
 #include "MCLLexer.h"
 #include "MCLParser.h"
 #include "antlr4-runtime.h"
+#include "lexer.h"
 #include "mcl/lang/incremental.h"
 
 namespace mcl {
@@ -76,50 +77,24 @@ std::vector<TextRange> splitDeclarations(std::string_view text) {
 
 namespace {
 
-// ---------------------------------------------------------------------------------------------
-// Offsets: ANTLR indexes code points; the AST uses bytes.
-
-class OffsetMap {
- public:
-  OffsetMap(std::string_view text, std::uint32_t base) : base_(base) {
-    bool ascii = true;
-    for (unsigned char c : text)
-      if (c >= 0x80) { ascii = false; break; }
-    if (ascii) return;
-    for (std::uint32_t i = 0; i < text.size();) {
-      byteOf_.push_back(i);
-      unsigned char lead = static_cast<unsigned char>(text[i]);
-      i += lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : 4;
-    }
-    byteOf_.push_back(static_cast<std::uint32_t>(text.size()));
-  }
-  std::uint32_t byte(std::size_t codePoint) const {
-    if (byteOf_.empty()) return base_ + static_cast<std::uint32_t>(codePoint);
-    if (codePoint >= byteOf_.size()) return base_ + byteOf_.back();
-    return base_ + byteOf_[codePoint];
-  }
-
- private:
-  std::uint32_t base_;
-  std::vector<std::uint32_t> byteOf_;  // empty for ASCII text
-};
-
-// Replaces bytes that are not valid UTF-8 by '?' so that ANTLR's decoder cannot throw; byte
-// offsets stay the same. Returns the offsets of the replaced bytes.
-std::vector<std::uint32_t> sanitizeUtf8(std::string& text) {
+// Offsets of bytes that are not valid UTF-8 (MCL files are UTF-8; such bytes are reported and
+// otherwise read as unknown characters).
+std::vector<std::uint32_t> invalidUtf8(std::string_view text) {
   std::vector<std::uint32_t> bad;
   for (std::uint32_t i = 0; i < text.size();) {
     unsigned char lead = static_cast<unsigned char>(text[i]);
-    std::uint32_t len = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
-    bool ok = len > 0 && i + len <= text.size();
-    for (std::uint32_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
-    if (ok && len == 2 && lead < 0xC2) ok = false;  // overlong
-    if (!ok) {
-      bad.push_back(i);
-      text[i] = '?';
+    if (lead < 0x80) {
       ++i;
-    } else {
+      continue;
+    }
+    std::uint32_t len = (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+    bool ok = len > 0 && i + len <= text.size() && !(len == 2 && lead < 0xC2);
+    for (std::uint32_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    if (ok) {
       i += len;
+    } else {
+      bad.push_back(i);
+      ++i;
     }
   }
   return bad;
@@ -246,9 +221,9 @@ std::string describePlace(antlr4::Parser* parser) {
   antlr4::Token* previous = parser->getTokenStream()->LT(-1);
   if (previous && previous->getType() == MCLParser::STAR) {
     for (auto* c = ctx; c; c = dynamic_cast<antlr4::ParserRuleContext*>(c->parent)) {
-      if (dynamic_cast<MCLParser::MultiplicativeContext*>(c) && c != ctx) break;
       if (dynamic_cast<MCLParser::BranchContext*>(c) || dynamic_cast<MCLParser::CallItemContext*>(c))
         return " after '*' (the number of copies)";
+      if (auto* e = dynamic_cast<MCLParser::ExprContext*>(c); e && e->getStart() != current) break;
     }
     return " after '*'";
   }
@@ -294,15 +269,15 @@ std::string describePlace(antlr4::Parser* parser) {
 }
 
 struct SyntaxSink {
-  const OffsetMap* offsets = nullptr;
   FileId file = kNoFile;
   std::vector<Diagnostic>* out = nullptr;
   std::uint32_t chunkEnd = 0;
 
   TextRange rangeOf(antlr4::Token* token) const {
     if (!token || token->getType() == antlr4::Token::EOF) return {chunkEnd, chunkEnd};
-    std::uint32_t b = offsets->byte(token->getStartIndex());
-    std::uint32_t e = offsets->byte(token->getStopIndex() + 1);
+    // Token indices are byte offsets (see parseChunk).
+    std::uint32_t b = static_cast<std::uint32_t>(token->getStartIndex());
+    std::uint32_t e = static_cast<std::uint32_t>(token->getStopIndex() + 1);
     return {b, std::max(b, e)};
   }
   void report(TextRange range, std::string message, std::vector<Fix> fixes = {}) {
@@ -378,8 +353,7 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
 
 class AstBuilder {
  public:
-  AstBuilder(const SyntaxSink& sink, std::string_view chunkText, std::uint32_t chunkBase)
-      : sink_(sink), text_(chunkText), base_(chunkBase) {}
+  AstBuilder(const SyntaxSink& sink, std::string_view text) : sink_(sink), text_(text) {}
 
   std::unique_ptr<ast::Decl> declaration(MCLParser::DeclarationContext* ctx) {
     if (auto* c = ctx->attrDecl()) return attr(c);
@@ -408,8 +382,8 @@ class AstBuilder {
     return sink_.rangeOf(t);
   }
   std::string text(TextRange r) const {
-    if (r.begin < base_ || r.end > base_ + text_.size()) return {};
-    return std::string(text_.substr(r.begin - base_, r.size()));
+    if (r.end > text_.size() || r.begin > r.end) return {};
+    return std::string(text_.substr(r.begin, r.size()));
   }
   void name(antlr4::ParserRuleContext* ident, ast::Decl& decl) {
     if (!ident || !ident->getStart() || ident->children.empty()) return;
@@ -604,20 +578,96 @@ class AstBuilder {
     return e;
   }
 
+  // Operators in precedence order, loosest first (spec §4); `not` sits between `and` and the
+  // comparisons, unary minus binds tightest.
+  static int precedence(ast::BinaryOp op) {
+    switch (op) {
+      case ast::BinaryOp::Or: return 1;
+      case ast::BinaryOp::And: return 2;
+      case ast::BinaryOp::Less: case ast::BinaryOp::LessEqual: case ast::BinaryOp::Greater:
+      case ast::BinaryOp::GreaterEqual: case ast::BinaryOp::Equal: case ast::BinaryOp::NotEqual:
+        return 4;
+      case ast::BinaryOp::Add: case ast::BinaryOp::Subtract: return 5;
+      case ast::BinaryOp::Multiply: case ast::BinaryOp::Divide: case ast::BinaryOp::Modulo: return 6;
+    }
+    return 6;
+  }
+  static constexpr int kNotOperand = 4;    // `not` applies to a comparison-level expression
+  static constexpr int kNegateOperand = 7; // unary minus applies to a primary
+
+  // The flat parse tree of an expression as a sequence for precedence climbing.
+  struct Element {
+    enum Kind { Prefix, Operand, Operator } kind;
+    ast::UnaryOp unaryOp = ast::UnaryOp::Negate;
+    ast::BinaryOp binaryOp = ast::BinaryOp::Add;
+    TextRange range;
+    MCLParser::PrimaryContext* primary = nullptr;
+  };
+
   std::unique_ptr<ast::Expr> expr(MCLParser::ExprContext* ctx) {
-    if (!ctx || !ctx->orExpr()) return error(range(ctx));
-    return binaryChain(ctx->orExpr());
+    if (!ctx || ctx->children.empty()) return error(range(ctx));
+    std::vector<Element> elements;
+    for (auto* child : ctx->children) {
+      if (auto* operand = dynamic_cast<MCLParser::OperandContext*>(child)) {
+        for (auto* prefix : operand->prefixOp()) {
+          Element e{Element::Prefix};
+          e.unaryOp = prefix->NOT() ? ast::UnaryOp::Not : ast::UnaryOp::Negate;
+          e.range = range(prefix);
+          elements.push_back(e);
+        }
+        Element e{Element::Operand};
+        e.primary = operand->primary();
+        e.range = e.primary ? range(e.primary) : TextRange{range(operand).end, range(operand).end};
+        elements.push_back(e);
+      } else if (auto* op = dynamic_cast<MCLParser::BinaryOpContext*>(child)) {
+        Element e{Element::Operator};
+        e.binaryOp = binaryOpOf(op);
+        e.range = range(op);
+        elements.push_back(e);
+      }
+    }
+    std::size_t position = 0;
+    auto result = climb(elements, position, 1);
+    return result ? std::move(result) : error(range(ctx));
   }
 
-  static std::optional<ast::BinaryOp> binaryOpOf(antlr4::tree::ParseTree* node) {
-    antlr4::tree::TerminalNode* terminal = dynamic_cast<antlr4::tree::TerminalNode*>(node);
-    if (!terminal) {
-      auto* rule = dynamic_cast<antlr4::ParserRuleContext*>(node);
-      if (!rule || rule->children.size() != 1) return std::nullopt;
-      terminal = dynamic_cast<antlr4::tree::TerminalNode*>(rule->children[0]);
-      if (!terminal) return std::nullopt;
+  std::unique_ptr<ast::Expr> climb(const std::vector<Element>& elements, std::size_t& i, int minPrecedence) {
+    std::unique_ptr<ast::Expr> left;
+    if (i >= elements.size() || elements[i].kind == Element::Operator) {
+      std::uint32_t at = i > 0 ? elements[i - 1].range.end : 0;
+      left = error({at, at});
+    } else if (elements[i].kind == Element::Prefix) {
+      const Element& prefix = elements[i++];
+      auto e = std::make_unique<ast::Expr>();
+      e->kind = ast::ExprKind::Unary;
+      e->unaryOp = prefix.unaryOp;
+      e->opRange = prefix.range;
+      auto operand = climb(elements, i, prefix.unaryOp == ast::UnaryOp::Not ? kNotOperand : kNegateOperand);
+      e->range = {prefix.range.begin, std::max(prefix.range.end, operand->range.end)};
+      e->operands.push_back(std::move(operand));
+      left = std::move(e);
+    } else {
+      const Element& operand = elements[i++];
+      left = operand.primary ? primary(operand.primary) : error(operand.range);
     }
-    switch (terminal->getSymbol()->getType()) {
+    while (i < elements.size() && elements[i].kind == Element::Operator && precedence(elements[i].binaryOp) >= minPrecedence) {
+      const Element& op = elements[i++];
+      auto right = climb(elements, i, precedence(op.binaryOp) + 1);
+      auto e = std::make_unique<ast::Expr>();
+      e->kind = ast::ExprKind::Binary;
+      e->binaryOp = op.binaryOp;
+      e->opRange = op.range;
+      e->range = {left->range.begin, std::max(op.range.end, right->range.end)};
+      e->operands.push_back(std::move(left));
+      e->operands.push_back(std::move(right));
+      left = std::move(e);
+    }
+    return left;
+  }
+
+  static ast::BinaryOp binaryOpOf(MCLParser::BinaryOpContext* ctx) {
+    auto* start = ctx->getStart();
+    switch (start ? start->getType() : 0) {
       case MCLParser::OR: return ast::BinaryOp::Or;
       case MCLParser::AND: return ast::BinaryOp::And;
       case MCLParser::LT: return ast::BinaryOp::Less;
@@ -630,92 +680,8 @@ class AstBuilder {
       case MCLParser::MINUS: return ast::BinaryOp::Subtract;
       case MCLParser::STAR: return ast::BinaryOp::Multiply;
       case MCLParser::SLASH: return ast::BinaryOp::Divide;
-      case MCLParser::PERCENT: return ast::BinaryOp::Modulo;
-      default: return std::nullopt;
+      default: return ast::BinaryOp::Modulo;
     }
-  }
-
-  // orExpr, andExpr, comparison, additive, multiplicative: operand (op operand)*, folded left.
-  std::unique_ptr<ast::Expr> binaryChain(antlr4::ParserRuleContext* ctx) {
-    std::unique_ptr<ast::Expr> left;
-    bool hasPendingOp = false;
-    ast::BinaryOp pendingOp = ast::BinaryOp::Add;
-    TextRange pendingOpRange;
-    for (auto* child : ctx->children) {
-      auto* sub = dynamic_cast<antlr4::ParserRuleContext*>(child);
-      if (sub && !dynamic_cast<MCLParser::CompareOpContext*>(sub) && !dynamic_cast<MCLParser::AddOpContext*>(sub) &&
-          !dynamic_cast<MCLParser::MulOpContext*>(sub)) {
-        auto operand = operandOf(sub);
-        if (!left) {
-          left = std::move(operand);
-        } else if (hasPendingOp) {
-          auto e = std::make_unique<ast::Expr>();
-          e->kind = ast::ExprKind::Binary;
-          e->binaryOp = pendingOp;
-          e->opRange = pendingOpRange;
-          e->range = {left->range.begin, std::max(left->range.begin, operand->range.end)};
-          e->operands.push_back(std::move(left));
-          e->operands.push_back(std::move(operand));
-          left = std::move(e);
-          hasPendingOp = false;
-        }
-      } else if (auto op = binaryOpOf(child)) {
-        pendingOp = *op;
-        hasPendingOp = true;
-        if (auto* t = dynamic_cast<antlr4::tree::TerminalNode*>(child)) pendingOpRange = range(t);
-        else pendingOpRange = range(dynamic_cast<antlr4::ParserRuleContext*>(child));
-      }
-    }
-    if (!left) return error(range(ctx));
-    if (hasPendingOp) {  // `a +` with the right operand missing: keep what was written
-      auto e = std::make_unique<ast::Expr>();
-      e->kind = ast::ExprKind::Binary;
-      e->binaryOp = pendingOp;
-      e->opRange = pendingOpRange;
-      e->range = {left->range.begin, pendingOpRange.end};
-      e->operands.push_back(std::move(left));
-      e->operands.push_back(error({pendingOpRange.end, pendingOpRange.end}));
-      left = std::move(e);
-    }
-    return left;
-  }
-
-  std::unique_ptr<ast::Expr> operandOf(antlr4::ParserRuleContext* ctx) {
-    if (auto* c = dynamic_cast<MCLParser::AndExprContext*>(ctx)) return binaryChain(c);
-    if (auto* c = dynamic_cast<MCLParser::NotExprContext*>(ctx)) return notExpr(c);
-    if (auto* c = dynamic_cast<MCLParser::ComparisonContext*>(ctx)) return binaryChain(c);
-    if (auto* c = dynamic_cast<MCLParser::AdditiveContext*>(ctx)) return binaryChain(c);
-    if (auto* c = dynamic_cast<MCLParser::MultiplicativeContext*>(ctx)) return binaryChain(c);
-    if (auto* c = dynamic_cast<MCLParser::UnaryContext*>(ctx)) return unary(c);
-    return error(range(ctx));
-  }
-
-  std::unique_ptr<ast::Expr> notExpr(MCLParser::NotExprContext* ctx) {
-    if (ctx->NOT()) {
-      auto e = std::make_unique<ast::Expr>();
-      e->kind = ast::ExprKind::Unary;
-      e->unaryOp = ast::UnaryOp::Not;
-      e->opRange = range(ctx->NOT());
-      e->range = range(ctx);
-      e->operands.push_back(ctx->notExpr() ? notExpr(ctx->notExpr()) : error({e->opRange.end, e->opRange.end}));
-      return e;
-    }
-    if (ctx->comparison()) return binaryChain(ctx->comparison());
-    return error(range(ctx));
-  }
-
-  std::unique_ptr<ast::Expr> unary(MCLParser::UnaryContext* ctx) {
-    if (ctx->MINUS()) {
-      auto e = std::make_unique<ast::Expr>();
-      e->kind = ast::ExprKind::Unary;
-      e->unaryOp = ast::UnaryOp::Negate;
-      e->opRange = range(ctx->MINUS());
-      e->range = range(ctx);
-      e->operands.push_back(ctx->unary() ? unary(ctx->unary()) : error({e->opRange.end, e->opRange.end}));
-      return e;
-    }
-    if (ctx->primary()) return primary(ctx->primary());
-    return error(range(ctx));
   }
 
   std::unique_ptr<ast::Expr> primary(MCLParser::PrimaryContext* ctx) {
@@ -786,44 +752,9 @@ class AstBuilder {
 
   const SyntaxSink& sink_;
   std::string_view text_;
-  std::uint32_t base_;
 };
 
 // ---------------------------------------------------------------------------------------------
-
-void reportLexicalErrors(antlr4::CommonTokenStream& tokens, SyntaxSink& sink) {
-  for (antlr4::Token* token : tokens.getTokens()) {
-    auto* writable = dynamic_cast<antlr4::WritableToken*>(token);
-    switch (token->getType()) {
-      case MCLLexer::UNTERMINATED_STRING: {
-        TextRange r = sink.rangeOf(token);
-        sink.report(r, "unterminated string: the closing '\"' is missing on this line",
-                    {{"insert '\"'", Applicability::Safe, {{{sink.file, {r.end, r.end}}, "\""}}}});
-        if (writable) writable->setType(MCLLexer::STRING);  // parse on as if it were closed
-        break;
-      }
-      case MCLLexer::UNTERMINATED_COMMENT: {
-        TextRange r = sink.rangeOf(token);
-        sink.report({r.begin, r.begin + 2}, "unterminated block comment: '*/' is missing");
-        break;
-      }
-      case MCLLexer::UNKNOWN_CHAR: {
-        std::string text = token->getText();
-        std::string shown = (text.size() == 1 && (static_cast<unsigned char>(text[0]) < 0x20)) ? "a control character" : "'" + text + "'";
-        sink.report(sink.rangeOf(token), "unexpected character " + shown);
-        if (writable) writable->setChannel(antlr4::Token::HIDDEN_CHANNEL);
-        break;
-      }
-      case MCLLexer::TEXTURE: {
-        sink.report(sink.rangeOf(token), "'texture' is reserved for texture resources and cannot be used yet");
-        if (writable) writable->setType(MCLLexer::MODEL);  // read `texture Name "path";` like a model
-        break;
-      }
-      default:
-        break;
-    }
-  }
-}
 
 struct ChunkResult {
   std::vector<std::unique_ptr<ast::Decl>> decls;
@@ -831,32 +762,90 @@ struct ChunkResult {
   std::vector<Diagnostic> diagnostics;
 };
 
-ChunkResult parseChunk(FileId file, std::string_view fullText, TextRange chunk) {
-  ChunkResult result;
-  std::string chunkText(fullText.substr(chunk.begin, chunk.size()));
-  auto bad = sanitizeUtf8(chunkText);
-  OffsetMap offsets(chunkText, chunk.begin);
-  SyntaxSink sink{&offsets, file, &result.diagnostics, chunk.end};
-  for (auto at : bad) sink.report({chunk.begin + at, chunk.begin + at + 1}, "invalid UTF-8 byte: MCL files are UTF-8 text");
-
-  antlr4::ANTLRInputStream input(chunkText);
-  MCLLexer lexer(&input);
-  lexer.removeErrorListeners();
-  antlr4::CommonTokenStream tokens(&lexer);
-  tokens.fill();
-  reportLexicalErrors(tokens, sink);
-  bool hasCode = false;
-  for (antlr4::Token* token : tokens.getTokens()) {
-    if (token->getType() == MCLLexer::LINE_COMMENT || token->getType() == MCLLexer::BLOCK_COMMENT ||
-        token->getType() == MCLLexer::UNTERMINATED_COMMENT) {
-      result.comments.push_back({sink.rangeOf(token), token->getType() != MCLLexer::LINE_COMMENT});
-    } else if (token->getChannel() == antlr4::Token::DEFAULT_CHANNEL && token->getType() != antlr4::Token::EOF) {
-      hasCode = true;
+// Reports what the lexer could not read and decides what the parser sees instead: an
+// unterminated string parses as a string, a stray character is dropped.
+std::uint32_t reportLexicalError(const lexer::Token& token, std::string_view text, SyntaxSink& sink) {
+  TextRange r{token.begin, token.end};
+  switch (token.type) {
+    case MCLLexer::UNTERMINATED_STRING:
+      sink.report(r, "unterminated string: the closing '\"' is missing on this line",
+                  {{"insert '\"'", Applicability::Safe, {{{sink.file, {r.end, r.end}}, "\""}}}});
+      return MCLLexer::STRING;
+    case MCLLexer::UNTERMINATED_COMMENT:
+      sink.report({r.begin, r.begin + 2}, "unterminated block comment: '*/' is missing");
+      return 0;
+    case MCLLexer::UNKNOWN_CHAR: {
+      std::string_view ch = text.substr(r.begin, r.size());
+      bool control = ch.size() == 1 && static_cast<unsigned char>(ch[0]) < 0x20;
+      sink.report(r, "unexpected character " + (control ? std::string("(a control character)") : "'" + std::string(ch) + "'"));
+      return 0;
     }
+    case MCLLexer::TEXTURE:
+      sink.report(r, "'texture' is reserved for texture resources and cannot be used yet");
+      return MCLLexer::MODEL;  // read `texture Name "path";` like a model declaration
+    default:
+      return token.type;
   }
-  if (!hasCode) return result;
+}
 
-  MCLParser parser(&tokens);
+// Feeds the hand lexer's tokens to the ANTLR parser. Tokens name this source so that ANTLR's
+// error recovery can conjure missing tokens through its factory.
+class ChunkTokenSource final : public antlr4::TokenSource {
+ public:
+  void add(std::size_t type, std::uint32_t begin, std::uint32_t end, std::string text) {
+    auto token = std::make_unique<antlr4::CommonToken>(std::pair<antlr4::TokenSource*, antlr4::CharStream*>{this, nullptr},
+                                                       type, antlr4::Token::DEFAULT_CHANNEL, begin, end - 1);
+    token->setText(std::move(text));
+    tokens_.push_back(std::move(token));
+  }
+  bool empty() const { return tokens_.empty(); }
+  std::unique_ptr<antlr4::Token> nextToken() override {
+    if (next_ < tokens_.size()) return std::move(tokens_[next_++]);
+    // The parser may ask again after EOF; answer with more EOFs at the same place.
+    auto eof = std::make_unique<antlr4::CommonToken>(std::pair<antlr4::TokenSource*, antlr4::CharStream*>{this, nullptr},
+                                                     antlr4::Token::EOF, antlr4::Token::DEFAULT_CHANNEL, eofAt_, eofAt_ - 1);
+    eof->setText("<EOF>");
+    return eof;
+  }
+  void setEnd(std::uint32_t at) { eofAt_ = at; }
+  std::size_t getLine() const override { return 0; }
+  std::size_t getCharPositionInLine() override { return 0; }
+  antlr4::CharStream* getInputStream() override { return nullptr; }
+  std::string getSourceName() override { return "mcl"; }
+  antlr4::TokenFactory<antlr4::CommonToken>* getTokenFactory() override { return antlr4::CommonTokenFactory::DEFAULT.get(); }
+
+ private:
+  std::vector<std::unique_ptr<antlr4::CommonToken>> tokens_;
+  std::size_t next_ = 0;
+  std::uint32_t eofAt_ = 0;
+};
+
+// Lexes and parses the chunk `text.substr(chunk)`; every range is a byte offset into `text`.
+ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
+  ChunkResult result;
+  std::string_view chunkText = text.substr(chunk.begin, chunk.size());
+  SyntaxSink sink{file, &result.diagnostics, chunk.end};
+  for (auto at : invalidUtf8(chunkText))
+    sink.report({chunk.begin + at, chunk.begin + at + 1}, "invalid UTF-8 byte: MCL files are UTF-8 text");
+
+  // Tokens carry byte offsets into `text` as their start/stop indices, so AST ranges need no
+  // conversion; their text is set explicitly because there is no ANTLR char stream behind them.
+  ChunkTokenSource source;
+  source.setEnd(chunk.end);
+  for (const lexer::Token& lexed : lexer::lex(chunkText)) {
+    lexer::Token t{lexed.type, lexed.begin + chunk.begin, lexed.end + chunk.begin};
+    if (lexer::isComment(t.type)) {
+      result.comments.push_back({{t.begin, t.end}, t.type != MCLLexer::LINE_COMMENT});
+      if (t.type == MCLLexer::UNTERMINATED_COMMENT) reportLexicalError(t, text, sink);
+      continue;
+    }
+    std::uint32_t type = reportLexicalError(t, text, sink);
+    if (type == 0) continue;
+    source.add(type, t.begin, t.end, std::string(text.substr(t.begin, t.end - t.begin)));
+  }
+  if (source.empty()) return result;
+  antlr4::CommonTokenStream stream(&source);
+  MCLParser parser(&stream);
   parser.removeErrorListeners();
   // Two-stage parsing: fast SLL prediction first; only a chunk that fails it is re-parsed with
   // full LL and error reporting, so a correct file never pays for LL.
@@ -869,13 +858,13 @@ ChunkResult parseChunk(FileId file, std::string_view fullText, TextRange chunk) 
     tree = nullptr;
   }
   if (!tree) {
-    tokens.seek(0);
+    stream.seek(0);
     parser.reset();
     parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(antlr4::atn::PredictionMode::LL);
     parser.setErrorHandler(std::make_shared<PlainErrorStrategy>(sink));
     tree = parser.chunk();
   }
-  AstBuilder builder(sink, std::string_view(fullText).substr(chunk.begin, chunk.size()), chunk.begin);
+  AstBuilder builder(sink, text);
   if (auto* declaration = tree->declaration()) {
     if (auto decl = builder.declaration(declaration)) result.decls.push_back(std::move(decl));
   }
@@ -1081,16 +1070,7 @@ ParseResult parse(FileId file, std::string_view text, const ParseOptions& option
   return result;
 }
 
-std::size_t countTokens(std::string_view text) {
-  std::string copy(text);
-  sanitizeUtf8(copy);
-  antlr4::ANTLRInputStream input(copy);
-  MCLLexer lexer(&input);
-  lexer.removeErrorListeners();
-  std::size_t count = 0;
-  for (auto token = lexer.nextToken(); token->getType() != antlr4::Token::EOF; token = lexer.nextToken()) ++count;
-  return count;
-}
+std::size_t countTokens(std::string_view text) { return lexer::lex(text).size(); }
 
 // ---------------------------------------------------------------------------------------------
 // IncrementalParser: chunks are cached by their text; an unchanged chunk is reused (moved to its
@@ -1116,7 +1096,7 @@ ParseResult IncrementalParser::parse(FileId file, std::string_view text, const P
     auto it = cache_.find(key);
     if (it == cache_.end()) {
       ++parsed_;
-      ChunkResult part = parseChunk(file, key, {0, chunk.size()});
+      ChunkResult part = parseChunk(file, key, {0, static_cast<std::uint32_t>(key.size())});
       auto entry = std::make_unique<Entry>();
       entry->decls = std::move(part.decls);
       entry->comments = std::move(part.comments);
