@@ -73,8 +73,11 @@ int run(int argc, char** argv) {
   app.add_option("-o,--output", output, "write the report to FILE (atomically) instead of standard output");
   app.add_option("--color", color, "colour the text report: auto (on a terminal), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
-  app.add_option("--select", select, "report only these codes or code prefixes (comma-separated, repeatable)");
-  app.add_option("--ignore", ignore, "do not report these codes or code prefixes (comma-separated, repeatable)");
+  // One value per occurrence, so `--ignore MCL101 file.mcl` does not take the file as a code.
+  app.add_option("--select", select, "report only these codes or code prefixes (comma-separated, repeatable)")
+      ->allow_extra_args(false);
+  app.add_option("--ignore", ignore, "do not report these codes or code prefixes (comma-separated, repeatable)")
+      ->allow_extra_args(false);
   app.add_flag("--werror", werror, "exit with status 1 on warnings too");
   app.add_flag("--fix", fix, "apply the safe fixes, write the files, and report what is left");
   app.add_flag("--unsafe-fixes", unsafeFixes, "with --fix or --diff: apply the unsafe fixes too");
@@ -131,7 +134,8 @@ int run(int argc, char** argv) {
     std::cerr << "mcl-check: error: " << error << "\n";
     status = kExitUsage;
   }
-  if (discovery.files.empty() && discovery.errors.empty()) {
+  if (discovery.files.empty()) {
+    if (!discovery.errors.empty()) return kExitUsage;
     if (discovery.ignoredByConfig == 0) return usage("no .mcl files found");
   }
 
@@ -175,6 +179,9 @@ int run(int argc, char** argv) {
     }
     out.fixing = true;
     out.fixesApplied = outcome.fixesApplied;
+    if (out.format != mcl::checker::Format::Text)  // machine formats keep stdout to themselves
+      std::cerr << "mcl-check: fixed " << outcome.fixesApplied << (outcome.fixesApplied == 1 ? " finding" : " findings")
+                << " in " << outcome.fixed.size() << (outcome.fixed.size() == 1 ? " file" : " files") << "\n";
     report = std::move(outcome.report);
   } else {
     report = mcl::checker::check(discovery.files, options);

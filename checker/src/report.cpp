@@ -100,10 +100,16 @@ void writeText(std::ostream& out, const Report& report, const OutputOptions& opt
     if (!excerpts) continue;
     if (const SourceFile* file = fileOf(report, d.where)) writeExcerpt(out, *file, d.where.range, palette);
     for (const RelatedNote& note : d.notes) {
+      // A note about the finding's own place (or none) needs no second excerpt.
+      const SourceFile* file = fileOf(report, note.where);
+      if (!file || note.where == d.where) {
+        out << "  " << palette.note() << "note" << palette.reset() << ": " << note.message << "\n";
+        continue;
+      }
       out << palette.bold();
       writeLocation(out, report, note.where, options);
       out << palette.reset() << palette.note() << "note" << palette.reset() << ": " << note.message << "\n";
-      if (const SourceFile* file = fileOf(report, note.where)) writeExcerpt(out, *file, note.where.range, palette);
+      writeExcerpt(out, *file, note.where.range, palette);
     }
     for (const Fix& fix : d.fixes)
       out << "  " << palette.note() << "help" << palette.reset() << ": " << fix.title << " ("
@@ -238,10 +244,24 @@ void writeSarif(std::ostream& out, const Report& report, const OutputOptions& op
     LineColumn b = file.lines.toLineColumn(range.end, ColumnUnit::Utf16CodeUnits);
     return {{"startLine", a.line + 1}, {"startColumn", a.column + 1}, {"endLine", b.line + 1}, {"endColumn", b.column + 1}};
   };
+  // Result locations carry the source text (snippet) and its whole lines (contextRegion), so a
+  // viewer can show the finding without the checkout.
   auto physical = [&](const SourceLocation& where) -> ordered_json {
     const SourceFile* file = fileOf(report, where);
     if (!file) return nullptr;
-    return {{"artifactLocation", artifactLocation(*file)}, {"region", region(*file, where.range)}};
+    ordered_json r = region(*file, where.range);
+    std::string_view text = file->text;
+    r["snippet"] = {{"text", std::string(text.substr(where.range.begin, where.range.size()))}};
+    std::uint32_t firstLine = file->lines.toLineColumn(where.range.begin, ColumnUnit::Utf8Bytes).line;
+    std::uint32_t lastLine = file->lines.toLineColumn(where.range.end, ColumnUnit::Utf8Bytes).line;
+    TextRange lines{file->lines.lineStart(firstLine), file->lines.lineEnd(lastLine)};
+    ordered_json location = {{"artifactLocation", artifactLocation(*file)}, {"region", std::move(r)}};
+    if (lines != where.range) {  // a context region must be larger than the region
+      ordered_json context = region(*file, lines);
+      context["snippet"] = {{"text", std::string(text.substr(lines.begin, lines.size()))}};
+      location["contextRegion"] = std::move(context);
+    }
+    return location;
   };
 
   ordered_json rules = ordered_json::array();

@@ -24,6 +24,7 @@ const std::vector<CodeInfo>& diagnosticCodes() {
       {"MCL015", Severity::Error, "InvalidAlignment", "unknown alignment, or two on one axis"},
       {"MCL016", Severity::Error, "IncludeProblem", "include file not found, or include cycle"},
       {"MCL017", Severity::Error, "UnstoppableRecursion", "rule recursion that nothing can stop"},
+      {"MCL018", Severity::Error, "WrongNameCase", "name with the wrong initial case for its kind"},
       {"MCL101", Severity::Warning, "UnreachableRule", "rule not reachable from start"},
       {"MCL102", Severity::Warning, "UnusedModel", "model never rendered"},
       {"MCL103", Severity::Warning, "UnusedAttribute", "attribute never used"},
