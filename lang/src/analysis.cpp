@@ -2,6 +2,7 @@
 #include "mcl/lang/analysis.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "analysis_internal.h"
 #include "mcl/lang/parser.h"
@@ -75,8 +76,49 @@ FileId Analyzer::loadFile(const std::string& path, std::string text) {
   ParseResult parsed = parse(id, program_.files.back()->text, parseOptions);
   parsed.tree.file = id;
   program_.trees.push_back(std::move(parsed.tree));
-  for (auto& d : parsed.diagnostics) program_.diagnostics.push_back(std::move(d));
+  syntaxErrors_.emplace_back();
+  for (auto& d : parsed.diagnostics) {
+    // An error with a fix (a missing comma or semicolon) was repaired exactly in the tree; only
+    // the others may have cost text.
+    if (d.code == "MCL001" && d.fixes.empty()) syntaxErrors_.back().push_back(d.where.range);
+    program_.diagnostics.push_back(std::move(d));
+  }
+  std::sort(syntaxErrors_.back().begin(), syntaxErrors_.back().end(),
+            [](const TextRange& a, const TextRange& b) { return a.begin < b.begin; });
   return id;
+}
+
+bool Analyzer::overlapsSyntaxError(FileId file, TextRange range) const {
+  if (file >= syntaxErrors_.size() || syntaxErrors_[file].empty()) return false;
+  const auto& errors = syntaxErrors_[file];
+  // The first error that ends at or after the range's start; it overlaps when it begins before
+  // the range's end (an empty error range at the very end counts).
+  auto it = std::lower_bound(errors.begin(), errors.end(), range.begin,
+                             [](const TextRange& e, std::uint32_t offset) { return e.begin < offset; });
+  if (it != errors.begin() && std::prev(it)->end > range.begin) return true;
+  return it != errors.end() && it->begin <= range.end;
+}
+
+void Analyzer::collectBrokenDeclarations() {
+  for (FileId file = 0; file < program_.trees.size(); ++file) {
+    if (syntaxErrors_[file].empty()) continue;
+    const std::string& text = program_.file(file).text;
+    for (const auto& decl : program_.trees[file].decls)
+      if (overlapsSyntaxError(file, decl->range) && decl->range.end <= text.size())
+        brokenDeclarations_.push_back(std::string_view(text).substr(decl->range.begin, decl->range.size()));
+  }
+}
+
+bool Analyzer::mentionedInBrokenText(const std::string& name) const {
+  auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::string_view text : brokenDeclarations_) {
+    for (std::size_t at = text.find(name); at != std::string_view::npos; at = text.find(name, at + 1)) {
+      const bool startsWord = at == 0 || !isWordChar(text[at - 1]);
+      const bool endsWord = at + name.size() >= text.size() || !isWordChar(text[at + name.size()]);
+      if (startsWord && endsWord) return true;
+    }
+  }
+  return false;
 }
 
 // Depth first, so that files are numbered in the order a reader meets them. `chain` holds the
@@ -132,6 +174,7 @@ void Analyzer::run(const std::string& rootPath) {
   std::vector<FileId> chain;
   std::vector<const ast::IncludeDecl*> via;
   followIncludes(root, chain, via);
+  collectBrokenDeclarations();
 
   declareBuiltins();
   declareAll();

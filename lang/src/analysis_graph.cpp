@@ -50,7 +50,7 @@ void Analyzer::checkReachability() {
   const std::string& startName = program_.symbols[program_.start].name;
   for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
     const Symbol& s = program_.symbols[id];
-    if (s.kind != SymbolKind::Rule || program_.reachable[id]) continue;
+    if (s.kind != SymbolKind::Rule || program_.reachable[id] || mentionedInBrokenText(s.name)) continue;
     report("MCL101", Severity::Warning, s.definition.file, s.definition.range,
            "rule '" + s.name + "' is not reachable from start rule '" + startName + "'");
   }
@@ -170,6 +170,11 @@ void Analyzer::checkEmptySubtrees() {
     }
   };
   for (const auto& render : renders_) mark(render.rule);
+  // A rule with a syntax error may have lost its render call.
+  for (SymbolId id = 0; id < n; ++id)
+    if (program_.symbols[id].kind == SymbolKind::Rule && program_.symbols[id].decl &&
+        overlapsSyntaxError(program_.symbols[id].definition.file, program_.symbols[id].decl->range))
+      mark(id);
   // A container call whose rule is unknown (already an error) may render anything.
   for (SymbolId id = 0; id < n; ++id)
     for (const auto& site : program_.callsOf[id])
@@ -192,6 +197,7 @@ void Analyzer::checkEmptySubtrees() {
 void Analyzer::checkUnused() {
   for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
     const Symbol& s = program_.symbols[id];
+    if ((s.kind == SymbolKind::Model || s.kind == SymbolKind::Attribute) && mentionedInBrokenText(s.name)) continue;
     if (s.kind == SymbolKind::Model && renderCountOfModel_[id] == 0) {
       report("MCL102", Severity::Warning, s.definition.file, s.definition.range,
              "model '" + s.name + "' is never rendered" +

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -96,6 +97,12 @@ class Analyzer {
  private:
   // --- load (analysis.cpp)
   FileId loadFile(const std::string& path, std::string text);
+  void collectBrokenDeclarations();
+  // Whether a syntax error that cost text (one the parser could not repair exactly, i.e. without a
+  // fix) lies in `range`: findings there would be follow-on errors.
+  bool overlapsSyntaxError(FileId file, TextRange range) const;
+  // Whether `name` occurs as a word in a declaration with a syntax error, where a use may be lost.
+  bool mentionedInBrokenText(const std::string& name) const;
   void followIncludes(FileId file, std::vector<FileId>& chain, std::vector<const ast::IncludeDecl*>& via);
   void finish();
 
@@ -176,6 +183,8 @@ class Analyzer {
     std::string anchor;
   };
   std::vector<AnchorUse> anchorUses_;
+  std::vector<std::vector<TextRange>> syntaxErrors_;  // per file, lossy MCL001 ranges in order
+  std::vector<std::string_view> brokenDeclarations_;  // text of declarations with a syntax error
   bool startIsValid_ = false;
   bool allModelsLoaded_ = true;  // false when a model could not be described (or no provider)
   std::vector<std::vector<std::size_t>> outEdges_;     // per rule: indexes into edges_

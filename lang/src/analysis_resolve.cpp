@@ -62,7 +62,8 @@ void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSy
 
 bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope scope, SymbolId ruleSymbol,
                              bool conditionMaySkip) {
-  bool mayBeSkipped = conditionMaySkip;
+  // A repaired item may have lost the condition or quantifier that stops a recursion.
+  bool mayBeSkipped = conditionMaySkip || overlapsSyntaxError(scope.file, item.range);
   Scope callScope = scope;
   if (branch.quantity) {
     Value quantity;
@@ -110,6 +111,28 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     resolveLoosely(call, scope);
     // An unknown function may stand for anything; count it as rendering so that MCL110 stays quiet.
     renders_.push_back({ruleSymbol, kNoSymbol, &call, scope.file});
+    return;
+  }
+
+  // A call that lost text to a syntax error: its arguments may be shifted or missing, so only
+  // resolve the names that are there and leave the rest to the syntax error. (A call the parser
+  // repaired exactly, such as a missing comma, is checked in full.)
+  bool repaired = overlapsSyntaxError(scope.file, call.range);
+  for (const auto& arg : call.args)
+    if (!arg) repaired = true;
+    else ast::forEachExpr(*arg, [&](const ast::Expr& e) { repaired = repaired || e.kind == ast::ExprKind::Error; });
+  if (repaired) {
+    resolveLoosely(call, scope);
+    for (const auto& arg : call.args) {
+      if (!arg || arg->symbol == kNoSymbol) continue;
+      const Symbol& s = program_.symbols[arg->symbol];
+      if (s.kind == SymbolKind::Rule && call.callee != "render") call.rule = arg->symbol;
+      if (s.kind == SymbolKind::Model) call.model = arg->symbol;
+    }
+    if (call.callee == "render") {
+      renders_.push_back({ruleSymbol, call.model, &call, scope.file});
+      if (call.model != kNoSymbol) ++renderCountOfModel_[call.model];
+    }
     return;
   }
 
