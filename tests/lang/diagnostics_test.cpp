@@ -17,6 +17,7 @@
 
 #include "fixture_support.h"
 #include "mcl/lang/analysis.h"
+#include "mcl/lang/codes.h"
 
 namespace fs = std::filesystem;
 
@@ -129,6 +130,13 @@ TEST_CASE("every fixture reports exactly its annotated findings", "[fixtures]") 
           if (!e.matched)
             missing.push_back(position(program->file(static_cast<mcl::FileId>(f)), e.range) + " (annotation line " +
                               std::to_string(e.line) + "): " + e.severity + "[" + e.code + "]: " + e.text);
+      // Each finding's code is in the code table, with the table's severity.
+      for (const auto& d : program->diagnostics) {
+        const mcl::CodeInfo* info = mcl::findCode(d.code);
+        INFO(d.code);
+        REQUIRE(info);
+        CHECK(info->severity == d.severity);
+      }
       for (const auto& u : unexpected) UNSCOPED_INFO("reported but not annotated: " << u);
       for (const auto& m : missing) UNSCOPED_INFO("annotated but not reported: " << m);
       CHECK(unexpected.empty());
