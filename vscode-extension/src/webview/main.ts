@@ -116,7 +116,9 @@ function onAttributes(message: Extract<HostToPage, { type: 'attributes' }>): voi
   documentName.textContent = message.documentName;
   const hasErrors = (message.diagnostics ?? []).some((d) => d.severity === 1);
   // A file too broken to analyse reports no attributes; keep the controls the user was using.
-  if (!(message.attributes.length === 0 && hasErrors && attributes.length > 0)) {
+  const keepOld = message.attributes.length === 0 && hasErrors && attributes.length > 0;
+  // Most edits leave the attributes as they were: then the controls stay (and keep focus).
+  if (!keepOld && JSON.stringify(message.attributes) !== JSON.stringify(attributes)) {
     attributes = message.attributes;
     values = reconcileValues(attributes, values);
     panel.build(attributes, values);

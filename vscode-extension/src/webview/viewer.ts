@@ -58,7 +58,7 @@ export class Viewer {
     // between faces that the shape reads, without an environment map.
     this.scene.add(new THREE.HemisphereLight(0xdfe8ff, 0x3a3328, 1.1));
     this.sun.castShadow = true;
-    this.sun.shadow.mapSize.set(2048, 2048);
+    this.sun.shadow.mapSize.set(1024, 1024);
     this.sun.shadow.bias = -0.0005;
     this.scene.add(this.sun, this.sun.target);
     const fill = new THREE.DirectionalLight(0xffffff, 0.6);

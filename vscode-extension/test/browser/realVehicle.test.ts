@@ -10,16 +10,10 @@ import * as fs from 'fs';
 import * as os from 'os';
 import * as path from 'path';
 import type { PreviewNode } from '../../src/protocol';
+import { findBuiltTool } from '../support/serverBinary';
 import { extensionRoot, openPreviewPage, redShareInMiddle, send, waitUntilShown } from '../support/previewPage';
 
-const generatorName = process.platform === 'win32' ? 'mcl-gen.exe' : 'mcl-gen';
-const generator = [
-  process.env.MCL_GEN,
-  process.env.MCL_BUILD_DIR && path.join(process.env.MCL_BUILD_DIR, 'engine', generatorName),
-  path.join(extensionRoot, '..', 'build', 'engine', generatorName),
-]
-  .filter((p): p is string => typeof p === 'string' && p !== '')
-  .find((p) => fs.existsSync(p));
+const generator = findBuiltTool('MCL_GEN', 'engine', 'mcl-gen');
 const example = path.join(extensionRoot, '..', 'examples', 'hatchback', 'hatchback.mcl');
 const skip = generator === undefined ? 'mcl-gen is not built' : !fs.existsSync(example) ? 'examples/hatchback is missing' : false;
 

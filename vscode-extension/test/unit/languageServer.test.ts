@@ -5,12 +5,8 @@
  */
 import { test, after } from 'node:test';
 import * as assert from 'node:assert/strict';
-import { spawn, ChildProcess } from 'child_process';
-import * as fs from 'fs';
-import * as os from 'os';
-import * as path from 'path';
-import { pathToFileURL } from 'url';
-import { createMessageConnection, MessageConnection, StreamMessageReader, StreamMessageWriter } from 'vscode-jsonrpc/node';
+import { findBuiltTool } from '../support/serverBinary';
+import { RunningServer, plateCollada } from '../support/languageServer';
 import {
   AttributesRequestMethod,
   AttributesResult,
@@ -19,15 +15,7 @@ import {
   Range,
 } from '../../src/protocol';
 
-const extensionRoot = path.resolve(__dirname, '../../..');
-const serverName = process.platform === 'win32' ? 'mcl-lsp.exe' : 'mcl-lsp';
-const serverPath = [
-  process.env.MCL_LSP,
-  process.env.MCL_BUILD_DIR && path.join(process.env.MCL_BUILD_DIR, 'lsp', serverName),
-  path.join(extensionRoot, '..', 'build', 'lsp', serverName),
-]
-  .filter((p): p is string => typeof p === 'string' && p !== '')
-  .find((p) => fs.existsSync(p));
+const serverPath = findBuiltTool('MCL_LSP', 'lsp', 'mcl-lsp');
 const skip = serverPath === undefined ? 'no built mcl-lsp (set MCL_LSP or build into ../build)' : false;
 
 const goodProgram = `// Wheel diameter in metres.
@@ -42,30 +30,7 @@ Body -> render(Plate);
 `;
 const renderLine = 8;
 
-/** The smallest part: one quad, Y up, metres. */
-const plateCollada = `<?xml version="1.0" encoding="utf-8"?>
-<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
-  <library_geometries><geometry id="quad" name="quad"><mesh>
-    <source id="quad-positions">
-      <float_array id="quad-positions-array" count="12">-0.5 0 -1 0.5 0 -1 0.5 0 1 -0.5 0 1</float_array>
-      <technique_common><accessor source="#quad-positions-array" count="4" stride="3">
-        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
-      </accessor></technique_common>
-    </source>
-    <vertices id="quad-vertices"><input semantic="POSITION" source="#quad-positions"/></vertices>
-    <triangles count="2"><input semantic="VERTEX" source="#quad-vertices" offset="0"/><p>0 2 1 0 3 2</p></triangles>
-  </mesh></geometry></library_geometries>
-  <library_visual_scenes><visual_scene id="scene">
-    <node id="quad-node" name="quad"><instance_geometry url="#quad"/></node>
-  </visual_scene></library_visual_scenes>
-  <scene><instance_visual_scene url="#scene"/></scene>
-</COLLADA>
-`;
-
-let server: ChildProcess | undefined;
-let connection: MessageConnection | undefined;
-let workDir: string | undefined;
+let server: RunningServer | undefined;
 
 function isRange(value: unknown): value is Range {
   const r = value as Range;
@@ -75,43 +40,15 @@ function isRange(value: unknown): value is Range {
   );
 }
 
-async function start(): Promise<MessageConnection> {
-  workDir = fs.mkdtempSync(path.join(os.tmpdir(), 'mcl-lsp-protocol-'));
-  server = spawn(serverPath!, [], { stdio: ['pipe', 'pipe', 'pipe'] });
-  connection = createMessageConnection(new StreamMessageReader(server.stdout!), new StreamMessageWriter(server.stdin!));
-  connection.listen();
-  await connection.sendRequest('initialize', {
-    processId: process.pid,
-    rootUri: pathToFileURL(workDir).href,
-    workspaceFolders: [{ uri: pathToFileURL(workDir).href, name: 'test' }],
-    capabilities: { general: { positionEncodings: ['utf-16'] } },
-  });
-  await connection.sendNotification('initialized', {});
-  return connection;
-}
-
-async function open(c: MessageConnection, name: string, text: string): Promise<string> {
-  const file = path.join(workDir!, name);
-  fs.writeFileSync(file, text);
-  const uri = pathToFileURL(file).href;
-  await c.sendNotification('textDocument/didOpen', { textDocument: { uri, languageId: 'mcl', version: 1, text } });
-  return uri;
-}
-
 after(async () => {
-  if (connection !== undefined) {
-    await Promise.race([connection.sendRequest('shutdown').catch(() => undefined), new Promise((r) => setTimeout(r, 2000))]);
-    await connection.sendNotification('exit').catch(() => undefined);
-    connection.dispose();
-  }
-  server?.kill();
-  if (workDir !== undefined) fs.rmSync(workDir, { recursive: true, force: true });
+  await server?.stop();
 });
 
 test('mcl/attributes and mcl/preview answer as src/protocol.ts says', { skip, timeout: 30_000 }, async () => {
-  const c = await start();
-  fs.writeFileSync(path.join(workDir!, 'plate.dae'), plateCollada);
-  const uri = await open(c, 'car.mcl', goodProgram);
+  server = await RunningServer.start(serverPath!);
+  const c = server.connection;
+  server.writeFile('plate.dae', plateCollada);
+  const uri = await server.open('car.mcl', goodProgram);
 
   const attributes = await c.sendRequest<AttributesResult>(AttributesRequestMethod, { textDocument: { uri } });
   const byName = new Map(attributes.attributes.map((a) => [a.name, a]));
@@ -172,7 +109,7 @@ test('mcl/attributes and mcl/preview answer as src/protocol.ts says', { skip, ti
   }
 
   // A broken file: the first error with its line, no .glb.
-  const broken = await open(c, 'broken.mcl', 'start Car;\nCar -> container(1, 1, 1, Missing);\n');
+  const broken = await server.open('broken.mcl', 'start Car;\nCar -> container(1, 1, 1, Missing);\n');
   const failed = await c.sendRequest<PreviewResult>(PreviewRequestMethod, { textDocument: { uri: broken }, values: {}, seed: 1 });
   assert.equal(failed.glb, undefined);
   assert.deepEqual(failed.nodes, []);
