@@ -1,7 +1,8 @@
 // Copies a built mcl-lsp into server/ so that the .vsix ships it (the client looks there after
 // the mcl.server.path setting). Looks at $MCL_LSP, then $MCL_BUILD_DIR/lsp, then ../build/lsp.
 // Without a built server the package is made anyway, and the client falls back to PATH.
-import { copyFileSync, chmodSync, existsSync, mkdirSync, rmSync } from 'node:fs';
+import { copyFileSync, chmodSync, existsSync, mkdirSync, rmSync, statSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -22,5 +23,11 @@ if (found === undefined) {
   mkdirSync(dirname(target), { recursive: true });
   copyFileSync(found, target);
   chmodSync(target, 0o755);
-  console.log(`bundle-server: shipping ${found}`);
+  // Debug symbols are most of a build's size; the shipped copy does not need them.
+  try {
+    execFileSync('strip', [target], { stdio: 'ignore' });
+  } catch {
+    console.warn('bundle-server: strip is not available; shipping the server unstripped.');
+  }
+  console.log(`bundle-server: shipping ${found} (${(statSync(target).size / 1e6).toFixed(1)} MB)`);
 }

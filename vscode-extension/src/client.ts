@@ -24,7 +24,7 @@ import {
   PreviewResult,
 } from './protocol';
 import type { PreviewBackend } from './previewController';
-import { ServerLocation, SERVER_SETTING, locateServer, nodeLocatorEnvironment } from './serverLocator';
+import { ServerLocation, SERVER_SETTING, locateServer, nodeLocatorEnvironment, restoreBundledExecutable } from './serverLocator';
 import { ServerStatus } from './serverStatus';
 
 export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
@@ -39,6 +39,7 @@ export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
   constructor(private readonly extensionPath: string) {}
 
   locate(): ServerLocation {
+    restoreBundledExecutable(this.extensionPath);
     const setting = vscode.workspace.getConfiguration('mcl.server').get<string>('path', '');
     return locateServer(setting, nodeLocatorEnvironment(this.extensionPath, vscode.workspace.workspaceFolders?.[0]?.uri.fsPath));
   }

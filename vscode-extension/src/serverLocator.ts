@@ -135,3 +135,18 @@ export function nodeLocatorEnvironment(extensionPath: string, workspaceFolder: s
     },
   };
 }
+
+/**
+ * Some ways of installing a .vsix lose the execute bit of the bundled server; restore it so that
+ * the bundled copy is found. Failing is harmless: the locator then reports the file as not runnable.
+ */
+export function restoreBundledExecutable(extensionPath: string): void {
+  if (process.platform === 'win32') return;
+  const bundled = path.join(extensionPath, 'server', serverExecutableName(process.platform));
+  try {
+    const mode = fs.statSync(bundled).mode;
+    if ((mode & 0o111) === 0) fs.chmodSync(bundled, mode | 0o755);
+  } catch {
+    // No bundled server, or a read-only install.
+  }
+}

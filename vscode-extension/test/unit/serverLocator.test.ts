@@ -3,7 +3,7 @@ import * as assert from 'node:assert/strict';
 import * as fs from 'fs';
 import * as os from 'os';
 import * as path from 'path';
-import { LocatorEnvironment, locateServer, nodeLocatorEnvironment } from '../../src/serverLocator';
+import { LocatorEnvironment, locateServer, nodeLocatorEnvironment, restoreBundledExecutable } from '../../src/serverLocator';
 
 /** An environment whose files are exactly `executables` (and `plainFiles`, not executable). */
 function fakeEnvironment(executables: string[], plainFiles: string[] = [], overrides: Partial<LocatorEnvironment> = {}): LocatorEnvironment {
@@ -92,6 +92,21 @@ test('the real environment checks existence and the execute bit', { skip: proces
     fs.chmodSync(server, 0o755);
     assert.deepEqual(locateServer('server/mcl-lsp', env), { found: true, path: server, source: 'setting' });
     assert.deepEqual(locateServer('', { ...env, searchPath: '' }), { found: true, path: server, source: 'bundled' });
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('a bundled server that lost its execute bit gets it back', { skip: process.platform === 'win32' }, () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mcl-bundled-'));
+  try {
+    const server = path.join(dir, 'server', 'mcl-lsp');
+    fs.mkdirSync(path.dirname(server));
+    fs.writeFileSync(server, '#!/bin/sh\n');
+    fs.chmodSync(server, 0o644);
+    restoreBundledExecutable(dir);
+    assert.equal(fs.statSync(server).mode & 0o111, 0o111);
+    restoreBundledExecutable(path.join(dir, 'nowhere')); // no bundled server: nothing happens
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });
   }
