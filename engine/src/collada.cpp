@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -144,10 +145,22 @@ class Loader {
   }
 
   // --- XML helpers --------------------------------------------------------------------------
-  static std::string_view textOf(const XMLElement* e) {
-    const char* t = e->GetText();
-    return t ? std::string_view(t) : std::string_view();
+  std::string_view textOf(const XMLElement* e) const {
+    if (!bulkText_.empty()) {
+      auto it = bulkText_.find(e);
+      if (it != bulkText_.end()) return it->second;
+    }
+    const tinyxml2::XMLNode* first = e->FirstChild();
+    if (first && first->ToText() && !first->NextSibling()) return first->Value();
+    if (!first) return {};
+    // Text split by comments or CDATA sections: joined, and kept alive with the loader.
+    std::string joined;
+    for (const tinyxml2::XMLNode* n = first; n; n = n->NextSibling())
+      if (n->ToText()) joined += n->Value();
+    return joinedTexts_.emplace_back(std::move(joined));
   }
+  bool hollowBulkText(std::string& hollowed, std::vector<std::string_view>& spans) const;
+  bool mapBulkText(const std::vector<std::string_view>& spans);
   static const char* attr(const XMLElement* e, const char* name) { return e->Attribute(name); }
   std::size_t unsignedAttr(const XMLElement* e, const char* name, std::size_t fallback) const {
     const char* value = attr(e, name);
@@ -303,6 +316,9 @@ class Loader {
   std::unordered_map<const XMLElement*, Source> sources_;
   std::unordered_map<const XMLElement*, Mesh> meshes_;
   std::unordered_map<const XMLElement*, glm::mat4> nodeWorlds_;
+  // Contents of the number-array elements, read straight from the file text (see hollowBulkText).
+  std::unordered_map<const XMLElement*, std::string_view> bulkText_;
+  mutable std::deque<std::string> joinedTexts_;
   std::unordered_set<const XMLElement*> controllersUsedInScene_;
   std::unordered_set<const XMLElement*> activeMeshes_;
   glm::mat4 toYUpMetres_{1.0f};
@@ -1081,6 +1097,119 @@ void Loader::finish(Part& part) {
   }
 }
 
+// The number arrays are most of a file's bytes. tinyxml2 would scan them, copy them and
+// normalise them character by character; instead they are cut out of the text it parses (their
+// newlines kept, so line numbers stay right) and read in place. Returns false, and the document
+// is parsed whole, when anything unusual (markup inside an array, an unterminated construct)
+// makes the cut uncertain.
+namespace {
+bool isBulkTag(std::string_view name) {
+  return name == "float_array" || name == "p" || name == "v" || name == "vcount" || name == "h";
+}
+}  // namespace
+
+bool Loader::hollowBulkText(std::string& hollowed, std::vector<std::string_view>& spans) const {
+  const std::string_view t = text_;
+  std::size_t i = 0, copiedUpTo = 0;
+  hollowed.clear();
+  hollowed.reserve(t.size() / 2);
+  while ((i = t.find('<', i)) != std::string_view::npos) {
+    auto skipPast = [&](std::string_view terminator) {
+      const std::size_t end = t.find(terminator, i);
+      if (end == std::string_view::npos) return false;
+      i = end + terminator.size();
+      return true;
+    };
+    const std::string_view rest = t.substr(i);
+    if (rest.substr(0, 4) == "<!--") {
+      if (!skipPast("-->")) return false;
+      continue;
+    }
+    if (rest.substr(0, 9) == "<![CDATA[") {
+      if (!skipPast("]]>")) return false;
+      continue;
+    }
+    if (rest.substr(0, 2) == "<?") {
+      if (!skipPast("?>")) return false;
+      continue;
+    }
+    if (rest.substr(0, 2) == "<!") return false;
+    if (rest.substr(0, 2) == "</") {
+      i += 2;
+      continue;
+    }
+    std::size_t nameEnd = i + 1;
+    while (nameEnd < t.size() && !std::isspace(static_cast<unsigned char>(t[nameEnd])) && t[nameEnd] != '/' &&
+           t[nameEnd] != '>')
+      ++nameEnd;
+    const std::string_view name = t.substr(i + 1, nameEnd - i - 1);
+    std::size_t j = nameEnd;
+    char quote = 0;
+    for (; j < t.size(); ++j) {
+      const char c = t[j];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '>') {
+        break;
+      }
+    }
+    if (j >= t.size()) return false;
+    if (!isBulkTag(name)) {
+      i = j + 1;
+      continue;
+    }
+    if (t[j - 1] == '/') {  // <p/>: no content, but it keeps the count in step with the tree
+      spans.push_back(std::string_view());
+      i = j + 1;
+      continue;
+    }
+    const std::size_t contentStart = j + 1;
+    const std::size_t contentEnd = t.find('<', contentStart);
+    const std::size_t afterName = contentEnd + 2 + name.size();
+    if (contentEnd == std::string_view::npos || t.substr(contentEnd, 2) != "</" ||
+        t.substr(contentEnd + 2, name.size()) != name || afterName >= t.size() ||
+        !(t[afterName] == '>' || std::isspace(static_cast<unsigned char>(t[afterName]))))
+      return false;
+    spans.push_back(t.substr(contentStart, contentEnd - contentStart));
+    hollowed.append(t.data() + copiedUpTo, contentStart - copiedUpTo);
+    for (std::size_t k = contentStart; k < contentEnd; ++k)
+      if (t[k] == '\n') hollowed.push_back('\n');
+    copiedUpTo = contentEnd;
+    i = contentEnd;
+  }
+  if (spans.empty()) {
+    hollowed.clear();
+    return false;
+  }
+  hollowed.append(t.data() + copiedUpTo, t.size() - copiedUpTo);
+  return true;
+}
+
+bool Loader::mapBulkText(const std::vector<std::string_view>& spans) {
+  // The tree's array elements in document order pair with the spans cut out, one for one.
+  std::size_t next = 0;
+  std::vector<const XMLElement*> stack{doc_.RootElement()};
+  std::vector<std::pair<const XMLElement*, std::string_view>> pairs;
+  while (!stack.empty()) {
+    const XMLElement* e = stack.back();
+    stack.pop_back();
+    if (isBulkTag(e->Name())) {
+      if (next >= spans.size()) return false;
+      pairs.emplace_back(e, spans[next++]);
+    }
+    // Children pushed last-first so they pop in document order.
+    std::vector<const XMLElement*> children;
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) children.push_back(c);
+    for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
+  }
+  if (next != spans.size()) return false;
+  bulkText_.reserve(pairs.size());
+  for (const auto& [e, span] : pairs) bulkText_.emplace(e, span);
+  return true;
+}
+
 std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
   using tinyxml2::XMLError;
   std::string what;
@@ -1111,7 +1240,17 @@ std::shared_ptr<Part> Loader::run() {
     throw LoadFailure{"document type declarations (<!DOCTYPE>) are not allowed in COLLADA parts", line,
                       columnOf(line, "<!DOCTYPE")};
   }
-  doc_.Parse(text_.data(), text_.size());
+  std::string hollowed;
+  std::vector<std::string_view> bulkSpans;
+  bool hollow = hollowBulkText(hollowed, bulkSpans);
+  if (hollow) {
+    doc_.Parse(hollowed.data(), hollowed.size());
+    hollow = !doc_.Error() && doc_.RootElement() && mapBulkText(bulkSpans);
+  }
+  if (!hollow) {  // the whole text, so errors and odd documents are judged as written
+    bulkText_.clear();
+    doc_.Parse(text_.data(), text_.size());
+  }
   if (doc_.Error()) {
     const auto line = std::uint32_t(std::max(doc_.ErrorLineNum(), 0));
     throw LoadFailure{describeXmlError(doc_), line, 0};

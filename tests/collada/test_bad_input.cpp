@@ -173,3 +173,18 @@ TEST_CASE("a missing file is reported as not found", "[collada][bad-input]") {
   CHECK_FALSE(mcl::engine::loadColladaFile(fixture(""), error));
   CHECK_FALSE(error.notFound);
 }
+
+TEST_CASE("comments inside or around number arrays read like plain arrays", "[collada][bad-input]") {
+  mcl::engine::LoadError error;
+  const auto plain = mcl::engine::loadColladaText(meshDocument(kGoodPositions, "9", "0 1 2"), "plain.dae", error);
+  REQUIRE(plain);
+  for (const std::string& p : {std::string("0 1 <!-- a comment --> 2"), std::string("<![CDATA[0 1 2]]>"),
+                               std::string("0 1 2<!-- <p>9 9 9</p> -->")}) {
+    INFO(p);
+    const auto part = mcl::engine::loadColladaText(meshDocument(kGoodPositions, "9", p), "commented.dae", error);
+    INFO(error.format());
+    REQUIRE(part);
+    CHECK(part->positions == plain->positions);
+    CHECK(part->indices == plain->indices);
+  }
+}
