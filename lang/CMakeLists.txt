@@ -27,5 +27,5 @@ file(GLOB MCL_LANG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c
 add_library(mcl_lang STATIC ${MCL_LANG_SOURCES} $<TARGET_OBJECTS:mcl_grammar>)
 target_include_directories(mcl_lang PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(mcl_lang SYSTEM PRIVATE ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
-target_link_libraries(mcl_lang PUBLIC antlr4_shared PRIVATE mcl_warnings)
+target_link_libraries(mcl_lang PUBLIC antlr4_shared Threads::Threads PRIVATE mcl_warnings)
 add_dependencies(mcl_lang mcl_grammar)

@@ -42,14 +42,12 @@ arguments   : LPAREN (expr (COMMA? expr)*)? RPAREN ;
 // say "rule names start upper case" instead of a bare syntax error.
 ident       : NAME | VARIABLE ;
 
-// Expressions are flat: operands separated by binary operators. Precedence (or < and < not <
+// Expressions are flat: operands separated by binary operators, operators as inline token sets. Precedence (or < and < not <
 // comparisons < + - < * / % < unary minus) is applied by the AST builder, which keeps the parse
 // tree shallow; a layered or left-recursive expression grammar costs several rule invocations
 // and predictions per operand.
-expr        : operand (binaryOp operand)* ;
-operand     : prefixOp* primary ;
-prefixOp    : MINUS | NOT ;
-binaryOp    : OR | AND | LT | LE | GT | GE | EQ | NE | PLUS | MINUS | STAR | SLASH | PERCENT ;
+expr        : (MINUS | NOT)* primary
+              ((OR | AND | LT | LE | GT | GE | EQ | NE | PLUS | MINUS | STAR | SLASH | PERCENT) (MINUS | NOT)* primary)* ;
 primary     : NUMBER                          # numberLiteral
             | TRUE                            # trueLiteral
             | FALSE                           # falseLiteral

@@ -5,6 +5,7 @@
 #include "mcl/lang/parser.h"
 
 #include <charconv>
+#include <thread>
 #include <cstring>
 #include <unordered_map>
 
@@ -351,6 +352,12 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
 // ---------------------------------------------------------------------------------------------
 // Parse tree → AST
 
+// Terminal or rule node? A typeid comparison is far cheaper than a failing dynamic_cast.
+bool isTerminal(antlr4::tree::ParseTree* node) {
+  const std::type_info& type = typeid(*node);
+  return type == typeid(antlr4::tree::TerminalNodeImpl) || type == typeid(antlr4::tree::ErrorNodeImpl);
+}
+
 class AstBuilder {
  public:
   AstBuilder(const SyntaxSink& sink, std::string_view text) : sink_(sink), text_(text) {}
@@ -542,7 +549,8 @@ class AstBuilder {
                  const std::string& callee) {
     bool previousWasArgument = false;
     for (auto* child : ctx->children) {
-      if (auto* e = dynamic_cast<MCLParser::ExprContext*>(child)) {
+      if (!isTerminal(child)) {
+        auto* e = static_cast<MCLParser::ExprContext*>(child);  // the only rule inside `arguments`
         if (previousWasArgument && !out.empty()) missingComma(out, callee, e);
         out.push_back(expr(e));
         previousWasArgument = true;
@@ -607,23 +615,25 @@ class AstBuilder {
   std::unique_ptr<ast::Expr> expr(MCLParser::ExprContext* ctx) {
     if (!ctx || ctx->children.empty()) return error(range(ctx));
     std::vector<Element> elements;
+    elements.reserve(ctx->children.size());
+    bool expectOperand = true;
     for (auto* child : ctx->children) {
-      if (auto* operand = dynamic_cast<MCLParser::OperandContext*>(child)) {
-        for (auto* prefix : operand->prefixOp()) {
-          Element e{Element::Prefix};
-          e.unaryOp = prefix->NOT() ? ast::UnaryOp::Not : ast::UnaryOp::Negate;
-          e.range = range(prefix);
-          elements.push_back(e);
-        }
+      if (isTerminal(child)) {
+        antlr4::Token* token = static_cast<antlr4::tree::TerminalNode*>(child)->getSymbol();
+        if (token->getTokenIndex() == INVALID_INDEX) continue;  // conjured by error recovery
+        Element e{expectOperand ? Element::Prefix : Element::Operator};
+        e.range = sink_.rangeOf(token);
+        if (expectOperand) e.unaryOp = token->getType() == MCLParser::NOT ? ast::UnaryOp::Not : ast::UnaryOp::Negate;
+        else e.binaryOp = binaryOpOf(token->getType());
+        expectOperand = true;
+        elements.push_back(e);
+      } else {
+        auto* primaryCtx = static_cast<MCLParser::PrimaryContext*>(child);  // the only rule inside `expr`
         Element e{Element::Operand};
-        e.primary = operand->primary();
-        e.range = e.primary ? range(e.primary) : TextRange{range(operand).end, range(operand).end};
+        e.primary = primaryCtx;
+        e.range = range(primaryCtx);
         elements.push_back(e);
-      } else if (auto* op = dynamic_cast<MCLParser::BinaryOpContext*>(child)) {
-        Element e{Element::Operator};
-        e.binaryOp = binaryOpOf(op);
-        e.range = range(op);
-        elements.push_back(e);
+        expectOperand = false;
       }
     }
     std::size_t position = 0;
@@ -665,9 +675,8 @@ class AstBuilder {
     return left;
   }
 
-  static ast::BinaryOp binaryOpOf(MCLParser::BinaryOpContext* ctx) {
-    auto* start = ctx->getStart();
-    switch (start ? start->getType() : 0) {
+  static ast::BinaryOp binaryOpOf(std::size_t tokenType) {
+    switch (tokenType) {
       case MCLParser::OR: return ast::BinaryOp::Or;
       case MCLParser::AND: return ast::BinaryOp::And;
       case MCLParser::LT: return ast::BinaryOp::Less;
@@ -691,50 +700,60 @@ class AstBuilder {
       e->kind = ast::ExprKind::Error;
       return e;
     }
-    if (auto* num = dynamic_cast<MCLParser::NumberLiteralContext*>(ctx)) {
-      e->kind = ast::ExprKind::Number;
-      std::string t = num->getText();
-      double value = 0;
-      auto result = std::from_chars(t.data(), t.data() + t.size(), value);
-      if (result.ec != std::errc()) value = std::strtod(t.c_str(), nullptr);
-      e->number = value;
-    } else if (dynamic_cast<MCLParser::TrueLiteralContext*>(ctx)) {
-      e->kind = ast::ExprKind::Bool;
-      e->boolean = true;
-    } else if (dynamic_cast<MCLParser::FalseLiteralContext*>(ctx)) {
-      e->kind = ast::ExprKind::Bool;
-      e->boolean = false;
-    } else if (auto* parentCtx = dynamic_cast<MCLParser::ParentFieldContext*>(ctx)) {
-      e->kind = ast::ExprKind::ParentField;
-      e->nameRange = range(parentCtx->PARENT());
-      e->name = "parent";
-      e->memberRange = range(parentCtx->VARIABLE());
-      e->member = text(e->memberRange);
-    } else if (auto* anchorCtx = dynamic_cast<MCLParser::AnchorRefContext*>(ctx)) {
-      e->kind = ast::ExprKind::Anchor;
-      e->nameRange = range(anchorCtx->NAME());
-      e->name = text(e->nameRange);
-      e->memberRange = range(anchorCtx->VARIABLE());
-      e->member = text(e->memberRange);
-    } else if (auto* nameCtx = dynamic_cast<MCLParser::NameRefContext*>(ctx)) {
-      e->kind = ast::ExprKind::Name;
-      e->nameRange = range(nameCtx->NAME());
-      e->name = text(e->nameRange);
-    } else if (auto* fnCtx = dynamic_cast<MCLParser::FunctionCallContext*>(ctx)) {
-      e->kind = ast::ExprKind::Call;
-      e->nameRange = sink_.rangeOf(fnCtx->getStart());
-      e->name = text(e->nameRange);
-      if (fnCtx->arguments()) arguments(fnCtx->arguments(), e->operands, e->name);
-    } else if (auto* varCtx = dynamic_cast<MCLParser::VariableRefContext*>(ctx)) {
-      e->kind = ast::ExprKind::Variable;
-      e->nameRange = range(varCtx->VARIABLE());
-      e->name = text(e->nameRange);
-    } else if (auto* parenCtx = dynamic_cast<MCLParser::ParenthesizedContext*>(ctx)) {
-      // Parentheses leave no node; the inner expression keeps its own range.
-      auto inner = expr(parenCtx->expr());
-      return inner;
-    } else {
-      e->kind = ast::ExprKind::Error;
+    // Dispatch on the tokens rather than on the context's class: the shape of each alternative
+    // is fixed once the rule matched, and this avoids a chain of dynamic_casts per operand.
+    const auto& kids = ctx->children;
+    antlr4::Token* first = ctx->getStart();
+    auto tokenAt = [&](std::size_t i) { return static_cast<antlr4::tree::TerminalNode*>(kids[i])->getSymbol(); };
+    switch (first ? first->getType() : 0) {
+      case MCLParser::NUMBER: {
+        e->kind = ast::ExprKind::Number;
+        const std::string& t = first->getText();
+        double value = 0;
+        auto result = std::from_chars(t.data(), t.data() + t.size(), value);
+        if (result.ec != std::errc()) value = std::strtod(t.c_str(), nullptr);
+        e->number = value;
+        break;
+      }
+      case MCLParser::TRUE:
+      case MCLParser::FALSE:
+        e->kind = ast::ExprKind::Bool;
+        e->boolean = first->getType() == MCLParser::TRUE;
+        break;
+      case MCLParser::PARENT:
+        e->kind = ast::ExprKind::ParentField;
+        e->nameRange = sink_.rangeOf(first);
+        e->name = "parent";
+        if (kids.size() == 3 && isTerminal(kids[2])) {
+          e->memberRange = sink_.rangeOf(tokenAt(2));
+          e->member = text(e->memberRange);
+        }
+        break;
+      case MCLParser::LPAREN:
+        // Parentheses leave no node; the inner expression keeps its own range.
+        if (kids.size() >= 2 && !isTerminal(kids[1])) return expr(static_cast<MCLParser::ExprContext*>(kids[1]));
+        e->kind = ast::ExprKind::Error;
+        break;
+      case MCLParser::NAME:
+      case MCLParser::VARIABLE:
+        e->nameRange = sink_.rangeOf(first);
+        e->name = first->getText();
+        if (kids.size() == 1) {
+          e->kind = first->getType() == MCLParser::NAME ? ast::ExprKind::Name : ast::ExprKind::Variable;
+        } else if (kids.size() == 3 && isTerminal(kids[1])) {
+          e->kind = ast::ExprKind::Anchor;
+          e->memberRange = sink_.rangeOf(tokenAt(2));
+          e->member = text(e->memberRange);
+        } else if (kids.size() == 2 && !isTerminal(kids[1])) {
+          e->kind = ast::ExprKind::Call;
+          arguments(static_cast<MCLParser::ArgumentsContext*>(kids[1]), e->operands, e->name);
+        } else {
+          e->kind = ast::ExprKind::Error;
+        }
+        break;
+      default:
+        e->kind = ast::ExprKind::Error;
+        break;
     }
     return e;
   }
@@ -1060,8 +1079,27 @@ void assemble(ParseResult& result, std::string_view text, const ParseOptions& op
 ParseResult parse(FileId file, std::string_view text, const ParseOptions& options) {
   ParseResult result;
   result.tree.file = file;
-  for (TextRange chunk : splitDeclarations(text)) {
-    ChunkResult part = parseChunk(file, text, chunk);
+  std::vector<TextRange> chunks = splitDeclarations(text);
+  std::vector<ChunkResult> parts(chunks.size());
+  // Chunks are independent, so a large file is parsed on several threads (ANTLR's shared
+  // prediction caches are thread-safe); small files stay on the calling thread.
+  constexpr std::size_t kChunksPerThread = 1024;
+  std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()),
+                                              chunks.size() / kChunksPerThread + 1);
+  auto work = [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) parts[k] = parseChunk(file, text, chunks[k]);
+  };
+  if (threads <= 1) {
+    work(0, chunks.size());
+  } else {
+    std::vector<std::thread> pool;
+    std::size_t per = (chunks.size() + threads - 1) / threads;
+    for (std::size_t t = 1; t < threads; ++t)
+      pool.emplace_back(work, std::min(chunks.size(), t * per), std::min(chunks.size(), (t + 1) * per));
+    work(0, std::min(chunks.size(), per));
+    for (auto& thread : pool) thread.join();
+  }
+  for (auto& part : parts) {
     for (auto& d : part.decls) result.tree.decls.push_back(std::move(d));
     for (auto& c : part.comments) result.tree.comments.push_back(c);
     for (auto& d : part.diagnostics) result.diagnostics.push_back(std::move(d));
