@@ -51,8 +51,12 @@ export class Viewer {
     this.renderer.outputColorSpace = THREE.SRGBColorSpace;
     this.renderer.toneMapping = THREE.ACESFilmicToneMapping;
 
-    const background = getComputedStyle(document.body).getPropertyValue('background-color');
-    this.scene.background = new THREE.Color(background && background !== 'rgba(0, 0, 0, 0)' ? background : '#1e1e1e');
+    this.applyThemeBackground();
+    // VS Code changes the body's class when the colour theme changes.
+    new MutationObserver(() => {
+      this.applyThemeBackground();
+      this.requestRender();
+    }).observe(document.body, { attributes: true, attributeFilter: ['class'] });
 
     // Sky and ground light plus one shadow-casting sun from front-left above: enough contrast
     // between faces that the shape reads, without an environment map.
@@ -79,6 +83,11 @@ export class Viewer {
 
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
+  }
+
+  private applyThemeBackground(): void {
+    const background = getComputedStyle(document.body).getPropertyValue('background-color');
+    this.scene.background = new THREE.Color(background && background !== 'rgba(0, 0, 0, 0)' ? background : '#1e1e1e');
   }
 
   /**

@@ -261,5 +261,30 @@ test('the preview page builds controls, renders the vehicle and asks again when 
     await nextOutgoing('exportGltf', before);
   });
 
+  await t.test('the background follows a change of the colour theme', async () => {
+    const corner = async () => {
+      const png = await page.locator('#viewport').screenshot();
+      return page.evaluate(async (base64) => {
+        const image = new Image();
+        image.src = `data:image/png;base64,${base64}`;
+        await image.decode();
+        const canvas = document.createElement('canvas');
+        canvas.width = image.width;
+        canvas.height = image.height;
+        const context = canvas.getContext('2d')!;
+        context.drawImage(image, 0, 0);
+        return Array.from(context.getImageData(3, 3, 1, 1).data.slice(0, 3));
+      }, png.toString('base64'));
+    };
+    assert.ok((await corner()).every((c) => c < 60), 'dark to begin with');
+    await page.evaluate(() => {
+      document.documentElement.style.setProperty('--vscode-editor-background', '#f3f3f3');
+      document.body.className = 'vscode-light';
+    });
+    await page.waitForTimeout(100);
+    assert.ok((await corner()).every((c) => c > 200), 'light after the theme changed');
+    await page.screenshot({ path: path.join(artifacts, '08-light-theme.png') });
+  });
+
   assert.deepEqual(open.errors, []);
 });
