@@ -17,3 +17,7 @@ target_compile_definitions(mcl_checker PRIVATE MCL_VERSION="${PROJECT_VERSION}")
 add_executable(mcl-check mcl-check.cpp)
 target_link_libraries(mcl-check PRIVATE mcl_checker mcl_engine CLI11::CLI11 mcl_warnings)
 target_compile_definitions(mcl-check PRIVATE MCL_VERSION="${PROJECT_VERSION}" MCL_DOCS_URL="${MCL_DOCS_URL}")
+
+# mcl-fmt: the formatter of lang on the checker's file discovery and atomic writes.
+add_executable(mcl-fmt mcl-fmt.cpp)
+target_link_libraries(mcl-fmt PRIVATE mcl_checker CLI11::CLI11 mcl_warnings)
