@@ -1344,8 +1344,9 @@ std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& 
                                       const LoadLimits& limits) {
   error = LoadError{};
   error.path = path;
-  std::string utf8;
-  if (std::string problem = normaliseEncoding(text, utf8); !problem.empty()) {
+  std::string converted;
+  std::string_view utf8;
+  if (std::string problem = normaliseEncoding(text, converted, utf8); !problem.empty()) {
     error.message = problem;
     return nullptr;
   }

@@ -55,19 +55,23 @@ inline bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == 
 
 }  // namespace
 
-std::string normaliseEncoding(std::string_view bytes, std::string& out) {
+std::string normaliseEncoding(std::string_view bytes, std::string& out, std::string_view& text) {
+  auto converted = [&](std::string problem) {
+    text = out;
+    return problem;
+  };
   if (bytes.size() >= 4 && bytes.substr(0, 4) == std::string_view("PK\x03\x04", 4))
     return "this is a zip archive (.zae); unpack it and name the .dae inside";
   if (bytes.size() >= 2 && std::uint8_t(bytes[0]) == 0xFF && std::uint8_t(bytes[1]) == 0xFE)
-    return convertUtf16(bytes.substr(2), false, out);
+    return converted(convertUtf16(bytes.substr(2), false, out));
   if (bytes.size() >= 2 && std::uint8_t(bytes[0]) == 0xFE && std::uint8_t(bytes[1]) == 0xFF)
-    return convertUtf16(bytes.substr(2), true, out);
+    return converted(convertUtf16(bytes.substr(2), true, out));
   // UTF-16 without a mark still starts with '<' next to a zero byte.
-  if (bytes.size() >= 2 && bytes[0] == '<' && bytes[1] == '\0') return convertUtf16(bytes, false, out);
-  if (bytes.size() >= 2 && bytes[0] == '\0' && bytes[1] == '<') return convertUtf16(bytes, true, out);
+  if (bytes.size() >= 2 && bytes[0] == '<' && bytes[1] == '\0') return converted(convertUtf16(bytes, false, out));
+  if (bytes.size() >= 2 && bytes[0] == '\0' && bytes[1] == '<') return converted(convertUtf16(bytes, true, out));
   if (bytes.size() >= 3 && bytes.substr(0, 3) == "\xEF\xBB\xBF") bytes.remove_prefix(3);
   if (bytes.find('\0') != std::string_view::npos) return "the file contains a NUL byte; it is not XML text";
-  out.assign(bytes.data(), bytes.size());
+  text = bytes;  // already UTF-8: no copy
   return {};
 }
 

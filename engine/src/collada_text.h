@@ -8,10 +8,11 @@
 
 namespace mcl::engine::collada_detail {
 
-// Normalises the file's encoding to UTF-8 in `out`: strips a UTF-8 byte order mark, converts
-// UTF-16 (LE or BE, with or without a mark) to UTF-8. Returns an empty string on success, else
-// why the bytes cannot be COLLADA text (a zip archive, a NUL byte, broken UTF-16).
-std::string normaliseEncoding(std::string_view bytes, std::string& out);
+// Normalises the file's encoding to UTF-8: `text` becomes the bytes without a UTF-8 byte order
+// mark, or UTF-16 (LE or BE, with or without a mark) converted into `storage`. Returns an empty
+// string on success, else why the bytes cannot be COLLADA text (a zip archive, a NUL byte,
+// broken UTF-16).
+std::string normaliseEncoding(std::string_view bytes, std::string& storage, std::string_view& text);
 
 // Parses whitespace-separated numbers. On failure returns false and sets `badOffset` to the
 // offset in `text` of the offending token.
