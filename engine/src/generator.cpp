@@ -29,9 +29,6 @@ std::string formatNumber(double value) {
   return text;
 }
 
-bool isWhite(const glm::vec4& c) { return c.r >= 0.99f && c.g >= 0.99f && c.b >= 0.99f; }
-bool isBlack(const glm::vec4& c) { return c.r <= 0.01f && c.g <= 0.01f && c.b <= 0.01f; }
-
 float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 }  // namespace
@@ -158,8 +155,9 @@ struct Generator::Workspace {
   std::vector<double> stack;
   std::vector<double> attributes;
   std::vector<std::uint64_t> randDraws;  // per rand() call site: how many values it drew
-  std::vector<glm::vec3> morphed;
   std::vector<float> scratchWeights;
+  std::vector<SceneMesh> meshPool;  // meshes of the previous generation, buffers kept
+  std::uint32_t currentNode = 0;
   std::uint64_t triangles = 0;
 };
 
@@ -516,6 +514,7 @@ class Run {
                   "more than " + std::to_string(request_.limits.maxTriangles) + " triangles", container);
     w_.triangles += triangles;
 
+    w_.currentNode = container;
     W::RenderRecord record{call.model, static_cast<std::uint32_t>(w_.weights.size())};
     bool anyWeight = false;
     for (std::uint32_t key : model.keyIds) {
@@ -529,56 +528,67 @@ class Run {
     const W::Container& c = w_.containers[container];
     const glm::vec3 linear(static_cast<float>(c.mirrorSign * c.scale.x), static_cast<float>(c.scale.y),
                            static_cast<float>(c.scale.z));
-    SceneMesh mesh;
+    SceneMesh& mesh = newMesh();
     mesh.name = model.name;
     mesh.node = container;
     mesh.callLocation = call.location;
     const float* weights = w_.weights.data() + record.weightsBegin;
     const bool bake = anyWeight && !request_.keepMorphs;
-    const std::vector<glm::vec3>* source = &part.positions;
+    const std::size_t n = part.positions.size();
     if (bake) {
       w_.scratchWeights.assign(weights, weights + model.keyIds.size());
-      part.morphedPositions(w_.scratchWeights, w_.morphed);
-      source = &w_.morphed;
+      part.morphedPositions(w_.scratchWeights, mesh.positions);
+      for (glm::vec3& p : mesh.positions) p *= linear;
+    } else {
+      mesh.positions.resize(n);
+      for (std::size_t v = 0; v < n; ++v) mesh.positions[v] = linear * part.positions[v];
     }
-    const std::size_t n = part.positions.size();
-    mesh.positions.resize(n);
-    for (std::size_t v = 0; v < n; ++v) mesh.positions[v] = linear * (*source)[v];
 
-    // Normals transform with the inverse transpose, which for a diagonal matrix is 1 / scale.
+    // Normals transform with the inverse transpose, which for a diagonal matrix is 1 / scale;
+    // a uniform scale only flips signs, so unit normals stay unit and need no square root.
     glm::vec3 inverse;
-    for (int axis = 0; axis < 3; ++axis)
-      inverse[axis] = linear[axis] == 0 ? 0.0f : 1.0f / linear[axis];
-    mesh.normals.resize(n);
+    for (int axis = 0; axis < 3; ++axis) inverse[axis] = linear[axis] == 0 ? 0.0f : 1.0f / linear[axis];
     const auto transformNormal = [&](glm::vec3 normal) {
       normal *= inverse;
       const float length = glm::length(normal);
       return length > 1e-20f && std::isfinite(length) ? normal / length : glm::vec3(0, 1, 0);
     };
+    const float magnitude = std::fabs(linear.y);
+    const bool uniform = magnitude > 0 && std::fabs(linear.x) == magnitude && std::fabs(linear.z) == magnitude;
     const bool hasNormals = part.normals.size() == n;
-    for (std::size_t v = 0; v < n; ++v) {
-      glm::vec3 normal = hasNormals ? part.normals[v] : glm::vec3(0, 1, 0);
-      if (bake)
-        for (std::size_t k = 0; k < part.shapeKeys.size(); ++k)
-          if (weights[k] != 0 && part.shapeKeys[k].normalDeltas.size() == n)
-            normal += weights[k] * part.shapeKeys[k].normalDeltas[v];
-      mesh.normals[v] = transformNormal(normal);
+    bool normalsMorph = false;
+    if (bake)
+      for (std::size_t k = 0; k < part.shapeKeys.size(); ++k)
+        normalsMorph = normalsMorph || (weights[k] != 0 && part.shapeKeys[k].normalDeltas.size() == n);
+    mesh.normals.resize(n);
+    if (hasNormals && model.unitNormals && uniform && !normalsMorph) {
+      const glm::vec3 sign(linear.x < 0 ? -1.0f : 1.0f, linear.y < 0 ? -1.0f : 1.0f, linear.z < 0 ? -1.0f : 1.0f);
+      for (std::size_t v = 0; v < n; ++v) mesh.normals[v] = sign * part.normals[v];
+    } else {
+      for (std::size_t v = 0; v < n; ++v) {
+        glm::vec3 normal = hasNormals ? part.normals[v] : glm::vec3(0, 1, 0);
+        if (normalsMorph)
+          for (std::size_t k = 0; k < part.shapeKeys.size(); ++k)
+            if (weights[k] != 0 && part.shapeKeys[k].normalDeltas.size() == n)
+              normal += weights[k] * part.shapeKeys[k].normalDeltas[v];
+        mesh.normals[v] = transformNormal(normal);
+      }
     }
 
     mesh.colors.resize(n);
     const bool hasColors = part.colors.size() == n;
-    const glm::vec4 primary(request_.colors.primary, 1.0f), secondary(request_.colors.secondary, 1.0f);
+    const glm::vec3& primary = request_.colors.primary;
+    const glm::vec3& secondary = request_.colors.secondary;
     for (std::size_t v = 0; v < n; ++v) {
-      glm::vec4 color = hasColors ? glm::clamp(part.colors[v], 0.0f, 1.0f) : glm::vec4(1.0f);
-      if (!request_.colors.original) {
-        if (isWhite(color)) color = glm::vec4(glm::vec3(primary), color.a);
-        else if (isBlack(color)) color = glm::vec4(glm::vec3(secondary), color.a);
-      }
-      mesh.colors[v] = color;
+      const glm::vec4 color = hasColors ? glm::clamp(part.colors[v], 0.0f, 1.0f) : glm::vec4(1.0f);
+      const Paint paint = request_.colors.original ? Paint::Other : model.paint[v];
+      mesh.colors[v] = paint == Paint::White   ? glm::vec4(primary, color.a)
+                       : paint == Paint::Black ? glm::vec4(secondary, color.a)
+                                               : color;
     }
 
     // An odd number of reflections turns triangles inside out: restore counter-clockwise order.
-    mesh.indices = part.indices;
+    mesh.indices.assign(part.indices.begin(), part.indices.end());
     if (linear.x * linear.y * linear.z < 0)
       for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
 
@@ -599,9 +609,21 @@ class Run {
         mesh.morphTargets.push_back(std::move(target));
       }
     }
-    scene_.nodes[container].meshes.push_back(static_cast<std::uint32_t>(scene_.meshes.size()));
-    scene_.meshes.push_back(std::move(mesh));
     return true;
+  }
+
+  // A mesh appended to the scene, reusing the buffers of an earlier generation's mesh.
+  SceneMesh& newMesh() {
+    const auto index = static_cast<std::uint32_t>(scene_.meshes.size());
+    scene_.nodes[w_.currentNode].meshes.push_back(index);
+    if (w_.meshPool.empty()) {
+      scene_.meshes.emplace_back();
+    } else {
+      scene_.meshes.push_back(std::move(w_.meshPool.back()));
+      w_.meshPool.pop_back();
+      scene_.meshes.back().morphTargets.clear();
+    }
+    return scene_.meshes.back();
   }
 
   const CompiledData& data_;
@@ -620,6 +642,7 @@ Generator::~Generator() = default;
 Generator::Generator(Generator&&) noexcept = default;
 
 bool Generator::generate(const GenerationRequest& request, Scene& scene, std::vector<Diagnostic>& errors) {
+  for (SceneMesh& mesh : scene.meshes) work_->meshPool.push_back(std::move(mesh));
   scene.clear();
   if (!program_->resolveAttributes(request, work_->attributes, errors)) return false;
   return Run(*program_, request, scene, *work_, errors).execute();

@@ -119,12 +119,33 @@ class Compiler {
       error(codes::kPartUnavailable, s.definition.file == kNoFile ? use : s.definition,
             "model " + s.name + ": part " + s.resolvedPath + " cannot be loaded" + (why.empty() ? "" : ": " + why));
     else
-      for (const ShapeKey& key : model.part->shapeKeys) model.keyIds.push_back(shapeKeyId(key.name));
+      describeVertices(model);
     const auto index = static_cast<std::uint32_t>(data_->models.size());
     data_->models.push_back(std::move(model));
     modelOfSymbol_.emplace(symbol, index);
     return index;
   }
+
+  void describeVertices(CompiledModel& model) {
+    const Part& part = *model.part;
+    for (const ShapeKey& key : part.shapeKeys) model.keyIds.push_back(shapeKeyId(key.name));
+    const std::size_t n = part.positions.size();
+    model.paint.assign(n, Paint::Other);
+    if (part.colors.size() == n)
+      for (std::size_t v = 0; v < n; ++v) {
+        const glm::vec4& c = part.colors[v];
+        if (c.r >= kWhite && c.g >= kWhite && c.b >= kWhite) model.paint[v] = Paint::White;
+        else if (c.r <= kBlack && c.g <= kBlack && c.b <= kBlack) model.paint[v] = Paint::Black;
+      }
+    else
+      model.paint.assign(n, Paint::White);  // an unpainted part counts as painted white
+    model.unitNormals = part.normals.size() == n;
+    for (const glm::vec3& normal : part.normals)
+      model.unitNormals = model.unitNormals && std::fabs(glm::dot(normal, normal) - 1.0f) < 1e-5f;
+  }
+
+  // Paint-layer white and black, with room for 8-bit rounding in the exporter.
+  static constexpr float kWhite = 0.99f, kBlack = 0.01f;
 
   void compileModelsAndRules() {
     // Rules first get their indices, so calls can refer to rules compiled later.

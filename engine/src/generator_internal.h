@@ -64,10 +64,16 @@ struct CompiledShapeKey {
   std::uint32_t attributeSlot = kNone;  // the attribute of the same name, if any
 };
 
+// Paint-layer role of a vertex colour, decided once per part.
+enum class Paint : std::uint8_t { Other, White, Black };
+
 struct CompiledModel {
   std::string name;
   std::shared_ptr<const Part> part;
   std::vector<std::uint32_t> keyIds;  // parallel to part->shapeKeys
+  std::vector<Paint> paint;           // parallel to part->positions
+  glm::vec4 baseColor{1.0f};          // for parts without colours
+  bool unitNormals = false;           // every normal has length 1 (then uniform scales skip normalising)
 };
 
 struct CompiledData {

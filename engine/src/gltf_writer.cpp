@@ -28,60 +28,75 @@ bool isWritable(const SceneMesh& mesh) {
 
 // Accessors of one element size share a buffer view with that byteStride (glTF requires a
 // stride when several vertex accessors share a view): VEC3 floats, VEC4 floats, then indices.
+// The builder only records where each array goes; the bytes are copied once, straight into
+// the output, by appendTo().
 class BufferBuilder {
  public:
   Json accessors = Json::array();
 
   // Adds a float accessor of `count` elements with `components` (3 or 4) floats each.
   std::size_t addFloats(const float* data, std::size_t count, int components, bool withBounds) {
-    std::string& bytes = components == 3 ? vec3Bytes_ : vec4Bytes_;
-    const std::size_t offset = bytes.size();
-    bytes.append(reinterpret_cast<const char*>(data), count * components * sizeof(float));
+    View& view = views_[components == 3 ? 0 : 1];
+    const std::size_t offset = view.add(data, count * components * sizeof(float));
     Json accessor = {{"bufferView", components == 3 ? 0 : 1}, {"byteOffset", offset}, {"componentType", kFloat},
                      {"count", count}, {"type", components == 3 ? "VEC3" : "VEC4"}};
     if (withBounds) {
-      std::vector<float> lo(components, std::numeric_limits<float>::max());
-      std::vector<float> hi(components, std::numeric_limits<float>::lowest());
+      float lo[4], hi[4];
+      for (int c = 0; c < components; ++c) {
+        lo[c] = std::numeric_limits<float>::max();
+        hi[c] = std::numeric_limits<float>::lowest();
+      }
       for (std::size_t i = 0; i < count; ++i)
         for (int c = 0; c < components; ++c) {
-          lo[c] = std::min(lo[c], data[i * components + c]);
-          hi[c] = std::max(hi[c], data[i * components + c]);
+          const float v = data[i * components + c];
+          lo[c] = v < lo[c] ? v : lo[c];
+          hi[c] = v > hi[c] ? v : hi[c];
         }
-      accessor["min"] = lo;
-      accessor["max"] = hi;
+      accessor["min"] = std::vector<float>(lo, lo + components);
+      accessor["max"] = std::vector<float>(hi, hi + components);
     }
     accessors.push_back(std::move(accessor));
     return accessors.size() - 1;
   }
 
   std::size_t addIndices(const std::vector<std::uint32_t>& indices) {
-    const std::size_t offset = indexBytes_.size();
-    indexBytes_.append(reinterpret_cast<const char*>(indices.data()), indices.size() * sizeof(std::uint32_t));
+    const std::size_t offset = views_[2].add(indices.data(), indices.size() * sizeof(std::uint32_t));
     accessors.push_back({{"bufferView", 2}, {"byteOffset", offset}, {"componentType", kUnsignedInt},
                          {"count", indices.size()}, {"type", "SCALAR"}});
     return accessors.size() - 1;
   }
 
   // Only called once a mesh was added, so no view is empty.
-  bool empty() const { return indexBytes_.empty(); }
+  bool empty() const { return views_[2].size == 0; }
 
   Json views() const {
-    return Json::array(
-        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", vec3Bytes_.size()}, {"byteStride", 12}, {"target", kArrayBuffer}},
-         {{"buffer", 0}, {"byteOffset", vec3Bytes_.size()}, {"byteLength", vec4Bytes_.size()}, {"byteStride", 16},
-          {"target", kArrayBuffer}},
-         {{"buffer", 0}, {"byteOffset", vec3Bytes_.size() + vec4Bytes_.size()}, {"byteLength", indexBytes_.size()},
-          {"target", kElementArrayBuffer}}});
+    const std::size_t a = views_[0].size, b = views_[1].size, c = views_[2].size;
+    return Json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", a}, {"byteStride", 12}, {"target", kArrayBuffer}},
+                        {{"buffer", 0}, {"byteOffset", a}, {"byteLength", b}, {"byteStride", 16}, {"target", kArrayBuffer}},
+                        {{"buffer", 0}, {"byteOffset", a + b}, {"byteLength", c}, {"target", kElementArrayBuffer}}});
   }
-  std::size_t byteLength() const { return vec3Bytes_.size() + vec4Bytes_.size() + indexBytes_.size(); }
+  std::size_t byteLength() const { return views_[0].size + views_[1].size + views_[2].size; }
   void appendTo(std::string& out) const {
-    out += vec3Bytes_;
-    out += vec4Bytes_;
-    out += indexBytes_;
+    out.reserve(out.size() + byteLength());
+    for (const View& view : views_)
+      for (const Chunk& chunk : view.chunks) out.append(static_cast<const char*>(chunk.data), chunk.bytes);
   }
 
  private:
-  std::string vec3Bytes_, vec4Bytes_, indexBytes_;  // all multiples of 4 bytes
+  struct Chunk {
+    const void* data;
+    std::size_t bytes;  // a multiple of 4
+  };
+  struct View {
+    std::vector<Chunk> chunks;
+    std::size_t size = 0;
+    std::size_t add(const void* data, std::size_t bytes) {
+      chunks.push_back({data, bytes});
+      size += bytes;
+      return size - bytes;
+    }
+  };
+  View views_[3];
 };
 
 Json meshJson(const SceneMesh& mesh, BufferBuilder& buffer) {
@@ -143,7 +158,7 @@ Json buildDocument(const Scene& scene, const ExportOptions& options, BufferBuild
   document["nodes"] = std::move(nodes);
   if (!meshes.empty()) document["meshes"] = std::move(meshes);
   if (!buffer.empty()) {
-    document["accessors"] = buffer.accessors;
+    document["accessors"] = std::move(buffer.accessors);
     document["bufferViews"] = buffer.views();
   }
   return document;
