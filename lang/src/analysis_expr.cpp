@@ -125,7 +125,7 @@ Value Analyzer::check(ast::Expr& expr, const Scope& scope) {
       }
       if (scope.startRule) {
         auto& d = report("MCL007", Severity::Error, scope.file, expr.range,
-                         "'parent." + expr.member + "' in start rule '" + scope.ruleName +
+                         "'parent." + expr.member + "' in start rule '" + std::string(scope.ruleName) +
                              "': the start rule runs in no container; use '" + expr.member +
                              "', the vehicle's size");
         d.fixes.push_back({"use '" + expr.member + "'", Applicability::Unsafe, {{{scope.file, expr.range}, expr.member}}});

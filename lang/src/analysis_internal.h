@@ -51,7 +51,7 @@ struct Scope {
   bool startRule = false;          // `parent` has no container here (MCL007)
   bool quantified = false;         // inside the arguments of `call(...) * n`: index and count exist
   Interval count;                  // possible values of `count` when quantified
-  std::string ruleName;            // for messages
+  std::string_view ruleName;       // for messages
 };
 
 // A call of one rule from another, with whether anything on the way can prevent it.
@@ -125,7 +125,8 @@ class Analyzer {
   // Returns whether the branch can be skipped at run time (quantifier possibly < 1).
   bool resolveBranch(ast::Branch& branch, const ast::Item& item, Scope scope, SymbolId ruleSymbol, bool conditionMaySkip);
   void resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSymbol);
-  void resolveLoosely(ast::Call& call, const Scope& scope);
+  // `done`: arguments already checked, which must not be reported twice.
+  void resolveLoosely(ast::Call& call, const Scope& scope, const std::vector<bool>* done = nullptr);
   bool resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
   bool resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
   bool resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& scope);

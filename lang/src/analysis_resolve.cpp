@@ -191,6 +191,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
 
   call.overload = best;
   bool reported = false;
+  std::vector<bool> done(call.args.size(), false);
   bool seenAxis[3] = {false, false, false};
   const ast::Expr* axisArg[3] = {nullptr, nullptr, nullptr};
   bool firstAlignment = true;
@@ -230,6 +231,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
       continue;
     }
     if (arg.kind == ast::ExprKind::Error) continue;
+    done[i] = true;
     switch (param.kind) {
       case ValueKind::Number: checkNumber(arg, scope, argName.c_str()); break;
       case ValueKind::Rule: resolveRuleArg(arg, call, scope); break;
@@ -268,7 +270,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
       default: break;
     }
   }
-  if (reported) resolveLoosely(call, scope);
+  if (reported) resolveLoosely(call, scope, &done);
   if (best->function == BuiltinFunction::Render) {
     renders_.push_back({ruleSymbol, call.model, &call, scope.file});
     if (call.model != kNoSymbol) ++renderCountOfModel_[call.model];
@@ -283,10 +285,10 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
 
 // After an argument mismatch: resolve the names that are known, so that go-to-definition still
 // works, and report nothing about the rest, which the MCL005 already covers.
-void Analyzer::resolveLoosely(ast::Call& call, const Scope& scope) {
-  for (auto& argument : call.args) {
-    if (!argument) continue;
-    ast::Expr& arg = *argument;
+void Analyzer::resolveLoosely(ast::Call& call, const Scope& scope, const std::vector<bool>* done) {
+  for (std::size_t i = 0; i < call.args.size(); ++i) {
+    if (!call.args[i] || (done && (*done)[i])) continue;
+    ast::Expr& arg = *call.args[i];
     if (arg.symbol != kNoSymbol || arg.role != ast::VariableRole::Unresolved) continue;  // resolved already
     switch (arg.kind) {
       case ast::ExprKind::Name:

@@ -321,13 +321,13 @@ void Analyzer::checkNaming() {
     const bool upper = std::isupper(first) != 0;
     const bool wantUpper = s.kind != SymbolKind::Attribute;
     if (upper == wantUpper) continue;
-    std::string fixed = s.name;
-    fixed[0] = static_cast<char>(wantUpper ? std::toupper(first) : std::tolower(first));
-    if (!std::isalpha(first)) continue;  // `_x` as a rule name: no letter to change, the parser said enough
     auto& d = report("MCL018", Severity::Error, s.definition.file, s.definition.range,
                      std::string(kindNoun(s.kind)) + " name '" + s.name + "' must start with " +
                          (wantUpper ? "an upper-case letter" : "a lower-case letter") +
                          (wantUpper ? " (names of rules and models are Names)" : " (attributes are variables)"));
+    if (!std::isalpha(first)) continue;  // `_part` as a rule name: no letter whose case could change
+    std::string fixed = s.name;
+    fixed[0] = static_cast<char>(wantUpper ? std::toupper(first) : std::tolower(first));
     Fix fix{"rename to '" + fixed + "'", Applicability::Safe, {{s.definition, fixed}}};
     for (const auto& use : s.uses) fix.edits.push_back({use, fixed});
     // Renaming onto a name that is already taken would change what other references mean.
