@@ -177,7 +177,9 @@ class Formatter {
   std::string spaceBetween(const Token& previous, const Token& t, bool isAttr, int depth, std::size_t k) const {
     (void)depth;
     switch (t.type) {
-      case MCLLexer::COMMA: case MCLLexer::SEMI: case MCLLexer::RPAREN: case MCLLexer::DOT:
+      case MCLLexer::SEMI:
+        return previous.type == MCLLexer::ARROW ? " " : "";  // the empty rule `Name -> ;`
+      case MCLLexer::COMMA: case MCLLexer::RPAREN: case MCLLexer::DOT:
         return "";
       case MCLLexer::LPAREN:
         if (isCallee(previous.type) && !isAttr) return "";
