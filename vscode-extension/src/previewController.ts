@@ -106,6 +106,7 @@ export class PreviewController implements vscode.Disposable {
     if (generation !== this.refreshGeneration || this.disposed) return;
     await this.post({
       type: 'attributes',
+      documentUri: uri.toString(),
       documentName: path.basename(uri.path),
       attributes: result.attributes ?? [],
       diagnostics: result.diagnostics,

@@ -46,6 +46,9 @@ export class PreviewManager implements vscode.Disposable {
       vscode.workspace.onDidChangeConfiguration((event) => {
         if (event.affectsConfiguration('mcl.preview')) this.controller?.setOptions(readPreviewOptions());
       }),
+      vscode.window.registerWebviewPanelSerializer(PREVIEW_VIEW_TYPE, {
+        deserializeWebviewPanel: (panel, state) => this.restore(panel, state),
+      }),
     );
   }
 
@@ -58,16 +61,35 @@ export class PreviewManager implements vscode.Disposable {
       return;
     }
     if (column === undefined) return; // following editors never opens a preview by itself
-    const mediaRoot = vscode.Uri.joinPath(this.extensionUri, 'media');
-    const distRoot = vscode.Uri.joinPath(this.extensionUri, 'dist', 'webview');
     const panel = vscode.window.createWebviewPanel(
       PREVIEW_VIEW_TYPE,
       titleFor(uri),
       { viewColumn: column, preserveFocus: true },
-      { enableScripts: true, retainContextWhenHidden: true, localResourceRoots: [mediaRoot, distRoot] },
+      { enableScripts: true, retainContextWhenHidden: true, localResourceRoots: this.resourceRoots() },
     );
+    this.adopt(panel, uri);
+  }
+
+  /** Brings back a preview that was open when VS Code last closed (its page saved the document). */
+  async restore(panel: vscode.WebviewPanel, state: unknown): Promise<void> {
+    const saved = (state as { documentUri?: unknown } | undefined)?.documentUri;
+    if (typeof saved !== 'string' || this.panel !== undefined) {
+      panel.dispose();
+      return;
+    }
+    this.adopt(panel, vscode.Uri.parse(saved));
+  }
+
+  private resourceRoots(): vscode.Uri[] {
+    return [vscode.Uri.joinPath(this.extensionUri, 'media'), vscode.Uri.joinPath(this.extensionUri, 'dist', 'webview')];
+  }
+
+  private adopt(panel: vscode.WebviewPanel, uri: vscode.Uri): void {
+    const [mediaRoot, distRoot] = this.resourceRoots();
+    panel.title = titleFor(uri);
     panel.iconPath = vscode.Uri.joinPath(this.extensionUri, 'media', 'icon.png');
     const webview = panel.webview;
+    webview.options = { enableScripts: true, localResourceRoots: [mediaRoot, distRoot] };
     webview.html = renderPreviewHtml({
       scriptUri: webview.asWebviewUri(vscode.Uri.joinPath(distRoot, 'preview.js')).toString(),
       styleUri: webview.asWebviewUri(vscode.Uri.joinPath(mediaRoot, 'preview.css')).toString(),

@@ -36,6 +36,8 @@ let shownRequestId = 0;
 let hasVehicle = false;
 /** The error in the banner; a click on the banner shows it in the editor. */
 let shownError: PreviewError | undefined;
+/** Saved with the page's state so that VS Code can reopen the preview for this file. */
+let documentUri: string | undefined;
 
 const panel = new ControlPanel(byId('controls'), (name, value) => {
   values[name] = value;
@@ -67,7 +69,7 @@ function currentParams(): GenerateParams {
 function generate(): void {
   status.textContent = 'Generating…';
   host.postMessage({ type: 'generate', requestId: nextRequestId++, params: currentParams() });
-  host.setState({ values, seed: seedField.value });
+  host.setState({ documentUri, values, seed: seedField.value });
 }
 
 function showBanner(text: string | undefined): void {
@@ -114,6 +116,7 @@ function applyOptions(options: ViewOptions): void {
 
 function onAttributes(message: Extract<HostToPage, { type: 'attributes' }>): void {
   documentName.textContent = message.documentName;
+  documentUri = message.documentUri;
   const hasErrors = (message.diagnostics ?? []).some((d) => d.severity === 1);
   // A file too broken to analyse reports no attributes; keep the controls the user was using.
   const keepOld = message.attributes.length === 0 && hasErrors && attributes.length > 0;
@@ -164,7 +167,8 @@ wireframe.addEventListener('change', () => viewer.setWireframe(wireframe.checked
 byId('fit').addEventListener('click', () => viewer.fitToView());
 byId('export').addEventListener('click', () => host.postMessage({ type: 'exportGltf' }));
 
-const saved = host.getState() as { values?: AttributeValues; seed?: string } | undefined;
+const saved = host.getState() as { documentUri?: string; values?: AttributeValues; seed?: string } | undefined;
+documentUri = saved?.documentUri;
 if (saved?.values) values = saved.values;
 if (saved?.seed) seedField.value = saved.seed;
 host.postMessage({ type: 'ready' });

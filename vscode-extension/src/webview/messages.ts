@@ -21,7 +21,7 @@ export interface ViewOptions {
 
 export type HostToPage =
   /** The program's attributes changed (file opened or edited): rebuild the controls, then generate. */
-  | { type: 'attributes'; documentName: string; attributes: AttributeInfo[]; diagnostics?: Diagnostic[] }
+  | { type: 'attributes'; documentUri: string; documentName: string; attributes: AttributeInfo[]; diagnostics?: Diagnostic[] }
   /** The answer to the page's `generate` with the same `requestId`. */
   | { type: 'preview'; requestId: number; result: PreviewResult }
   /** The server could not be asked (not running, request failed). */

@@ -32,7 +32,7 @@ test('the page works under the webview content security policy', { timeout: 60_0
     assert.match(await page.content(), /Content-Security-Policy/);
 
     await page.waitForFunction(() => (window as unknown as { mclPreviewOutbox?: unknown[] }).mclPreviewOutbox?.length);
-    await send(page, { type: 'attributes', documentName: 'car.mcl', attributes: [] });
+    await send(page, { type: 'attributes', documentUri: 'file:///cars/car.mcl', documentName: 'car.mcl', attributes: [] });
     const boxes = testVehicle({});
     const nodes = boxes.map((b, i) => ({ node: i, name: b.name, rule: 'Car', range: { start: { line: 0, character: 0 }, end: { line: 0, character: 1 } }, ruleRange: { start: { line: 0, character: 0 }, end: { line: 0, character: 1 } } }));
     await send(page, { type: 'preview', requestId: 100, result: { glb: buildBoxesGlb(boxes).toString('base64'), nodes } });

@@ -73,7 +73,7 @@ test('the preview page builds controls, renders the vehicle and asks again when 
   await nextOutgoing('ready', 0);
   await send({ type: 'options', options: { showContainers: false, wireframe: false, autoGenerate: true } });
   const seen = await outboxLength();
-  await send({ type: 'attributes', documentName: 'car.mcl', attributes });
+  await send({ type: 'attributes', documentUri: 'file:///cars/car.mcl', documentName: 'car.mcl', attributes });
 
   const first = await nextOutgoing('generate', seen);
   assert.deepEqual(first.params.values, {

@@ -32,7 +32,7 @@ test('a generated example vehicle is shown on the page', { skip, timeout: 60_000
       .map(({ node, index }) => ({ node: index, name: node.name ?? 'part', rule: 'Example', range: zero, ruleRange: zero }));
     assert.ok(nodes.length > 0, 'the example renders parts');
 
-    await send(open.page, { type: 'attributes', documentName: 'hatchback.mcl', attributes: [] });
+    await send(open.page, { type: 'attributes', documentUri: 'file:///examples/hatchback.mcl', documentName: 'hatchback.mcl', attributes: [] });
     await send(open.page, { type: 'preview', requestId: 1, result: { glb: glb.toString('base64'), nodes } });
     await waitUntilShown(open.page, 1);
     const share = await redShareInMiddle(open.page, '10-example-hatchback.png');

@@ -162,6 +162,7 @@ export function resetRecorded(): void {
   for (const key of Object.keys(settings)) delete settings[key];
   registeredCommands.clear();
   panels.length = 0;
+  panelSerializers.clear();
   executedCommands.length = 0;
   workspace.workspaceFolders = undefined;
 }
@@ -180,7 +181,9 @@ export interface FakeWebviewPanel {
   options: { enableScripts?: boolean; localResourceRoots?: Uri[] };
   iconPath?: Uri;
   revealedIn: ViewColumn[];
+  disposed?: boolean;
   webview: {
+    options?: unknown;
     html: string;
     cspSource: string;
     posted: unknown[];
@@ -196,8 +199,13 @@ export interface FakeWebviewPanel {
 }
 
 export const panels: FakeWebviewPanel[] = [];
+export const panelSerializers = new Map<string, { deserializeWebviewPanel(panel: FakeWebviewPanel, state: unknown): Promise<void> }>();
 
 export const window = {
+  registerWebviewPanelSerializer(viewType: string, serializer: { deserializeWebviewPanel(panel: FakeWebviewPanel, state: unknown): Promise<void> }) {
+    panelSerializers.set(viewType, serializer);
+    return new Disposable(() => panelSerializers.delete(viewType));
+  },
   createWebviewPanel(
     viewType: string,
     title: string,
@@ -226,7 +234,10 @@ export const window = {
       },
       onDidDispose: disposed.event,
       reveal: (column) => panel.revealedIn.push(column),
-      dispose: () => disposed.fire(),
+      dispose: () => {
+        panel.disposed = true;
+        disposed.fire();
+      },
     };
     panels.push(panel);
     return panel;

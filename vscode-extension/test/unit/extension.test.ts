@@ -5,7 +5,7 @@ import * as fs from 'fs';
 import * as os from 'os';
 import * as path from 'path';
 import * as vscode from 'vscode';
-import { panels, recorded, registeredCommands, resetRecorded, settings, window as fakeWindow } from '../support/vscode';
+import { panelSerializers, panels, recorded, registeredCommands, resetRecorded, settings, window as fakeWindow } from '../support/vscode';
 import { clients } from '../support/languageclient';
 import { activate, deactivate } from '../../src/extension';
 
@@ -81,4 +81,23 @@ test('Export without a preview says how to open one', async () => {
   await activate(fakeContext());
   await registeredCommands.get('mcl.preview.exportGltf')!();
   assert.match(recorded.messages.at(-1)!.text, /open the preview first/);
+});
+
+test('a preview open when VS Code closed comes back for the same file', async () => {
+  await activate(fakeContext());
+  const serializer = panelSerializers.get('mcl.preview');
+  assert.ok(serializer, 'a serializer is registered for the preview');
+  const restored = fakeWindow.createWebviewPanel('mcl.preview', 'old title', { viewColumn: 2 as never }, {});
+  await serializer.deserializeWebviewPanel(restored, { documentUri: 'file:///projects/cars/truck.mcl', values: {} });
+  assert.equal(restored.title, 'Preview truck.mcl');
+  assert.match(restored.webview.html, /Content-Security-Policy/);
+  restored.webview.receive({ type: 'ready' });
+  await settle();
+  const request = clients[0].requests.find((r) => r.method === 'mcl/attributes');
+  assert.deepEqual(request?.params, { textDocument: { uri: 'file:///projects/cars/truck.mcl' } });
+
+  // A state without a document (an older page) closes the panel instead of showing nothing.
+  const stale = fakeWindow.createWebviewPanel('mcl.preview', 'stale', { viewColumn: 2 as never }, {});
+  await serializer.deserializeWebviewPanel(stale, undefined);
+  assert.equal(stale.disposed, true);
 });

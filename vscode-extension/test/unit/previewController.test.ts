@@ -79,6 +79,7 @@ test('when the page is ready it gets the view options and the attributes of the 
   const attributes = page.ofType('attributes');
   assert.equal(attributes.length, 1);
   assert.equal(attributes[0].documentName, 'car.mcl');
+  assert.equal(attributes[0].documentUri, documentUri.toString());
   assert.equal(attributes[0].attributes[0].name, 'wheel_size');
   assert.deepEqual(server.attributeCalls, [documentUri.toString()]);
   assert.deepEqual(recorded.openedDocuments.map(String), [documentUri.toString()], 'the document is kept open for the server');
