@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <functional>
 #include <set>
 #include <thread>
 #include <tuple>
@@ -38,6 +39,7 @@ class OverlayLoader final : public SourceLoader {
 struct RootResult {
   std::string root;
   bool readable = true;
+  std::string failure;  // an internal error while checking this file
   std::vector<std::unique_ptr<SourceFile>> files;
   std::vector<std::string> paths;  // local FileId → path, kept when `files` are handed on
   std::vector<Diagnostic> diagnostics;
@@ -76,7 +78,15 @@ RootResult checkRoot(const std::string& root, const CheckOptions& options, const
   analysisOptions.models = options.models;
   std::unique_ptr<Program> program = analyze(root, loader, analysisOptions);
   std::vector<Diagnostic> diagnostics = program->diagnostics;
-  applySuppressions(program->files, program->trees, diagnostics);
+  // Without a model provider the model-aware codes are not checked: their suppressions are not "unused".
+  std::function<bool(std::string_view)> checked;
+  if (!options.models)
+    checked = [](std::string_view code) {
+      for (const char* modelAware : {"MCL010", "MCL011", "MCL012", "MCL105", "MCL106", "MCL108"})
+        if (code == modelAware) return false;
+      return true;
+    };
+  applySuppressions(program->files, program->trees, diagnostics, checked);
   for (Diagnostic& d : diagnostics)
     if (applyFilters(d, program->files, options)) result.diagnostics.push_back(std::move(d));
   result.files = std::move(program->files);
@@ -114,7 +124,15 @@ Report check(const std::vector<std::string>& roots, const CheckOptions& options,
   jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, roots.size()));
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < roots.size();) results[i] = checkRoot(roots[i], options, overlay);
+    for (std::size_t i; (i = next.fetch_add(1)) < roots.size();) {
+      try {
+        results[i] = checkRoot(roots[i], options, overlay);
+      } catch (const std::exception& e) {  // one broken file must not take the others down
+        results[i] = RootResult{};
+        results[i].root = roots[i];
+        results[i].failure = e.what();
+      }
+    }
   };
   if (jobs <= 1) {
     worker();  // no thread start-up for the common single-file case
@@ -148,8 +166,8 @@ Report check(const std::vector<std::string>& roots, const CheckOptions& options,
   report.checkedFiles = roots.size();
   std::map<std::string, const SourceFile*> filesByPath;
   for (const RootResult& r : results) {
-    if (!r.readable) {
-      report.ioErrors.push_back("'" + r.root + "': cannot be read");
+    if (!r.readable || !r.failure.empty()) {
+      report.ioErrors.push_back("'" + r.root + "': " + (r.failure.empty() ? "cannot be read" : "internal error: " + r.failure));
       continue;
     }
     if (isLibrary(r)) continue;
@@ -166,7 +184,7 @@ Report check(const std::vector<std::string>& roots, const CheckOptions& options,
 
   std::set<std::tuple<FileId, std::uint32_t, std::uint32_t, std::string, std::string>> seen;
   for (RootResult& r : results) {
-    if (!r.readable || isLibrary(r)) continue;
+    if (!r.readable || !r.failure.empty() || isLibrary(r)) continue;
     std::vector<FileId> ids;
     for (const std::string& path : r.paths) ids.push_back(path.empty() ? kNoFile : globalId[path]);
     for (Diagnostic& d : r.diagnostics) {

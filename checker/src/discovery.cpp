@@ -91,8 +91,10 @@ Discovery discoverFiles(const std::vector<std::string>& arguments, ConfigResolve
     fs::file_status status = fs::status(argument, ec);
     if (!ec && fs::is_directory(status)) {
       addFolder(argument, found, result.errors);
-    } else if (!ec && fs::exists(status)) {
+    } else if (!ec && fs::is_regular_file(status)) {
       found.insert(normalizePath(argument));
+    } else if (!ec && fs::exists(status)) {
+      result.errors.push_back("'" + argument + "': not a regular file");
     } else if (hasGlobCharacters(argument)) {
       if (expandGlob(argument, found, result.errors) == 0)
         result.errors.push_back("'" + argument + "': no file matches this pattern");

@@ -140,7 +140,15 @@ std::vector<Suppression> findSuppressions(const SourceFile& file, const ast::Fil
 }
 
 void applySuppressions(const std::vector<std::unique_ptr<SourceFile>>& files,
-                       const std::vector<ast::File>& trees, std::vector<Diagnostic>& diagnostics) {
+                       const std::vector<ast::File>& trees, std::vector<Diagnostic>& diagnostics,
+                       const std::function<bool(std::string_view code)>& checked) {
+  // True when some code the selector matches was checked in this run.
+  auto anyChecked = [&](const std::string& selector) {
+    if (!checked) return true;
+    for (const CodeInfo& info : diagnosticCodes())
+      if (selectorMatches(selector, info.code) && checked(info.code)) return true;
+    return false;
+  };
   struct FileSuppressions {
     std::vector<Suppression> list;
     std::vector<std::vector<bool>> used;  // per suppression, per entry
@@ -195,7 +203,7 @@ void applySuppressions(const std::vector<std::unique_ptr<SourceFile>>& files,
       auto stays = [&](std::size_t e) {
         const std::string& selector = s.entries[e].selector;
         return isKnownSelector(selector) && (fs.used[i][e] || selectorMatches(selector, "MCL111") ||
-                                             selectorMatches(selector, "MCL112"));
+                                             selectorMatches(selector, "MCL112") || !anyChecked(selector));
       };
       std::size_t remaining = 0;
       for (std::size_t e = 0; e < s.entries.size(); ++e)

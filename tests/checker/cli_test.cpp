@@ -245,6 +245,10 @@ TEST_CASE("suppression comments: line, next line, file, prefixes, unused and mal
   }
   CHECK(r.out.find("suppress.mcl:8:23: warning[MCL111]: 'mcl-ignore MCL102' suppresses nothing") != std::string::npos);
   CHECK(r.out.find("'Reached' is not reachable") != std::string::npos);  // MCL002 did not cover it
+  // With models read, the MCL105 suppression on line 6 is checked, and unused.
+  auto withModels = runCheck("--format gcc suppress.mcl", fixtures() / "suppress");
+  CHECK(countOf(codesOf(withModels.out), "MCL111") == 3);
+  CHECK(withModels.out.find("suppress.mcl:6:25: warning[MCL111]: 'mcl-ignore MCL105'") != std::string::npos);
   // Unused-suppression warnings follow --select like any other code.
   CHECK(codesOf(runCheck("--no-models --format gcc --ignore MCL111,MCL112 suppress.mcl", fixtures() / "suppress").out) ==
         std::vector<std::string>{"MCL110", "MCL101"});

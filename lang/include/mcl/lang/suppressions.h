@@ -9,8 +9,10 @@
 // is the suppression's target line. Several own-line suppressions stacked above a line all apply to
 // it. A suppression that covers nothing gets MCL111, one without a valid code MCL112.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mcl/lang/ast.h"
@@ -41,7 +43,11 @@ std::vector<Suppression> findSuppressions(const SourceFile& file, const ast::Fil
 // it. `files` and `trees` are parallel (as in Program). The result is sorted (sortDiagnostics).
 // Run it on the analysis's complete diagnostics, before any filtering by code or configuration,
 // so that "suppresses nothing" means the same in every tool.
+// `checked` says which codes the analysis could report in this run (default: all); a selector
+// none of whose codes was checked (e.g. the model-aware ones when no models are read) is never
+// reported as unused.
 void applySuppressions(const std::vector<std::unique_ptr<SourceFile>>& files,
-                       const std::vector<ast::File>& trees, std::vector<Diagnostic>& diagnostics);
+                       const std::vector<ast::File>& trees, std::vector<Diagnostic>& diagnostics,
+                       const std::function<bool(std::string_view code)>& checked = {});
 
 }  // namespace mcl
