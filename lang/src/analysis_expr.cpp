@@ -32,7 +32,7 @@ Interval intervalMax(Interval a, Interval b) { return {std::max(a.lo, b.lo), std
 std::string attributeRanges(const ast::Expr& expr, const Program& program) {
   std::vector<SymbolId> seen;
   std::string text;
-  ast::forEachExpr(expr, [&](const ast::Expr& e) {
+  walkExpr(expr, [&](const ast::Expr& e) {
     if (e.role != ast::VariableRole::Attribute || e.symbol == kNoSymbol) return;
     if (std::find(seen.begin(), seen.end(), e.symbol) != seen.end() || seen.size() >= 3) return;
     seen.push_back(e.symbol);
@@ -86,6 +86,19 @@ Interval modulo(Interval a, Interval b) {
   return {-limit, limit, whole};
 }
 
+std::size_t exprDepth(const ast::Expr& root) {
+  std::size_t deepest = 0;
+  std::vector<std::pair<const ast::Expr*, std::size_t>> stack{{&root, 1}};
+  while (!stack.empty()) {
+    auto [e, depth] = stack.back();
+    stack.pop_back();
+    deepest = std::max(deepest, depth);
+    for (const auto& child : e->operands)
+      if (child) stack.push_back({child.get(), depth + 1});
+  }
+  return deepest;
+}
+
 void Analyzer::addUse(SymbolId symbol, FileId file, TextRange range) {
   if (symbol < program_.symbols.size()) program_.symbols[symbol].uses.push_back({file, range});
 }
@@ -97,6 +110,20 @@ Interval Analyzer::attributeInterval(const Symbol& s) const {
 }
 
 Value Analyzer::check(ast::Expr& expr, const Scope& scope) {
+  // Checked once at the top of each expression tree; the recursion below is then bounded.
+  if (checkDepth_ == 0 && exprDepth(expr) > kMaxExpressionDepth) {
+    report("MCL001", Severity::Error, scope.file, expr.range,
+           "expression nested more than " + std::to_string(kMaxExpressionDepth) +
+               " levels deep; split it into smaller parts");
+    return Value::error();
+  }
+  ++checkDepth_;
+  Value value = checkNode(expr, scope);
+  --checkDepth_;
+  return value;
+}
+
+Value Analyzer::checkNode(ast::Expr& expr, const Scope& scope) {
   switch (expr.kind) {
     case ast::ExprKind::Error: return Value::error();
     case ast::ExprKind::Number: return Value::ofNumber(Interval::exact(expr.number));

@@ -79,6 +79,26 @@ struct SnapSite {
   FileId file = kNoFile;
 };
 
+// Expressions nest at most this deep; a deeper one gets one MCL001 (an error, so nothing generates
+// from it) and is not analysed, so that no recursion over it can exhaust the stack.
+inline constexpr std::size_t kMaxExpressionDepth = 256;
+
+// Like ast::forEachExpr (parents first), but with an explicit stack: safe at any depth.
+template <class Fn>
+void walkExpr(const ast::Expr& root, Fn&& fn) {
+  std::vector<const ast::Expr*> stack{&root};
+  while (!stack.empty()) {
+    const ast::Expr* e = stack.back();
+    stack.pop_back();
+    fn(*e);
+    for (auto it = e->operands.rbegin(); it != e->operands.rend(); ++it)
+      if (*it) stack.push_back(it->get());
+  }
+}
+
+// The depth of `root` (1 for a leaf), counted without recursion.
+std::size_t exprDepth(const ast::Expr& root);
+
 class Analyzer {
  public:
   Analyzer(Program& program, SourceLoader& loader, const AnalysisOptions& options)
@@ -140,6 +160,7 @@ class Analyzer {
   Value checkBool(ast::Expr& expr, const Scope& scope, const char* what);
 
  private:
+  Value checkNode(ast::Expr& expr, const Scope& scope);
   Value checkVariable(ast::Expr& expr, const Scope& scope);
   Value checkName(ast::Expr& expr, const Scope& scope);
   Value checkUnary(ast::Expr& expr, const Scope& scope);
@@ -186,6 +207,7 @@ class Analyzer {
   std::vector<AnchorUse> anchorUses_;
   std::vector<std::vector<TextRange>> syntaxErrors_;  // per file, lossy MCL001 ranges in order
   std::vector<std::string_view> brokenDeclarations_;  // text of declarations with a syntax error
+  std::size_t checkDepth_ = 0;  // nesting of check() calls
   bool startIsValid_ = false;
   bool allModelsLoaded_ = true;  // false when a model could not be described (or no provider)
   std::vector<std::vector<std::size_t>> outEdges_;     // per rule: indexes into edges_

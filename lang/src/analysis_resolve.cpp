@@ -120,7 +120,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
   bool repaired = overlapsSyntaxError(scope.file, call.range);
   for (const auto& arg : call.args)
     if (!arg) repaired = true;
-    else ast::forEachExpr(*arg, [&](const ast::Expr& e) { repaired = repaired || e.kind == ast::ExprKind::Error; });
+    else walkExpr(*arg, [&](const ast::Expr& e) { repaired = repaired || e.kind == ast::ExprKind::Error; });
   if (repaired) {
     resolveLoosely(call, scope);
     for (const auto& arg : call.args) {

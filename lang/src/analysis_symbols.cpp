@@ -13,7 +13,7 @@ bool isBuiltinSize(const std::string& name) { return name == "width" || name == 
 // The first sub-expression that is not a compile-time constant, or null.
 const ast::Expr* firstNonConstant(const ast::Expr& expr) {
   const ast::Expr* found = nullptr;
-  ast::forEachExpr(expr, [&](const ast::Expr& e) {
+  walkExpr(expr, [&](const ast::Expr& e) {
     if (found) return;
     switch (e.kind) {
       case ast::ExprKind::Variable:
@@ -31,7 +31,7 @@ const ast::Expr* firstNonConstant(const ast::Expr& expr) {
 
 bool hasErrorNode(const ast::Expr& expr) {
   bool error = false;
-  ast::forEachExpr(expr, [&](const ast::Expr& e) { error = error || e.kind == ast::ExprKind::Error; });
+  walkExpr(expr, [&](const ast::Expr& e) { error = error || e.kind == ast::ExprKind::Error; });
   return error;
 }
 

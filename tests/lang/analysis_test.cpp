@@ -318,3 +318,17 @@ TEST_CASE("the signature table and the diagnostic helpers", "[analysis][builtins
   CHECK(ds[1].code == "MCL101");
   CHECK(ds[2].where.file == 1);
 }
+
+TEST_CASE("a very deeply nested expression is one error, not a stack overflow", "[analysis][robustness]") {
+  auto program = [](std::size_t terms) {
+    std::string sum = "1";
+    for (std::size_t i = 1; i < terms; ++i) sum += " + 1";
+    return "model M \"m\";\nstart Car;\nCar -> container(" + sum + ", 1, 1, B);\nB -> render(M);\n";
+  };
+  auto shallow = analyseText(program(100));
+  CHECK(codes(*shallow->program).empty());
+  auto deep = analyseText(program(100000));
+  REQUIRE(codes(*deep->program) == std::vector<std::string>{"MCL001"});
+  CHECK(deep->program->diagnostics[0].message.find("nested more than") != std::string::npos);
+  CHECK(deep->program->hasErrors());
+}
