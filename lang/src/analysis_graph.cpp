@@ -203,8 +203,9 @@ void Analyzer::checkUnused() {
              "model '" + s.name + "' is never rendered" +
                  (s.uses.empty() ? std::string() : std::string(" (no render(") + s.name + ") anywhere)"));
     } else if (s.kind == SymbolKind::Attribute && s.origin == AttrOrigin::Declared && s.uses.empty() &&
-               s.name != "width" && s.name != "height" && s.name != "length") {
-      // The sizes are read by the root container even when no rule names them.
+               s.name != "width" && s.name != "height" && s.name != "length" && !knownShapeKeys_.count(s.name)) {
+      // The sizes are read by the root container, and an attribute named like a shape key weights
+      // that key in every part, even when no rule names them.
       report("MCL103", Severity::Warning, s.definition.file, s.definition.range,
              "attribute '" + s.name + "' is never used");
     }
