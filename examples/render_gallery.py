@@ -15,9 +15,16 @@ import sys
 import bpy
 from mathutils import Vector
 
+try:  # Blender 3.4's glTF importer still uses np.bool, which NumPy 1.24 (Debian 12) removed.
+    import numpy
+    if not hasattr(numpy, "bool"):
+        numpy.bool = bool
+except ImportError:
+    pass  # the importer reports that NumPy is missing
+
 IMAGE_SIZE = (640, 400)
 COLLAGE_COLUMNS = 4
-CELL = (8.0, 6.5)  # metres between vehicles on the collage grid (x, depth)
+CELL = (4.0, 10.0)  # metres between vehicles on the collage grid: across, and front to back
 
 
 def reset_scene():
@@ -34,6 +41,8 @@ def reset_scene():
     shading.background_type = 'VIEWPORT'
     shading.background_color = (0.93, 0.94, 0.96)
     scene.display.light_direction = (0.45, -0.35, 0.85)
+    scene.world = bpy.data.worlds.new("background")
+    scene.world.color = (0.90, 0.91, 0.93)  # Workbench renders the world colour behind everything
     scene.render.film_transparent = False
     scene.render.image_settings.file_format = 'PNG'
     scene.render.image_settings.color_mode = 'RGB'
@@ -72,11 +81,11 @@ def add_ground(scene, size, centre):
     ground = bpy.context.active_object
     ground.data.color_attributes.new("Col", 'BYTE_COLOR', 'CORNER')
     for item in ground.data.color_attributes["Col"].data:
-        item.color = (0.80, 0.81, 0.83, 1.0)
+        item.color = (0.92, 0.92, 0.93, 1.0)
     return ground
 
 
-def aim_camera(scene, lo, hi, lens=50.0):
+def aim_camera(scene, lo, hi, lens=50.0, direction=(0.95, -1.0, 0.42)):
     """Three-quarter view from the vehicle's front left (glTF +Z front is Blender -Y)."""
     cam = scene.camera
     if cam is None:
@@ -86,7 +95,7 @@ def aim_camera(scene, lo, hi, lens=50.0):
     cam.data.lens = lens
     centre = (lo + hi) / 2
     radius = max((hi - lo).length / 2, 1.0)
-    direction = Vector((0.95, -1.0, 0.42)).normalized()
+    direction = Vector(direction).normalized()
     distance = radius / math.tan(math.atan(18.0 / lens)) * 1.08
     cam.location = centre + direction * distance
     cam.rotation_euler = (centre - cam.location).to_track_quat('-Z', 'Y').to_euler()
@@ -94,6 +103,7 @@ def aim_camera(scene, lo, hi, lens=50.0):
 
 
 def render(scene, path, size):
+    scene.render.engine = 'BLENDER_WORKBENCH'  # the glTF importer switches to Eevee
     scene.render.resolution_x, scene.render.resolution_y = size
     scene.render.filepath = path
     bpy.ops.render.render(write_still=True)
@@ -110,7 +120,7 @@ def main():
         scene = reset_scene()
         _, meshes = import_vehicle(path)
         lo, hi = bounds(meshes)
-        add_ground(scene, 60.0, (lo + hi) / 2)
+        add_ground(scene, 400.0, (lo + hi) / 2)
         aim_camera(scene, lo, hi)
         name = os.path.splitext(os.path.basename(path))[0]
         render(scene, os.path.join(folder, name + ".png"), IMAGE_SIZE)
@@ -121,14 +131,14 @@ def main():
     for i, path in enumerate(files):
         roots, meshes = import_vehicle(path)
         col, row = i % COLLAGE_COLUMNS, i // COLLAGE_COLUMNS
-        offset = Vector((col * CELL[0] - row * 2.0, row * CELL[1], 0.0))
+        offset = Vector((col * CELL[0], row * CELL[1], 0.0))
         for obj in roots:
             obj.location += offset
         bpy.context.view_layer.update()
         everything += meshes
     lo, hi = bounds(everything)
-    add_ground(scene, 200.0, (lo + hi) / 2)
-    aim_camera(scene, lo, hi, lens=42.0)
+    add_ground(scene, 400.0, (lo + hi) / 2)
+    aim_camera(scene, lo, hi, lens=42.0, direction=(0.55, -1.0, 0.75))
     render(scene, os.path.join(folder, "collage.png"), (1600, 1000))
 
 

@@ -625,7 +625,7 @@ def add_rear_anchors(p, outline, tail, axle_z, plat, spoiler_z, hub_x=None, lamp
 # ---------------------------------------------------------------- sports platform
 SPORTS = dict(nose=2.12, axle_f=1.40, joint_f=0.72, ws_top=-0.12, joint_r=-0.70, axle_r=-1.28,
               tail=-1.98, roof=1.20, w=0.93, hub_x=0.79)
-SPORTS_WELL_R = 0.355
+SPORTS_WELL_R = 0.35
 
 
 def sports_outline(z):
@@ -634,7 +634,8 @@ def sports_outline(z):
         + 0.035 * math.exp(-((z - c["axle_r"]) / 0.35) ** 2)  # hips over the rear wheels
     y0 = 0.12 + 0.06 * smooth((z - 1.8) / 0.32) + 0.10 * smooth(((c["tail"] + 0.35) - z) / 0.35)
     yb = 0.76 - 0.20 * smooth((z - c["joint_f"]) / (c["nose"] - c["joint_f"])) ** 0.8 \
-        - 0.07 * nose(z, c["nose"], 0.20) - 0.05 * nose(z, c["tail"], 0.15)
+        - 0.07 * nose(z, c["nose"], 0.20) - 0.05 * nose(z, c["tail"], 0.15) \
+        + 0.07 * math.exp(-((z - c["axle_f"]) / 0.32) ** 2)  # wings bulge over the front wheels
     if z >= c["joint_f"]:
         yt = yb + 0.025
     elif z >= c["ws_top"]:
@@ -893,8 +894,9 @@ def tyre(name, outer, width, blocks):
                 a = math.atan2(v.co.z, v.co.y)
                 seg = int(round(a / (2 * math.pi) * 40)) % 40
                 seg_verts.setdefault(v, seg)
+    bottom = 20  # the segment straight below the hub stays on the outer radius: wheels touch y = 0
     for v, seg in seg_verts.items():
-        if (seg // (1 if blocks else 2)) % 2 == 0:
+        if ((seg - bottom) // (1 if blocks else 2)) % 2 == 1:
             v.co = radial(v.co, lambda r: r - depth)
     p.key("wide", lambda q: Vector((q.x * 1.18, q.y, q.z)))
     p.key("rim_size", lambda q: radial(q, lambda r: r + RIM_GROWS * clamp((outer - r) / (outer - RIM_R))))

@@ -1,0 +1,228 @@
+// The example rule sets in examples/ across their whole attribute space: each one analyses
+// with no finding at all, and many random draws (attributes and seeds) give valid glTF,
+// wheels standing on y = 0, every part attached to the rest, and different vehicles.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "../generator/gltf_validator.h"
+#include "mcl/engine/export.h"
+#include "mcl/engine/generator.h"
+#include "mcl/engine/model_provider.h"
+#include "mcl/lang/analysis.h"
+
+namespace {
+
+using namespace mcl;
+
+const char* const kExamples[] = {"hatchback/hatchback.mcl", "sports/sports.mcl", "pickup/pickup.mcl",
+                                 "van/van.mcl", "thesis/fig4_2.mcl"};
+constexpr int kDraws = 60;
+
+std::string examplePath(const std::string& name) { return std::string(MCL_SOURCE_DIR) + "/examples/" + name; }
+
+struct Loaded {
+  std::unique_ptr<engine::PartCache> parts = std::make_unique<engine::PartCache>();
+  std::unique_ptr<Program> program;
+  std::shared_ptr<const engine::CompiledProgram> compiled;
+  std::vector<Diagnostic> diagnostics;
+};
+
+Loaded load(const std::string& path) {
+  Loaded loaded;
+  FileSystemLoader loader;
+  AnalysisOptions options;
+  options.models = loaded.parts.get();
+  loaded.program = analyze(path, loader, options);
+  loaded.diagnostics = loaded.program->diagnostics;
+  std::vector<Diagnostic> compileErrors;
+  loaded.compiled =
+      engine::CompiledProgram::compile(*loaded.program, engine::partSource(*loaded.parts), compileErrors);
+  loaded.diagnostics.insert(loaded.diagnostics.end(), compileErrors.begin(), compileErrors.end());
+  return loaded;
+}
+
+std::string describe(const std::vector<Diagnostic>& diagnostics) {
+  std::string out;
+  for (const auto& d : diagnostics) out += d.code + ": " + d.message + "\n";
+  return out;
+}
+
+struct Box {
+  glm::vec3 lo{INFINITY}, hi{-INFINITY};
+  void add(const glm::vec3& p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }
+  bool touches(const Box& other, float gap) const {
+    for (int a = 0; a < 3; ++a)
+      if (lo[a] > other.hi[a] + gap || other.lo[a] > hi[a] + gap) return false;
+    return true;
+  }
+};
+
+// Every mesh's bounds in the vehicle's frame (meshes sit in their node's frame).
+std::vector<Box> meshBounds(const engine::Scene& scene) {
+  std::vector<Box> boxes;
+  for (const auto& mesh : scene.meshes) {
+    Box box;
+    const glm::vec3 origin = scene.nodes[mesh.node].origin;
+    for (const auto& p : mesh.positions) box.add(origin + p);
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
+// Number of groups of parts whose bounds touch (within `gap`), transitively.
+int attachedGroups(const std::vector<Box>& boxes, float gap) {
+  std::vector<int> group(boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i) group[i] = static_cast<int>(i);
+  auto find = [&](int i) {
+    while (group[i] != i) i = group[i] = group[group[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t j = i + 1; j < boxes.size(); ++j)
+      if (boxes[i].touches(boxes[j], gap)) group[find(static_cast<int>(i))] = find(static_cast<int>(j));
+  std::set<int> roots;
+  for (std::size_t i = 0; i < boxes.size(); ++i) roots.insert(find(static_cast<int>(i)));
+  return static_cast<int>(roots.size());
+}
+
+bool underRule(const engine::Scene& scene, std::uint32_t node, const std::string& rule) {
+  for (; node != engine::kNoNode; node = scene.nodes[node].parent)
+    if (scene.nodes[node].name == rule) return true;
+  return false;
+}
+
+bool isTyre(const std::string& model) { return model.find("Tyre") != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("every example rule set analyses with no finding at all", "[examples]") {
+  for (const char* name : kExamples) {
+    INFO(name);
+    const Loaded loaded = load(examplePath(name));
+    INFO(describe(loaded.diagnostics));
+    CHECK(loaded.diagnostics.empty());
+    CHECK(loaded.compiled != nullptr);
+  }
+}
+
+TEST_CASE("random draws of every example give grounded, attached, varied, valid vehicles", "[examples]") {
+  const std::string dir = test::outputDirectory("examples");
+  std::vector<std::string> written;
+  for (const char* name : kExamples) {
+    const Loaded loaded = load(examplePath(name));
+    REQUIRE(loaded.compiled != nullptr);
+    engine::Generator generator(loaded.compiled);
+    bool sizedByBox = false;
+    for (const auto& slot : loaded.compiled->attributes())
+      if (slot.name == "length" && slot.origin == AttrOrigin::Declared) sizedByBox = true;
+    std::set<std::vector<long>> signatures;
+    for (int draw = 0; draw < kDraws; ++draw) {
+      INFO(name << " --randomize --seed " << draw);
+      engine::GenerationRequest request;
+      request.randomize = true;
+      request.seed = static_cast<std::uint64_t>(draw);
+      engine::Scene scene;
+      std::vector<Diagnostic> errors;
+      REQUIRE(generator.generate(request, scene, errors));
+      INFO(describe(errors));
+      REQUIRE(scene.meshes.size() > 10);
+
+      const std::vector<Box> boxes = meshBounds(scene);
+      Box all;
+      float lowestTyre = INFINITY;
+      int tyres = 0;
+      for (std::size_t m = 0; m < boxes.size(); ++m) {
+        all.add(boxes[m].lo), all.add(boxes[m].hi);
+        if (isTyre(scene.meshes[m].name)) {
+          ++tyres;
+          // Every tyre stands on the ground, not only the lowest one.
+          CHECK(std::abs(boxes[m].lo.y) < 0.002f);
+          lowestTyre = std::min(lowestTyre, boxes[m].lo.y);
+        }
+      }
+      CHECK(tyres >= 4);
+      CHECK(std::abs(all.lo.y) < 0.002f);  // nothing sinks below the tyres
+      CHECK(std::abs(lowestTyre) < 0.002f);
+
+      // No part floats away: the parts form one attached group.
+      CHECK(attachedGroups(boxes, 0.03f) == 1);
+
+      // The vehicle fills the box it was given (when the rule set sizes it by the box):
+      // centred across it, as long, as wide give or take the door mirrors, as high give or take
+      // a roof rack or a wing. The trailer (the pickup's TrailerRule) is not part of the box.
+      if (sizedByBox) {
+        const engine::SceneNode& root = scene.nodes[0];
+        const glm::vec3 boxSize = root.boxMax - root.boxMin;
+        Box vehicle;
+        for (std::size_t m = 0; m < boxes.size(); ++m)
+          if (!underRule(scene, scene.meshes[m].node, "TrailerRule"))
+            vehicle.add(boxes[m].lo), vehicle.add(boxes[m].hi);
+        const glm::vec3 size = vehicle.hi - vehicle.lo;
+        CHECK(std::abs((vehicle.lo.x + vehicle.hi.x) / 2 - (root.boxMin.x + root.boxMax.x) / 2) < 0.02f);
+        CHECK(size.x >= 0.95f * boxSize.x);
+        CHECK(size.x <= 1.35f * boxSize.x);
+        CHECK(size.y >= 0.95f * boxSize.y);
+        CHECK(size.y <= 1.2f * boxSize.y);
+        CHECK(size.z == Approx(boxSize.z).epsilon(0.12));
+        CHECK(vehicle.lo.z >= root.boxMin.z - 0.12f * boxSize.z);
+        CHECK(vehicle.hi.z <= root.boxMax.z + 0.12f * boxSize.z);
+      }
+
+      std::vector<long> signature;
+      for (std::size_t m = 0; m < boxes.size(); ++m) {
+        signature.push_back(static_cast<long>(scene.meshes[m].triangleCount()));
+        for (int a = 0; a < 3; ++a) signature.push_back(std::lround(boxes[m].hi[a] * 1000));
+      }
+      signatures.insert(signature);
+
+      if (draw < 4) {
+        std::string bytes, error;
+        engine::writeGlb(scene, {}, bytes);
+        const std::string file = dir + "/" + std::filesystem::path(name).stem().string() + "-" +
+                                 std::to_string(draw) + ".glb";
+        REQUIRE(engine::writeFileAtomically(file, bytes, error));
+        written.push_back(file);
+      }
+    }
+    INFO(name);
+    CHECK(signatures.size() == static_cast<std::size_t>(kDraws));  // no two draws alike
+  }
+  const auto outcome = test::validateGltfFiles(written);
+  if (outcome.skipped) {
+    WARN("glTF-Validator unavailable: validation skipped");
+    return;
+  }
+  INFO(outcome.output);
+  CHECK(outcome.passed);
+}
+
+TEST_CASE("every part of the library loads with its paint layer and a sensible size", "[examples]") {
+  engine::PartCache cache;
+  int parts = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(MCL_SOURCE_DIR) + "/examples/parts")) {
+    if (entry.path().extension() != ".dae") continue;
+    ++parts;
+    INFO(entry.path().filename().string());
+    std::string error;
+    const auto part = engine::partSource(cache)(entry.path().string(), error);
+    INFO(error);
+    REQUIRE(part != nullptr);
+    const std::size_t triangles = part->indices.size() / 3;
+    CHECK(triangles >= 100);
+    CHECK(triangles <= 5000);
+    CHECK(!part->shapeKeys.empty());
+    // Some paint is the primary colour (white in the paint layer) or a part is all trim colours.
+    CHECK(!part->colors.empty());
+    for (const auto& anchor : part->colorAnchors) {
+      INFO(anchor.name);
+      CHECK(!anchor.vertices.empty());
+    }
+  }
+  CHECK(parts >= 30);
+}
