@@ -5,7 +5,7 @@
  */
 import { test } from 'node:test';
 import * as assert from 'node:assert/strict';
-import { execFileSync } from 'child_process';
+import { spawnSync } from 'child_process';
 import * as fs from 'fs';
 import * as os from 'os';
 import * as path from 'path';
@@ -22,7 +22,13 @@ test('a generated example vehicle is shown on the page', { skip, timeout: 60_000
   const open = await openPreviewPage();
   try {
     const output = path.join(dir, 'vehicle.glb');
-    execFileSync(generator!, [example, '-o', output, '--seed', '3', '--primary', '#ff0000', '--secondary', '#202020'], { stdio: 'pipe' });
+    const generated = spawnSync(generator!, [example, '-o', output, '--seed', '3', '--primary', '#ff0000', '--secondary', '#202020'], {
+      encoding: 'utf8',
+    });
+    assert.ok(
+      generated.status === 0,
+      `${generator} failed on ${example} (${generated.signal ?? `exit status ${generated.status}`}): ${generated.stderr}`,
+    );
     const glb = fs.readFileSync(output);
     const json = JSON.parse(glb.toString('utf8', 20, 20 + glb.readUInt32LE(12))) as { nodes?: Array<{ name?: string; mesh?: number }> };
     const zero = { start: { line: 0, character: 0 }, end: { line: 0, character: 0 } };
