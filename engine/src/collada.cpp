@@ -28,15 +28,16 @@
 
 namespace mcl::engine {
 
-std::string LoadError::format() const {
+std::string LoadError::location() const {
   std::string out = path;
   if (line > 0) {
     out += ':' + std::to_string(line);
     if (column > 0) out += ':' + std::to_string(column);
   }
-  out += ": " + message;
   return out;
 }
+
+std::string LoadError::format() const { return location() + ": " + message; }
 
 namespace {
 
@@ -299,8 +300,8 @@ class Loader {
   // --- controllers and scene ----------------------------------------------------------------
   Deformed deformed(const XMLElement* from, const char* url, int depth);
   void applyMorph(const XMLElement* morph, Deformed& base);
-  void applySkin(const XMLElement* skin, const XMLElement* instance, Deformed& base);
-  static glm::mat4 localTransform(const Loader& self, const XMLElement* node);
+  void applySkin(const XMLElement* skin, Deformed& base);
+  glm::mat4 localTransform(const XMLElement* node);
   void computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth);
   void walkNode(const XMLElement* node, const glm::mat4& parent, int depth);
   void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
@@ -320,7 +321,6 @@ class Loader {
   std::unordered_map<const XMLElement*, std::string_view> bulkText_;
   mutable std::deque<std::string> joinedTexts_;
   std::unordered_set<const XMLElement*> controllersUsedInScene_;
-  std::unordered_set<const XMLElement*> activeMeshes_;
   glm::mat4 toYUpMetres_{1.0f};
 
   // The part being assembled.
@@ -698,7 +698,6 @@ Deformed Loader::deformed(const XMLElement* from, const char* url, int depth) {
   const XMLElement* target = resolveUrl(from, url ? url : "", nullptr);
   const std::string tag = target->Name();
   if (tag == "geometry") {
-    if (activeMeshes_.count(target)) fail(from, "geometry refers to itself");
     Deformed d;
     d.mesh = &mesh(target);
     d.positions = d.mesh->positions;
@@ -712,7 +711,7 @@ Deformed Loader::deformed(const XMLElement* from, const char* url, int depth) {
   }
   if (const XMLElement* skin = target->FirstChildElement("skin")) {
     Deformed d = deformed(skin, attr(skin, "source"), depth + 1);
-    applySkin(skin, from, d);
+    applySkin(skin, d);
     return d;
   }
   fail(target, "<controller> has neither <morph> nor <skin>");
@@ -762,7 +761,7 @@ void Loader::applyMorph(const XMLElement* morph, Deformed& base) {
 
 // Linear blend skinning at the pose the scene gives the joints. The result stays in the space
 // of the node that instances the controller (the conformance suite bakes it that way).
-void Loader::applySkin(const XMLElement* skin, const XMLElement* instance, Deformed& base) {
+void Loader::applySkin(const XMLElement* skin, Deformed& base) {
   glm::mat4 bindShape(1.0f);
   if (const XMLElement* bsm = skin->FirstChildElement("bind_shape_matrix"))
     bindShape = glm::transpose(glm::make_mat4(floats(bsm, 16).data()));
@@ -813,7 +812,7 @@ void Loader::applySkin(const XMLElement* skin, const XMLElement* instance, Defor
     } else {
       // A joint outside the scene (a skeleton in library_nodes): its own chain of parents.
       for (const XMLElement* n = node; n && std::strcmp(n->Name(), "node") == 0; n = n->Parent()->ToElement())
-        jointWorld = localTransform(*this, n) * jointWorld;
+        jointWorld = localTransform(n) * jointWorld;
     }
     skinning[j] = jointWorld * inverseBind[j] * bindShape;
   }
@@ -878,37 +877,35 @@ void Loader::applySkin(const XMLElement* skin, const XMLElement* instance, Defor
     for (auto& key : base.keys) key.deltas[i] = linear * key.deltas[i];
     base.normalTransforms[i] = glm::inverseTranspose(linear);
   }
-  (void)instance;
 }
 
 // --- scene ------------------------------------------------------------------------------------
 
-glm::mat4 Loader::localTransform(const Loader& self, const XMLElement* node) {
+glm::mat4 Loader::localTransform(const XMLElement* node) {
   glm::mat4 m(1.0f);
-  auto& loader = const_cast<Loader&>(self);
   for (const XMLElement* t = node->FirstChildElement(); t; t = t->NextSiblingElement()) {
     const std::string_view name = t->Name();
     if (name == "matrix") {
-      m *= glm::transpose(glm::make_mat4(loader.floats(t, 16).data()));
+      m *= glm::transpose(glm::make_mat4(floats(t, 16).data()));
     } else if (name == "translate") {
-      const auto v = loader.floats(t, 3);
+      const auto v = floats(t, 3);
       m = glm::translate(m, glm::vec3(v[0], v[1], v[2]));
     } else if (name == "scale") {
-      const auto v = loader.floats(t, 3);
+      const auto v = floats(t, 3);
       m = glm::scale(m, glm::vec3(v[0], v[1], v[2]));
     } else if (name == "rotate") {
-      const auto v = loader.floats(t, 4);
+      const auto v = floats(t, 4);
       const glm::vec3 axis(v[0], v[1], v[2]);
       if (glm::length(axis) < 1e-12f) {
-        if (v[3] != 0) self.fail(t, "<rotate> has a zero axis");
+        if (v[3] != 0) fail(t, "<rotate> has a zero axis");
         continue;
       }
       m = glm::rotate(m, glm::radians(v[3]), glm::normalize(axis));
     } else if (name == "lookat") {
-      const auto v = loader.floats(t, 9);
+      const auto v = floats(t, 9);
       const glm::vec3 eye(v[0], v[1], v[2]), interest(v[3], v[4], v[5]), up(v[6], v[7], v[8]);
       if (glm::length(glm::cross(interest - eye, up)) < 1e-12f)
-        self.fail(t, "<lookat> is degenerate: the eye is at the point of interest or up is parallel to the view");
+        fail(t, "<lookat> is degenerate: the eye is at the point of interest or up is parallel to the view");
       m *= glm::inverse(glm::lookAt(eye, interest, up));
     }
   }
@@ -917,7 +914,7 @@ glm::mat4 Loader::localTransform(const Loader& self, const XMLElement* node) {
 
 void Loader::computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth) {
   if (depth > limits_.maxNodeDepth) fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep");
-  const glm::mat4 world = parent * localTransform(*this, node);
+  const glm::mat4 world = parent * localTransform(node);
   nodeWorlds_[node] = world;
   for (const XMLElement* child = node->FirstChildElement("node"); child; child = child->NextSiblingElement("node"))
     computeNodeWorlds(child, world, depth + 1);
@@ -945,7 +942,7 @@ void Loader::computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, 
 void Loader::walkNode(const XMLElement* node, const glm::mat4& parent, int depth) {
   if (depth > limits_.maxNodeDepth)
     fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep (an instance_node cycle?)");
-  const glm::mat4 world = parent * localTransform(*this, node);
+  const glm::mat4 world = parent * localTransform(node);
   bool instancesSomething = false;
   for (const XMLElement* child = node->FirstChildElement(); child; child = child->NextSiblingElement()) {
     const std::string_view name = child->Name();

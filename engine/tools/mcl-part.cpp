@@ -15,14 +15,10 @@ using Json = nlohmann::ordered_json;
 
 Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
 
-// "path:line:col: error[MCLxxx]: message", the location parts left off when unknown.
+// "path:line:col: error[MCLxxx]: message", as the checker reports a part it cannot use.
 int reportLoadError(const mcl::engine::LoadError& error) {
-  std::string location = error.path;
-  if (error.line > 0) {
-    location += ':' + std::to_string(error.line);
-    if (error.column > 0) location += ':' + std::to_string(error.column);
-  }
-  std::cerr << location << ": error[" << (error.notFound ? "MCL010" : "MCL011") << "]: " << error.message << '\n';
+  std::cerr << error.location() << ": error[" << (error.notFound ? "MCL010" : "MCL011") << "]: " << error.message
+            << '\n';
   return 1;
 }
 

@@ -19,7 +19,9 @@ struct LoadError {
   std::uint32_t column = 0;  // 1-based; 0 when unknown
   bool notFound = false;     // the file does not exist (MCL010 rather than MCL011)
 
-  // "path:line:col: message", the location parts left off when unknown.
+  // "path:line:col", the line and column left off when unknown.
+  std::string location() const;
+  // "path:line:col: message".
   std::string format() const;
 };
 
