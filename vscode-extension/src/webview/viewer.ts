@@ -31,7 +31,6 @@ export class Viewer {
   private vehicle: THREE.Object3D | undefined;
   private containerBoxes: THREE.Object3D | undefined;
   private meshNode = new Map<THREE.Object3D, PreviewNode>();
-  private nodes: PreviewNode[] = [];
   private containers: PreviewContainer[] | undefined;
   private highlighted: THREE.Mesh[] = [];
   private showContainers = false;
@@ -104,7 +103,6 @@ export class Viewer {
       disposeObject(this.vehicle);
     }
     this.vehicle = gltf.scene;
-    this.nodes = nodes;
     this.containers = containers;
     this.meshNode = this.mapMeshesToNodes(gltf, nodes);
     this.canvas.dataset.parts = String(this.meshNode.size);
