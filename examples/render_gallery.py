@@ -24,7 +24,7 @@ except ImportError:
 
 IMAGE_SIZE = (640, 400)
 COLLAGE_COLUMNS = 4
-CELL = (4.0, 10.0)  # metres between vehicles on the collage grid: across, and front to back
+CELL = (4.2, 11.0)  # metres between vehicles on the collage grid: across, and front to back
 
 
 def reset_scene():
@@ -102,6 +102,26 @@ def aim_camera(scene, lo, hi, lens=50.0, direction=(0.95, -1.0, 0.42)):
     cam.data.clip_end = distance * 4
 
 
+def aim_orthographic(scene, lo, hi, size, direction=(0.6, -1.0, 0.85)):
+    """An orthographic camera that fits the whole box lo..hi into an image of `size`."""
+    cam = bpy.data.objects.new("collage camera", bpy.data.cameras.new("collage camera"))
+    scene.collection.objects.link(cam)
+    scene.camera = cam
+    cam.data.type = 'ORTHO'
+    view = -Vector(direction).normalized()
+    rotation = view.to_track_quat('-Z', 'Y')
+    right, up = rotation @ Vector((1, 0, 0)), rotation @ Vector((0, 1, 0))
+    corners = [Vector((x, y, z)) for x in (lo.x, hi.x) for y in (lo.y, hi.y) for z in (lo.z, hi.z)]
+    xs, ys = [c.dot(right) for c in corners], [c.dot(up) for c in corners]
+    aspect = size[0] / size[1]
+    cam.data.ortho_scale = max(max(xs) - min(xs), (max(ys) - min(ys)) * aspect) * 1.06
+    centre = right * (max(xs) + min(xs)) / 2 + up * (max(ys) + min(ys)) / 2
+    depth = (hi - lo).length
+    cam.location = centre + ((lo + hi) / 2).dot(view) * view - view * depth
+    cam.rotation_euler = rotation.to_euler()
+    cam.data.clip_end = depth * 3
+
+
 def render(scene, path, size):
     scene.render.engine = 'BLENDER_WORKBENCH'  # the glTF importer switches to Eevee
     scene.render.resolution_x, scene.render.resolution_y = size
@@ -138,7 +158,7 @@ def main():
         everything += meshes
     lo, hi = bounds(everything)
     add_ground(scene, 400.0, (lo + hi) / 2)
-    aim_camera(scene, lo, hi, lens=42.0, direction=(0.55, -1.0, 0.75))
+    aim_orthographic(scene, lo, hi, (1600, 1000))
     render(scene, os.path.join(folder, "collage.png"), (1600, 1000))
 
 
