@@ -414,6 +414,27 @@ TEST_CASE("every generated fixture passes glTF-Validator", "[generator][validato
       }
     }
   }
+  // The bundled example car, randomized, baked and with morph targets.
+  mcl::test::LoadedProgram car;
+  FileSystemLoader loader;
+  AnalysisOptions options;
+  options.models = car.parts.get();
+  car.program = analyze(std::string(MCL_SOURCE_DIR) + "/examples/hatchback/hatchback.mcl", loader, options);
+  car.compiled = CompiledProgram::compile(*car.program, partSource(*car.parts), car.diagnostics);
+  if (car.compiled) {
+    for (std::uint64_t seed : {1, 2, 3}) {
+      GenerationRequest request;
+      request.seed = seed;
+      request.randomize = true;
+      request.keepMorphs = seed == 3;
+      std::string bytes, error;
+      writeGlb(generateOrFail(car, request), {}, bytes);
+      files.push_back(dir + "/hatchback-" + std::to_string(seed) + ".glb");
+      REQUIRE(writeFileAtomically(files.back(), bytes, error));
+    }
+  } else {
+    WARN("examples/hatchback/hatchback.mcl does not compile: " << mcl::test::describe(car.diagnostics));
+  }
   const auto outcome = mcl::test::validateGltfFiles(files);
   if (outcome.skipped) {
     WARN("glTF-Validator unavailable: skipped");
