@@ -191,7 +191,6 @@ class Analyzer {
   const AnalysisOptions& options_;
 
   std::unordered_map<std::string, FileId> fileByPath_;
-  std::vector<SymbolId> ruleSymbolOfDecl_;  // scratch
   std::unordered_map<const ast::RuleDecl*, SymbolId> ruleOfDecl_;  // first definitions only
   std::vector<CallEdge> edges_;
   std::vector<RenderSite> renders_;
@@ -214,7 +213,7 @@ class Analyzer {
   std::vector<std::vector<std::size_t>> rendersOfRule_;  // per rule: indexes into renders_
 };
 
-// Interval arithmetic, shared by the expression checker and its tests.
+// Interval arithmetic of the expression checker.
 Interval add(Interval a, Interval b);
 Interval subtract(Interval a, Interval b);
 Interval multiply(Interval a, Interval b);
