@@ -656,6 +656,9 @@ int runServer(std::istream& in, std::ostream& out, Workspace& workspace, Preview
   LspServer server(workspace, sink, std::move(preview));
   Dispatcher& dispatcher = server.dispatcher();
 
+  // std::cin is tied to std::cout: every read would flush the output stream from the reader
+  // thread while the serving thread writes to it.
+  in.tie(nullptr);
   auto inbox = std::make_shared<Inbox>();
   // The reader owns nothing the server frees: it may still be blocked in a read when we return.
   std::thread reader([inbox, &in, limits, &dispatcher] {

@@ -2,11 +2,13 @@
 // and waits for answers and notifications with a time limit so that a hung server fails a test
 // instead of hanging it.
 #pragma once
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,8 +34,10 @@ class LspClient {
     if (pid_ == 0) {
       ::dup2(toChild[0], 0);
       ::dup2(fromChild[1], 1);
-      int devnull = ::open("/dev/null", O_WRONLY);
-      ::dup2(devnull, 2);
+      // The server's log goes to $MCL_LSP_TEST_LOG when set (for debugging a failing test).
+      const char* log = ::getenv("MCL_LSP_TEST_LOG");
+      int err = ::open(log ? log : "/dev/null", O_WRONLY | O_CREAT | O_APPEND, 0644);
+      ::dup2(err, 2);
       ::close(toChild[1]);
       ::close(fromChild[0]);
       std::vector<char*> argv{const_cast<char*>(MCL_LSP_BINARY)};
@@ -64,7 +68,16 @@ class LspClient {
   bool sendRaw(const std::string& bytes) {
     std::size_t done = 0;
     while (done < bytes.size()) {
-      ssize_t n = ::write(in_, bytes.data() + done, bytes.size() - done);
+      // Read while writing: a server blocked on a full output pipe would never read its input.
+      pollfd fds[2] = {{in_, POLLOUT, 0}, {out_, POLLIN, 0}};
+      if (::poll(fds, 2, 10000) <= 0) return false;
+      if (fds[1].revents & POLLIN) readSome(0);
+      if (!(fds[0].revents & POLLOUT)) {
+        if (fds[0].revents & (POLLERR | POLLHUP)) return false;
+        continue;
+      }
+      std::size_t chunk = std::min<std::size_t>(bytes.size() - done, 4096);
+      ssize_t n = ::write(in_, bytes.data() + done, chunk);
       if (n <= 0) return false;
       done += static_cast<std::size_t>(n);
     }
@@ -94,7 +107,8 @@ class LspClient {
   }
   Json result(const std::string& method, Json params) {
     Json response = call(method, std::move(params));
-    if (!response.contains("result")) throw std::runtime_error(method + " failed: " + response.dump());
+    if (!response.contains("result"))
+      throw std::runtime_error(method + " failed: " + response.dump() + (alive() ? "" : " (the server has ended)"));
     return response["result"];
   }
 
@@ -192,7 +206,9 @@ class LspClient {
     if (at == std::string::npos || at > headerEnd) throw std::runtime_error("server sent a frame without Content-Length");
     std::size_t length = std::stoul(buffer_.substr(at + 16, headerEnd - at - 16));
     if (buffer_.size() < headerEnd + 4 + length) return std::nullopt;
-    Json message = Json::parse(buffer_.substr(headerEnd + 4, length));
+    Json message = Json::parse(buffer_.substr(headerEnd + 4, length), nullptr, false);
+    if (message.is_discarded())
+      throw std::runtime_error("server sent a body that is not JSON: " + buffer_.substr(0, std::min<std::size_t>(buffer_.size(), 300)));
     buffer_.erase(0, headerEnd + 4 + length);
     return message;
   }

@@ -1,0 +1,195 @@
+// Language server latency: didChange → publishDiagnostics, completion and hover, on generated
+// 1 000- and 20 000-line rule files, through the real protocol layer (LspServer with an
+// in-memory sink). Reports p50/p99 per operation and resident memory per open document.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "mcl/engine/model_provider.h"
+#include "mcl/lsp/lsp_server.h"
+#include "mcl/lsp/workspace.h"
+
+namespace {
+
+using Json = nlohmann::json;
+
+// A program of about `lines` lines: attributes, models, then two-line rules calling the next.
+std::string generate(int lines) {
+  std::string text;
+  const int attrs = 40;
+  for (int i = 0; i < attrs; ++i) text += "attr float a" + std::to_string(i) + " (0, 1, 0.5);\n";
+  text += "model Tyre \"" MCL_SOURCE_DIR "/examples/parts/tyre\";\n";
+  text += "model Cabin \"" MCL_SOURCE_DIR "/examples/parts/car_cabin_4door\";\n";
+  text += "start R0;\n";
+  int rules = (lines - attrs - 4) / 2;
+  for (int r = 0; r < rules; ++r) {
+    std::string next = r + 1 < rules ? "R" + std::to_string(r + 1) : "Leaf";
+    text += "R" + std::to_string(r) + " -> a" + std::to_string(r % attrs) + " > 0.5 ? container(1, 0.5, 1, Left, " +
+            next + ") : render(Tyre),\n    shape(long, a" + std::to_string((r + 7) % attrs) + "), container(" + next + ");\n";
+  }
+  text += "Leaf -> render(Cabin);\n";
+  return text;
+}
+
+struct Harness {
+  mcl::engine::PartCache parts;
+  mcl::lsp::Workspace workspace;
+  std::vector<Json> sent;
+  mcl::lsp::LspServer server;
+  std::string uri = "file:///bench/generated.mcl";
+  std::string text;
+  int version = 1;
+
+  static mcl::lsp::WorkspaceOptions options(mcl::engine::PartCache& p) {
+    mcl::lsp::WorkspaceOptions o;
+    o.models = &p;
+    return o;
+  }
+  explicit Harness(int lines)
+      : workspace(options(parts)), server(workspace, [this](const Json& m) { sent.push_back(m); }) {
+    text = generate(lines);
+    handle({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", {{"capabilities", Json::object()}}}});
+    handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didOpen"},
+            {"params", {{"textDocument", {{"uri", uri}, {"languageId", "mcl"}, {"version", 1}, {"text", text}}}}}});
+    server.publishStale();
+    sent.clear();
+  }
+  void handle(const Json& message) { server.dispatcher().handle(message); }
+  // Types one character into the middle rule's number, or takes it back: the edit a user makes.
+  void edit() {
+    std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2;
+    if (line % 2) ++line;  // a rule's first line
+    std::size_t start = 0;
+    for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
+    std::size_t column = text.find("0.5", start) - start;
+    std::string replacement = (version % 2) ? "0.6" : "0.5";
+    text.replace(start + column, 3, replacement);
+    Json range{{"start", {{"line", line}, {"character", column}}}, {"end", {{"line", line}, {"character", column + 3}}}};
+    handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
+            {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
+                        {"contentChanges", {{{"range", range}, {"text", replacement}}}}}}});
+  }
+  Json positionAfter(const std::string& needle) const {
+    std::size_t at = text.find(needle, text.size() / 2) + needle.size();
+    std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    std::size_t lineStart = text.rfind('\n', at - 1) + 1;
+    return {{"line", line}, {"character", at - lineStart}};
+  }
+};
+
+double percentile(std::vector<double> samples, double p) {
+  std::sort(samples.begin(), samples.end());
+  return samples[std::min(samples.size() - 1, static_cast<std::size_t>(p * static_cast<double>(samples.size())))];
+}
+
+void report(benchmark::State& state, const std::vector<double>& ms) {
+  state.counters["p50_ms"] = percentile(ms, 0.50);
+  state.counters["p99_ms"] = percentile(ms, 0.99);
+}
+
+template <class Fn>
+void timed(benchmark::State& state, std::vector<double>& ms, Fn&& fn) {
+  auto t0 = std::chrono::steady_clock::now();
+  fn();
+  ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  (void)state;
+}
+
+void BM_DidChangeToDiagnostics(benchmark::State& state) {
+  Harness h(static_cast<int>(state.range(0)));
+  std::vector<double> ms;
+  for (auto _ : state) {
+    timed(state, ms, [&] {
+      h.edit();
+      h.server.publishStale();
+    });
+    if (h.sent.empty() || h.sent.back().value("method", "") != "textDocument/publishDiagnostics")
+      state.SkipWithError("no diagnostics were published");
+    h.sent.clear();
+  }
+  report(state, ms);
+}
+
+void BM_Completion(benchmark::State& state) {
+  Harness h(static_cast<int>(state.range(0)));
+  Json position = h.positionAfter("container(1, 0.5, 1, ");
+  std::vector<double> ms;
+  int id = 10;
+  for (auto _ : state) {
+    h.edit();  // completion runs right after a keystroke, before the idle re-analysis
+    timed(state, ms, [&] {
+      h.handle({{"jsonrpc", "2.0"}, {"id", ++id}, {"method", "textDocument/completion"},
+                {"params", {{"textDocument", {{"uri", h.uri}}}, {"position", position}}}});
+    });
+    if (h.sent.empty() || h.sent.back()["result"]["items"].empty()) state.SkipWithError("no completion items");
+    h.sent.clear();
+    h.server.publishStale();
+    h.sent.clear();
+  }
+  report(state, ms);
+}
+
+void BM_Hover(benchmark::State& state) {
+  Harness h(static_cast<int>(state.range(0)));
+  Json position = h.positionAfter("shape(long, a");
+  std::vector<double> ms;
+  int id = 10;
+  for (auto _ : state) {
+    h.edit();
+    h.server.publishStale();  // the editor asks for hover after the diagnostics of its last edit
+    h.sent.clear();
+    timed(state, ms, [&] {
+      h.handle({{"jsonrpc", "2.0"}, {"id", ++id}, {"method", "textDocument/hover"},
+                {"params", {{"textDocument", {{"uri", h.uri}}}, {"position", position}}}});
+    });
+    if (h.sent.empty() || h.sent.back()["result"].is_null()) state.SkipWithError("no hover");
+    h.sent.clear();
+  }
+  report(state, ms);
+}
+
+long residentKiB() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return 0;
+}
+
+// Memory: several analysed 1 000-line documents open at once; resident growth per document.
+void BM_MemoryPerDocument(benchmark::State& state) {
+  for (auto _ : state) {
+    mcl::engine::PartCache parts;
+    mcl::lsp::WorkspaceOptions options;
+    options.models = &parts;
+    mcl::lsp::Workspace workspace(options);
+    std::string text = generate(static_cast<int>(state.range(0)));
+    workspace.open("/bench/warm.mcl", text, 1);
+    workspace.diagnostics("/bench/warm.mcl");  // parts loaded, allocator warmed
+    const int documents = 10;
+    long before = residentKiB();
+    for (int i = 0; i < documents; ++i) {
+      std::string path = "/bench/doc" + std::to_string(i) + ".mcl";
+      workspace.open(path, text, 1);
+      benchmark::DoNotOptimize(workspace.diagnostics(path));
+    }
+    state.counters["KiB_per_document"] = static_cast<double>(residentKiB() - before) / documents;
+  }
+}
+
+}  // namespace
+
+// Fewer samples at 20 000 lines: each one re-analyses the whole file.
+BENCHMARK(BM_DidChangeToDiagnostics)->Arg(1000)->Iterations(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DidChangeToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Completion)->Arg(1000)->Iterations(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Completion)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hover)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hover)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MemoryPerDocument)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
