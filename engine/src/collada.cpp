@@ -642,7 +642,7 @@ void Loader::triangulate(const std::vector<glm::vec3>& points, std::vector<std::
     normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
   }
   const double length = glm::length(normal);
-  if (length < 1e-30 || n > 512) {  // no plane, or too large for quadratic clipping
+  if (length < 1e-30) {  // no plane: nothing to clip against
     fan(remaining);
     return;
   }
@@ -657,6 +657,16 @@ void Loader::triangulate(const std::vector<glm::vec3>& points, std::vector<std::
   auto cross2 = [](const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
   };
+  // Convex outlines (most faces, and large caps) need no clipping: a fan is exact.
+  bool convex = true;
+  for (std::size_t k = 0; k < n && convex; ++k)
+    convex = cross2(flat[k], flat[(k + 1) % n], flat[(k + 2) % n]) >= 0;
+  // Clipping is cubic in the worst case: very large concave faces (absurd in a part) get a fan,
+  // so no file can make the loader spin.
+  if (convex || n > 128) {
+    fan(remaining);
+    return;
+  }
   std::size_t guard = 0;
   std::size_t i = 0;
   while (remaining.size() > 3) {
