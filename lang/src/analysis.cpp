@@ -40,6 +40,8 @@ void Analyzer::note(Diagnostic& d, FileId file, TextRange range, std::string mes
 
 void Analyzer::suggest(Diagnostic& d, const std::string& name, const std::vector<std::string>& candidates,
                        FileId file, TextRange range) {
+  if (suggestionsMade_ >= std::max<std::size_t>(1000, options_.maxDiagnosticsPerFile)) return;
+  ++suggestionsMade_;
   auto nearest = nearestNames(name, candidates);
   if (nearest.empty()) return;
   d.message += "; did you mean ";
@@ -60,11 +62,14 @@ std::string Analyzer::textOf(FileId file, TextRange range) const {
   return text.substr(range.begin, std::min<std::size_t>(range.end, text.size()) - range.begin);
 }
 
-std::vector<std::string> Analyzer::namesOfKind(SymbolKind kind) const {
-  std::vector<std::string> names;
-  for (const auto& entry : program_.symbolsByName[static_cast<int>(kind)]) names.push_back(entry.first);
-  std::sort(names.begin(), names.end());
-  return names;
+const std::vector<std::string>& Analyzer::namesOfKind(SymbolKind kind) {
+  const int k = static_cast<int>(kind);
+  if (!namesByKindReady_[k]) {
+    for (const auto& entry : program_.symbolsByName[k]) namesByKind_[k].push_back(entry.first);
+    std::sort(namesByKind_[k].begin(), namesByKind_[k].end());
+    namesByKindReady_[k] = true;
+  }
+  return namesByKind_[k];
 }
 
 FileId Analyzer::loadFile(const std::string& path, std::string text) {
@@ -180,6 +185,11 @@ void Analyzer::run(const std::string& rootPath) {
   declareAll();
   describeModels();
   declareShapeKeyAttributes();
+  // The symbol table is complete now: name lists cached before this point are stale.
+  for (int k = 0; k < 3; ++k) {
+    namesByKind_[k].clear();
+    namesByKindReady_[k] = false;
+  }
   resolveStart();
   resolveRules();
   checkNaming();

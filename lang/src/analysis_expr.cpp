@@ -194,9 +194,13 @@ Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
     return Value::error();
   }
   auto& d = report("MCL004", Severity::Error, scope.file, expr.nameRange, "unknown variable '" + expr.name + "'");
-  auto candidates = namesOfKind(SymbolKind::Attribute);
-  if (scope.quantified) candidates.insert(candidates.end(), {"index", "count"});
-  suggest(d, expr.name, candidates, scope.file, expr.nameRange);
+  if (scope.quantified) {
+    auto candidates = namesOfKind(SymbolKind::Attribute);
+    candidates.insert(candidates.end(), {"index", "count"});
+    suggest(d, expr.name, candidates, scope.file, expr.nameRange);
+  } else {
+    suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange);
+  }
   if (!allModelsLoaded())
     note(d, scope.file, expr.nameRange,
          "shape keys of models that could not be read are not known; if this is one, load the model");

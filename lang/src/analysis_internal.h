@@ -109,10 +109,13 @@ class Analyzer {
   Diagnostic& report(const char* code, Severity severity, FileId file, TextRange range, std::string message);
   static void note(Diagnostic& d, FileId file, TextRange range, std::string message);
   // Adds "did you mean" to `d` and, when exactly one candidate is close, a fix replacing `range`.
-  static void suggest(Diagnostic& d, const std::string& name, const std::vector<std::string>& candidates,
-                      FileId file, TextRange range);
+  // Each search costs time linear in the candidates, so a run makes a bounded number of them: a
+  // file full of unknown names stays linear (the findings beyond the cap are dropped anyway).
+  void suggest(Diagnostic& d, const std::string& name, const std::vector<std::string>& candidates,
+               FileId file, TextRange range);
   std::string textOf(FileId file, TextRange range) const;
-  std::vector<std::string> namesOfKind(SymbolKind kind) const;
+  // Sorted names of one kind; computed once, when the symbol table is complete.
+  const std::vector<std::string>& namesOfKind(SymbolKind kind);
 
  private:
   // --- load (analysis.cpp)
@@ -207,6 +210,9 @@ class Analyzer {
   std::vector<std::vector<TextRange>> syntaxErrors_;  // per file, lossy MCL001 ranges in order
   std::vector<std::string_view> brokenDeclarations_;  // text of declarations with a syntax error
   std::size_t checkDepth_ = 0;  // nesting of check() calls
+  std::size_t suggestionsMade_ = 0;
+  std::vector<std::string> namesByKind_[3];
+  bool namesByKindReady_[3] = {false, false, false};
   bool startIsValid_ = false;
   bool allModelsLoaded_ = true;  // false when a model could not be described (or no provider)
   std::vector<std::vector<std::size_t>> outEdges_;     // per rule: indexes into edges_
