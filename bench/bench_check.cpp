@@ -1,11 +1,14 @@
 // mcl-check speed and memory.
 //   ColdCheck/Medium    a fresh `mcl-check` process checking a 43-rule program with 31 parts (the
-//                       thesis's medium case), part loading included. Targets: < 20 ms, < 30 MB
-//                       peak (getrusage of the child). Baseline: ColdStart/True, a fresh process
-//                       that does nothing (`/bin/true`), and ColdCheck/NoModels (parts not read).
+//                       thesis's medium case), every part file parsed (--no-cache). Targets: < 20 ms,
+//                       < 30 MB peak (getrusage of the child).
+//   ColdCheck/Cached    the same, with the part metadata cache filled by an earlier run (what a
+//                       pre-commit hook or a second CI step pays).
+//   Baselines: ColdStart/True, a fresh process that does nothing (`/bin/true`), and
+//   ColdCheck/NoModels (parts not read at all).
 //   Files/<jobs>        files per second checking 100 generated rule files in this process with 1
-//                       job and with every core, against reading the same files (ReadFiles) and
-//                       lexing them alone (LexFiles, mcl::countTokens).
+//                       job and with every core (parts already loaded), against reading the same
+//                       files (ReadFiles) and lexing them alone (LexFiles, mcl::countTokens).
 // The programs are generated into the build tree from the parts in examples/parts/ (filled up from
 // the shared corpus when there are fewer than 31).
 #include <benchmark/benchmark.h>
@@ -22,6 +25,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -160,7 +164,13 @@ void coldProcess(benchmark::State& state, std::vector<std::string> argv, bool ne
 
 void BM_ColdStartTrue(benchmark::State& state) { coldProcess(state, {"/bin/true"}, false); }
 void BM_ColdCheckMedium(benchmark::State& state) {
-  coldProcess(state, {kMclCheck, "--jobs", "1", "--format", "gcc", fixture().medium.string()}, true);
+  coldProcess(state, {kMclCheck, "--jobs", "1", "--no-cache", "--format", "gcc", fixture().medium.string()}, true);
+}
+void BM_ColdCheckMediumCached(benchmark::State& state) {
+  std::vector<std::string> argv = {kMclCheck, "--jobs", "1", "--cache-dir", (kWork / "cache").string(),
+                                   "--format", "gcc", fixture().medium.string()};
+  if (fixture().ok && fs::exists(kMclCheck)) runChild(argv);  // fills the cache
+  coldProcess(state, argv, true);
 }
 void BM_ColdCheckMediumNoModels(benchmark::State& state) {
   coldProcess(state, {kMclCheck, "--jobs", "1", "--no-models", "--format", "gcc", fixture().medium.string()}, true);
@@ -173,10 +183,13 @@ void BM_Files(benchmark::State& state) {
   mcl::checker::CheckOptions options;
   options.jobs = static_cast<unsigned>(state.range(0));
   options.configs = &configs;
+  // The parts are loaded once, before timing: this measures checking the rule files (part loading
+  // is ColdCheck's business, and within one run each part is loaded once however many files use it).
+  mcl::engine::PartCache models;
+  options.models = &models;
+  mcl::checker::check(f.corpus, options);
   std::size_t findings = 0;
   for (auto _ : state) {
-    mcl::engine::PartCache models;  // fresh each time: what one `mcl-check corpus/` run pays
-    options.models = &models;
     mcl::checker::Report report = mcl::checker::check(f.corpus, options);
     findings = report.diagnostics.size();
     benchmark::DoNotOptimize(report);
@@ -216,11 +229,12 @@ void BM_LexFiles(benchmark::State& state) {
 
 BENCHMARK(BM_ColdStartTrue)->Name("ColdStart/True")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMedium)->Name("ColdCheck/Medium")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
+BENCHMARK(BM_ColdCheckMediumCached)->Name("ColdCheck/Cached")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMediumNoModels)->Name("ColdCheck/NoModels")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ReadFiles)->Name("ReadFiles")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LexFiles)->Name("LexFiles")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Files)->Name("Files/jobs")->Arg(1)->Arg(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())))
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Ratios against the baselines measured in this run, printed after the table.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -236,7 +250,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
         auto it = run.counters.find(key);
         return it == run.counters.end() ? 0.0 : static_cast<double>(it->second);
       };
+      if (name.rfind("Cold", 0) == 0) best_[name.substr(0, name.find("/iterations"))] = counter("best_ms");
       if (name.rfind("ColdCheck/Medium", 0) == 0) mediumPeak_ = counter("peak_MB");
+      if (name.rfind("ColdCheck/Cached", 0) == 0) cachedPeak_ = counter("peak_MB");
       if (name.rfind("Files/jobs", 0) == 0) rates_.emplace_back(name, counter("files_per_s"));
       if (name.rfind("ReadFiles", 0) == 0) readRate_ = counter("files_per_s");
       if (name.rfind("LexFiles", 0) == 0) lexRate_ = counter("files_per_s");
@@ -250,9 +266,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
       return 0.0;
     };
     double medium = timeOf("ColdCheck/Medium"), trueTime = timeOf("ColdStart/True"), noModels = timeOf("ColdCheck/NoModels");
-    std::printf("\nmcl-check, 43 rules / 31 parts, fresh process: %.2f ms (target < 20 ms: %s), peak %.1f MB (target < 30 MB: %s)\n",
-                medium, medium > 0 && medium < 20 ? "met" : "NOT met", mediumPeak_,
-                mediumPeak_ > 0 && mediumPeak_ < 30 ? "met" : "NOT met");
+    double cached = timeOf("ColdCheck/Cached");
+    auto verdict = [](double value, double limit) { return value > 0 && value < limit ? "met" : "NOT met"; };
+    std::printf("\nmcl-check, 43 rules / 31 parts, fresh process, every part parsed: %.2f ms (target < 20 ms: %s), "
+                "peak %.1f MB (target < 30 MB: %s)\n",
+                medium, verdict(medium, 20), mediumPeak_, verdict(mediumPeak_, 30));
+    std::printf("  with the part metadata cache filled: %.2f ms (%s), peak %.1f MB (%s)\n", cached, verdict(cached, 20),
+                cachedPeak_, verdict(cachedPeak_, 30));
+    std::printf("  best of each (less disturbed by other load on the machine): every part parsed %.2f ms, cached %.2f ms, "
+                "no parts %.2f ms, /bin/true %.2f ms\n",
+                best_["ColdCheck/Medium"], best_["ColdCheck/Cached"], best_["ColdCheck/NoModels"], best_["ColdStart/True"]);
     if (trueTime > 0) std::printf("  = %.1f x a process that does nothing (/bin/true, %.2f ms)\n", medium / trueTime, trueTime);
     if (noModels > 0) std::printf("  part loading costs %.2f ms of it (check without parts: %.2f ms)\n", medium - noModels, noModels);
     for (const auto& [name, rate] : rates_) {
@@ -268,7 +291,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
  private:
   std::vector<std::pair<std::string, double>> times_;
   std::vector<std::pair<std::string, double>> rates_;
-  double mediumPeak_ = 0, readRate_ = 0, lexRate_ = 0;
+  std::map<std::string, double> best_;
+  double mediumPeak_ = 0, cachedPeak_ = 0, readRate_ = 0, lexRate_ = 0;
 };
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "mcl/checker/check.h"
 #include "mcl/checker/config.h"
 #include "mcl/checker/discovery.h"
+#include "mcl/checker/model_cache.h"
 #include "mcl/checker/report.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lang/codes.h"
@@ -65,7 +66,8 @@ int run(int argc, char** argv) {
   std::vector<std::string> paths, select, ignore;
   std::string format = "text", color = "auto", output, configPath, docsUrl = MCL_DOCS_URL;
   bool werror = false, fix = false, unsafeFixes = false, diff = false, noConfig = false, noModels = false;
-  bool listCodes = false, quiet = false;
+  bool listCodes = false, quiet = false, noCache = false;
+  std::string cacheDir = mcl::checker::defaultCacheDirectory();
   unsigned jobs = 0;
   app.add_option("paths", paths, "rule files, folders (every *.mcl below them) and globs");
   app.add_option("--format", format, "output format: text (default), gcc, json, sarif")
@@ -86,6 +88,8 @@ int run(int argc, char** argv) {
   app.add_option("--config", configPath, "use this configuration file for every file instead of searching for .mcl-check.json");
   app.add_flag("--no-config", noConfig, "ignore every .mcl-check.json");
   app.add_flag("--no-models", noModels, "do not read model files (skips MCL010-MCL012, MCL105, MCL106, MCL108)");
+  app.add_option("--cache-dir", cacheDir, "folder for the part metadata cache (default: $MCL_CHECK_CACHE_DIR, $XDG_CACHE_HOME/mcl-check or ~/.cache/mcl-check)");
+  app.add_flag("--no-cache", noCache, "read every part file, neither using nor writing the metadata cache");
   app.add_option("--docs-url", docsUrl, "base URL of the documentation, for the help links in SARIF");
   app.add_flag("-q,--quiet", quiet, "text format: print the findings without the summary");
   app.add_flag("--list-codes", listCodes, "list every diagnostic code with its default severity and exit");
@@ -144,8 +148,10 @@ int run(int argc, char** argv) {
   options.ignore = selectors[1];
   options.jobs = jobs;
   options.configs = &configs;
-  mcl::engine::PartCache models;
-  if (!noModels) options.models = &models;
+  mcl::engine::PartCache parts;
+  mcl::checker::CachedModelProvider cachedParts(parts, noCache ? std::string() : cacheDir,
+                                                mcl::checker::currentToolStamp(MCL_VERSION));
+  if (!noModels) options.models = &cachedParts;
 
   mcl::checker::OutputOptions out;
   out.format = *mcl::checker::parseFormat(format);

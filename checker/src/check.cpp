@@ -261,7 +261,7 @@ FixOutcome fixFiles(const std::vector<std::string>& roots, const CheckOptions& o
   return outcome;
 }
 
-bool writeFileAtomically(const std::string& path, const std::string& text, std::string& error) {
+bool writeFileAtomically(const std::string& path, const std::string& text, std::string& error, bool durable) {
   std::string temp = path + ".mcl-check-XXXXXX";
   std::vector<char> name(temp.begin(), temp.end());
   name.push_back('\0');
@@ -286,7 +286,7 @@ bool writeFileAtomically(const std::string& path, const std::string& text, std::
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-  bool synced = ::fsync(fd) == 0;
+  bool synced = !durable || ::fsync(fd) == 0;
   if (::close(fd) != 0 || !synced) {
     error = "cannot write '" + std::string(name.data()) + "': " + std::strerror(errno);
     ::unlink(name.data());

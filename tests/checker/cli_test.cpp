@@ -319,6 +319,33 @@ TEST_CASE("model-aware checks read the parts; --no-models skips them", "[cli][mo
   CHECK(codesOf(runCheck("--no-models --format gcc models.mcl", fixtures() / "models").out).empty());
 }
 
+TEST_CASE("the part metadata cache gives the same findings and notices changed parts", "[cli][models][cache]") {
+  fs::path dir = fs::path(MCL_CHECKER_WORK_DIR) / "cache-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "parts");
+  fs::copy_file(fs::path(MCL_SOURCE_DIR) / "examples/parts/car_front.dae", dir / "parts/front.dae");
+  writeAll(dir / "car.mcl",
+           "model Front \"parts/front\";\nstart Car;\nCar -> render(Front), snap_container(Front.hood_centre, Car2);\n"
+           "Car2 -> render(Front);\n");
+  fs::path cache = dir / "cache";
+  std::string args = "--format gcc --cache-dir " + quote(cache.string()) + " car.mcl";
+  auto first = runCheck(args, dir);
+  CHECK(first.out.find("error[MCL012]: model 'Front' has no anchor 'hood_centre'; did you mean 'hood_center'?") !=
+        std::string::npos);
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(cache)) entries += e.path().extension() == ".json";
+  CHECK(entries == 1);
+  auto second = runCheck(args, dir);  // served from the cache
+  CHECK(second.out == first.out);
+  CHECK(second.status == first.status);
+  CHECK(runCheck("--no-cache --format gcc car.mcl", dir).out == first.out);
+  // A re-exported (here: broken) part is read again, not taken from the cache.
+  writeAll(dir / "parts/front.dae", "<COLLADA><broken");
+  auto changed = runCheck(args, dir);
+  CHECK(changed.out.find("error[MCL011]") != std::string::npos);
+  CHECK(changed.out.find("MCL012") == std::string::npos);
+}
+
 TEST_CASE("--fix applies safe fixes atomically and leaves no new errors; --unsafe-fixes the rest", "[cli][fix]") {
   auto before = runCheck("--no-models --format gcc fixable.mcl", fixtures() / "fix");
   auto beforeCodes = codesOf(before.out);

@@ -40,7 +40,10 @@ inline RunResult runCheck(const std::string& args, const std::filesystem::path& 
   std::filesystem::path base = std::filesystem::path(MCL_CHECKER_WORK_DIR) / "io";
   std::filesystem::create_directories(base);
   std::string stem = (base / std::to_string(++counter)).string();
-  std::string command = "cd " + quote(cwd.string()) + " && " + quote(MCL_CHECK_BINARY) + " " + args + " >" +
+  // The part metadata cache lives in the test's work folder, never in the user's home.
+  std::string cache = (std::filesystem::path(MCL_CHECKER_WORK_DIR) / "cache").string();
+  std::string command = "cd " + quote(cwd.string()) + " && MCL_CHECK_CACHE_DIR=" + quote(cache) + " " +
+                        quote(MCL_CHECK_BINARY) + " " + args + " >" +
                         quote(stem + ".out") + " 2>" + quote(stem + ".err") + " </dev/null";
   int raw = std::system(command.c_str());
   RunResult r;
