@@ -173,7 +173,12 @@ void Analyzer::run(const std::string& rootPath) {
   const FileId root = loadFile(path, text ? std::move(*text) : std::string());
   if (!text) {
     report("MCL016", Severity::Error, root, {0, 0}, "cannot read '" + rootPath + "'");
-    finish();  // an empty program: "no start" and the like would only be noise
+    // An empty program with the built-ins, so that every per-symbol table has its size; "no
+    // start" and the like would only be noise.
+    declareBuiltins();
+    program_.callsOf.assign(program_.symbols.size(), {});
+    program_.reachable.assign(program_.symbols.size(), false);
+    finish();
     return;
   }
   std::vector<FileId> chain;

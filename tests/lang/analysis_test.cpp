@@ -202,8 +202,12 @@ TEST_CASE("an include cycle names the chain; a missing root is reported, not thr
   mcl::test::MemoryLoader empty;
   auto missing = mcl::analyze("/mem/none.mcl", empty);
   REQUIRE(!missing->diagnostics.empty());
+  CHECK(missing->diagnostics.size() == 1);
   CHECK(missing->diagnostics[0].code == "MCL016");
   CHECK(missing->hasErrors());
+  CHECK(missing->lookup(mcl::SymbolKind::Attribute, "width") != mcl::kNoSymbol);
+  CHECK(missing->callsOf.size() == missing->symbols.size());
+  CHECK(missing->reachable.size() == missing->symbols.size());
 }
 
 TEST_CASE("model-aware checks run only with a provider, which is asked once per part", "[analysis]") {
