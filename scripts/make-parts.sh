@@ -2,6 +2,8 @@
 # Regenerates the example part library (examples/parts/*.dae) with Blender, headless.
 # Needs Blender 3.x on PATH (Debian: apt-get install blender), or BLENDER=/path/to/blender.
 # Usage: scripts/make-parts.sh [output folder] [part name...]
+# Blender runs on one thread (-t 1) so that every run writes the same geometry (only the
+# files' <created>/<modified> stamps change).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 blender=${BLENDER:-blender}
@@ -11,5 +13,5 @@ if ! command -v "$blender" >/dev/null; then
 fi
 out=${1:-$root/examples/parts}
 shift || true
-"$blender" -b --factory-startup --python-exit-code 1 -P "$root/examples/parts/make_parts.py" -- "$out" "$@" \
+"$blender" -b --factory-startup -t 1 --python-exit-code 1 -P "$root/examples/parts/make_parts.py" -- "$out" "$@" \
   | grep -v '^Collada export to\|^Info: Exported\|^Blender quit\|^Blender [0-9]'

@@ -174,10 +174,6 @@ class Part:
                 pass
         other.free()
 
-    def transform_piece(self, faces, fn):
-        for v in {v for f in faces for v in f.verts}:
-            v.co = Vector(fn(v.co))
-
     def anchor(self, name, pos):
         self.anchors.append((name, Vector(pos)))
 
@@ -223,7 +219,9 @@ def finish_and_export(part, folder, report):
     obj = bpy.data.objects.new(part.name, mesh)
     bpy.context.scene.collection.objects.link(obj)
 
-    # Wheel wells and other cut-outs: exact booleans, applied before any shape key exists.
+    # Wheel wells and other cut-outs: booleans, applied before any shape key exists. The FAST
+    # solver is enough for these closed, simple solids, and unlike EXACT it gives the same
+    # triangles on every run (with Blender on one thread, see scripts/make-parts.sh).
     cutter_objs = []
     for i, c in enumerate(part.cutters):
         cm = bpy.data.meshes.new(f"{part.name}_cut{i}")
@@ -233,7 +231,7 @@ def finish_and_export(part, folder, report):
         bpy.context.scene.collection.objects.link(co)
         mod = obj.modifiers.new(f"cut{i}", 'BOOLEAN')
         mod.operation = 'DIFFERENCE'
-        mod.solver = 'EXACT'
+        mod.solver = 'FAST'
         mod.object = co
         cutter_objs.append(co)
     if cutter_objs:
@@ -345,14 +343,13 @@ def finish_and_export(part, folder, report):
 class Platform:
     """Shared dimensions and shape keys of one family of body sections (vehicle frame)."""
 
-    def __init__(self, name, half_width, belt, roof, hub_y, tall_by, outline):
+    def __init__(self, name, half_width, belt, roof, hub_y, tall_by):
         self.name = name
         self.w = half_width
         self.belt = belt        # reference belt height of the shared keys
         self.roof = roof
         self.hub_y = hub_y      # wheel centre height = tyre radius
         self.tall_by = tall_by
-        self.outline = outline  # z -> (half width, bottom, shoulder, top) for the whole family
 
     # The keys every section of the platform shares, so rings where sections meet stay equal.
     def wide(self, p):
@@ -517,7 +514,7 @@ def car_outline(rear):
     return outline
 
 
-CAR_PLAT = Platform("car", CAR["w"], 0.90, CAR["roof"], TYRE_R, 0.12, car_outline("hatch"))
+CAR_PLAT = Platform("car", CAR["w"], 0.90, CAR["roof"], TYRE_R, 0.12)
 
 
 def car_front():
@@ -649,7 +646,7 @@ def sports_outline(z):
     return w, y0, yb, max(yt, yb + 0.012)
 
 
-SPORTS_PLAT = Platform("sports", SPORTS["w"], 0.76, SPORTS["roof"], TYRE_R, 0.08, sports_outline)
+SPORTS_PLAT = Platform("sports", SPORTS["w"], 0.76, SPORTS["roof"], TYRE_R, 0.08)
 
 
 def sports_front():
@@ -749,7 +746,7 @@ def truck_outline(kind):
     return outline
 
 
-TRUCK_PLAT = Platform("truck", TRUCK["w"], 1.22, TRUCK["roof"], OFFROAD_R, 0.14, truck_outline("pickup"))
+TRUCK_PLAT = Platform("truck", TRUCK["w"], 1.22, TRUCK["roof"], OFFROAD_R, 0.14)
 
 
 def truck_front():
