@@ -5,7 +5,8 @@
 //   AssimpInfo/<file>    `assimp info FILE` as a fresh process (start-up + import + print)
 // The summary prints assimp ÷ ours for both of ours; the target is at least 5×. Times are CPU
 // times (for the processes: the child's user + system time from wait4), so that other work on a
-// shared machine does not skew the ratio; wall times are printed alongside.
+// shared machine skews the ratio less; wall times are printed alongside. Each ratio is given for
+// the mean and for the best iteration (the best is the least disturbed by other load).
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
@@ -15,7 +16,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -65,10 +68,18 @@ int runQuietly(const std::vector<std::string>& argv, double& cpuSeconds) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 void loadInProcess(benchmark::State& state, const std::string& file) {
   const std::string path = kCorpus + file;
   std::size_t triangles = 0;
+  double best = 1e9;
   for (auto _ : state) {
+    const double start = threadCpuSeconds();
     mcl::engine::LoadError error;
     auto part = mcl::engine::loadColladaFile(path, error);
     if (!part) {
@@ -77,8 +88,10 @@ void loadInProcess(benchmark::State& state, const std::string& file) {
     }
     triangles = part->triangleCount();
     benchmark::DoNotOptimize(part);
+    best = std::min(best, threadCpuSeconds() - start);
   }
   state.counters["triangles"] = double(triangles);
+  state.counters["best_ms"] = 1e3 * best;
   state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(std::filesystem::file_size(path)));
 }
 
@@ -87,7 +100,7 @@ void runProcess(benchmark::State& state, std::vector<std::string> argv) {
     state.SkipWithError((argv[0] + " is not installed or not built").c_str());
     return;
   }
-  double wall = 0;
+  double wall = 0, best = 1e9;
   for (auto _ : state) {
     double cpu = 0;
     const auto start = std::chrono::steady_clock::now();
@@ -97,20 +110,26 @@ void runProcess(benchmark::State& state, std::vector<std::string> argv) {
     }
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     state.SetIterationTime(cpu);
+    best = std::min(best, cpu);
   }
   state.counters["wall_ms"] = 1e3 * wall / double(state.iterations());
+  state.counters["best_ms"] = 1e3 * best;
 }
 
 // Collects real times per benchmark name, for the ratios printed after the run.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
-  std::map<std::string, double> seconds;  // CPU seconds per iteration, by "Kind/file"
+  std::map<std::string, double> seconds;      // mean CPU seconds per iteration, by "Kind/file"
+  std::map<std::string, double> bestSeconds;  // the best iteration's CPU seconds
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs)
-      if (!run.error_occurred && run.iterations > 0)
-        seconds[run.run_name.function_name] =
-            (run.run_name.function_name.rfind("Load/", 0) == 0 ? run.cpu_accumulated_time : run.real_accumulated_time) /
-            double(run.iterations);
+      if (!run.error_occurred && run.iterations > 0) {
+        const std::string& name = run.run_name.function_name;
+        seconds[name] = (name.rfind("Load/", 0) == 0 ? run.cpu_accumulated_time : run.real_accumulated_time) /
+                        double(run.iterations);
+        auto best = run.counters.find("best_ms");
+        if (best != run.counters.end()) bestSeconds[name] = 1e-3 * best->second.value;
+      }
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -134,22 +153,26 @@ int main(int argc, char** argv) {
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
-  std::printf("\nassimp info ÷ ours, CPU time (target ≥ 5×)\n%-60s %12s %12s\n", "file", "in-process", "mcl-part");
-  double totalAssimp = 0, totalLoad = 0, totalProcess = 0;
+  std::printf("\nassimp info ÷ ours, CPU time (target ≥ 5×)\n%-56s %10s %10s %10s %10s\n", "file", "in-proc", "best",
+              "mcl-part", "best");
+  double sums[6] = {0, 0, 0, 0, 0, 0};  // assimp, load, process; mean then best
   for (const auto& file : kFiles) {
     const std::string name = shortName(file);
-    auto get = [&](const std::string& prefix) {
-      auto it = reporter.seconds.find(prefix + name);
-      return it == reporter.seconds.end() ? 0.0 : it->second;
+    auto get = [&](const std::map<std::string, double>& from, const std::string& prefix) {
+      auto it = from.find(prefix + name);
+      return it == from.end() ? 0.0 : it->second;
     };
-    const double assimp = get("AssimpInfo/"), load = get("Load/"), process = get("McLPartProcess/");
-    if (assimp <= 0 || load <= 0) continue;
-    totalAssimp += assimp, totalLoad += load, totalProcess += process;
-    std::printf("%-60s %11.1fx %11.1fx\n", name.c_str(), assimp / load, process > 0 ? assimp / process : 0.0);
+    const double values[6] = {get(reporter.seconds, "AssimpInfo/"),         get(reporter.seconds, "Load/"),
+                              get(reporter.seconds, "McLPartProcess/"),     get(reporter.bestSeconds, "AssimpInfo/"),
+                              get(reporter.bestSeconds, "Load/"),           get(reporter.bestSeconds, "McLPartProcess/")};
+    if (values[0] <= 0 || values[1] <= 0 || values[2] <= 0) continue;
+    for (int k = 0; k < 6; ++k) sums[k] += values[k];
+    std::printf("%-56s %9.1fx %9.1fx %9.1fx %9.1fx\n", name.c_str(), values[0] / values[1], values[3] / values[4],
+                values[0] / values[2], values[3] / values[5]);
   }
-  if (totalLoad > 0)
-    std::printf("%-60s %11.1fx %11.1fx\n", "all files", totalAssimp / totalLoad,
-                totalProcess > 0 ? totalAssimp / totalProcess : 0.0);
+  if (sums[1] > 0)
+    std::printf("%-56s %9.1fx %9.1fx %9.1fx %9.1fx\n", "all files", sums[0] / sums[1], sums[3] / sums[4],
+                sums[0] / sums[2], sums[3] / sums[5]);
   benchmark::Shutdown();
   return 0;
 }
