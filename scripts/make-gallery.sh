@@ -13,8 +13,7 @@ command -v "$blender" >/dev/null || { echo "make-gallery: Blender not found; ins
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 images=$root/docs/gallery
-mkdir -p "$images"
-rm -f "$images"/*.png
+rendered=$work/images
 
 # example | seed | primary | secondary | extra mcl-gen options (attributes not --set are drawn at random)
 vehicles=(
@@ -47,8 +46,16 @@ for entry in "${vehicles[@]}"; do
   rows+=("| ![$name](gallery/$name.png) | \`mcl-gen $rel --randomize --seed $seed --primary '$primary' --secondary '$secondary'${extra:+ $extra}\` |")
 done
 
-"$blender" -b --factory-startup --python-exit-code 1 -P "$root/examples/render_gallery.py" -- "$images" "${glbs[@]}" \
-  | grep -v '^Saved\|^Blender\|^Fra:\|^ Time' || true
+if ! "$blender" -b --factory-startup --python-exit-code 1 -P "$root/examples/render_gallery.py" -- \
+    "$rendered" "${glbs[@]}" > "$work/blender.log" 2>&1; then
+  grep -i 'error\|exception' "$work/blender.log" >&2 || tail -20 "$work/blender.log" >&2
+  echo "make-gallery: rendering failed, the gallery is unchanged (Blender's glTF importer needs NumPy: apt-get install python3-numpy)" >&2
+  exit 1
+fi
+# Only now replace the old images, so a failed run leaves the gallery as it was.
+mkdir -p "$images"
+rm -f "$images"/*.png
+cp "$rendered"/*.png "$images"/
 
 {
   echo "# Gallery"
