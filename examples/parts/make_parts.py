@@ -1253,12 +1253,17 @@ def main():
     os.makedirs(folder, exist_ok=True)
     bpy.ops.wm.read_factory_settings(use_empty=True)
     report = []
+    built = set()
     for part in all_parts():
+        built.add(part.name)
         if only and part.name not in only:
             part.body.free()
             part.extras.free()
             continue
         finish_and_export(part, folder, report)
+    unknown = sorted(only - built)
+    if unknown:
+        sys.exit(f"make_parts: no part named {', '.join(unknown)}; the parts are: {', '.join(sorted(built))}")
     print(f"{'part':24} {'tris':>6}  keys / anchors (keys that move them)")
     for name, tris, keys, anchors, moved in report:
         print(f"{name:24} {tris:6}  keys: {', '.join(keys) or '-'}")
