@@ -159,6 +159,28 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     for (const auto* o : overloads) note(d, scope.file, call.calleeRange, "candidate: " + o->label());
   };
 
+  // Sizes come in threes: one or two leading numbers (or four and more) is the likeliest mistake
+  // in a container call, and naming it beats "argument 1 must be an alignment".
+  if (call.callee == "container" || call.callee == "snap_container") {
+    auto isSize = [&](const ast::Expr& arg) {
+      const Shape shape = shapeOf(arg);
+      return shape == Shape::Value ||
+             (shape == Shape::Variable && program_.lookup(SymbolKind::Rule, arg.name) == kNoSymbol &&
+              program_.lookup(SymbolKind::Model, arg.name) == kNoSymbol);
+    };
+    std::size_t sizes = 0;
+    while (sizes < call.args.size() && call.args[sizes] && isSize(*call.args[sizes])) ++sizes;
+    if (sizes != 0 && sizes != 3) {
+      const TextRange span{call.args[0]->range.begin, call.args[sizes - 1]->range.end};
+      auto& d = report("MCL005", Severity::Error, scope.file, span,
+                       "no overload of '" + call.callee + "' takes these arguments: the sizes come as three numbers " +
+                           "(sx, sy, sz), found " + std::to_string(sizes));
+      listOverloads(d);
+      resolveLoosely(call, scope);
+      return;
+    }
+  }
+
   const BuiltinOverload* best = nullptr;
   std::size_t bestMismatches = SIZE_MAX;
   for (const auto* o : overloads) {
