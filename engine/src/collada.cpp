@@ -99,6 +99,9 @@ struct Input {
   int set = 0;
 };
 
+// XML's whitespace; std::isspace is a library call per character on hot paths.
+inline bool isXmlSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+
 bool isWhite(const glm::vec4& c) {
   return c.x != kAbsent && 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z >= kWhiteLuminance;
 }
@@ -126,7 +129,7 @@ class Loader {
     std::uint32_t line = std::uint32_t(std::max(at->GetLineNum(), 0));
     line += std::uint32_t(std::count(elementText.begin(), elementText.begin() + std::ptrdiff_t(offset), '\n'));
     std::size_t tokenEnd = offset;
-    while (tokenEnd < elementText.size() && !std::isspace(static_cast<unsigned char>(elementText[tokenEnd])) &&
+    while (tokenEnd < elementText.size() && !isXmlSpace(elementText[tokenEnd]) &&
            tokenEnd - offset < 40)
       ++tokenEnd;
     const std::string token(elementText.substr(offset, tokenEnd - offset));
@@ -227,7 +230,7 @@ class Loader {
     auto it = sources_.find(sourceElement);
     if (it == sources_.end()) it = sources_.emplace(sourceElement, readSource(sourceElement)).first;
     const Source& s = it->second;
-    if (s.stride < components && components != 4)
+    if (s.stride < components)
       fail(s.element, "accessor stride " + std::to_string(s.stride) + " is too small: " +
                           std::to_string(components) + " components are needed");
     return s;
@@ -852,13 +855,13 @@ void Loader::applySkin(const XMLElement* skin, Deformed& base) {
     const char* p = body.data();
     const char* const end = p + body.size();
     while (p < end) {
-      if (std::isspace(static_cast<unsigned char>(*p))) {
+      if (isXmlSpace(*p)) {
         ++p;
         continue;
       }
       long long value = 0;
       const auto [next, ec] = std::from_chars(p, end, value);
-      if (ec != std::errc() || (next < end && !std::isspace(static_cast<unsigned char>(*next))))
+      if (ec != std::errc() || (next < end && !isXmlSpace(*next)))
         failInText(vElement, body, std::size_t(p - body.data()), "not a whole number in <v>:");
       pairs.push_back(value);
       p = next;
@@ -1146,7 +1149,7 @@ bool Loader::hollowBulkText(std::string& hollowed, std::vector<std::string_view>
       continue;
     }
     std::size_t nameEnd = i + 1;
-    while (nameEnd < t.size() && !std::isspace(static_cast<unsigned char>(t[nameEnd])) && t[nameEnd] != '/' &&
+    while (nameEnd < t.size() && !isXmlSpace(t[nameEnd]) && t[nameEnd] != '/' &&
            t[nameEnd] != '>')
       ++nameEnd;
     const std::string_view name = t.substr(i + 1, nameEnd - i - 1);
@@ -1177,7 +1180,7 @@ bool Loader::hollowBulkText(std::string& hollowed, std::vector<std::string_view>
     const std::size_t afterName = contentEnd + 2 + name.size();
     if (contentEnd == std::string_view::npos || t.substr(contentEnd, 2) != "</" ||
         t.substr(contentEnd + 2, name.size()) != name || afterName >= t.size() ||
-        !(t[afterName] == '>' || std::isspace(static_cast<unsigned char>(t[afterName]))))
+        !(t[afterName] == '>' || isXmlSpace(t[afterName])))
       return false;
     spans.push_back(t.substr(contentStart, contentEnd - contentStart));
     hollowed.append(t.data() + copiedUpTo, contentStart - copiedUpTo);
