@@ -186,6 +186,18 @@ void BM_GenerateOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_GenerateOnly)->Unit(benchmark::kMicrosecond);
 
+void BM_WriteGlbOnly(benchmark::State& state) {
+  Worker probe;
+  probe.make(0);
+  std::string bytes;
+  for (auto _ : state) {
+    writeGlb(probe.scene, {}, bytes);
+    benchmark::DoNotOptimize(bytes.data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes.size()));
+}
+BENCHMARK(BM_WriteGlbOnly)->Unit(benchmark::kMicrosecond);
+
 void BM_MemcpyOutput(benchmark::State& state) {
   Worker probe;
   probe.make(0);

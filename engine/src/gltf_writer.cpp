@@ -38,8 +38,13 @@ class BufferBuilder {
   std::size_t addFloats(const float* data, std::size_t count, int components, bool withBounds) {
     View& view = views_[components == 3 ? 0 : 1];
     const std::size_t offset = view.add(data, count * components * sizeof(float));
-    Json accessor = {{"bufferView", components == 3 ? 0 : 1}, {"byteOffset", offset}, {"componentType", kFloat},
-                     {"count", count}, {"type", components == 3 ? "VEC3" : "VEC4"}};
+    // Built key by key: nested initializer lists would copy every value once more.
+    Json& accessor = accessors.emplace_back(Json::value_t::object);
+    accessor["bufferView"] = components == 3 ? 0 : 1;
+    accessor["byteOffset"] = offset;
+    accessor["componentType"] = kFloat;
+    accessor["count"] = count;
+    accessor["type"] = components == 3 ? "VEC3" : "VEC4";
     if (withBounds) {
       float lo[4], hi[4];
       for (int c = 0; c < components; ++c) {
@@ -52,17 +57,26 @@ class BufferBuilder {
           lo[c] = v < lo[c] ? v : lo[c];
           hi[c] = v > hi[c] ? v : hi[c];
         }
-      accessor["min"] = std::vector<float>(lo, lo + components);
-      accessor["max"] = std::vector<float>(hi, hi + components);
+      // (Values of an ordered_json object move when a key is added: no references across inserts.)
+      Json min = Json::array(), max = Json::array();
+      for (int c = 0; c < components; ++c) {
+        min.push_back(lo[c]);
+        max.push_back(hi[c]);
+      }
+      accessor["min"] = std::move(min);
+      accessor["max"] = std::move(max);
     }
-    accessors.push_back(std::move(accessor));
     return accessors.size() - 1;
   }
 
   std::size_t addIndices(const std::vector<std::uint32_t>& indices) {
     const std::size_t offset = views_[2].add(indices.data(), indices.size() * sizeof(std::uint32_t));
-    accessors.push_back({{"bufferView", 2}, {"byteOffset", offset}, {"componentType", kUnsignedInt},
-                         {"count", indices.size()}, {"type", "SCALAR"}});
+    Json& accessor = accessors.emplace_back(Json::value_t::object);
+    accessor["bufferView"] = 2;
+    accessor["byteOffset"] = offset;
+    accessor["componentType"] = kUnsignedInt;
+    accessor["count"] = indices.size();
+    accessor["type"] = "SCALAR";
     return accessors.size() - 1;
   }
 
@@ -100,28 +114,32 @@ class BufferBuilder {
 };
 
 Json meshJson(const SceneMesh& mesh, BufferBuilder& buffer) {
-  Json attributes = {
-      {"POSITION", buffer.addFloats(&mesh.positions[0].x, mesh.positions.size(), 3, true)},
-      {"NORMAL", buffer.addFloats(&mesh.normals[0].x, mesh.normals.size(), 3, false)},
-      {"COLOR_0", buffer.addFloats(&mesh.colors[0].x, mesh.colors.size(), 4, false)}};
-  Json primitive = {{"attributes", std::move(attributes)}, {"indices", buffer.addIndices(mesh.indices)},
-                    {"mode", kTriangles}};
-  Json out = {{"name", mesh.name}};
+  Json out(Json::value_t::object);
+  out["name"] = mesh.name;
+  Json attributes(Json::value_t::object);
+  attributes["POSITION"] = buffer.addFloats(&mesh.positions[0].x, mesh.positions.size(), 3, true);
+  attributes["NORMAL"] = buffer.addFloats(&mesh.normals[0].x, mesh.normals.size(), 3, false);
+  attributes["COLOR_0"] = buffer.addFloats(&mesh.colors[0].x, mesh.colors.size(), 4, false);
+  Json primitive(Json::value_t::object);
+  primitive["attributes"] = std::move(attributes);
+  primitive["indices"] = buffer.addIndices(mesh.indices);
+  primitive["mode"] = kTriangles;
   if (!mesh.morphTargets.empty()) {
     Json targets = Json::array(), weights = Json::array(), names = Json::array();
     for (const MorphTarget& target : mesh.morphTargets) {
-      Json t = {{"POSITION", buffer.addFloats(&target.positionDeltas[0].x, target.positionDeltas.size(), 3, true)}};
+      Json& t = targets.emplace_back(Json::value_t::object);
+      t["POSITION"] = buffer.addFloats(&target.positionDeltas[0].x, target.positionDeltas.size(), 3, true);
       if (target.normalDeltas.size() == mesh.normals.size())
         t["NORMAL"] = buffer.addFloats(&target.normalDeltas[0].x, target.normalDeltas.size(), 3, false);
-      targets.push_back(std::move(t));
       weights.push_back(target.weight);
       names.push_back(target.name);
     }
     primitive["targets"] = std::move(targets);
     out["weights"] = std::move(weights);
-    out["extras"] = {{"targetNames", std::move(names)}};
+    out["extras"]["targetNames"] = std::move(names);
   }
-  out["primitives"] = Json::array({std::move(primitive)});
+  out["primitives"] = Json::array();
+  out["primitives"].push_back(std::move(primitive));
   return out;
 }
 
@@ -136,23 +154,28 @@ Json buildDocument(const Scene& scene, const ExportOptions& options, BufferBuild
 
   Json nodes = Json::array();
   for (const SceneNode& node : scene.nodes) {
-    Json out = {{"name", node.name}};
-    if (node.translation != glm::vec3(0.0f))
-      out["translation"] = {node.translation.x, node.translation.y, node.translation.z};
-    Json children = Json::array();
-    for (std::uint32_t child : node.children) children.push_back(child);
-    for (std::uint32_t m : node.meshes) children.push_back(scene.nodes.size() + m);
-    if (!children.empty()) out["children"] = std::move(children);
-    nodes.push_back(std::move(out));
+    Json& out = nodes.emplace_back(Json::value_t::object);
+    out["name"] = node.name;
+    if (node.translation != glm::vec3(0.0f)) {
+      Json translation = Json::array();
+      for (int c = 0; c < 3; ++c) translation.push_back(node.translation[c]);
+      out["translation"] = std::move(translation);
+    }
+    if (!node.children.empty() || !node.meshes.empty()) {
+      Json children = Json::array();
+      for (std::uint32_t child : node.children) children.push_back(child);
+      for (std::uint32_t m : node.meshes) children.push_back(scene.nodes.size() + m);
+      out["children"] = std::move(children);
+    }
   }
   Json meshes = Json::array();
   for (const SceneMesh& mesh : scene.meshes) {
-    Json out = {{"name", mesh.name}};
+    Json& out = nodes.emplace_back(Json::value_t::object);
+    out["name"] = mesh.name;
     if (isWritable(mesh)) {
       out["mesh"] = meshes.size();
       meshes.push_back(meshJson(mesh, buffer));
     }
-    nodes.push_back(std::move(out));
   }
   if (scene.nodes.empty()) document["scenes"][0].erase("nodes");
   document["nodes"] = std::move(nodes);
