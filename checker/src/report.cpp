@@ -38,6 +38,15 @@ std::string plural(std::size_t n, const char* word) {
 
 bool isContinuationByte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
+// Control characters from a rule file must not reach the terminal (an ESC could rewrite the
+// screen): each becomes '?', one column wide like the character it replaces.
+std::string printable(std::string_view text) {
+  std::string out(text);
+  for (char& c : out)
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f) c = '?';
+  return out;
+}
+
 const SourceFile* fileOf(const Report& report, const SourceLocation& where) {
   return where.file < report.files.size() ? report.files[where.file].get() : nullptr;
 }
@@ -51,7 +60,7 @@ void writeExcerpt(std::ostream& out, const SourceFile& file, TextRange range, co
   std::string_view text = std::string_view(file.text).substr(start, end - start);
   char gutter[16];
   std::snprintf(gutter, sizeof gutter, "%5u", line + 1);
-  out << gutter << " | " << text << "\n";
+  out << gutter << " | " << printable(text) << "\n";
   out << "      | ";
   for (std::uint32_t i = start; i < offset; ++i) {
     char c = file.text[i];
@@ -84,7 +93,7 @@ void writeFirstLine(std::ostream& out, const Report& report, const Diagnostic& d
   out << palette.bold();
   writeLocation(out, report, d.where, options);
   out << palette.reset() << palette.severity(d.severity) << severityName(d.severity) << "[" << d.code << "]"
-      << palette.reset() << palette.bold() << ": " << palette.reset() << d.message << "\n";
+      << palette.reset() << palette.bold() << ": " << palette.reset() << printable(d.message) << "\n";
 }
 
 std::size_t countFixable(const Report& report, Applicability applicability) {
@@ -103,16 +112,16 @@ void writeText(std::ostream& out, const Report& report, const OutputOptions& opt
       // A note about the finding's own place (or none) needs no second excerpt.
       const SourceFile* file = fileOf(report, note.where);
       if (!file || note.where == d.where) {
-        out << "  " << palette.note() << "note" << palette.reset() << ": " << note.message << "\n";
+        out << "  " << palette.note() << "note" << palette.reset() << ": " << printable(note.message) << "\n";
         continue;
       }
       out << palette.bold();
       writeLocation(out, report, note.where, options);
-      out << palette.reset() << palette.note() << "note" << palette.reset() << ": " << note.message << "\n";
+      out << palette.reset() << palette.note() << "note" << palette.reset() << ": " << printable(note.message) << "\n";
       writeExcerpt(out, *file, note.where.range, palette);
     }
     for (const Fix& fix : d.fixes)
-      out << "  " << palette.note() << "help" << palette.reset() << ": " << fix.title << " ("
+      out << "  " << palette.note() << "help" << palette.reset() << ": " << printable(fix.title) << " ("
           << (fix.applicability == Applicability::Safe ? "safe fix" : "unsafe fix") << ")\n";
   }
   if (!excerpts || !options.summary) return;

@@ -62,6 +62,16 @@ TEST_CASE("text format: first line, excerpt with underline, notes, fix hints, su
         "1 finding has a safe fix (run with --fix)\n");
 }
 
+TEST_CASE("control characters of a rule file never reach the terminal", "[cli][text]") {
+  fs::path dir = fs::path(MCL_CHECKER_WORK_DIR) / "control";
+  writeAll(dir / "esc.mcl", "start Car;\nCar -> container(Wheel); // \x1b[2J\x07 clears the screen\n");
+  auto r = runCheck("--no-models --color=never esc.mcl", dir);
+  CHECK(r.status == 1);
+  CHECK(r.out.find('\x1b') == std::string::npos);
+  CHECK(r.out.find('\x07') == std::string::npos);
+  CHECK(r.out.find("    2 | Car -> container(Wheel); // ?[2J? clears the screen\n") != std::string::npos);
+}
+
 TEST_CASE("gcc format prints only the first lines", "[cli][gcc]") {
   auto r = runCheck("--no-models --format gcc bad.mcl", fixtures() / "text");
   CHECK(r.status == 1);
