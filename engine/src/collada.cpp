@@ -310,6 +310,7 @@ class Loader {
   void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
   std::vector<float> floats(const XMLElement* e, std::size_t expected);
   void finish(Part& part);
+  static void addNormalDeltas(Part& part);
 
   std::string_view text_;
   std::string path_;
@@ -1090,6 +1091,7 @@ void Loader::finish(Part& part) {
     for (std::size_t v = 0; v < n; ++v) shapeKey.positionDeltas[v] = perPosition[part.positionIndex[v]];
     part.shapeKeys.push_back(std::move(shapeKey));
   }
+  addNormalDeltas(part);
   for (const std::string& name : anchorOrder_) {
     ColorAnchor anchor;
     anchor.name = name;
@@ -1218,6 +1220,38 @@ bool Loader::mapBulkText(const std::vector<std::string_view>& spans) {
   bulkText_.reserve(pairs.size());
   for (const auto& [e, span] : pairs) bulkText_.emplace(e, span);
   return true;
+}
+
+// How each key turns the normals: the area-weighted normal of the faces around each render
+// vertex (split vertices see only their own faces, so hard edges stay hard), at weight 1 minus
+// at weight 0. Added to the file's normal by the generator, like the position deltas.
+void Loader::addNormalDeltas(Part& part) {
+  const std::size_t n = part.positions.size();
+  auto vertexNormals = [&](const std::vector<glm::vec3>& positions, std::vector<glm::vec3>& out) {
+    out.assign(n, glm::vec3(0.0f));
+    for (std::size_t i = 0; i + 2 < part.indices.size(); i += 3) {
+      const std::uint32_t a = part.indices[i], b = part.indices[i + 1], c = part.indices[i + 2];
+      const glm::vec3 face = glm::cross(positions[b] - positions[a], positions[c] - positions[a]);
+      out[a] += face, out[b] += face, out[c] += face;
+    }
+    for (auto& normal : out) {
+      const float length = glm::length(normal);
+      normal = length > 1e-20f ? normal / length : glm::vec3(0.0f);
+    }
+  };
+  std::vector<glm::vec3> base, morphed, moved;
+  for (auto& key : part.shapeKeys) {
+    bool moves = false;
+    for (const auto& delta : key.positionDeltas) moves |= delta != glm::vec3(0.0f);
+    if (!moves) continue;
+    if (base.empty()) vertexNormals(part.positions, base);
+    moved = part.positions;
+    for (std::size_t v = 0; v < n; ++v) moved[v] += key.positionDeltas[v];
+    vertexNormals(moved, morphed);
+    key.normalDeltas.resize(n);
+    for (std::size_t v = 0; v < n; ++v)
+      key.normalDeltas[v] = base[v] == glm::vec3(0.0f) || morphed[v] == glm::vec3(0.0f) ? glm::vec3(0.0f) : morphed[v] - base[v];
+  }
 }
 
 std::string describeXmlError(const tinyxml2::XMLDocument& doc) {

@@ -24,7 +24,10 @@ void checkPartIsSound(const mcl::engine::Part& part) {
     REQUIRE(std::isfinite(part.positions[v].x + part.positions[v].y + part.positions[v].z));
     REQUIRE(glm::length(part.normals[v]) == Approx(1.0f).epsilon(1e-3));
   }
-  for (const auto& key : part.shapeKeys) REQUIRE(key.positionDeltas.size() == n);
+  for (const auto& key : part.shapeKeys) {
+    REQUIRE(key.positionDeltas.size() == n);
+    REQUIRE((key.normalDeltas.empty() || key.normalDeltas.size() == n));
+  }
   for (const auto& anchor : part.colorAnchors)
     for (auto v : anchor.vertices) REQUIRE(v < n);
 }

@@ -251,3 +251,18 @@ TEST_CASE("numbers parse exactly as the C library reads them, decimal commas inc
   }
   CHECK(parsed[tokens.size()] == 1.25f);
 }
+
+TEST_CASE("shape keys carry normal deltas that turn the normals with the faces", "[collada]") {
+  const auto part = load(fixture("relative_morph.dae"));
+  REQUIRE(part->shapeKeys.size() == 1);
+  const auto& key = part->shapeKeys[0];
+  REQUIRE(key.normalDeltas.size() == part->positions.size());
+  std::vector<glm::vec3> morphed;
+  part->morphedPositions({1.0f}, morphed);
+  const glm::vec3 face = glm::normalize(glm::cross(morphed[part->indices[1]] - morphed[part->indices[0]],
+                                                   morphed[part->indices[2]] - morphed[part->indices[0]]));
+  for (std::size_t v = 0; v < part->positions.size(); ++v) {
+    CHECK_FALSE(near(part->normals[v], face, 1e-3f));  // the key does turn the face
+    CHECK(near(glm::normalize(part->normals[v] + key.normalDeltas[v]), face, 1e-5f));
+  }
+}

@@ -17,7 +17,9 @@ struct ShapeKey {
   // Per vertex (parallel to Part::positions): how far weight 1 moves it. For NORMALIZED morphs
   // this is target − base, for RELATIVE the target itself, so both blend as base + Σ w·delta.
   std::vector<glm::vec3> positionDeltas;
-  std::vector<glm::vec3> normalDeltas;  // same convention; may be empty
+  // How weight 1 turns each vertex's normal (the face-weighted normal of the morphed mesh minus
+  // that of the base); empty when the key moves nothing.
+  std::vector<glm::vec3> normalDeltas;
   float fileWeight = 0;                 // the MORPH_WEIGHT stored in the file
 };
 
