@@ -2,7 +2,8 @@
 // one stage; analysis.cpp runs them in order:
 //   load (analysis.cpp)           files, includes, parsing
 //   declare (analysis_symbols)    symbols, attribute checks, models, start, naming
-//   resolve (analysis_resolve)    rule bodies: names, overloads, alignments, types, intervals
+//   resolve (analysis_resolve)    rule bodies: calls, overloads, rule/model/anchor/alignment args
+//   expressions (analysis_expr)   variables, types and interval evaluation (MCL104, MCL107, MCL109)
 //   graph (analysis_graph)        reachability, cycles, unused and empty things, snap order
 //   models (analysis_models)      checks that need part metadata
 #pragma once

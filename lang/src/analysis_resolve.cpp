@@ -375,6 +375,12 @@ bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& sc
       message += " ('" + arg.name + "' is a rule; anchors belong to models)";
     auto& d = report("MCL003", Severity::Error, scope.file, arg.nameRange, message);
     suggest(d, arg.name, namesOfKind(SymbolKind::Model), scope.file, arg.nameRange);
+    // Renaming to a model that lacks the anchor would only trade this error for MCL012.
+    for (auto& fix : d.fixes) {
+      const Symbol& candidate = program_.symbols[program_.lookup(SymbolKind::Model, fix.edits.at(0).newText)];
+      if (candidate.info && candidate.info->status == ModelInfo::Status::Ok && !candidate.info->findAnchor(arg.member))
+        fix.applicability = Applicability::Unsafe;
+    }
     return false;
   }
   arg.symbol = id;

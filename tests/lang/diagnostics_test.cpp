@@ -18,6 +18,7 @@
 #include "fixture_support.h"
 #include "mcl/lang/analysis.h"
 #include "mcl/lang/codes.h"
+#include "mcl/lang/fixes.h"
 
 namespace fs = std::filesystem;
 
@@ -202,4 +203,62 @@ TEST_CASE("annotations are read with exact columns", "[fixtures]") {
   const auto end = static_cast<std::uint32_t>(file.text.size());
   CHECK(annotations[2].range == mcl::TextRange{end, end});
   CHECK_FALSE(isAnnotation("// a plain comment ^^^"));
+}
+
+// The files of a program as fixed in memory; everything else from the disk.
+class OverlayLoader final : public mcl::SourceLoader {
+ public:
+  std::map<std::string, std::string> files;
+  std::optional<std::string> read(const std::string& path) override {
+    auto it = files.find(path);
+    if (it != files.end()) return it->second;
+    return disk_.read(path);
+  }
+
+ private:
+  mcl::FileSystemLoader disk_;
+};
+
+TEST_CASE("applying the safe fixes of a fixture adds no error", "[fixtures][fixes]") {
+  for (const auto& root : fixtureRoots()) {
+    DYNAMIC_SECTION(fs::relative(root, MCL_SOURCE_DIR).string()) {
+      mcl::FileSystemLoader disk;
+      mcl::test::JsonModelProvider models;
+      mcl::AnalysisOptions options;
+      options.models = &models;
+      auto before = mcl::analyze(root.string(), disk, options);
+      const auto chosen = mcl::chooseFixes(before->diagnostics, mcl::FixPolicy::SafeOnly);
+      if (chosen.empty()) continue;
+      OverlayLoader fixed;
+      for (const auto& file : before->files)
+        fixed.files[file->path] = mcl::applyEdits(file->text, mcl::editsForFile(chosen, file->id)).text;
+      auto after = mcl::analyze(root.string(), fixed, options);
+      std::map<std::string, int> errorsBefore, errorsAfter;
+      for (const auto& d : before->diagnostics)
+        if (d.severity == mcl::Severity::Error) ++errorsBefore[d.code];
+      for (const auto& d : after->diagnostics)
+        if (d.severity == mcl::Severity::Error) ++errorsAfter[d.code];
+      for (const auto& [code, count] : errorsAfter) {
+        INFO(code << " after the fixes");
+        CHECK(count <= errorsBefore[code]);
+      }
+      std::size_t totalBefore = 0, totalAfter = 0;
+      for (const auto& [code, count] : errorsBefore) totalBefore += count;
+      for (const auto& [code, count] : errorsAfter) totalAfter += count;
+      CHECK(totalAfter < totalBefore + (totalBefore == 0 ? 1 : 0));
+    }
+  }
+}
+
+TEST_CASE("the fix test above has fixtures to work on", "[fixtures][fixes]") {
+  std::size_t withSafeFixes = 0;
+  for (const auto& root : fixtureRoots()) {
+    mcl::FileSystemLoader disk;
+    mcl::test::JsonModelProvider models;
+    mcl::AnalysisOptions options;
+    options.models = &models;
+    auto program = mcl::analyze(root.string(), disk, options);
+    if (!mcl::chooseFixes(program->diagnostics, mcl::FixPolicy::SafeOnly).empty()) ++withSafeFixes;
+  }
+  CHECK(withSafeFixes >= 8);
 }
