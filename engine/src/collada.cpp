@@ -307,6 +307,13 @@ class Loader {
   glm::mat4 localTransform(const XMLElement* node);
   void computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth);
   void walkNode(const XMLElement* node, const glm::mat4& parent, int depth);
+  // instance_node can reuse a node many times at every level: bound the whole walk, not just its depth.
+  void countNodeVisit(const XMLElement* node) {
+    if (++nodeVisits_ > limits_.maxNodeVisits)
+      fail(node, "the scene reaches more than " + std::to_string(limits_.maxNodeVisits) +
+                     " nodes through instance_node; is a library node instanced exponentially often?");
+  }
+  std::size_t nodeVisits_ = 0;
   void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
   std::vector<float> floats(const XMLElement* e, std::size_t expected);
   void finish(Part& part);
@@ -928,6 +935,7 @@ glm::mat4 Loader::localTransform(const XMLElement* node) {
 
 void Loader::computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth) {
   if (depth > limits_.maxNodeDepth) fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep");
+  countNodeVisit(node);
   const glm::mat4 world = parent * localTransform(node);
   nodeWorlds_[node] = world;
   for (const XMLElement* child = node->FirstChildElement("node"); child; child = child->NextSiblingElement("node"))
@@ -956,6 +964,7 @@ void Loader::computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, 
 void Loader::walkNode(const XMLElement* node, const glm::mat4& parent, int depth) {
   if (depth > limits_.maxNodeDepth)
     fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep (an instance_node cycle?)");
+  countNodeVisit(node);
   const glm::mat4 world = parent * localTransform(node);
   bool instancesSomething = false;
   for (const XMLElement* child = node->FirstChildElement(); child; child = child->NextSiblingElement()) {

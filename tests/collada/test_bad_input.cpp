@@ -1,5 +1,6 @@
 // Bad input never crashes or hangs the loader: each case gives an error that says what is wrong
 // and where (line and column of the offending element or token).
+#include <chrono>
 #include <fstream>
 
 #include <catch2/catch.hpp>
@@ -187,4 +188,20 @@ TEST_CASE("comments inside or around number arrays read like plain arrays", "[co
     CHECK(part->positions == plain->positions);
     CHECK(part->indices == plain->indices);
   }
+}
+
+TEST_CASE("instance_node fan-out that doubles at every level is stopped", "[collada][bad-input]") {
+  // Each level instances the one below twice: 2^40 nodes if nothing stopped it.
+  std::string nodes = "<library_nodes><node id=\"n0\" name=\"leaf\"/>";
+  for (int level = 1; level <= 40; ++level)
+    nodes += "<node id=\"n" + std::to_string(level) + "\"><instance_node url=\"#n" + std::to_string(level - 1) +
+             "\"/><instance_node url=\"#n" + std::to_string(level - 1) + "\"/></node>";
+  nodes += "</library_nodes>";
+  const std::string text = document(nodes + R"(
+<library_visual_scenes><visual_scene id="s"><node id="root"><instance_node url="#n40"/></node></visual_scene></library_visual_scenes>
+<scene><instance_visual_scene url="#s"/></scene>)");
+  const auto start = std::chrono::steady_clock::now();
+  const auto error = loadError(text);
+  CHECK(error.message.find("more than 1000000 nodes") != std::string::npos);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
 }

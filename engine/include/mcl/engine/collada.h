@@ -30,6 +30,7 @@ struct LoadLimits {
   std::size_t maxTriangles = 20'000'000;      // after triangulation, over the whole part
   std::size_t maxPolygonCorners = 100'000;    // one <polygons>/<polylist> face
   int maxNodeDepth = 256;                     // node nesting including instance_node
+  std::size_t maxNodeVisits = 1'000'000;      // nodes reached through the scene (instance_node fan-out)
 };
 
 // Loads `path`. On failure returns nullptr and fills `error`.
