@@ -77,3 +77,78 @@ TEST_CASE("unified diff: hunks with context, counts, missing final newline", "[d
         "\\ No newline at end of file\n");
   CHECK(unifiedDiff("z.mcl", "", "new\n") == "--- a/z.mcl\n+++ b/z.mcl\n@@ -0,0 +1,1 @@\n+new\n");
 }
+
+#include <filesystem>
+#include <fstream>
+
+#include "mcl/checker/model_cache.h"
+
+namespace {
+
+// Counts the loads it is asked for; describes every part the same way.
+class CountingProvider final : public ModelProvider {
+ public:
+  std::shared_ptr<const ModelInfo> describe(const std::string& path) override {
+    ++loads;
+    auto info = std::make_shared<ModelInfo>();
+    info->path = path;
+    info->shapeKeys = {"wide", "round"};
+    AnchorInfo anchor;
+    anchor.name = "roof";
+    anchor.position = {0.5f, 1.25f, -2.0f};
+    anchor.keysMovingRegion = {"wide"};
+    info->anchors.push_back(anchor);
+    AnchorInfo empty;
+    empty.name = "hitch";
+    empty.fromColorSet = false;
+    info->anchors.push_back(empty);
+    info->vertexCount = 120;
+    info->triangleCount = 200;
+    info->boundsMin = {-1, 0, -2};
+    info->boundsMax = {1, 1.5f, 2};
+    return info;
+  }
+  int loads = 0;
+};
+
+}  // namespace
+
+TEST_CASE("the part metadata cache round-trips ModelInfo and is keyed by file and build", "[cache]") {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(MCL_CHECKER_WORK_DIR) / "cache-unit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string part = (dir / "part.dae").string();
+  std::ofstream(part) << "<COLLADA/>";
+  CountingProvider inner;
+  CachedModelProvider cache(inner, (dir / "cache").string(), "build-1");
+  auto first = cache.describe(part);
+  auto second = cache.describe(part);
+  CHECK(inner.loads == 1);
+  CHECK(cache.hits() == 1);
+  REQUIRE(second);
+  CHECK(second->path == part);
+  CHECK(second->shapeKeys == first->shapeKeys);
+  REQUIRE(second->anchors.size() == 2);
+  CHECK(second->anchors[0].name == "roof");
+  CHECK(second->anchors[0].fromColorSet);
+  CHECK(second->anchors[0].position == first->anchors[0].position);
+  CHECK(second->anchors[0].keysMovingRegion == std::vector<std::string>{"wide"});
+  CHECK_FALSE(second->anchors[1].fromColorSet);
+  CHECK(second->triangleCount == 200);
+  CHECK(second->boundsMax == first->boundsMax);
+  // Another build ignores the entry; so does a changed file.
+  CachedModelProvider otherBuild(inner, (dir / "cache").string(), "build-2");
+  otherBuild.describe(part);
+  CHECK(inner.loads == 2);
+  std::ofstream(part) << "<COLLADA></COLLADA>";
+  cache.describe(part);
+  CHECK(inner.loads == 3);
+  // A missing file is never cached, and a damaged entry is a miss, not an error.
+  cache.describe((dir / "missing.dae").string());
+  cache.describe((dir / "missing.dae").string());
+  CHECK(inner.loads == 5);
+  for (const auto& e : fs::directory_iterator(dir / "cache")) std::ofstream(e.path()) << "{not json";
+  CHECK(cache.describe(part)->anchors.size() == 2);
+  CHECK(inner.loads == 6);
+}
