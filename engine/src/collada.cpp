@@ -314,6 +314,7 @@ class Loader {
                      " nodes through instance_node; is a library node instanced exponentially often?");
   }
   std::size_t nodeVisits_ = 0;
+  std::size_t shapeKeyValues_ = 0;
   void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
   std::vector<float> floats(const XMLElement* e, std::size_t expected);
   void finish(Part& part);
@@ -761,6 +762,10 @@ void Loader::applyMorph(const XMLElement* morph, Deformed& base) {
   if (weights.size() != targetIds.size())
     fail(weightsAt, "<morph> has " + std::to_string(targetIds.size()) + " targets but " +
                         std::to_string(weights.size()) + " weights");
+  shapeKeyValues_ += targetIds.size() * base.positions.size();
+  if (shapeKeyValues_ > limits_.maxShapeKeyValues)
+    fail(morph, "the shape keys would hold more than " + std::to_string(limits_.maxShapeKeyValues) +
+                    " positions in all (targets × positions)");
   for (std::size_t t = 0; t < targetIds.size(); ++t) {
     const XMLElement* geometry = findId(targets, targetIds[t], "geometry");
     const Mesh& target = mesh(geometry);
@@ -1006,7 +1011,8 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
   const glm::mat3 normalMatrix = glm::inverseTranspose(linear);
   const bool mirrored = glm::determinant(linear) < 0;
   const auto first = std::uint32_t(globalPositions_.size());
-  if (globalPositions_.size() + d.positions.size() > 0xFFFFFFF0ull) fail(m.element, "too many positions");
+  if (globalPositions_.size() + d.positions.size() > limits_.maxPositions)
+    fail(m.element, "the part would have more than " + std::to_string(limits_.maxPositions) + " positions");
   for (const auto& p : d.positions) globalPositions_.push_back(glm::vec3(world * glm::vec4(p, 1.0f)));
 
   for (const DeformedKey& key : d.keys) {

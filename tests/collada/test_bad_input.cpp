@@ -205,3 +205,16 @@ TEST_CASE("instance_node fan-out that doubles at every level is stopped", "[coll
   CHECK(error.message.find("more than 1000000 nodes") != std::string::npos);
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
 }
+
+TEST_CASE("limits on positions and shape-key data are enforced", "[collada][bad-input]") {
+  mcl::engine::LoadLimits tight;
+  tight.maxPositions = 2;
+  mcl::engine::LoadError error;
+  CHECK_FALSE(mcl::engine::loadColladaText(meshDocument(kGoodPositions, "9", "0 1 2"), "big.dae", error, tight));
+  CHECK(error.message.find("more than 2 positions") != std::string::npos);
+  mcl::engine::LoadLimits fewKeys;
+  fewKeys.maxShapeKeyValues = 4;
+  CHECK_FALSE(mcl::engine::loadColladaFile(fixture("blender_morph.dae"), error, fewKeys));
+  CHECK(error.message.find("more than 4 positions in all") != std::string::npos);
+  CHECK(error.line > 0);
+}

@@ -28,6 +28,8 @@ struct LoadError {
 struct LoadLimits {
   std::size_t maxFileBytes = 512u << 20;      // larger files are refused before reading
   std::size_t maxTriangles = 20'000'000;      // after triangulation, over the whole part
+  std::size_t maxPositions = 20'000'000;      // over all instances
+  std::size_t maxShapeKeyValues = 50'000'000; // positions × shape keys, over all morphs
   std::size_t maxPolygonCorners = 100'000;    // one <polygons>/<polylist> face
   int maxNodeDepth = 256;                     // node nesting including instance_node
   std::size_t maxNodeVisits = 1'000'000;      // nodes reached through the scene (instance_node fan-out)
