@@ -83,6 +83,11 @@ bool Analyzer::reportDuplicate(SymbolKind kind, const std::string& name, FileId 
 }
 
 void Analyzer::declareAll() {
+  std::size_t declarations = 0;
+  for (const auto& tree : program_.trees) declarations += tree.decls.size();
+  program_.symbols.reserve(program_.symbols.size() + declarations);
+  program_.symbolsByName[static_cast<int>(SymbolKind::Rule)].reserve(declarations);
+  ruleOfDecl_.reserve(declarations);
   for (FileId file = 0; file < program_.trees.size(); ++file) {
     for (auto& decl : program_.trees[file].decls) {
       switch (decl->kind) {
@@ -246,9 +251,11 @@ void Analyzer::declareRule(FileId file, ast::RuleDecl& decl) {
 void Analyzer::declareShapeKeyAttributes() {
   const std::size_t modelCount = program_.symbols.size();
   for (SymbolId id = 0; id < modelCount; ++id) {
-    const Symbol& model = program_.symbols[id];
-    if (model.kind != SymbolKind::Model || !model.info || model.info->status != ModelInfo::Status::Ok) continue;
-    for (const auto& key : model.info->shapeKeys) {
+    // Hold the part metadata itself: addSymbol() below may move the symbol table.
+    const std::shared_ptr<const ModelInfo> info =
+        program_.symbols[id].kind == SymbolKind::Model ? program_.symbols[id].info : nullptr;
+    if (!info || info->status != ModelInfo::Status::Ok) continue;
+    for (const auto& key : info->shapeKeys) {
       knownShapeKeys_.insert(key);
       if (program_.lookup(SymbolKind::Attribute, key) != kNoSymbol) continue;  // a declared attr wins
       Symbol s;
