@@ -148,9 +148,7 @@ Report check(const std::vector<std::string>& roots, const CheckOptions& options,
   std::map<std::string, std::set<std::string>> includedBy;  // root → roots whose program holds it
   for (const RootResult& r : results)
     for (std::size_t f = 1; f < r.files.size(); ++f)
-      if (rootSet.count(r.files[f]->path)) includedBy[r.files[f]->path].insert(r.root);
-  std::map<std::string, const RootResult*> byRoot;
-  for (const RootResult& r : results) byRoot[r.root] = &r;
+      if (r.files[f] && rootSet.count(r.files[f]->path)) includedBy[r.files[f]->path].insert(r.root);
   auto holds = [](const RootResult& r, const std::string& path) {
     return std::find(r.paths.begin(), r.paths.end(), path) != r.paths.end();
   };
