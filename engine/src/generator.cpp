@@ -14,6 +14,10 @@
 namespace mcl::engine {
 namespace {
 
+// Deepest nesting any request gets, whatever its limit says: a few hundred bytes of stack per
+// level stay well inside a thread's default 8 MB.
+constexpr std::uint32_t kDeepestSupported = 10000;
+
 Diagnostic makeError(const char* code, SourceLocation where, std::string message) {
   Diagnostic d;
   d.code = code;
@@ -319,9 +323,11 @@ class Run {
     if (scene_.nodes.size() >= request_.limits.maxContainers)
       return fail(codes::kContainerLimit, call.location,
                   "more than " + std::to_string(request_.limits.maxContainers) + " containers", parent);
-    if (w_.containers[parent].depth + 1 > request_.limits.maxDepth)
+    // Rules recurse on the C++ stack, so the depth a request may ask for is capped.
+    const std::uint32_t maxDepth = std::min(request_.limits.maxDepth, kDeepestSupported);
+    if (w_.containers[parent].depth + 1 > maxDepth)
       return fail(codes::kRecursionLimit, call.location,
-                  "containers nested deeper than " + std::to_string(request_.limits.maxDepth) + " levels", parent);
+                  "containers nested deeper than " + std::to_string(maxDepth) + " levels", parent);
     return true;
   }
 

@@ -443,3 +443,29 @@ TEST_CASE("every generated fixture passes glTF-Validator", "[generator][validato
   INFO(outcome.output);
   CHECK(outcome.passed);
 }
+
+TEST_CASE("a huge depth limit is capped instead of overflowing the stack", "[generator][limits]") {
+  const auto loaded = loadFixture("deep.mcl");
+  requireCompiled(loaded);
+  GenerationRequest request = withValue("n", 20000);
+  request.limits.maxDepth = 4000000000u;
+  Generator generator(loaded.compiled);
+  Scene scene;
+  std::vector<Diagnostic> errors;
+  CHECK_FALSE(generator.generate(request, scene, errors));
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0].code == "MCL202");
+  CHECK(errors[0].message.find("10000 levels") != std::string::npos);
+  // Deep but allowed nesting also works on a worker thread's stack.
+  bool ok = false;
+  std::thread worker([&] {
+    GenerationRequest deep = withValue("n", 5000);
+    deep.limits.maxDepth = 6000;
+    Generator threaded(loaded.compiled);
+    Scene result;
+    std::vector<Diagnostic> ignored;
+    ok = threaded.generate(deep, result, ignored) && result.nodes.size() > 5000;
+  });
+  worker.join();
+  CHECK(ok);
+}
