@@ -208,8 +208,9 @@ class Formatter {
 std::optional<std::string> formatSource(std::string_view text, const FormatOptions& options) {
   if (!parse(0, text).diagnostics.empty()) return std::nullopt;
   std::vector<Token> tokens = lexAll(text);
-  if (tokens.empty()) return std::string();
-  return Formatter(tokens, options).run(0, tokens.size());
+  std::string bom = text.substr(0, 3) == "\xEF\xBB\xBF" ? "\xEF\xBB\xBF" : "";
+  if (tokens.empty()) return bom;
+  return bom + Formatter(tokens, options).run(0, tokens.size());
 }
 
 std::optional<RangeFormat> formatRange(std::string_view text, TextRange range, const FormatOptions& options) {

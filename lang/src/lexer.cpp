@@ -72,7 +72,8 @@ std::vector<Token> lex(std::string_view text) {
   std::vector<Token> tokens;
   tokens.reserve(text.size() / 4 + 4);
   const std::uint32_t n = static_cast<std::uint32_t>(text.size());
-  std::uint32_t i = 0;
+  // A UTF-8 byte order mark, as some Windows editors write, is not part of the text.
+  std::uint32_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   auto push = [&](std::uint32_t type, std::uint32_t begin, std::uint32_t end) { tokens.push_back({type, begin, end}); };
   while (i < n) {
     const char c = text[i];

@@ -13,7 +13,8 @@ struct Token {
   std::uint32_t begin, end;
 };
 
-// Every token except whitespace, comments included, in order; no EOF token.
+// Every token except whitespace, comments included, in order; no EOF token. A byte order mark
+// at the start of `text` is skipped like whitespace.
 std::vector<Token> lex(std::string_view text);
 bool isComment(std::uint32_t type);
 

@@ -839,6 +839,8 @@ class ChunkTokenSource final : public antlr4::TokenSource {
   std::uint32_t eofAt_ = 0;
 };
 
+constexpr int kMaxNesting = 256;
+
 // Lexes and parses the chunk `text.substr(chunk)`; every range is a byte offset into `text`.
 ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
   ChunkResult result;
@@ -851,8 +853,17 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
   // conversion; their text is set explicitly because there is no ANTLR char stream behind them.
   ChunkTokenSource source;
   source.setEnd(chunk.end);
+  // The generated parser recurses once per nesting level; past a sane depth the declaration is
+  // reported and skipped instead of risking the stack.
+  int depth = 0, deepest = 0;
+  std::uint32_t deepAt = chunk.begin;
   for (const lexer::Token& lexed : lexer::lex(chunkText)) {
     lexer::Token t{lexed.type, lexed.begin + chunk.begin, lexed.end + chunk.begin};
+    if (t.type == MCLLexer::LPAREN && ++depth > deepest) {
+      deepest = depth;
+      if (depth == kMaxNesting + 1) deepAt = t.begin;
+    }
+    if (t.type == MCLLexer::RPAREN && depth > 0) --depth;
     if (lexer::isComment(t.type)) {
       result.comments.push_back({{t.begin, t.end}, t.type != MCLLexer::LINE_COMMENT});
       if (t.type == MCLLexer::UNTERMINATED_COMMENT) reportLexicalError(t, text, sink);
@@ -863,6 +874,11 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
     source.add(type, t.begin, t.end, std::string(text.substr(t.begin, t.end - t.begin)));
   }
   if (source.empty()) return result;
+  if (deepest > kMaxNesting) {
+    sink.report({deepAt, deepAt + 1}, "parentheses nest more than " + std::to_string(kMaxNesting) +
+                                          " deep here; this declaration is not read");
+    return result;
+  }
   antlr4::CommonTokenStream stream(&source);
   MCLParser parser(&stream);
   parser.removeErrorListeners();

@@ -50,6 +50,10 @@ TEST_CASE("the formatter gives the canonical layout and keeps comments", "[forma
   CHECK(formatSource(*formatted) == formatted);
 }
 
+TEST_CASE("the formatter keeps a byte order mark", "[format]") {
+  CHECK(formatSource("\xEF\xBB\xBFstart   A;") == std::optional<std::string>("\xEF\xBB\xBFstart A;\n"));
+}
+
 TEST_CASE("the formatter refuses files with syntax errors", "[format]") {
   CHECK_FALSE(formatSource("A -> render(X"));
 }

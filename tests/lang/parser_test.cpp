@@ -261,3 +261,22 @@ TEST_CASE("line index converts byte offsets to UTF-8 and UTF-16 columns", "[sour
   CHECK(index.toOffset({0, 99}, ColumnUnit::Utf16CodeUnits) == 2);
   CHECK(index.toOffset({99, 0}, ColumnUnit::Utf8Bytes) == text.size());
 }
+
+TEST_CASE("deep nesting is refused with a message, not a crash", "[parser]") {
+  std::string text = "start A;\nA -> container(" + std::string(200000, '(') + "1" + std::string(200000, ')') +
+                     ", B);\nB -> ;\n";
+  ParseResult result = parse(0, text);
+  REQUIRE(result.diagnostics.size() == 1);
+  CHECK(result.diagnostics[0].message.find("nest more than 256") != std::string::npos);
+  CHECK(findRule(result.tree, "B"));  // the next declaration is still read
+  std::string fine = "A -> container(" + std::string(200, '(') + "1" + std::string(200, ')') + ", B);";
+  CHECK(parse(0, fine).diagnostics.empty());
+}
+
+TEST_CASE("a UTF-8 byte order mark is accepted and kept by the formatter", "[parser]") {
+  std::string text = "\xEF\xBB\xBFstart A;\nA -> ;\n";
+  ParseResult result = parse(0, text);
+  CHECK(result.diagnostics.empty());
+  REQUIRE(result.tree.decls.size() == 2);
+  CHECK(result.tree.decls[0]->range.begin == 3);
+}
