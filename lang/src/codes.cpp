@@ -37,6 +37,16 @@ const std::vector<CodeInfo>& diagnosticCodes() {
       {"MCL110", Severity::Warning, "EmptyContainerSubtree", "container subtree that renders nothing"},
       {"MCL111", Severity::Warning, "UnusedSuppression", "suppression comment that suppresses nothing"},
       {"MCL112", Severity::Warning, "InvalidSuppression", "suppression comment without a valid code"},
+      // Generation errors: reported by the generator (mcl-gen, the editor's preview) at run time.
+      {"MCL201", Severity::Error, "InvalidAttributeValue", "attribute value unknown, of the wrong type or outside its range"},
+      {"MCL202", Severity::Error, "DepthLimit", "containers nested deeper than the depth limit"},
+      {"MCL203", Severity::Error, "ContainerLimit", "more containers than the limit"},
+      {"MCL204", Severity::Error, "TriangleLimit", "more triangles than the limit"},
+      {"MCL205", Severity::Error, "NegativeQuantifier", "negative or undefined quantifier"},
+      {"MCL206", Severity::Error, "SnapTargetMissing", "snap to a model not rendered here or to a missing anchor"},
+      {"MCL207", Severity::Error, "PartNotLoadable", "a rendered part cannot be loaded"},
+      {"MCL208", Severity::Error, "InvalidNumber", "scale, size or weight that is not a finite number"},
+      {"MCL209", Severity::Error, "ProgramHasErrors", "the program has analysis errors; nothing is generated"},
   };
   return codes;
 }
