@@ -9,12 +9,16 @@ packages=(
   catch2 libbenchmark-dev
   assimp-utils
   clang libclang-rt-14-dev
-  nodejs npm chromium neovim
+  chromium neovim
 )
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js and npm by command, not by package: a machine may already have a Node.js build that
+# bundles npm, and Debian's npm package would conflict with it.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
   sudo_cmd=""
