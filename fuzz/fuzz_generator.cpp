@@ -93,6 +93,13 @@ double pickValue(Bytes& in, const AttributeSlot& slot) {
 
 }  // namespace
 
+// Loading and compiling the examples (all of examples/parts) takes seconds under the
+// sanitizers: done once here, where libFuzzer's per-input timeout does not apply.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  examples();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Examples& all = examples();
   Bytes in{data, size};

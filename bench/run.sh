@@ -1,0 +1,237 @@
+#!/usr/bin/env bash
+# Builds the benchmarks (Release, build-release/), runs every bench/bench_*.cpp program with
+# repetitions, keeps their JSON and console output in build-release/bench-results/, and writes
+# docs/performance.md: each speed and memory target of the design against the figure measured,
+# the baseline measured in the same run, and the machine.
+#   bench/run.sh                  all benchmarks, 5 repetitions
+#   BENCH_REPETITIONS=3 bench/run.sh
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+build=${MCL_BENCH_BUILD_DIR:-$root/build-release}
+repetitions=${BENCH_REPETITIONS:-5}
+results=$build/bench-results
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMCL_BUILD_BENCH=ON >/dev/null
+benches=()
+for src in bench/bench_*.cpp; do benches+=("$(basename "$src" .cpp)"); done
+# The cold-process benchmarks start these programs of the same build.
+tools=(mcl-check mcl-part)
+cmake --build "$build" -j "$(nproc)" --target "${benches[@]}" "${tools[@]}"
+
+rm -rf "$results"
+mkdir -p "$results"
+for bench in "${benches[@]}"; do
+  echo "== bench/run.sh: $bench"
+  t0=$(date +%s)
+  "$build/bench/$bench" --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
+    --benchmark_out="$results/$bench.json" --benchmark_out_format=json | tee "$results/$bench.txt"
+  echo "== bench/run.sh: $bench took $(($(date +%s) - t0)) s"
+done
+
+#!/usr/bin/env bash
+# Builds the benchmarks (Release, build-release/), runs every bench/bench_*.cpp program with
+# repetitions, keeps their JSON and console output in build-release/bench-results/, and writes
+# docs/performance.md: each speed and memory target of the design against the figure measured,
+# the baseline measured in the same run, and the machine.
+#   bench/run.sh                  all benchmarks, 5 repetitions
+#   BENCH_REPETITIONS=3 bench/run.sh
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+build=${MCL_BENCH_BUILD_DIR:-$root/build-release}
+repetitions=${BENCH_REPETITIONS:-5}
+results=$build/bench-results
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMCL_BUILD_BENCH=ON >/dev/null
+benches=()
+for src in bench/bench_*.cpp; do benches+=("$(basename "$src" .cpp)"); done
+# The cold-process benchmarks start these programs of the same build.
+tools=(mcl-check mcl-part)
+cmake --build "$build" -j "$(nproc)" --target "${benches[@]}" "${tools[@]}"
+
+rm -rf "$results"
+mkdir -p "$results"
+for bench in "${benches[@]}"; do
+  echo "== bench/run.sh: $bench"
+  t0=$(date +%s)
+  "$build/bench/$bench" --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
+    --benchmark_out="$results/$bench.json" --benchmark_out_format=json | tee "$results/$bench.txt"
+  echo "== bench/run.sh: $bench took $(($(date +%s) - t0)) s"
+done
+
+python3 - "$results" "$repetitions" > "$results/performance.md" <<'PY'
+# Reads the JSON and console output of the benchmarks and prints docs/performance.md.
+import json, os, re, subprocess, sys, datetime, statistics
+
+results, repetitions = sys.argv[1], sys.argv[2]
+
+def load(bench):
+    path = os.path.join(results, bench + ".json")
+    if not os.path.exists(path):
+        return None, ""
+    with open(path) as f:
+        data = json.load(f)
+    text_path = os.path.join(results, bench + ".txt")
+    text = open(text_path).read() if os.path.exists(text_path) else ""
+    return data, text
+
+def aggregate(data, run_name, what="median"):
+    """The aggregate row (median, mean, stddev, cv) of one benchmark, or None."""
+    if not data:
+        return None
+    for b in data["benchmarks"]:
+        if b.get("run_name") == run_name and b.get("aggregate_name") == what:
+            return b
+    return None
+
+def stat(data, run_name, field):
+    """(median, spread text) of a time or counter field of `run_name`."""
+    med = aggregate(data, run_name, "median")
+    if not med or field not in med:
+        return None, ""
+    cv = aggregate(data, run_name, "cv")
+    sd = aggregate(data, run_name, "stddev")
+    spread = ""
+    if cv and field in cv:
+        spread = "cv %.1f %%" % (100 * cv[field])
+    elif sd and field in sd and med[field]:
+        spread = "cv %.1f %%" % (100 * sd[field] / med[field])
+    return med[field], spread
+
+def unit(data, run_name):
+    med = aggregate(data, run_name, "median")
+    return med.get("time_unit", "ns") if med else "ns"
+
+def fmt(v, digits=2):
+    if v is None:
+        return "n/a"
+    if abs(v) >= 100:
+        return "%.0f" % v
+    return ("%." + str(digits) + "f") % v
+
+def verdict(ok):
+    return "n/a" if ok is None else ("met" if ok else "**not met**")
+
+rows = []
+notes = []
+def row(target, measured, spread, baseline_name, baseline, ratio, ok):
+    rows.append("| %s | %s | %s | %s | %s | %s | %s |" % (target, measured, spread or "", baseline_name, baseline, ratio, verdict(ok)))
+
+# --- mcl-check cold process
+check, _ = load("bench_check")
+t, sp = stat(check, "ColdCheck/Medium", "real_time")
+b, bsp = stat(check, "ColdStart/True", "real_time")
+peak, _ = stat(check, "ColdCheck/Medium", "peak_MB")
+row("Check a 43-rule, 31-part program incl. parts, fresh process: < 20 ms", fmt(t) + " ms", sp,
+    "start of `/bin/true`", fmt(b, 3) + " ms", fmt(t / b, 1) + "×" if t and b else "n/a", t < 20 if t else None)
+row("… peak memory of that process: < 30 MB", fmt(peak, 1) + " MB", "", "", "", "", peak < 30 if peak else None)
+lin = []
+for name in ("Files/jobs:1",):
+    pass
+
+# --- generator
+gen, gen_text = load("bench_generate")
+v, vsp = stat(gen, "BM_GenerateGlb/real_time/threads:1", "vehicles/s")
+m, msp = stat(gen, "BM_MemcpyOutput", "files/s")
+row("Generate the example car (+ write .glb), one core: ≥ 1 000 vehicles/s", fmt(v) + " vehicles/s", vsp,
+    "memcpy of the output bytes", fmt(m) + " files/s", "%.1f× slower" % (m / v) if v and m else "n/a", v >= 1000 if v else None)
+v2, v2sp = stat(gen, "BM_GenerateGlb/real_time/threads:2", "vehicles/s")
+if v2:
+    row("… two threads (all cores of this machine)", fmt(v2) + " vehicles/s", v2sp, "one thread", fmt(v) + " vehicles/s",
+        "%.2f×" % (v2 / v) if v else "n/a", None)
+mem = re.search(r"peak RSS after 100 vehicles: ([\d.]+) MB, after 10000: ([\d.]+) MB \(ratio ([\d.]+)", gen_text)
+if mem:
+    a, z, r = map(float, mem.groups())
+    row("Memory flat: peak after 10 000 vehicles within 10 % of peak after 100", "%.1f MB" % z, "one run",
+        "peak after 100", "%.1f MB" % a, "%.3f" % r, r <= 1.10)
+else:
+    row("Memory flat: peak after 10 000 vehicles within 10 % of peak after 100", "n/a", "", "", "", "", None)
+
+# --- COLLADA
+col, col_text = load("bench_collada_load")
+if col:
+    names = sorted({b["run_name"].split("/", 1)[1] for b in col["benchmarks"] if b["run_name"].startswith("Load/")})
+    total_load = total_assimp = total_proc = 0.0
+    per_file = []
+    for n in names:
+        load_t, _ = stat(col, "Load/" + n, "cpu_time")
+        proc_t, _ = stat(col, "McLPartProcess/" + n, "real_time")
+        asm_t, _ = stat(col, "AssimpInfo/" + n, "real_time")
+        if load_t and asm_t:
+            total_load += load_t
+            total_assimp += asm_t
+            total_proc += proc_t or 0
+            per_file.append("| `%s` | %s | %s | %s | %s | %s |" % (n, fmt(load_t, 3), fmt(proc_t, 3), fmt(asm_t, 3),
+                                                               fmt(asm_t / load_t, 1) + "×",
+                                                               fmt(asm_t / proc_t, 1) + "×" if proc_t else "n/a"))
+    if total_load:
+        row("Load COLLADA parts ≥ 5× faster than assimp (in process, CPU time, sum over %d files)" % len(per_file),
+            fmt(total_load, 2) + " ms", "", "`assimp info` (process)", fmt(total_assimp, 1) + " ms",
+            "%.1f×" % (total_assimp / total_load), total_assimp / total_load >= 5)
+        row("… as a fresh process (`mcl-part --json` vs `assimp info`)", fmt(total_proc, 1) + " ms", "",
+            "`assimp info`", fmt(total_assimp, 1) + " ms", "%.1f×" % (total_assimp / total_proc) if total_proc else "n/a",
+            total_assimp / total_proc >= 5 if total_proc else None)
+        notes.append("### COLLADA files (medians, ms; processes: the child's CPU time)\n\n"
+                     "| file | loadColladaFile | mcl-part process | assimp info | assimp ÷ in-process | assimp ÷ mcl-part |\n"
+                     "|---|---|---|---|---|---|\n" + "\n".join(per_file))
+else:
+    row("Load COLLADA parts ≥ 5× faster than assimp", "n/a", "", "", "", "", None)
+
+# --- front end: language server figures (proxy) and linear scaling
+fe, _ = load("bench_frontend")
+pa1k, pa1ksp = stat(fe, "BM_ParseAnalyze/1000", "real_time")
+lex1k, _ = stat(fe, "BM_Lex/1000", "real_time")
+inc1k, inc1ksp = stat(fe, "BM_IncrementalReparse/1000", "real_time")
+pa10k, pa10ksp = stat(fe, "BM_ParseAnalyze/10000", "real_time")
+lex10k, _ = stat(fe, "BM_Lex/10000", "real_time")
+u = unit(fe, "BM_ParseAnalyze/1000")
+row("Language server: diagnostics ≤ 10 ms after a change on a 1 000-line file (p99) — proxy: parse + analyse a "
+    "1 000-rule program (no bench_lsp yet; median, not p99)", fmt(pa1k) + " " + u, pa1ksp, "lexing alone", fmt(lex1k, 3) + " " + u,
+    "%.1f×" % (pa1k / lex1k) if pa1k and lex1k else "n/a", pa1k <= 10 if pa1k and u == "ms" else None)
+row("… incremental re-parse after a one-character edit, 1 000 rules", fmt(inc1k, 3) + " " + u, inc1ksp, "lexing alone",
+    fmt(lex1k, 3) + " " + u, "%.2f×" % (inc1k / lex1k) if inc1k and lex1k else "n/a", None)
+row("Large file stays under one frame (16 ms) — proxy: parse + analyse 10 000 rules", fmt(pa10k) + " " + u, pa10ksp,
+    "lexing alone", fmt(lex10k, 3) + " " + u, "%.1f×" % (pa10k / lex10k) if pa10k and lex10k else "n/a",
+    pa10k <= 16 if pa10k and u == "ms" else None)
+row("Completion under 5 ms", "not measured", "", "", "", "", None)
+if pa1k and pa10k:
+    r = pa10k / pa1k
+    row("Checking scales linearly: 10× the rules ≤ ~11× the time (parse + analyse, 1 000 → 10 000 rules)",
+        "%.1f×" % r, "", "lexing 1 000 → 10 000", "%.1f×" % (lex10k / lex1k) if lex1k else "n/a", "", r <= 11.5)
+
+# --- machine
+def sh(cmd):
+    try:
+        return subprocess.run(cmd, shell=True, capture_output=True, text=True).stdout.strip()
+    except Exception:
+        return ""
+model = sh("lscpu | sed -n 's/^Model name: *//p' | head -1") or "unknown"
+cpus = sh("nproc") or "?"
+load = sh("cut -d' ' -f1-3 /proc/loadavg")
+mem = sh("free -g | awk '/Mem:/ {print $2}'")
+date = datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC")
+
+print("# Performance report\n")
+print("Generated by `bench/run.sh` — do not edit by hand; run it again instead.\n")
+print("- Machine: %s, %s logical CPUs, %s GiB memory; load average at the end of the run: %s" % (model, cpus, mem, load))
+print("- Date: %s; Release build; each benchmark %s repetitions, medians shown, spread as the coefficient of "
+      "variation (stddev ÷ mean) over the repetitions." % (date, repetitions))
+print("- Baselines are measured in the same run (a process that does nothing, a memcpy of the output bytes, "
+      "`assimp info` on the same files, lexing the same text).")
+print("- The machine is shared: other builds were running, so absolute figures carry noise; the ratios against "
+      "the same-run baselines are the more reliable numbers.\n")
+print("## Targets (docs: ../shared/design.md, \"Speed and memory targets\")\n")
+print("| target | measured (median) | spread | baseline | baseline (median) | ratio | verdict |")
+print("|---|---|---|---|---|---|---|")
+print("\n".join(rows))
+print()
+for n in notes:
+    print(n)
+    print()
+print("## Raw output\n")
+print("The JSON of every benchmark (`--benchmark_out`) and its console output are in `build-release/bench-results/`.")
+print("The thesis measured 29 ms per vehicle warm (34 vehicles/s) and 248 MB to load a 43-rule program.")
+PY
+cp "$results/performance.md" "$root/docs/performance.md"
+echo "bench/run.sh: wrote docs/performance.md"

@@ -1,0 +1,62 @@
+// Regressions of the front end found while hardening it.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "mcl/lang/analysis.h"
+#include "memory_loader.h"
+
+using namespace mcl;
+
+namespace {
+
+std::string repeat(const std::string& s, std::size_t n) {
+  std::string out;
+  out.reserve(s.size() * n);
+  for (std::size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+std::string program(const std::string& condition) {
+  return "attr float x (0, 1, 0.5);\nattr bool b;\nstart A;\nA -> " + condition + " ? container(B);\nB -> ;\n";
+}
+
+bool hasErrors(const std::string& text) {
+  test::MemoryLoader loader({{"/m/a.mcl", text}});
+  auto program = analyze("/m/a.mcl", loader);
+  REQUIRE(program);
+  return program->hasErrors();
+}
+
+// Operators nest in the syntax tree; parentheses leave no node, so only their parse is deep.
+void nestedTooDeep(std::size_t depth) {
+  INFO("depth " << depth);
+  CHECK(hasErrors(program(repeat("-", depth) + "x > 0")));
+  CHECK(hasErrors(program(repeat("not ", depth) + "b")));
+  CHECK(hasErrors(program(repeat("abs(", depth) + "x" + repeat(")", depth) + " > 0")));
+}
+
+}  // namespace
+
+// Nesting within what the analysis accepts is diagnosed by its depth limit (256).
+TEST_CASE("front end: expressions nested a little over the limit are diagnosed", "[lang][regression]") {
+  REQUIRE_FALSE(hasErrors(program("x > 0")));
+  CHECK_FALSE(hasErrors(program(repeat("-", 200) + "x > 0")));
+  nestedTooDeep(300);
+  hasErrors(program(repeat("(", 300) + "x" + repeat(")", 300) + " > 0"));  // parsed, whatever the verdict
+}
+
+// Stack overflow (SIGSEGV) in a 400 KB rule file, found with mcl-check:
+//   200 000 '(' : the ANTLR parser recurses primary → expr → primary per parenthesis;
+//   200 000 '-' : AstBuilder::climb (lang/src/parser.cpp) recurses once per prefix operator.
+// The analysis's depth limit (kMaxExpressionDepth) comes too late: the parse has already
+// crashed. Proposed fix: the parser measures the nesting of '(' and of runs of prefix operators
+// on the hand lexer's tokens before a declaration is given to ANTLR, and reports MCL001
+// "expression nested more than 256 deep" there instead of parsing it. Hidden ("[.]") until
+// then, because it kills the test program: run `fuzz_regression_tests "[lang-deep-nesting]"`.
+TEST_CASE("front end: very deep nesting is an error, not a stack overflow", "[.][lang-deep-nesting]") {
+  for (std::size_t depth : {20000u, 200000u}) {
+    nestedTooDeep(depth);
+    CHECK(hasErrors(program(repeat("(", depth) + "x" + repeat(")", depth) + " > 0")));
+  }
+}
