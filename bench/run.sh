@@ -186,15 +186,27 @@ inc1k, inc1ksp = stat(fe, "BM_IncrementalReparse/1000", "real_time")
 pa10k, pa10ksp = stat(fe, "BM_ParseAnalyze/10000", "real_time")
 lex10k, _ = stat(fe, "BM_Lex/10000", "real_time")
 u = unit(fe, "BM_ParseAnalyze/1000")
-row("Language server: diagnostics ≤ 10 ms after a change on a 1 000-line file (p99) — proxy: parse + analyse a "
-    "1 000-rule program (no bench_lsp yet; median, not p99)", fmt(pa1k) + " " + u, pa1ksp, "lexing alone", fmt(lex1k, 3) + " " + u,
-    "%.1f×" % (pa1k / lex1k) if pa1k and lex1k else "n/a", pa1k <= 10 if pa1k and u == "ms" else None)
+lsp, _ = load("bench_lsp")
+def lsp_stat(prefix, field):
+    if not lsp:
+        return None, ""
+    for b in lsp["benchmarks"]:
+        if b.get("run_name", "").startswith(prefix) and b.get("aggregate_name") == "median":
+            return stat(lsp, b["run_name"], field)
+    return None, ""
+for target, prefix, limit in (
+        ("Language server: diagnostics within 10 ms of a change on a 1 000-line file (p99)", "BM_DidChangeToDiagnostics/1000/", 10),
+        ("Language server: completion under 5 ms (p99, 1 000 lines)", "BM_Completion/1000/", 5),
+        ("Language server: diagnostics on a 20 000-line file under one frame, 16 ms (p99)", "BM_DidChangeToDiagnostics/20000/", 16)):
+    p99, p99sp = lsp_stat(prefix, "p99_ms")
+    p50, _ = lsp_stat(prefix, "p50_ms")
+    row(target, fmt(p99, 2) + " ms" if p99 is not None else "n/a (no bench_lsp)", p99sp, "p50 of the same run",
+        fmt(p50, 2) + " ms" if p50 is not None else "", "%.2f×" % (p99 / p50) if p99 and p50 else "",
+        p99 <= limit if p99 is not None else None)
+row("Front end alone: parse + analyse a 1 000-rule program", fmt(pa1k) + " " + u, pa1ksp, "lexing alone",
+    fmt(lex1k, 3) + " " + u, "%.1f×" % (pa1k / lex1k) if pa1k and lex1k else "n/a", None)
 row("… incremental re-parse after a one-character edit, 1 000 rules", fmt(inc1k, 3) + " " + u, inc1ksp, "lexing alone",
     fmt(lex1k, 3) + " " + u, "%.2f×" % (inc1k / lex1k) if inc1k and lex1k else "n/a", None)
-row("Large file stays under one frame (16 ms) — proxy: parse + analyse 10 000 rules", fmt(pa10k) + " " + u, pa10ksp,
-    "lexing alone", fmt(lex10k, 3) + " " + u, "%.1f×" % (pa10k / lex10k) if pa10k and lex10k else "n/a",
-    pa10k <= 16 if pa10k and u == "ms" else None)
-row("Completion under 5 ms", "not measured", "", "", "", "", None)
 if pa1k and pa10k:
     r = pa10k / pa1k
     row("Checking scales linearly: 10× the rules ≤ ~11× the time (parse + analyse, 1 000 → 10 000 rules)",
