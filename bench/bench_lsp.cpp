@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <malloc.h>
 #include <string>
 #include <vector>
 
@@ -152,13 +153,9 @@ void BM_Hover(benchmark::State& state) {
   report(state, ms);
 }
 
-long residentKiB() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  return 0;
-}
+// Heap bytes in use (glibc): resident size would hide what a document keeps, because the
+// parser's transient memory is freed and reused.
+double heapKiB() { return static_cast<double>(mallinfo2().uordblks) / 1024.0; }
 
 // Memory: several analysed 1 000-line documents open at once; resident growth per document.
 void BM_MemoryPerDocument(benchmark::State& state) {
@@ -171,13 +168,13 @@ void BM_MemoryPerDocument(benchmark::State& state) {
     workspace.open("/bench/warm.mcl", text, 1);
     workspace.diagnostics("/bench/warm.mcl");  // parts loaded, allocator warmed
     const int documents = 10;
-    long before = residentKiB();
+    double before = heapKiB();
     for (int i = 0; i < documents; ++i) {
       std::string path = "/bench/doc" + std::to_string(i) + ".mcl";
       workspace.open(path, text, 1);
       benchmark::DoNotOptimize(workspace.diagnostics(path));
     }
-    state.counters["KiB_per_document"] = static_cast<double>(residentKiB() - before) / documents;
+    state.counters["KiB_per_document"] = (heapKiB() - before) / documents;
   }
 }
 

@@ -20,10 +20,11 @@ bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || 
 
 // The tokens of the declaration the cursor is in: from the last top-level `;` before `cursor`
 // up to `cursor`. `insideCommentOrString` is set when the cursor is in one.
-std::vector<Token> tokensBefore(const std::string& text, std::uint32_t cursor, bool& insideCommentOrString) {
+std::vector<Token> tokensBefore(const std::string& text, std::uint32_t from, std::uint32_t cursor,
+                                bool& insideCommentOrString) {
   std::vector<Token> tokens;
   insideCommentOrString = false;
-  std::uint32_t i = 0;
+  std::uint32_t i = from;
   cursor = std::min<std::uint32_t>(cursor, static_cast<std::uint32_t>(text.size()));
   while (i < cursor) {
     char c = text[i];
@@ -167,7 +168,81 @@ std::string snippetFor(const MathFunction& f) {
 
 }  // namespace
 
+namespace {
+
+std::string lowered(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Keeps the items that match the word typed so far (prefix first, then subsequence matches),
+// at most kMaxCompletionItems of them, so that a file with thousands of rules stays fast.
+void narrow(CompletionList& list, const std::string& typed) {
+  std::string word = lowered(typed);
+  std::vector<CompletionView> prefix, fuzzy;
+  for (auto& item : list.items) {
+    std::string label = lowered(item.label);
+    if (label.compare(0, word.size(), word) == 0) {
+      prefix.push_back(std::move(item));
+      continue;
+    }
+    std::size_t at = 0;
+    bool subsequence = true;
+    for (char c : word) {
+      at = label.find(c, at);
+      if (at == std::string::npos) {
+        subsequence = false;
+        break;
+      }
+      ++at;
+    }
+    if (subsequence) fuzzy.push_back(std::move(item));
+  }
+  list.items = std::move(prefix);
+  for (auto& item : fuzzy) list.items.push_back(std::move(item));
+  if (list.items.size() > kMaxCompletionItems) {
+    list.items.resize(kMaxCompletionItems);
+    list.incomplete = true;
+  }
+}
+
+}  // namespace
+
+std::uint32_t Workspace::scanStart(const Document& doc, std::uint32_t cursor) const {
+  // The start of the declaration before the cursor, from the last analysis: scanning from there
+  // instead of from the top keeps completion fast in long files. The analysis may be an edit
+  // old, so the declaration is used only if its name is still where it was.
+  const Program* prog = doc.program.get();
+  if (!prog) return 0;
+  auto fid = prog->findFile(doc.path);
+  if (!fid) return 0;
+  const auto& decls = prog->trees[*fid].decls;
+  auto after = std::upper_bound(decls.begin(), decls.end(), cursor,
+                                [](std::uint32_t offset, const std::unique_ptr<ast::Decl>& d) { return offset < d->range.begin; });
+  while (after != decls.begin()) {
+    --after;
+    const ast::Decl& d = **after;
+    if (d.range.begin >= cursor) continue;
+    bool unchanged = !d.name.empty() && d.nameRange.end <= doc.text.size() &&
+                     doc.text.compare(d.nameRange.begin, d.nameRange.size(), d.name) == 0 &&
+                     (d.range.begin == 0 || doc.text[d.range.begin - 1] == '\n');
+    if (unchanged) return d.range.begin;
+  }
+  return 0;
+}
+
 CompletionList Workspace::complete(const std::string& path, LineColumn at) {
+  CompletionList list = completeAll(path, at);
+  Document* doc = find(path);
+  if (doc && list.replace) {
+    std::uint32_t begin = offsetOf(*doc, list.replace->start), end = offsetOf(*doc, at);
+    narrow(list, doc->text.substr(begin, end - begin));
+  }
+  return list;
+}
+
+CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
   CompletionList list;
   Document* doc = find(path);
   if (!doc) return list;
@@ -177,7 +252,7 @@ CompletionList Workspace::complete(const std::string& path, LineColumn at) {
   const Program* prog = doc->program.get();
   if (!prog || doc->files.empty()) prog = covering(*doc);
   bool quiet = false;
-  std::vector<Token> tokens = tokensBefore(doc->text, cursor, quiet);
+  std::vector<Token> tokens = tokensBefore(doc->text, scanStart(*doc, cursor), cursor, quiet);
   if (quiet) return list;
 
   // The word being typed is replaced; context is what precedes it.
@@ -333,7 +408,7 @@ std::optional<SignatureHelpView> Workspace::signatureHelp(const std::string& pat
   if (!doc) return std::nullopt;
   std::uint32_t cursor = offsetOf(*doc, at);
   bool quiet = false;
-  std::vector<Token> tokens = tokensBefore(doc->text, cursor, quiet);
+  std::vector<Token> tokens = tokensBefore(doc->text, scanStart(*doc, cursor), cursor, quiet);
   if (quiet) return std::nullopt;
   OpenCall call = openCall(tokens, tokens.size());
   if (!call.found) return std::nullopt;

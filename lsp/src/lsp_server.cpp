@@ -207,7 +207,9 @@ Json LspServer::initialize(const Json& params) {
     // A client that pulls diagnostics gets no pushed copies (they would show twice).
     pushDiagnostics_ = pull.is_null();
     refreshPullDiagnostics_ =
-        params.value("/capabilities/workspace/diagnostics/refreshSupport"_json_pointer, false) == true;
+        params.value("/capabilities/workspace/diagnostics/refreshSupport"_json_pointer, Json()) == true;
+    registerWatchers_ =
+        params.value("/capabilities/workspace/didChangeWatchedFiles/dynamicRegistration"_json_pointer, Json()) == true;
   }
   workspace_.setColumnUnit(encoding == "utf-8" ? ColumnUnit::Utf8Bytes : ColumnUnit::Utf16CodeUnits);
   Json tokenLegend{{"tokenTypes", tokenTypeNames()}, {"tokenModifiers", tokenModifierNames()}};
@@ -262,7 +264,15 @@ void LspServer::publishStale() {
 void LspServer::registerHandlers() {
   Dispatcher& d = dispatcher_;
   d.onRequest("initialize", [this](const Json& p) { return initialize(p); });
-  d.onNotification("initialized", [](const Json&) {});
+  d.onNotification("initialized", [this](const Json&) {
+    // Part files and includes change outside the editor (a re-export from Blender): ask the
+    // client to tell us, when it can watch files for us.
+    if (!registerWatchers_) return;
+    Json watchers = Json::array({Json{{"globPattern", "**/*.dae"}}, Json{{"globPattern", "**/*.mcl"}}});
+    dispatcher_.request("client/registerCapability",
+                        Json{{"registrations", {{{"id", "mcl-watched-files"}, {"method", "workspace/didChangeWatchedFiles"},
+                                                 {"registerOptions", {{"watchers", watchers}}}}}}});
+  });
   d.onRequest("shutdown", [](const Json&) { return Json(); });
 
   d.onNotification("textDocument/didOpen", [this](const Json& p) {
@@ -376,7 +386,7 @@ void LspServer::registerHandlers() {
       if (item.snippet) j["filterText"] = item.label.substr(0, item.label.find('('));
       items.push_back(std::move(j));
     }
-    return Json{{"isIncomplete", false}, {"items", items}};
+    return Json{{"isIncomplete", list.incomplete}, {"items", items}};
   });
   d.onRequest("textDocument/signatureHelp", [this, documentAndPosition](const Json& p) -> Json {
     std::string path;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/wait.h>
+
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -31,5 +33,25 @@ TEST_CASE("headless Neovim receives mcl-lsp's diagnostics", "[lsp][editors]") {
   INFO("Neovim saw: " << text.str());
   CHECK(text.str().find("1:17 MCL002") != std::string::npos);
   CHECK(text.str().find("Wheel") != std::string::npos);  // the "did you mean" of the message
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mcl-lsp --check runs the pipeline once and prints the findings", "[lsp][check]") {
+  fs::path dir = fs::temp_directory_path() / ("mcl-lsp-check-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::path file = dir / "car.mcl";
+  std::ofstream(file) << "start Car;\nCar -> container(Whel);\nWheel -> ;\n";
+  std::string command = "'" MCL_LSP_BINARY "' --check '" + file.string() + "' 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::string output;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  int status = ::pclose(pipe);
+  INFO(output);
+  CHECK(WEXITSTATUS(status) == 1);  // errors found
+  CHECK(output.find(file.string() + ":2:18: error: unknown rule 'Whel'") != std::string::npos);
+  CHECK(output.find("[MCL002]") != std::string::npos);
+  CHECK(output.find("symbols") != std::string::npos);
   fs::remove_all(dir);
 }

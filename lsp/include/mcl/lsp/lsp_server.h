@@ -73,6 +73,7 @@ class LspServer {
   PreviewGenerator preview_;
   bool pushDiagnostics_ = true;
   bool refreshPullDiagnostics_ = false;
+  bool registerWatchers_ = false;
   std::map<std::string, std::string> uris_;  // path → the URI the client used
   struct TokenState {
     std::string resultId;

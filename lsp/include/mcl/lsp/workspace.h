@@ -83,7 +83,11 @@ struct CompletionView {
 struct CompletionList {
   std::vector<CompletionView> items;
   std::optional<Span> replace;  // the word being typed
+  bool incomplete = false;      // more candidates matched than were sent: ask again as the word grows
 };
+
+// At most this many completion items are returned, best matches of the typed word first.
+inline constexpr std::size_t kMaxCompletionItems = 100;
 
 struct SignatureView {
   std::string label;
@@ -224,6 +228,8 @@ class Workspace {
   Span spanOf(const Program& program, const SourceLocation& where) const;
   DiagnosticView viewOf(const Program& program, const Diagnostic& diagnostic) const;
   std::optional<FileId> fileIn(const Program& program, const Document& doc) const;
+  CompletionList completeAll(const std::string& path, LineColumn at);  // before narrowing
+  std::uint32_t scanStart(const Document& doc, std::uint32_t cursor) const;
 
   WorkspaceOptions options_;
   ColumnUnit unit_ = ColumnUnit::Utf16CodeUnits;
