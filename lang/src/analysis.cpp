@@ -1,5 +1,6 @@
 // analyze(): loads the root file and its includes, then runs the stages of analysis_internal.h.
 #include "mcl/lang/analysis.h"
+#include "mcl/lang/incremental.h"
 
 #include <algorithm>
 #include <cctype>
@@ -78,7 +79,9 @@ FileId Analyzer::loadFile(const std::string& path, std::string text) {
   fileByPath_.emplace(path, id);
   ParseOptions parseOptions;
   parseOptions.maxSyntaxErrors = options_.maxSyntaxErrorsPerFile;
-  ParseResult parsed = parse(id, program_.files.back()->text, parseOptions);
+  const SourceFile& source = *program_.files.back();
+  ParseResult parsed = options_.parseCache ? options_.parseCache->parse(source.path, id, source.text, parseOptions)
+                                           : parse(id, source.text, parseOptions);
   parsed.tree.file = id;
   program_.trees.push_back(std::move(parsed.tree));
   syntaxErrors_.emplace_back();

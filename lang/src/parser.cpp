@@ -1191,4 +1191,21 @@ ParseResult IncrementalParser::parse(FileId file, std::string_view text, const P
   return result;
 }
 
+ParseResult ParseCache::parse(const std::string& path, FileId file, std::string_view text, const ParseOptions& options) {
+  IncrementalParser* parser;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = parsers_[path];
+    if (!slot) slot = std::make_unique<IncrementalParser>();
+    parser = slot.get();
+  }
+  // One parser is used by one analysis at a time per path; editors analyse a document serially.
+  return parser->parse(file, text, options);
+}
+
+void ParseCache::forget(const std::string& path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  parsers_.erase(path);
+}
+
 }  // namespace mcl

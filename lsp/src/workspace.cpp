@@ -159,6 +159,7 @@ std::vector<std::string> Workspace::takeStale() {
 void Workspace::analyse(Document& doc) {
   AnalysisOptions options;
   options.models = options_.models;
+  options.parseCache = &parses_;  // only the declarations an edit touched are parsed again
   doc.program = analyze(doc.path, *loader_, options);
   // The same post-processing as mcl-check, so that both report the same findings.
   applySuppressions(doc.program->files, doc.program->trees, doc.program->diagnostics);

@@ -37,8 +37,12 @@ struct Symbol {
   std::shared_ptr<const ModelInfo> info;   // null without a ModelProvider
 };
 
+class ParseCache;
+
 struct AnalysisOptions {
   ModelProvider* models = nullptr;  // null: model-aware checks are skipped
+  // Editors: re-parse through per-file incremental parsers (incremental.h); null: mcl::parse.
+  ParseCache* parseCache = nullptr;
   std::size_t maxSyntaxErrorsPerFile = 50;
   std::size_t maxDiagnosticsPerFile = 500;
 };

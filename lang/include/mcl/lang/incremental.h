@@ -3,6 +3,7 @@
 // whose text changed are lexed and parsed again. The result equals mcl::parse() on the same text.
 #pragma once
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -33,6 +34,19 @@ class IncrementalParser {
   std::unordered_map<std::string, std::unique_ptr<Entry>> cache_;
   std::uint64_t generation_ = 0;
   std::size_t reused_ = 0, parsed_ = 0;
+};
+
+// One IncrementalParser per file path, for analyze() (AnalysisOptions::parseCache): an editor
+// keeps one cache for its whole session so that re-analysing after an edit re-parses only the
+// declarations the edit touched, in whichever file it was. Thread-safe.
+class ParseCache {
+ public:
+  ParseResult parse(const std::string& path, FileId file, std::string_view text, const ParseOptions& options);
+  void forget(const std::string& path);
+
+ private:
+  std::mutex mutex_;
+  std::unordered_map<std::string, std::unique_ptr<IncrementalParser>> parsers_;
 };
 
 }  // namespace mcl

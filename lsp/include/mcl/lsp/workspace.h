@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mcl/lang/analysis.h"
+#include "mcl/lang/incremental.h"
 #include "mcl/lang/diagnostic.h"
 #include "mcl/lang/source.h"
 
@@ -237,6 +238,7 @@ class Workspace {
   std::set<std::string> stale_;
   class OverlayLoader;
   std::unique_ptr<OverlayLoader> loader_;
+  ParseCache parses_;  // per-file incremental parsers shared by every analysis of the session
 };
 
 }  // namespace mcl::lsp
