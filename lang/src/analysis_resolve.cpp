@@ -90,7 +90,7 @@ bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope s
 
 void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSymbol) {
   if (call.callee.empty()) return;  // what the parser could not read, it reported
-  const auto overloads = overloadsOf(call.callee);
+  const auto& overloads = overloadsOf(call.callee);
   if (overloads.empty()) {
     std::string message = "unknown function '" + call.callee + "'";
     const SymbolId rule = program_.lookup(SymbolKind::Rule, call.callee);

@@ -1,5 +1,7 @@
 #include "mcl/lang/builtins.h"
 
+#include <algorithm>
+
 namespace mcl {
 
 const char* valueKindName(ValueKind kind) {
@@ -70,11 +72,21 @@ const std::vector<BuiltinOverload>& builtinOverloads() {
   return table;
 }
 
-std::vector<const BuiltinOverload*> overloadsOf(std::string_view callee) {
-  std::vector<const BuiltinOverload*> out;
-  for (const auto& overload : builtinOverloads())
-    if (callee == overload.callee) out.push_back(&overload);
-  return out;
+const std::vector<const BuiltinOverload*>& overloadsOf(std::string_view callee) {
+  // Built once: overload resolution asks for every call of every rule.
+  static const auto byCallee = [] {
+    std::vector<std::pair<std::string_view, std::vector<const BuiltinOverload*>>> table;
+    for (const auto& overload : builtinOverloads()) {
+      auto it = std::find_if(table.begin(), table.end(), [&](const auto& e) { return e.first == overload.callee; });
+      if (it == table.end()) it = table.insert(table.end(), {overload.callee, {}});
+      it->second.push_back(&overload);
+    }
+    return table;
+  }();
+  static const std::vector<const BuiltinOverload*> none;
+  for (const auto& [name, overloads] : byCallee)
+    if (name == callee) return overloads;
+  return none;
 }
 
 bool isBuiltinCallee(std::string_view callee) {

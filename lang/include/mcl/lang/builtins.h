@@ -37,7 +37,7 @@ struct BuiltinOverload {
 
 const std::vector<BuiltinOverload>& builtinOverloads();
 // All overloads of `callee` (empty when `callee` is not a rule-body built-in).
-std::vector<const BuiltinOverload*> overloadsOf(std::string_view callee);
+const std::vector<const BuiltinOverload*>& overloadsOf(std::string_view callee);
 bool isBuiltinCallee(std::string_view callee);
 
 // Functions usable inside expressions: min max clamp abs floor ceil round sqrt pow lerp rand.
