@@ -29,37 +29,6 @@ for bench in "${benches[@]}"; do
   echo "== bench/run.sh: $bench took $(($(date +%s) - t0)) s"
 done
 
-#!/usr/bin/env bash
-# Builds the benchmarks (Release, build-release/), runs every bench/bench_*.cpp program with
-# repetitions, keeps their JSON and console output in build-release/bench-results/, and writes
-# docs/performance.md: each speed and memory target of the design against the figure measured,
-# the baseline measured in the same run, and the machine.
-#   bench/run.sh                  all benchmarks, 5 repetitions
-#   BENCH_REPETITIONS=3 bench/run.sh
-set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-cd "$root"
-build=${MCL_BENCH_BUILD_DIR:-$root/build-release}
-repetitions=${BENCH_REPETITIONS:-5}
-results=$build/bench-results
-
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMCL_BUILD_BENCH=ON >/dev/null
-benches=()
-for src in bench/bench_*.cpp; do benches+=("$(basename "$src" .cpp)"); done
-# The cold-process benchmarks start these programs of the same build.
-tools=(mcl-check mcl-part)
-cmake --build "$build" -j "$(nproc)" --target "${benches[@]}" "${tools[@]}"
-
-rm -rf "$results"
-mkdir -p "$results"
-for bench in "${benches[@]}"; do
-  echo "== bench/run.sh: $bench"
-  t0=$(date +%s)
-  "$build/bench/$bench" --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
-    --benchmark_out="$results/$bench.json" --benchmark_out_format=json | tee "$results/$bench.txt"
-  echo "== bench/run.sh: $bench took $(($(date +%s) - t0)) s"
-done
-
 python3 - "$results" "$repetitions" > "$results/performance.md" <<'PY'
 # Reads the JSON and console output of the benchmarks and prints docs/performance.md.
 import json, os, re, subprocess, sys, datetime, statistics
@@ -81,7 +50,10 @@ def aggregate(data, run_name, what="median"):
     if not data:
         return None
     for b in data["benchmarks"]:
-        if b.get("run_name") == run_name and b.get("aggregate_name") == what:
+        name = b.get("run_name", "")
+        # Iteration counts and manual time add suffixes: "ColdCheck/Medium/iterations:30/manual_time".
+        if (name == run_name or name.startswith(run_name + "/iterations:") or name.startswith(run_name + "/manual_time")
+                or name.startswith(run_name + "/real_time")) and b.get("aggregate_name") == what:
             return b
     return None
 
@@ -151,7 +123,7 @@ else:
 # --- COLLADA
 col, col_text = load("bench_collada_load")
 if col:
-    names = sorted({b["run_name"].split("/", 1)[1] for b in col["benchmarks"] if b["run_name"].startswith("Load/")})
+    names = sorted({b["run_name"].split("/")[1] for b in col["benchmarks"] if b["run_name"].startswith("Load/")})
     total_load = total_assimp = total_proc = 0.0
     per_file = []
     for n in names:
