@@ -97,6 +97,10 @@ b, bsp = stat(check, "ColdStart/True", "real_time")
 peak, _ = stat(check, "ColdCheck/Medium", "peak_MB")
 row("Check a 43-rule, 31-part program incl. parts, fresh process: < 20 ms", fmt(t) + " ms", sp,
     "start of `/bin/true`", fmt(b, 3) + " ms", fmt(t / b, 1) + "×" if t and b else "n/a", t < 20 if t else None)
+tc, tcsp = stat(check, "ColdCheck/Cached", "real_time")
+if tc:
+    row("… the same with mcl-check's part metadata cache warm (second run)", fmt(tc) + " ms", tcsp, "start of `/bin/true`",
+        fmt(b, 3) + " ms", fmt(tc / b, 1) + "×" if b else "n/a", tc < 20)
 row("… peak memory of that process: < 30 MB", fmt(peak, 1) + " MB", "", "", "", "", peak < 30 if peak else None)
 lin = []
 for name in ("Files/jobs:1",):
