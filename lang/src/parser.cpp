@@ -855,7 +855,7 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
   source.setEnd(chunk.end);
   // The generated parser recurses once per nesting level; past a sane depth the declaration is
   // reported and skipped instead of risking the stack.
-  int depth = 0, deepest = 0;
+  int depth = 0, deepest = 0, prefixRun = 0;
   std::uint32_t deepAt = chunk.begin;
   for (const lexer::Token& lexed : lexer::lex(chunkText)) {
     lexer::Token t{lexed.type, lexed.begin + chunk.begin, lexed.end + chunk.begin};
@@ -864,6 +864,15 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
       if (depth == kMaxNesting + 1) deepAt = t.begin;
     }
     if (t.type == MCLLexer::RPAREN && depth > 0) --depth;
+    // A run of prefix operators (`- - - x`, `not not x`) nests as deeply as parentheses do.
+    if (t.type == MCLLexer::MINUS || t.type == MCLLexer::NOT) {
+      if (++prefixRun > kMaxNesting && deepest <= kMaxNesting) {
+        deepest = prefixRun;
+        deepAt = t.begin;
+      }
+    } else {
+      prefixRun = 0;
+    }
     if (lexer::isComment(t.type)) {
       result.comments.push_back({{t.begin, t.end}, t.type != MCLLexer::LINE_COMMENT});
       if (t.type == MCLLexer::UNTERMINATED_COMMENT) reportLexicalError(t, text, sink);
@@ -875,8 +884,8 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
   }
   if (source.empty()) return result;
   if (deepest > kMaxNesting) {
-    sink.report({deepAt, deepAt + 1}, "parentheses nest more than " + std::to_string(kMaxNesting) +
-                                          " deep here; this declaration is not read");
+    sink.report({deepAt, deepAt + 1}, "expression nested more than " + std::to_string(kMaxNesting) +
+                                          " deep (parentheses or prefix operators); this declaration is not read");
     return result;
   }
   antlr4::CommonTokenStream stream(&source);

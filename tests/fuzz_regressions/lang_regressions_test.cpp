@@ -46,15 +46,11 @@ TEST_CASE("front end: expressions nested a little over the limit are diagnosed",
   hasErrors(program(repeat("(", 300) + "x" + repeat(")", 300) + " > 0"));  // parsed, whatever the verdict
 }
 
-// Stack overflow (SIGSEGV) in a 400 KB rule file, found with mcl-check:
-//   200 000 '(' : the ANTLR parser recurses primary → expr → primary per parenthesis;
-//   200 000 '-' : AstBuilder::climb (lang/src/parser.cpp) recurses once per prefix operator.
-// The analysis's depth limit (kMaxExpressionDepth) comes too late: the parse has already
-// crashed. Proposed fix: the parser measures the nesting of '(' and of runs of prefix operators
-// on the hand lexer's tokens before a declaration is given to ANTLR, and reports MCL001
-// "expression nested more than 256 deep" there instead of parsing it. Hidden ("[.]") until
-// then, because it kills the test program: run `fuzz_regression_tests "[lang-deep-nesting]"`.
-TEST_CASE("front end: very deep nesting is an error, not a stack overflow", "[.][lang-deep-nesting]") {
+// Was a stack overflow (SIGSEGV) in a 400 KB rule file, found with mcl-check: 200 000 '(' made
+// the ANTLR parser recurse per parenthesis, 200 000 '-' made the AST builder recurse per prefix
+// operator. The parser now measures both on the tokens before parsing a declaration and reports
+// one MCL001 past 256 levels.
+TEST_CASE("front end: very deep nesting is an error, not a stack overflow", "[lang][regression][lang-deep-nesting]") {
   for (std::size_t depth : {20000u, 200000u}) {
     nestedTooDeep(depth);
     CHECK(hasErrors(program(repeat("(", depth) + "x" + repeat(")", depth) + " > 0")));

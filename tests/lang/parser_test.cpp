@@ -267,8 +267,12 @@ TEST_CASE("deep nesting is refused with a message, not a crash", "[parser]") {
                      ", B);\nB -> ;\n";
   ParseResult result = parse(0, text);
   REQUIRE(result.diagnostics.size() == 1);
-  CHECK(result.diagnostics[0].message.find("nest more than 256") != std::string::npos);
+  CHECK(result.diagnostics[0].message.find("nested more than 256") != std::string::npos);
   CHECK(findRule(result.tree, "B"));  // the next declaration is still read
+  std::string minuses = "A -> container(" + std::string(200000, '-') + "1, B);\nB -> ;\n";
+  ParseResult negated = parse(0, minuses);
+  REQUIRE(negated.diagnostics.size() == 1);
+  CHECK(negated.diagnostics[0].message.find("nested more than 256") != std::string::npos);
   std::string fine = "A -> container(" + std::string(200, '(') + "1" + std::string(200, ')') + ", B);";
   CHECK(parse(0, fine).diagnostics.empty());
 }
