@@ -652,6 +652,9 @@ struct Inbox {
   std::mutex mutex;
   std::condition_variable ready;
   std::deque<ReadOutcome> queue;
+  // `$/cancelRequest` ids seen by the reader ahead of the queue; the serving thread hands them to
+  // the dispatcher. The reader never touches the server, which may be gone while it still reads.
+  std::vector<Json> cancelled;
 };
 
 }  // namespace
@@ -671,7 +674,7 @@ int runServer(std::istream& in, std::ostream& out, Workspace& workspace, Preview
   in.tie(nullptr);
   auto inbox = std::make_shared<Inbox>();
   // The reader owns nothing the server frees: it may still be blocked in a read when we return.
-  std::thread reader([inbox, &in, limits, &dispatcher] {
+  std::thread reader([inbox, &in, limits] {
     MessageReader messages(in, limits);
     for (;;) {
       ReadOutcome outcome = messages.next();
@@ -679,8 +682,10 @@ int runServer(std::istream& in, std::ostream& out, Workspace& workspace, Preview
           outcome.body.find("$/cancelRequest") != std::string::npos) {
         Json message = Json::parse(outcome.body, nullptr, false);
         if (message.is_object() && message.value("method", "") == "$/cancelRequest" && message.contains("params") &&
-            message["params"].is_object() && message["params"].contains("id"))
-          dispatcher.cancel(message["params"]["id"]);
+            message["params"].is_object() && message["params"].contains("id")) {
+          std::lock_guard<std::mutex> lock(inbox->mutex);
+          if (inbox->cancelled.size() < 4096) inbox->cancelled.push_back(message["params"]["id"]);
+        }
       }
       bool end = outcome.kind == ReadOutcome::Kind::EndOfStream;
       {
@@ -693,6 +698,7 @@ int runServer(std::istream& in, std::ostream& out, Workspace& workspace, Preview
   });
   reader.detach();
 
+  std::vector<Json> cancelled;
   for (;;) {
     ReadOutcome outcome;
     {
@@ -705,7 +711,10 @@ int runServer(std::istream& in, std::ostream& out, Workspace& workspace, Preview
       }
       outcome = std::move(inbox->queue.front());
       inbox->queue.pop_front();
+      cancelled.swap(inbox->cancelled);
     }
+    for (const auto& id : cancelled) dispatcher.cancel(id);
+    cancelled.clear();
     switch (outcome.kind) {
       case ReadOutcome::Kind::Message:
         dispatcher.handleText(outcome.body);

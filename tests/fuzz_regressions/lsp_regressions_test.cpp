@@ -18,14 +18,11 @@ std::string frame(const std::string& body) {
 
 }  // namespace
 
-// runServer returns on `exit` while its detached reader thread keeps reading the stream; the
-// reader calls Dispatcher::cancel for every $/cancelRequest it sees, and the dispatcher lives on
-// runServer's stack, which is gone by then (stack-use-after-return under ASan). mcl-lsp itself
-// leaves with _Exit right after, so only in-process users of runServer (tests, embedders) are
-// affected. Hidden ("[.]") until it is fixed, because under the sanitizers it aborts the whole
-// test program: run it with `fuzz_regression_tests "[lsp-reader-after-exit]"`.
+// runServer returns on `exit` while its detached reader thread keeps reading the stream. The
+// reader used to call Dispatcher::cancel for every $/cancelRequest it saw, on a dispatcher that
+// lived on runServer's finished stack; it now only queues the ids in the shared inbox.
 TEST_CASE("runServer: cancel requests read after exit do not touch the finished server",
-          "[.][lsp-reader-after-exit]") {
+          "[lsp][regression][lsp-reader-after-exit]") {
   std::string input = frame(R"({"jsonrpc":"2.0","id":1,"method":"initialize","params":{"capabilities":{}}})") +
                       frame(R"({"jsonrpc":"2.0","method":"exit"})");
   for (int i = 0; i < 20000; ++i)
