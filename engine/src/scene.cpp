@@ -33,7 +33,8 @@ bool writeFileAtomically(const std::string& path, std::string_view bytes, std::s
   // Unique per process and call, so parallel writers of different files never share a temporary.
   static std::atomic<unsigned> counter{0};
   const std::string temporary = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // O_EXCL | O_NOFOLLOW: never write through a file or symbolic link planted under that name.
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) {
     error = "cannot create " + temporary + ": " + std::strerror(errno);
     return false;
