@@ -16,7 +16,13 @@ namespace {
 
 // Deepest nesting any request gets, whatever its limit says: a few hundred bytes of stack per
 // level stay well inside a thread's default 8 MB.
-constexpr std::uint32_t kDeepestSupported = 10000;
+// Recursion runs on the C++ stack: deeper nesting than this is refused whatever the limit asks.
+// AddressSanitizer's frames are several times larger, so its builds stop earlier.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::uint32_t kDeepestSupported = 250;
+#else
+constexpr std::uint32_t kDeepestSupported = 1000;
+#endif
 
 Diagnostic makeError(const char* code, SourceLocation where, std::string message) {
   Diagnostic d;

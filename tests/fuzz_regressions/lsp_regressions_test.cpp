@@ -28,7 +28,8 @@ TEST_CASE("runServer: cancel requests read after exit do not touch the finished 
   for (int i = 0; i < 20000; ++i)
     input += frame(R"({"jsonrpc":"2.0","method":"$/cancelRequest","params":{"id":)" + std::to_string(i) + "}}");
   // The stream outlives the reader thread, which may still be reading when runServer returns.
-  static std::istringstream in;
+  // Never destroyed: the detached reader may still be reading it when the test program exits.
+  static auto& in = *new std::istringstream;
   in.str(input);
   std::ostringstream out;
   lsp::Workspace workspace;

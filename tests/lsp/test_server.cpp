@@ -724,6 +724,12 @@ TEST_CASE("10 000 random edits keep memory flat", "[lsp][server][robustness]") {
   Json fresh = s.client.result("textDocument/documentSymbol", Json{{"textDocument", {{"uri", copyUri}}}});
   CHECK(edited == fresh);
   INFO("resident KiB after 1000 edits: " << baseline << ", after 10000: " << final);
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer keeps freed memory in quarantine, so resident size grows without a leak;
+  // LeakSanitizer checks leaks in this build instead.
+  WARN("resident KiB after 1000 edits: " << baseline << ", after 10000: " << final << " (not compared under ASan)");
+#else
   CHECK(final < baseline * 1.2 + 2048);
+#endif
   CHECK(s.client.alive());
 }
