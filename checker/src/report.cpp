@@ -210,22 +210,6 @@ void writeJson(std::ostream& out, const Report& report, const OutputOptions& opt
   out << document.dump(2, ' ', false, ordered_json::error_handler_t::replace) << "\n";
 }
 
-// Percent-encodes what may not stand in a URI path.
-std::string uriEscape(const std::string& path) {
-  static const char* hex = "0123456789ABCDEF";
-  std::string out;
-  for (unsigned char c : path) {
-    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
-      out += static_cast<char>(c);
-    } else {
-      out += '%';
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return out;
-}
-
 const char* sarifLevel(Severity s) {
   switch (s) {
     case Severity::Error: return "error";
@@ -245,8 +229,8 @@ void writeSarif(std::ostream& out, const Report& report, const OutputOptions& op
                                : options.baseDirectory + "/";
   auto artifactLocation = [&](const SourceFile& file) -> ordered_json {
     std::string shown = displayPath(file.path, options.baseDirectory);
-    if (shown != file.path) return {{"uri", uriEscape(shown)}, {"uriBaseId", "SRCROOT"}};
-    return {{"uri", "file://" + uriEscape(file.path)}};
+    if (shown != file.path) return {{"uri", percentEncodePath(shown)}, {"uriBaseId", "SRCROOT"}};
+    return {{"uri", "file://" + percentEncodePath(file.path)}};
   };
   auto region = [&](const SourceFile& file, TextRange range) -> ordered_json {
     LineColumn a = file.lines.toLineColumn(range.begin, ColumnUnit::Utf16CodeUnits);
@@ -343,7 +327,7 @@ void writeSarif(std::ostream& out, const Report& report, const OutputOptions& op
           {"informationUri", options.docsUrl + "checker.md"},
           {"rules", std::move(rules)}}}}},
   };
-  if (!base.empty()) run["originalUriBaseIds"] = {{"SRCROOT", {{"uri", "file://" + uriEscape(base)}}}};
+  if (!base.empty()) run["originalUriBaseIds"] = {{"SRCROOT", {{"uri", "file://" + percentEncodePath(base)}}}};
   run["columnKind"] = "utf16CodeUnits";
   run["results"] = std::move(results);
   ordered_json document = {

@@ -115,20 +115,7 @@ std::string uriToPath(const std::string& uri) {
   return normalizePath(decoded);
 }
 
-std::string pathToUri(const std::string& path) {
-  static const char* hex = "0123456789ABCDEF";
-  std::string out = "file://";
-  for (unsigned char c : path) {
-    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
-      out += static_cast<char>(c);
-    } else {
-      out += '%';
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return out;
-}
+std::string pathToUri(const std::string& path) { return "file://" + percentEncodePath(path); }
 
 LspServer::LspServer(Workspace& workspace, Dispatcher::Sink sink, PreviewGenerator preview)
     : workspace_(workspace), dispatcher_(std::move(sink)), preview_(std::move(preview)) {

@@ -86,5 +86,7 @@ std::string normalizePath(const std::string& path);
 std::string directoryOf(const std::string& path);
 // `relative` resolved against the folder of `fromFile`; absolute paths are kept.
 std::string resolveRelative(const std::string& fromFile, const std::string& relative);
+// Percent-encodes a path for the path part of a URI (file URIs in SARIF and LSP).
+std::string percentEncodePath(const std::string& path);
 
 }  // namespace mcl
