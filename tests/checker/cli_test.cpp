@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -302,7 +303,15 @@ TEST_CASE("--select and --ignore by code and prefix", "[cli][select]") {
   CHECK(runCheck("--no-models --ignore MCL0 bad.mcl", dir).status == 0);
 }
 
+// Discovery must skip node_modules folders. The folder is made here rather than committed, since
+// node_modules is never tracked by git.
+static void plantNodeModules() {
+  fs::create_directories(fixtures() / "tree/node_modules");
+  std::ofstream(fixtures() / "tree/node_modules/skip.mcl") << "this is not MCL and must never be read\n";
+}
+
 TEST_CASE("folders recursively, globs, stable order whatever the number of jobs", "[cli][discovery]") {
+  plantNodeModules();
   auto one = runCheck("--no-models --format gcc --jobs 1 tree", fixtures());
   CHECK(one.status == 1);
   CHECK(one.out ==
