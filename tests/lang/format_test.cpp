@@ -6,20 +6,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "read_file.h"
 #include "mcl/lang/format.h"
 #include "mcl/lang/parser.h"
 
 namespace fs = std::filesystem;
 using namespace mcl;
-
-namespace {
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-}  // namespace
+using mcl::test::readFile;
 
 TEST_CASE("the formatter gives the canonical layout and keeps comments", "[format]") {
   std::string messy =

@@ -7,20 +7,15 @@
 #include <random>
 #include <sstream>
 
+#include "read_file.h"
 #include "mcl/lang/incremental.h"
 #include "mcl/lang/parser.h"
 
 namespace fs = std::filesystem;
 using namespace mcl;
+using mcl::test::readFile;
 
 namespace {
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 std::string textAt(const std::string& text, TextRange r) { return text.substr(r.begin, r.size()); }
 
