@@ -75,6 +75,7 @@ const std::vector<std::string>& Analyzer::namesOfKind(SymbolKind kind) {
 
 FileId Analyzer::loadFile(const std::string& path, std::string text) {
   const FileId id = static_cast<FileId>(program_.files.size());
+  programBytes_ += text.size();
   program_.files.push_back(std::make_unique<SourceFile>(id, path, std::move(text)));
   fileByPath_.emplace(path, id);
   ParseOptions parseOptions;
@@ -153,7 +154,9 @@ void Analyzer::followIncludes(FileId file, std::vector<FileId>& chain, std::vect
       report("MCL016", Severity::Error, file, include->pathRange, "include path is empty");
       continue;
     }
+    if (refusePath(file, include->pathRange, "include", include->path, path)) continue;
     std::optional<std::string> text = loader_.read(path);
+    if (text && refuseText(file, include->pathRange, path, text->size())) continue;
     if (!text) {
       auto& d = report("MCL016", Severity::Error, file, include->pathRange,
                        "include file '" + include->path + "' not found");
@@ -172,10 +175,14 @@ void Analyzer::followIncludes(FileId file, std::vector<FileId>& chain, std::vect
 
 void Analyzer::run(const std::string& rootPath) {
   const std::string path = normalizePath(rootPath);
+  paths_ = std::make_unique<PathConfinement>(options_.paths, path);
   std::optional<std::string> text = loader_.read(path);
-  const FileId root = loadFile(path, text ? std::move(*text) : std::string());
-  if (!text) {
-    report("MCL016", Severity::Error, root, {0, 0}, "cannot read '" + rootPath + "'");
+  const std::size_t rootBytes = text ? text->size() : 0;
+  const bool tooLarge = rootBytes > options_.maxFileBytes;
+  const FileId root = loadFile(path, text && !tooLarge ? std::move(*text) : std::string());
+  if (!text || tooLarge) {
+    if (tooLarge) refuseText(root, {0, 0}, path, rootBytes);
+    else report("MCL016", Severity::Error, root, {0, 0}, "cannot read '" + rootPath + "'");
     // An empty program with the built-ins, so that every per-symbol table has its size; "no
     // start" and the like would only be noise.
     declareBuiltins();

@@ -9,6 +9,7 @@
 #pragma once
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -182,6 +183,13 @@ class Analyzer {
   void checkUnused();
   void checkSnapOrder();
 
+  // --- inputs (analysis_inputs.cpp): what a program may make the tools read
+  // MCL019 when the path `written` at `range`, resolved to `resolved`, is refused by the policy.
+  bool refusePath(FileId file, TextRange range, const char* kind, const std::string& written,
+                  const std::string& resolved);
+  // MCL020 when a file of `bytes` (reached at `range` of `file`, or the root) is over a limit.
+  bool refuseText(FileId file, TextRange range, const std::string& path, std::size_t bytes);
+
   // --- models (analysis_models.cpp)
   void describeModels();
   void reportModelLoadErrors();
@@ -195,6 +203,8 @@ class Analyzer {
   const AnalysisOptions& options_;
 
   std::unordered_map<std::string, FileId> fileByPath_;
+  std::unique_ptr<PathConfinement> paths_;  // made in run(), from the root file
+  std::size_t programBytes_ = 0;            // bytes of every file loaded so far
   std::unordered_map<const ast::RuleDecl*, SymbolId> ruleOfDecl_;  // first definitions only
   std::vector<CallEdge> edges_;
   std::vector<RenderSite> renders_;

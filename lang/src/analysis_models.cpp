@@ -43,7 +43,7 @@ void Analyzer::reportModelLoadErrors() {
       report("MCL010", Severity::Error, file, decl.pathRange, "model '" + s.name + "' has an empty path");
       continue;
     }
-    if (!options_.models) continue;
+    if (!options_.models || s.resolvedPath.empty()) continue;  // empty: refused (MCL019)
     // The path as written, with the `.dae` the loader added, so that the author recognises it.
     std::string written = decl.path;
     if (baseName(written).find('.') == std::string::npos) written += ".dae";

@@ -25,6 +25,8 @@ const std::vector<CodeInfo>& diagnosticCodes() {
       {"MCL016", Severity::Error, "IncludeProblem", "include file not found, or include cycle"},
       {"MCL017", Severity::Error, "UnstoppableRecursion", "rule recursion that nothing can stop"},
       {"MCL018", Severity::Error, "WrongNameCase", "name with the wrong initial case for its kind"},
+      {"MCL019", Severity::Error, "PathOutsideWorkspace", "include or model path that is absolute or leads outside the workspace"},
+      {"MCL020", Severity::Error, "InputLimit", "rule file or program larger than a limit"},
       {"MCL101", Severity::Warning, "UnreachableRule", "rule not reachable from start"},
       {"MCL102", Severity::Warning, "UnusedModel", "model never rendered"},
       {"MCL103", Severity::Warning, "UnusedAttribute", "attribute never used"},

@@ -77,9 +77,18 @@ std::optional<std::string> FileSystemLoader::read(const std::string& path) {
   if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  // Never more than the limit and one byte: enough to tell the file is too large.
+  const std::size_t wanted = std::min<std::size_t>(static_cast<std::size_t>(info.st_size), maxBytes_) + 1;
+  std::string text(wanted, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(wanted));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  // A file that grew after stat(): read on, up to the same bound.
+  while (in && text.size() <= maxBytes_) {
+    char chunk[4096];
+    in.read(chunk, std::min<std::streamsize>(sizeof chunk, static_cast<std::streamsize>(maxBytes_ + 1 - text.size())));
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
+  return text;
 }
 
 std::string normalizePath(const std::string& path) {

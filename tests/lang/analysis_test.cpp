@@ -15,14 +15,16 @@ struct Analysed {
   std::unique_ptr<mcl::Program> program;
 };
 
-// Analyses `text` as /mem/main.mcl, with extra files in `more` (path → text).
+// Analyses `text` as /mem/main.mcl, with extra files in `more` (path → text); paths may also
+// reach `allowedRoots`.
 std::unique_ptr<Analysed> analyseText(const std::string& text, std::map<std::string, std::string> more = {},
-                                      bool withModels = false) {
+                                      bool withModels = false, std::vector<std::string> allowedRoots = {}) {
   auto a = std::make_unique<Analysed>();
   a->loader.files["/mem/main.mcl"] = text;
   for (auto& [path, content] : more) a->loader.files[path] = content;
   mcl::AnalysisOptions options;
   if (withModels) options.models = &a->models;
+  options.paths.allowedRoots = std::move(allowedRoots);
   a->program = mcl::analyze("/mem/main.mcl", a->loader, options);
   return a;
 }
@@ -214,9 +216,11 @@ TEST_CASE("model-aware checks run only with a provider, which is asked once per 
   const std::string text = "model Hood \"" MCL_SOURCE_DIR "/tests/lang/fixtures/models/Hood\";\nstart Car;\n"
                            "Car -> render(Hood), snap_container(Hood.nope, Car2), container(1, 1, hood_length, Car2);\n"
                            "Car2 -> render(Hood);\n";
-  auto without = analyseText(text);
+  // The absolute path is allowed because its folder is an allowed root (else MCL019).
+  const std::vector<std::string> fixtures{MCL_SOURCE_DIR "/tests/lang/fixtures"};
+  auto without = analyseText(text, {}, false, fixtures);
   CHECK(codes(*without->program) == std::vector<std::string>{"MCL004"});  // hood_length unknown without parts
-  auto with = analyseText(text, {}, true);
+  auto with = analyseText(text, {}, true, fixtures);
   CHECK(codes(*with->program) == std::vector<std::string>{"MCL012"});
   CHECK(with->models.describeCalls == 1);
   const auto key = with->program->lookup(mcl::SymbolKind::Attribute, "hood_length");

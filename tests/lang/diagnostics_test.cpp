@@ -160,7 +160,7 @@ TEST_CASE("the fixtures cover every code the analysis can report, positive and c
   }
   CHECK(clean);
   for (const char* code : {"MCL001", "MCL002", "MCL003", "MCL004", "MCL005", "MCL006", "MCL007", "MCL008", "MCL009",
-                           "MCL010", "MCL011", "MCL012", "MCL013", "MCL014", "MCL015", "MCL016", "MCL017", "MCL018",
+                           "MCL010", "MCL011", "MCL012", "MCL013", "MCL014", "MCL015", "MCL016", "MCL017", "MCL018", "MCL019",
                            "MCL101", "MCL102", "MCL103", "MCL104", "MCL105", "MCL106", "MCL107", "MCL108", "MCL109",
                            "MCL110"}) {
     INFO(code);

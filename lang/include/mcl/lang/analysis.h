@@ -13,6 +13,7 @@
 #include "mcl/lang/builtins.h"
 #include "mcl/lang/diagnostic.h"
 #include "mcl/lang/model_info.h"
+#include "mcl/lang/path_policy.h"
 #include "mcl/lang/source.h"
 
 namespace mcl {
@@ -45,6 +46,13 @@ struct AnalysisOptions {
   ParseCache* parseCache = nullptr;
   std::size_t maxSyntaxErrorsPerFile = 50;
   std::size_t maxDiagnosticsPerFile = 500;
+  // Which files include and model paths may reach (MCL019).
+  PathPolicy paths;
+  // Input limits (MCL020): the bytes of one rule file (offsets are 32-bit), the files of one
+  // program (the root and its includes) and their bytes together.
+  std::size_t maxFileBytes = kMaxSourceBytes;
+  std::size_t maxFiles = 1000;
+  std::size_t maxProgramBytes = 64u << 20;
 };
 
 struct CallSite {

@@ -1,6 +1,7 @@
 // Source text, byte ranges and the line index. Positions inside `lang` are byte offsets; line and
 // column (UTF-8 bytes or UTF-16 code units) are derived only where a human or a protocol needs them.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -76,9 +77,19 @@ class SourceLoader {
   virtual std::optional<std::string> read(const std::string& path) = 0;
 };
 
+// The largest rule file the front end reads (16 MiB): byte offsets are 32-bit, and no rule file
+// written by hand comes near it.
+inline constexpr std::size_t kMaxSourceBytes = 16u << 20;
+
 class FileSystemLoader final : public SourceLoader {
  public:
+  // Reads at most `maxBytes` + 1 bytes of a file, so that a larger one is recognised as too
+  // large (the analysis reports it, MCL020) without being read whole.
+  explicit FileSystemLoader(std::size_t maxBytes = kMaxSourceBytes) : maxBytes_(maxBytes) {}
   std::optional<std::string> read(const std::string& path) override;
+
+ private:
+  std::size_t maxBytes_;
 };
 
 // Path helpers shared by every tool so that all resolve `model` and `include` paths alike.
