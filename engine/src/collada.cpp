@@ -25,6 +25,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "collada_text.h"
+#include "describe_internal.h"
 
 namespace mcl::engine {
 
@@ -43,6 +44,7 @@ namespace {
 
 using tinyxml2::XMLElement;
 using namespace collada_detail;
+using namespace describe_detail;
 
 struct LoadFailure {
   std::string message;
@@ -111,7 +113,12 @@ class Loader {
   Loader(std::string_view text, const std::string& path, const LoadLimits& limits)
       : text_(text), path_(path), limits_(limits) {}
 
-  std::shared_ptr<Part> run();
+  // Parses and validates the whole document; every LoadFailure is thrown from here.
+  void run();
+  // After run(): the part, or only what the front end needs of it (the same as describePart of
+  // the part, without building its per-vertex arrays and shape-key normals).
+  std::shared_ptr<Part> part();
+  ModelInfo describe() const;
 
  private:
   // --- errors -----------------------------------------------------------------------------
@@ -329,6 +336,7 @@ class Loader {
   std::unordered_map<const XMLElement*, Source> sources_;
   std::unordered_map<const XMLElement*, Mesh> meshes_;
   std::unordered_map<const XMLElement*, glm::mat4> nodeWorlds_;
+  std::vector<const XMLElement*> sceneNodes_;  // the keys of nodeWorlds_ in the order the scene reaches them
   // Contents of the number-array elements, read straight from the file text (see hollowBulkText).
   std::unordered_map<const XMLElement*, std::string_view> bulkText_;
   mutable std::deque<std::string> joinedTexts_;
@@ -527,6 +535,17 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
       m.colorSets[c.set].perCorner.back() = {s.at(i, 0), s.at(i, 1), s.at(i, 2), alpha};
     }
   };
+  // Room for `more` corners in every per-corner array, growing geometrically: pushing corner by
+  // corner into the colour sets' arrays was a good part of loading a part.
+  auto reserveCorners = [&](std::size_t more) {
+    const std::size_t wanted = m.cornerPosition.size() + more;
+    if (wanted <= m.cornerPosition.capacity()) return;
+    const std::size_t capacity = std::max(wanted, 2 * m.cornerPosition.capacity());
+    m.cornerPosition.reserve(capacity);
+    m.cornerNormal.reserve(capacity);
+    if (texcoord.source || !m.cornerTexcoord.empty()) m.cornerTexcoord.reserve(capacity);
+    for (auto& set : m.colorSets) set.perCorner.reserve(capacity);
+  };
   auto checkTriangleBudget = [&](std::size_t more) {
     if (m.cornerPosition.size() / 3 + more > limits_.maxTriangles)
       fail(prim, "more than " + std::to_string(limits_.maxTriangles) + " triangles");
@@ -572,6 +591,7 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
       fail(prim, "<triangles> count=\"" + std::to_string(declaredCount) + "\" but <p> holds " +
                      std::to_string(triangleCount) + " triangles");
     checkTriangleBudget(triangleCount);
+    reserveCorners(triangleCount * 3);
     for (std::size_t c = 0; c < triangleCount * 3; ++c) emitCorner(&indices[c * stride]);
   } else if (polylist) {
     const XMLElement* vcountElement = prim->FirstChildElement("vcount");
@@ -595,6 +615,9 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
     if (totalCorners * stride != indices.size())
       fail(p, "<vcount> adds up to " + std::to_string(totalCorners) + " corners but <p> holds " +
                   std::to_string(indices.size() / stride));
+    std::size_t triangleCorners = 0;
+    for (std::uint32_t n : vcount) triangleCorners += n >= 3 ? 3 * (std::size_t(n) - 2) : 0;
+    if (triangleCorners / 3 <= limits_.maxTriangles) reserveCorners(triangleCorners);
     std::size_t first = 0;
     for (std::uint32_t n : vcount) {
       emitPolygon(first, n);
@@ -822,7 +845,8 @@ void Loader::applySkin(const XMLElement* skin, Deformed& base) {
       if (it != ids_.end()) node = it->second;
     }
     if (!node)
-      for (const auto& [candidate, world] : nodeWorlds_) {
+      // In scene order: with several skeletons using the same sids, every load picks the same one.
+      for (const XMLElement* candidate : sceneNodes_) {
         const char* sid = candidate->Attribute("sid");
         if (sid && jointNames[j] == sid) {
           node = candidate;
@@ -942,7 +966,7 @@ void Loader::computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, 
   if (depth > limits_.maxNodeDepth) fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep");
   countNodeVisit(node);
   const glm::mat4 world = parent * localTransform(node);
-  nodeWorlds_[node] = world;
+  if (nodeWorlds_.insert_or_assign(node, world).second) sceneNodes_.push_back(node);
   for (const XMLElement* child = node->FirstChildElement("node"); child; child = child->NextSiblingElement("node"))
     computeNodeWorlds(child, world, depth + 1);
   for (const XMLElement* in = node->FirstChildElement("instance_node"); in; in = in->NextSiblingElement("instance_node"))
@@ -1292,7 +1316,7 @@ std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
   return "malformed XML: " + what;
 }
 
-std::shared_ptr<Part> Loader::run() {
+void Loader::run() {
   // A document type declaration could declare entities; none is ever expanded or fetched.
   if (const auto doctype = text_.find("<!DOCTYPE"); doctype != std::string_view::npos) {
     const auto line = std::uint32_t(1 + std::count(text_.begin(), text_.begin() + std::ptrdiff_t(doctype), '\n'));
@@ -1392,26 +1416,91 @@ std::shared_ptr<Part> Loader::run() {
         addInstance(deformed(c, url.c_str(), 0), glm::mat4(1.0f));
       }
   }
+}
+
+std::shared_ptr<Part> Loader::part() {
   auto part = std::make_shared<Part>();
   finish(*part);
   return part;
 }
 
+ModelInfo Loader::describe() const {
+  ModelInfo info;
+  info.status = ModelInfo::Status::Ok;
+  info.path = path_;
+  // What finish() would make of the loader's state, per COLLADA position instead of per render
+  // vertex: a colour anchor's vertices are the first render vertex of each of its positions.
+  std::vector<bool> hasVertex(globalPositions_.size(), false);
+  for (const VertexKey& k : vertices_) hasVertex[k.position] = true;
+  std::vector<std::vector<glm::vec3>> deltas;  // per key, per position
+  for (const PartKey& key : keys_) {
+    info.shapeKeys.push_back(key.name);
+    auto& perPosition = deltas.emplace_back(globalPositions_.size(), glm::vec3(0.0f));
+    for (const KeySegment& segment : key.segments)
+      std::copy(segment.deltas.begin(), segment.deltas.end(), perPosition.begin() + segment.firstPosition);
+  }
+  for (const std::string& name : anchorOrder_) {
+    AnchorInfo anchor;
+    anchor.name = name;
+    std::vector<glm::vec3> points;
+    std::vector<std::uint32_t> positions;
+    for (std::uint32_t position : anchorPositions_.at(name))
+      if (hasVertex[position]) {
+        positions.push_back(position);
+        points.push_back(globalPositions_[position]);
+      }
+    // Part::anchorPosition: an empty node of the same name wins, else the mean of the vertices.
+    const auto sameName = std::find_if(staticAnchors_.begin(), staticAnchors_.end(),
+                                       [&](const StaticAnchor& a) { return a.name == name; });
+    anchor.position = toArray(sameName != staticAnchors_.end() ? sameName->position : meanOfPoints(points));
+    for (std::size_t k = 0; k < keys_.size(); ++k)
+      if (std::any_of(positions.begin(), positions.end(),
+                      [&](std::uint32_t position) { return movesRegion(deltas[k][position]); }))
+        anchor.keysMovingRegion.push_back(keys_[k].name);
+    info.anchors.push_back(std::move(anchor));
+  }
+  for (const StaticAnchor& a : staticAnchors_) {
+    AnchorInfo anchor;
+    anchor.name = a.name;
+    anchor.fromColorSet = false;
+    anchor.position = toArray(a.position);
+    info.anchors.push_back(std::move(anchor));
+  }
+  info.vertexCount = vertices_.size();
+  info.triangleCount = indices_.size() / 3;
+  if (!vertices_.empty()) {
+    glm::vec3 lo = globalPositions_[vertices_[0].position], hi = lo;
+    for (const VertexKey& k : vertices_) {
+      lo = glm::min(lo, globalPositions_[k.position]);
+      hi = glm::max(hi, globalPositions_[k.position]);
+    }
+    info.boundsMin = toArray(lo);
+    info.boundsMax = toArray(hi);
+  }
+  return info;
+}
+
 }  // namespace
 
-std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& path, LoadError& error,
-                                      const LoadLimits& limits) {
+namespace {
+
+// Runs the loader over a document in memory and hands it to `take` (part or description); any
+// failure fills `error` and gives a default-constructed result.
+template <class Take>
+auto loadText(std::string_view text, const std::string& path, LoadError& error, const LoadLimits& limits,
+              Take take) -> decltype(take(std::declval<Loader&>())) {
   error = LoadError{};
   error.path = path;
   std::string converted;
   std::string_view utf8;
   if (std::string problem = normaliseEncoding(text, converted, utf8); !problem.empty()) {
     error.message = problem;
-    return nullptr;
+    return {};
   }
   try {
     Loader loader(utf8, path, limits);
-    return loader.run();
+    loader.run();
+    return take(loader);
   } catch (const LoadFailure& failure) {
     error.message = failure.message;
     error.line = failure.line;
@@ -1421,10 +1510,11 @@ std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& 
   } catch (const std::exception& e) {
     error.message = std::string("cannot read the file: ") + e.what();
   }
-  return nullptr;
+  return {};
 }
 
-std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
+// Reads the file's bytes within the size limit; false with `error` filled when it cannot.
+bool readPartFile(const std::string& path, LoadError& error, const LoadLimits& limits, std::string& bytes) {
   error = LoadError{};
   error.path = path;
   std::error_code ec;
@@ -1432,34 +1522,59 @@ std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error,
   if (!std::filesystem::exists(status)) {
     error.notFound = true;
     error.message = "file not found";
-    return nullptr;
+    return false;
   }
   if (std::filesystem::is_directory(status)) {
     error.message = "this is a directory, not a COLLADA file";
-    return nullptr;
+    return false;
   }
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) {
     error.message = "the file exists but cannot be opened for reading";
-    return nullptr;
+    return false;
   }
   const std::streamoff size = in.tellg();
   if (size < 0) {
     error.message = "cannot read the file (is it a directory?)";
-    return nullptr;
+    return false;
   }
   if (std::size_t(size) > limits.maxFileBytes) {
     error.message = "the file is " + std::to_string(size) + " bytes, more than the limit of " +
                     std::to_string(limits.maxFileBytes);
-    return nullptr;
+    return false;
   }
-  std::string bytes(std::size_t(size), '\0');
+  bytes.assign(std::size_t(size), '\0');
   in.seekg(0);
   if (!in.read(bytes.data(), size)) {
     error.message = "cannot read the file";
-    return nullptr;
+    return false;
   }
-  return loadColladaText(bytes, path, error, limits);
+  return true;
+}
+
+std::shared_ptr<Part> takePart(Loader& loader) { return loader.part(); }
+std::shared_ptr<ModelInfo> takeDescription(Loader& loader) { return std::make_shared<ModelInfo>(loader.describe()); }
+
+}  // namespace
+
+std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& path, LoadError& error,
+                                      const LoadLimits& limits) {
+  return loadText(text, path, error, limits, takePart);
+}
+
+std::shared_ptr<ModelInfo> describeColladaText(std::string_view text, const std::string& path, LoadError& error,
+                                               const LoadLimits& limits) {
+  return loadText(text, path, error, limits, takeDescription);
+}
+
+std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
+  std::string bytes;
+  return readPartFile(path, error, limits, bytes) ? loadColladaText(bytes, path, error, limits) : nullptr;
+}
+
+std::shared_ptr<ModelInfo> describeColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
+  std::string bytes;
+  return readPartFile(path, error, limits, bytes) ? describeColladaText(bytes, path, error, limits) : nullptr;
 }
 
 }  // namespace mcl::engine

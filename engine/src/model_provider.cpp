@@ -1,12 +1,15 @@
 #include "mcl/engine/model_provider.h"
 
+#include "describe_internal.h"
+
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
 namespace mcl::engine {
 namespace {
 
-std::array<float, 3> toArray(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+using namespace describe_detail;
 
 struct FileStamp {
   bool exists = false;
@@ -43,15 +46,10 @@ ModelInfo describePart(const Part& part) {
     glm::vec3 position(0.0f);
     part.anchorPosition(anchor.name, {}, position);
     a.position = toArray(position);
-    for (const auto& key : part.shapeKeys) {
-      bool moves = false;
-      for (std::uint32_t v : anchor.vertices)
-        if (glm::length(key.positionDeltas[v]) > kRegionMoveThreshold) {
-          moves = true;
-          break;
-        }
-      if (moves) a.keysMovingRegion.push_back(key.name);
-    }
+    for (const auto& key : part.shapeKeys)
+      if (std::any_of(anchor.vertices.begin(), anchor.vertices.end(),
+                      [&](std::uint32_t v) { return movesRegion(key.positionDeltas[v]); }))
+        a.keysMovingRegion.push_back(key.name);
     info.anchors.push_back(std::move(a));
   }
   for (const auto& anchor : part.staticAnchors) {
@@ -68,13 +66,13 @@ ModelInfo describePart(const Part& part) {
   return info;
 }
 
-std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path) {
+std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path, bool wantPart) {
   const FileStamp stamp = stampOf(path);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = entries_.find(path);
     if (it != entries_.end() && it->second->exists == stamp.exists && it->second->mtime == stamp.mtime &&
-        it->second->size == stamp.size)
+        it->second->size == stamp.size && (!wantPart || it->second->part || it->second->info->status != ModelInfo::Status::Ok))
       return it->second;
   }
   // Parse without holding the lock: other paths stay served meanwhile. Two threads asking for
@@ -83,12 +81,19 @@ std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path
   fresh->exists = stamp.exists;
   fresh->mtime = stamp.mtime;
   fresh->size = stamp.size;
-  auto info = std::make_shared<ModelInfo>();
-  info->path = path;
-  if (auto loaded = loadColladaFile(path, fresh->error, limits_)) {
-    *info = describePart(*loaded);
-    fresh->part = std::move(loaded);
+  std::shared_ptr<ModelInfo> info;
+  if (wantPart) {
+    if (auto loaded = loadColladaFile(path, fresh->error, limits_)) {
+      info = std::make_shared<ModelInfo>(describePart(*loaded));
+      fresh->part = std::move(loaded);
+    }
   } else {
+    // Only the metadata: the same parse and errors, a fraction of the work and memory.
+    info = describeColladaFile(path, fresh->error, limits_);
+  }
+  if (!info) {
+    info = std::make_shared<ModelInfo>();
+    info->path = path;
     info->status = fresh->error.notFound ? ModelInfo::Status::NotFound : ModelInfo::Status::Unreadable;
     info->error = fresh->error.message;
     info->errorLine = fresh->error.line;
@@ -103,7 +108,7 @@ std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path
 
 std::shared_ptr<const ModelInfo> PartCache::describe(const std::string& path) {
   try {
-    return entry(path)->info;
+    return entry(path, false)->info;
   } catch (const std::exception& e) {  // out of memory or a filesystem failure: still an answer
     auto info = std::make_shared<ModelInfo>();
     info->path = path;
@@ -114,7 +119,7 @@ std::shared_ptr<const ModelInfo> PartCache::describe(const std::string& path) {
 }
 
 std::shared_ptr<const Part> PartCache::part(const std::string& path, LoadError* error) {
-  auto e = entry(path);
+  auto e = entry(path, true);
   if (!e->part && error) *error = e->error;
   return e->part;
 }

@@ -1,9 +1,10 @@
 # COLLADA part loader: per-feature tests on hand-written fixtures, the conformance comparisons
 # against the Khronos suite's baked references, the whole-corpus robustness sweep, bad input,
-# the part cache behind mcl::ModelProvider, and the mcl-part command line.
+# the part cache behind mcl::ModelProvider, the metadata path against the full loader, and the
+# mcl-part command line.
 mcl_add_test(collada_tests
   SOURCES collada_test_support.cpp test_features.cpp test_bad_input.cpp test_conformance.cpp test_corpus.cpp
-          test_part_cache.cpp test_mcl_part.cpp
+          test_part_cache.cpp test_mcl_part.cpp test_metadata.cpp
   LIBS mcl_engine)
 if(TARGET mcl-part)
   add_dependencies(collada_tests mcl-part)

@@ -24,6 +24,12 @@ mcl::engine::LoadError loadError(const std::string& text) {
   auto part = mcl::engine::loadColladaText(text, "bad.dae", error);
   INFO(text);
   REQUIRE_FALSE(part);
+  // The metadata path (mcl-check's) refuses it with the very same error.
+  mcl::engine::LoadError metadataError;
+  REQUIRE_FALSE(mcl::engine::describeColladaText(text, "bad.dae", metadataError));
+  CHECK(metadataError.message == error.message);
+  CHECK(metadataError.line == error.line);
+  CHECK(metadataError.column == error.column);
   return error;
 }
 

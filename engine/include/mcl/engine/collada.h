@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "mcl/engine/part.h"
+#include "mcl/lang/model_info.h"
 
 namespace mcl::engine {
 
@@ -29,7 +30,9 @@ struct LoadLimits {
   std::size_t maxFileBytes = 512u << 20;      // larger files are refused before reading
   std::size_t maxTriangles = 20'000'000;      // after triangulation, over the whole part
   std::size_t maxPositions = 20'000'000;      // over all instances
-  std::size_t maxShapeKeyValues = 50'000'000; // positions × shape keys, over all morphs
+  // positions × shape keys, over all morphs. Each value costs about 24 bytes while loading, so
+  // this caps a part's morph data near 48 MiB; the largest shipped or corpus part has 8 060.
+  std::size_t maxShapeKeyValues = 2'000'000;
   std::size_t maxPolygonCorners = 100'000;    // one <polygons>/<polylist> face
   int maxNodeDepth = 256;                     // node nesting including instance_node
   std::size_t maxNodeVisits = 1'000'000;      // nodes reached through the scene (instance_node fan-out)
@@ -42,5 +45,14 @@ std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error,
 // Loads a document held in memory; `path` is only used in messages and as Part::path.
 std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& path, LoadError& error,
                                       const LoadLimits& limits = {});
+
+// What the front end needs of the part (ModelInfo: shape keys, anchors and the keys that move
+// them, counts, bounds), equal to describePart(*loadColladaFile(path)) but without building the
+// Part: the same parse, the same checks and the same LoadError for a broken file, minus the
+// per-vertex arrays, shape-key deltas per render vertex and shape-key normals.
+std::shared_ptr<ModelInfo> describeColladaFile(const std::string& path, LoadError& error,
+                                               const LoadLimits& limits = {});
+std::shared_ptr<ModelInfo> describeColladaText(std::string_view text, const std::string& path, LoadError& error,
+                                               const LoadLimits& limits = {});
 
 }  // namespace mcl::engine

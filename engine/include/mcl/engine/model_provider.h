@@ -25,9 +25,11 @@ class PartCache : public ModelProvider {
   explicit PartCache(LoadLimits limits = {}) : limits_(limits) {}
 
   // ModelProvider: never throws; NotFound or Unreadable (with the error's line) on failure.
+  // Reads only the part's metadata (describeColladaFile) unless the part is already loaded.
   std::shared_ptr<const ModelInfo> describe(const std::string& path) override;
 
-  // The full part for the generator; nullptr with `error` filled (when given) on failure.
+  // The full part for the generator; nullptr with `error` filled (when given) on failure. Loads
+  // the file again when only its metadata was read so far.
   std::shared_ptr<const Part> part(const std::string& path, LoadError* error = nullptr);
 
   // Forgets `path` (the language server calls this when the file changes on disk); the next
@@ -35,7 +37,7 @@ class PartCache : public ModelProvider {
   void invalidate(const std::string& path);
   void clear();
 
-  // How many times a file was actually parsed (for tests and statistics).
+  // How many times a file was actually parsed, for its metadata or whole (for tests and statistics).
   std::size_t loadCount() const;
 
  private:
@@ -43,11 +45,11 @@ class PartCache : public ModelProvider {
     std::int64_t mtime = 0;
     std::uintmax_t size = 0;
     bool exists = false;
-    std::shared_ptr<const Part> part;
-    std::shared_ptr<const ModelInfo> info;
+    std::shared_ptr<const Part> part;      // null when only the metadata was read, or on failure
+    std::shared_ptr<const ModelInfo> info;  // always set
     LoadError error;
   };
-  std::shared_ptr<const Entry> entry(const std::string& path);
+  std::shared_ptr<const Entry> entry(const std::string& path, bool wantPart);
 
   LoadLimits limits_;
   mutable std::mutex mutex_;
