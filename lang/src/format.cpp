@@ -35,16 +35,6 @@ std::vector<Token> lexAll(std::string_view text) {
   return tokens;
 }
 
-bool isBinaryOperator(std::size_t type) {
-  switch (type) {
-    case MCLLexer::OR: case MCLLexer::AND: case MCLLexer::LT: case MCLLexer::LE: case MCLLexer::GT:
-    case MCLLexer::GE: case MCLLexer::EQ: case MCLLexer::NE: case MCLLexer::PLUS: case MCLLexer::MINUS:
-    case MCLLexer::STAR: case MCLLexer::SLASH: case MCLLexer::PERCENT:
-      return true;
-    default:
-      return false;
-  }
-}
 
 bool isCallee(std::size_t type) {
   switch (type) {
@@ -191,7 +181,6 @@ class Formatter {
     }
     if (previous.type == MCLLexer::LPAREN || previous.type == MCLLexer::DOT) return "";
     if (previous.type == MCLLexer::MINUS && minusIsUnary(codeBefore(indexOf(previous)))) return "";
-    (void)isBinaryOperator;
     return " ";
   }
 

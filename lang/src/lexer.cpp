@@ -64,6 +64,17 @@ std::uint32_t codePointLength(std::string_view text, std::uint32_t i) {
 
 }  // namespace
 
+bool isBinaryOperator(std::uint32_t type) {
+  switch (type) {
+    case L::OR: case L::AND: case L::LT: case L::LE: case L::GT:
+    case L::GE: case L::EQ: case L::NE: case L::PLUS: case L::MINUS:
+    case L::STAR: case L::SLASH: case L::PERCENT:
+      return true;
+    default:
+      return false;
+  }
+}
+
 bool isComment(std::uint32_t type) {
   return type == L::LINE_COMMENT || type == L::BLOCK_COMMENT || type == L::UNTERMINATED_COMMENT;
 }
@@ -84,7 +95,7 @@ std::vector<Token> lex(std::string_view text) {
     }
     if (isUpper(c) || isLowerStart(c)) {
       while (i < n && isIdentChar(text[i])) ++i;
-      push(isUpper(c) ? L::NAME : keywordOrVariable(text.substr(start, i - start)), start, i);
+      push(isUpper(c) ? static_cast<std::uint32_t>(L::NAME) : keywordOrVariable(text.substr(start, i - start)), start, i);
       continue;
     }
     if (isDigit(c) || (c == '.' && i + 1 < n && isDigit(text[i + 1]))) {

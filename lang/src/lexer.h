@@ -17,5 +17,7 @@ struct Token {
 // at the start of `text` is skipped like whitespace.
 std::vector<Token> lex(std::string_view text);
 bool isComment(std::uint32_t type);
+// The infix operators of `expr` (`or`, `and`, comparisons, arithmetic).
+bool isBinaryOperator(std::uint32_t type);
 
 }  // namespace mcl::lexer

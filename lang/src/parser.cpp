@@ -12,6 +12,8 @@
 #include "MCLLexer.h"
 #include "MCLParser.h"
 #include "antlr4-runtime.h"
+#include "ast_building.h"
+#include "direct_parser.h"
 #include "lexer.h"
 #include "mcl/lang/incremental.h"
 
@@ -136,17 +138,7 @@ const char* tokenWord(std::size_t type) {
   }
 }
 
-bool isOperator(std::size_t type) {
-  switch (type) {
-    case MCLParser::OR: case MCLParser::AND: case MCLParser::LT: case MCLParser::LE:
-    case MCLParser::GT: case MCLParser::GE: case MCLParser::EQ: case MCLParser::NE:
-    case MCLParser::PLUS: case MCLParser::MINUS: case MCLParser::STAR: case MCLParser::SLASH:
-    case MCLParser::PERCENT:
-      return true;
-    default:
-      return false;
-  }
-}
+bool isOperator(std::size_t type) { return lexer::isBinaryOperator(static_cast<std::uint32_t>(type)); }
 
 bool startsExpression(std::size_t type) {
   switch (type) {
@@ -421,7 +413,7 @@ class AstBuilder {
     name(ctx->ident(), *decl);
     if (auto* s = ctx->STRING()) {
       decl->pathRange = range(s);
-      decl->path = unquote(s->getText());
+      decl->path = detail::unquoteString(s->getText());
     }
     return decl;
   }
@@ -431,7 +423,7 @@ class AstBuilder {
     decl->range = range(ctx);
     if (auto* s = ctx->STRING()) {
       decl->pathRange = range(s);
-      decl->path = unquote(s->getText());
+      decl->path = detail::unquoteString(s->getText());
     }
     return decl;
   }
@@ -579,118 +571,34 @@ class AstBuilder {
     extra.push_back(std::move(d));
   }
 
-  std::unique_ptr<ast::Expr> error(TextRange r) {
-    auto e = std::make_unique<ast::Expr>();
-    e->kind = ast::ExprKind::Error;
-    e->range = r;
-    return e;
-  }
+  static std::unique_ptr<ast::Expr> error(TextRange r) { return detail::errorExpr(r); }
 
-  // Operators in precedence order, loosest first (spec §4); `not` sits between `and` and the
-  // comparisons, unary minus binds tightest.
-  static int precedence(ast::BinaryOp op) {
-    switch (op) {
-      case ast::BinaryOp::Or: return 1;
-      case ast::BinaryOp::And: return 2;
-      case ast::BinaryOp::Less: case ast::BinaryOp::LessEqual: case ast::BinaryOp::Greater:
-      case ast::BinaryOp::GreaterEqual: case ast::BinaryOp::Equal: case ast::BinaryOp::NotEqual:
-        return 4;
-      case ast::BinaryOp::Add: case ast::BinaryOp::Subtract: return 5;
-      case ast::BinaryOp::Multiply: case ast::BinaryOp::Divide: case ast::BinaryOp::Modulo: return 6;
-    }
-    return 6;
-  }
-  static constexpr int kNotOperand = 4;    // `not` applies to a comparison-level expression
-  static constexpr int kNegateOperand = 7; // unary minus applies to a primary
-
-  // The flat parse tree of an expression as a sequence for precedence climbing.
-  struct Element {
-    enum Kind { Prefix, Operand, Operator } kind;
-    ast::UnaryOp unaryOp = ast::UnaryOp::Negate;
-    ast::BinaryOp binaryOp = ast::BinaryOp::Add;
-    TextRange range;
-    MCLParser::PrimaryContext* primary = nullptr;
-  };
-
+  // The flat parse tree of an expression, as the sequence that precedence climbing reads.
   std::unique_ptr<ast::Expr> expr(MCLParser::ExprContext* ctx) {
     if (!ctx || ctx->children.empty()) return error(range(ctx));
-    std::vector<Element> elements;
+    std::vector<detail::ExprElement> elements;
     elements.reserve(ctx->children.size());
     bool expectOperand = true;
     for (auto* child : ctx->children) {
       if (isTerminal(child)) {
         antlr4::Token* token = static_cast<antlr4::tree::TerminalNode*>(child)->getSymbol();
         if (token->getTokenIndex() == INVALID_INDEX) continue;  // conjured by error recovery
-        Element e{expectOperand ? Element::Prefix : Element::Operator};
+        detail::ExprElement e{expectOperand ? detail::ExprElement::Prefix : detail::ExprElement::Operator};
         e.range = sink_.rangeOf(token);
         if (expectOperand) e.unaryOp = token->getType() == MCLParser::NOT ? ast::UnaryOp::Not : ast::UnaryOp::Negate;
-        else e.binaryOp = binaryOpOf(token->getType());
+        else e.binaryOp = detail::binaryOpOfToken(token->getType());
         expectOperand = true;
-        elements.push_back(e);
+        elements.push_back(std::move(e));
       } else {
         auto* primaryCtx = static_cast<MCLParser::PrimaryContext*>(child);  // the only rule inside `expr`
-        Element e{Element::Operand};
-        e.primary = primaryCtx;
+        detail::ExprElement e{detail::ExprElement::Operand};
         e.range = range(primaryCtx);
-        elements.push_back(e);
+        e.operand = primary(primaryCtx);
+        elements.push_back(std::move(e));
         expectOperand = false;
       }
     }
-    std::size_t position = 0;
-    auto result = climb(elements, position, 1);
-    return result ? std::move(result) : error(range(ctx));
-  }
-
-  std::unique_ptr<ast::Expr> climb(const std::vector<Element>& elements, std::size_t& i, int minPrecedence) {
-    std::unique_ptr<ast::Expr> left;
-    if (i >= elements.size() || elements[i].kind == Element::Operator) {
-      std::uint32_t at = i > 0 ? elements[i - 1].range.end : 0;
-      left = error({at, at});
-    } else if (elements[i].kind == Element::Prefix) {
-      const Element& prefix = elements[i++];
-      auto e = std::make_unique<ast::Expr>();
-      e->kind = ast::ExprKind::Unary;
-      e->unaryOp = prefix.unaryOp;
-      e->opRange = prefix.range;
-      auto operand = climb(elements, i, prefix.unaryOp == ast::UnaryOp::Not ? kNotOperand : kNegateOperand);
-      e->range = {prefix.range.begin, std::max(prefix.range.end, operand->range.end)};
-      e->operands.push_back(std::move(operand));
-      left = std::move(e);
-    } else {
-      const Element& operand = elements[i++];
-      left = operand.primary ? primary(operand.primary) : error(operand.range);
-    }
-    while (i < elements.size() && elements[i].kind == Element::Operator && precedence(elements[i].binaryOp) >= minPrecedence) {
-      const Element& op = elements[i++];
-      auto right = climb(elements, i, precedence(op.binaryOp) + 1);
-      auto e = std::make_unique<ast::Expr>();
-      e->kind = ast::ExprKind::Binary;
-      e->binaryOp = op.binaryOp;
-      e->opRange = op.range;
-      e->range = {left->range.begin, std::max(op.range.end, right->range.end)};
-      e->operands.push_back(std::move(left));
-      e->operands.push_back(std::move(right));
-      left = std::move(e);
-    }
-    return left;
-  }
-
-  static ast::BinaryOp binaryOpOf(std::size_t tokenType) {
-    switch (tokenType) {
-      case MCLParser::OR: return ast::BinaryOp::Or;
-      case MCLParser::AND: return ast::BinaryOp::And;
-      case MCLParser::LT: return ast::BinaryOp::Less;
-      case MCLParser::LE: return ast::BinaryOp::LessEqual;
-      case MCLParser::GT: return ast::BinaryOp::Greater;
-      case MCLParser::GE: return ast::BinaryOp::GreaterEqual;
-      case MCLParser::EQ: return ast::BinaryOp::Equal;
-      case MCLParser::NE: return ast::BinaryOp::NotEqual;
-      case MCLParser::PLUS: return ast::BinaryOp::Add;
-      case MCLParser::MINUS: return ast::BinaryOp::Subtract;
-      case MCLParser::STAR: return ast::BinaryOp::Multiply;
-      case MCLParser::SLASH: return ast::BinaryOp::Divide;
-      default: return ast::BinaryOp::Modulo;
-    }
+    return detail::climbPrecedence(elements, 0, range(ctx));
   }
 
   std::unique_ptr<ast::Expr> primary(MCLParser::PrimaryContext* ctx) {
@@ -708,11 +616,7 @@ class AstBuilder {
     switch (first ? first->getType() : 0) {
       case MCLParser::NUMBER: {
         e->kind = ast::ExprKind::Number;
-        const std::string& t = first->getText();
-        double value = 0;
-        auto result = std::from_chars(t.data(), t.data() + t.size(), value);
-        if (result.ec != std::errc()) value = std::strtod(t.c_str(), nullptr);
-        e->number = value;
+        e->number = detail::numberValue(first->getText());
         break;
       }
       case MCLParser::TRUE:
@@ -756,17 +660,6 @@ class AstBuilder {
         break;
     }
     return e;
-  }
-
-  static std::string unquote(const std::string& literal) {
-    std::string out;
-    std::size_t end = literal.size();
-    if (end >= 2 && literal.back() == '"') --end;
-    for (std::size_t i = 1; i < end; ++i) {
-      if (literal[i] == '\\' && i + 1 < end && (literal[i + 1] == '"' || literal[i + 1] == '\\')) ++i;
-      out += literal[i];
-    }
-    return out;
   }
 
   const SyntaxSink& sink_;
@@ -842,17 +735,14 @@ class ChunkTokenSource final : public antlr4::TokenSource {
 constexpr int kMaxNesting = 256;
 
 // Lexes and parses the chunk `text.substr(chunk)`; every range is a byte offset into `text`.
-ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
+ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk, bool directParser) {
   ChunkResult result;
   std::string_view chunkText = text.substr(chunk.begin, chunk.size());
   SyntaxSink sink{file, &result.diagnostics, chunk.end};
   for (auto at : invalidUtf8(chunkText))
     sink.report({chunk.begin + at, chunk.begin + at + 1}, "invalid UTF-8 byte: MCL files are UTF-8 text");
 
-  // Tokens carry byte offsets into `text` as their start/stop indices, so AST ranges need no
-  // conversion; their text is set explicitly because there is no ANTLR char stream behind them.
-  ChunkTokenSource source;
-  source.setEnd(chunk.end);
+  std::vector<lexer::Token> tokens;  // what the parser reads: comments and stray characters removed
   // The generated parser recurses once per nesting level; past a sane depth the declaration is
   // reported and skipped instead of risking the stack.
   int depth = 0, deepest = 0, prefixRun = 0;
@@ -880,14 +770,25 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk) {
     }
     std::uint32_t type = reportLexicalError(t, text, sink);
     if (type == 0) continue;
-    source.add(type, t.begin, t.end, std::string(text.substr(t.begin, t.end - t.begin)));
+    tokens.push_back({type, t.begin, t.end});
   }
-  if (source.empty()) return result;
+  if (tokens.empty()) return result;
   if (deepest > kMaxNesting) {
     sink.report({deepAt, deepAt + 1}, "expression nested more than " + std::to_string(kMaxNesting) +
                                           " deep (parentheses or prefix operators); this declaration is not read");
     return result;
   }
+  if (directParser) {
+    if (auto decl = detail::parseWellFormedDeclaration(text, tokens)) {
+      result.decls.push_back(std::move(decl));
+      return result;
+    }
+  }
+  // Tokens carry byte offsets into `text` as their start/stop indices, so AST ranges need no
+  // conversion; their text is set explicitly because there is no ANTLR char stream behind them.
+  ChunkTokenSource source;
+  source.setEnd(chunk.end);
+  for (const auto& t : tokens) source.add(t.type, t.begin, t.end, std::string(text.substr(t.begin, t.end - t.begin)));
   antlr4::CommonTokenStream stream(&source);
   MCLParser parser(&stream);
   parser.removeErrorListeners();
@@ -1112,7 +1013,7 @@ ParseResult parse(FileId file, std::string_view text, const ParseOptions& option
   std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()),
                                               chunks.size() / kChunksPerThread + 1);
   auto work = [&](std::size_t first, std::size_t last) {
-    for (std::size_t k = first; k < last; ++k) parts[k] = parseChunk(file, text, chunks[k]);
+    for (std::size_t k = first; k < last; ++k) parts[k] = parseChunk(file, text, chunks[k], options.directParser);
   };
   if (threads <= 1) {
     work(0, chunks.size());
@@ -1159,7 +1060,7 @@ ParseResult IncrementalParser::parse(FileId file, std::string_view text, const P
     auto it = cache_.find(key);
     if (it == cache_.end()) {
       ++parsed_;
-      ChunkResult part = parseChunk(file, key, {0, static_cast<std::uint32_t>(key.size())});
+      ChunkResult part = parseChunk(file, key, {0, static_cast<std::uint32_t>(key.size())}, options.directParser);
       auto entry = std::make_unique<Entry>();
       entry->decls = std::move(part.decls);
       entry->comments = std::move(part.comments);

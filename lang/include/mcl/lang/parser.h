@@ -10,6 +10,10 @@ namespace mcl {
 
 struct ParseOptions {
   std::size_t maxSyntaxErrors = 50;  // per file; one note says how many more were dropped
+  // Well-formed declarations are read by a direct recursive-descent parser; the ANTLR parser
+  // reads the rest (and reports their errors). false sends every declaration through ANTLR:
+  // the differential tests and the benchmark's baseline use it. The tree is the same either way.
+  bool directParser = true;
 };
 
 struct ParseResult {
