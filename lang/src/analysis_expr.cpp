@@ -410,11 +410,16 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
   return Value::ofNumber({});
 }
 
-Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const char* what) {
+std::string Subject::text() const {
+  if (phrase) return phrase;
+  return "argument " + std::to_string(index + 1) + " (" + std::string(param) + ") of '" + call->callee + "'";
+}
+
+Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const Subject& what) {
   Value v = check(expr, scope);
   if (v.type == Type::Bool) {
     report("MCL014", Severity::Error, scope.file, expr.range,
-           std::string(what) + " must be a number, but '" + textOf(scope.file, expr.range) + "' is a bool");
+           what.text() + " must be a number, but '" + textOf(scope.file, expr.range) + "' is a bool");
     return Value::error();
   }
   return v;

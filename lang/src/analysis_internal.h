@@ -88,18 +88,46 @@ inline constexpr std::size_t kMaxExpressionDepth = 256;
 // Like ast::forEachExpr (parents first), but with an explicit stack: safe at any depth.
 template <class Fn>
 void walkExpr(const ast::Expr& root, Fn&& fn) {
-  std::vector<const ast::Expr*> stack{&root};
-  while (!stack.empty()) {
-    const ast::Expr* e = stack.back();
-    stack.pop_back();
+  // Iterative: a chain `a + b + c …` is as deep as it is long. A local buffer serves the usual
+  // small expression; only a deep one spills onto the heap.
+  constexpr std::size_t kLocal = 32;
+  const ast::Expr* local[kLocal];
+  std::size_t size = 0;
+  std::vector<const ast::Expr*> spill;
+  auto push = [&](const ast::Expr* e) {
+    if (size < kLocal && spill.empty()) local[size++] = e;
+    else spill.push_back(e);
+  };
+  push(&root);
+  while (size > 0 || !spill.empty()) {
+    const ast::Expr* e;
+    if (!spill.empty()) {
+      e = spill.back();
+      spill.pop_back();
+    } else {
+      e = local[--size];
+    }
     fn(*e);
     for (auto it = e->operands.rbegin(); it != e->operands.rend(); ++it)
-      if (*it) stack.push_back(it->get());
+      if (*it) push(it->get());
   }
 }
 
 // The depth of `root` (1 for a leaf), counted without recursion.
 std::size_t exprDepth(const ast::Expr& root);
+
+// What a checked expression is, in a message ("a quantifier", "argument 2 (sy) of 'container'");
+// spelled out only when a finding is reported, so that checking a correct call costs no strings.
+struct Subject {
+  Subject(const char* text) : phrase(text) {}  // NOLINT(implicit): a phrase is the usual subject
+  Subject(const ast::Call& of, std::size_t argument, const char* name) : call(&of), index(argument), param(name) {}
+  std::string text() const;
+
+  const char* phrase = nullptr;
+  const ast::Call* call = nullptr;
+  std::size_t index = 0;
+  const char* param = nullptr;
+};
 
 class Analyzer {
  public:
@@ -161,7 +189,7 @@ class Analyzer {
  public:
   // --- expressions (analysis_expr.cpp): resolves names, checks types, computes intervals.
   Value check(ast::Expr& expr, const Scope& scope);
-  Value checkNumber(ast::Expr& expr, const Scope& scope, const char* what);
+  Value checkNumber(ast::Expr& expr, const Scope& scope, const Subject& what);
   Value checkBool(ast::Expr& expr, const Scope& scope, const char* what);
 
  private:

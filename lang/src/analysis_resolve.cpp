@@ -226,7 +226,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
       firstAlignment = false;
       ++call.alignCount;
     }
-    const std::string argName = "argument " + std::to_string(i + 1) + " (" + param.name + ") of '" + call.callee + "'";
+    const Subject argument(call, i, param.name);
     if (!accepts(param.kind, arg)) {
       if (!reported) {
         std::string found = "'" + textOf(scope.file, arg.range) + "'";
@@ -242,7 +242,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
           default: found += " (a value)"; break;
         }
         auto& d = report("MCL005", Severity::Error, scope.file, arg.range,
-                         "no overload of '" + call.callee + "' takes these arguments: " + argName + " must be " +
+                         "no overload of '" + call.callee + "' takes these arguments: " + argument.text() + " must be " +
                              article(param.kind) + " " + valueKindName(param.kind) + ", found " + found +
                              (param.kind == ValueKind::Alignment && shapeOf(arg) != Shape::Name
                                   ? "; sizes come as three numbers (sx, sy, sz) before the alignments"
@@ -255,7 +255,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     if (arg.kind == ast::ExprKind::Error) continue;
     done[i] = true;
     switch (param.kind) {
-      case ValueKind::Number: checkNumber(arg, scope, argName.c_str()); break;
+      case ValueKind::Number: checkNumber(arg, scope, argument); break;
       case ValueKind::Rule: resolveRuleArg(arg, call, scope); break;
       case ValueKind::Model: resolveModelArg(arg, call, scope); break;
       case ValueKind::Anchor: resolveAnchorArg(arg, call, scope); break;
