@@ -63,10 +63,10 @@ bool colorWanted(const std::string& mode, bool toFile) {
 int run(int argc, char** argv) {
   CLI::App app{"mcl-check: checks MCL rule files and reports what is wrong, where, and how to fix it.",
                "mcl-check"};
-  std::vector<std::string> paths, select, ignore;
+  std::vector<std::string> paths, select, ignore, allowRoots;
   std::string format = "text", color = "auto", output, configPath, docsUrl = MCL_DOCS_URL;
   bool werror = false, fix = false, unsafeFixes = false, diff = false, noConfig = false, noModels = false;
-  bool listCodes = false, quiet = false, noCache = false;
+  bool listCodes = false, quiet = false, noCache = false, noConfine = false;
   std::string cacheDir = mcl::checker::defaultCacheDirectory();
   unsigned jobs = 0;
   app.add_option("paths", paths, "rule files, folders (every *.mcl below them) and globs");
@@ -87,6 +87,9 @@ int run(int argc, char** argv) {
   app.add_option("-j,--jobs", jobs, "files checked in parallel (default: one per core)")->check(CLI::Range(1u, 1024u));
   app.add_option("--config", configPath, "use this configuration file for every file instead of searching for .mcl-check.json");
   app.add_flag("--no-config", noConfig, "ignore every .mcl-check.json");
+  app.add_option("--allow-root", allowRoots,
+                 "let include and model paths reach files under this folder too (repeatable; MCL019)");
+  app.add_flag("--no-confine", noConfine, "let include and model paths reach any file (no MCL019)");
   app.add_flag("--no-models", noModels, "do not read model files (skips MCL010-MCL012, MCL105, MCL106, MCL108)");
   app.add_option("--cache-dir", cacheDir, "folder for the part metadata cache (default: $MCL_CHECK_CACHE_DIR, $XDG_CACHE_HOME/mcl-check or ~/.cache/mcl-check)");
   app.add_flag("--no-cache", noCache, "read every part file, neither using nor writing the metadata cache");
@@ -148,6 +151,12 @@ int run(int argc, char** argv) {
   options.ignore = selectors[1];
   options.jobs = jobs;
   options.configs = &configs;
+  // The folders named on the command line are the workspace too: `mcl-check examples/` lets
+  // examples/<set>/ use examples/common/.
+  options.paths.confine = !noConfine;
+  options.paths.allowedRoots = allowRoots;
+  for (const std::string& path : paths)
+    if (std::filesystem::is_directory(path)) options.paths.allowedRoots.push_back(mcl::normalizePath(path));
   mcl::engine::PartCache parts;
   mcl::checker::CachedModelProvider cachedParts(parts, noCache ? std::string() : cacheDir,
                                                 mcl::checker::currentToolStamp(MCL_VERSION));

@@ -17,3 +17,5 @@ foreach(tool ${MCL_ENGINE_TOOLS})
   add_executable(${name} ${tool})
   target_link_libraries(${name} PRIVATE mcl_engine CLI11::CLI11 mcl_warnings)
 endforeach()
+# mcl-gen reads the allowedRoots of .mcl-check.json like mcl-check does (one parser, the checker's).
+target_link_libraries(mcl-gen PRIVATE mcl_checker)

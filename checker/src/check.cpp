@@ -76,6 +76,7 @@ RootResult checkRoot(const std::string& root, const CheckOptions& options, const
   }
   AnalysisOptions analysisOptions;
   analysisOptions.models = options.models;
+  analysisOptions.paths = pathPolicyFor(root, options.paths, options.configs);
   std::unique_ptr<Program> program = analyze(root, loader, analysisOptions);
   std::vector<Diagnostic> diagnostics = program->diagnostics;
   // Without a model provider the model-aware codes are not checked: their suppressions are not "unused".

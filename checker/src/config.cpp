@@ -124,13 +124,27 @@ std::shared_ptr<const Config> parseConfig(const std::string& path, const std::st
           return fail("\"ignore\" must hold only non-empty strings (path globs)");
         config->ignore.push_back(glob.get<std::string>());
       }
+    } else if (it.key() == "allowedRoots") {
+      if (!it->is_array()) return fail("\"allowedRoots\" must be an array of folders");
+      for (const auto& folder : *it) {
+        if (!folder.is_string() || folder.get<std::string>().empty())
+          return fail("\"allowedRoots\" must hold only non-empty strings (folders)");
+        config->allowedRoots.push_back(resolveRelative(path, folder.get<std::string>()));
+      }
     } else if (it.key() == "$schema" || it.key() == "//") {
       // Editors' schema hints and comments are allowed.
     } else {
-      return fail("unknown key \"" + it.key() + "\" (known: \"severity\", \"ignore\")");
+      return fail("unknown key \"" + it.key() + "\" (known: \"severity\", \"ignore\", \"allowedRoots\")");
     }
   }
   return config;
+}
+
+PathPolicy pathPolicyFor(const std::string& rootFile, PathPolicy base, ConfigResolver* configs) {
+  if (configs)
+    if (auto config = configs->forFile(rootFile))
+      base.allowedRoots.insert(base.allowedRoots.end(), config->allowedRoots.begin(), config->allowedRoots.end());
+  return base;
 }
 
 std::shared_ptr<const Config> ConfigResolver::forFile(const std::string& path) {

@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "mcl/checker/config.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
@@ -166,6 +167,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Generates vehicles from an MCL rule file as glTF 2.0 (.glb/.gltf) or OBJ"};
   std::string input, output, primary, secondary, outDir = ".";
   std::vector<std::string> settings;
+  PathPolicy paths;
   std::uint64_t seed = 0;
   std::size_t count = 0;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
@@ -188,6 +190,8 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", jobs, "with --count: worker threads (default: all cores)")->check(CLI::PositiveNumber);
   app.add_option("--out-dir", outDir, "with --count: folder for the files (NAME-SEED.EXT)");
   app.add_flag("--dry-run", dryRun, "generate but write nothing");
+  app.add_option("--allow-root", paths.allowedRoots,
+                 "let include and model paths reach files under this folder too (repeatable; MCL019)");
   app.add_option("--max-depth", limits.maxDepth, "limit of nested containers (default 64)");
   app.add_option("--max-containers", limits.maxContainers, "limit of containers per vehicle (default 100000)");
   app.add_option("--max-triangles", limits.maxTriangles, "limit of triangles per vehicle (default 5000000)");
@@ -227,6 +231,8 @@ int main(int argc, char** argv) {
   PartCache parts;
   AnalysisOptions options;
   options.models = &parts;
+  mcl::checker::ConfigResolver configs;
+  options.paths = mcl::checker::pathPolicyFor(rootPath, paths, &configs);
   const auto program = analyze(rootPath, loader, options);
   bool hasErrors = false;
   for (const auto& d : program->diagnostics)

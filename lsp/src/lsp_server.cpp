@@ -197,6 +197,17 @@ Json LspServer::initialize(const Json& params) {
         params.value("/capabilities/workspace/diagnostics/refreshSupport"_json_pointer, Json()) == true;
     registerWatchers_ =
         params.value("/capabilities/workspace/didChangeWatchedFiles/dynamicRegistration"_json_pointer, Json()) == true;
+    // The editor's workspace folders (else the older rootUri) are where rule files may reach.
+    std::vector<std::string> folders;
+    const Json workspaceFolders = params.value("workspaceFolders", Json());
+    if (workspaceFolders.is_array())
+      for (const auto& folder : workspaceFolders)
+        if (folder.is_object() && folder.value("uri", Json()).is_string())
+          if (std::string path = uriToPath(folder["uri"].get<std::string>()); !path.empty()) folders.push_back(path);
+    const Json rootUri = params.value("rootUri", Json());
+    if (folders.empty() && rootUri.is_string())
+      if (std::string path = uriToPath(rootUri.get<std::string>()); !path.empty()) folders.push_back(path);
+    workspace_.setWorkspaceFolders(std::move(folders));
   }
   workspace_.setColumnUnit(encoding == "utf-8" ? ColumnUnit::Utf8Bytes : ColumnUnit::Utf16CodeUnits);
   Json tokenLegend{{"tokenTypes", tokenTypeNames()}, {"tokenModifiers", tokenModifierNames()}};
@@ -265,7 +276,18 @@ void LspServer::registerHandlers() {
   d.onNotification("textDocument/didOpen", [this](const Json& p) {
     const Json& doc = requireObject(p, "textDocument");
     std::string path = pathOf(doc);
-    workspace_.open(path, doc.at("text").get<std::string>(), doc.value("version", 0));
+    const std::string refusal = workspace_.open(path, doc.at("text").get<std::string>(), doc.value("version", 0));
+    if (refusal.empty()) return;
+    // Not kept: tell the user once, and mark the document so that its silence is not mistaken
+    // for "no problems".
+    dispatcher_.notify("window/showMessage", Json{{"type", 1}, {"message", "mcl-lsp: " + refusal}});
+    DiagnosticView limit;
+    limit.code = "MCL020";
+    limit.span.path = path;
+    limit.message = refusal;
+    if (pushDiagnostics_)
+      dispatcher_.notify("textDocument/publishDiagnostics",
+                         Json{{"uri", uriOf(path)}, {"diagnostics", Json::array({diagnosticJson(limit)})}});
   });
   d.onNotification("textDocument/didChange", [this](const Json& p) {
     const Json& doc = requireObject(p, "textDocument");

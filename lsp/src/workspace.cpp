@@ -77,15 +77,40 @@ Workspace::Document* Workspace::find(const std::string& path) const {
   return it == documents_.end() ? nullptr : it->second.get();
 }
 
-void Workspace::open(const std::string& path, std::string text, std::int64_t version) {
+void Workspace::setWorkspaceFolders(std::vector<std::string> folders) {
+  workspaceFolders_ = std::move(folders);
+  for (auto& entry : documents_) {
+    entry.second->dirty = true;
+    stale_.insert(entry.first);
+  }
+}
+
+void Workspace::setTextWithinLimits(Document& doc, std::string text) {
+  std::size_t others = 0;
+  for (const auto& entry : documents_)
+    if (entry.second.get() != &doc) others += entry.second->text.size();
+  if (text.size() > options_.maxDocumentBytes || others + text.size() > options_.maxOpenBytes) {
+    doc.refusedBytes = text.size();
+    doc.setText(std::string());
+    return;
+  }
+  doc.refusedBytes = 0;
+  doc.setText(std::move(text));
+}
+
+std::string Workspace::open(const std::string& path, std::string text, std::int64_t version) {
+  if (!documents_.count(path) && documents_.size() >= options_.maxOpenDocuments)
+    return "'" + path + "' is not analysed: " + std::to_string(options_.maxOpenDocuments) +
+           " documents are open, the limit of the language server; close some";
   auto& slot = documents_[path];
   if (!slot) slot = std::make_unique<Document>();
   slot->path = path;
-  slot->setText(std::move(text));
+  setTextWithinLimits(*slot, std::move(text));
   slot->version = version;
   fileChangedOnDisk(path);  // every program that read this file from disk now reads the buffer
   slot->dirty = true;
   stale_.insert(path);
+  return {};
 }
 
 bool Workspace::change(const std::string& path, const std::vector<TextChange>& changes, std::int64_t version) {
@@ -93,16 +118,23 @@ bool Workspace::change(const std::string& path, const std::vector<TextChange>& c
   if (!doc) return false;
   for (const auto& c : changes) {
     if (!c.start || !c.end) {
-      doc->setText(c.text);
+      setTextWithinLimits(*doc, c.text);
       continue;
     }
+    if (doc->refusedBytes) continue;  // the text it would apply to is not held
     std::uint32_t begin = doc->lines.toOffset(*c.start, unit_);
     std::uint32_t end = doc->lines.toOffset(*c.end, unit_);
     if (end < begin) std::swap(begin, end);  // a reversed range is read as the range it spans
+    const std::size_t nextBytes = doc->text.size() - (end - begin) + c.text.size();
+    if (nextBytes > options_.maxDocumentBytes) {  // refused before it is built
+      doc->refusedBytes = nextBytes;
+      doc->setText(std::string());
+      continue;
+    }
     std::string next;
-    next.reserve(doc->text.size() - (end - begin) + c.text.size());
+    next.reserve(nextBytes);
     next.append(doc->text, 0, begin).append(c.text).append(doc->text, end, std::string::npos);
-    doc->setText(std::move(next));
+    setTextWithinLimits(*doc, std::move(next));
   }
   doc->version = version;
   fileChangedOnDisk(path);
@@ -159,6 +191,9 @@ std::vector<std::string> Workspace::takeStale() {
 void Workspace::analyse(Document& doc) {
   AnalysisOptions options;
   options.models = options_.models;
+  if (options_.pathPolicy) options.paths = options_.pathPolicy(doc.path);
+  options.paths.allowedRoots.insert(options.paths.allowedRoots.end(), workspaceFolders_.begin(),
+                                    workspaceFolders_.end());
   options.parseCache = &parses_;  // only the declarations an edit touched are parsed again
   doc.program = analyze(doc.path, *loader_, options);
   // The same post-processing as mcl-check, so that both report the same findings.
@@ -231,6 +266,16 @@ DiagnosticView Workspace::viewOf(const Program& program, const Diagnostic& d) co
 std::vector<DiagnosticView> Workspace::diagnostics(const std::string& path) {
   Document* doc = find(path);
   if (!doc) return {};
+  if (doc->refusedBytes) {
+    DiagnosticView limit;
+    limit.code = "MCL020";
+    limit.span.path = doc->path;
+    limit.message = "the document has " + std::to_string(doc->refusedBytes) + " bytes, over the limit of " +
+                    std::to_string(options_.maxDocumentBytes) + " bytes for one document (or " +
+                    std::to_string(options_.maxOpenBytes) +
+                    " for all open ones); it is not analysed, and edits apply again after it is reopened smaller";
+    return {limit};
+  }
   const Program* prog = covering(*doc);
   auto fid = fileIn(*prog, *doc);
   std::vector<DiagnosticView> out;

@@ -21,6 +21,7 @@ struct Workspace::Document {
   bool dirty = true;
   std::set<std::string> files;   // every file of its last program (itself and its includes)
   std::set<std::string> models;  // every model part path its last program resolved
+  std::size_t refusedBytes = 0;  // non-zero: the editor's text has this size, over a limit, and is not held
   void setText(std::string newText) {
     text = std::move(newText);
     lines = LineIndex(text);

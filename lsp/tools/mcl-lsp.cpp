@@ -159,6 +159,9 @@ int main(int argc, char** argv) {
   options.configure = [&configs](const mcl::Program& program, std::vector<mcl::Diagnostic>& diagnostics) {
     configure(configs, program, diagnostics);
   };
+  options.pathPolicy = [&configs](const std::string& rootPath) {
+    return mcl::checker::pathPolicyFor(rootPath, {}, &configs);
+  };
   mcl::lsp::PreviewGenerator generator = [&parts](const mcl::Program& program, const mcl::lsp::PreviewRequest& request) {
     return preview(parts, program, request);
   };

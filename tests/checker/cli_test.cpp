@@ -282,6 +282,41 @@ TEST_CASE(".mcl-check.json: nearest file wins, severities, off, ignored paths", 
   CHECK(codesOf(forced.out) == std::vector<std::string>{"MCL101"});
 }
 
+TEST_CASE("paths: the workspace confines includes; --allow-root, allowedRoots, folder arguments, --no-confine",
+          "[cli][paths]") {
+  // A project of its own (its .git marks the workspace root) next to a folder it must not reach.
+  const fs::path dir = fs::path(MCL_CHECKER_WORK_DIR) / "paths";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "project/.git");
+  writeAll(dir / "project/cars/car.mcl", "include \"../lib/wheels.mcl\";\ninclude \"../../shared/common.mcl\";\n"
+                                          "start Car;\nCar -> container(Wheels), container(Common);\n");
+  writeAll(dir / "project/lib/wheels.mcl", "Wheels -> ;\n");
+  writeAll(dir / "shared/common.mcl", "Common -> ;\n");
+  const fs::path project = dir / "project";
+
+  auto refused = runCheck("--no-models --format gcc cars/car.mcl", project);
+  CHECK(refused.status == 1);
+  CHECK(countOf(codesOf(refused.out), "MCL019") == 1);
+  CHECK(countOf(codesOf(refused.out), "MCL002") == 1);  // not read: Common is unknown
+  CHECK(refused.out.find("cars/car.mcl:2:9: error[MCL019]: include path '../../shared/common.mcl' is not allowed") !=
+        std::string::npos);
+
+  CHECK(countOf(codesOf(runCheck("--no-models --format gcc --allow-root ../shared cars/car.mcl", project).out),
+                "MCL019") == 0);
+  CHECK(countOf(codesOf(runCheck("--no-models --format gcc --no-confine cars/car.mcl", project).out), "MCL019") == 0);
+  // A folder named on the command line is part of the workspace.
+  CHECK(countOf(codesOf(runCheck("--no-models --format gcc project/cars/car.mcl .", dir).out), "MCL019") == 0);
+  // "allowedRoots" of .mcl-check.json, relative to the configuration file.
+  writeAll(project / ".mcl-check.json", "{ \"allowedRoots\": [\"../shared\"] }\n");
+  auto configured = runCheck("--no-models --format gcc cars/car.mcl", project);
+  CHECK(countOf(codesOf(configured.out), "MCL019") == 0);
+  CHECK(configured.status == 0);
+  writeAll(project / ".mcl-check.json", "{ \"allowedRoots\": \"../shared\" }\n");
+  auto broken = runCheck("--no-models cars/car.mcl", project);
+  CHECK(broken.status == 2);
+  CHECK(broken.err.find("\"allowedRoots\" must be an array of folders") != std::string::npos);
+}
+
 TEST_CASE("a broken configuration is a usage error with its location", "[cli][config]") {
   auto r = runCheck("--no-models clean.mcl", fixtures() / "badconfig");
   CHECK(r.status == 2);

@@ -65,20 +65,31 @@ TEST_CASE("COLLADA: a small morph document loads", "[collada][regression]") {
 }
 
 // Each morph target stores a delta per base position, so targets × positions is what a file
-// makes the loader allocate: 1 500 targets naming one 12 000-position geometry are a file of
-// 0.3 MB that, under the default LoadLimits::maxShapeKeyValues (50 M values), still loads and
-// peaks at about 430 MB. Over the limit the loader must refuse it before allocating the deltas.
-TEST_CASE("COLLADA: morph data over the shape-key limit is refused before it is allocated",
+// makes the loader allocate (about 24 bytes per value): 1 500 targets naming one 12 000-position
+// geometry are a file of 0.3 MB that would peak at about 410 MiB. The default limit (2 M values)
+// refuses it before the deltas are allocated.
+TEST_CASE("COLLADA: morph data over the default shape-key limit is refused before it is allocated",
           "[collada][regression][limits]") {
   const std::string doc = morphBomb(12000, 1500);
-  engine::LoadLimits limits;
-  limits.maxShapeKeyValues = 1'000'000;
+  REQUIRE(doc.size() < 400 * 1024);
   const long before = peakKilobytes();
   engine::LoadError error;
-  auto part = engine::loadColladaText(doc, "bomb.dae", error, limits);
+  auto part = engine::loadColladaText(doc, "bomb.dae", error);
   const long grownKilobytes = peakKilobytes() - before;
   INFO("document " << doc.size() / 1024 << " KiB, peak memory grew by " << grownKilobytes / 1024 << " MiB");
   REQUIRE_FALSE(part);
-  CHECK_THAT(error.message, Catch::Contains("1000000"));
+  CHECK_THAT(error.message, Catch::Contains(std::to_string(engine::LoadLimits{}.maxShapeKeyValues)));
   CHECK(grownKilobytes < 64 * 1024);
+}
+
+// The same shape just under the default limit still loads: the limit refuses only what no real
+// part needs (the largest part of the examples and the shared corpus has 8 060 values).
+TEST_CASE("COLLADA: morph data just under the default shape-key limit loads", "[collada][regression][limits]") {
+  const std::size_t positions = 12000;
+  const std::size_t targets = engine::LoadLimits{}.maxShapeKeyValues / positions;
+  engine::LoadError error;
+  auto part = engine::loadColladaText(morphBomb(positions, targets), "big-morph.dae", error);
+  INFO(error.format());
+  REQUIRE(part);
+  CHECK_FALSE(part->shapeKeys.empty());
 }

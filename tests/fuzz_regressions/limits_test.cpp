@@ -3,6 +3,7 @@
 // allocation.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -184,9 +185,16 @@ TEST_CASE("front end: a long include chain and an include cycle end", "[limits][
     files["/m/f" + std::to_string(i) + ".mcl"] = "include \"f" + std::to_string(i + 1) + ".mcl\";\n";
   files["/m/f2000.mcl"] = "include \"a.mcl\";\n";
   test::MemoryLoader loader(files);
+  // The default limit of 1000 files per program ends the chain first, with the limit named.
   auto program = analyze("/m/a.mcl", loader);
   REQUIRE(program);
-  CHECK(findMessage(program->diagnostics, "include cycle"));
+  CHECK(program->files.size() == 1000);
+  CHECK(findMessage(program->diagnostics, "1000 files, the limit"));
+  AnalysisOptions options;
+  options.maxFiles = 5000;
+  auto whole = analyze("/m/a.mcl", loader, options);
+  CHECK(whole->files.size() == 2002);
+  CHECK(findMessage(whole->diagnostics, "include cycle"));
 }
 
 TEST_CASE("generator: depth, container and triangle limits stop the example car with their codes", "[limits][generator]") {
@@ -239,4 +247,114 @@ TEST_CASE("language server: an oversized message is answered with an error and t
   const std::string written = out.str();
   CHECK_THAT(written, Catch::Contains("4096"));               // the error names the limit
   CHECK_THAT(written, Catch::Contains("\"capabilities\""));  // the next initialize was answered
+}
+
+namespace {
+
+// A language server on a workspace with small limits; everything it sends is kept.
+struct SmallServer {
+  lsp::Workspace workspace;
+  std::vector<nlohmann::json> sent;
+  lsp::LspServer server;
+  explicit SmallServer(lsp::WorkspaceOptions options, nlohmann::json initializeParams = {{"capabilities", nlohmann::json::object()}})
+      : workspace(std::move(options)), server(workspace, [this](const nlohmann::json& m) { sent.push_back(m); }) {
+    server.dispatcher().handle({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", initializeParams}});
+    server.dispatcher().handle({{"jsonrpc", "2.0"}, {"method", "initialized"}, {"params", nlohmann::json::object()}});
+  }
+  void open(const std::string& path, const std::string& text) {
+    server.dispatcher().handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didOpen"},
+                                {"params", {{"textDocument", {{"uri", "file://" + path}, {"languageId", "mcl"}, {"version", 1}, {"text", text}}}}}});
+    server.publishStale();
+  }
+  void insert(const std::string& path, const std::string& text, int version) {
+    nlohmann::json change{{"range", {{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", 0}, {"character", 0}}}}},
+                          {"text", text}};
+    server.dispatcher().handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
+                                {"params", {{"textDocument", {{"uri", "file://" + path}, {"version", version}}},
+                                            {"contentChanges", nlohmann::json::array({change})}}}});
+    server.publishStale();
+  }
+  // The diagnostics last published for `path`.
+  nlohmann::json published(const std::string& path) const {
+    for (auto it = sent.rbegin(); it != sent.rend(); ++it)
+      if (it->value("method", "") == "textDocument/publishDiagnostics" && (*it)["params"]["uri"] == "file://" + path)
+        return (*it)["params"]["diagnostics"];
+    return nullptr;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("language server: a document grown over the size limit by edits reports the limit, not analysed",
+          "[limits][lsp]") {
+  lsp::WorkspaceOptions options;
+  options.maxDocumentBytes = 200;
+  SmallServer s(options);
+  const std::string path = "/m/grow.mcl";
+  s.open(path, "start A;\nA -> ;\n");
+  REQUIRE(s.published(path).is_array());
+  CHECK(s.published(path).empty());
+  for (int i = 0; i < 30; ++i) s.insert(path, "// ten chars\n", 2 + i);  // grows past 200 bytes
+  const auto diagnostics = s.published(path);
+  REQUIRE(diagnostics.size() == 1);
+  CHECK(diagnostics[0]["code"] == "MCL020");
+  CHECK_THAT(diagnostics[0]["message"].get<std::string>(), Catch::Contains("200 bytes"));
+  CHECK(s.workspace.text(path)->empty());  // the text over the limit is not held
+  // A full-text change within the limit brings it back.
+  s.server.dispatcher().handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
+                                {"params", {{"textDocument", {{"uri", "file://" + path}, {"version", 99}}},
+                                            {"contentChanges", nlohmann::json::array({{{"text", "start A;\nA -> ;\n"}}})}}}});
+  s.server.publishStale();
+  CHECK(s.published(path).empty());
+}
+
+TEST_CASE("language server: documents over the open-documents limit are refused with a message and a diagnostic",
+          "[limits][lsp]") {
+  lsp::WorkspaceOptions options;
+  options.maxOpenDocuments = 3;
+  options.maxOpenBytes = 1000;
+  SmallServer s(options);
+  for (int i = 0; i < 3; ++i) s.open("/m/d" + std::to_string(i) + ".mcl", "start A;\nA -> ;\n");
+  CHECK(s.workspace.openPaths().size() == 3);
+  s.open("/m/d3.mcl", "start A;\nA -> ;\n");
+  CHECK(s.workspace.openPaths().size() == 3);
+  CHECK_FALSE(s.workspace.isOpen("/m/d3.mcl"));
+  const auto diagnostics = s.published("/m/d3.mcl");
+  REQUIRE(diagnostics.size() == 1);
+  CHECK(diagnostics[0]["code"] == "MCL020");
+  CHECK_THAT(diagnostics[0]["message"].get<std::string>(), Catch::Contains("3 documents"));
+  bool shown = false;
+  for (const auto& m : s.sent)
+    if (m.value("method", "") == "window/showMessage" && m["params"]["message"].get<std::string>().find("3 documents") != std::string::npos)
+      shown = true;
+  CHECK(shown);
+  // The bytes of all open documents together are bounded too.
+  s.server.dispatcher().handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didClose"},
+                                {"params", {{"textDocument", {{"uri", "file:///m/d2.mcl"}}}}}});
+  s.open("/m/big.mcl", "start A;\nA -> ;\n" + std::string(990, ' '));
+  REQUIRE(s.published("/m/big.mcl").size() == 1);
+  CHECK(s.published("/m/big.mcl")[0]["code"] == "MCL020");
+}
+
+TEST_CASE("language server: the editor's workspace folders are where include paths may lead", "[paths][lsp]") {
+  const std::string car = "/m/project/cars/car.mcl", common = "/m/shared/common.mcl";
+  const std::string text = "include \"../../shared/common.mcl\";\nstart Car;\nCar -> container(Common);\n";
+  auto codes = [](const nlohmann::json& diagnostics) {
+    std::vector<std::string> out;
+    for (const auto& d : diagnostics) out.push_back(d["code"]);
+    return out;
+  };
+  SmallServer alone(lsp::WorkspaceOptions{});
+  alone.open(common, "Common -> ;\n");
+  alone.open(car, text);
+  CHECK(codes(alone.published(car)) == std::vector<std::string>{"MCL019", "MCL002"});
+
+  SmallServer inFolder(lsp::WorkspaceOptions{},
+                       {{"capabilities", nlohmann::json::object()},
+                        {"workspaceFolders", nlohmann::json::array({{{"uri", "file:///m"}, {"name", "m"}}})}});
+  inFolder.open(common, "Common -> ;\n");
+  inFolder.open(car, text);
+  const auto found = codes(inFolder.published(car));
+  CHECK(std::count(found.begin(), found.end(), "MCL019") == 0);
+  CHECK(std::count(found.begin(), found.end(), "MCL002") == 0);  // common.mcl was read: Common is known
 }

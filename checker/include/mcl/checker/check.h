@@ -20,6 +20,8 @@ struct CheckOptions {
   unsigned jobs = 0;                // 0: one per core
   ModelProvider* models = nullptr;  // null: model-aware checks are skipped
   ConfigResolver* configs = nullptr;
+  // Where include and model paths may lead; each root file's configuration adds its allowedRoots.
+  PathPolicy paths;
 };
 
 // Texts that replace the disk contents of some files (absolute paths), e.g. during fix rounds.

@@ -3,7 +3,8 @@
 //
 //   {
 //     "severity": { "MCL101": "error", "MCL1": "warning", "MCL103": "off" },
-//     "ignore": ["generated/**", "*.draft.mcl"]
+//     "ignore": ["generated/**", "*.draft.mcl"],
+//     "allowedRoots": ["../shared-parts"]
 //   }
 #pragma once
 #include <map>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "mcl/lang/diagnostic.h"
+#include "mcl/lang/path_policy.h"
 
 namespace mcl::checker {
 
@@ -29,6 +31,9 @@ struct Config {
   std::string directory;  // its folder; "ignore" globs are relative to it
   std::vector<SeverityOverride> severities;
   std::vector<std::string> ignore;
+  // Folders (normal, absolute; written relative to `directory`) that include and model paths
+  // may reach besides the workspace (PathPolicy::allowedRoots).
+  std::vector<std::string> allowedRoots;
 
   // The severity `code` gets under this configuration: the override with the longest matching
   // selector, else `original`; nullopt when the code is turned off.
@@ -64,6 +69,10 @@ class ConfigResolver {
   std::map<std::string, std::shared_ptr<const Config>> cache_;  // folder → nearest config or null
   std::vector<std::string> errors_;
 };
+
+// `base` with the allowedRoots of the configuration that applies to `rootFile` added: the path
+// policy mcl-check and mcl-lsp analyse that file under.
+PathPolicy pathPolicyFor(const std::string& rootFile, PathPolicy base, ConfigResolver* configs);
 
 // Reads a whole file; nullopt when it cannot be read.
 std::optional<std::string> readFile(const std::string& path);

@@ -165,6 +165,14 @@ struct WorkspaceOptions {
   // Per-folder configuration of the checker (severity overrides, ignored paths), applied after
   // suppressions exactly as mcl-check applies it. Empty: diagnostics as the analysis gives them.
   std::function<void(const Program& program, std::vector<Diagnostic>& diagnostics)> configure;
+  // The path policy a document is analysed under (mcl-lsp: checker::pathPolicyFor); the
+  // editor's workspace folders are added to its allowed roots. Empty: PathPolicy's defaults.
+  std::function<PathPolicy(const std::string& rootPath)> pathPolicy;
+  // What the editor can make the server hold: the bytes of one document (as the analysis allows
+  // for one rule file), of all open documents together, and their number.
+  std::size_t maxDocumentBytes = kMaxSourceBytes;
+  std::size_t maxOpenBytes = 256u << 20;
+  std::size_t maxOpenDocuments = 256;
 };
 
 class Workspace {
@@ -175,8 +183,14 @@ class Workspace {
   void setColumnUnit(ColumnUnit unit) { unit_ = unit; }
   ColumnUnit columnUnit() const { return unit_; }
 
+  // Folders of the editor's workspace: include and model paths may reach them (MCL019).
+  void setWorkspaceFolders(std::vector<std::string> folders);
+
   // Documents. Paths are absolute and normal (normalizePath). Unknown paths are ignored by edits.
-  void open(const std::string& path, std::string text, std::int64_t version);
+  // Returns why the document is not kept (the open-documents limit), empty when it is. A text
+  // over the size limits is kept as a document without text that reports the limit (MCL020)
+  // until a full-text change or a new didOpen brings it within the limits.
+  std::string open(const std::string& path, std::string text, std::int64_t version);
   // Applies `changes` in order; ranges beyond the text are clamped. False for an unknown document.
   bool change(const std::string& path, const std::vector<TextChange>& changes, std::int64_t version);
   void close(const std::string& path);
@@ -231,6 +245,8 @@ class Workspace {
   std::optional<FileId> fileIn(const Program& program, const Document& doc) const;
   CompletionList completeAll(const std::string& path, LineColumn at);  // before narrowing
   std::uint32_t scanStart(const Document& doc, std::uint32_t cursor) const;
+  // Sets the text, or drops it when it is over a size limit (MCL020 until it fits again).
+  void setTextWithinLimits(Document& doc, std::string text);
 
   WorkspaceOptions options_;
   ColumnUnit unit_ = ColumnUnit::Utf16CodeUnits;
@@ -239,6 +255,7 @@ class Workspace {
   class OverlayLoader;
   std::unique_ptr<OverlayLoader> loader_;
   ParseCache parses_;  // per-file incremental parsers shared by every analysis of the session
+  std::vector<std::string> workspaceFolders_;
 };
 
 }  // namespace mcl::lsp
