@@ -55,13 +55,23 @@ struct LoadFailure {
 constexpr float kWhiteLuminance = 0.5f;
 // Marks a corner whose primitive has no value for a colour set or normal.
 constexpr float kAbsent = -1e30f;
+constexpr std::uint32_t kNoColor = UINT32_MAX;
 
 // A triangulated <mesh>: positions per COLLADA position index, and per triangle corner the
 // position index and the corner's attributes.
+struct Source;
 struct Mesh {
   struct ColorSet {
     std::string name;
-    std::vector<glm::vec4> perCorner;  // x == kAbsent where a primitive lacked the set
+    // Per corner: its colour's item in `sources`, counted through them one after another
+    // (kNoColor where a primitive lacked the set); 4 bytes a corner, the colours stay in the
+    // sources. Primitives may give one set different sources.
+    std::vector<std::uint32_t> perCorner;
+    std::vector<const Source*> sources;
+    std::vector<std::uint32_t> firstItem;  // parallel to sources: the number of source item 0
+    std::uint32_t items = 0;
+    // The colour of an item (RGBA, alpha 1 when the source has three components).
+    glm::vec4 colorOf(std::uint32_t item) const;
   };
   const XMLElement* element = nullptr;
   std::vector<glm::vec3> positions;
@@ -94,12 +104,45 @@ struct Source {
   float at(std::size_t item, std::size_t component) const { return (*values)[offset + item * stride + component]; }
 };
 
+glm::vec4 Mesh::ColorSet::colorOf(std::uint32_t item) const {
+  std::size_t s = sources.size() - 1;
+  while (firstItem[s] > item) --s;
+  const Source& source = *sources[s];
+  const std::size_t i = item - firstItem[s];
+  return {source.at(i, 0), source.at(i, 1), source.at(i, 2), source.stride >= 4 ? source.at(i, 3) : 1.0f};
+}
+
 struct Input {
   std::string semantic;
   const XMLElement* source = nullptr;
   std::uint32_t offset = 0;
   int set = 0;
 };
+
+// A string buffer per thread and purpose that the next load reuses: fresh memory per file cost a
+// page fault per 4 KiB of text, a good part of loading a small part. Not reentrant (one load at a
+// time per thread, which is how the loader runs); a buffer grown past 16 MiB is released.
+template <class Purpose>
+class ReusedBuffer {
+ public:
+  ReusedBuffer() : text_(storage()) { text_.clear(); }
+  ~ReusedBuffer() {
+    if (text_.capacity() > kKeptBytes) std::string().swap(text_);
+  }
+  ReusedBuffer(const ReusedBuffer&) = delete;
+  ReusedBuffer& operator=(const ReusedBuffer&) = delete;
+  std::string& text() { return text_; }
+
+ private:
+  static constexpr std::size_t kKeptBytes = 16u << 20;
+  static std::string& storage() {
+    thread_local std::string text;
+    return text;
+  }
+  std::string& text_;
+};
+struct FileBytes;      // the file as read
+struct HollowedText;   // the document without its number arrays, for tinyxml2
 
 // XML's whitespace; std::isspace is a library call per character on hot paths.
 inline bool isXmlSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
@@ -448,7 +491,8 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
   Channel normal, texcoord;
   struct ColorChannel {
     Channel channel;
-    std::size_t set;  // index into m.colorSets
+    std::size_t set;          // index into m.colorSets
+    std::uint32_t firstItem;  // of the channel's source in the set
   };
   std::vector<ColorChannel> colors;
   std::uint32_t vertexOffset = 0, maxOffset = 0;
@@ -465,11 +509,23 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
       const Source& s = source(in.source, 3);
       std::size_t index = 0;
       while (index < m.colorSets.size() && m.colorSets[index].name != s.name) ++index;
-      if (index == m.colorSets.size())
-        m.colorSets.push_back({s.name, std::vector<glm::vec4>(m.cornerPosition.size(), glm::vec4(kAbsent))});
+      if (index == m.colorSets.size()) {
+        m.colorSets.emplace_back();
+        m.colorSets.back().name = s.name;
+        m.colorSets.back().perCorner.assign(m.cornerPosition.size(), kNoColor);
+      }
       for (const auto& c : colors)
         if (c.set == index) return;  // the same set twice on one primitive: the first wins
-      colors.push_back({{&s, offset, perPosition}, index});
+      Mesh::ColorSet& set = m.colorSets[index];
+      auto known = std::find(set.sources.begin(), set.sources.end(), &s);
+      if (known == set.sources.end()) {
+        if (s.count >= kNoColor - set.items) fail(s.element, "the colour set '" + s.name + "' has too many colours");
+        set.sources.push_back(&s);
+        set.firstItem.push_back(set.items);
+        set.items += std::uint32_t(s.count);
+        known = set.sources.end() - 1;
+      }
+      colors.push_back({{&s, offset, perPosition}, index, set.firstItem[std::size_t(known - set.sources.begin())]});
     }
   };
   for (const Input& in : inputsOf(prim)) {
@@ -527,13 +583,8 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
     } else if (!m.cornerTexcoord.empty()) {
       m.cornerTexcoord.push_back(glm::vec2(0.0f));
     }
-    for (auto& set : m.colorSets) set.perCorner.push_back(glm::vec4(kAbsent));
-    for (const auto& c : colors) {
-      const std::uint32_t i = itemOf(c.channel);
-      const Source& s = *c.channel.source;
-      const float alpha = s.stride >= 4 ? s.at(i, 3) : 1.0f;
-      m.colorSets[c.set].perCorner.back() = {s.at(i, 0), s.at(i, 1), s.at(i, 2), alpha};
-    }
+    for (auto& set : m.colorSets) set.perCorner.push_back(kNoColor);
+    for (const auto& c : colors) m.colorSets[c.set].perCorner.back() = c.firstItem + itemOf(c.channel);
   };
   // Room for `more` corners in every per-corner array, growing geometrically: pushing corner by
   // corner into the colour sets' arrays was a good part of loading a part.
@@ -1063,8 +1114,11 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
     const auto& set = m.colorSets[s];
     auto [it, inserted] = anchorPositions_.try_emplace(set.name);
     if (inserted) anchorOrder_.push_back(set.name);
+    // Whiteness per colour item, then per corner: a set has far fewer colours than corners.
+    std::vector<bool> whiteItem(set.items);
+    for (std::uint32_t item = 0; item < set.items; ++item) whiteItem[item] = isWhite(set.colorOf(item));
     for (std::size_t c = 0; c < set.perCorner.size(); ++c)
-      if (isWhite(set.perCorner[c])) it->second.insert(first + m.cornerPosition[c]);
+      if (set.perCorner[c] != kNoColor && whiteItem[set.perCorner[c]]) it->second.insert(first + m.cornerPosition[c]);
   }
 
   if (!m.cornerTexcoord.empty()) anyTexcoord_ = true;
@@ -1080,8 +1134,10 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
       const float length = glm::length(n);
       n = length > 1e-20f ? n / length : glm::vec3(0, 1, 0);
       VertexKey key{first + position, n, glm::vec4(1.0f), glm::vec2(0.0f)};
-      if (paint < m.colorSets.size() && m.colorSets[paint].perCorner[c].x != kAbsent)
-        key.color = glm::clamp(m.colorSets[paint].perCorner[c], 0.0f, 1.0f);
+      if (paint < m.colorSets.size() && m.colorSets[paint].perCorner[c] != kNoColor) {
+        const glm::vec4 color = m.colorSets[paint].colorOf(m.colorSets[paint].perCorner[c]);
+        if (color.x != kAbsent) key.color = glm::clamp(color, 0.0f, 1.0f);
+      }
       if (!m.cornerTexcoord.empty()) key.texcoord = m.cornerTexcoord[c];
       std::uint32_t id = firstVertexOfPosition_[key.position];
       while (id != UINT32_MAX && !(vertices_[id] == key)) id = nextVertexOfPosition_[id];
@@ -1225,8 +1281,11 @@ bool Loader::hollowBulkText(std::string& hollowed, std::vector<std::string_view>
       return false;
     spans.push_back(t.substr(contentStart, contentEnd - contentStart));
     hollowed.append(t.data() + copiedUpTo, contentStart - copiedUpTo);
-    for (std::size_t k = contentStart; k < contentEnd; ++k)
-      if (t[k] == '\n') hollowed.push_back('\n');
+    // memchr from newline to newline: an array is usually one long line.
+    for (const char* k = t.data() + contentStart; (k = static_cast<const char*>(std::memchr(
+                                                       k, '\n', std::size_t(t.data() + contentEnd - k)))) != nullptr;
+         ++k)
+      hollowed.push_back('\n');
     copiedUpTo = contentEnd;
     i = contentEnd;
   }
@@ -1323,7 +1382,8 @@ void Loader::run() {
     throw LoadFailure{"document type declarations (<!DOCTYPE>) are not allowed in COLLADA parts", line,
                       columnOf(line, "<!DOCTYPE")};
   }
-  std::string hollowed;
+  ReusedBuffer<HollowedText> hollowedBuffer;  // tinyxml2 parses a copy: needed only until then
+  std::string& hollowed = hollowedBuffer.text();
   std::vector<std::string_view> bulkSpans;
   bool hollow = hollowBulkText(hollowed, bulkSpans);
   if (hollow) {
@@ -1543,7 +1603,7 @@ bool readPartFile(const std::string& path, LoadError& error, const LoadLimits& l
                     std::to_string(limits.maxFileBytes);
     return false;
   }
-  bytes.assign(std::size_t(size), '\0');
+  bytes.resize(std::size_t(size));
   in.seekg(0);
   if (!in.read(bytes.data(), size)) {
     error.message = "cannot read the file";
@@ -1554,6 +1614,7 @@ bool readPartFile(const std::string& path, LoadError& error, const LoadLimits& l
 
 std::shared_ptr<Part> takePart(Loader& loader) { return loader.part(); }
 std::shared_ptr<ModelInfo> takeDescription(Loader& loader) { return std::make_shared<ModelInfo>(loader.describe()); }
+
 
 }  // namespace
 
@@ -1568,13 +1629,14 @@ std::shared_ptr<ModelInfo> describeColladaText(std::string_view text, const std:
 }
 
 std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
-  std::string bytes;
-  return readPartFile(path, error, limits, bytes) ? loadColladaText(bytes, path, error, limits) : nullptr;
+  ReusedBuffer<FileBytes> bytes;
+  return readPartFile(path, error, limits, bytes.text()) ? loadColladaText(bytes.text(), path, error, limits) : nullptr;
 }
 
 std::shared_ptr<ModelInfo> describeColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
-  std::string bytes;
-  return readPartFile(path, error, limits, bytes) ? describeColladaText(bytes, path, error, limits) : nullptr;
+  ReusedBuffer<FileBytes> bytes;
+  return readPartFile(path, error, limits, bytes.text()) ? describeColladaText(bytes.text(), path, error, limits)
+                                                         : nullptr;
 }
 
 }  // namespace mcl::engine
