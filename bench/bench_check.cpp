@@ -9,8 +9,9 @@
 //   Files/<jobs>        files per second checking 100 generated rule files in this process with 1
 //                       job and with every core (parts already loaded), against reading the same
 //                       files (ReadFiles) and lexing them alone (LexFiles, mcl::countTokens).
-// The programs are generated into the build tree from the parts in examples/parts/ (filled up from
-// the shared corpus when there are fewer than 31).
+// The programs are generated into the build tree with copies of the parts in examples/parts/
+// (filled up from the shared corpus when there are fewer than 31) next to them, named relative to
+// the rule files as a project would (mcl-check confines model paths to the rule file's folder).
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
@@ -42,6 +43,19 @@ namespace fs = std::filesystem;
 
 const fs::path kWork = fs::path(MCL_BINARY_DIR) / "bench-check";
 const std::string kMclCheck = std::string(MCL_BINARY_DIR) + "/checker/mcl-check";
+
+// Copies the parts into `folder` and returns their names relative to it.
+std::vector<std::string> copyParts(const std::vector<std::string>& parts, const fs::path& folder) {
+  fs::create_directories(kWork / folder);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    // Numbered: corpus files of different folders may share a name.
+    const std::string name = (folder / (std::to_string(i) + "_" + fs::path(parts[i]).filename().string())).string();
+    fs::copy_file(parts[i], kWork / name, fs::copy_options::overwrite_existing);
+    names.push_back(name);
+  }
+  return names;
+}
 
 std::vector<std::string> partFiles(std::size_t wanted) {
   std::vector<std::string> parts;
@@ -95,7 +109,7 @@ const Fixture& fixture() {
     Fixture x;
     std::vector<std::string> parts = partFiles(31);
     if (parts.size() < 31) return x;
-    fs::create_directories(kWork / "corpus");
+    parts = copyParts(parts, "parts");
     x.medium = kWork / "medium.mcl";
     std::ofstream(x.medium) << generateProgram(parts, 43, "");
     for (int i = 0; i < 100; ++i) {
@@ -103,12 +117,20 @@ const Fixture& fixture() {
       std::vector<std::string> some;
       for (int k = 0; k < 10; ++k) some.push_back(parts[(i * 7 + k) % parts.size()]);
       std::string text = generateProgram(some, 20, "F" + std::to_string(i));
-      fs::path file = kWork / "corpus" / ("file" + std::to_string(1000 + i) + ".mcl");
+      // Next to the parts folder too, so that the model paths stay within the file's folder.
+      fs::path file = kWork / ("file" + std::to_string(1000 + i) + ".mcl");
       std::ofstream(file) << text;
       x.corpus.push_back(file.string());
       x.corpusBytes += text.size();
     }
-    x.ok = true;
+    // The measurements mean something only if the check reads every part (not refused paths).
+    mcl::checker::ConfigResolver configs(nullptr, false);
+    mcl::checker::CheckOptions options;
+    options.configs = &configs;
+    mcl::engine::PartCache models;
+    options.models = &models;
+    mcl::checker::check({x.medium.string()}, options);
+    x.ok = models.loadCount() == 31;
     return x;
   }();
   return f;
@@ -144,21 +166,24 @@ ChildRun runChild(const std::vector<std::string>& argv) {
 }
 
 void coldProcess(benchmark::State& state, std::vector<std::string> argv, bool needsFixture) {
-  if (needsFixture && !fixture().ok) return state.SkipWithError("fewer than 31 parts found");
+  if (needsFixture && !fixture().ok) return state.SkipWithError("fewer than 31 parts found, or the check did not read them");
   if (!fs::exists(argv[0])) return state.SkipWithError(("not built: " + argv[0]).c_str());
   long peak = 0;
-  double best = 1e9;
+  std::vector<double> seconds;
   int status = 0;
   for (auto _ : state) {
     ChildRun run = runChild(argv);
     if (run.status < 0 || run.status > 1) return state.SkipWithError("the child process failed");
     state.SetIterationTime(run.seconds);
     peak = std::max(peak, run.peakKilobytes);
-    best = std::min(best, run.seconds);
+    seconds.push_back(run.seconds);
     status = run.status;
   }
+  std::sort(seconds.begin(), seconds.end());
   state.counters["peak_MB"] = static_cast<double>(peak) / 1024.0;
-  state.counters["best_ms"] = best * 1e3;
+  state.counters["best_ms"] = seconds.empty() ? 0.0 : seconds.front() * 1e3;
+  // The median: a few runs slowed down by other load on the machine do not move it.
+  state.counters["median_ms"] = seconds.empty() ? 0.0 : seconds[seconds.size() / 2] * 1e3;
   state.counters["exit"] = status;
 }
 
@@ -178,7 +203,7 @@ void BM_ColdCheckMediumNoModels(benchmark::State& state) {
 
 void BM_Files(benchmark::State& state) {
   const Fixture& f = fixture();
-  if (!f.ok) return state.SkipWithError("fewer than 31 parts found");
+  if (!f.ok) return state.SkipWithError("fewer than 31 parts found, or the check did not read them");
   mcl::checker::ConfigResolver configs(nullptr, false);
   mcl::checker::CheckOptions options;
   options.jobs = static_cast<unsigned>(state.range(0));
@@ -209,7 +234,7 @@ std::string readAll(const std::string& path) {
 
 void BM_ReadFiles(benchmark::State& state) {
   const Fixture& f = fixture();
-  if (!f.ok) return state.SkipWithError("fewer than 31 parts found");
+  if (!f.ok) return state.SkipWithError("fewer than 31 parts found, or the check did not read them");
   for (auto _ : state)
     for (const auto& file : f.corpus) benchmark::DoNotOptimize(readAll(file));
   state.counters["files_per_s"] = benchmark::Counter(static_cast<double>(f.corpus.size()) * state.iterations(),
@@ -219,7 +244,7 @@ void BM_ReadFiles(benchmark::State& state) {
 
 void BM_LexFiles(benchmark::State& state) {
   const Fixture& f = fixture();
-  if (!f.ok) return state.SkipWithError("fewer than 31 parts found");
+  if (!f.ok) return state.SkipWithError("fewer than 31 parts found, or the check did not read them");
   for (auto _ : state)
     for (const auto& file : f.corpus) benchmark::DoNotOptimize(mcl::countTokens(readAll(file)));
   state.counters["files_per_s"] = benchmark::Counter(static_cast<double>(f.corpus.size()) * state.iterations(),
@@ -250,7 +275,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
         auto it = run.counters.find(key);
         return it == run.counters.end() ? 0.0 : static_cast<double>(it->second);
       };
-      if (name.rfind("Cold", 0) == 0) best_[name.substr(0, name.find("/iterations"))] = counter("best_ms");
+      if (name.rfind("Cold", 0) == 0) {
+        best_[name.substr(0, name.find("/iterations"))] = counter("best_ms");
+        median_[name.substr(0, name.find("/iterations"))] = counter("median_ms");
+      }
       if (name.rfind("ColdCheck/Medium", 0) == 0) mediumPeak_ = counter("peak_MB");
       if (name.rfind("ColdCheck/Cached", 0) == 0) cachedPeak_ = counter("peak_MB");
       if (name.rfind("Files/jobs", 0) == 0) rates_.emplace_back(name, counter("files_per_s"));
@@ -265,14 +293,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
         if (name.rfind(prefix, 0) == 0) return t;
       return 0.0;
     };
-    double medium = timeOf("ColdCheck/Medium"), trueTime = timeOf("ColdStart/True"), noModels = timeOf("ColdCheck/NoModels");
-    double cached = timeOf("ColdCheck/Cached");
+    double medium = median_["ColdCheck/Medium"], trueTime = timeOf("ColdStart/True"), noModels = timeOf("ColdCheck/NoModels");
+    double cached = median_["ColdCheck/Cached"];
     auto verdict = [](double value, double limit) { return value > 0 && value < limit ? "met" : "NOT met"; };
-    std::printf("\nmcl-check, 43 rules / 31 parts, fresh process, every part parsed: %.2f ms (target < 20 ms: %s), "
-                "peak %.1f MB (target < 30 MB: %s)\n",
-                medium, verdict(medium, 20), mediumPeak_, verdict(mediumPeak_, 30));
-    std::printf("  with the part metadata cache filled: %.2f ms (%s), peak %.1f MB (%s)\n", cached, verdict(cached, 20),
-                cachedPeak_, verdict(cachedPeak_, 30));
+    std::printf("\nmcl-check, 43 rules / 31 parts, fresh process, every part parsed: median %.2f ms, mean %.2f ms "
+                "(target < 20 ms: %s), peak %.1f MB (target < 30 MB: %s)\n",
+                medium, timeOf("ColdCheck/Medium"), verdict(medium, 20), mediumPeak_, verdict(mediumPeak_, 30));
+    std::printf("  with the part metadata cache filled: median %.2f ms (%s), peak %.1f MB (%s)\n", cached,
+                verdict(cached, 20), cachedPeak_, verdict(cachedPeak_, 30));
     std::printf("  best of each (less disturbed by other load on the machine): every part parsed %.2f ms, cached %.2f ms, "
                 "no parts %.2f ms, /bin/true %.2f ms\n",
                 best_["ColdCheck/Medium"], best_["ColdCheck/Cached"], best_["ColdCheck/NoModels"], best_["ColdStart/True"]);
@@ -291,7 +319,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
  private:
   std::vector<std::pair<std::string, double>> times_;
   std::vector<std::pair<std::string, double>> rates_;
-  std::map<std::string, double> best_;
+  std::map<std::string, double> best_, median_;
   double mediumPeak_ = 0, cachedPeak_ = 0, readRate_ = 0, lexRate_ = 0;
 };
 
