@@ -583,8 +583,12 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
     } else if (!m.cornerTexcoord.empty()) {
       m.cornerTexcoord.push_back(glm::vec2(0.0f));
     }
-    for (auto& set : m.colorSets) set.perCorner.push_back(kNoColor);
-    for (const auto& c : colors) m.colorSets[c.set].perCorner.back() = c.firstItem + itemOf(c.channel);
+    if (colors.size() == m.colorSets.size()) {  // the usual case: this primitive has every set
+      for (const auto& c : colors) m.colorSets[c.set].perCorner.push_back(c.firstItem + itemOf(c.channel));
+    } else {
+      for (auto& set : m.colorSets) set.perCorner.push_back(kNoColor);
+      for (const auto& c : colors) m.colorSets[c.set].perCorner.back() = c.firstItem + itemOf(c.channel);
+    }
   };
   // Room for `more` corners in every per-corner array, growing geometrically: pushing corner by
   // corner into the colour sets' arrays was a good part of loading a part.
