@@ -1,7 +1,7 @@
 // libFuzzer target: the language server's input side. The bytes are a client's stdin: they go
 // through the Content-Length framing (MessageReader) into the dispatcher and the LSP layer, as
-// runServer does, but on one thread so that runs are reproducible. Small reader limits make the
-// oversized-message path reachable.
+// runServer does, but on one thread so that runs are reproducible. Small reader and workspace
+// limits make the oversized-message, document-size and open-documents paths reachable.
 #include <cstdint>
 #include <sstream>
 #include <string>
@@ -19,7 +19,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.maxMessageBytes = 256 * 1024;
   MessageReader reader(in, limits);
 
-  Workspace workspace;
+  WorkspaceOptions options;
+  options.maxDocumentBytes = 8 * 1024;
+  options.maxOpenBytes = 32 * 1024;
+  options.maxOpenDocuments = 8;
+  Workspace workspace(options);
   std::size_t answers = 0;
   LspServer server(workspace, [&answers](const nlohmann::json& message) {
     // Serialise like the real sink does: invalid UTF-8 in strings must not throw.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: C++ tests (Catch2 via CTest), the VS Code extension's tests, and the C++
-# tests again under AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh --asan).
-# The libFuzzer runs (scripts/sanitize.sh --fuzz) are not part of it: see docs/hacking.md.
+# The whole test suite: C++ tests (Catch2 via CTest), the VS Code extension's tests, the C++
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and a short bounded run of
+# every libFuzzer target (scripts/sanitize.sh; MCL_FUZZ_SECONDS per target, 60 here).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
@@ -11,4 +11,7 @@ ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
 if [ -f "$root/vscode-extension/package.json" ]; then
   (cd "$root/vscode-extension" && { [ -d node_modules ] || npm ci --no-audit --no-fund; } && npm test)
 fi
-"$root/scripts/sanitize.sh" --asan
+# Both halves: the sanitized suite, then the fuzz build (clang, ~6 min from scratch on 2 cores)
+# and the fuzz runs (4 targets, one per core: 2 × MCL_FUZZ_SECONDS). docs/hacking.md has the
+# measured times and the long run.
+MCL_FUZZ_SECONDS=${MCL_FUZZ_SECONDS:-60} "$root/scripts/sanitize.sh"
