@@ -138,6 +138,7 @@ const Fixture& fixture() {
 
 struct ChildRun {
   double seconds = 0;
+  double cpuSeconds = 0;  // user + system time of the child: less moved by other load than the wall clock
   long peakKilobytes = 0;
   int status = -1;
 };
@@ -161,6 +162,8 @@ ChildRun runChild(const std::vector<std::string>& argv) {
   wait4(pid, &status, 0, &usage);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.peakKilobytes = usage.ru_maxrss;
+  run.cpuSeconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                   static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
   run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }
@@ -169,7 +172,7 @@ void coldProcess(benchmark::State& state, std::vector<std::string> argv, bool ne
   if (needsFixture && !fixture().ok) return state.SkipWithError("fewer than 31 parts found, or the check did not read them");
   if (!fs::exists(argv[0])) return state.SkipWithError(("not built: " + argv[0]).c_str());
   long peak = 0;
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpuSeconds;
   int status = 0;
   for (auto _ : state) {
     ChildRun run = runChild(argv);
@@ -177,13 +180,16 @@ void coldProcess(benchmark::State& state, std::vector<std::string> argv, bool ne
     state.SetIterationTime(run.seconds);
     peak = std::max(peak, run.peakKilobytes);
     seconds.push_back(run.seconds);
+    cpuSeconds.push_back(run.cpuSeconds);
     status = run.status;
   }
   std::sort(seconds.begin(), seconds.end());
+  std::sort(cpuSeconds.begin(), cpuSeconds.end());
   state.counters["peak_MB"] = static_cast<double>(peak) / 1024.0;
   state.counters["best_ms"] = seconds.empty() ? 0.0 : seconds.front() * 1e3;
   // The median: a few runs slowed down by other load on the machine do not move it.
   state.counters["median_ms"] = seconds.empty() ? 0.0 : seconds[seconds.size() / 2] * 1e3;
+  state.counters["cpu_median_ms"] = cpuSeconds.empty() ? 0.0 : cpuSeconds[cpuSeconds.size() / 2] * 1e3;
   state.counters["exit"] = status;
 }
 
@@ -278,6 +284,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
       if (name.rfind("Cold", 0) == 0) {
         best_[name.substr(0, name.find("/iterations"))] = counter("best_ms");
         median_[name.substr(0, name.find("/iterations"))] = counter("median_ms");
+        cpu_[name.substr(0, name.find("/iterations"))] = counter("cpu_median_ms");
       }
       if (name.rfind("ColdCheck/Medium", 0) == 0) mediumPeak_ = counter("peak_MB");
       if (name.rfind("ColdCheck/Cached", 0) == 0) cachedPeak_ = counter("peak_MB");
@@ -301,6 +308,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
                 medium, timeOf("ColdCheck/Medium"), verdict(medium, 20), mediumPeak_, verdict(mediumPeak_, 30));
     std::printf("  with the part metadata cache filled: median %.2f ms (%s), peak %.1f MB (%s)\n", cached,
                 verdict(cached, 20), cachedPeak_, verdict(cachedPeak_, 30));
+    std::printf("  median CPU time of the child (user + system): every part parsed %.2f ms, cached %.2f ms, no parts %.2f ms\n",
+                cpu_["ColdCheck/Medium"], cpu_["ColdCheck/Cached"], cpu_["ColdCheck/NoModels"]);
     std::printf("  best of each (less disturbed by other load on the machine): every part parsed %.2f ms, cached %.2f ms, "
                 "no parts %.2f ms, /bin/true %.2f ms\n",
                 best_["ColdCheck/Medium"], best_["ColdCheck/Cached"], best_["ColdCheck/NoModels"], best_["ColdStart/True"]);
@@ -319,7 +328,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
  private:
   std::vector<std::pair<std::string, double>> times_;
   std::vector<std::pair<std::string, double>> rates_;
-  std::map<std::string, double> best_, median_;
+  std::map<std::string, double> best_, median_, cpu_;
   double mediumPeak_ = 0, cachedPeak_ = 0, readRate_ = 0, lexRate_ = 0;
 };
 
