@@ -8,7 +8,6 @@
 #include <string>
 
 #include "mcl/lang/analysis.h"
-#include "mcl/lang/incremental.h"
 #include "mcl/lang/parser.h"
 
 namespace {
@@ -40,6 +39,7 @@ class MemoryLoader final : public mcl::SourceLoader {
  public:
   explicit MemoryLoader(std::string text) : text_(std::move(text)) {}
   std::optional<std::string> read(const std::string&) override { return text_; }
+  std::string& text() { return text_; }
 
  private:
   std::string text_;
@@ -84,26 +84,41 @@ void BM_ParseAnalyze(benchmark::State& state) {
   setCounters(state, text, static_cast<int>(state.range(0)));
 }
 
-// An editor's re-parse after a one-character edit in the middle of the file.
-void BM_IncrementalReparse(benchmark::State& state) {
-  std::string text = program(static_cast<int>(state.range(0)));
-  mcl::IncrementalParser parser;
-  parser.parse(0, text);
-  std::size_t middle = text.find("render(Body)", text.size() / 2);
-  bool flip = false;
+// The ANTLR parser alone (every declaration through it): the baseline of the direct parser.
+void BM_ParseAntlrOnly(benchmark::State& state) {
+  const std::string& text = program(static_cast<int>(state.range(0)));
+  mcl::ParseOptions options;
+  options.directParser = false;
   for (auto _ : state) {
-    text[middle + 7] = flip ? 'B' : 'C';  // Body <-> Cody
-    flip = !flip;
-    auto result = parser.parse(0, text);
+    auto result = mcl::parse(0, text, options);
     benchmark::DoNotOptimize(result.tree.decls.data());
+  }
+  setCounters(state, text, static_cast<int>(state.range(0)));
+}
+
+// An editor's analysis after typing one character in the middle of the file (and deleting it
+// again the next time), through reanalyze() as the language server runs it.
+void BM_Reanalyze(benchmark::State& state) {
+  MemoryLoader loader(program(static_cast<int>(state.range(0))));
+  std::string& text = loader.text();
+  const std::size_t middle = text.find("render(Body)", text.size() / 2) + 7;
+  auto analysed = mcl::reanalyze(nullptr, "/bench/program.mcl", loader);
+  bool typed = false;
+  for (auto _ : state) {
+    if (typed) text.erase(middle, 1);
+    else text.insert(middle, 1, 'C');  // Body -> CBody: an unknown model, one finding
+    typed = !typed;
+    analysed = mcl::reanalyze(std::move(analysed), "/bench/program.mcl", loader);
+    benchmark::DoNotOptimize(analysed->symbols.data());
   }
   setCounters(state, text, static_cast<int>(state.range(0)));
 }
 
 BENCHMARK(BM_Lex)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Parse)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseAntlrOnly)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParseAnalyze)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_IncrementalReparse)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Reanalyze)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 // Collects each run's time so that ratios can be printed after the table.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -135,9 +150,12 @@ int main(int argc, char** argv) {
   double a = get("BM_ParseAnalyze/1000"), b = get("BM_ParseAnalyze/10000");
   if (a > 0) std::printf("scaling: 10x the rules takes %.2fx the time (target <= 11x)\n", b / a);
   std::printf("10 000 rules parse+analyse: %.1f ms (target < 100 ms)\n", b);
-  double inc = get("BM_IncrementalReparse/10000"), fullParse = get("BM_Parse/10000");
-  if (inc > 0) std::printf("incremental re-parse after one edit, 10 000 rules: %.2f ms, %.1fx faster than a full parse\n", inc,
-                           fullParse / inc);
+  double antlr = get("BM_ParseAntlrOnly/10000"), fullParse = get("BM_Parse/10000");
+  if (antlr > 0 && fullParse > 0)
+    std::printf("parse, 10 000 rules: %.1f ms, ANTLR alone %.1f ms: %.1fx faster\n", fullParse, antlr, antlr / fullParse);
+  double again = get("BM_Reanalyze/10000");
+  if (again > 0) std::printf("reanalysis after typing one character, 10 000 rules: %.2f ms, %.1fx faster than analysing\n", again,
+                             b / again);
   benchmark::Shutdown();
   return 0;
 }

@@ -1,6 +1,5 @@
 // analyze(): loads the root file and its includes, then runs the stages of analysis_internal.h.
 #include "mcl/lang/analysis.h"
-#include "mcl/lang/incremental.h"
 
 #include <algorithm>
 #include <cctype>
@@ -41,7 +40,7 @@ void Analyzer::note(Diagnostic& d, FileId file, TextRange range, std::string mes
 
 void Analyzer::suggest(Diagnostic& d, const std::string& name, const std::vector<std::string>& candidates,
                        FileId file, TextRange range) {
-  if (suggestionsMade_ >= std::max<std::size_t>(1000, options_.maxDiagnosticsPerFile)) return;
+  if (suggestionsMade_ >= suggestionLimit()) return;
   ++suggestionsMade_;
   auto nearest = nearestNames(name, candidates);
   if (nearest.empty()) return;
@@ -81,9 +80,12 @@ FileId Analyzer::loadFile(const std::string& path, std::string text) {
   ParseOptions parseOptions;
   parseOptions.maxSyntaxErrors = options_.maxSyntaxErrorsPerFile;
   const SourceFile& source = *program_.files.back();
-  ParseResult parsed = options_.parseCache ? options_.parseCache->parse(source.path, id, source.text, parseOptions)
-                                           : parse(id, source.text, parseOptions);
+  ParseResult parsed = earlier_ ? parseReusing(id, source, parseOptions) : parse(id, source.text, parseOptions);
   parsed.tree.file = id;
+  if (memo_) {
+    if (memo_->chunks.size() <= id) memo_->chunks.resize(id + 1);
+    memo_->chunks[id] = std::move(parsed.chunks);
+  }
   program_.trees.push_back(std::move(parsed.tree));
   syntaxErrors_.emplace_back();
   for (auto& d : parsed.diagnostics) {
@@ -173,7 +175,12 @@ void Analyzer::followIncludes(FileId file, std::vector<FileId>& chain, std::vect
   chain.pop_back();
 }
 
-void Analyzer::run(const std::string& rootPath) {
+void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo) {
+  earlier_ = earlier && earlier->memo ? earlier : nullptr;
+  if (keepMemo) {
+    program_.memo = std::make_shared<AnalysisMemo>();
+    memo_ = program_.memo.get();
+  }
   const std::string path = normalizePath(rootPath);
   paths_ = std::make_unique<PathConfinement>(options_.paths, path);
   std::optional<std::string> text = loader_.read(path);
@@ -206,6 +213,10 @@ void Analyzer::run(const std::string& rootPath) {
     namesByKindReady_[k] = false;
   }
   resolveStart();
+  if (memo_) {
+    memo_->dependencies = dependencies();
+    reuseFacts_ = earlier_ && earlier_->memo->dependencies == memo_->dependencies;
+  }
   resolveRules();
   checkNaming();
   analyseGraph();
@@ -216,28 +227,16 @@ void Analyzer::run(const std::string& rootPath) {
 
 void Analyzer::finish() {
   // Uses in source order, whatever order the stages met them in.
+  // Mostly they are in order already (rule bodies are resolved in source order): check first.
+  auto inOrder = [](const SourceLocation& a, const SourceLocation& b) {
+    return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
+  };
   for (auto& symbol : program_.symbols)
-    std::sort(symbol.uses.begin(), symbol.uses.end(), [](const SourceLocation& a, const SourceLocation& b) {
-      return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
-    });
+    if (!std::is_sorted(symbol.uses.begin(), symbol.uses.end(), inOrder))
+      std::sort(symbol.uses.begin(), symbol.uses.end(), inOrder);
 
-  program_.namesByFile.assign(program_.files.size(), {});
-  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
-    const Symbol& symbol = program_.symbols[id];
-    if (symbol.definition.file != kNoFile)
-      program_.namesByFile[symbol.definition.file].push_back({symbol.definition.range, id, true});
-    for (const auto& use : symbol.uses) program_.namesByFile[use.file].push_back({use.range, id, false});
-  }
-  for (auto& names : program_.namesByFile)
-    std::sort(names.begin(), names.end(), [](const Program::NameRef& a, const Program::NameRef& b) {
-      return a.range.begin < b.range.begin;
-    });
-  program_.anchorsByFile.assign(program_.files.size(), {});
-  for (auto& use : anchorUses_) program_.anchorsByFile[use.file].push_back({use.range, use.model, use.anchor});
-  for (auto& anchors : program_.anchorsByFile)
-    std::sort(anchors.begin(), anchors.end(), [](const Program::AnchorRef& a, const Program::AnchorRef& b) {
-      return a.range.begin < b.range.begin;
-    });
+  program_.anchorRefs.reserve(anchorUses_.size());
+  for (auto& use : anchorUses_) program_.anchorRefs.push_back({use.range, use.model, use.anchor, use.file});
 
   // Cap per file after sorting, so that the findings kept are the first ones in the text.
   sortDiagnostics(program_.diagnostics);
@@ -278,9 +277,32 @@ SymbolId Program::lookup(SymbolKind kind, const std::string& name) const {
   return it == names.end() ? kNoSymbol : it->second;
 }
 
+const Program::PositionIndex& Program::positions() const {
+  std::call_once(positionsBuilt_, [&] {
+    positions_.names.assign(files.size(), {});
+    for (SymbolId id = 0; id < symbols.size(); ++id) {
+      const Symbol& symbol = symbols[id];
+      if (symbol.definition.file < files.size())
+        positions_.names[symbol.definition.file].push_back({symbol.definition.range, id, true});
+      for (const auto& use : symbol.uses)
+        if (use.file < files.size()) positions_.names[use.file].push_back({use.range, id, false});
+    }
+    for (auto& names : positions_.names)
+      std::sort(names.begin(), names.end(), [](const NameRef& a, const NameRef& b) { return a.range.begin < b.range.begin; });
+    positions_.anchors.assign(files.size(), {});
+    for (const auto& ref : anchorRefs)
+      if (ref.file < files.size()) positions_.anchors[ref.file].push_back(&ref);
+    for (auto& anchors : positions_.anchors)
+      std::sort(anchors.begin(), anchors.end(),
+                [](const AnchorRef* a, const AnchorRef* b) { return a->range.begin < b->range.begin; });
+  });
+  return positions_;
+}
+
 std::optional<Program::Hit> Program::symbolAt(FileId file, std::uint32_t offset) const {
-  if (file >= namesByFile.size()) return std::nullopt;
-  const auto& names = namesByFile[file];
+  const auto& index = positions().names;
+  if (file >= index.size()) return std::nullopt;
+  const auto& names = index[file];
   auto it = std::upper_bound(names.begin(), names.end(), offset,
                              [](std::uint32_t value, const NameRef& ref) { return value < ref.range.begin; });
   if (it == names.begin()) return std::nullopt;
@@ -290,14 +312,15 @@ std::optional<Program::Hit> Program::symbolAt(FileId file, std::uint32_t offset)
 }
 
 std::optional<Program::AnchorHit> Program::anchorAt(FileId file, std::uint32_t offset) const {
-  if (file >= anchorsByFile.size()) return std::nullopt;
-  const auto& anchors = anchorsByFile[file];
+  const auto& index = positions().anchors;
+  if (file >= index.size()) return std::nullopt;
+  const auto& anchors = index[file];
   auto it = std::upper_bound(anchors.begin(), anchors.end(), offset,
-                             [](std::uint32_t value, const AnchorRef& ref) { return value < ref.range.begin; });
+                             [](std::uint32_t value, const AnchorRef* ref) { return value < ref->range.begin; });
   if (it == anchors.begin()) return std::nullopt;
   --it;
-  if (!it->range.touches(offset)) return std::nullopt;
-  return AnchorHit{it->model, it->anchor, {file, it->range}};
+  if (!(*it)->range.touches(offset)) return std::nullopt;
+  return AnchorHit{(*it)->model, (*it)->anchor, {file, (*it)->range}};
 }
 
 bool Program::hasErrors() const {
@@ -308,6 +331,13 @@ bool Program::hasErrors() const {
 std::unique_ptr<Program> analyze(const std::string& rootPath, SourceLoader& loader, const AnalysisOptions& options) {
   auto program = std::make_unique<Program>();
   detail::Analyzer(*program, loader, options).run(rootPath);
+  return program;
+}
+
+std::unique_ptr<Program> reanalyze(std::unique_ptr<Program> earlier, const std::string& rootPath, SourceLoader& loader,
+                                   const AnalysisOptions& options) {
+  auto program = std::make_unique<Program>();
+  detail::Analyzer(*program, loader, options).run(rootPath, earlier.get(), true);
   return program;
 }
 

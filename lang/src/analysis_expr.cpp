@@ -100,7 +100,9 @@ std::size_t exprDepth(const ast::Expr& root) {
 }
 
 void Analyzer::addUse(SymbolId symbol, FileId file, TextRange range) {
-  if (symbol < program_.symbols.size()) program_.symbols[symbol].uses.push_back({file, range});
+  if (symbol >= program_.symbols.size()) return;
+  program_.symbols[symbol].uses.push_back({file, range});
+  if (recordingUses_) recordingUses_->push_back({symbol, {file, range}});
 }
 
 Interval Analyzer::attributeInterval(const Symbol& s) const {

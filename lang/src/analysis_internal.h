@@ -7,6 +7,7 @@
 //   graph (analysis_graph)        reachability, cycles, unused and empty things, snap order
 //   models (analysis_models)      checks that need part metadata
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "mcl/lang/analysis.h"
+#include "mcl/lang/parser.h"
 
 namespace mcl::detail {
 
@@ -81,6 +83,31 @@ struct SnapSite {
   FileId file = kNoFile;
 };
 
+// A `Model.anchor` argument, for the language server's anchor lookups.
+struct AnchorUse {
+  FileId file;
+  TextRange range;
+  SymbolId model;
+  std::string anchor;
+};
+
+// What resolving one rule body added to the analysis, kept so that a reanalysis can add it again
+// without resolving the body (when neither the body nor what it depends on changed).
+struct RuleFacts {
+  bool reusable = false;  // every finding lies inside the rule, and no syntax error touches it
+  // Set while a reanalysis takes the rule over: how far it moved in its (same) file.
+  bool takenOver = false;
+  std::int64_t shift = 0;
+  std::vector<Diagnostic> diagnostics;
+  std::vector<std::pair<SymbolId, SourceLocation>> uses;
+  std::vector<CallSite> calls;
+  std::vector<CallEdge> edges;
+  std::vector<RenderSite> renders;
+  std::vector<SnapSite> snaps;
+  std::vector<AnchorUse> anchors;
+  std::size_t suggestions = 0;
+};
+
 // Expressions nest at most this deep; a deeper one gets one MCL001 (an error, so nothing generates
 // from it) and is not analysed, so that no recursion over it can exhaust the stack.
 inline constexpr std::size_t kMaxExpressionDepth = 256;
@@ -129,11 +156,26 @@ struct Subject {
   const char* param = nullptr;
 };
 
+}  // namespace mcl::detail
+
+namespace mcl {
+// Kept in a Program by reanalyze() for the next reanalyze().
+struct AnalysisMemo {
+  std::vector<std::vector<ParsedChunk>> chunks;  // per file, as parsed
+  std::string dependencies;                     // what rule bodies depend on (Analyzer::dependencies)
+  std::unordered_map<const ast::RuleDecl*, detail::RuleFacts> rules;
+  std::size_t rulesTakenOver = 0;  // rule bodies this analysis did not resolve again
+};
+}  // namespace mcl
+
+namespace mcl::detail {
+
 class Analyzer {
  public:
   Analyzer(Program& program, SourceLoader& loader, const AnalysisOptions& options)
       : program_(program), loader_(loader), options_(options) {}
-  void run(const std::string& rootPath);
+  // `earlier`: reanalyze()'s consumed program, or null; `keepMemo`: leave a memo in the program.
+  void run(const std::string& rootPath, Program* earlier = nullptr, bool keepMemo = false);
 
   // --- diagnostics (analysis.cpp)
   Diagnostic& report(const char* code, Severity severity, FileId file, TextRange range, std::string message);
@@ -143,6 +185,7 @@ class Analyzer {
   // file full of unknown names stays linear (the findings beyond the cap are dropped anyway).
   void suggest(Diagnostic& d, const std::string& name, const std::vector<std::string>& candidates,
                FileId file, TextRange range);
+  std::size_t suggestionLimit() const { return std::max<std::size_t>(1000, options_.maxDiagnosticsPerFile); }
   std::string textOf(FileId file, TextRange range) const;
   // Sorted names of one kind; computed once, when the symbol table is complete.
   const std::vector<std::string>& namesOfKind(SymbolKind kind);
@@ -171,6 +214,16 @@ class Analyzer {
   void checkNaming();
   SymbolId addSymbol(Symbol symbol);
   bool reportDuplicate(SymbolKind kind, const std::string& name, FileId file, TextRange range);
+
+  // --- reanalysis (analysis_reuse.cpp)
+  // Parses a file, taking unchanged declarations over from the earlier program.
+  ParseResult parseReusing(FileId id, const SourceFile& source, const ParseOptions& options);
+  // Everything about the program that resolving a rule body reads besides the body itself.
+  std::string dependencies() const;
+  // Resolves a rule body, or adds the earlier facts of an unchanged one; keeps the facts.
+  void resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol);
+  // Adds the facts of a rule body taken over unchanged, if they still hold.
+  bool replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier);
 
   // --- resolve (analysis_resolve.cpp)
   void resolveRules();
@@ -229,6 +282,10 @@ class Analyzer {
   Program& program_;
   SourceLoader& loader_;
   const AnalysisOptions& options_;
+  Program* earlier_ = nullptr;     // reanalyze(): the program being taken over
+  AnalysisMemo* memo_ = nullptr;   // reanalyze(): the memo being built for the next time
+  bool reuseFacts_ = false;        // the earlier rule facts hold (same dependencies)
+  std::vector<std::pair<SymbolId, SourceLocation>>* recordingUses_ = nullptr;  // while recording facts
 
   std::unordered_map<std::string, FileId> fileByPath_;
   std::unique_ptr<PathConfinement> paths_;  // made in run(), from the root file
@@ -239,12 +296,6 @@ class Analyzer {
   std::vector<SnapSite> snaps_;
   std::vector<std::size_t> renderCountOfModel_;  // indexed by SymbolId
   std::unordered_set<std::string> knownShapeKeys_;
-  struct AnchorUse {
-    FileId file;
-    TextRange range;
-    SymbolId model;
-    std::string anchor;
-  };
   std::vector<AnchorUse> anchorUses_;
   std::vector<std::vector<TextRange>> syntaxErrors_;  // per file, lossy MCL001 ranges in order
   std::vector<std::string_view> brokenDeclarations_;  // text of declarations with a syntax error

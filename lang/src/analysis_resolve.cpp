@@ -35,7 +35,9 @@ void Analyzer::resolveRules() {
       auto& rule = static_cast<ast::RuleDecl&>(*decl);
       auto it = ruleOfDecl_.find(&rule);
       // A duplicate definition (MCL008) is still checked for its own errors, outside the graph.
-      resolveRuleBody(file, rule, it == ruleOfDecl_.end() ? kNoSymbol : it->second);
+      const SymbolId symbol = it == ruleOfDecl_.end() ? kNoSymbol : it->second;
+      if (memo_) resolveOrReuse(file, rule, symbol);
+      else resolveRuleBody(file, rule, symbol);
     }
   }
 }

@@ -4,6 +4,7 @@
 // editor re-parse only the chunks an edit touched (IncrementalParser).
 #include "mcl/lang/parser.h"
 
+#include <array>
 #include <charconv>
 #include <thread>
 #include <cstring>
@@ -26,57 +27,156 @@ using grammar::MCLParser;
 // ---------------------------------------------------------------------------------------------
 // Declaration splitting
 
-bool isIdentStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool isIdentChar(char c) { return isIdentStart(c) || (c >= '0' && c <= '9'); }
+
+}  // namespace
+
+namespace {
+
+// Splits `text` from `from` (a chunk boundary) on, calling `onChunk(range)` for each chunk until
+// it returns false. The split at a boundary depends only on the text after it.
+template <class OnChunk>
+void splitFrom(std::string_view text, std::uint32_t from, OnChunk&& onChunk) {
+  // Byte classes, so that the loop over the text costs a table lookup per byte.
+  enum : unsigned char { kOther, kSpace, kWordStart, kDigit, kSlash, kQuote, kSemicolon };
+  static const auto classes = [] {
+    std::array<unsigned char, 256> table{};
+    for (unsigned c : {' ', '\t', '\r', '\n', '\f'}) table[c] = kSpace;
+    for (unsigned c = 'a'; c <= 'z'; ++c) table[c] = kWordStart;
+    for (unsigned c = 'A'; c <= 'Z'; ++c) table[c] = kWordStart;
+    table['_'] = kWordStart;
+    for (unsigned c = '0'; c <= '9'; ++c) table[c] = kDigit;
+    table['/'] = kSlash;
+    table['"'] = kQuote;
+    table[';'] = kSemicolon;
+    return table;
+  }();
+  auto classOf = [&](std::uint32_t at) { return classes[static_cast<unsigned char>(text[at])]; };
+
+  const std::uint32_t n = static_cast<std::uint32_t>(text.size());
+  std::uint32_t chunkStart = from;
+  bool sawContent = false, going = true;
+  std::uint32_t i = from;
+  auto cut = [&](std::uint32_t at) {
+    if (at > chunkStart && going) going = onChunk(TextRange{chunkStart, at});
+    chunkStart = at;
+    sawContent = false;
+  };
+  while (i < n && going) {
+    switch (classOf(i)) {
+      case kSpace:
+        ++i;
+        break;
+      case kSlash:
+        if (i + 1 < n && text[i + 1] == '/') {
+          const auto newline = text.find('\n', i);
+          i = newline == std::string_view::npos ? n : static_cast<std::uint32_t>(newline);
+        } else if (i + 1 < n && text[i + 1] == '*') {
+          const auto close = text.find("*/", i + 2);
+          i = close == std::string_view::npos ? n : static_cast<std::uint32_t>(close) + 2;
+        } else {
+          sawContent = true;
+          ++i;
+        }
+        break;
+      case kQuote:
+        sawContent = true;
+        ++i;
+        while (i < n && text[i] != '"' && text[i] != '\n') i += (text[i] == '\\' && i + 1 < n && text[i + 1] != '\n') ? 2 : 1;
+        if (i < n && text[i] == '"') ++i;
+        break;
+      case kWordStart: {
+        const std::uint32_t start = i;
+        while (i < n && (classOf(i) == kWordStart || classOf(i) == kDigit)) ++i;
+        const std::uint32_t length = i - start;
+        // Keywords that start a declaration are 4 to 7 lower-case letters.
+        bool startsDeclaration = false;
+        if (length >= 4 && length <= 7) {
+          const std::string_view word = text.substr(start, length);
+          startsDeclaration = word == "attr" || word == "model" || word == "include" || word == "start";
+        }
+        if (!startsDeclaration) {
+          std::uint32_t j = i;
+          while (j < n && classOf(j) == kSpace) ++j;
+          startsDeclaration = j + 1 < n && text[j] == '-' && text[j + 1] == '>';
+        }
+        if (startsDeclaration && sawContent) cut(start);
+        sawContent = true;
+        break;
+      }
+      case kSemicolon:
+        ++i;
+        cut(i);
+        break;
+      default:  // digits, operators, punctuation and any other byte
+        sawContent = true;
+        ++i;
+        break;
+    }
+  }
+  if (going) cut(n);
+}
 
 }  // namespace
 
 std::vector<TextRange> splitDeclarations(std::string_view text) {
   std::vector<TextRange> chunks;
-  const std::uint32_t n = static_cast<std::uint32_t>(text.size());
-  std::uint32_t chunkStart = 0;
-  bool sawContent = false;
-  std::uint32_t i = 0;
-  auto cut = [&](std::uint32_t at) {
-    if (at > chunkStart) chunks.push_back({chunkStart, at});
-    chunkStart = at;
-    sawContent = false;
-  };
-  while (i < n) {
-    char c = text[i];
-    if (c == '/' && i + 1 < n && text[i + 1] == '/') {
-      while (i < n && text[i] != '\n') ++i;
-    } else if (c == '/' && i + 1 < n && text[i + 1] == '*') {
-      auto close = text.find("*/", i + 2);
-      i = close == std::string_view::npos ? n : static_cast<std::uint32_t>(close) + 2;
-    } else if (c == '"') {
-      sawContent = true;
-      ++i;
-      while (i < n && text[i] != '"' && text[i] != '\n') i += (text[i] == '\\' && i + 1 < n && text[i + 1] != '\n') ? 2 : 1;
-      if (i < n && text[i] == '"') ++i;
-    } else if (isIdentStart(c)) {
-      std::uint32_t start = i;
-      while (i < n && isIdentChar(text[i])) ++i;
-      std::string_view word = text.substr(start, i - start);
-      bool startsDeclaration = word == "attr" || word == "model" || word == "include" || word == "start";
-      if (!startsDeclaration) {
-        std::uint32_t j = i;
-        while (j < n && (text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || text[j] == '\n')) ++j;
-        startsDeclaration = j + 1 < n && text[j] == '-' && text[j + 1] == '>';
-      }
-      if (startsDeclaration && sawContent) cut(start);
-      sawContent = true;
-    } else if (c == ';') {
-      ++i;
-      cut(i);
-    } else {
-      if (c != ' ' && c != '\t' && c != '\r' && c != '\n' && c != '\f') sawContent = true;
-      ++i;
-    }
-  }
-  cut(n);
+  chunks.reserve(text.size() / 64 + 1);
+  splitFrom(text, 0, [&](TextRange chunk) {
+    chunks.push_back(chunk);
+    return true;
+  });
   return chunks;
 }
+
+namespace {
+
+// The chunks of `text`, given those of `earlierText`: the chunks before the first changed byte
+// are kept, the text is split again from there until a boundary meets an earlier one in the
+// unchanged end, and the chunks after it are the earlier ones, moved.
+std::vector<TextRange> resplit(std::string_view text, std::string_view earlierText, const std::vector<ParsedChunk>& earlier) {
+  const std::size_t common = std::min(text.size(), earlierText.size());
+  std::size_t firstChange = 0;
+  while (firstChange < common && text[firstChange] == earlierText[firstChange]) ++firstChange;
+  std::size_t sameEnd = 0;  // bytes equal at the ends, not overlapping the changed start
+  while (sameEnd < common - firstChange &&
+         text[text.size() - 1 - sameEnd] == earlierText[earlierText.size() - 1 - sameEnd])
+    ++sameEnd;
+  const std::int64_t delta = static_cast<std::int64_t>(text.size()) - static_cast<std::int64_t>(earlierText.size());
+
+  std::vector<TextRange> chunks;
+  chunks.reserve(earlier.size() + 1);
+  // Keep the chunks that end before the change, but the last of them only if the one after it
+  // started before the change too: a boundary before a rule name is decided by looking ahead
+  // to its '->', which lies in the chunk it starts.
+  std::size_t kept = 0;
+  while (kept < earlier.size() && earlier[kept].range.end < firstChange) ++kept;
+  if (kept > 0) --kept;
+  for (std::size_t k = 0; k < kept; ++k) chunks.push_back(earlier[k].range);
+  const std::uint32_t from = kept < earlier.size() ? earlier[kept].range.begin : 0;
+
+  // Earlier boundaries in the unchanged end, by their place in the new text.
+  const std::size_t unchangedFrom = text.size() - sameEnd;
+  std::size_t next = earlier.size();
+  while (next > 0 && static_cast<std::int64_t>(earlier[next - 1].range.begin) + delta >= static_cast<std::int64_t>(unchangedFrom)) --next;
+  bool synced = false;
+  splitFrom(text, from, [&](TextRange chunk) {
+    chunks.push_back(chunk);
+    // Past the change, a boundary that the earlier split also made means the rest is the same.
+    while (next < earlier.size() && static_cast<std::int64_t>(earlier[next].range.begin) + delta < chunk.end) ++next;
+    if (chunk.end >= unchangedFrom && next < earlier.size() &&
+        static_cast<std::int64_t>(earlier[next].range.begin) + delta == chunk.end) {
+      synced = true;
+      return false;
+    }
+    return true;
+  });
+  if (synced)
+    for (std::size_t k = next; k < earlier.size(); ++k)
+      chunks.push_back({static_cast<std::uint32_t>(earlier[k].range.begin + delta), static_cast<std::uint32_t>(earlier[k].range.end + delta)});
+  return chunks;
+}
+
+}  // namespace
 
 namespace {
 
@@ -872,121 +972,63 @@ std::string docCommentFor(std::string_view text, const std::vector<ast::Comment>
   return doc;
 }
 
-void shiftExpr(ast::Expr& e, std::int64_t delta);
+// Moves every range of a declaration by `delta` (a reused declaration in its new place).
+// Iterative: a chain `a + b + c …` nests as deep as it is long.
 void shiftRange(TextRange& r, std::int64_t delta) {
+  if (r.begin == 0 && r.end == 0) return;  // a range the node does not have (no name, no arguments)
   r.begin = static_cast<std::uint32_t>(r.begin + delta);
   r.end = static_cast<std::uint32_t>(r.end + delta);
 }
-void shiftExpr(ast::Expr& e, std::int64_t delta) {
-  shiftRange(e.range, delta);
-  shiftRange(e.nameRange, delta);
-  shiftRange(e.memberRange, delta);
-  shiftRange(e.opRange, delta);
-  for (auto& child : e.operands)
-    if (child) shiftExpr(*child, delta);
+void shiftExprs(std::vector<ast::Expr*>& pending, std::int64_t delta) {
+  while (!pending.empty()) {
+    ast::Expr* e = pending.back();
+    pending.pop_back();
+    shiftRange(e->range, delta);
+    shiftRange(e->nameRange, delta);
+    shiftRange(e->memberRange, delta);
+    shiftRange(e->opRange, delta);
+    for (auto& child : e->operands)
+      if (child) pending.push_back(child.get());
+  }
 }
-void shiftBranch(ast::Branch& b, std::int64_t delta) {
+void shiftBranch(ast::Branch& b, std::int64_t delta, std::vector<ast::Expr*>& pending) {
   shiftRange(b.range, delta);
   shiftRange(b.call.range, delta);
   shiftRange(b.call.calleeRange, delta);
   shiftRange(b.call.argsRange, delta);
   for (auto& a : b.call.args)
-    if (a) shiftExpr(*a, delta);
-  if (b.quantity) shiftExpr(*b.quantity, delta);
+    if (a) pending.push_back(a.get());
+  if (b.quantity) pending.push_back(b.quantity.get());
 }
-
-// Deep copy of a declaration with every range moved by `delta` (for reusing cached chunks).
-std::unique_ptr<ast::Expr> cloneExpr(const ast::Expr& e, std::int64_t delta) {
-  auto out = std::make_unique<ast::Expr>();
-  out->kind = e.kind;
-  out->range = e.range;
-  out->number = e.number;
-  out->boolean = e.boolean;
-  out->name = e.name;
-  out->nameRange = e.nameRange;
-  out->member = e.member;
-  out->memberRange = e.memberRange;
-  out->unaryOp = e.unaryOp;
-  out->binaryOp = e.binaryOp;
-  out->opRange = e.opRange;
-  for (const auto& child : e.operands) out->operands.push_back(child ? cloneExpr(*child, 0) : nullptr);
-  shiftExpr(*out, delta);
-  return out;
-}
-
-ast::Branch cloneBranch(const ast::Branch& b, std::int64_t delta) {
-  ast::Branch out;
-  out.range = b.range;
-  out.call.callee = b.call.callee;
-  out.call.calleeRange = b.call.calleeRange;
-  out.call.range = b.call.range;
-  out.call.argsRange = b.call.argsRange;
-  for (const auto& a : b.call.args) out.call.args.push_back(cloneExpr(*a, 0));
-  if (b.quantity) out.quantity = cloneExpr(*b.quantity, 0);
-  shiftBranch(out, delta);
-  return out;
-}
-
-std::unique_ptr<ast::Decl> cloneDecl(const ast::Decl& decl, std::int64_t delta) {
-  std::unique_ptr<ast::Decl> out;
+void shiftDecl(ast::Decl& decl, std::int64_t delta, std::vector<ast::Expr*>& pending) {
+  if (delta == 0) return;
+  shiftRange(decl.range, delta);
+  shiftRange(decl.nameRange, delta);
   switch (decl.kind) {
     case ast::DeclKind::Attr: {
-      const auto& a = static_cast<const ast::AttrDecl&>(decl);
-      auto c = std::make_unique<ast::AttrDecl>();
-      c->type = a.type;
-      c->typeRange = a.typeRange;
-      c->argsRange = a.argsRange;
-      shiftRange(c->typeRange, delta);
-      shiftRange(c->argsRange, delta);
-      for (const auto& arg : a.args) c->args.push_back(cloneExpr(*arg, delta));
-      out = std::move(c);
+      auto& a = static_cast<ast::AttrDecl&>(decl);
+      shiftRange(a.typeRange, delta);
+      shiftRange(a.argsRange, delta);
+      for (auto& arg : a.args)
+        if (arg) pending.push_back(arg.get());
       break;
     }
-    case ast::DeclKind::Model: {
-      const auto& m = static_cast<const ast::ModelDecl&>(decl);
-      auto c = std::make_unique<ast::ModelDecl>();
-      c->path = m.path;
-      c->pathRange = m.pathRange;
-      shiftRange(c->pathRange, delta);
-      out = std::move(c);
-      break;
-    }
-    case ast::DeclKind::Include: {
-      const auto& m = static_cast<const ast::IncludeDecl&>(decl);
-      auto c = std::make_unique<ast::IncludeDecl>();
-      c->path = m.path;
-      c->pathRange = m.pathRange;
-      shiftRange(c->pathRange, delta);
-      out = std::move(c);
-      break;
-    }
-    case ast::DeclKind::Start:
-      out = std::make_unique<ast::StartDecl>();
-      break;
+    case ast::DeclKind::Model: shiftRange(static_cast<ast::ModelDecl&>(decl).pathRange, delta); break;
+    case ast::DeclKind::Include: shiftRange(static_cast<ast::IncludeDecl&>(decl).pathRange, delta); break;
+    case ast::DeclKind::Start: break;
     case ast::DeclKind::Rule: {
-      const auto& r = static_cast<const ast::RuleDecl&>(decl);
-      auto c = std::make_unique<ast::RuleDecl>();
-      c->arrowRange = r.arrowRange;
-      shiftRange(c->arrowRange, delta);
-      for (const auto& item : r.items) {
-        ast::Item copy;
-        copy.range = item.range;
-        shiftRange(copy.range, delta);
-        if (item.condition) copy.condition = cloneExpr(*item.condition, delta);
-        copy.then = cloneBranch(item.then, delta);
-        if (item.otherwise) copy.otherwise = cloneBranch(*item.otherwise, delta);
-        c->items.push_back(std::move(copy));
+      auto& r = static_cast<ast::RuleDecl&>(decl);
+      shiftRange(r.arrowRange, delta);
+      for (auto& item : r.items) {
+        shiftRange(item.range, delta);
+        if (item.condition) pending.push_back(item.condition.get());
+        shiftBranch(item.then, delta, pending);
+        if (item.otherwise) shiftBranch(*item.otherwise, delta, pending);
       }
-      out = std::move(c);
       break;
     }
   }
-  out->range = decl.range;
-  out->name = decl.name;
-  out->nameRange = decl.nameRange;
-  shiftRange(out->range, delta);
-  shiftRange(out->nameRange, delta);
-  return out;
+  shiftExprs(pending, delta);
 }
 
 void assemble(ParseResult& result, std::string_view text, const ParseOptions& options) {
@@ -1025,7 +1067,10 @@ ParseResult parse(FileId file, std::string_view text, const ParseOptions& option
     work(0, std::min(chunks.size(), per));
     for (auto& thread : pool) thread.join();
   }
-  for (auto& part : parts) {
+  result.chunks.reserve(chunks.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    auto& part = parts[k];
+    result.chunks.push_back({chunks[k], part.diagnostics.empty()});
     for (auto& d : part.decls) result.tree.decls.push_back(std::move(d));
     for (auto& c : part.comments) result.tree.comments.push_back(c);
     for (auto& d : part.diagnostics) result.diagnostics.push_back(std::move(d));
@@ -1037,85 +1082,75 @@ ParseResult parse(FileId file, std::string_view text, const ParseOptions& option
 std::size_t countTokens(std::string_view text) { return lexer::lex(text).size(); }
 
 // ---------------------------------------------------------------------------------------------
-// IncrementalParser: chunks are cached by their text; an unchanged chunk is reused (moved to its
-// new offset) instead of re-lexed and re-parsed.
+// reparse: an edit changes a run of chunks; the chunks before and after it are taken over.
 
-struct IncrementalParser::Entry {
-  std::vector<std::unique_ptr<ast::Decl>> decls;  // ranges relative to the chunk start
-  std::vector<ast::Comment> comments;
-  std::vector<Diagnostic> diagnostics;
-  std::uint64_t generation = 0;
-};
+ParseResult reparse(FileId file, std::string_view text, EarlierParse earlier, const ParseOptions& options) {
+  if (!earlier.tree || !earlier.chunks) return parse(file, text, options);
+  const std::vector<ParsedChunk>& before = *earlier.chunks;
+  std::vector<TextRange> chunks = resplit(text, earlier.text, before);
+  auto same = [&](const ParsedChunk& old, TextRange now) {
+    return old.clean && old.range.size() == now.size() && old.range.end <= earlier.text.size() &&
+           earlier.text.compare(old.range.begin, old.range.size(), text.substr(now.begin, now.size())) == 0;
+  };
+  // The common prefix and suffix of the two chunk lists; what lies between is parsed.
+  const std::size_t n = before.size(), m = chunks.size();
+  std::size_t prefix = 0, suffix = 0;
+  while (prefix < n && prefix < m && same(before[prefix], chunks[prefix])) ++prefix;
+  while (suffix < n - prefix && suffix < m - prefix && same(before[n - 1 - suffix], chunks[m - 1 - suffix])) ++suffix;
 
-IncrementalParser::IncrementalParser() = default;
-IncrementalParser::~IncrementalParser() = default;
+  // Which earlier declarations and comments lie in each earlier chunk (both lists are in order).
+  std::vector<std::size_t> firstDecl(n + 1), firstComment(n + 1);
+  {
+    auto& decls = earlier.tree->decls;
+    auto& comments = earlier.tree->comments;
+    std::size_t d = 0, c = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      while (d < decls.size() && decls[d]->range.begin < before[k].range.begin) ++d;
+      firstDecl[k] = d;
+      while (c < comments.size() && comments[c].range.begin < before[k].range.begin) ++c;
+      firstComment[k] = c;
+    }
+    firstDecl[n] = decls.size();
+    firstComment[n] = comments.size();
+  }
 
-ParseResult IncrementalParser::parse(FileId file, std::string_view text, const ParseOptions& options) {
-  ++generation_;
   ParseResult result;
   result.tree.file = file;
-  reused_ = parsed_ = 0;
-  for (TextRange chunk : splitDeclarations(text)) {
-    std::string key(text.substr(chunk.begin, chunk.size()));
-    auto it = cache_.find(key);
-    if (it == cache_.end()) {
-      ++parsed_;
-      ChunkResult part = parseChunk(file, key, {0, static_cast<std::uint32_t>(key.size())}, options.directParser);
-      auto entry = std::make_unique<Entry>();
-      entry->decls = std::move(part.decls);
-      entry->comments = std::move(part.comments);
-      entry->diagnostics = std::move(part.diagnostics);
-      it = cache_.emplace(std::move(key), std::move(entry)).first;
-    } else {
-      ++reused_;
+  result.chunks.reserve(m);
+  result.tree.decls.reserve(earlier.tree->decls.size() + 1);
+  result.tree.comments.reserve(earlier.tree->comments.size() + 1);
+  std::vector<ast::Expr*> pending;  // shiftDecl's work list, reused
+  auto take = [&](std::size_t old, TextRange now) {
+    const std::int64_t delta = static_cast<std::int64_t>(now.begin) - before[old].range.begin;
+    for (std::size_t d = firstDecl[old]; d < firstDecl[old + 1]; ++d) {
+      auto& decl = earlier.tree->decls[d];
+      if (!decl || decl->range.begin >= before[old].range.end) continue;
+      shiftDecl(*decl, delta, pending);
+      result.reused.push_back({decl.get(), delta});
+      result.tree.decls.push_back(std::move(decl));
     }
-    Entry& entry = *it->second;
-    entry.generation = generation_;
-    const std::int64_t delta = chunk.begin;
-    for (const auto& d : entry.decls) result.tree.decls.push_back(cloneDecl(*d, delta));
-    for (auto c : entry.comments) {
-      shiftRange(c.range, delta);
-      result.tree.comments.push_back(c);
+    for (std::size_t c = firstComment[old]; c < firstComment[old + 1]; ++c) {
+      ast::Comment comment = earlier.tree->comments[c];
+      if (comment.range.begin >= before[old].range.end) continue;
+      shiftRange(comment.range, delta);
+      result.tree.comments.push_back(comment);
     }
-    for (auto d : entry.diagnostics) {
-      d.where.file = file;
-      shiftRange(d.where.range, delta);
-      for (auto& n : d.notes) {
-        n.where.file = file;
-        shiftRange(n.where.range, delta);
-      }
-      for (auto& f : d.fixes)
-        for (auto& e : f.edits) {
-          e.where.file = file;
-          shiftRange(e.where.range, delta);
-        }
-      result.diagnostics.push_back(std::move(d));
-    }
+    result.chunks.push_back({now, true});
+  };
+  for (std::size_t k = 0; k < prefix; ++k) take(k, chunks[k]);
+  for (std::size_t k = prefix; k < m - suffix; ++k) {
+    ChunkResult part = parseChunk(file, text, chunks[k], options.directParser);
+    result.chunks.push_back({chunks[k], part.diagnostics.empty()});
+    for (auto& d : part.decls) result.tree.decls.push_back(std::move(d));
+    for (auto& c : part.comments) result.tree.comments.push_back(c);
+    for (auto& d : part.diagnostics) result.diagnostics.push_back(std::move(d));
   }
-  // Forget chunks that the current text no longer has, so memory follows the document.
-  for (auto it = cache_.begin(); it != cache_.end();) {
-    if (it->second->generation != generation_) it = cache_.erase(it);
-    else ++it;
-  }
+  for (std::size_t k = m - suffix; k < m; ++k) take(n - (m - k), chunks[k]);
+  // What was not taken stays behind, in order, without the holes the moves left.
+  auto& rest = earlier.tree->decls;
+  rest.erase(std::remove(rest.begin(), rest.end(), nullptr), rest.end());
   assemble(result, text, options);
   return result;
-}
-
-ParseResult ParseCache::parse(const std::string& path, FileId file, std::string_view text, const ParseOptions& options) {
-  IncrementalParser* parser;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto& slot = parsers_[path];
-    if (!slot) slot = std::make_unique<IncrementalParser>();
-    parser = slot.get();
-  }
-  // One parser is used by one analysis at a time per path; editors analyse a document serially.
-  return parser->parse(file, text, options);
-}
-
-void ParseCache::forget(const std::string& path) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  parsers_.erase(path);
 }
 
 }  // namespace mcl

@@ -1,6 +1,7 @@
 #include "mcl/lang/source.h"
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
@@ -9,9 +10,16 @@
 namespace mcl {
 
 LineIndex::LineIndex(std::string_view text) : text_(text) {
+  lineStarts_.reserve(text.size() / 32 + 1);
   lineStarts_.push_back(0);
-  for (std::uint32_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') lineStarts_.push_back(i + 1);
+  // memchr finds the next line break many bytes at a time.
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  for (const char* at = begin; at < end;) {
+    const void* found = std::memchr(at, '\n', static_cast<std::size_t>(end - at));
+    if (!found) break;
+    at = static_cast<const char*>(found) + 1;
+    lineStarts_.push_back(static_cast<std::uint32_t>(at - begin));
   }
 }
 

@@ -194,8 +194,9 @@ void Workspace::analyse(Document& doc) {
   if (options_.pathPolicy) options.paths = options_.pathPolicy(doc.path);
   options.paths.allowedRoots.insert(options.paths.allowedRoots.end(), workspaceFolders_.begin(),
                                     workspaceFolders_.end());
-  options.parseCache = &parses_;  // only the declarations an edit touched are parsed again
-  doc.program = analyze(doc.path, *loader_, options);
+  // Only the declarations an edit touched are parsed again, and only the rule bodies it touched
+  // (or that depend on what it changed) are resolved again.
+  doc.program = reanalyze(std::move(doc.program), doc.path, *loader_, options);
   // The same post-processing as mcl-check, so that both report the same findings.
   applySuppressions(doc.program->files, doc.program->trees, doc.program->diagnostics);
   if (options_.configure) options_.configure(*doc.program, doc.program->diagnostics);

@@ -1,11 +1,17 @@
-// analyze() through a ParseCache (as the language server runs it) must give exactly what a
-// fresh analysis gives, edit after edit.
+// reanalyze() (as the language server runs it, edit after edit) must give exactly what a fresh
+// analyze() gives: the same findings, symbols, uses, call graph and resolution of every name.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <map>
+#include <random>
+#include <sstream>
 
+#include "analysis_internal.h"
 #include "mcl/lang/analysis.h"
-#include "mcl/lang/incremental.h"
+#include "read_file.h"
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -19,25 +25,137 @@ class Buffers final : public mcl::SourceLoader {
   }
 };
 
-std::vector<std::string> findings(const mcl::Program& program) {
-  std::vector<std::string> out;
-  for (const auto& d : program.diagnostics)
-    out.push_back(d.code + "@" + std::to_string(d.where.file) + ":" + std::to_string(d.where.range.begin) + "-" +
-                  std::to_string(d.where.range.end) + " " + d.message);
-  return out;
+std::string where(const mcl::SourceLocation& at) {
+  return std::to_string(at.file) + ":" + std::to_string(at.range.begin) + "-" + std::to_string(at.range.end);
 }
+
+void describe(std::ostringstream& out, const mcl::ast::Expr& e) {
+  mcl::ast::forEachExpr(e, [&](const mcl::ast::Expr& x) {
+    out << " e" << x.range.begin << ":" << static_cast<int>(x.role) << "/" << x.symbol << "/" << (x.function != nullptr);
+  });
+}
+
+void describe(std::ostringstream& out, const mcl::ast::Branch& b) {
+  const auto& c = b.call;
+  out << " call " << c.callee << "@" << c.range.begin << " o=" << (c.overload ? c.overload->label() : "-") << " r=" << c.rule
+      << " m=" << c.model << " a=" << c.anchor << " al=" << int(c.align[0]) << int(c.align[1]) << int(c.align[2])
+      << " " << int(c.firstAlignArg) << "+" << int(c.alignCount);
+  for (const auto& arg : c.args)
+    if (arg) describe(out, *arg);
+  if (b.quantity) describe(out, *b.quantity);
+}
+
+// Everything analysis produces, as text, so that two programs compare with one CHECK.
+std::string describe(const mcl::Program& program) {
+  std::ostringstream out;
+  for (const auto& d : program.diagnostics) {
+    out << d.code << " " << where(d.where) << " " << d.message << "\n";
+    for (const auto& n : d.notes) out << "  note " << (n.where.file == mcl::kNoFile ? "-" : where(n.where)) << " " << n.message << "\n";
+    for (const auto& f : d.fixes) {
+      out << "  fix " << f.title;
+      for (const auto& e : f.edits) out << " " << where(e.where) << "=" << e.newText;
+      out << "\n";
+    }
+  }
+  for (std::size_t id = 0; id < program.symbols.size(); ++id) {
+    const auto& s = program.symbols[id];
+    out << "symbol " << id << " " << s.name << " " << int(s.kind) << " def " << where(s.definition) << " uses";
+    for (const auto& use : s.uses) out << " " << where(use);
+    out << " reachable " << (id < program.reachable.size() && program.reachable[id]) << " calls";
+    if (id < program.callsOf.size())
+      for (const auto& site : program.callsOf[id]) out << " " << site.call->callee << "@" << site.call->range.begin;
+    out << "\n";
+  }
+  for (const auto& tree : program.trees) {
+    out << "file " << tree.file << "\n" << mcl::ast::dump(tree);
+    for (const auto& decl : tree.decls) {
+      if (const auto* start = mcl::ast::as<mcl::ast::StartDecl>(*decl)) out << "start -> " << start->rule << "\n";
+      if (const auto* attr = mcl::ast::as<mcl::ast::AttrDecl>(*decl))
+        for (const auto& arg : attr->args) describe(out, *arg);
+      if (const auto* rule = mcl::ast::as<mcl::ast::RuleDecl>(*decl)) {
+        for (const auto& item : rule->items) {
+          if (item.condition) describe(out, *item.condition);
+          describe(out, item.then);
+          if (item.otherwise) describe(out, *item.otherwise);
+        }
+        out << "\n";
+      }
+    }
+  }
+  for (std::size_t f = 0; f < program.files.size(); ++f) {
+    for (std::uint32_t offset = 0; offset < program.files[f]->text.size(); offset += 7) {
+      if (auto hit = program.symbolAt(static_cast<mcl::FileId>(f), offset)) out << "at " << offset << " " << hit->symbol;
+      if (auto anchor = program.anchorAt(static_cast<mcl::FileId>(f), offset)) out << "anchor " << offset << " " << anchor->anchor;
+    }
+  }
+  return out.str();
+}
+
+// A program of some size with every kind of dependency between rules, attributes and models.
+std::string generated(int rules) {
+  std::string text = "attr float power (0, 1, 0.5);\nattr int seats (2, 9, 4);\nattr bool sporty (true);\n"
+                     "model Body \"parts/body\";\nmodel Wheel \"parts/wheel\";\nstart R0;\n";
+  for (int i = 0; i < rules; ++i) {
+    const std::string next = i + 1 < rules ? "R" + std::to_string(i + 1) : "Leaf";
+    text += "// Rule " + std::to_string(i) + "\nR" + std::to_string(i) + " -> power > 0.3 ? container(1, parent.height / 2, 1, Left, " +
+            next + ") : render(Body),\n    sporty ? render(Wheel) * seats : container(" + next + "),\n    shape(round, power / seats);\n";
+  }
+  text += "Leaf -> render(Wheel);\n";
+  return text;
+}
+
+// Applies one random edit: type or delete a character, or replace a word with another one.
+void randomEdit(std::string& text, std::mt19937& random) {
+  static const char* words[] = {"power", "seats", "sporty", "Body", "Wheel", "R1", "R2", "Leaf", "0.5", "(", ")",
+                                ",", ";", "?", ":", "render", "container", "snap_container", "Bodyy", "attr int extra (1, 3);\n",
+                                "model Extra \"parts/extra\";\n", "R5 -> render(Body);\n", "// note\n", "start R1;\n"};
+  const std::size_t at = text.empty() ? 0 : random() % text.size();
+  switch (random() % 4) {
+    case 0: text.insert(at, 1, "abcxyz R(),;.:?*-+ \n"[random() % 20]); break;
+    case 1:
+      if (!text.empty()) text.erase(at, 1 + random() % 3);
+      break;
+    case 2: text.insert(at, words[random() % (sizeof words / sizeof *words)]); break;
+    default: {
+      // Replace the word at `at` (if any) with another word: renames, typos, fixes.
+      std::size_t begin = at, end = at;
+      auto isWord = [&](std::size_t k) { return k < text.size() && (std::isalnum(static_cast<unsigned char>(text[k])) || text[k] == '_'); };
+      while (begin > 0 && isWord(begin - 1)) --begin;
+      while (isWord(end)) ++end;
+      text.replace(begin, end - begin, words[random() % (sizeof words / sizeof *words)]);
+      break;
+    }
+  }
+}
+
+// The first line where two descriptions differ, for a readable failure.
+std::string firstDifference(const std::string& a, const std::string& b) {
+  std::istringstream x(a), y(b);
+  std::string lx, ly;
+  for (int line = 1;; ++line) {
+    const bool gx = static_cast<bool>(std::getline(x, lx)), gy = static_cast<bool>(std::getline(y, ly));
+    if (!gx && !gy) return "no difference";
+    if (lx != ly || gx != gy) return "line " + std::to_string(line) + ":\n  reanalysed: " + lx + "\n  fresh:      " + ly;
+  }
+}
+
+// Requires that the reanalysed program describes exactly as a fresh analysis does.
+#define REQUIRE_SAME_AS_FRESH(incremental, fresh)                   \
+  do {                                                               \
+    const std::string reanalysed = describe(incremental);            \
+    const std::string expected = describe(fresh);                    \
+    INFO(firstDifference(reanalysed, expected));                     \
+    REQUIRE(reanalysed == expected);                                 \
+  } while (false)
 
 }  // namespace
 
-TEST_CASE("analysis through a parse cache equals a fresh analysis after every edit", "[analysis][incremental]") {
+TEST_CASE("reanalysis equals a fresh analysis after every edit", "[analysis][incremental]") {
   Buffers buffers;
   buffers.files["/p/main.mcl"] =
       "include \"wheels.mcl\";\nattr float power (0, 1);\nmodel Body \"body\";\nstart Car;\n"
       "Car -> render(Body), power > 0.5 ? container(Wheels) : container(Wheel);\n";
   buffers.files["/p/wheels.mcl"] = "Wheels -> container(Wheel) * 4;\nWheel -> render(Body);\n";
-  mcl::ParseCache cache;
-  mcl::AnalysisOptions cached;
-  cached.parseCache = &cache;
 
   const std::vector<std::pair<std::string, std::string>> edits = {
       {"/p/main.mcl", "Car -> render(Body), power > 0.5 ? container(Wheelz) : container(Wheel);\n"},
@@ -45,21 +163,71 @@ TEST_CASE("analysis through a parse cache equals a fresh analysis after every ed
       {"/p/main.mcl", "Car -> render(Body), power > 0.5 ? container(Wheels) : container(Wheel;\n"},
       {"/p/main.mcl", "Car -> render(Body), power > 0.5 ? container(Wheels) : container(Wheel);\n"},
   };
-  auto baseline = mcl::analyze("/p/main.mcl", buffers);
-  auto first = mcl::analyze("/p/main.mcl", buffers, cached);
-  CHECK(findings(*first) == findings(*baseline));
+  auto incremental = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
   for (const auto& [path, lastLine] : edits) {
     std::string& text = buffers.files[path];
     std::size_t cut = path == "/p/main.mcl" ? text.find("Car ->") : text.find("Wheels ->");
     text = text.substr(0, cut) + lastLine;
-    auto fresh = mcl::analyze("/p/main.mcl", buffers);
-    auto incremental = mcl::analyze("/p/main.mcl", buffers, cached);
+    incremental = mcl::reanalyze(std::move(incremental), "/p/main.mcl", buffers);
     INFO(text);
-    CHECK(findings(*incremental) == findings(*fresh));
-    REQUIRE(incremental->symbols.size() == fresh->symbols.size());
-    for (std::size_t i = 0; i < fresh->symbols.size(); ++i) {
-      CHECK(incremental->symbols[i].name == fresh->symbols[i].name);
-      CHECK(incremental->symbols[i].uses.size() == fresh->symbols[i].uses.size());
+    REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
+  }
+}
+
+TEST_CASE("reanalysis equals a fresh analysis through random edits", "[analysis][incremental]") {
+  Buffers buffers;
+  buffers.files["/p/main.mcl"] = generated(12);
+  std::mt19937 random(7);
+  std::size_t takenOver = 0;
+  auto incremental = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  for (int step = 0; step < 300; ++step) {
+    randomEdit(buffers.files["/p/main.mcl"], random);
+    incremental = mcl::reanalyze(std::move(incremental), "/p/main.mcl", buffers);
+    INFO("after edit " << step);
+    REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
+    takenOver += incremental->memo->rulesTakenOver;
+  }
+  CHECK(takenOver > 100);  // the edits exercised taking facts over, not only resolving
+}
+
+TEST_CASE("reanalysis of the examples equals a fresh analysis through random edits", "[analysis][incremental]") {
+  const fs::path examples = fs::path(MCL_SOURCE_DIR) / "examples";
+  for (const char* root : {"hatchback/hatchback.mcl", "pickup/pickup.mcl", "thesis/fig4_2.mcl", "van/van.mcl"}) {
+    const std::string path = (examples / root).string();
+    REQUIRE(fs::exists(path));
+    Buffers buffers;
+    for (const auto& entry : fs::recursive_directory_iterator(examples))
+      if (entry.path().extension() == ".mcl") buffers.files[entry.path().string()] = mcl::test::readFile(entry.path());
+    std::mt19937 random(11);
+    auto incremental = mcl::reanalyze(nullptr, path, buffers);
+    for (int step = 0; step < 60; ++step) {
+      randomEdit(buffers.files[path], random);
+      incremental = mcl::reanalyze(std::move(incremental), path, buffers);
+      INFO(root << " after edit " << step);
+      REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze(path, buffers));
     }
   }
+}
+
+TEST_CASE("reanalysis takes unchanged declarations over instead of parsing them", "[analysis][incremental]") {
+  Buffers buffers;
+  buffers.files["/p/main.mcl"] = generated(50);
+  auto first = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  const mcl::ast::Decl* lastRule = first->trees[0].decls.back().get();
+  // Typing in the middle moves the rules after it; they are the same objects, shifted.
+  std::string& text = buffers.files["/p/main.mcl"];
+  text.insert(text.find("R25 ->"), "  ");
+  auto second = mcl::reanalyze(std::move(first), "/p/main.mcl", buffers);
+  CHECK(second->trees[0].decls.back().get() == lastRule);
+  CHECK(lastRule->range.end == text.size() - 1);
+  // Nothing the rule bodies depend on changed: none but the edited one is resolved again.
+  CHECK(second->memo->rulesTakenOver == 50);
+  REQUIRE_SAME_AS_FRESH(*second, *mcl::analyze("/p/main.mcl", buffers));
+
+  // A changed attribute range changes what every body's checks find: all are resolved again.
+  text.replace(text.find("(0, 1, 0.5)"), 11, "(0, 2, 0.5)");
+  auto third = mcl::reanalyze(std::move(second), "/p/main.mcl", buffers);
+  CHECK(third->memo->rulesTakenOver == 0);
+  REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
 }

@@ -214,27 +214,36 @@ TEST_CASE("parsing never fails on arbitrary bytes", "[parser]") {
   }
 }
 
-TEST_CASE("incremental re-parsing equals a full parse", "[parser][incremental]") {
+TEST_CASE("re-parsing equals a full parse", "[parser][incremental]") {
   std::string text = readFile(fs::path(MCL_SOURCE_DIR) / "tests/lang/golden/thesis_fig4_2.mcl");
-  IncrementalParser incremental;
-  auto first = incremental.parse(0, text);
-  CHECK(ast::dump(first.tree) == ast::dump(parse(0, text).tree));
-  std::size_t chunks = incremental.parsedChunks();
-  CHECK(chunks > 5);
+  ParseResult first = parse(0, text);
+  CHECK(first.chunks.size() > 5);
+  const std::size_t declarations = first.tree.decls.size();
 
-  // Insert text inside one rule: only that chunk is parsed again, everything else moves.
+  // Insert text inside one rule: only that chunk is parsed again, everything else is moved.
   std::string edited = text;
   edited.insert(edited.find("render(Hood_Scoop)"), "power < 2 ? ");
-  auto second = incremental.parse(0, edited);
-  CHECK(incremental.parsedChunks() == 1);
-  CHECK(incremental.reusedChunks() == chunks - 1);
+  ParseResult second = reparse(0, edited, {text, &first.tree, &first.chunks});
   ParseResult full = parse(0, edited);
   CHECK(ast::dump(second.tree) == ast::dump(full.tree));
+  // All but the edited declaration and the one with the thesis's missing comma are moved; the
+  // two parsed again stay behind.
+  CHECK(second.reused.size() == declarations - 2);
+  CHECK(first.tree.decls.size() == 2);
   REQUIRE(second.diagnostics.size() == full.diagnostics.size());
   for (std::size_t i = 0; i < full.diagnostics.size(); ++i) {
     CHECK(second.diagnostics[i].where.range == full.diagnostics[i].where.range);
     CHECK(second.diagnostics[i].message == full.diagnostics[i].message);
   }
+  REQUIRE(second.chunks.size() == full.chunks.size());
+  for (std::size_t i = 0; i < full.chunks.size(); ++i) {
+    CHECK(second.chunks[i].range == full.chunks[i].range);
+    CHECK(second.chunks[i].clean == full.chunks[i].clean);
+  }
+  // A declaration with a syntax error is never taken over: its findings come from parsing it.
+  ParseResult third = reparse(0, edited, {edited, &second.tree, &second.chunks});
+  CHECK(ast::dump(third.tree) == ast::dump(full.tree));
+  CHECK(third.diagnostics.size() == full.diagnostics.size());
 }
 
 TEST_CASE("line index converts byte offsets to UTF-8 and UTF-16 columns", "[source]") {
@@ -278,4 +287,31 @@ TEST_CASE("a UTF-8 byte order mark is accepted and kept by the formatter", "[par
   CHECK(result.diagnostics.empty());
   REQUIRE(result.tree.decls.size() == 2);
   CHECK(result.tree.decls[0]->range.begin == 3);
+}
+
+TEST_CASE("re-parsing after random edits equals a full parse, chunk for chunk", "[parser][incremental]") {
+  // Edits that open and close comments and strings, add and remove ';' and '->', so that the
+  // chunk boundaries after an edit move, vanish and reappear.
+  const char* pieces[] = {";", "->", "/*", "*/", "//", "\"", "\n", " ", "R ->", "attr", "x", "render(A)", ",", "start S;"};
+  std::string text = readFile(fs::path(MCL_SOURCE_DIR) / "examples/hatchback/hatchback.mcl");
+  ParseResult earlier = parse(0, text);
+  std::mt19937 random(5);
+  for (int step = 0; step < 400; ++step) {
+    std::string edited = text;
+    const std::size_t at = random() % (edited.size() + 1);
+    if (random() % 2) edited.insert(at, pieces[random() % (sizeof pieces / sizeof *pieces)]);
+    else edited.erase(at, random() % 4);
+    ParseResult again = reparse(0, edited, {text, &earlier.tree, &earlier.chunks});
+    ParseResult full = parse(0, edited);
+    INFO("step " << step << " at " << at);
+    REQUIRE(again.chunks.size() == full.chunks.size());
+    for (std::size_t i = 0; i < full.chunks.size(); ++i) {
+      REQUIRE(again.chunks[i].range == full.chunks[i].range);
+      REQUIRE(again.chunks[i].clean == full.chunks[i].clean);
+    }
+    REQUIRE(ast::dump(again.tree) == ast::dump(full.tree));
+    REQUIRE(again.diagnostics.size() == full.diagnostics.size());
+    text = std::move(edited);
+    earlier = std::move(again);
+  }
 }

@@ -4,6 +4,7 @@
 #pragma once
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -38,12 +39,8 @@ struct Symbol {
   std::shared_ptr<const ModelInfo> info;   // null without a ModelProvider
 };
 
-class ParseCache;
-
 struct AnalysisOptions {
   ModelProvider* models = nullptr;  // null: model-aware checks are skipped
-  // Editors: re-parse through per-file incremental parsers (incremental.h); null: mcl::parse.
-  ParseCache* parseCache = nullptr;
   std::size_t maxSyntaxErrorsPerFile = 50;
   std::size_t maxDiagnosticsPerFile = 500;
   // Which files include and model paths may reach (MCL019).
@@ -60,6 +57,8 @@ struct CallSite {
   const ast::Item* item = nullptr;
   SymbolId caller = kNoSymbol;  // the rule whose body holds the call
 };
+
+struct AnalysisMemo;  // what reanalyze() takes over from an earlier analysis (internal)
 
 class Program {
  public:
@@ -98,25 +97,48 @@ class Program {
 
   bool hasErrors() const;
 
-  // Indexes behind lookup(), symbolAt() and anchorAt(), filled by analyze().
+  // The index behind lookup(), filled by analyze().
   std::unordered_map<std::string, SymbolId> symbolsByName[3];  // indexed by SymbolKind
+  // Every anchor argument (`Model.anchor`), for anchorAt(); filled by analyze().
+  struct AnchorRef {
+    TextRange range;  // the anchor name after the dot
+    SymbolId model = kNoSymbol;
+    std::string anchor;
+    FileId file = kNoFile;
+  };
+  std::vector<AnchorRef> anchorRefs;
+
+  // Kept by reanalyze() for the next reanalyze() of the same root; null after analyze().
+  std::shared_ptr<AnalysisMemo> memo;
+
+ private:
+  // By file, sorted by offset: built on the first symbolAt()/anchorAt(), since a command-line
+  // check never asks and an editor asks only between edits.
   struct NameRef {
     TextRange range;
     SymbolId symbol = kNoSymbol;
     bool isDefinition = false;
   };
-  std::vector<std::vector<NameRef>> namesByFile;  // indexed by FileId, sorted by offset
-  struct AnchorRef {
-    TextRange range;  // the anchor name after the dot
-    SymbolId model = kNoSymbol;
-    std::string anchor;
+  struct PositionIndex {
+    std::vector<std::vector<NameRef>> names;
+    std::vector<std::vector<const AnchorRef*>> anchors;
   };
-  std::vector<std::vector<AnchorRef>> anchorsByFile;  // indexed by FileId, sorted by offset
+  const PositionIndex& positions() const;
+  mutable std::once_flag positionsBuilt_;
+  mutable PositionIndex positions_;
 };
 
 // Reads `rootPath` through `loader`, follows includes, and analyses the whole program.
 std::unique_ptr<Program> analyze(const std::string& rootPath, SourceLoader& loader,
                                  const AnalysisOptions& options = {});
+
+// analyze() again after an edit, for editors. `earlier` (the last result of reanalyze() for the
+// same root, or null) is consumed: every declaration whose text is unchanged is moved from it
+// instead of parsed again, and while the declarations that rule bodies depend on (attributes,
+// models, rule names, start) are unchanged, the findings of each unchanged rule body are taken
+// over instead of checked again. The result equals analyze() on the same input.
+std::unique_ptr<Program> reanalyze(std::unique_ptr<Program> earlier, const std::string& rootPath,
+                                   SourceLoader& loader, const AnalysisOptions& options = {});
 
 // Levenshtein-based "did you mean": the closest candidates to `name` (at most `limit`).
 std::vector<std::string> nearestNames(const std::string& name, const std::vector<std::string>& candidates,

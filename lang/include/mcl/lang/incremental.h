@@ -1,6 +1,6 @@
-// Re-parsing for editors. A file is a sequence of declaration chunks (see splitDeclarations);
-// IncrementalParser caches each chunk's syntax tree by its text, so after an edit only the chunks
-// whose text changed are lexed and parsed again. The result equals mcl::parse() on the same text.
+// Re-parsing for editors. A file is a sequence of declaration chunks (see splitDeclarations); an
+// edit changes a run of them, and only that run is lexed and parsed again (reparse). The result
+// equals mcl::parse() on the same text.
 #pragma once
 #include <memory>
 #include <mutex>
@@ -17,36 +17,18 @@ namespace mcl {
 // can only start a new declaration (`attr`, `model`, `include`, `start`, `Name ->`).
 std::vector<TextRange> splitDeclarations(std::string_view text);
 
-class IncrementalParser {
- public:
-  IncrementalParser();
-  ~IncrementalParser();
-  IncrementalParser(const IncrementalParser&) = delete;
-  IncrementalParser& operator=(const IncrementalParser&) = delete;
-
-  ParseResult parse(FileId file, std::string_view text, const ParseOptions& options = {});
-  // Chunks taken from the cache and chunks parsed anew by the last parse().
-  std::size_t reusedChunks() const { return reused_; }
-  std::size_t parsedChunks() const { return parsed_; }
-
- private:
-  struct Entry;
-  std::unordered_map<std::string, std::unique_ptr<Entry>> cache_;
-  std::uint64_t generation_ = 0;
-  std::size_t reused_ = 0, parsed_ = 0;
+// The parse of a file's earlier text, handed back to parse its next text. Declarations whose
+// chunk is unchanged (and had no syntax error) are moved out of `tree` into the new parse, their
+// ranges shifted to the new text, instead of being parsed again; `tree` keeps the rest. Moved
+// declarations keep what analysis filled in; the caller decides whether that still holds.
+struct EarlierParse {
+  std::string_view text;
+  ast::File* tree = nullptr;
+  const std::vector<ParsedChunk>* chunks = nullptr;  // its ParseResult::chunks
 };
 
-// One IncrementalParser per file path, for analyze() (AnalysisOptions::parseCache): an editor
-// keeps one cache for its whole session so that re-analysing after an edit re-parses only the
-// declarations the edit touched, in whichever file it was. Thread-safe.
-class ParseCache {
- public:
-  ParseResult parse(const std::string& path, FileId file, std::string_view text, const ParseOptions& options);
-  void forget(const std::string& path);
-
- private:
-  std::mutex mutex_;
-  std::unordered_map<std::string, std::unique_ptr<IncrementalParser>> parsers_;
-};
+// Equals parse(file, text, options) in tree, comments, findings and chunks; lists in `reused`
+// what it took over. Without an earlier tree it is parse().
+ParseResult reparse(FileId file, std::string_view text, EarlierParse earlier, const ParseOptions& options = {});
 
 }  // namespace mcl

@@ -16,9 +16,22 @@ struct ParseOptions {
   bool directParser = true;
 };
 
+// A declaration chunk (see splitDeclarations in incremental.h) as it was parsed.
+struct ParsedChunk {
+  TextRange range;
+  bool clean = true;  // no syntax error in it
+};
+
 struct ParseResult {
   ast::File tree;
   std::vector<Diagnostic> diagnostics;  // MCL001 only
+  std::vector<ParsedChunk> chunks;      // covering the text, in order
+  // reparse(): the declarations taken from the earlier parse, and how far each one moved.
+  struct Reused {
+    ast::Decl* decl = nullptr;  // owned by the tree
+    std::int64_t shift = 0;
+  };
+  std::vector<Reused> reused;
 };
 
 ParseResult parse(FileId file, std::string_view text, const ParseOptions& options = {});

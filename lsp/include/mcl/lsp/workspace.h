@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "mcl/lang/analysis.h"
-#include "mcl/lang/incremental.h"
 #include "mcl/lang/diagnostic.h"
 #include "mcl/lang/source.h"
 
@@ -254,7 +253,6 @@ class Workspace {
   std::set<std::string> stale_;
   class OverlayLoader;
   std::unique_ptr<OverlayLoader> loader_;
-  ParseCache parses_;  // per-file incremental parsers shared by every analysis of the session
   std::vector<std::string> workspaceFolders_;
 };
 
