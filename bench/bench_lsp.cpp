@@ -61,18 +61,26 @@ struct Harness {
   }
   void handle(const Json& message) { server.dispatcher().handle(message); }
   // Types one character into the middle rule's number, or takes it back: the edit a user makes.
+  // The server's text must stay equal to `text` (checked by the benchmarks).
   void edit() {
+    // The first line of the rule nearest the middle: the one that holds the condition's 0.5.
     std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2;
-    if (line % 2) ++line;  // a rule's first line
     std::size_t start = 0;
     for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
-    std::size_t column = text.find("0.5", start) - start;
-    std::string replacement = (version % 2) ? "0.6" : "0.5";
-    text.replace(start + column, 3, replacement);
-    Json range{{"start", {{"line", line}, {"character", column}}}, {"end", {{"line", line}, {"character", column + 3}}}};
+    while (text.compare(start, 1, "R") != 0) {
+      start = text.find('\n', start) + 1;
+      ++line;
+    }
+    // Type a digit after the condition's 0.5, and delete it again the next time.
+    const std::size_t column = text.find(" > 0.5", start) + 6 - start;
+    const bool typing = version % 2 == 1;
+    std::string inserted = typing ? "5" : "";
+    text.replace(start + column, typing ? 0 : 1, inserted);
+    Json range{{"start", {{"line", line}, {"character", column}}},
+               {"end", {{"line", line}, {"character", column + (typing ? 0 : 1)}}}};
     handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
             {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
-                        {"contentChanges", {{{"range", range}, {"text", replacement}}}}}}});
+                        {"contentChanges", {{{"range", range}, {"text", inserted}}}}}}});
   }
   Json positionAfter(const std::string& needle) const {
     std::size_t at = text.find(needle, text.size() / 2) + needle.size();
@@ -112,6 +120,8 @@ void BM_DidChangeToDiagnostics(benchmark::State& state) {
       state.SkipWithError("no diagnostics were published");
     h.sent.clear();
   }
+  const std::string* served = h.workspace.text("/bench/generated.mcl");
+  if (!served || *served != h.text) state.SkipWithError("the server's text differs from the edited text");
   report(state, ms);
 }
 
