@@ -108,7 +108,7 @@ void BM_Reanalyze(benchmark::State& state) {
     if (typed) text.erase(middle, 1);
     else text.insert(middle, 1, 'C');  // Body -> CBody: an unknown model, one finding
     typed = !typed;
-    analysed = mcl::reanalyze(std::move(analysed), "/bench/program.mcl", loader);
+    analysed = mcl::reanalyze(analysed.get(), "/bench/program.mcl", loader);  // the earlier one is destroyed here
     benchmark::DoNotOptimize(analysed->symbols.data());
   }
   setCounters(state, text, static_cast<int>(state.range(0)));

@@ -53,7 +53,9 @@ struct Harness {
   explicit Harness(int lines)
       : workspace(options(parts)), server(workspace, [this](const Json& m) { sent.push_back(m); }) {
     text = generate(lines);
-    handle({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", {{"capabilities", Json::object()}}}});
+    // The parts lie in the source tree: it is the workspace, so the rule file may reach them.
+    handle({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"},
+            {"params", {{"capabilities", Json::object()}, {"rootUri", "file://" MCL_SOURCE_DIR}}}});
     handle({{"jsonrpc", "2.0"}, {"method", "textDocument/didOpen"},
             {"params", {{"textDocument", {{"uri", uri}, {"languageId", "mcl"}, {"version", 1}, {"text", text}}}}}});
     server.publishStale();
@@ -120,6 +122,9 @@ void BM_DidChangeToDiagnostics(benchmark::State& state) {
       state.SkipWithError("no diagnostics were published");
     h.sent.clear();
   }
+  // The benchmark is meant with the parts loaded: no finding may say they could not be read.
+  for (const auto& d : h.workspace.diagnostics("/bench/generated.mcl"))
+    if (d.code == "MCL010" || d.code == "MCL011" || d.code == "MCL019") state.SkipWithError(("a part was not loaded: " + d.message).c_str());
   const std::string* served = h.workspace.text("/bench/generated.mcl");
   if (!served || *served != h.text) state.SkipWithError("the server's text differs from the edited text");
   report(state, ms);

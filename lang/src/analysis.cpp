@@ -334,10 +334,10 @@ std::unique_ptr<Program> analyze(const std::string& rootPath, SourceLoader& load
   return program;
 }
 
-std::unique_ptr<Program> reanalyze(std::unique_ptr<Program> earlier, const std::string& rootPath, SourceLoader& loader,
+std::unique_ptr<Program> reanalyze(Program* earlier, const std::string& rootPath, SourceLoader& loader,
                                    const AnalysisOptions& options) {
   auto program = std::make_unique<Program>();
-  detail::Analyzer(*program, loader, options).run(rootPath, earlier.get(), true);
+  detail::Analyzer(*program, loader, options).run(rootPath, earlier, true);
   return program;
 }
 

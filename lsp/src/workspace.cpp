@@ -1,6 +1,7 @@
 #include "mcl/lsp/workspace.h"
 
 #include <algorithm>
+#include <chrono>
 #include <sstream>
 #include <stdexcept>
 
@@ -71,6 +72,20 @@ Workspace::Workspace(WorkspaceOptions options)
     : options_(std::move(options)), loader_(std::make_unique<OverlayLoader>(documents_)) {}
 
 Workspace::~Workspace() = default;
+
+void Workspace::retire(std::unique_ptr<Program> program) {
+  if (!program) return;
+  // Freeing a large program takes milliseconds that an editor would wait for; another thread
+  // does it while this one answers. At most a few at a time, so memory stays bounded.
+  constexpr std::size_t kMaxRetiring = 3;
+  retiring_.erase(std::remove_if(retiring_.begin(), retiring_.end(),
+                                 [](const std::future<void>& f) {
+                                   return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+                                 }),
+                  retiring_.end());
+  if (retiring_.size() >= kMaxRetiring) retiring_.erase(retiring_.begin());  // waits for the oldest
+  retiring_.push_back(std::async(std::launch::async, [old = std::move(program)]() mutable { old.reset(); }));
+}
 
 Workspace::Document* Workspace::find(const std::string& path) const {
   auto it = documents_.find(path);
@@ -196,7 +211,9 @@ void Workspace::analyse(Document& doc) {
                                     workspaceFolders_.end());
   // Only the declarations an edit touched are parsed again, and only the rule bodies it touched
   // (or that depend on what it changed) are resolved again.
-  doc.program = reanalyze(std::move(doc.program), doc.path, *loader_, options);
+  std::unique_ptr<Program> earlier = std::move(doc.program);
+  doc.program = reanalyze(earlier.get(), doc.path, *loader_, options);
+  retire(std::move(earlier));
   // The same post-processing as mcl-check, so that both report the same findings.
   applySuppressions(doc.program->files, doc.program->trees, doc.program->diagnostics);
   if (options_.configure) options_.configure(*doc.program, doc.program->diagnostics);

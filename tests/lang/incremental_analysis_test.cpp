@@ -169,7 +169,7 @@ TEST_CASE("reanalysis equals a fresh analysis after every edit", "[analysis][inc
     std::string& text = buffers.files[path];
     std::size_t cut = path == "/p/main.mcl" ? text.find("Car ->") : text.find("Wheels ->");
     text = text.substr(0, cut) + lastLine;
-    incremental = mcl::reanalyze(std::move(incremental), "/p/main.mcl", buffers);
+    incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
     INFO(text);
     REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
   }
@@ -183,7 +183,7 @@ TEST_CASE("reanalysis equals a fresh analysis through random edits", "[analysis]
   auto incremental = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
   for (int step = 0; step < 300; ++step) {
     randomEdit(buffers.files["/p/main.mcl"], random);
-    incremental = mcl::reanalyze(std::move(incremental), "/p/main.mcl", buffers);
+    incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
     INFO("after edit " << step);
     REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
     takenOver += incremental->memo->rulesTakenOver;
@@ -203,7 +203,7 @@ TEST_CASE("reanalysis of the examples equals a fresh analysis through random edi
     auto incremental = mcl::reanalyze(nullptr, path, buffers);
     for (int step = 0; step < 60; ++step) {
       randomEdit(buffers.files[path], random);
-      incremental = mcl::reanalyze(std::move(incremental), path, buffers);
+      incremental = mcl::reanalyze(incremental.get(), path, buffers);
       INFO(root << " after edit " << step);
       REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze(path, buffers));
     }
@@ -218,7 +218,7 @@ TEST_CASE("reanalysis takes unchanged declarations over instead of parsing them"
   // Typing in the middle moves the rules after it; they are the same objects, shifted.
   std::string& text = buffers.files["/p/main.mcl"];
   text.insert(text.find("R25 ->"), "  ");
-  auto second = mcl::reanalyze(std::move(first), "/p/main.mcl", buffers);
+  auto second = mcl::reanalyze(first.get(), "/p/main.mcl", buffers);
   CHECK(second->trees[0].decls.back().get() == lastRule);
   CHECK(lastRule->range.end == text.size() - 1);
   // Nothing the rule bodies depend on changed: none but the edited one is resolved again.
@@ -227,7 +227,7 @@ TEST_CASE("reanalysis takes unchanged declarations over instead of parsing them"
 
   // A changed attribute range changes what every body's checks find: all are resolved again.
   text.replace(text.find("(0, 1, 0.5)"), 11, "(0, 2, 0.5)");
-  auto third = mcl::reanalyze(std::move(second), "/p/main.mcl", buffers);
+  auto third = mcl::reanalyze(second.get(), "/p/main.mcl", buffers);
   CHECK(third->memo->rulesTakenOver == 0);
   REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
 }

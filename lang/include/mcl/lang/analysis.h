@@ -133,12 +133,14 @@ std::unique_ptr<Program> analyze(const std::string& rootPath, SourceLoader& load
                                  const AnalysisOptions& options = {});
 
 // analyze() again after an edit, for editors. `earlier` (the last result of reanalyze() for the
-// same root, or null) is consumed: every declaration whose text is unchanged is moved from it
+// same root, or null) is taken apart: every declaration whose text is unchanged is moved from it
 // instead of parsed again, and while the declarations that rule bodies depend on (attributes,
 // models, rule names, start) are unchanged, the findings of each unchanged rule body are taken
-// over instead of checked again. The result equals analyze() on the same input.
-std::unique_ptr<Program> reanalyze(std::unique_ptr<Program> earlier, const std::string& rootPath,
-                                   SourceLoader& loader, const AnalysisOptions& options = {});
+// over instead of checked again. The result equals analyze() on the same input. What is left of
+// `earlier` is only fit for destruction, which the caller may do whenever it suits it (the
+// language server does it off the path from an edit to its diagnostics).
+std::unique_ptr<Program> reanalyze(Program* earlier, const std::string& rootPath, SourceLoader& loader,
+                                   const AnalysisOptions& options = {});
 
 // Levenshtein-based "did you mean": the closest candidates to `name` (at most `limit`).
 std::vector<std::string> nearestNames(const std::string& name, const std::vector<std::string>& candidates,

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -238,6 +239,8 @@ class Workspace {
   // The fresh program covering `doc`, analysing what is stale; never null for an open document.
   const Program* covering(Document& doc);
   void analyse(Document& doc);
+  // Destroys a replaced program on another thread (see reanalyze()).
+  void retire(std::unique_ptr<Program> program);
   std::uint32_t offsetOf(const Document& doc, LineColumn at) const;
   Span spanOf(const Program& program, const SourceLocation& where) const;
   DiagnosticView viewOf(const Program& program, const Diagnostic& diagnostic) const;
@@ -254,6 +257,7 @@ class Workspace {
   class OverlayLoader;
   std::unique_ptr<OverlayLoader> loader_;
   std::vector<std::string> workspaceFolders_;
+  std::vector<std::future<void>> retiring_;  // pending retire()s; declared last, so waited for first
 };
 
 }  // namespace mcl::lsp
