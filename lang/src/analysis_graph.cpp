@@ -22,11 +22,8 @@ TextRange ruleArgRange(const ast::Call& call, SymbolId rule) {
 
 void Analyzer::analyseGraph() {
   const std::size_t n = program_.symbols.size();
-  outEdges_.assign(n, {});
-  for (std::size_t e = 0; e < edges_.size(); ++e) outEdges_[edges_[e].from].push_back(e);
-  rendersOfRule_.assign(n, {});
-  for (std::size_t r = 0; r < renders_.size(); ++r)
-    if (renders_[r].rule != kNoSymbol) rendersOfRule_[renders_[r].rule].push_back(r);
+  outEdges_.build(n, edges_.size(), [&](std::size_t e) { return edges_[e].from; });
+  rendersOfRule_.build(n, renders_.size(), [&](std::size_t r) { return renders_[r].rule; });
   checkReachability();
   checkCycles();
   checkEmptySubtrees();

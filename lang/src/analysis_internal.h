@@ -91,6 +91,36 @@ struct AnchorUse {
   std::string anchor;
 };
 
+// Indexes 0..count-1 grouped by a key (a rule's symbol), in one array: a counting sort instead of
+// a vector per key, since a 10 000-rule program would otherwise allocate one per rule every run.
+class Groups {
+ public:
+  template <class KeyOf>  // keyOf(i): the key of index i, or a key >= keys to leave it out
+  void build(std::size_t keys, std::size_t count, KeyOf&& keyOf) {
+    first_.assign(keys + 1, 0);
+    for (std::size_t i = 0; i < count; ++i)
+      if (const std::size_t k = keyOf(i); k < keys) ++first_[k + 1];
+    for (std::size_t k = 0; k < keys; ++k) first_[k + 1] += first_[k];
+    items_.resize(first_[keys]);
+    std::vector<std::uint32_t> next(first_.begin(), first_.end() - 1);
+    for (std::size_t i = 0; i < count; ++i)
+      if (const std::size_t k = keyOf(i); k < keys) items_[next[k]++] = static_cast<std::uint32_t>(i);
+  }
+  struct Span {
+    const std::uint32_t* first;
+    const std::uint32_t* last;
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return last; }
+  };
+  Span operator[](std::size_t key) const {
+    if (key + 1 >= first_.size()) return {nullptr, nullptr};
+    return {items_.data() + first_[key], items_.data() + first_[key + 1]};
+  }
+
+ private:
+  std::vector<std::uint32_t> first_, items_;
+};
+
 // What resolving one rule body added to the analysis, kept so that a reanalysis can add it again
 // without resolving the body (when neither the body nor what it depends on changed).
 struct RuleFacts {
@@ -305,8 +335,8 @@ class Analyzer {
   bool namesByKindReady_[3] = {false, false, false};
   bool startIsValid_ = false;
   bool allModelsLoaded_ = true;  // false when a model could not be described (or no provider)
-  std::vector<std::vector<std::size_t>> outEdges_;     // per rule: indexes into edges_
-  std::vector<std::vector<std::size_t>> rendersOfRule_;  // per rule: indexes into renders_
+  Groups outEdges_;      // per rule: indexes into edges_
+  Groups rendersOfRule_;  // per rule: indexes into renders_
 };
 
 // Interval arithmetic of the expression checker.
