@@ -102,9 +102,19 @@ if tc:
     row("… the same with mcl-check's part metadata cache warm (second run)", fmt(tc) + " ms", tcsp, "start of `/bin/true`",
         fmt(b, 3) + " ms", fmt(tc / b, 1) + "×" if b else "n/a", tc < 20)
 row("… peak memory of that process: < 30 MB", fmt(peak, 1) + " MB", "", "", "", "", peak < 30 if peak else None)
-lin = []
-for name in ("Files/jobs:1",):
-    pass
+# Files per second over 100 generated rule files, one job and all cores, against reading them.
+def jobs_of(name):  # "Files/jobs/2" or "Files/jobs/2/real_time"
+    parts = name.split("/")
+    return int(parts[2]) if len(parts) > 2 and parts[2].isdigit() else 0
+rates = sorted(((b["run_name"], b.get("files_per_s")) for b in (check or {}).get("benchmarks", [])
+                if b.get("run_name", "").startswith("Files/jobs") and b.get("aggregate_name") == "median"),
+               key=lambda nr: jobs_of(nr[0]))
+read_rate, _ = stat(check, "ReadFiles", "files_per_s")
+for name, rate in rates:
+    jobs = jobs_of(name)
+    row("Check 100 generated rule files in one process, %d job%s: files per second" % (jobs, "" if jobs == 1 else "s"),
+        fmt(rate) + " files/s" if rate else "n/a", "", "reading the same files", fmt(read_rate) + " files/s" if read_rate else "",
+        "%.1f× slower" % (read_rate / rate) if rate and read_rate else "", None)
 
 # --- generator
 gen, gen_text = load("bench_generate")
@@ -158,9 +168,11 @@ else:
 fe, _ = load("bench_frontend")
 pa1k, pa1ksp = stat(fe, "BM_ParseAnalyze/1000", "real_time")
 lex1k, _ = stat(fe, "BM_Lex/1000", "real_time")
-inc1k, inc1ksp = stat(fe, "BM_IncrementalReparse/1000", "real_time")
+re10k, re10ksp = stat(fe, "BM_Reanalyze/10000", "real_time")
 pa10k, pa10ksp = stat(fe, "BM_ParseAnalyze/10000", "real_time")
 lex10k, _ = stat(fe, "BM_Lex/10000", "real_time")
+parse10k, parse10ksp = stat(fe, "BM_Parse/10000", "real_time")
+antlr10k, _ = stat(fe, "BM_ParseAntlrOnly/10000", "real_time")
 u = unit(fe, "BM_ParseAnalyze/1000")
 lsp, _ = load("bench_lsp")
 def lsp_stat(prefix, field):
@@ -179,10 +191,15 @@ for target, prefix, limit in (
     row(target, fmt(p99, 2) + " ms" if p99 is not None else "n/a (no bench_lsp)", p99sp, "p50 of the same run",
         fmt(p50, 2) + " ms" if p50 is not None else "", "%.2f×" % (p99 / p50) if p99 and p50 else "",
         p99 <= limit if p99 is not None else None)
+row("Front end: parse + analyse a 10 000-rule program (1.9 MB, result freed included): < 100 ms", fmt(pa10k) + " " + u,
+    pa10ksp, "lexing alone", fmt(lex10k, 3) + " " + u, "%.1f×" % (pa10k / lex10k) if pa10k and lex10k else "n/a",
+    pa10k < 100 if pa10k else None)
+row("… parsing alone, 10 000 rules (direct parser, ANTLR for what it does not accept)", fmt(parse10k) + " " + u,
+    parse10ksp, "ANTLR parser alone", fmt(antlr10k) + " " + u, "%.1f× faster" % (antlr10k / parse10k) if parse10k and antlr10k else "n/a", None)
+row("… reanalysis after typing one character, 10 000 rules (reanalyze)", fmt(re10k) + " " + u, re10ksp,
+    "a full parse + analysis", fmt(pa10k) + " " + u, "%.1f× faster" % (pa10k / re10k) if re10k and pa10k else "n/a", None)
 row("Front end alone: parse + analyse a 1 000-rule program", fmt(pa1k) + " " + u, pa1ksp, "lexing alone",
     fmt(lex1k, 3) + " " + u, "%.1f×" % (pa1k / lex1k) if pa1k and lex1k else "n/a", None)
-row("… incremental re-parse after a one-character edit, 1 000 rules", fmt(inc1k, 3) + " " + u, inc1ksp, "lexing alone",
-    fmt(lex1k, 3) + " " + u, "%.2f×" % (inc1k / lex1k) if inc1k and lex1k else "n/a", None)
 if pa1k and pa10k:
     r = pa10k / pa1k
     row("Checking scales linearly: 10× the rules ≤ ~11× the time (parse + analyse, 1 000 → 10 000 rules)",
