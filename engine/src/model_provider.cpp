@@ -108,7 +108,7 @@ std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path
 
 std::shared_ptr<const ModelInfo> PartCache::describe(const std::string& path) {
   try {
-    return entry(path, false)->info;
+    return entry(path, describing_ == Describe::WholePart)->info;
   } catch (const std::exception& e) {  // out of memory or a filesystem failure: still an answer
     auto info = std::make_shared<ModelInfo>();
     info->path = path;

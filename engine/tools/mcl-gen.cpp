@@ -228,7 +228,7 @@ int main(int argc, char** argv) {
 
   const std::string rootPath = normalizePath(std::filesystem::absolute(input).string());
   FileSystemLoader loader;
-  PartCache parts;
+  PartCache parts(LoadLimits{}, PartCache::Describe::WholePart);  // every part is generated from next
   AnalysisOptions options;
   options.models = &parts;
   mcl::checker::ConfigResolver configs;

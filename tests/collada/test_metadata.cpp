@@ -118,3 +118,15 @@ TEST_CASE("describe reads only the metadata; part loads the whole file once", "[
   CHECK(cache.loadCount() == 2);
   requireSameInfo(*info, *cache.describe(path));
 }
+
+TEST_CASE("a cache for a generator reads each part once, whole", "[collada][metadata][cache]") {
+  mcl::engine::PartCache cache(mcl::engine::LoadLimits{}, mcl::engine::PartCache::Describe::WholePart);
+  const std::string path = fixture("blender_morph.dae");
+  const auto info = cache.describe(path);
+  REQUIRE(info->status == ModelInfo::Status::Ok);
+  CHECK(cache.loadCount() == 1);
+  REQUIRE(cache.part(path));
+  CHECK(cache.loadCount() == 1);  // the part was read with its description
+  mcl::engine::PartCache metadataOnly;
+  requireSameInfo(*info, *metadataOnly.describe(path));
+}

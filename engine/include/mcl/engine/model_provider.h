@@ -22,10 +22,15 @@ ModelInfo describePart(const Part& part);
 
 class PartCache : public ModelProvider {
  public:
-  explicit PartCache(LoadLimits limits = {}) : limits_(limits) {}
+  // What describe() reads: only a part's metadata (checking, editing), or the whole part at once
+  // (a generator, which asks for every described part next; reading it twice would cost more).
+  enum class Describe { MetadataOnly, WholePart };
+  explicit PartCache(LoadLimits limits = {}, Describe describing = Describe::MetadataOnly)
+      : limits_(limits), describing_(describing) {}
 
   // ModelProvider: never throws; NotFound or Unreadable (with the error's line) on failure.
-  // Reads only the part's metadata (describeColladaFile) unless the part is already loaded.
+  // Reads only the part's metadata (describeColladaFile) unless the part is already loaded or
+  // the cache was made with Describe::WholePart.
   std::shared_ptr<const ModelInfo> describe(const std::string& path) override;
 
   // The full part for the generator; nullptr with `error` filled (when given) on failure. Loads
@@ -52,6 +57,7 @@ class PartCache : public ModelProvider {
   std::shared_ptr<const Entry> entry(const std::string& path, bool wantPart);
 
   LoadLimits limits_;
+  Describe describing_;
   mutable std::mutex mutex_;
   std::unordered_map<std::string, std::shared_ptr<const Entry>> entries_;
   std::size_t loads_ = 0;
