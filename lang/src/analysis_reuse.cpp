@@ -99,6 +99,7 @@ ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const Pa
 
 std::string Analyzer::dependencies() const {
   std::string out;
+  out.reserve(program_.symbols.size() * 96);
   auto bytes = [&](const void* data, std::size_t size) { out.append(static_cast<const char*>(data), size); };
   auto text = [&](const std::string& s) {
     const std::size_t size = s.size();

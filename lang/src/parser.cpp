@@ -135,11 +135,19 @@ namespace {
 // unchanged end, and the chunks after it are the earlier ones, moved.
 std::vector<TextRange> resplit(std::string_view text, std::string_view earlierText, const std::vector<ParsedChunk>& earlier) {
   const std::size_t common = std::min(text.size(), earlierText.size());
+  // Whole blocks first (memcmp compares many bytes at a time), then the bytes of the last one.
+  constexpr std::size_t kBlock = 256;
   std::size_t firstChange = 0;
+  while (firstChange + kBlock <= common && std::memcmp(text.data() + firstChange, earlierText.data() + firstChange, kBlock) == 0)
+    firstChange += kBlock;
   while (firstChange < common && text[firstChange] == earlierText[firstChange]) ++firstChange;
   std::size_t sameEnd = 0;  // bytes equal at the ends, not overlapping the changed start
-  while (sameEnd < common - firstChange &&
-         text[text.size() - 1 - sameEnd] == earlierText[earlierText.size() - 1 - sameEnd])
+  const char* textEnd = text.data() + text.size();
+  const char* earlierEnd = earlierText.data() + earlierText.size();
+  while (sameEnd + kBlock <= common - firstChange &&
+         std::memcmp(textEnd - sameEnd - kBlock, earlierEnd - sameEnd - kBlock, kBlock) == 0)
+    sameEnd += kBlock;
+  while (sameEnd < common - firstChange && textEnd[-1 - static_cast<std::ptrdiff_t>(sameEnd)] == earlierEnd[-1 - static_cast<std::ptrdiff_t>(sameEnd)])
     ++sameEnd;
   const std::int64_t delta = static_cast<std::int64_t>(text.size()) - static_cast<std::int64_t>(earlierText.size());
 
