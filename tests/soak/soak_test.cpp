@@ -58,7 +58,7 @@ const std::string kExample = std::string(MCL_SOURCE_DIR) + "/examples/hatchback/
 }  // namespace
 
 TEST_CASE("soak: generating many vehicles keeps memory flat", "[soak][generator]") {
-  const std::size_t vehicles = countFromEnvironment("MCL_SOAK_VEHICLES", 20000, 300);
+  const std::size_t vehicles = countFromEnvironment("MCL_SOAK_VEHICLES", 100000, 300);
   engine::PartCache parts;
   FileSystemLoader disk;
   AnalysisOptions options;
