@@ -453,6 +453,7 @@ void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& val
   value = checkNumber(quantity, scope, "a quantifier");
   if (value.type != Type::Number) return;
   const Interval& n = value.number;
+  if (n.lo >= 0 && n.whole) return;  // the usual case: nothing to say, so no text is made
   const std::string text = textOf(scope.file, quantity.range);
   std::string ranges = attributeRanges(quantity, program_);
   ranges = ranges.empty() ? "" : "; " + ranges;

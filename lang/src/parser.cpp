@@ -193,6 +193,15 @@ namespace {
 std::vector<std::uint32_t> invalidUtf8(std::string_view text) {
   std::vector<std::uint32_t> bad;
   for (std::uint32_t i = 0; i < text.size();) {
+    // Eight ASCII bytes at a time: MCL text is nearly all ASCII.
+    if (i + 8 <= text.size()) {
+      std::uint64_t word;
+      std::memcpy(&word, text.data() + i, 8);
+      if ((word & 0x8080808080808080ull) == 0) {
+        i += 8;
+        continue;
+      }
+    }
     unsigned char lead = static_cast<unsigned char>(text[i]);
     if (lead < 0x80) {
       ++i;
@@ -876,7 +885,9 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk, bool
       if (t.type == MCLLexer::UNTERMINATED_COMMENT) reportLexicalError(t, text, sink);
       continue;
     }
-    std::uint32_t type = reportLexicalError(t, text, sink);
+    // Only the error tokens and the reserved `texture` need a look (their types are few and known).
+    const bool special = t.type >= MCLLexer::UNTERMINATED_STRING || t.type == MCLLexer::TEXTURE;
+    std::uint32_t type = special ? reportLexicalError(t, text, sink) : t.type;
     if (type == 0) continue;
     tokens.push_back({type, t.begin, t.end});
   }
