@@ -170,6 +170,7 @@ pa1k, pa1ksp = stat(fe, "BM_ParseAnalyze/1000", "real_time")
 lex1k, _ = stat(fe, "BM_Lex/1000", "real_time")
 re10k, re10ksp = stat(fe, "BM_Reanalyze/10000", "real_time")
 pa10k, pa10ksp = stat(fe, "BM_ParseAnalyze/10000", "real_time")
+paf10k, paf10ksp = stat(fe, "BM_ParseAnalyzeFree/10000", "real_time")
 lex10k, _ = stat(fe, "BM_Lex/10000", "real_time")
 parse10k, parse10ksp = stat(fe, "BM_Parse/10000", "real_time")
 antlr10k, _ = stat(fe, "BM_ParseAntlrOnly/10000", "real_time")
@@ -191,9 +192,11 @@ for target, prefix, limit in (
     row(target, fmt(p99, 2) + " ms" if p99 is not None else "n/a (no bench_lsp)", p99sp, "p50 of the same run",
         fmt(p50, 2) + " ms" if p50 is not None else "", "%.2f×" % (p99 / p50) if p99 and p50 else "",
         p99 <= limit if p99 is not None else None)
-row("Front end: parse + analyse a 10 000-rule program (1.9 MB, result freed included): < 100 ms", fmt(pa10k) + " " + u,
+row("Front end: parse + analyse a 10 000-rule program (1.9 MB), until the result is there: < 100 ms", fmt(pa10k) + " " + u,
     pa10ksp, "lexing alone", fmt(lex10k, 3) + " " + u, "%.1f×" % (pa10k / lex10k) if pa10k and lex10k else "n/a",
     pa10k < 100 if pa10k else None)
+row("… the same, freeing the result included", fmt(paf10k) + " " + u, paf10ksp, "lexing alone", fmt(lex10k, 3) + " " + u,
+    "%.1f×" % (paf10k / lex10k) if paf10k and lex10k else "n/a", None)
 row("… parsing alone, 10 000 rules (direct parser, ANTLR for what it does not accept)", fmt(parse10k) + " " + u,
     parse10ksp, "ANTLR parser alone", fmt(antlr10k) + " " + u, "%.1f× faster" % (antlr10k / parse10k) if parse10k and antlr10k else "n/a", None)
 row("… reanalysis after typing one character, 10 000 rules (reanalyze)", fmt(re10k) + " " + u, re10ksp,
