@@ -143,7 +143,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
   std::map<std::string, double> milliseconds;  // every benchmark here reports in ms
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs)
+      // One run, or the median of repeated runs (bench/run.sh reports aggregates only).
       if (run.run_type == Run::RT_Iteration) milliseconds[run.benchmark_name()] = run.GetAdjustedRealTime();
+      else if (run.aggregate_name == "median") milliseconds[run.run_name.str()] = run.GetAdjustedRealTime();
     ConsoleReporter::ReportRuns(runs);
   }
 };

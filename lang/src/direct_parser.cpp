@@ -22,8 +22,8 @@ class DirectParser {
     std::unique_ptr<ast::Decl> decl;
     switch (peek()) {
       case MCLLexer::ATTR: decl = attr(); break;
-      case MCLLexer::MODEL: decl = model(); break;
-      case MCLLexer::INCLUDE: decl = include(); break;
+      case MCLLexer::MODEL: decl = pathDeclaration<ast::ModelDecl>(true); break;
+      case MCLLexer::INCLUDE: decl = pathDeclaration<ast::IncludeDecl>(false); break;
       case MCLLexer::START: decl = start(); break;
       case MCLLexer::NAME: case MCLLexer::VARIABLE: decl = rule(); break;
       default: throw NotWellFormed{};
@@ -74,23 +74,13 @@ class DirectParser {
     return decl;
   }
 
-  std::unique_ptr<ast::Decl> model() {
-    auto decl = std::make_unique<ast::ModelDecl>();
+  // `model Name "path";` and `include "path";`
+  template <class PathDecl>
+  std::unique_ptr<ast::Decl> pathDeclaration(bool named) {
+    auto decl = std::make_unique<PathDecl>();
     std::size_t first = next_;
     take();
-    name(*decl);
-    const auto& path = expect(MCLLexer::STRING);
-    decl->pathRange = rangeOf(path);
-    decl->path = unquoteString(text_.substr(path.begin, path.end - path.begin));
-    expect(MCLLexer::SEMI);
-    decl->range = since(first);
-    return decl;
-  }
-
-  std::unique_ptr<ast::Decl> include() {
-    auto decl = std::make_unique<ast::IncludeDecl>();
-    std::size_t first = next_;
-    take();
+    if (named) name(*decl);
     const auto& path = expect(MCLLexer::STRING);
     decl->pathRange = rangeOf(path);
     decl->path = unquoteString(text_.substr(path.begin, path.end - path.begin));

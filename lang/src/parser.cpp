@@ -1,7 +1,7 @@
 // Text → AST. The file is first split into declaration chunks (each ends at a ';' or where the
 // next declaration evidently starts), and each chunk is lexed and parsed on its own. This bounds
 // error recovery to one declaration, so a broken rule never swallows the next one, and it lets an
-// editor re-parse only the chunks an edit touched (IncrementalParser).
+// editor re-parse only the chunks an edit touched (reparse).
 #include "mcl/lang/parser.h"
 
 #include <array>

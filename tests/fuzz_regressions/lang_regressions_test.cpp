@@ -5,17 +5,13 @@
 
 #include "mcl/lang/analysis.h"
 #include "memory_loader.h"
+#include "repeat.h"
 
 using namespace mcl;
 
 namespace {
 
-std::string repeat(const std::string& s, std::size_t n) {
-  std::string out;
-  out.reserve(s.size() * n);
-  for (std::size_t i = 0; i < n; ++i) out += s;
-  return out;
-}
+using test::repeat;
 
 std::string program(const std::string& condition) {
   return "attr float x (0, 1, 0.5);\nattr bool b;\nstart A;\nA -> " + condition + " ? container(B);\nB -> ;\n";

@@ -15,17 +15,13 @@
 #include "mcl/lsp/lsp_server.h"
 #include "mcl/lsp/message_reader.h"
 #include "memory_loader.h"
+#include "repeat.h"
 
 using namespace mcl;
 
 namespace {
 
-std::string repeat(const std::string& s, std::size_t n) {
-  std::string out;
-  out.reserve(s.size() * n);
-  for (std::size_t i = 0; i < n; ++i) out += s;
-  return out;
-}
+using test::repeat;
 
 const Diagnostic* findMessage(const std::vector<Diagnostic>& diagnostics, const std::string& part) {
   for (const auto& d : diagnostics)

@@ -12,6 +12,7 @@
 
 #include "mcl/lang/model_info.h"
 #include "mcl/lang/source.h"
+#include "memory_loader.h"
 
 namespace mcl::test {
 
@@ -63,15 +64,5 @@ class JsonModelProvider final : public ModelProvider {
   std::map<std::string, std::shared_ptr<const ModelInfo>> cache_;
 };
 
-// Files by absolute path, as an editor would hand over unsaved buffers.
-class MemoryLoader final : public SourceLoader {
- public:
-  std::map<std::string, std::string> files;
-  std::optional<std::string> read(const std::string& path) override {
-    auto it = files.find(path);
-    if (it == files.end()) return std::nullopt;
-    return it->second;
-  }
-};
 
 }  // namespace mcl::test

@@ -9,21 +9,13 @@
 
 #include "analysis_internal.h"
 #include "mcl/lang/analysis.h"
+#include "memory_loader.h"
 #include "read_file.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-class Buffers final : public mcl::SourceLoader {
- public:
-  std::map<std::string, std::string> files;
-  std::optional<std::string> read(const std::string& path) override {
-    auto it = files.find(path);
-    if (it == files.end()) return std::nullopt;
-    return it->second;
-  }
-};
 
 std::string where(const mcl::SourceLocation& at) {
   return std::to_string(at.file) + ":" + std::to_string(at.range.begin) + "-" + std::to_string(at.range.end);
@@ -151,7 +143,7 @@ std::string firstDifference(const std::string& a, const std::string& b) {
 }  // namespace
 
 TEST_CASE("reanalysis equals a fresh analysis after every edit", "[analysis][incremental]") {
-  Buffers buffers;
+  mcl::test::MemoryLoader buffers;
   buffers.files["/p/main.mcl"] =
       "include \"wheels.mcl\";\nattr float power (0, 1);\nmodel Body \"body\";\nstart Car;\n"
       "Car -> render(Body), power > 0.5 ? container(Wheels) : container(Wheel);\n";
@@ -176,7 +168,7 @@ TEST_CASE("reanalysis equals a fresh analysis after every edit", "[analysis][inc
 }
 
 TEST_CASE("reanalysis equals a fresh analysis through random edits", "[analysis][incremental]") {
-  Buffers buffers;
+  mcl::test::MemoryLoader buffers;
   buffers.files["/p/main.mcl"] = generated(12);
   std::mt19937 random(7);
   std::size_t takenOver = 0;
@@ -196,7 +188,7 @@ TEST_CASE("reanalysis of the examples equals a fresh analysis through random edi
   for (const char* root : {"hatchback/hatchback.mcl", "pickup/pickup.mcl", "thesis/fig4_2.mcl", "van/van.mcl"}) {
     const std::string path = (examples / root).string();
     REQUIRE(fs::exists(path));
-    Buffers buffers;
+    mcl::test::MemoryLoader buffers;
     for (const auto& entry : fs::recursive_directory_iterator(examples))
       if (entry.path().extension() == ".mcl") buffers.files[entry.path().string()] = mcl::test::readFile(entry.path());
     std::mt19937 random(11);
@@ -211,7 +203,7 @@ TEST_CASE("reanalysis of the examples equals a fresh analysis through random edi
 }
 
 TEST_CASE("reanalysis takes unchanged declarations over instead of parsing them", "[analysis][incremental]") {
-  Buffers buffers;
+  mcl::test::MemoryLoader buffers;
   buffers.files["/p/main.mcl"] = generated(50);
   auto first = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
   const mcl::ast::Decl* lastRule = first->trees[0].decls.back().get();

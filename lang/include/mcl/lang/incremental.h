@@ -2,11 +2,7 @@
 // edit changes a run of them, and only that run is lexed and parsed again (reparse). The result
 // equals mcl::parse() on the same text.
 #pragma once
-#include <memory>
-#include <mutex>
-#include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "mcl/lang/parser.h"
