@@ -1,7 +1,9 @@
 // mcl-check speed and memory.
 //   ColdCheck/Medium    a fresh `mcl-check` process checking a 43-rule program with 31 parts (the
-//                       thesis's medium case), every part file parsed (--no-cache). Targets: < 20 ms,
+//                       thesis's medium case), every part file parsed (--no-cache), run as a user
+//                       runs it (default --jobs: the parts are read on every core). Targets: < 20 ms,
 //                       < 30 MB peak (getrusage of the child).
+//   ColdCheck/OneJob    the same with --jobs 1: everything on one core.
 //   ColdCheck/Cached    the same, with the part metadata cache filled by an earlier run (what a
 //                       pre-commit hook or a second CI step pays).
 //   Baselines: ColdStart/True, a fresh process that does nothing (`/bin/true`), and
@@ -195,16 +197,19 @@ void coldProcess(benchmark::State& state, std::vector<std::string> argv, bool ne
 
 void BM_ColdStartTrue(benchmark::State& state) { coldProcess(state, {"/bin/true"}, false); }
 void BM_ColdCheckMedium(benchmark::State& state) {
+  coldProcess(state, {kMclCheck, "--no-cache", "--format", "gcc", fixture().medium.string()}, true);
+}
+void BM_ColdCheckMediumOneJob(benchmark::State& state) {
   coldProcess(state, {kMclCheck, "--jobs", "1", "--no-cache", "--format", "gcc", fixture().medium.string()}, true);
 }
 void BM_ColdCheckMediumCached(benchmark::State& state) {
-  std::vector<std::string> argv = {kMclCheck, "--jobs", "1", "--cache-dir", (kWork / "cache").string(),
+  std::vector<std::string> argv = {kMclCheck, "--cache-dir", (kWork / "cache").string(),
                                    "--format", "gcc", fixture().medium.string()};
   if (fixture().ok && fs::exists(kMclCheck)) runChild(argv);  // fills the cache
   coldProcess(state, argv, true);
 }
 void BM_ColdCheckMediumNoModels(benchmark::State& state) {
-  coldProcess(state, {kMclCheck, "--jobs", "1", "--no-models", "--format", "gcc", fixture().medium.string()}, true);
+  coldProcess(state, {kMclCheck, "--no-models", "--format", "gcc", fixture().medium.string()}, true);
 }
 
 void BM_Files(benchmark::State& state) {
@@ -260,6 +265,7 @@ void BM_LexFiles(benchmark::State& state) {
 
 BENCHMARK(BM_ColdStartTrue)->Name("ColdStart/True")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMedium)->Name("ColdCheck/Medium")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
+BENCHMARK(BM_ColdCheckMediumOneJob)->Name("ColdCheck/OneJob")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMediumCached)->Name("ColdCheck/Cached")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMediumNoModels)->Name("ColdCheck/NoModels")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ReadFiles)->Name("ReadFiles")->Unit(benchmark::kMillisecond);
@@ -273,7 +279,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
-      if (run.error_occurred) continue;
+      // With repetitions only the medians count (stddev and cv rows carry the same counter names).
+      if (run.error_occurred || (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median")) continue;
       std::string name = run.benchmark_name();
       double time = run.GetAdjustedRealTime();
       times_.emplace_back(name, time);
@@ -301,11 +308,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
       return 0.0;
     };
     double medium = median_["ColdCheck/Medium"], trueTime = timeOf("ColdStart/True"), noModels = timeOf("ColdCheck/NoModels");
-    double cached = median_["ColdCheck/Cached"];
+    double cached = median_["ColdCheck/Cached"], oneJob = median_["ColdCheck/OneJob"];
     auto verdict = [](double value, double limit) { return value > 0 && value < limit ? "met" : "NOT met"; };
     std::printf("\nmcl-check, 43 rules / 31 parts, fresh process, every part parsed: median %.2f ms, mean %.2f ms "
                 "(target < 20 ms: %s), peak %.1f MB (target < 30 MB: %s)\n",
                 medium, timeOf("ColdCheck/Medium"), verdict(medium, 20), mediumPeak_, verdict(mediumPeak_, 30));
+    std::printf("  with --jobs 1 (parts read on one core): median %.2f ms (%s)\n", oneJob, verdict(oneJob, 20));
     std::printf("  with the part metadata cache filled: median %.2f ms (%s), peak %.1f MB (%s)\n", cached,
                 verdict(cached, 20), cachedPeak_, verdict(cachedPeak_, 30));
     std::printf("  median CPU time of the child (user + system): every part parsed %.2f ms, cached %.2f ms, no parts %.2f ms\n",

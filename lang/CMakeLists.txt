@@ -2,6 +2,16 @@
 find_package(antlr4-runtime 4.9 REQUIRED)
 find_package(Java COMPONENTS Runtime REQUIRED)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
+# The runtime is linked statically when Debian ships the archive: a short-lived `mcl-check`
+# otherwise spends about a millisecond binding the shared runtime's symbols at start-up.
+if(TARGET antlr4_static)
+  get_target_property(MCL_ANTLR4_ARCHIVE antlr4_static IMPORTED_LOCATION_NONE)
+endif()
+if(MCL_ANTLR4_ARCHIVE AND EXISTS "${MCL_ANTLR4_ARCHIVE}")
+  set(MCL_ANTLR4_RUNTIME antlr4_static)
+else()
+  set(MCL_ANTLR4_RUNTIME antlr4_shared)
+endif()
 
 # The parser is generated once per build, into the build tree, and compiled into one object
 # library that every consumer reuses. Generated code is never committed.
@@ -18,7 +28,7 @@ add_custom_command(
 
 add_library(mcl_grammar OBJECT ${MCL_GEN_SOURCES})
 target_include_directories(mcl_grammar SYSTEM PUBLIC ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
-target_link_libraries(mcl_grammar PUBLIC antlr4_shared)
+target_link_libraries(mcl_grammar PUBLIC ${MCL_ANTLR4_RUNTIME})
 # Generated code: silence its warnings, keep ours strict.
 target_compile_options(mcl_grammar PRIVATE -w)
 set_target_properties(mcl_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -27,5 +37,5 @@ file(GLOB MCL_LANG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c
 add_library(mcl_lang STATIC ${MCL_LANG_SOURCES} $<TARGET_OBJECTS:mcl_grammar>)
 target_include_directories(mcl_lang PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(mcl_lang SYSTEM PRIVATE ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
-target_link_libraries(mcl_lang PUBLIC antlr4_shared Threads::Threads PRIVATE mcl_warnings)
+target_link_libraries(mcl_lang PUBLIC ${MCL_ANTLR4_RUNTIME} Threads::Threads PRIVATE mcl_warnings)
 add_dependencies(mcl_lang mcl_grammar)

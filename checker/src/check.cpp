@@ -66,7 +66,8 @@ bool applyFilters(Diagnostic& d, const std::vector<std::unique_ptr<SourceFile>>&
   return true;
 }
 
-RootResult checkRoot(const std::string& root, const CheckOptions& options, const Overlay& overlay) {
+RootResult checkRoot(const std::string& root, const CheckOptions& options, const Overlay& overlay,
+                     unsigned modelThreads) {
   RootResult result;
   result.root = root;
   OverlayLoader loader(overlay);
@@ -76,6 +77,7 @@ RootResult checkRoot(const std::string& root, const CheckOptions& options, const
   }
   AnalysisOptions analysisOptions;
   analysisOptions.models = options.models;
+  analysisOptions.modelThreads = modelThreads;
   analysisOptions.paths = pathPolicyFor(root, options.paths, options.configs);
   std::unique_ptr<Program> program = analyze(root, loader, analysisOptions);
   std::vector<Diagnostic> diagnostics = program->diagnostics;
@@ -122,12 +124,14 @@ std::size_t Report::errorsIn(const std::string& path) const {
 Report check(const std::vector<std::string>& roots, const CheckOptions& options, const Overlay& overlay) {
   std::vector<RootResult> results(roots.size());
   unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  // Cores the roots leave free read the parts of a root in parallel (one big program: all of them).
+  const unsigned modelThreads = std::max(1u, jobs / static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(jobs, roots.size()))));
   jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, roots.size()));
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < roots.size();) {
       try {
-        results[i] = checkRoot(roots[i], options, overlay);
+        results[i] = checkRoot(roots[i], options, overlay, modelThreads);
       } catch (const std::exception& e) {  // one broken file must not take the others down
         results[i] = RootResult{};
         results[i].root = roots[i];

@@ -1,6 +1,9 @@
 // Checks that need part metadata from a ModelProvider: model files (MCL010, MCL011), anchors
 // (MCL012), shape keys (MCL105) and the gap check (MCL106). Without a provider they are skipped.
 #include <algorithm>
+#include <atomic>
+#include <system_error>
+#include <thread>
 #include <unordered_set>
 
 #include "analysis_internal.h"
@@ -23,15 +26,32 @@ std::string baseName(const std::string& path) { return path.substr(path.rfind('/
 bool Analyzer::allModelsLoaded() const { return allModelsLoaded_; }
 
 void Analyzer::describeModels() {
+  std::vector<Symbol*> models;
   for (auto& s : program_.symbols) {
     if (s.kind != SymbolKind::Model) continue;
     if (!options_.models || s.resolvedPath.empty()) {
       allModelsLoaded_ = false;
       continue;
     }
-    s.info = options_.models->describe(s.resolvedPath);
-    if (!s.info || s.info->status != ModelInfo::Status::Ok) allModelsLoaded_ = false;
+    models.push_back(&s);
   }
+  // Each symbol is written by exactly one thread; the provider shares parts read twice.
+  std::atomic<std::size_t> next{0};
+  auto describeNext = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < models.size();)
+      models[i]->info = options_.models->describe(models[i]->resolvedPath);
+  };
+  const std::size_t helpers = std::min<std::size_t>(options_.modelThreads, models.size()) - (models.empty() ? 0 : 1);
+  std::vector<std::thread> threads;
+  try {
+    for (std::size_t t = 0; t < helpers; ++t) threads.emplace_back(describeNext);
+  } catch (const std::system_error&) {
+    // No thread to be had: the calling thread reads the rest.
+  }
+  describeNext();
+  for (auto& t : threads) t.join();
+  for (const Symbol* s : models)
+    if (!s->info || s->info->status != ModelInfo::Status::Ok) allModelsLoaded_ = false;
 }
 
 void Analyzer::reportModelLoadErrors() {

@@ -1,6 +1,9 @@
 // The semantic model's API: what checker/, engine/ and lsp/ read from a Program.
 #include <algorithm>
+#include <chrono>
 #include <random>
+#include <set>
+#include <thread>
 
 #include <catch2/catch.hpp>
 
@@ -339,4 +342,58 @@ TEST_CASE("a very deeply nested expression is one error, not a stack overflow", 
   REQUIRE(codes(*deep->program) == std::vector<std::string>{"MCL001"});
   CHECK(deep->program->diagnostics[0].message.find("nested more than") != std::string::npos);
   CHECK(deep->program->hasErrors());
+}
+
+TEST_CASE("parts are described on several threads with the findings of one", "[analysis][models]") {
+  // Records which threads asked, and takes a moment per part, as reading a file does.
+  class SlowProvider final : public mcl::ModelProvider {
+   public:
+    std::shared_ptr<const mcl::ModelInfo> describe(const std::string& path) override {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      auto info = std::make_shared<mcl::ModelInfo>();
+      info->path = path;
+      info->status = path.find("missing") != std::string::npos ? mcl::ModelInfo::Status::NotFound : mcl::ModelInfo::Status::Ok;
+      if (info->status == mcl::ModelInfo::Status::Ok) info->anchors.push_back({"top", true, {0, 1, 0}, {}});
+      std::lock_guard<std::mutex> lock(mutex);
+      threads.insert(std::this_thread::get_id());
+      ++calls[path];
+      return info;
+    }
+    std::mutex mutex;
+    std::set<std::thread::id> threads;
+    std::map<std::string, int> calls;
+  };
+  std::string text = "start Car;\nCar -> ";
+  std::string models;
+  for (int i = 0; i < 12; ++i) {
+    const std::string name = "M" + std::to_string(i), file = i == 7 ? "missing7" : "part" + std::to_string(i);
+    models += "model " + name + " \"" + file + "\";\n";
+    text += std::string(i ? ", " : "") + "render(" + name + "), snap_container(" + name + (i == 3 ? ".bottom" : ".top") + ", Leaf)";
+  }
+  text = models + text + ";\nLeaf -> render(M0);\n";
+  auto run = [&](unsigned threads, SlowProvider& provider) {
+    mcl::test::MemoryLoader loader;
+    loader.files["/mem/main.mcl"] = text;
+    mcl::AnalysisOptions options;
+    options.models = &provider;
+    options.modelThreads = threads;
+    return mcl::analyze("/mem/main.mcl", loader, options);
+  };
+  SlowProvider one, four;
+  auto sequential = run(1, one);
+  auto parallel = run(4, four);
+  CHECK(one.threads.size() == 1);
+  CHECK(four.threads.size() > 1);
+  CHECK(four.calls.size() == 12);
+  for (const auto& [path, calls] : four.calls) CHECK(calls == 1);
+  // One missing part (MCL010) and one unknown anchor (MCL012), found the same way by both.
+  const std::vector<std::string> found = codes(*parallel);
+  CHECK(found == codes(*sequential));
+  CHECK(std::count(found.begin(), found.end(), "MCL010") == 1);
+  CHECK(std::count(found.begin(), found.end(), "MCL012") == 1);
+  for (std::size_t i = 0; i < parallel->symbols.size(); ++i)
+    if (parallel->symbols[i].kind == mcl::SymbolKind::Model) {
+      REQUIRE(parallel->symbols[i].info);
+      CHECK(parallel->symbols[i].info->path == parallel->symbols[i].resolvedPath);
+    }
 }

@@ -50,6 +50,10 @@ struct AnalysisOptions {
   std::size_t maxFileBytes = kMaxSourceBytes;
   std::size_t maxFiles = 1000;
   std::size_t maxProgramBytes = 64u << 20;
+  // Threads that read part files at once (the provider is thread-safe). A cold one-shot check
+  // spends most of its time parsing parts; an editor's provider answers from its cache, where
+  // starting threads would only cost time: 1 keeps it on the calling thread.
+  unsigned modelThreads = 1;
 };
 
 struct CallSite {
