@@ -88,6 +88,7 @@ FileId Analyzer::loadFile(const std::string& path, std::string text) {
   }
   program_.trees.push_back(std::move(parsed.tree));
   syntaxErrors_.emplace_back();
+  parseDiagnostics_ += parsed.diagnostics.size();
   for (auto& d : parsed.diagnostics) {
     // An error with a fix (a missing comma or semicolon) was repaired exactly in the tree; only
     // the others may have cost text.
@@ -198,6 +199,8 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
     finish();
     return;
   }
+  if (earlier_ && memo_ && tryPatch()) return;
+  forgetStaleResolutions();
   std::vector<FileId> chain;
   std::vector<const ast::IncludeDecl*> via;
   followIncludes(root, chain, via);
@@ -214,8 +217,10 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
   }
   resolveStart();
   if (memo_) {
-    memo_->dependencies = dependencies();
-    reuseFacts_ = earlier_ && earlier_->memo->dependencies == memo_->dependencies;
+    memo_->startIsValid = startIsValid_;
+    memo_->allModelsLoaded = allModelsLoaded_;
+    memo_->models = options_.models;
+    reuseFacts_ = earlier_ && sameDependencies();
   }
   resolveRules();
   checkNaming();
@@ -223,6 +228,11 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
   reportModelLoadErrors();
   checkGaps();
   finish();
+  if (memo_) {
+    memo_->suggestions = suggestionsMade_;
+    memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
+    memo_->patchable = patchable();
+  }
 }
 
 void Analyzer::finish() {

@@ -57,14 +57,9 @@ void Analyzer::checkReachability() {
 // that a 10 000-rule chain cannot overflow the stack. A component with a cycle recurses forever.
 void Analyzer::checkCycles() {
   const std::size_t n = program_.symbols.size();
-  std::vector<std::vector<std::size_t>> forced(n);  // unstoppable edges per rule
-  bool any = false;
-  for (std::size_t e = 0; e < edges_.size(); ++e)
-    if (!edges_[e].mayBeSkipped) {
-      forced[edges_[e].from].push_back(e);
-      any = true;
-    }
-  if (!any) return;
+  if (std::all_of(edges_.begin(), edges_.end(), [](const CallEdge& e) { return e.mayBeSkipped; })) return;
+  Groups forced;  // unstoppable edges per rule
+  forced.build(n, edges_.size(), [&](std::size_t e) { return edges_[e].mayBeSkipped ? n : edges_[e].from; });
 
   constexpr std::uint32_t kUnvisited = ~std::uint32_t{0};
   std::vector<std::uint32_t> index(n, kUnvisited), low(n, 0), component(n, kUnvisited);
@@ -76,9 +71,9 @@ void Analyzer::checkCycles() {
   };
   std::vector<Frame> frames;
   std::uint32_t counter = 0, components = 0;
-  std::vector<std::vector<SymbolId>> members;
+  std::vector<std::uint32_t> componentSize;
   for (SymbolId root = 0; root < n; ++root) {
-    if (forced[root].empty() || index[root] != kUnvisited) continue;
+    if (forced[root].begin() == forced[root].end() || index[root] != kUnvisited) continue;
     frames.push_back({root, 0});
     index[root] = low[root] = counter++;
     stack.push_back(root);
@@ -86,8 +81,9 @@ void Analyzer::checkCycles() {
     while (!frames.empty()) {
       Frame& frame = frames.back();
       const SymbolId v = frame.node;
-      if (frame.next < forced[v].size()) {
-        const SymbolId w = edges_[forced[v][frame.next++]].to;
+      const auto out = forced[v];
+      if (frame.next < static_cast<std::size_t>(out.end() - out.begin())) {
+        const SymbolId w = edges_[out.begin()[frame.next++]].to;
         if (index[w] == kUnvisited) {
           index[w] = low[w] = counter++;
           stack.push_back(w);
@@ -99,14 +95,14 @@ void Analyzer::checkCycles() {
         continue;
       }
       if (low[v] == index[v]) {
-        members.emplace_back();
+        componentSize.push_back(0);
         SymbolId w;
         do {
           w = stack.back();
           stack.pop_back();
           onStack[w] = false;
           component[w] = components;
-          members.back().push_back(w);
+          ++componentSize.back();
         } while (w != v);
         ++components;
       }
@@ -121,7 +117,7 @@ void Analyzer::checkCycles() {
     if (edge.mayBeSkipped) continue;
     const std::uint32_t c = component[edge.from];
     if (c == kUnvisited || c != component[edge.to] || reported[c]) continue;
-    if (members[c].size() == 1 && edge.from != edge.to) continue;
+    if (componentSize[c] == 1 && edge.from != edge.to) continue;
     reported[c] = true;
     // The shortest way back from the callee to the caller closes the cycle shown in the notes.
     std::vector<std::size_t> via(n, SIZE_MAX);
@@ -158,7 +154,6 @@ void Analyzer::checkCycles() {
 void Analyzer::checkEmptySubtrees() {
   const std::size_t n = program_.symbols.size();
   std::vector<bool> mayRender(n, false);
-  std::vector<std::vector<std::size_t>> callers(n);
   std::vector<SymbolId> queue;
   auto mark = [&](SymbolId rule) {
     if (rule != kNoSymbol && !mayRender[rule]) {
@@ -179,7 +174,8 @@ void Analyzer::checkEmptySubtrees() {
           site.call->overload->function != BuiltinFunction::Render &&
           site.call->overload->function != BuiltinFunction::Shape)
         mark(id);
-  for (std::size_t e = 0; e < edges_.size(); ++e) callers[edges_[e].to].push_back(e);
+  Groups callers;  // per rule: the edges into it
+  callers.build(n, edges_.size(), [&](std::size_t e) { return edges_[e].to; });
   for (std::size_t head = 0; head < queue.size(); ++head)
     for (std::size_t e : callers[queue[head]]) mark(edges_[e].from);
   for (const auto& edge : edges_) {

@@ -124,10 +124,13 @@ class Groups {
 // What resolving one rule body added to the analysis, kept so that a reanalysis can add it again
 // without resolving the body (when neither the body nor what it depends on changed).
 struct RuleFacts {
+  const ast::RuleDecl* rule = nullptr;  // whose facts these are
   bool reusable = false;  // every finding lies inside the rule, and no syntax error touches it
-  // Set while a reanalysis takes the rule over: how far it moved in its (same) file.
+  // Set while a reanalysis takes the rule over unchanged (same file).
   bool takenOver = false;
-  std::int64_t shift = 0;
+  // Where the rule began when these positions were right: a rule moved since then moves them by
+  // the difference when they are taken over (a patched reanalysis moves rules but not facts).
+  std::uint32_t recordedAt = 0;
   std::vector<Diagnostic> diagnostics;
   std::vector<std::pair<SymbolId, SourceLocation>> uses;
   std::vector<CallSite> calls;
@@ -192,9 +195,27 @@ namespace mcl {
 // Kept in a Program by reanalyze() for the next reanalyze().
 struct AnalysisMemo {
   std::vector<std::vector<ParsedChunk>> chunks;  // per file, as parsed
-  std::string dependencies;                     // what rule bodies depend on (Analyzer::dependencies)
-  std::unordered_map<const ast::RuleDecl*, detail::RuleFacts> rules;
+  // What rule bodies depend on besides the symbols (Analyzer::sameDependencies).
+  bool startIsValid = false;
+  bool allModelsLoaded = false;
+  const ModelProvider* models = nullptr;
+  std::vector<detail::RuleFacts> rules;  // indexed by RuleDecl::factsSlot
+  // The facts kept for `rule`, or null.
+  detail::RuleFacts* factsOf(const ast::RuleDecl& rule) {
+    return rule.factsSlot < rules.size() && rules[rule.factsSlot].rule == &rule ? &rules[rule.factsSlot] : nullptr;
+  }
+  void keep(ast::RuleDecl& rule, detail::RuleFacts facts) {
+    facts.rule = &rule;
+    rule.factsSlot = static_cast<std::uint32_t>(rules.size());
+    rules.push_back(std::move(facts));
+  }
   std::size_t rulesTakenOver = 0;  // rule bodies this analysis did not resolve again
+  std::size_t suggestions = 0;     // "did you mean" searches made, against suggestionLimit()
+  std::size_t maxDiagnosticsPerFile = 0;
+  // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes, no
+  // syntax errors, no findings dropped by the per-file cap.
+  bool patchable = false;
+  bool patched = false;  // this analysis patched the earlier program instead of rebuilding it
 };
 }  // namespace mcl
 
@@ -248,12 +269,21 @@ class Analyzer {
   // --- reanalysis (analysis_reuse.cpp)
   // Parses a file, taking unchanged declarations over from the earlier program.
   ParseResult parseReusing(FileId id, const SourceFile& source, const ParseOptions& options);
-  // Everything about the program that resolving a rule body reads besides the body itself.
-  std::string dependencies() const;
+  // Whether everything that resolving a rule body reads besides the body itself (files, symbols
+  // with their ranges, defaults and part metadata, start) is as in the program taken over.
+  bool sameDependencies() const;
   // Resolves a rule body, or adds the earlier facts of an unchanged one; keeps the facts.
   void resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol);
   // Adds the facts of a rule body taken over unchanged, if they still hold.
   bool replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier);
+  // When the edit stayed inside one rule body and changed nothing the rest of the program sees
+  // of it, takes the earlier program over whole and replaces only that rule's facts. Returns
+  // false, having changed nothing, when the edit needs the whole analysis.
+  bool tryPatch();
+  bool patchable() const;
+  // Clears what analysis filled into the root's declarations taken over without their facts:
+  // deferred past tryPatch(), which keeps the earlier resolution of every declaration.
+  void forgetStaleResolutions();
 
   // --- resolve (analysis_resolve.cpp)
   void resolveRules();
@@ -316,11 +346,16 @@ class Analyzer {
   AnalysisMemo* memo_ = nullptr;   // reanalyze(): the memo being built for the next time
   bool reuseFacts_ = false;        // the earlier rule facts hold (same dependencies)
   std::vector<std::pair<SymbolId, SourceLocation>>* recordingUses_ = nullptr;  // while recording facts
+  // The last reparse of the root: the one declaration it parsed afresh when it took every other
+  // over (null otherwise), and how many findings parsing the files gave.
+  ast::Decl* onlyFreshDecl_ = nullptr;
+  std::vector<ast::Decl*> staleResolutions_;
+  std::size_t parseDiagnostics_ = 0;
 
   std::unordered_map<std::string, FileId> fileByPath_;
   std::unique_ptr<PathConfinement> paths_;  // made in run(), from the root file
   std::size_t programBytes_ = 0;            // bytes of every file loaded so far
-  std::unordered_map<const ast::RuleDecl*, SymbolId> ruleOfDecl_;  // first definitions only
+  std::vector<SymbolId> ruleSymbols_;  // per rule declaration in order; kNoSymbol for a duplicate
   std::vector<CallEdge> edges_;
   std::vector<RenderSite> renders_;
   std::vector<SnapSite> snaps_;

@@ -29,13 +29,17 @@ const char* article(ValueKind kind) { return kind == ValueKind::Alignment ? "an"
 void Analyzer::resolveRules() {
   program_.callsOf.assign(program_.symbols.size(), {});
   renderCountOfModel_.assign(program_.symbols.size(), 0);
+  if (memo_) memo_->rules.reserve(ruleSymbols_.size());
+  if (reuseFacts_)  // the same symbols as before: expect as many uses of each
+    for (SymbolId id = 0; id < program_.symbols.size(); ++id)
+      program_.symbols[id].uses.reserve(earlier_->symbols[id].uses.size());
+  std::size_t nthRule = 0;  // rule declarations come in declareAll()'s order
   for (FileId file = 0; file < program_.trees.size(); ++file) {
     for (auto& decl : program_.trees[file].decls) {
       if (decl->kind != ast::DeclKind::Rule) continue;
       auto& rule = static_cast<ast::RuleDecl&>(*decl);
-      auto it = ruleOfDecl_.find(&rule);
       // A duplicate definition (MCL008) is still checked for its own errors, outside the graph.
-      const SymbolId symbol = it == ruleOfDecl_.end() ? kNoSymbol : it->second;
+      const SymbolId symbol = ruleSymbols_[nthRule++];
       if (memo_) resolveOrReuse(file, rule, symbol);
       else resolveRuleBody(file, rule, symbol);
     }

@@ -80,54 +80,48 @@ ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const Pa
   ParseResult parsed = reparse(id, source.text,
                                {earlier_->file(*before).text, &earlier_->trees[*before], &earlier_->memo->chunks[*before]},
                                options);
-  auto& facts = earlier_->memo->rules;
+  // The one declaration parsed afresh, if every other one was taken over (tryPatch's case).
+  onlyFreshDecl_ = nullptr;
+  if (id == 0 && parsed.reused.size() + 1 == parsed.tree.decls.size() && earlier_->trees[*before].decls.size() == 1) {
+    std::size_t r = 0;
+    for (auto& decl : parsed.tree.decls) {
+      if (r < parsed.reused.size() && parsed.reused[r].decl == decl.get()) ++r;
+      else onlyFreshDecl_ = decl.get();
+    }
+  }
   for (const auto& reused : parsed.reused) {
     // A rule body in the same file may keep its resolution (resolveOrReuse decides); everything
     // else is resolved again.
-    auto found = reused.decl->kind == ast::DeclKind::Rule && *before == id
-                     ? facts.find(static_cast<const ast::RuleDecl*>(reused.decl))
-                     : facts.end();
-    if (found != facts.end()) {
-      found->second.takenOver = true;
-      found->second.shift = reused.shift;
-    } else {
-      clearResolution(*reused.decl);
-    }
+    RuleFacts* facts = reused.decl->kind == ast::DeclKind::Rule && *before == id
+                           ? earlier_->memo->factsOf(static_cast<const ast::RuleDecl&>(*reused.decl))
+                           : nullptr;
+    if (facts) facts->takenOver = true;
+    else if (id == 0) staleResolutions_.push_back(reused.decl);  // tryPatch() may keep it
+    else clearResolution(*reused.decl);
   }
   return parsed;
 }
 
-std::string Analyzer::dependencies() const {
-  std::string out;
-  out.reserve(program_.symbols.size() * 96);
-  auto bytes = [&](const void* data, std::size_t size) { out.append(static_cast<const char*>(data), size); };
-  auto text = [&](const std::string& s) {
-    const std::size_t size = s.size();
-    bytes(&size, sizeof size);
-    out += s;
-  };
-  for (const auto& file : program_.files) text(file->path);
-  for (const Symbol& s : program_.symbols) {
-    bytes(&s.kind, sizeof s.kind);
-    text(s.name);
-    bytes(&s.definition.file, sizeof s.definition.file);
-    bytes(&s.origin, sizeof s.origin);
-    bytes(&s.type, sizeof s.type);
-    bytes(&s.hasRange, sizeof s.hasRange);
-    bytes(&s.min, sizeof s.min);
-    bytes(&s.max, sizeof s.max);
-    bytes(&s.defaultValue, sizeof s.defaultValue);
-    text(s.resolvedPath);
+bool Analyzer::sameDependencies() const {
+  // Compared field by field with the program taken over: cheaper than a fingerprint of each.
+  const Program& before = *earlier_;
+  const AnalysisMemo& memo = *before.memo;
+  if (memo.startIsValid != startIsValid_ || memo.allModelsLoaded != allModelsLoaded_ ||
+      memo.models != options_.models || before.start != program_.start ||
+      before.files.size() != program_.files.size() || before.symbols.size() != program_.symbols.size())
+    return false;
+  for (std::size_t f = 0; f < program_.files.size(); ++f)
+    if (before.files[f]->path != program_.files[f]->path) return false;
+  for (std::size_t i = 0; i < program_.symbols.size(); ++i) {
+    const Symbol& a = before.symbols[i];
+    const Symbol& b = program_.symbols[i];
     // Part metadata by identity: a provider hands out a new description when a part changes.
-    const void* info = s.info.get();
-    bytes(&info, sizeof info);
+    if (a.kind != b.kind || a.definition.file != b.definition.file || a.origin != b.origin || a.type != b.type ||
+        a.hasRange != b.hasRange || a.min != b.min || a.max != b.max || a.defaultValue != b.defaultValue ||
+        a.info != b.info || a.name != b.name || a.resolvedPath != b.resolvedPath)
+      return false;
   }
-  bytes(&program_.start, sizeof program_.start);
-  bytes(&startIsValid_, sizeof startIsValid_);
-  bytes(&allModelsLoaded_, sizeof allModelsLoaded_);
-  const void* models = options_.models;
-  bytes(&models, sizeof models);
-  return out;
+  return true;
 }
 
 bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier) {
@@ -135,7 +129,7 @@ bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol,
   RuleFacts& facts = *earlier;
   if (overlapsSyntaxError(file, rule.range) || suggestionsMade_ + facts.suggestions >= suggestionLimit()) return false;
 
-  if (const std::int64_t delta = facts.shift) {
+  if (const std::int64_t delta = std::int64_t{rule.range.begin} - facts.recordedAt) {
     for (auto& d : facts.diagnostics) {
       shift(d.where.range, delta);
       for (auto& n : d.notes)
@@ -157,18 +151,16 @@ bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol,
   append(anchorUses_, facts.anchors);
   suggestionsMade_ += facts.suggestions;
   facts.takenOver = false;
-  facts.shift = 0;
-  memo_->rules.emplace(&rule, std::move(facts));
+  facts.recordedAt = rule.range.begin;
+  memo_->keep(rule, std::move(facts));
   ++memo_->rulesTakenOver;
   return true;
 }
 
 void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol) {
   RuleFacts* earlier = nullptr;
-  if (earlier_) {
-    auto found = earlier_->memo->rules.find(&rule);
-    if (found != earlier_->memo->rules.end() && found->second.takenOver) earlier = &found->second;
-  }
+  if (earlier_)
+    if (RuleFacts* facts = earlier_->memo->factsOf(rule); facts && facts->takenOver) earlier = facts;
   if (replayRule(file, rule, ruleSymbol, earlier)) return;
   if (earlier) clearResolution(rule);  // taken over, but its resolution may no longer hold
 
@@ -201,7 +193,257 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   for (const auto& anchor : facts.anchors) local = local && inside({anchor.file, anchor.range});
   facts.suggestions = suggestionsMade_ - suggestions;
   facts.reusable = local;
-  memo_->rules.emplace(&rule, std::move(facts));
+  facts.recordedAt = rule.range.begin;
+  memo_->keep(rule, std::move(facts));
+}
+
+}  // namespace mcl::detail
+
+namespace mcl::detail {
+
+void Analyzer::forgetStaleResolutions() {
+  for (ast::Decl* decl : staleResolutions_) clearResolution(*decl);
+  staleResolutions_.clear();
+}
+
+bool Analyzer::patchable() const {
+  if (program_.files.size() != 1 || parseDiagnostics_ != 0 || program_.diagnostics.size() >= options_.maxDiagnosticsPerFile ||
+      suggestionsMade_ >= suggestionLimit())
+    return false;
+  // An include that could not be read would be tried again by a full analysis.
+  for (const auto& decl : program_.trees[0].decls)
+    if (decl->kind == ast::DeclKind::Include) return false;
+  return true;
+}
+
+namespace {
+
+bool inside(const SourceLocation& where, const TextRange& rule) {
+  return where.file == 0 && where.range.begin >= rule.begin && where.range.end <= rule.end;
+}
+
+// Whether two resolutions of a rule body look the same from outside it: the graph analysis, the
+// model checks and the unused-name checks read only these.
+bool sameFromOutside(const RuleFacts& before, const RuleFacts& after) {
+  auto sameEdges = [](const CallEdge& a, const CallEdge& b) { return a.to == b.to && a.mayBeSkipped == b.mayBeSkipped; };
+  auto sameRenders = [](const RenderSite& a, const RenderSite& b) { return a.model == b.model; };
+  auto sameSnaps = [](const SnapSite& a, const SnapSite& b) {
+    return a.call->model == b.call->model && a.call->rule == b.call->rule && (a.anchorArg == nullptr) == (b.anchorArg == nullptr) &&
+           (!a.anchorArg || a.anchorArg->member == b.anchorArg->member);
+  };
+  auto sameCalls = [](const CallSite& a, const CallSite& b) {
+    return a.call->rule == b.call->rule && a.call->model == b.call->model && a.call->overload == b.call->overload;
+  };
+  auto sameUses = [](const std::pair<SymbolId, SourceLocation>& a, const std::pair<SymbolId, SourceLocation>& b) {
+    return a.first == b.first;
+  };
+  return std::equal(before.edges.begin(), before.edges.end(), after.edges.begin(), after.edges.end(), sameEdges) &&
+         std::equal(before.renders.begin(), before.renders.end(), after.renders.begin(), after.renders.end(), sameRenders) &&
+         std::equal(before.snaps.begin(), before.snaps.end(), after.snaps.begin(), after.snaps.end(), sameSnaps) &&
+         std::equal(before.calls.begin(), before.calls.end(), after.calls.begin(), after.calls.end(), sameCalls) &&
+         std::equal(before.uses.begin(), before.uses.end(), after.uses.begin(), after.uses.end(), sameUses);
+}
+
+}  // namespace
+
+bool Analyzer::tryPatch() {
+  Program& before = *earlier_;
+  AnalysisMemo& old = *before.memo;
+  if (!old.patchable || !onlyFreshDecl_ || onlyFreshDecl_->kind != ast::DeclKind::Rule || parseDiagnostics_ != 0 ||
+      before.files.size() != 1 || before.trees.size() != 1 || before.trees[0].decls.size() != 1 ||
+      before.trees[0].decls[0]->kind != ast::DeclKind::Rule || old.models != options_.models ||
+      old.maxDiagnosticsPerFile != options_.maxDiagnosticsPerFile || before.files[0]->path != program_.files[0]->path)
+    return false;
+  auto& fresh = static_cast<ast::RuleDecl&>(*onlyFreshDecl_);
+  auto& replaced = static_cast<ast::RuleDecl&>(*before.trees[0].decls[0]);
+  RuleFacts* oldFacts = old.factsOf(replaced);
+  const SymbolId rule = before.lookup(SymbolKind::Rule, replaced.name);
+  if (!oldFacts || !oldFacts->reusable || fresh.name != replaced.name || rule == kNoSymbol ||
+      before.symbols[rule].decl != &replaced)
+    return false;
+  // The edit lies inside the rule: before it nothing moved, after it everything by `delta`.
+  const TextRange was = replaced.range, now = fresh.range;
+  const std::int64_t delta = std::int64_t(program_.files[0]->text.size()) - std::int64_t(before.files[0]->text.size());
+  if (now.begin != was.begin || std::int64_t(now.end) != std::int64_t(was.end) + delta || fresh.nameRange != replaced.nameRange)
+    return false;
+  // Part metadata must be the very descriptions the earlier analysis used.
+  for (const Symbol& s : before.symbols)
+    if (s.kind == SymbolKind::Model && !s.resolvedPath.empty() && options_.models &&
+        options_.models->describe(s.resolvedPath) != s.info)
+      return false;
+  // Findings in the rule must be its body's own (they are replaced); no other may point into it.
+  std::size_t findingsInside = 0;
+  for (const Diagnostic& d : before.diagnostics) {
+    const bool own = inside(d.where, was);
+    findingsInside += own;
+    if (!own && d.where.file == 0 && d.where.range.end > was.begin && d.where.range.begin < was.end) return false;
+    for (const auto& n : d.notes)
+      if (!own && n.where.file == 0 && n.where.range.end > was.begin && n.where.range.begin < was.end) return false;
+    for (const auto& f : d.fixes)
+      for (const auto& e : f.edits)
+        if (!own && e.where.file == 0 && e.where.range.end > was.begin && e.where.range.begin < was.end) return false;
+  }
+  if (findingsInside != oldFacts->diagnostics.size()) return false;
+
+  // Resolve the new body against the earlier symbol table, recording what it adds.
+  program_.symbols = std::move(before.symbols);
+  for (int k = 0; k < 3; ++k) program_.symbolsByName[k] = std::move(before.symbolsByName[k]);
+  program_.callsOf = std::move(before.callsOf);
+  program_.start = before.start;
+  startIsValid_ = old.startIsValid;
+  allModelsLoaded_ = old.allModelsLoaded;
+  suggestionsMade_ = old.suggestions - oldFacts->suggestions;
+  renderCountOfModel_.assign(program_.symbols.size(), 0);
+  for (const Symbol& s : program_.symbols)
+    if (s.kind == SymbolKind::Model && s.info && s.info->status == ModelInfo::Status::Ok)
+      knownShapeKeys_.insert(s.info->shapeKeys.begin(), s.info->shapeKeys.end());
+  std::vector<CallSite> oldCalls = std::move(program_.callsOf[rule]);
+  program_.callsOf[rule].clear();
+  RuleFacts facts;
+  recordingUses_ = &facts.uses;
+  resolveRuleBody(0, fresh, rule);
+  recordingUses_ = nullptr;
+  facts.diagnostics = std::move(program_.diagnostics);
+  program_.diagnostics.clear();
+  facts.calls = program_.callsOf[rule];
+  facts.edges = std::move(edges_);
+  facts.renders = std::move(renders_);
+  facts.snaps = std::move(snaps_);
+  facts.anchors = std::move(anchorUses_);
+  facts.suggestions = suggestionsMade_ - (old.suggestions - oldFacts->suggestions);
+
+  bool local = suggestionsMade_ < suggestionLimit() &&
+               before.diagnostics.size() - findingsInside + facts.diagnostics.size() < options_.maxDiagnosticsPerFile;
+  for (const auto& d : facts.diagnostics) {
+    local = local && inside(d.where, now);
+    for (const auto& n : d.notes) local = local && (n.where.file == kNoFile || inside(n.where, now));
+    for (const auto& f : d.fixes)
+      for (const auto& e : f.edits) local = local && inside(e.where, now);
+  }
+  for (const auto& use : facts.uses) local = local && inside(use.second, now);
+  for (const auto& anchor : facts.anchors) local = local && inside({anchor.file, anchor.range}, now);
+  if (!local || !sameFromOutside(*oldFacts, facts)) {
+    // Undo: the earlier program gets its tables back as they were; the full analysis follows.
+    for (auto it = facts.uses.rbegin(); it != facts.uses.rend(); ++it) program_.symbols[it->first].uses.pop_back();
+    program_.callsOf[rule] = std::move(oldCalls);
+    before.symbols = std::move(program_.symbols);
+    for (int k = 0; k < 3; ++k) before.symbolsByName[k] = std::move(program_.symbolsByName[k]);
+    before.callsOf = std::move(program_.callsOf);
+    program_.symbols.clear();
+    program_.callsOf.clear();
+    for (int k = 0; k < 3; ++k) {
+      program_.symbolsByName[k].clear();
+      namesByKind_[k].clear();
+      namesByKindReady_[k] = false;
+    }
+    program_.start = kNoSymbol;
+    startIsValid_ = false;
+    allModelsLoaded_ = true;
+    suggestionsMade_ = 0;
+    renderCountOfModel_.clear();
+    knownShapeKeys_.clear();
+    edges_.clear();
+    renders_.clear();
+    snaps_.clear();
+    anchorUses_.clear();
+    clearResolution(fresh);
+    return false;
+  }
+
+  // Commit. Everything after the rule moves by `delta`; the rule's own facts are replaced.
+  auto move = [&](SourceLocation& at) {
+    if (at.file == 0 && at.range.begin >= was.end) shift(at.range, delta);
+  };
+  std::vector<Diagnostic> diagnostics;
+  diagnostics.reserve(before.diagnostics.size() - findingsInside + facts.diagnostics.size());
+  for (Diagnostic& d : before.diagnostics) {
+    if (inside(d.where, was)) continue;
+    move(d.where);
+    for (auto& n : d.notes) move(n.where);
+    for (auto& f : d.fixes)
+      for (auto& e : f.edits) move(e.where);
+    diagnostics.push_back(std::move(d));
+  }
+  for (const Diagnostic& d : facts.diagnostics) diagnostics.push_back(d);
+  sortDiagnostics(diagnostics);
+  program_.diagnostics = std::move(diagnostics);
+
+  std::vector<std::uint32_t> newUses(program_.symbols.size(), 0);
+  for (const auto& use : facts.uses) ++newUses[use.first];
+  std::vector<SourceLocation> merged;
+  auto inOrder = [](const SourceLocation& a, const SourceLocation& b) {
+    return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
+  };
+  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    Symbol& s = program_.symbols[id];
+    if (id == rule) {
+      s.decl = &fresh;
+      s.definition.range = fresh.nameRange;
+    } else {
+      move(s.definition);
+    }
+    auto& uses = s.uses;
+    const std::size_t added = newUses[id], kept = uses.size() - added;
+    bool touches = added > 0;
+    for (std::size_t u = 0; u < kept && !touches; ++u) touches = inside(uses[u], was);
+    if (!touches) {
+      for (auto& use : uses) move(use);
+      continue;
+    }
+    // Earlier uses before the rule, the rule's new ones, then the earlier ones after it, moved.
+    merged.clear();
+    for (std::size_t u = 0; u < kept; ++u)
+      if (uses[u].file != 0 || uses[u].range.begin < was.begin) merged.push_back(uses[u]);
+    const std::size_t firstNew = merged.size();
+    merged.insert(merged.end(), uses.begin() + static_cast<std::ptrdiff_t>(kept), uses.end());
+    std::sort(merged.begin() + static_cast<std::ptrdiff_t>(firstNew), merged.end(), inOrder);
+    for (std::size_t u = 0; u < kept; ++u)
+      if (uses[u].file == 0 && uses[u].range.begin >= was.end) {
+        merged.push_back(uses[u]);
+        shift(merged.back().range, delta);
+      }
+    if (!std::is_sorted(merged.begin(), merged.end(), inOrder)) std::sort(merged.begin(), merged.end(), inOrder);
+    uses.assign(merged.begin(), merged.end());
+  }
+
+  program_.startDecl = before.startDecl;
+  program_.reachable = std::move(before.reachable);
+  std::vector<Program::AnchorRef> anchors;
+  anchors.reserve(before.anchorRefs.size() - oldFacts->anchors.size() + facts.anchors.size());
+  bool placed = false;
+  auto placeNew = [&] {
+    for (const auto& use : facts.anchors) anchors.push_back({use.range, use.model, use.anchor, use.file});
+    placed = true;
+  };
+  for (auto& ref : before.anchorRefs) {
+    SourceLocation at{ref.file, ref.range};
+    if (inside(at, was)) continue;
+    if (!placed && ref.file == 0 && ref.range.begin >= was.end) placeNew();
+    move(at);
+    ref.range = at.range;
+    anchors.push_back(std::move(ref));
+  }
+  if (!placed) placeNew();
+  program_.anchorRefs = std::move(anchors);
+
+  // The memo: every rule keeps its facts (positions fixed when next taken over), this one anew.
+  memo_->rules = std::move(old.rules);
+  for (auto& kept : memo_->rules) kept.takenOver = false;
+  facts.reusable = true;
+  facts.recordedAt = fresh.range.begin;
+  const std::uint32_t slot = replaced.factsSlot;
+  facts.rule = &fresh;
+  fresh.factsSlot = slot;
+  memo_->rules[slot] = std::move(facts);
+  memo_->rulesTakenOver = memo_->rules.size() - 1;
+  memo_->startIsValid = startIsValid_;
+  memo_->allModelsLoaded = allModelsLoaded_;
+  memo_->models = options_.models;
+  memo_->suggestions = suggestionsMade_;
+  memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
+  memo_->patchable = true;
+  memo_->patched = true;
+  return true;
 }
 
 }  // namespace mcl::detail

@@ -87,7 +87,7 @@ void Analyzer::declareAll() {
   for (const auto& tree : program_.trees) declarations += tree.decls.size();
   program_.symbols.reserve(program_.symbols.size() + declarations);
   program_.symbolsByName[static_cast<int>(SymbolKind::Rule)].reserve(declarations);
-  ruleOfDecl_.reserve(declarations);
+  ruleSymbols_.reserve(declarations);
   for (FileId file = 0; file < program_.trees.size(); ++file) {
     for (auto& decl : program_.trees[file].decls) {
       switch (decl->kind) {
@@ -240,18 +240,24 @@ void Analyzer::declareModel(FileId file, ast::ModelDecl& decl) {
 }
 
 void Analyzer::declareRule(FileId file, ast::RuleDecl& decl) {
-  if (decl.name.empty()) return;
-  if (reportDuplicate(SymbolKind::Rule, decl.name, file, decl.nameRange)) return;
+  if (decl.name.empty() || reportDuplicate(SymbolKind::Rule, decl.name, file, decl.nameRange)) {
+    ruleSymbols_.push_back(kNoSymbol);
+    return;
+  }
   Symbol s;
   s.kind = SymbolKind::Rule;
   s.name = decl.name;
   s.definition = {file, decl.nameRange};
   s.decl = &decl;
-  ruleOfDecl_.emplace(&decl, addSymbol(std::move(s)));
+  ruleSymbols_.push_back(addSymbol(std::move(s)));
 }
 
 void Analyzer::declareShapeKeyAttributes() {
   const std::size_t modelCount = program_.symbols.size();
+  std::size_t keys = 0;
+  for (const Symbol& s : program_.symbols)
+    if (s.kind == SymbolKind::Model && s.info) keys += s.info->shapeKeys.size();
+  program_.symbols.reserve(modelCount + keys);  // one move of the table at most
   for (SymbolId id = 0; id < modelCount; ++id) {
     // Hold the part metadata itself: addSymbol() below may move the symbol table.
     const std::shared_ptr<const ModelInfo> info =

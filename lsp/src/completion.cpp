@@ -170,36 +170,38 @@ std::string snippetFor(const MathFunction& f) {
 
 namespace {
 
-std::string lowered(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
+char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
 
 // Keeps the items that match the word typed so far (prefix first, then subsequence matches),
 // at most kMaxCompletionItems of them, so that a file with thousands of rules stays fast.
 void narrow(CompletionList& list, const std::string& typed) {
-  std::string word = lowered(typed);
-  std::vector<CompletionView> prefix, fuzzy;
-  for (auto& item : list.items) {
-    std::string label = lowered(item.label);
-    if (label.compare(0, word.size(), word) == 0) {
-      prefix.push_back(std::move(item));
-      continue;
-    }
+  std::string word(typed);
+  for (char& c : word) c = lower(c);
+  auto isPrefix = [&](const std::string& label) {
+    if (label.size() < word.size()) return false;
+    for (std::size_t i = 0; i < word.size(); ++i)
+      if (lower(label[i]) != word[i]) return false;
+    return true;
+  };
+  auto isSubsequence = [&](const std::string& label) {
     std::size_t at = 0;
-    bool subsequence = true;
-    for (char c : word) {
-      at = label.find(c, at);
-      if (at == std::string::npos) {
-        subsequence = false;
-        break;
-      }
-      ++at;
+    for (char c : label)
+      if (at < word.size() && lower(c) == word[at]) ++at;
+    return at == word.size();
+  };
+  // Prefix matches keep their order and move to the front; the subsequence matches follow.
+  std::vector<CompletionView> fuzzy;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    CompletionView& item = list.items[i];
+    if (isPrefix(item.label)) {
+      if (kept != i) list.items[kept] = std::move(item);
+      ++kept;
+    } else if (kept + fuzzy.size() <= kMaxCompletionItems && isSubsequence(item.label)) {
+      fuzzy.push_back(std::move(item));
     }
-    if (subsequence) fuzzy.push_back(std::move(item));
   }
-  list.items = std::move(prefix);
+  list.items.resize(kept);
   for (auto& item : fuzzy) list.items.push_back(std::move(item));
   if (list.items.size() > kMaxCompletionItems) {
     list.items.resize(kMaxCompletionItems);
@@ -265,6 +267,7 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
   list.replace = Span{path, doc->lines.toLineColumn(wordBegin, unit_), at};
   auto tokenAt = [&](std::size_t back) -> const Token* { return end >= back ? &tokens[end - back] : nullptr; };
 
+  list.items.reserve(prog ? prog->symbols.size() + 64 : 64);
   auto add = [&](std::string label, CompletionKind kind, std::string detail = {}, std::string documentation = {},
                  std::string insert = {}, bool snippet = false) {
     list.items.push_back({std::move(label), kind, std::move(detail), std::move(documentation), std::move(insert), snippet});

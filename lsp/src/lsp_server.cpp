@@ -395,7 +395,10 @@ void LspServer::registerHandlers() {
       if (item.snippet) j["filterText"] = item.label.substr(0, item.label.find('('));
       items.push_back(std::move(j));
     }
-    return Json{{"isIncomplete", list.incomplete}, {"items", items}};
+    Json result = Json::object();
+    result["isIncomplete"] = list.incomplete;
+    result["items"] = std::move(items);  // an initializer list would copy every item
+    return result;
   });
   d.onRequest("textDocument/signatureHelp", [this, documentAndPosition](const Json& p) -> Json {
     std::string path;

@@ -2,6 +2,7 @@
 // analyze() gives: the same findings, symbols, uses, call graph and resolution of every name.
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -173,6 +174,7 @@ TEST_CASE("reanalysis equals a fresh analysis through random edits", "[analysis]
   std::mt19937 random(7);
   std::size_t takenOver = 0;
   auto incremental = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  CHECK(incremental->memo->patchable);
   for (int step = 0; step < 300; ++step) {
     randomEdit(buffers.files["/p/main.mcl"], random);
     incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
@@ -222,4 +224,86 @@ TEST_CASE("reanalysis takes unchanged declarations over instead of parsing them"
   auto third = mcl::reanalyze(second.get(), "/p/main.mcl", buffers);
   CHECK(third->memo->rulesTakenOver == 0);
   REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
+}
+
+TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  std::string& text = buffers.files["/p/main.mcl"];
+  text = generated(40);
+  auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  auto edit = [&](const std::string& from, const std::string& to, std::size_t near) {
+    const std::size_t at = text.find(from, text.find("R" + std::to_string(near) + " ->"));
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+    program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+    INFO("'" << from << "' -> '" << to << "' in R" << near);
+    REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+    return program->memo->patched;
+  };
+  // Typing in numbers, alignments and spaces: what the rest of the program sees stays the same.
+  CHECK(edit("0.3", "0.35", 20));
+  CHECK(edit("0.35", "0.3", 20));
+  CHECK(edit("Left", "Right", 5));
+  CHECK(edit("parent.height / 2", "parent.height  /  3", 31));
+  // A finding that appears and goes inside the body (a division by zero) is the body's own.
+  CHECK(edit("power / seats", "power / seats / 0", 12));
+  CHECK(edit("power / seats / 0", "power / seats", 12));
+  // What other rules see changes: the call graph, a use, a render: the whole analysis runs.
+  CHECK_FALSE(edit("container(R21)", "container(Leaf)", 20));
+  CHECK_FALSE(edit("power > 0.3", "seats > 3", 7));
+  CHECK_FALSE(edit("render(Body)", "render(Wheel)", 9));
+  // A syntax error, and its repair, are not patched either; the next body edit is again.
+  CHECK_FALSE(edit("shape(round,", "shape(round", 3));
+  CHECK_FALSE(edit("shape(round", "shape(round,", 3));
+  CHECK(edit("0.3", "0.4", 33));
+  // Facts taken over after patches still land where their rules are now.
+  text.replace(text.find("attr float power (0, 1, 0.5)"), 28, "attr float power (0, 2, 0.5)");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  CHECK_FALSE(program->memo->patched);
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  text.insert(text.find("R30 ->"), "R99 -> render(Body);\n");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  CHECK(edit("0.3", "0.31", 35));
+}
+
+TEST_CASE("patched reanalyses equal fresh analyses through random edits inside bodies", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  std::string& text = buffers.files["/p/main.mcl"];
+  text = generated(30);
+  std::mt19937 random(3);
+  auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  std::size_t patched = 0;
+  const int steps = 200;
+  for (int step = 0; step < steps; ++step) {
+    // A number, an alignment or the spacing of one rule, as typing inside a body changes them.
+    const std::size_t rule = text.find("R" + std::to_string(random() % 30) + " ->");
+    const std::size_t end = text.find(";\n", rule);
+    switch (random() % 3) {
+      case 0: {
+        const std::size_t at = text.find("> 0.", rule);
+        if (at < end) text.insert(at + 4, 1, static_cast<char>('0' + random() % 10));
+        break;
+      }
+      case 1: {
+        const std::size_t at = text.find(", ", rule);
+        if (at < end) text.replace(at, 2, random() % 2 ? ",  " : ",");
+        break;
+      }
+      default: {
+        for (const char* side : {"Left", "Right", "Center"}) {
+          const std::size_t at = text.find(side, rule);
+          if (at < end) {
+            text.replace(at, std::strlen(side), random() % 2 ? "Right" : "Left");
+            break;
+          }
+        }
+      }
+    }
+    program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+    INFO("after edit " << step);
+    REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+    patched += program->memo->patched;
+  }
+  CHECK(patched > steps * 3 / 4);
 }

@@ -138,6 +138,9 @@ struct StartDecl : Decl {  // name = the rule named
 struct RuleDecl : Decl {
   TextRange arrowRange;
   std::vector<Item> items;
+  // Where a reanalysis keeps what resolving this body added (an index into its program's memo),
+  // so that the next one finds it without a lookup. Meaningless outside that program.
+  std::uint32_t factsSlot = ~std::uint32_t{0};
   RuleDecl() : Decl(DeclKind::Rule) {}
 };
 
