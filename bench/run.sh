@@ -97,6 +97,10 @@ b, bsp = stat(check, "ColdStart/True", "real_time")
 peak, _ = stat(check, "ColdCheck/Medium", "peak_MB")
 row("Check a 43-rule, 31-part program incl. parts, fresh process: < 20 ms", fmt(t) + " ms", sp,
     "start of `/bin/true`", fmt(b, 3) + " ms", fmt(t / b, 1) + "×" if t and b else "n/a", t < 20 if t else None)
+t1, t1sp = stat(check, "ColdCheck/OneJob", "real_time")
+if t1:
+    row("… the same with `--jobs 1` (parts read on one core)", fmt(t1) + " ms", t1sp, "start of `/bin/true`",
+        fmt(b, 3) + " ms", fmt(t1 / b, 1) + "×" if b else "n/a", None)
 tc, tcsp = stat(check, "ColdCheck/Cached", "real_time")
 if tc:
     row("… the same with mcl-check's part metadata cache warm (second run)", fmt(tc) + " ms", tcsp, "start of `/bin/true`",
@@ -186,12 +190,22 @@ def lsp_stat(prefix, field):
 for target, prefix, limit in (
         ("Language server: diagnostics within 10 ms of a change on a 1 000-line file (p99)", "BM_DidChangeToDiagnostics/1000/", 10),
         ("Language server: completion under 5 ms (p99, 1 000 lines)", "BM_Completion/1000/", 5),
-        ("Language server: diagnostics on a 20 000-line file under one frame, 16 ms (p99)", "BM_DidChangeToDiagnostics/20000/", 16)):
+        ("Language server: diagnostics on a 20 000-line file under one frame, 16 ms (p99)", "BM_DidChangeToDiagnostics/20000/", 16),
+        ("Language server: completion under 5 ms (p99, 20 000 lines, right after a keystroke)", "BM_Completion/20000/", 5)):
     p99, p99sp = lsp_stat(prefix, "p99_ms")
     p50, _ = lsp_stat(prefix, "p50_ms")
     row(target, fmt(p99, 2) + " ms" if p99 is not None else "n/a (no bench_lsp)", p99sp, "p50 of the same run",
         fmt(p50, 2) + " ms" if p50 is not None else "", "%.2f×" % (p99 / p50) if p99 and p50 else "",
         p99 <= limit if p99 is not None else None)
+for lines in (1000, 20000):
+    p99, p99sp = lsp_stat("BM_Hover/%d/" % lines, "p99_ms")
+    p50, _ = lsp_stat("BM_Hover/%d/" % lines, "p50_ms")
+    row("Language server: hover after the diagnostics of an edit, %s lines (p99; reported)" % format(lines, ",").replace(",", " "),
+        fmt(p99, 2) + " ms" if p99 is not None else "n/a", p99sp, "p50 of the same run", fmt(p50, 2) + " ms" if p50 is not None else "",
+        "%.2f×" % (p99 / p50) if p99 and p50 else "", None)
+kib, _ = lsp_stat("BM_MemoryPerDocument/1000", "KiB_per_document")
+row("Language server: heap kept per open, analysed 1 000-line document (reported)", fmt(kib / 1024, 2) + " MiB" if kib else "n/a",
+    "", "", "", "", None)
 row("Front end: parse + analyse a 10 000-rule program (1.9 MB), until the result is there: < 100 ms", fmt(pa10k) + " " + u,
     pa10ksp, "lexing alone", fmt(lex10k, 3) + " " + u, "%.1f×" % (pa10k / lex10k) if pa10k and lex10k else "n/a",
     pa10k < 100 if pa10k else None)

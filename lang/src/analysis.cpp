@@ -231,6 +231,7 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
   if (memo_) {
     memo_->suggestions = suggestionsMade_;
     memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
+    memo_->paths = options_.paths;
     memo_->patchable = patchable();
   }
 }

@@ -212,6 +212,7 @@ struct AnalysisMemo {
   std::size_t rulesTakenOver = 0;  // rule bodies this analysis did not resolve again
   std::size_t suggestions = 0;     // "did you mean" searches made, against suggestionLimit()
   std::size_t maxDiagnosticsPerFile = 0;
+  PathPolicy paths;  // what model paths were confined by
   // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes, no
   // syntax errors, no findings dropped by the per-file cap.
   bool patchable = false;

@@ -252,7 +252,8 @@ bool Analyzer::tryPatch() {
   if (!old.patchable || !onlyFreshDecl_ || onlyFreshDecl_->kind != ast::DeclKind::Rule || parseDiagnostics_ != 0 ||
       before.files.size() != 1 || before.trees.size() != 1 || before.trees[0].decls.size() != 1 ||
       before.trees[0].decls[0]->kind != ast::DeclKind::Rule || old.models != options_.models ||
-      old.maxDiagnosticsPerFile != options_.maxDiagnosticsPerFile || before.files[0]->path != program_.files[0]->path)
+      old.maxDiagnosticsPerFile != options_.maxDiagnosticsPerFile || old.paths.confine != options_.paths.confine ||
+      old.paths.allowedRoots != options_.paths.allowedRoots || before.files[0]->path != program_.files[0]->path)
     return false;
   auto& fresh = static_cast<ast::RuleDecl&>(*onlyFreshDecl_);
   auto& replaced = static_cast<ast::RuleDecl&>(*before.trees[0].decls[0]);
@@ -441,6 +442,7 @@ bool Analyzer::tryPatch() {
   memo_->models = options_.models;
   memo_->suggestions = suggestionsMade_;
   memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
+  memo_->paths = options_.paths;
   memo_->patchable = true;
   memo_->patched = true;
   return true;
