@@ -153,8 +153,9 @@ bool isWhite(const glm::vec4& c) {
 
 class Loader {
  public:
-  Loader(std::string_view text, const std::string& path, const LoadLimits& limits)
-      : text_(text), path_(path), limits_(limits) {}
+  // `describeOnly`: describe() will be asked, part() not; render vertices are not welded then.
+  Loader(std::string_view text, const std::string& path, const LoadLimits& limits, bool describeOnly = false)
+      : text_(text), path_(path), limits_(limits), describeOnly_(describeOnly) {}
 
   // Parses and validates the whole document; every LoadFailure is thrown from here.
   void run();
@@ -413,6 +414,9 @@ class Loader {
   std::vector<std::uint32_t> nextVertexOfPosition_;   // parallel to vertices_
   std::vector<std::uint32_t> indices_;
   bool anyTexcoord_ = false;
+  const bool describeOnly_;
+  std::vector<bool> positionUsed_;  // describeOnly_: positions that some triangle corner uses
+  std::size_t triangles_ = 0;       // describeOnly_: triangles seen
   std::vector<PartKey> keys_;
   std::optional<MorphMethod> morphMethod_;
   std::map<std::string, std::set<std::uint32_t>> anchorPositions_;  // name → white position indices
@@ -1125,6 +1129,18 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
       if (set.perCorner[c] != kNoColor && whiteItem[set.perCorner[c]]) it->second.insert(first + m.cornerPosition[c]);
   }
 
+  if (describeOnly_) {
+    // A description counts positions and triangles; welding corners into render vertices (by
+    // normal, colour and texture coordinate) only matters for the part itself.
+    positionUsed_.resize(globalPositions_.size(), false);
+    for (std::size_t t = 0; t + 2 < m.cornerPosition.size(); t += 3) {
+      for (std::size_t c = t; c < t + 3; ++c) positionUsed_[first + m.cornerPosition[c]] = true;
+      ++triangles_;
+    }
+    if (triangles_ > limits_.maxTriangles)
+      fail(m.element, "the part has more than " + std::to_string(limits_.maxTriangles) + " triangles");
+    return;
+  }
   if (!m.cornerTexcoord.empty()) anyTexcoord_ = true;
   firstVertexOfPosition_.resize(globalPositions_.size(), UINT32_MAX);
   vertices_.reserve(vertices_.size() + d.positions.size());
@@ -1493,9 +1509,9 @@ ModelInfo Loader::describe() const {
   info.status = ModelInfo::Status::Ok;
   info.path = path_;
   // What finish() would make of the loader's state, per COLLADA position instead of per render
-  // vertex: a colour anchor's vertices are the first render vertex of each of its positions.
-  std::vector<bool> hasVertex(globalPositions_.size(), false);
-  for (const VertexKey& k : vertices_) hasVertex[k.position] = true;
+  // vertex: the positions some triangle uses are those with a render vertex.
+  std::vector<bool> hasVertex = positionUsed_;
+  hasVertex.resize(globalPositions_.size(), false);
   std::vector<std::vector<glm::vec3>> deltas;  // per key, per position
   for (const PartKey& key : keys_) {
     info.shapeKeys.push_back(key.name);
@@ -1530,14 +1546,17 @@ ModelInfo Loader::describe() const {
     anchor.position = toArray(a.position);
     info.anchors.push_back(std::move(anchor));
   }
-  info.vertexCount = vertices_.size();
-  info.triangleCount = indices_.size() / 3;
-  if (!vertices_.empty()) {
-    glm::vec3 lo = globalPositions_[vertices_[0].position], hi = lo;
-    for (const VertexKey& k : vertices_) {
-      lo = glm::min(lo, globalPositions_[k.position]);
-      hi = glm::max(hi, globalPositions_[k.position]);
-    }
+  info.triangleCount = triangles_;
+  bool any = false;
+  glm::vec3 lo(0.0f), hi(0.0f);
+  for (std::size_t position = 0; position < hasVertex.size(); ++position) {
+    if (!hasVertex[position]) continue;
+    ++info.vertexCount;
+    lo = any ? glm::min(lo, globalPositions_[position]) : globalPositions_[position];
+    hi = any ? glm::max(hi, globalPositions_[position]) : globalPositions_[position];
+    any = true;
+  }
+  if (any) {
     info.boundsMin = toArray(lo);
     info.boundsMax = toArray(hi);
   }
@@ -1552,7 +1571,7 @@ namespace {
 // failure fills `error` and gives a default-constructed result.
 template <class Take>
 auto loadText(std::string_view text, const std::string& path, LoadError& error, const LoadLimits& limits,
-              Take take) -> decltype(take(std::declval<Loader&>())) {
+              Take take, bool describeOnly) -> decltype(take(std::declval<Loader&>())) {
   error = LoadError{};
   error.path = path;
   std::string converted;
@@ -1562,7 +1581,7 @@ auto loadText(std::string_view text, const std::string& path, LoadError& error, 
     return {};
   }
   try {
-    Loader loader(utf8, path, limits);
+    Loader loader(utf8, path, limits, describeOnly);
     loader.run();
     return take(loader);
   } catch (const LoadFailure& failure) {
@@ -1624,12 +1643,12 @@ std::shared_ptr<ModelInfo> takeDescription(Loader& loader) { return std::make_sh
 
 std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& path, LoadError& error,
                                       const LoadLimits& limits) {
-  return loadText(text, path, error, limits, takePart);
+  return loadText(text, path, error, limits, takePart, false);
 }
 
 std::shared_ptr<ModelInfo> describeColladaText(std::string_view text, const std::string& path, LoadError& error,
                                                const LoadLimits& limits) {
-  return loadText(text, path, error, limits, takeDescription);
+  return loadText(text, path, error, limits, takeDescription, true);
 }
 
 std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {

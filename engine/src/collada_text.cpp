@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 
 namespace mcl::engine::collada_detail {
 namespace {
@@ -80,6 +81,7 @@ namespace {
 // Exactly representable powers of ten: one multiplication or division by them rounds correctly.
 constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr std::uint64_t kPowersOfTenInteger[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
 
 // The common case of a mesh array, "-12.345e-3": digits with an optional fraction ('.' or a
 // locale's ',') and exponent, up to 19 significant digits. Returns nullptr when the token is
@@ -99,6 +101,35 @@ const char* parseSimpleFloat(const char* p, const char* end, float& out) {
   if (p < end && (*p == '.' || *p == ',')) {
     ++p;
     const char* const fractionStart = p;
+    // Up to eight fraction digits at once (exporters write six to nine); the loop below takes the rest.
+    if (end - p >= 8 && digits <= 11) {
+      std::uint64_t chunk;
+      std::memcpy(&chunk, p, 8);
+      const std::uint64_t values = chunk - 0x3030303030303030ull;
+      // Bytes that are no digit: below '0' (borrow) or above '9' (adding 0x76 carries into bit 7).
+      const std::uint64_t notDigit = (values | (values + 0x7676767676767676ull)) & 0x8080808080808080ull;
+      const int count = notDigit ? __builtin_ctzll(notDigit) / 8 : 8;
+      if (count > 0) {
+        // The digits to the high bytes, zeros before them, then pairs, quads and the eight.
+        std::uint64_t v = values << (8 * (8 - count));
+        v = ((v & 0x0F0F0F0F0F0F0F0Full) * 2561) >> 8;
+        v = ((v & 0x00FF00FF00FF00FFull) * 6553601) >> 16;
+        v = ((v & 0x0000FFFF0000FFFFull) * 42949672960001ull) >> 32;
+        const bool hadSignificant = mantissa != 0;
+        mantissa = mantissa * kPowersOfTenInteger[count] + v;
+        // Significant digits: all of them after a non-zero one, else those from the first non-zero
+        // (bytes 0..9 plus 0x7F set bit 7 exactly when they are not 0, with no carry between bytes).
+        if (hadSignificant) {
+          digits += count;
+        } else {
+          const std::uint64_t taken = count == 8 ? ~0ull : (1ull << (8 * count)) - 1;
+          const std::uint64_t nonZero = ((values & taken) + 0x7F7F7F7F7F7F7F7Full) & 0x8080808080808080ull & taken;
+          if (nonZero) digits += count - __builtin_ctzll(nonZero) / 8;
+        }
+        exponent -= count;
+        p += count;
+      }
+    }
     while (p < end && *p >= '0' && *p <= '9') {
       if (digits < 19) mantissa = mantissa * 10 + std::uint64_t(*p - '0'), digits += mantissa != 0, --exponent;
       ++p;

@@ -59,7 +59,16 @@ ModelInfo describePart(const Part& part) {
     a.position = toArray(anchor.position);
     info.anchors.push_back(std::move(a));
   }
-  info.vertexCount = part.positions.size();
+  // Vertices as the modelling tool counts them: the COLLADA positions the triangles use (a render
+  // vertex is one per distinct normal, colour and texture coordinate at a position).
+  std::vector<bool> counted;
+  for (std::uint32_t position : part.positionIndex) {
+    if (position >= counted.size()) counted.resize(position + 1, false);
+    if (!counted[position]) {
+      counted[position] = true;
+      ++info.vertexCount;
+    }
+  }
   info.triangleCount = part.triangleCount();
   info.boundsMin = toArray(part.boundsMin);
   info.boundsMax = toArray(part.boundsMax);

@@ -28,7 +28,7 @@ struct ModelInfo {
   std::string path;  // the file that was read
   std::vector<std::string> shapeKeys;
   std::vector<AnchorInfo> anchors;  // colour-set anchors and empty-node anchors
-  std::size_t vertexCount = 0;
+  std::size_t vertexCount = 0;    // COLLADA positions the triangles use, as a modelling tool counts vertices
   std::size_t triangleCount = 0;
   std::array<float, 3> boundsMin{}, boundsMax{};
 
