@@ -86,6 +86,26 @@ struct Harness {
             {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
                         {"contentChanges", {{{"range", range}, {"text", inserted}}}}}}};
   }
+  // Renders the other model in the middle rule, or back: an edit that changes what the call
+  // graph sees, so the whole program is analysed again (not patched).
+  Json nextGraphEdit() {
+    std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2;
+    std::size_t start = 0;
+    for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
+    while (text.compare(start, 1, "R") != 0) {
+      start = text.find('\n', start) + 1;
+      ++line;
+    }
+    const bool toCabin = version % 2 == 1;
+    const std::string from = toCabin ? "render(Tyre)" : "render(Cabin)", to = toCabin ? "render(Cabin)" : "render(Tyre)";
+    const std::size_t at = text.find(from, start);
+    const std::size_t column = at - start;
+    text.replace(at, from.size(), to);
+    Json range{{"start", {{"line", line}, {"character", column}}}, {"end", {{"line", line}, {"character", column + from.size()}}}};
+    return {{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
+            {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
+                        {"contentChanges", {{{"range", range}, {"text", to}}}}}}};
+  }
   Json positionAfter(const std::string& needle) const {
     std::size_t at = text.find(needle, text.size() / 2) + needle.size();
     std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
@@ -128,6 +148,26 @@ void BM_DidChangeToDiagnostics(benchmark::State& state) {
   // The benchmark is meant with the parts loaded: no finding may say they could not be read.
   for (const auto& d : h.workspace.diagnostics("/bench/generated.mcl"))
     if (d.code == "MCL010" || d.code == "MCL011" || d.code == "MCL019") state.SkipWithError(("a part was not loaded: " + d.message).c_str());
+  const std::string* served = h.workspace.text("/bench/generated.mcl");
+  if (!served || *served != h.text) state.SkipWithError("the server's text differs from the edited text");
+  report(state, ms);
+}
+
+// The same latency for an edit that changes the call graph's input (a render), which takes the
+// whole reanalysis instead of a patch.
+void BM_DidChangeGraphToDiagnostics(benchmark::State& state) {
+  Harness h(static_cast<int>(state.range(0)));
+  std::vector<double> ms;
+  for (auto _ : state) {
+    const Json change = h.nextGraphEdit();
+    timed(state, ms, [&] {
+      h.handle(change);
+      h.server.publishStale();
+    });
+    if (h.sent.empty() || h.sent.back().value("method", "") != "textDocument/publishDiagnostics")
+      state.SkipWithError("no diagnostics were published");
+    h.sent.clear();
+  }
   const std::string* served = h.workspace.text("/bench/generated.mcl");
   if (!served || *served != h.text) state.SkipWithError("the server's text differs from the edited text");
   report(state, ms);
@@ -201,6 +241,7 @@ void BM_MemoryPerDocument(benchmark::State& state) {
 // Fewer samples at 20 000 lines: each one re-analyses the whole file.
 BENCHMARK(BM_DidChangeToDiagnostics)->Arg(1000)->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DidChangeToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DidChangeGraphToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Completion)->Arg(1000)->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Completion)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hover)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond);

@@ -222,8 +222,8 @@ bool inside(const SourceLocation& where, const TextRange& rule) {
   return where.file == 0 && where.range.begin >= rule.begin && where.range.end <= rule.end;
 }
 
-// Whether two resolutions of a rule body look the same from outside it: the graph analysis, the
-// model checks and the unused-name checks read only these.
+// Whether two resolutions of a rule body look the same to the graph analysis and the model checks,
+// which read only these. (The unused-name checks read whether a name is used at all: tryPatch.)
 bool sameFromOutside(const RuleFacts& before, const RuleFacts& after) {
   auto sameEdges = [](const CallEdge& a, const CallEdge& b) { return a.to == b.to && a.mayBeSkipped == b.mayBeSkipped; };
   auto sameRenders = [](const RenderSite& a, const RenderSite& b) { return a.model == b.model; };
@@ -234,14 +234,10 @@ bool sameFromOutside(const RuleFacts& before, const RuleFacts& after) {
   auto sameCalls = [](const CallSite& a, const CallSite& b) {
     return a.call->rule == b.call->rule && a.call->model == b.call->model && a.call->overload == b.call->overload;
   };
-  auto sameUses = [](const std::pair<SymbolId, SourceLocation>& a, const std::pair<SymbolId, SourceLocation>& b) {
-    return a.first == b.first;
-  };
   return std::equal(before.edges.begin(), before.edges.end(), after.edges.begin(), after.edges.end(), sameEdges) &&
          std::equal(before.renders.begin(), before.renders.end(), after.renders.begin(), after.renders.end(), sameRenders) &&
          std::equal(before.snaps.begin(), before.snaps.end(), after.snaps.begin(), after.snaps.end(), sameSnaps) &&
-         std::equal(before.calls.begin(), before.calls.end(), after.calls.begin(), after.calls.end(), sameCalls) &&
-         std::equal(before.uses.begin(), before.uses.end(), after.uses.begin(), after.uses.end(), sameUses);
+         std::equal(before.calls.begin(), before.calls.end(), after.calls.begin(), after.calls.end(), sameCalls);
 }
 
 }  // namespace
@@ -323,6 +319,17 @@ bool Analyzer::tryPatch() {
   }
   for (const auto& use : facts.uses) local = local && inside(use.second, now);
   for (const auto& anchor : facts.anchors) local = local && inside({anchor.file, anchor.range}, now);
+  // Uses may come and go as long as every name stays used, or unused, as it was (MCL102, MCL103).
+  std::vector<std::int32_t> useChange(program_.symbols.size(), 0);
+  for (const auto& use : oldFacts->uses) --useChange[use.first];
+  for (const auto& use : facts.uses) ++useChange[use.first];
+  std::vector<std::uint32_t> newUses(program_.symbols.size(), 0);
+  for (const auto& use : facts.uses) ++newUses[use.first];
+  for (SymbolId id = 0; id < program_.symbols.size() && local; ++id) {
+    if (useChange[id] == 0) continue;
+    const std::int64_t usesBefore = std::int64_t(program_.symbols[id].uses.size()) - newUses[id];
+    local = (usesBefore > 0) == (usesBefore + useChange[id] > 0);
+  }
   if (!local || !sameFromOutside(*oldFacts, facts)) {
     // Undo: the earlier program gets its tables back as they were; the full analysis follows.
     for (auto it = facts.uses.rbegin(); it != facts.uses.rend(); ++it) program_.symbols[it->first].uses.pop_back();
@@ -369,8 +376,6 @@ bool Analyzer::tryPatch() {
   sortDiagnostics(diagnostics);
   program_.diagnostics = std::move(diagnostics);
 
-  std::vector<std::uint32_t> newUses(program_.symbols.size(), 0);
-  for (const auto& use : facts.uses) ++newUses[use.first];
   std::vector<SourceLocation> merged;
   auto inOrder = [](const SourceLocation& a, const SourceLocation& b) {
     return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;

@@ -248,14 +248,23 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   // A finding that appears and goes inside the body (a division by zero) is the body's own.
   CHECK(edit("power / seats", "power / seats / 0", 12));
   CHECK(edit("power / seats / 0", "power / seats", 12));
-  // What other rules see changes: the call graph, a use, a render: the whole analysis runs.
+  // Other names used, each still used somewhere (and the unused-name checks unchanged).
+  CHECK(edit("power > 0.3", "seats > 3", 7));
+  // What other rules see changes: the call graph, a render: the whole analysis runs.
   CHECK_FALSE(edit("container(R21)", "container(Leaf)", 20));
-  CHECK_FALSE(edit("power > 0.3", "seats > 3", 7));
   CHECK_FALSE(edit("render(Body)", "render(Wheel)", 9));
   // A syntax error, and its repair, are not patched either; the next body edit is again.
   CHECK_FALSE(edit("shape(round,", "shape(round", 3));
   CHECK_FALSE(edit("shape(round", "shape(round,", 3));
   CHECK(edit("0.3", "0.4", 33));
+  // A name that was unused gets its first use, and loses it again (MCL103 goes and comes back):
+  // the whole analysis runs.
+  text.insert(text.find("attr bool sporty"), "attr float spare (0, 1, 0.5);\n");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  CHECK_FALSE(edit("power > 0.3", "spare > 0.3", 14));
+  CHECK_FALSE(edit("spare > 0.3", "power > 0.3", 14));
+  CHECK(edit("power > 0.3", "seats > 3", 15));
   // Facts taken over after patches still land where their rules are now.
   text.replace(text.find("attr float power (0, 1, 0.5)"), 28, "attr float power (0, 2, 0.5)");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
@@ -279,7 +288,18 @@ TEST_CASE("patched reanalyses equal fresh analyses through random edits inside b
     // A number, an alignment or the spacing of one rule, as typing inside a body changes them.
     const std::size_t rule = text.find("R" + std::to_string(random() % 30) + " ->");
     const std::size_t end = text.find(";\n", rule);
-    switch (random() % 3) {
+    switch (random() % 4) {
+      case 3: {  // other names in the shape weight: uses change, every name stays used
+        const char* forms[] = {"power / seats", "seats / power", "power / power"};
+        for (const char* form : forms) {
+          const std::size_t at = text.find(form, rule);
+          if (at < end) {
+            text.replace(at, std::strlen(form), forms[random() % 3]);
+            break;
+          }
+        }
+        break;
+      }
       case 0: {
         const std::size_t at = text.find("> 0.", rule);
         if (at < end) text.insert(at + 4, 1, static_cast<char>('0' + random() % 10));
