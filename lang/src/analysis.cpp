@@ -251,6 +251,10 @@ void Analyzer::finish() {
 
   // Cap per file after sorting, so that the findings kept are the first ones in the text.
   sortDiagnostics(program_.diagnostics);
+  capFindings();
+}
+
+void Analyzer::capFindings() {
   std::vector<Diagnostic> kept;
   kept.reserve(program_.diagnostics.size());
   std::vector<std::size_t> perFile(program_.files.size(), 0);

@@ -217,6 +217,7 @@ struct AnalysisMemo {
   // syntax errors, no findings dropped by the per-file cap.
   bool patchable = false;
   bool patched = false;  // this analysis patched the earlier program instead of rebuilding it
+  bool graphChecked = false;  // … and ran the graph checks again, the patched rule having changed them
 };
 }  // namespace mcl
 
@@ -253,6 +254,9 @@ class Analyzer {
   bool mentionedInBrokenText(const std::string& name) const;
   void followIncludes(FileId file, std::vector<FileId>& chain, std::vector<const ast::IncludeDecl*>& via);
   void finish();
+  // Keeps the first maxDiagnosticsPerFile findings of each file (they must be sorted), with a
+  // note on the last one kept saying how many were dropped.
+  void capFindings();
 
   // --- declare (analysis_symbols.cpp)
   void declareBuiltins();

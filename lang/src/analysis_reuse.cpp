@@ -218,6 +218,14 @@ bool Analyzer::patchable() const {
 
 namespace {
 
+// Findings of the graph and snap checks (analyseGraph, checkGaps): a patch that changes what
+// they read drops them all and runs those checks again.
+bool isGraphFinding(const Diagnostic& d) {
+  for (const char* code : {"MCL017", "MCL101", "MCL102", "MCL103", "MCL106", "MCL108", "MCL110"})
+    if (d.code == code) return true;
+  return false;
+}
+
 bool inside(const SourceLocation& where, const TextRange& rule) {
   return where.file == 0 && where.range.begin >= rule.begin && where.range.end <= rule.end;
 }
@@ -269,8 +277,20 @@ bool Analyzer::tryPatch() {
         options_.models->describe(s.resolvedPath) != s.info)
       return false;
   // Findings in the rule must be its body's own (they are replaced); no other may point into it.
+  // A graph finding in or into the rule may have moved with the edit: those checks run again.
+  bool graphFindingInRule = false;
+  auto overlaps = [&](const SourceLocation& at) {
+    return at.file == 0 && at.range.end > was.begin && at.range.begin < was.end;
+  };
   std::size_t findingsInside = 0;
   for (const Diagnostic& d : before.diagnostics) {
+    if (isGraphFinding(d)) {
+      graphFindingInRule = graphFindingInRule || overlaps(d.where) || inside(d.where, was);
+      for (const auto& n : d.notes) graphFindingInRule = graphFindingInRule || overlaps(n.where);
+      for (const auto& f : d.fixes)
+        for (const auto& e : f.edits) graphFindingInRule = graphFindingInRule || overlaps(e.where);
+      continue;
+    }
     const bool own = inside(d.where, was);
     findingsInside += own;
     if (!own && d.where.file == 0 && d.where.range.end > was.begin && d.where.range.begin < was.end) return false;
@@ -309,8 +329,7 @@ bool Analyzer::tryPatch() {
   facts.anchors = std::move(anchorUses_);
   facts.suggestions = suggestionsMade_ - (old.suggestions - oldFacts->suggestions);
 
-  bool local = suggestionsMade_ < suggestionLimit() &&
-               before.diagnostics.size() - findingsInside + facts.diagnostics.size() < options_.maxDiagnosticsPerFile;
+  bool local = suggestionsMade_ < suggestionLimit();
   for (const auto& d : facts.diagnostics) {
     local = local && inside(d.where, now);
     for (const auto& n : d.notes) local = local && (n.where.file == kNoFile || inside(n.where, now));
@@ -319,18 +338,20 @@ bool Analyzer::tryPatch() {
   }
   for (const auto& use : facts.uses) local = local && inside(use.second, now);
   for (const auto& anchor : facts.anchors) local = local && inside({anchor.file, anchor.range}, now);
-  // Uses may come and go as long as every name stays used, or unused, as it was (MCL102, MCL103).
+  // The graph checks' findings stay as they are when the body looks the same to them, with every
+  // name used, or unused, as it was (MCL102, MCL103); else they are found again after the patch.
   std::vector<std::int32_t> useChange(program_.symbols.size(), 0);
   for (const auto& use : oldFacts->uses) --useChange[use.first];
   for (const auto& use : facts.uses) ++useChange[use.first];
   std::vector<std::uint32_t> newUses(program_.symbols.size(), 0);
   for (const auto& use : facts.uses) ++newUses[use.first];
-  for (SymbolId id = 0; id < program_.symbols.size() && local; ++id) {
+  bool keepGraph = !graphFindingInRule && sameFromOutside(*oldFacts, facts);
+  for (SymbolId id = 0; id < program_.symbols.size() && keepGraph; ++id) {
     if (useChange[id] == 0) continue;
     const std::int64_t usesBefore = std::int64_t(program_.symbols[id].uses.size()) - newUses[id];
-    local = (usesBefore > 0) == (usesBefore + useChange[id] > 0);
+    keepGraph = (usesBefore > 0) == (usesBefore + useChange[id] > 0);
   }
-  if (!local || !sameFromOutside(*oldFacts, facts)) {
+  if (!local) {
     // Undo: the earlier program gets its tables back as they were; the full analysis follows.
     for (auto it = facts.uses.rbegin(); it != facts.uses.rend(); ++it) program_.symbols[it->first].uses.pop_back();
     program_.callsOf[rule] = std::move(oldCalls);
@@ -365,7 +386,8 @@ bool Analyzer::tryPatch() {
   std::vector<Diagnostic> diagnostics;
   diagnostics.reserve(before.diagnostics.size() - findingsInside + facts.diagnostics.size());
   for (Diagnostic& d : before.diagnostics) {
-    if (inside(d.where, was)) continue;
+    const bool graph = isGraphFinding(d);
+    if ((graph && !keepGraph) || (!graph && inside(d.where, was))) continue;
     move(d.where);
     for (auto& n : d.notes) move(n.where);
     for (auto& f : d.fixes)
@@ -373,7 +395,6 @@ bool Analyzer::tryPatch() {
     diagnostics.push_back(std::move(d));
   }
   for (const Diagnostic& d : facts.diagnostics) diagnostics.push_back(d);
-  sortDiagnostics(diagnostics);
   program_.diagnostics = std::move(diagnostics);
 
   std::vector<SourceLocation> merged;
@@ -413,7 +434,7 @@ bool Analyzer::tryPatch() {
   }
 
   program_.startDecl = before.startDecl;
-  program_.reachable = std::move(before.reachable);
+  if (keepGraph) program_.reachable = std::move(before.reachable);
   std::vector<Program::AnchorRef> anchors;
   anchors.reserve(before.anchorRefs.size() - oldFacts->anchors.size() + facts.anchors.size());
   bool placed = false;
@@ -442,14 +463,38 @@ bool Analyzer::tryPatch() {
   fresh.factsSlot = slot;
   memo_->rules[slot] = std::move(facts);
   memo_->rulesTakenOver = memo_->rules.size() - 1;
+
+  if (!keepGraph) {
+    // The graph checks read every rule's edges, renders and snaps in declaration order, as the
+    // full analysis adds them; their findings point at the syntax tree, which is current.
+    edges_.clear();
+    renders_.clear();
+    snaps_.clear();
+    renderCountOfModel_.assign(program_.symbols.size(), 0);
+    for (const auto& decl : program_.trees[0].decls) {
+      if (decl->kind != ast::DeclKind::Rule) continue;
+      const RuleFacts* kept = memo_->factsOf(static_cast<const ast::RuleDecl&>(*decl));
+      if (!kept) continue;
+      append(edges_, kept->edges);
+      append(renders_, kept->renders);
+      for (const auto& render : kept->renders)
+        if (render.model != kNoSymbol) ++renderCountOfModel_[render.model];
+      append(snaps_, kept->snaps);
+    }
+    analyseGraph();
+    checkGaps();
+  }
+  sortDiagnostics(program_.diagnostics);
+  capFindings();
   memo_->startIsValid = startIsValid_;
   memo_->allModelsLoaded = allModelsLoaded_;
   memo_->models = options_.models;
   memo_->suggestions = suggestionsMade_;
   memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
   memo_->paths = options_.paths;
-  memo_->patchable = true;
+  memo_->patchable = patchable();
   memo_->patched = true;
+  memo_->graphChecked = !keepGraph;
   return true;
 }
 

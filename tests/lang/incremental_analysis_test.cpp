@@ -248,23 +248,33 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   // A finding that appears and goes inside the body (a division by zero) is the body's own.
   CHECK(edit("power / seats", "power / seats / 0", 12));
   CHECK(edit("power / seats / 0", "power / seats", 12));
-  // Other names used, each still used somewhere (and the unused-name checks unchanged).
+  // Other names used, each still used somewhere: the graph checks' findings stay as they were.
   CHECK(edit("power > 0.3", "seats > 3", 7));
-  // What other rules see changes: the call graph, a render: the whole analysis runs.
-  CHECK_FALSE(edit("container(R21)", "container(Leaf)", 20));
-  CHECK_FALSE(edit("render(Body)", "render(Wheel)", 9));
-  // A syntax error, and its repair, are not patched either; the next body edit is again.
+  CHECK_FALSE(program->memo->graphChecked);
+  // What the graph checks read changes (a call, a render): patched, and those checks run again.
+  CHECK(edit("container(R21)", "container(Leaf)", 20));
+  CHECK(program->memo->graphChecked);
+  CHECK(edit("render(Body)", "render(Wheel)", 9));
+  CHECK(program->memo->graphChecked);
+  CHECK(edit("container(Leaf)", "container(R21)", 20));
+  // A call of an unknown rule (an error in the body, a subtree that may render anything).
+  CHECK(edit("container(R22)", "container(R2x)", 21));
+  CHECK(edit("container(R2x)", "container(R22)", 21));
+  // A syntax error, and its repair, are not patched; the next body edit is again.
   CHECK_FALSE(edit("shape(round,", "shape(round", 3));
   CHECK_FALSE(edit("shape(round", "shape(round,", 3));
   CHECK(edit("0.3", "0.4", 33));
-  // A name that was unused gets its first use, and loses it again (MCL103 goes and comes back):
-  // the whole analysis runs.
+  // A name that was unused gets its first use, and loses it again (MCL103 goes and comes back).
   text.insert(text.find("attr bool sporty"), "attr float spare (0, 1, 0.5);\n");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
-  CHECK_FALSE(edit("power > 0.3", "spare > 0.3", 14));
-  CHECK_FALSE(edit("spare > 0.3", "power > 0.3", 14));
+  CHECK(edit("power > 0.3", "spare > 0.3", 14));
+  CHECK(program->memo->graphChecked);
+  CHECK(edit("spare > 0.3", "power > 0.3", 14));
   CHECK(edit("power > 0.3", "seats > 3", 15));
+  // A cycle nothing can stop (MCL017, with notes in other rules) appears and goes again.
+  CHECK(edit("container(R11)", "container(R11), container(R5)", 10));
+  CHECK(edit("container(R11), container(R5)", "container(R11)", 10));
   // Facts taken over after patches still land where their rules are now.
   text.replace(text.find("attr float power (0, 1, 0.5)"), 28, "attr float power (0, 2, 0.5)");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
@@ -288,7 +298,15 @@ TEST_CASE("patched reanalyses equal fresh analyses through random edits inside b
     // A number, an alignment or the spacing of one rule, as typing inside a body changes them.
     const std::size_t rule = text.find("R" + std::to_string(random() % 30) + " ->");
     const std::size_t end = text.find(";\n", rule);
-    switch (random() % 4) {
+    switch (random() % 5) {
+      case 4: {  // another callee: the call graph changes (and may close a cycle)
+        const std::size_t at = text.find("container(R", rule);
+        if (at < end) {
+          const std::size_t close = text.find(')', at);
+          text.replace(at + 10, close - at - 10, "R" + std::to_string(random() % 30));
+        }
+        break;
+      }
       case 3: {  // other names in the shape weight: uses change, every name stays used
         const char* forms[] = {"power / seats", "seats / power", "power / power"};
         for (const char* form : forms) {
