@@ -106,6 +106,26 @@ struct Harness {
             {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
                         {"contentChanges", {{{"range", range}, {"text", to}}}}}}};
   }
+  // Deletes the closing parenthesis of the middle rule's first call, or types it again: the
+  // syntax error a half-typed call is.
+  Json nextSyntaxErrorEdit() {
+    std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2;
+    std::size_t start = 0;
+    for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
+    while (text.compare(start, 1, "R") != 0) {
+      start = text.find('\n', start) + 1;
+      ++line;
+    }
+    const bool breaking = version % 2 == 1;
+    const std::size_t at = text.find(breaking ? ") : render" : " : render", start) + (breaking ? 0 : 0);
+    const std::size_t column = at - start;
+    if (breaking) text.erase(at, 1);
+    else text.insert(at, ")");
+    Json range{{"start", {{"line", line}, {"character", column}}}, {"end", {{"line", line}, {"character", column + (breaking ? 1 : 0)}}}};
+    return {{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
+            {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
+                        {"contentChanges", {{{"range", range}, {"text", breaking ? "" : ")"}}}}}}};
+  }
   Json positionAfter(const std::string& needle) const {
     std::size_t at = text.find(needle, text.size() / 2) + needle.size();
     std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
@@ -153,13 +173,13 @@ void BM_DidChangeToDiagnostics(benchmark::State& state) {
   report(state, ms);
 }
 
-// The same latency for an edit that changes the call graph's input (a render), which takes the
-// whole reanalysis instead of a patch.
-void BM_DidChangeGraphToDiagnostics(benchmark::State& state) {
+// The same latency for an edit that changes the call graph's input (a render): a patch that runs
+// the graph checks again.
+void didChangeLatency(benchmark::State& state, Json (Harness::*nextEdit)()) {
   Harness h(static_cast<int>(state.range(0)));
   std::vector<double> ms;
   for (auto _ : state) {
-    const Json change = h.nextGraphEdit();
+    const Json change = (h.*nextEdit)();
     timed(state, ms, [&] {
       h.handle(change);
       h.server.publishStale();
@@ -171,6 +191,11 @@ void BM_DidChangeGraphToDiagnostics(benchmark::State& state) {
   const std::string* served = h.workspace.text("/bench/generated.mcl");
   if (!served || *served != h.text) state.SkipWithError("the server's text differs from the edited text");
   report(state, ms);
+}
+void BM_DidChangeGraphToDiagnostics(benchmark::State& state) { didChangeLatency(state, &Harness::nextGraphEdit); }
+// And for a syntax error appearing and going again, which the parser must recover from.
+void BM_DidChangeSyntaxErrorToDiagnostics(benchmark::State& state) {
+  didChangeLatency(state, &Harness::nextSyntaxErrorEdit);
 }
 
 void BM_Completion(benchmark::State& state) {
@@ -242,6 +267,7 @@ void BM_MemoryPerDocument(benchmark::State& state) {
 BENCHMARK(BM_DidChangeToDiagnostics)->Arg(1000)->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DidChangeToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DidChangeGraphToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DidChangeSyntaxErrorToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Completion)->Arg(1000)->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Completion)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hover)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond);

@@ -197,11 +197,13 @@ for target, prefix, limit in (
     row(target, fmt(p99, 2) + " ms" if p99 is not None else "n/a (no bench_lsp)", p99sp, "p50 of the same run",
         fmt(p50, 2) + " ms" if p50 is not None else "", "%.2f×" % (p99 / p50) if p99 and p50 else "",
         p99 <= limit if p99 is not None else None)
-p99, p99sp = lsp_stat("BM_DidChangeGraphToDiagnostics/20000/", "p99_ms")
-p50, _ = lsp_stat("BM_DidChangeGraphToDiagnostics/20000/", "p50_ms")
-row("… an edit that changes the call graph's input (a render), 20 000 lines: whole reanalysis (p99; reported)",
-    fmt(p99, 2) + " ms" if p99 is not None else "n/a", p99sp, "p50 of the same run", fmt(p50, 2) + " ms" if p50 is not None else "",
-    "%.2f×" % (p99 / p50) if p99 and p50 else "", None)
+for name, what in (("BM_DidChangeGraphToDiagnostics", "an edit that changes what the graph checks read (a render)"),
+                   ("BM_DidChangeSyntaxErrorToDiagnostics", "a syntax error appearing and going (a parenthesis)")):
+    p99, p99sp = lsp_stat(name + "/20000/", "p99_ms")
+    p50, _ = lsp_stat(name + "/20000/", "p50_ms")
+    row("… %s, 20 000 lines, under 16 ms (p99)" % what,
+        fmt(p99, 2) + " ms" if p99 is not None else "n/a", p99sp, "p50 of the same run", fmt(p50, 2) + " ms" if p50 is not None else "",
+        "%.2f×" % (p99 / p50) if p99 and p50 else "", p99 <= 16 if p99 is not None else None)
 for lines in (1000, 20000):
     p99, p99sp = lsp_stat("BM_Hover/%d/" % lines, "p99_ms")
     p50, _ = lsp_stat("BM_Hover/%d/" % lines, "p50_ms")

@@ -88,7 +88,6 @@ FileId Analyzer::loadFile(const std::string& path, std::string text) {
   }
   program_.trees.push_back(std::move(parsed.tree));
   syntaxErrors_.emplace_back();
-  parseDiagnostics_ += parsed.diagnostics.size();
   for (auto& d : parsed.diagnostics) {
     // An error with a fix (a missing comma or semicolon) was repaired exactly in the tree; only
     // the others may have cost text.

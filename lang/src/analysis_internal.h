@@ -125,7 +125,8 @@ class Groups {
 // without resolving the body (when neither the body nor what it depends on changed).
 struct RuleFacts {
   const ast::RuleDecl* rule = nullptr;  // whose facts these are
-  bool reusable = false;  // every finding lies inside the rule, and no syntax error touches it
+  bool local = false;     // every finding, use and anchor lies inside the rule
+  bool reusable = false;  // local, no syntax error touches the rule, suggestions were not capped
   // Set while a reanalysis takes the rule over unchanged (same file).
   bool takenOver = false;
   // Where the rule began when these positions were right: a rule moved since then moves them by
@@ -214,7 +215,7 @@ struct AnalysisMemo {
   std::size_t maxDiagnosticsPerFile = 0;
   PathPolicy paths;  // what model paths were confined by
   // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes, no
-  // syntax errors, no findings dropped by the per-file cap.
+  // findings dropped by the per-file cap (syntax errors are checked there: all in the edited rule).
   bool patchable = false;
   bool patched = false;  // this analysis patched the earlier program instead of rebuilding it
   bool graphChecked = false;  // … and ran the graph checks again, the patched rule having changed them
@@ -352,10 +353,9 @@ class Analyzer {
   bool reuseFacts_ = false;        // the earlier rule facts hold (same dependencies)
   std::vector<std::pair<SymbolId, SourceLocation>>* recordingUses_ = nullptr;  // while recording facts
   // The last reparse of the root: the one declaration it parsed afresh when it took every other
-  // over (null otherwise), and how many findings parsing the files gave.
+  // over (null otherwise).
   ast::Decl* onlyFreshDecl_ = nullptr;
   std::vector<ast::Decl*> staleResolutions_;
-  std::size_t parseDiagnostics_ = 0;
 
   std::unordered_map<std::string, FileId> fileByPath_;
   std::unique_ptr<PathConfinement> paths_;  // made in run(), from the root file

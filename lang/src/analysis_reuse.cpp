@@ -176,7 +176,7 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   auto inside = [&](const SourceLocation& where) {
     return where.file == file && where.range.begin >= rule.range.begin && where.range.end <= rule.range.end;
   };
-  bool local = !overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
+  bool local = true;
   facts.diagnostics = tail(program_.diagnostics, diagnostics);
   for (const auto& d : facts.diagnostics) {
     local = local && inside(d.where);
@@ -192,7 +192,8 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   facts.anchors = tail(anchorUses_, anchors);
   for (const auto& anchor : facts.anchors) local = local && inside({anchor.file, anchor.range});
   facts.suggestions = suggestionsMade_ - suggestions;
-  facts.reusable = local;
+  facts.local = local;
+  facts.reusable = local && !overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
   facts.recordedAt = rule.range.begin;
   memo_->keep(rule, std::move(facts));
 }
@@ -207,7 +208,7 @@ void Analyzer::forgetStaleResolutions() {
 }
 
 bool Analyzer::patchable() const {
-  if (program_.files.size() != 1 || parseDiagnostics_ != 0 || program_.diagnostics.size() >= options_.maxDiagnosticsPerFile ||
+  if (program_.files.size() != 1 || program_.diagnostics.size() >= options_.maxDiagnosticsPerFile ||
       suggestionsMade_ >= suggestionLimit())
     return false;
   // An include that could not be read would be tried again by a full analysis.
@@ -253,7 +254,7 @@ bool sameFromOutside(const RuleFacts& before, const RuleFacts& after) {
 bool Analyzer::tryPatch() {
   Program& before = *earlier_;
   AnalysisMemo& old = *before.memo;
-  if (!old.patchable || !onlyFreshDecl_ || onlyFreshDecl_->kind != ast::DeclKind::Rule || parseDiagnostics_ != 0 ||
+  if (!old.patchable || !onlyFreshDecl_ || onlyFreshDecl_->kind != ast::DeclKind::Rule ||
       before.files.size() != 1 || before.trees.size() != 1 || before.trees[0].decls.size() != 1 ||
       before.trees[0].decls[0]->kind != ast::DeclKind::Rule || old.models != options_.models ||
       old.maxDiagnosticsPerFile != options_.maxDiagnosticsPerFile || old.paths.confine != options_.paths.confine ||
@@ -263,7 +264,7 @@ bool Analyzer::tryPatch() {
   auto& replaced = static_cast<ast::RuleDecl&>(*before.trees[0].decls[0]);
   RuleFacts* oldFacts = old.factsOf(replaced);
   const SymbolId rule = before.lookup(SymbolKind::Rule, replaced.name);
-  if (!oldFacts || !oldFacts->reusable || fresh.name != replaced.name || rule == kNoSymbol ||
+  if (!oldFacts || !oldFacts->local || fresh.name != replaced.name || rule == kNoSymbol ||
       before.symbols[rule].decl != &replaced)
     return false;
   // The edit lies inside the rule: before it nothing moved, after it everything by `delta`.
@@ -277,6 +278,22 @@ bool Analyzer::tryPatch() {
         options_.models->describe(s.resolvedPath) != s.info)
       return false;
   // Findings in the rule must be its body's own (they are replaced); no other may point into it.
+  // Syntax errors (MCL001, with their notes) may lie only in the edited rule, before and after:
+  // they change what the graph checks read (a broken rule may render anything, names in its text
+  // count as used), so those run again.
+  bool syntaxErrors = !program_.diagnostics.empty();
+  for (const Diagnostic& d : program_.diagnostics) {
+    if (!inside(d.where, now)) return false;
+    for (const auto& n : d.notes)
+      if (n.where.file != kNoFile && !inside(n.where, now)) return false;
+  }
+  for (const Diagnostic& d : before.diagnostics)
+    if (d.code == "MCL001") {
+      if (!inside(d.where, was)) return false;
+      for (const auto& n : d.notes)
+        if (n.where.file != kNoFile && !inside(n.where, was)) return false;
+      syntaxErrors = true;
+    }
   // A graph finding in or into the rule may have moved with the edit: those checks run again.
   bool graphFindingInRule = false;
   auto overlaps = [&](const SourceLocation& at) {
@@ -292,7 +309,7 @@ bool Analyzer::tryPatch() {
       continue;
     }
     const bool own = inside(d.where, was);
-    findingsInside += own;
+    findingsInside += own && d.code != "MCL001";  // syntax errors are the parser's, not the body's
     if (!own && d.where.file == 0 && d.where.range.end > was.begin && d.where.range.begin < was.end) return false;
     for (const auto& n : d.notes)
       if (!own && n.where.file == 0 && n.where.range.end > was.begin && n.where.range.begin < was.end) return false;
@@ -316,6 +333,9 @@ bool Analyzer::tryPatch() {
       knownShapeKeys_.insert(s.info->shapeKeys.begin(), s.info->shapeKeys.end());
   std::vector<CallSite> oldCalls = std::move(program_.callsOf[rule]);
   program_.callsOf[rule].clear();
+  std::vector<Diagnostic> parseFindings = std::move(program_.diagnostics);
+  program_.diagnostics.clear();
+  collectBrokenDeclarations();
   RuleFacts facts;
   recordingUses_ = &facts.uses;
   resolveRuleBody(0, fresh, rule);
@@ -345,7 +365,7 @@ bool Analyzer::tryPatch() {
   for (const auto& use : facts.uses) ++useChange[use.first];
   std::vector<std::uint32_t> newUses(program_.symbols.size(), 0);
   for (const auto& use : facts.uses) ++newUses[use.first];
-  bool keepGraph = !graphFindingInRule && sameFromOutside(*oldFacts, facts);
+  bool keepGraph = !syntaxErrors && !graphFindingInRule && sameFromOutside(*oldFacts, facts);
   for (SymbolId id = 0; id < program_.symbols.size() && keepGraph; ++id) {
     if (useChange[id] == 0) continue;
     const std::int64_t usesBefore = std::int64_t(program_.symbols[id].uses.size()) - newUses[id];
@@ -353,6 +373,8 @@ bool Analyzer::tryPatch() {
   }
   if (!local) {
     // Undo: the earlier program gets its tables back as they were; the full analysis follows.
+    program_.diagnostics = std::move(parseFindings);
+    brokenDeclarations_.clear();
     for (auto it = facts.uses.rbegin(); it != facts.uses.rend(); ++it) program_.symbols[it->first].uses.pop_back();
     program_.callsOf[rule] = std::move(oldCalls);
     before.symbols = std::move(program_.symbols);
@@ -394,6 +416,7 @@ bool Analyzer::tryPatch() {
       for (auto& e : f.edits) move(e.where);
     diagnostics.push_back(std::move(d));
   }
+  for (Diagnostic& d : parseFindings) diagnostics.push_back(std::move(d));
   for (const Diagnostic& d : facts.diagnostics) diagnostics.push_back(d);
   program_.diagnostics = std::move(diagnostics);
 
@@ -456,7 +479,8 @@ bool Analyzer::tryPatch() {
   // The memo: every rule keeps its facts (positions fixed when next taken over), this one anew.
   memo_->rules = std::move(old.rules);
   for (auto& kept : memo_->rules) kept.takenOver = false;
-  facts.reusable = true;
+  facts.local = true;
+  facts.reusable = !overlapsSyntaxError(0, fresh.range);
   facts.recordedAt = fresh.range.begin;
   const std::uint32_t slot = replaced.factsSlot;
   facts.rule = &fresh;

@@ -260,9 +260,22 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   // A call of an unknown rule (an error in the body, a subtree that may render anything).
   CHECK(edit("container(R22)", "container(R2x)", 21));
   CHECK(edit("container(R2x)", "container(R22)", 21));
-  // A syntax error, and its repair, are not patched; the next body edit is again.
-  CHECK_FALSE(edit("shape(round,", "shape(round", 3));
-  CHECK_FALSE(edit("shape(round", "shape(round,", 3));
+  // A syntax error in the body, and its repair (the graph checks run again: a broken rule may
+  // render anything, and names in its text count as used).
+  CHECK(edit("shape(round, power", "shape(round power", 3));
+  CHECK(program->memo->graphChecked);
+  // While one rule is broken, an edit in another one takes the whole analysis.
+  CHECK_FALSE(edit("render(Wheel) * seats", "render(Wheel) * * seats", 4));
+  CHECK_FALSE(edit("shape(round power", "shape(round, power", 3));
+  CHECK(edit("render(Wheel) * * seats", "render(Wheel) * seats", 4));
+  // A parenthesis left open, and closed again.
+  CHECK(edit("container(R5),", "container(R5,", 4));
+  CHECK(edit("container(R5,", "container(R5),", 4));
+  // Two broken rules: the second error is not in the rule edited, so the whole analysis runs.
+  CHECK(edit("render(Body)", "render(Body", 6));
+  CHECK_FALSE(edit("render(Body)", "render(Body", 8));
+  CHECK_FALSE(edit("render(Body", "render(Body)", 6));
+  CHECK(edit("render(Body", "render(Body)", 8));
   CHECK(edit("0.3", "0.4", 33));
   // A name that was unused gets its first use, and loses it again (MCL103 goes and comes back).
   text.insert(text.find("attr bool sporty"), "attr float spare (0, 1, 0.5);\n");
@@ -293,12 +306,24 @@ TEST_CASE("patched reanalyses equal fresh analyses through random edits inside b
   std::mt19937 random(3);
   auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
   std::size_t patched = 0;
+  std::size_t brokenAt = std::string::npos;
   const int steps = 200;
   for (int step = 0; step < steps; ++step) {
     // A number, an alignment or the spacing of one rule, as typing inside a body changes them.
     const std::size_t rule = text.find("R" + std::to_string(random() % 30) + " ->");
     const std::size_t end = text.find(";\n", rule);
-    switch (random() % 5) {
+    if (brokenAt != std::string::npos) {  // the repair, in the rule broken by the last edit
+      text.insert(brokenAt, ")");
+      brokenAt = std::string::npos;
+    } else switch (random() % 6) {
+      case 5: {  // a parenthesis goes: a syntax error in the body, repaired by the next edit
+        const std::size_t at = text.find(") : render(Body)", rule);
+        if (at < end) {
+          text.erase(at, 1);
+          brokenAt = at;
+        }
+        break;
+      }
       case 4: {  // another callee: the call graph changes (and may close a cycle)
         const std::size_t at = text.find("container(R", rule);
         if (at < end) {
