@@ -282,9 +282,9 @@ class Analyzer {
   void resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol);
   // Adds the facts of a rule body taken over unchanged, if they still hold.
   bool replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier);
-  // When the edit stayed inside one rule body and changed nothing the rest of the program sees
-  // of it, takes the earlier program over whole and replaces only that rule's facts. Returns
-  // false, having changed nothing, when the edit needs the whole analysis.
+  // When the edit stayed inside one rule body, takes the earlier program over whole, replaces
+  // only that rule's facts and runs the graph checks again if the rule changed what they read.
+  // Returns false, having changed nothing, when the edit needs the whole analysis.
   bool tryPatch();
   bool patchable() const;
   // Clears what analysis filled into the root's declarations taken over without their facts:

@@ -1,7 +1,8 @@
 // reanalyze(): what an analysis takes over from the earlier analysis of the same root. Unchanged
 // declarations are moved rather than parsed (reparse); an unchanged rule body is not resolved
 // again while nothing it depends on changed: the facts its resolution added (findings, uses,
-// calls, graph edges, renders, snaps, anchors) are added again, moved to its new place.
+// calls, graph edges, renders, snaps, anchors) are added again, moved to its new place. An edit
+// inside one rule body patches the earlier program instead (tryPatch, at the end).
 #include <algorithm>
 
 #include "analysis_internal.h"
