@@ -62,69 +62,40 @@ struct Harness {
     sent.clear();
   }
   void handle(const Json& message) { server.dispatcher().handle(message); }
-  // Types one character into the middle rule's number, or takes it back: the edit a user makes.
-  // The server's text must stay equal to `text` (checked by the benchmarks). Building the message
-  // is the client's work, so the latency benchmarks time only handling it (see nextEdit()).
-  void edit() { handle(nextEdit()); }
-  Json nextEdit() {
-    // The first line of the rule nearest the middle: the one that holds the condition's 0.5.
+  // The edits below change the rule nearest the middle of the file: `removed` bytes at `offset`
+  // into the first `anchor` after its start become `inserted`. The server's text must stay equal
+  // to `text` (checked by the benchmarks). Building the message is the client's work, so the
+  // latency benchmarks time only handling it.
+  Json changeMiddleRule(const std::string& anchor, std::size_t offset, std::size_t removed, const std::string& inserted) {
     std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2;
     std::size_t start = 0;
     for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
-    while (text.compare(start, 1, "R") != 0) {
+    while (text.compare(start, 1, "R") != 0) {  // a rule's first line
       start = text.find('\n', start) + 1;
       ++line;
     }
-    // Type a digit after the condition's 0.5, and delete it again the next time.
-    const std::size_t column = text.find(" > 0.5", start) + 6 - start;
-    const bool typing = version % 2 == 1;
-    std::string inserted = typing ? "5" : "";
-    text.replace(start + column, typing ? 0 : 1, inserted);
-    Json range{{"start", {{"line", line}, {"character", column}}},
-               {"end", {{"line", line}, {"character", column + (typing ? 0 : 1)}}}};
+    const std::size_t column = text.find(anchor, start) + offset - start;
+    text.replace(start + column, removed, inserted);
+    Json range{{"start", {{"line", line}, {"character", column}}}, {"end", {{"line", line}, {"character", column + removed}}}};
     return {{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
             {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
                         {"contentChanges", {{{"range", range}, {"text", inserted}}}}}}};
   }
-  // Renders the other model in the middle rule, or back: an edit that changes what the call
-  // graph sees, so the whole program is analysed again (not patched).
-  Json nextGraphEdit() {
-    std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2;
-    std::size_t start = 0;
-    for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
-    while (text.compare(start, 1, "R") != 0) {
-      start = text.find('\n', start) + 1;
-      ++line;
-    }
-    const bool toCabin = version % 2 == 1;
-    const std::string from = toCabin ? "render(Tyre)" : "render(Cabin)", to = toCabin ? "render(Cabin)" : "render(Tyre)";
-    const std::size_t at = text.find(from, start);
-    const std::size_t column = at - start;
-    text.replace(at, from.size(), to);
-    Json range{{"start", {{"line", line}, {"character", column}}}, {"end", {{"line", line}, {"character", column + from.size()}}}};
-    return {{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
-            {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
-                        {"contentChanges", {{{"range", range}, {"text", to}}}}}}};
+  void edit() { handle(nextEdit()); }
+  // Types a digit after the condition's 0.5, or deletes it again: the edit a user makes.
+  Json nextEdit() {
+    const bool typing = version % 2 == 1;
+    return changeMiddleRule(" > 0.5", 6, typing ? 0 : 1, typing ? "5" : "");
   }
-  // Deletes the closing parenthesis of the middle rule's first call, or types it again: the
-  // syntax error a half-typed call is.
+  // Renders the other model, or back: an edit that changes what the graph checks read.
+  Json nextGraphEdit() {
+    const bool toCabin = version % 2 == 1;
+    return toCabin ? changeMiddleRule("render(Tyre)", 0, 12, "render(Cabin)") : changeMiddleRule("render(Cabin)", 0, 13, "render(Tyre)");
+  }
+  // Deletes the closing parenthesis of the first call, or types it again: a half-typed call.
   Json nextSyntaxErrorEdit() {
-    std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2;
-    std::size_t start = 0;
-    for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
-    while (text.compare(start, 1, "R") != 0) {
-      start = text.find('\n', start) + 1;
-      ++line;
-    }
     const bool breaking = version % 2 == 1;
-    const std::size_t at = text.find(breaking ? ") : render" : " : render", start) + (breaking ? 0 : 0);
-    const std::size_t column = at - start;
-    if (breaking) text.erase(at, 1);
-    else text.insert(at, ")");
-    Json range{{"start", {{"line", line}, {"character", column}}}, {"end", {{"line", line}, {"character", column + (breaking ? 1 : 0)}}}};
-    return {{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
-            {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
-                        {"contentChanges", {{{"range", range}, {"text", breaking ? "" : ")"}}}}}}};
+    return breaking ? changeMiddleRule(") : render", 0, 1, "") : changeMiddleRule(" : render", 0, 0, ")");
   }
   Json positionAfter(const std::string& needle) const {
     std::size_t at = text.find(needle, text.size() / 2) + needle.size();

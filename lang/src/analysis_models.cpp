@@ -41,7 +41,8 @@ void Analyzer::describeModels() {
     for (std::size_t i; (i = next.fetch_add(1)) < models.size();)
       models[i]->info = options_.models->describe(models[i]->resolvedPath);
   };
-  const std::size_t helpers = std::min<std::size_t>(options_.modelThreads, models.size()) - (models.empty() ? 0 : 1);
+  // The calling thread is one of them; 0 threads asked for means it alone.
+  const std::size_t helpers = std::max<std::size_t>(1, std::min<std::size_t>(options_.modelThreads, models.size())) - 1;
   std::vector<std::thread> threads;
   try {
     for (std::size_t t = 0; t < helpers; ++t) threads.emplace_back(describeNext);

@@ -72,6 +72,32 @@ std::vector<T> tail(const std::vector<T>& of, std::size_t from) {
   return std::vector<T>(of.begin() + static_cast<std::ptrdiff_t>(from), of.end());
 }
 
+bool inside(const SourceLocation& where, FileId file, const TextRange& rule) {
+  return where.file == file && where.range.begin >= rule.begin && where.range.end <= rule.end;
+}
+
+bool overlaps(const SourceLocation& where, FileId file, const TextRange& rule) {
+  return where.file == file && where.range.end > rule.begin && where.range.begin < rule.end;
+}
+
+// Whether every position the facts hold (findings with their notes and fixes, uses, anchors)
+// lies inside `rule`: only then can they move with it.
+bool factsInside(const RuleFacts& facts, FileId file, const TextRange& rule) {
+  for (const auto& d : facts.diagnostics) {
+    if (!inside(d.where, file, rule)) return false;
+    for (const auto& n : d.notes)
+      if (n.where.file != kNoFile && !inside(n.where, file, rule)) return false;
+    for (const auto& f : d.fixes)
+      for (const auto& e : f.edits)
+        if (!inside(e.where, file, rule)) return false;
+  }
+  for (const auto& use : facts.uses)
+    if (!inside(use.second, file, rule)) return false;
+  for (const auto& anchor : facts.anchors)
+    if (!inside({anchor.file, anchor.range}, file, rule)) return false;
+  return true;
+}
+
 }  // namespace
 
 ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const ParseOptions& options) {
@@ -173,35 +199,19 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   resolveRuleBody(file, rule, ruleSymbol);
   recordingUses_ = nullptr;
 
-  // Facts can be moved with the rule only when everything they point at moves with it.
-  auto inside = [&](const SourceLocation& where) {
-    return where.file == file && where.range.begin >= rule.range.begin && where.range.end <= rule.range.end;
-  };
-  bool local = true;
   facts.diagnostics = tail(program_.diagnostics, diagnostics);
-  for (const auto& d : facts.diagnostics) {
-    local = local && inside(d.where);
-    for (const auto& n : d.notes) local = local && (n.where.file == kNoFile || inside(n.where));
-    for (const auto& f : d.fixes)
-      for (const auto& e : f.edits) local = local && inside(e.where);
-  }
-  for (const auto& use : facts.uses) local = local && inside(use.second);
   if (ruleSymbol != kNoSymbol) facts.calls = tail(program_.callsOf[ruleSymbol], calls);
   facts.edges = tail(edges_, edges);
   facts.renders = tail(renders_, renders);
   facts.snaps = tail(snaps_, snaps);
   facts.anchors = tail(anchorUses_, anchors);
-  for (const auto& anchor : facts.anchors) local = local && inside({anchor.file, anchor.range});
   facts.suggestions = suggestionsMade_ - suggestions;
-  facts.local = local;
-  facts.reusable = local && !overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
+  // Facts can be moved with the rule only when everything they point at moves with it.
+  facts.local = factsInside(facts, file, rule.range);
+  facts.reusable = facts.local && !overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
   facts.recordedAt = rule.range.begin;
   memo_->keep(rule, std::move(facts));
 }
-
-}  // namespace mcl::detail
-
-namespace mcl::detail {
 
 void Analyzer::forgetStaleResolutions() {
   for (ast::Decl* decl : staleResolutions_) clearResolution(*decl);
@@ -226,10 +236,6 @@ bool isGraphFinding(const Diagnostic& d) {
   for (const char* code : {"MCL017", "MCL101", "MCL102", "MCL103", "MCL106", "MCL108", "MCL110"})
     if (d.code == code) return true;
   return false;
-}
-
-bool inside(const SourceLocation& where, const TextRange& rule) {
-  return where.file == 0 && where.range.begin >= rule.begin && where.range.end <= rule.end;
 }
 
 // Whether two resolutions of a rule body look the same to the graph analysis and the model checks,
@@ -283,40 +289,39 @@ bool Analyzer::tryPatch() {
   // they change what the graph checks read (a broken rule may render anything, names in its text
   // count as used), so those run again.
   bool syntaxErrors = !program_.diagnostics.empty();
-  for (const Diagnostic& d : program_.diagnostics) {
-    if (!inside(d.where, now)) return false;
+  auto insideWith = [](const Diagnostic& d, const TextRange& range) {
+    if (!inside(d.where, 0, range)) return false;
     for (const auto& n : d.notes)
-      if (n.where.file != kNoFile && !inside(n.where, now)) return false;
-  }
+      if (n.where.file != kNoFile && !inside(n.where, 0, range)) return false;
+    return true;
+  };
+  for (const Diagnostic& d : program_.diagnostics)
+    if (!insideWith(d, now)) return false;
   for (const Diagnostic& d : before.diagnostics)
     if (d.code == "MCL001") {
-      if (!inside(d.where, was)) return false;
-      for (const auto& n : d.notes)
-        if (n.where.file != kNoFile && !inside(n.where, was)) return false;
+      if (!insideWith(d, was)) return false;
       syntaxErrors = true;
     }
   // A graph finding in or into the rule may have moved with the edit: those checks run again.
-  bool graphFindingInRule = false;
-  auto overlaps = [&](const SourceLocation& at) {
-    return at.file == 0 && at.range.end > was.begin && at.range.begin < was.end;
+  auto pointsInto = [&](const Diagnostic& d) {
+    if (overlaps(d.where, 0, was) || inside(d.where, 0, was)) return true;
+    for (const auto& n : d.notes)
+      if (overlaps(n.where, 0, was)) return true;
+    for (const auto& f : d.fixes)
+      for (const auto& e : f.edits)
+        if (overlaps(e.where, 0, was)) return true;
+    return false;
   };
+  bool graphFindingInRule = false;
   std::size_t findingsInside = 0;
   for (const Diagnostic& d : before.diagnostics) {
     if (isGraphFinding(d)) {
-      graphFindingInRule = graphFindingInRule || overlaps(d.where) || inside(d.where, was);
-      for (const auto& n : d.notes) graphFindingInRule = graphFindingInRule || overlaps(n.where);
-      for (const auto& f : d.fixes)
-        for (const auto& e : f.edits) graphFindingInRule = graphFindingInRule || overlaps(e.where);
+      graphFindingInRule = graphFindingInRule || pointsInto(d);
       continue;
     }
-    const bool own = inside(d.where, was);
+    const bool own = inside(d.where, 0, was);
     findingsInside += own && d.code != "MCL001";  // syntax errors are the parser's, not the body's
-    if (!own && d.where.file == 0 && d.where.range.end > was.begin && d.where.range.begin < was.end) return false;
-    for (const auto& n : d.notes)
-      if (!own && n.where.file == 0 && n.where.range.end > was.begin && n.where.range.begin < was.end) return false;
-    for (const auto& f : d.fixes)
-      for (const auto& e : f.edits)
-        if (!own && e.where.file == 0 && e.where.range.end > was.begin && e.where.range.begin < was.end) return false;
+    if (!own && pointsInto(d)) return false;
   }
   if (findingsInside != oldFacts->diagnostics.size()) return false;
 
@@ -350,15 +355,7 @@ bool Analyzer::tryPatch() {
   facts.anchors = std::move(anchorUses_);
   facts.suggestions = suggestionsMade_ - (old.suggestions - oldFacts->suggestions);
 
-  bool local = suggestionsMade_ < suggestionLimit();
-  for (const auto& d : facts.diagnostics) {
-    local = local && inside(d.where, now);
-    for (const auto& n : d.notes) local = local && (n.where.file == kNoFile || inside(n.where, now));
-    for (const auto& f : d.fixes)
-      for (const auto& e : f.edits) local = local && inside(e.where, now);
-  }
-  for (const auto& use : facts.uses) local = local && inside(use.second, now);
-  for (const auto& anchor : facts.anchors) local = local && inside({anchor.file, anchor.range}, now);
+  const bool local = suggestionsMade_ < suggestionLimit() && factsInside(facts, 0, now);
   // The graph checks' findings stay as they are when the body looks the same to them, with every
   // name used, or unused, as it was (MCL102, MCL103); else they are found again after the patch.
   std::vector<std::int32_t> useChange(program_.symbols.size(), 0);
@@ -410,7 +407,7 @@ bool Analyzer::tryPatch() {
   diagnostics.reserve(before.diagnostics.size() - findingsInside + facts.diagnostics.size());
   for (Diagnostic& d : before.diagnostics) {
     const bool graph = isGraphFinding(d);
-    if ((graph && !keepGraph) || (!graph && inside(d.where, was))) continue;
+    if ((graph && !keepGraph) || (!graph && inside(d.where, 0, was))) continue;
     move(d.where);
     for (auto& n : d.notes) move(n.where);
     for (auto& f : d.fixes)
@@ -436,7 +433,7 @@ bool Analyzer::tryPatch() {
     auto& uses = s.uses;
     const std::size_t added = newUses[id], kept = uses.size() - added;
     bool touches = added > 0;
-    for (std::size_t u = 0; u < kept && !touches; ++u) touches = inside(uses[u], was);
+    for (std::size_t u = 0; u < kept && !touches; ++u) touches = inside(uses[u], 0, was);
     if (!touches) {
       for (auto& use : uses) move(use);
       continue;
@@ -468,7 +465,7 @@ bool Analyzer::tryPatch() {
   };
   for (auto& ref : before.anchorRefs) {
     SourceLocation at{ref.file, ref.range};
-    if (inside(at, was)) continue;
+    if (inside(at, 0, was)) continue;
     if (!placed && ref.file == 0 && ref.range.begin >= was.end) placeNew();
     move(at);
     ref.range = at.range;
