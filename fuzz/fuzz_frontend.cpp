@@ -60,6 +60,14 @@ class FakeParts final : public mcl::ModelProvider {
   std::abort();
 }
 
+// Names the finding that breaks an invariant, so that a crash report says what to look at.
+[[noreturn]] void fail(const char* what, const mcl::Diagnostic& d, std::size_t fileSize) {
+  std::fprintf(stderr, "invariant broken: %s: %s [%zu, %zu) in file %u of %zu bytes: %s\n", what, d.code.c_str(),
+               static_cast<std::size_t>(d.where.range.begin), static_cast<std::size_t>(d.where.range.end),
+               static_cast<unsigned>(d.where.file), fileSize, d.message.c_str());
+  std::abort();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -72,7 +80,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   mcl::ParseResult parsed = mcl::parse(0, root);
   for (const auto& d : parsed.diagnostics)
-    if (d.where.range.end > root.size() || d.where.range.begin > d.where.range.end) fail("parse diagnostic outside the file");
+    if (d.where.range.end > root.size() || d.where.range.begin > d.where.range.end)
+      fail("parse diagnostic outside the file", d, root.size());
 
   MemoryLoader loader(root, include);
   FakeParts parts;
@@ -83,7 +92,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& d : program->diagnostics) {
     if (d.where.file == mcl::kNoFile) continue;
     if (d.where.file >= program->files.size()) fail("diagnostic in an unknown file");
-    if (d.where.range.end > program->file(d.where.file).text.size()) fail("diagnostic outside its file");
+    const std::size_t textSize = program->file(d.where.file).text.size();
+    if (d.where.range.end > textSize || d.where.range.begin > d.where.range.end) fail("diagnostic outside its file", d, textSize);
   }
 
   if (auto formatted = mcl::formatSource(root)) {

@@ -144,6 +144,8 @@ Value Analyzer::checkNode(ast::Expr& expr, const Scope& scope) {
       return Value::error();
     }
     case ast::ExprKind::ParentField: {
+      // `parent.` with no field yet is a syntax error the parser reported; say nothing more.
+      if (expr.member.empty()) return Value::error();
       const auto& fields = parentFields();
       const bool known = std::any_of(fields.begin(), fields.end(), [&](const char* f) { return expr.member == f; });
       if (!known) {

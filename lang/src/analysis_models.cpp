@@ -92,7 +92,8 @@ void Analyzer::reportModelLoadErrors() {
 void Analyzer::checkAnchor(ast::Expr& arg, const Scope& scope, SymbolId model) {
   const Symbol& s = program_.symbols[model];
   if (!s.info || s.info->status != ModelInfo::Status::Ok) return;
-  if (s.info->findAnchor(arg.member)) return;
+  // No name at all is a syntax error (`Hood.` while typing), reported by the parser already.
+  if (arg.member.empty() || s.info->findAnchor(arg.member)) return;
   std::vector<std::string> names;
   for (const auto& a : s.info->anchors) names.push_back(a.name);
   std::string message = "model '" + s.name + "' has no anchor '" + arg.member + "'";

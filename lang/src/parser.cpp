@@ -385,6 +385,9 @@ struct SyntaxSink {
 
   TextRange rangeOf(antlr4::Token* token) const {
     if (!token || token->getType() == antlr4::Token::EOF) return {chunkEnd, chunkEnd};
+    // A token conjured by error recovery has no text; callers that know a better place say so
+    // (see TreeBuilder::tokenAfter), this keeps any other use inside the file.
+    if (token->getStartIndex() == INVALID_INDEX) return {chunkEnd, chunkEnd};
     // Token indices are byte offsets (see parseChunk).
     std::uint32_t b = static_cast<std::uint32_t>(token->getStartIndex());
     std::uint32_t e = static_cast<std::uint32_t>(token->getStopIndex() + 1);
@@ -496,6 +499,13 @@ class AstBuilder {
     antlr4::Token* t = node->getSymbol();
     if (t->getStartIndex() == INVALID_INDEX || t->getTokenIndex() == INVALID_INDEX) return {};  // conjured by recovery
     return sink_.rangeOf(t);
+  }
+  // The range of `token`; when error recovery conjured it (`parent.` with no field yet), the
+  // empty range right after `before`, where the missing text belongs.
+  TextRange tokenAfter(antlr4::Token* token, antlr4::Token* before) const {
+    if (token->getStartIndex() != INVALID_INDEX) return sink_.rangeOf(token);
+    const std::uint32_t at = sink_.rangeOf(before).end;
+    return {at, at};
   }
   std::string text(TextRange r) const {
     if (r.end > text_.size() || r.begin > r.end) return {};
@@ -746,7 +756,7 @@ class AstBuilder {
         e->nameRange = sink_.rangeOf(first);
         e->name = "parent";
         if (kids.size() == 3 && isTerminal(kids[2])) {
-          e->memberRange = sink_.rangeOf(tokenAt(2));
+          e->memberRange = tokenAfter(tokenAt(2), tokenAt(1));
           e->member = text(e->memberRange);
         }
         break;
@@ -763,7 +773,7 @@ class AstBuilder {
           e->kind = first->getType() == MCLParser::NAME ? ast::ExprKind::Name : ast::ExprKind::Variable;
         } else if (kids.size() == 3 && isTerminal(kids[1])) {
           e->kind = ast::ExprKind::Anchor;
-          e->memberRange = sink_.rangeOf(tokenAt(2));
+          e->memberRange = tokenAfter(tokenAt(2), tokenAt(1));
           e->member = text(e->memberRange);
         } else if (kids.size() == 2 && !isTerminal(kids[1])) {
           e->kind = ast::ExprKind::Call;
