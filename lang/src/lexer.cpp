@@ -79,12 +79,12 @@ bool isComment(std::uint32_t type) {
   return type == L::LINE_COMMENT || type == L::BLOCK_COMMENT || type == L::UNTERMINATED_COMMENT;
 }
 
-std::vector<Token> lex(std::string_view text) {
+std::vector<Token> lex(std::string_view text, bool startsFile) {
   std::vector<Token> tokens;
   tokens.reserve(text.size() / 4 + 4);
   const std::uint32_t n = static_cast<std::uint32_t>(text.size());
   // A UTF-8 byte order mark, as some Windows editors write, is not part of the text.
-  std::uint32_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  std::uint32_t i = startsFile && text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   auto push = [&](std::uint32_t type, std::uint32_t begin, std::uint32_t end) { tokens.push_back({type, begin, end}); };
   while (i < n) {
     const char c = text[i];

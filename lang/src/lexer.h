@@ -13,9 +13,10 @@ struct Token {
   std::uint32_t begin, end;
 };
 
-// Every token except whitespace, comments included, in order; no EOF token. A byte order mark
-// at the start of `text` is skipped like whitespace.
-std::vector<Token> lex(std::string_view text);
+// Every token except whitespace, comments included, in order; no EOF token. When `text` starts
+// the file, a byte order mark there is skipped like whitespace; anywhere else it is a stray
+// character (a declaration that merely starts with one is not at the file's start).
+std::vector<Token> lex(std::string_view text, bool startsFile = true);
 bool isComment(std::uint32_t type);
 // The infix operators of `expr` (`or`, `and`, comparisons, arithmetic).
 bool isBinaryOperator(std::uint32_t type);

@@ -815,6 +815,11 @@ std::uint32_t reportLexicalError(const lexer::Token& token, std::string_view tex
       return 0;
     case MCLLexer::UNKNOWN_CHAR: {
       std::string_view ch = text.substr(r.begin, r.size());
+      if (ch == "\xEF\xBB\xBF") {  // pasted text often carries one
+        sink.report(r, "byte order mark (U+FEFF) inside the file: only the file's first character may be one",
+                    {{"remove it", Applicability::Safe, {{{sink.file, r}, ""}}}});
+        return 0;
+      }
       bool control = ch.size() == 1 && static_cast<unsigned char>(ch[0]) < 0x20;
       sink.report(r, "unexpected character " + (control ? std::string("(a control character)") : "'" + std::string(ch) + "'"));
       return 0;
@@ -874,7 +879,7 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk, bool
   // reported and skipped instead of risking the stack.
   int depth = 0, deepest = 0, prefixRun = 0;
   std::uint32_t deepAt = chunk.begin;
-  for (const lexer::Token& lexed : lexer::lex(chunkText)) {
+  for (const lexer::Token& lexed : lexer::lex(chunkText, chunk.begin == 0)) {
     lexer::Token t{lexed.type, lexed.begin + chunk.begin, lexed.end + chunk.begin};
     if (t.type == MCLLexer::LPAREN && ++depth > deepest) {
       deepest = depth;
