@@ -18,6 +18,7 @@
 #include "mcl/checker/report.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lang/codes.h"
+#include "mcl/lang/source.h"
 
 
 #ifndef MCL_VERSION
@@ -187,7 +188,7 @@ int run(int argc, char** argv) {
     }
     for (const auto& [path, after] : outcome.fixed) {
       std::string error;
-      if (!mcl::checker::writeFileAtomically(path, after, error)) {
+      if (!mcl::writeFileAtomically(path, after, error)) {
         std::cerr << "mcl-check: error: " << error << "\n";
         status = kExitUsage;
       }
@@ -216,7 +217,7 @@ int run(int argc, char** argv) {
   mcl::checker::writeReport(sink, report, out);
   if (!output.empty()) {
     std::string error;
-    if (!mcl::checker::writeFileAtomically(mcl::normalizePath(output), buffer.str(), error)) {
+    if (!mcl::writeFileAtomically(mcl::normalizePath(output), buffer.str(), error)) {
       std::cerr << "mcl-check: error: " << error << "\n";
       return kExitUsage;
     }

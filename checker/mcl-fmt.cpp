@@ -16,6 +16,7 @@
 #include "mcl/checker/discovery.h"
 #include "mcl/checker/report.h"
 #include "mcl/lang/format.h"
+#include "mcl/lang/source.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"mcl-fmt: formats MCL rule files in the one canonical layout"};
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
       status = std::max(status, 1);
     } else {
       std::string error;
-      if (!mcl::checker::writeFileAtomically(path, *formatted, error)) {
+      if (!mcl::writeFileAtomically(path, *formatted, error)) {
         std::cerr << shown << ": " << error << "\n";
         status = 2;
       }

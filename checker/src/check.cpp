@@ -264,43 +264,5 @@ FixOutcome fixFiles(const std::vector<std::string>& roots, const CheckOptions& o
   return outcome;
 }
 
-bool writeFileAtomically(const std::string& path, const std::string& text, std::string& error, bool durable) {
-  std::string temp = path + ".mcl-check-XXXXXX";
-  std::vector<char> name(temp.begin(), temp.end());
-  name.push_back('\0');
-  int fd = ::mkstemp(name.data());
-  if (fd < 0) {
-    error = "cannot create a temporary file next to '" + path + "': " + std::strerror(errno);
-    return false;
-  }
-  struct stat original {};
-  if (::stat(path.c_str(), &original) == 0) ::fchmod(fd, original.st_mode & 07777);
-  const char* data = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    ssize_t n = ::write(fd, data, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      error = "cannot write '" + std::string(name.data()) + "': " + std::strerror(errno);
-      ::close(fd);
-      ::unlink(name.data());
-      return false;
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  bool synced = !durable || ::fsync(fd) == 0;
-  if (::close(fd) != 0 || !synced) {
-    error = "cannot write '" + std::string(name.data()) + "': " + std::strerror(errno);
-    ::unlink(name.data());
-    return false;
-  }
-  if (::rename(name.data(), path.c_str()) != 0) {
-    error = "cannot replace '" + path + "': " + std::strerror(errno);
-    ::unlink(name.data());
-    return false;
-  }
-  return true;
-}
 
 }  // namespace mcl::checker

@@ -9,6 +9,7 @@
 
 #include "mcl/checker/check.h"
 #include "mcl/checker/config.h"
+#include "mcl/lang/source.h"
 
 namespace mcl::checker {
 namespace {

@@ -19,6 +19,7 @@
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
+#include "mcl/lang/source.h"
 
 using namespace mcl;
 using namespace mcl::engine;
@@ -276,7 +277,7 @@ int main(int argc, char** argv) {
     const std::string path = output.empty() ? stem + extension : output;
     std::string bytes, error;
     writeScene(scene, format, exportOptions, bytes);
-    if (!writeFileAtomically(path, bytes, error)) {
+    if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
       std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
       return 1;
     }
@@ -317,7 +318,7 @@ int main(int argc, char** argv) {
         if (!dryRun) {
           writeScene(scene, format, exportOptions, bytes);
           const std::string path = outDir + "/" + stem + "-" + std::to_string(vehicle.seed) + extension;
-          if (!writeFileAtomically(path, bytes, error)) {
+          if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
             ++failed;
             std::lock_guard<std::mutex> lock(printMutex);
             std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());

@@ -1,11 +1,15 @@
 #include "mcl/lang/source.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <vector>
 
 namespace mcl {
 
@@ -150,6 +154,59 @@ std::string percentEncodePath(const std::string& path) {
     }
   }
   return out;
+}
+
+namespace {
+
+// The umask, read without setting it: umask() can only be read by changing it, for every thread
+// at once. Read per call (it is cheap next to an fsync) so that a changed umask is honoured.
+mode_t processUmask() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("Umask:", 0) == 0) return static_cast<mode_t>(std::strtoul(line.c_str() + 6, nullptr, 8));
+  return 022;
+}
+
+}  // namespace
+
+bool writeFileAtomically(const std::string& path, std::string_view bytes, std::string& error, bool durable) {
+  std::string temp = path + ".tmp-XXXXXX";
+  std::vector<char> name(temp.begin(), temp.end());
+  name.push_back('\0');
+  int fd = ::mkstemp(name.data());
+  if (fd < 0) {
+    error = "cannot create a temporary file next to '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  // mkstemp makes the file 0600; a new file gets what open(…, 0666) would give it.
+  struct stat original {};
+  ::fchmod(fd, ::stat(path.c_str(), &original) == 0 ? original.st_mode & 07777 : 0666 & ~processUmask());
+  const char* data = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error = "cannot write '" + std::string(name.data()) + "': " + std::strerror(errno);
+      ::close(fd);
+      ::unlink(name.data());
+      return false;
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  bool synced = !durable || ::fsync(fd) == 0;
+  if (::close(fd) != 0 || !synced) {
+    error = "cannot write '" + std::string(name.data()) + "': " + std::strerror(errno);
+    ::unlink(name.data());
+    return false;
+  }
+  if (::rename(name.data(), path.c_str()) != 0) {
+    error = "cannot replace '" + path + "': " + std::strerror(errno);
+    ::unlink(name.data());
+    return false;
+  }
+  return true;
 }
 
 }  // namespace mcl

@@ -186,7 +186,7 @@ TEST_CASE("random draws of every example give grounded, attached, varied, valid 
         engine::writeGlb(scene, {}, bytes);
         const std::string file = dir + "/" + std::filesystem::path(name).stem().string() + "-" +
                                  std::to_string(draw) + ".glb";
-        REQUIRE(engine::writeFileAtomically(file, bytes, error));
+        REQUIRE(mcl::writeFileAtomically(file, bytes, error));
         written.push_back(file);
       }
     }

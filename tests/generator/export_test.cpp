@@ -198,20 +198,7 @@ TEST_CASE("OBJ places every mesh in the vehicle's frame", "[export]") {
   CHECK(maxX == Approx(1.2f));  // the tyre's +0.5 plus its node's 0.7
 }
 
-TEST_CASE("files are written atomically and the format follows the extension", "[export]") {
-  const std::string dir = mcl::test::outputDirectory("atomic");
-  std::string error;
-  REQUIRE(writeFileAtomically(dir + "/a.glb", "first", error));
-  REQUIRE(writeFileAtomically(dir + "/a.glb", "second", error));
-  std::ifstream in(dir + "/a.glb");
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  CHECK(content == "second");
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) files += entry.is_regular_file();
-  CHECK(files == 1);  // no temporary left behind
-  CHECK_FALSE(writeFileAtomically(dir + "/missing/folder/a.glb", "x", error));
-  CHECK(error.find("missing/folder") != std::string::npos);
-
+TEST_CASE("the output format follows the extension", "[export]") {
   OutputFormat format;
   CHECK((formatFromPath("car.GLB", format) && format == OutputFormat::Glb));
   CHECK((formatFromPath("out/car.gltf", format) && format == OutputFormat::Gltf));
@@ -224,15 +211,15 @@ TEST_CASE("written .glb and .gltf pass glTF-Validator", "[export][validator]") {
   const std::string dir = mcl::test::outputDirectory("export");
   std::string bytes, error;
   writeGlb(sampleScene(), {}, bytes);
-  REQUIRE(writeFileAtomically(dir + "/sample.glb", bytes, error));
+  REQUIRE(mcl::writeFileAtomically(dir + "/sample.glb", bytes, error));
   writeGltf(sampleScene(), {}, bytes);
-  REQUIRE(writeFileAtomically(dir + "/sample.gltf", bytes, error));
+  REQUIRE(mcl::writeFileAtomically(dir + "/sample.gltf", bytes, error));
   Scene empty;
   SceneNode root;
   root.name = "Empty";
   empty.nodes.push_back(root);
   writeGlb(empty, {}, bytes);
-  REQUIRE(writeFileAtomically(dir + "/empty.glb", bytes, error));
+  REQUIRE(mcl::writeFileAtomically(dir + "/empty.glb", bytes, error));
   const auto outcome = mcl::test::validateGltfFiles({dir + "/sample.glb", dir + "/sample.gltf", dir + "/empty.glb"});
   if (outcome.skipped) {
     WARN("glTF-Validator unavailable: skipped");

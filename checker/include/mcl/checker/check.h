@@ -58,9 +58,5 @@ struct FixOutcome {
 FixOutcome fixFiles(const std::vector<std::string>& files, const CheckOptions& options, FixPolicy policy,
                     int maxRounds = 10);
 
-// Writes `text` to `path` atomically: a temporary file in the same folder, then rename. The
-// file's permissions are kept. False (with `error` set) on failure; the old file is then untouched.
-// `durable` also flushes the data to disk before the rename (for files the user wrote).
-bool writeFileAtomically(const std::string& path, const std::string& text, std::string& error, bool durable = true);
 
 }  // namespace mcl::checker

@@ -26,8 +26,5 @@ void writeObj(const Scene& scene, std::string& out);
 
 void writeScene(const Scene& scene, OutputFormat format, const ExportOptions& options, std::string& out);
 
-// Writes `bytes` to a temporary file beside `path`, then renames it over `path`, so a reader
-// never sees half a file. False with `error` set when that fails (the temporary is removed).
-bool writeFileAtomically(const std::string& path, std::string_view bytes, std::string& error);
 
 }  // namespace mcl::engine

@@ -100,4 +100,11 @@ std::string resolveRelative(const std::string& fromFile, const std::string& rela
 // Percent-encodes a path for the path part of a URI (file URIs in SARIF and LSP).
 std::string percentEncodePath(const std::string& path);
 
+// Writes `bytes` to `path` so that a reader never sees half a file: a temporary made by mkstemp
+// beside the target (never written through a planted file or link), then rename. An existing
+// file's permissions are kept. `durable` also flushes the data to disk before the rename (for
+// files the user wrote; outputs that can be made again skip it). False with `error` set on
+// failure; the old file is then untouched and no temporary is left.
+bool writeFileAtomically(const std::string& path, std::string_view bytes, std::string& error, bool durable = true);
+
 }  // namespace mcl
