@@ -269,7 +269,7 @@ class Loader {
     std::size_t bad = 0;
     bool notFinite = false;
     if (!parseFloatList(body, values, bad, notFinite))
-      failInText(array, body, bad, notFinite ? "NaN or infinite value in <float_array>" : "not a number in <float_array>:");
+      failInText(array, body, bad, notFinite ? "NaN, infinite or too large a value (beyond ±3.4e38) in <float_array>" : "not a number in <float_array>:");
     const std::size_t declared = unsignedAttr(array, "count", values.size());
     if (declared != values.size())
       fail(array, "<float_array> count=\"" + std::to_string(declared) + "\" but it holds " +
@@ -430,7 +430,7 @@ std::vector<float> Loader::floats(const XMLElement* e, std::size_t expected) {
   std::size_t bad = 0;
   bool notFinite = false;
   if (!parseFloatList(body, values, bad, notFinite))
-    failInText(e, body, bad, notFinite ? "NaN or infinite value" : "not a number:");
+    failInText(e, body, bad, notFinite ? "NaN, infinite or too large a value (beyond ±3.4e38)" : "not a number:");
   if (expected && values.size() != expected)
     fail(e, std::string("<") + e->Name() + "> needs " + std::to_string(expected) + " numbers, it has " +
                 std::to_string(values.size()));

@@ -178,6 +178,17 @@ bool parseFloatList(std::string_view text, std::vector<float>& out, std::size_t&
     }
     if (*p == '+') ++p;  // from_chars rejects a leading '+', COLLADA exporters write it
     auto [next, ec] = std::from_chars(p, end, value);
+    if (ec == std::errc::result_out_of_range) {
+      // Beyond float: a magnitude too small for it is as good as zero; one too large is no coordinate.
+      const std::string_view token(p, std::size_t(next - p));
+      if (token.find("e-") == std::string_view::npos && token.find("E-") == std::string_view::npos) {
+        badOffset = std::size_t(start - begin);
+        notFinite = true;
+        return false;
+      }
+      value = *p == '-' ? -0.0f : 0.0f;
+      ec = std::errc();
+    }
     if (ec != std::errc() || (next < end && !isSpace(*next))) {
       badOffset = std::size_t(start - begin);
       return false;

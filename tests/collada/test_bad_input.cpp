@@ -94,15 +94,17 @@ TEST_CASE("count mismatches and absurd counts", "[collada][bad-input]") {
   expectError(absurdAccessor, "reads past the end", "<accessor");
 }
 
-TEST_CASE("NaN and infinite numbers are refused at their token", "[collada][bad-input]") {
+TEST_CASE("NaN, infinite and too large numbers are refused at their token", "[collada][bad-input]") {
   const std::string text = meshDocument("0 0 0 1 nan 0 0 1 0", "9", "0 1 2");
-  const auto error = loadError(text);
-  CHECK(error.message.find("NaN or infinite") != std::string::npos);
-  CHECK(error.line == lineOf(text, "<float_array"));
+  const auto refused = loadError(text);
+  CHECK(refused.message.find("NaN, infinite") != std::string::npos);
+  CHECK(refused.line == lineOf(text, "<float_array"));
   const std::size_t token = text.find("nan"), lineStart = text.rfind('\n', token) + 1;
-  CHECK(error.column == token - lineStart + 1);
-  expectError(meshDocument("0 0 0 1 inf 0 0 1 0", "9", "0 1 2"), "NaN or infinite", "<float_array");
-  expectError(meshDocument("0 0 0 1 1e99 0 0 1 0", "9", "0 1 2"), "not a number", "<float_array");
+  CHECK(refused.column == token - lineStart + 1);
+  expectError(meshDocument("0 0 0 1 inf 0 0 1 0", "9", "0 1 2"), "NaN, infinite", "<float_array");
+  expectError(meshDocument("0 0 0 1 1e99 0 0 1 0", "9", "0 1 2"), "too large a value (beyond ±3.4e38)", "<float_array");
+  mcl::engine::LoadError tinyError;  // a magnitude too small for a float is as good as zero
+  CHECK(mcl::engine::loadColladaText(meshDocument("0 0 0 1 1e-99 0 0 1 0", "9", "0 1 2"), "tiny.dae", tinyError));
   expectError(meshDocument("0 0 0 1 1.5.2 0 0 1 0", "9", "0 1 2"), "'1.5.2'", "<float_array");
   expectError(meshDocument("0 0 0 1 1,5,2 0 0 1 0", "9", "0 1 2"), "'1,5,2'", "<float_array");
 }

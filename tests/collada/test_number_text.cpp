@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <charconv>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -57,6 +58,19 @@ TEST_CASE("float arrays read every way exporters write numbers", "[collada][numb
   }
 }
 
+TEST_CASE("magnitudes too small for a float read as zero, denormals as themselves", "[collada][numbers]") {
+  std::vector<float> values;
+  std::size_t badOffset = 0;
+  bool notFinite = false;
+  REQUIRE(parseFloatList("1e-50 -3.5e-60 1e-39 2", values, badOffset, notFinite));
+  REQUIRE(values.size() == 4);
+  CHECK(values[0] == 0.0f);
+  CHECK(values[1] == 0.0f);
+  CHECK(std::signbit(values[1]));
+  CHECK(values[2] == Approx(1e-39f).margin(1e-45));
+  CHECK(values[3] == 2.0f);
+}
+
 TEST_CASE("float arrays point at the first token that is no number", "[collada][numbers]") {
   for (const std::string bad : {"0.12345678x", "1.5 2.25 0.1234567a 3", "0.123456789012 nan", "1 2 0.1234-5"}) {
     std::vector<float> values;
@@ -74,6 +88,11 @@ TEST_CASE("float arrays point at the first token that is no number", "[collada][
   bool notFinite = false;
   CHECK_FALSE(parseFloatList("1 1e39", values, badOffset, notFinite));  // beyond float: not read
   CHECK(badOffset == 2);
+  CHECK(notFinite);  // reported as too large, not as "not a number"
+  values.clear();
+  CHECK_FALSE(parseFloatList("1 -2.5E+40 3", values, badOffset, notFinite));
+  CHECK(badOffset == 2);
+  CHECK(notFinite);
   values.clear();
   CHECK_FALSE(parseFloatList("0.25 0.12345678 inf", values, badOffset, notFinite));
   CHECK(badOffset == 16);
