@@ -67,10 +67,15 @@ struct Harness {
   // to `text` (checked by the benchmarks). Building the message is the client's work, so the
   // latency benchmarks time only handling it.
   Json changeMiddleRule(const std::string& anchor, std::size_t offset, std::size_t removed, const std::string& inserted) {
-    std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2;
+    return changeLine(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) / 2, "R", anchor, offset,
+                      removed, inserted);
+  }
+  // The same at the first line from `line` on that starts with `lineStart`.
+  Json changeLine(std::size_t line, const std::string& lineStart, const std::string& anchor, std::size_t offset,
+                  std::size_t removed, const std::string& inserted) {
     std::size_t start = 0;
     for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
-    while (text.compare(start, 1, "R") != 0) {  // a rule's first line
+    while (text.compare(start, lineStart.size(), lineStart) != 0) {
       start = text.find('\n', start) + 1;
       ++line;
     }
@@ -96,6 +101,12 @@ struct Harness {
   Json nextSyntaxErrorEdit() {
     const bool breaking = version % 2 == 1;
     return breaking ? changeMiddleRule(") : render", 0, 1, "") : changeMiddleRule(" : render", 0, 0, ")");
+  }
+  // Changes an attribute's default (0.5 to 0.55 and back): an edit outside every rule, which
+  // the server answers with a full re-analysis.
+  Json nextDeclarationEdit() {
+    const bool typing = version % 2 == 1;
+    return changeLine(20, "attr", ", 0.5", 5, typing ? 0 : 1, typing ? "5" : "");
   }
   Json positionAfter(const std::string& needle) const {
     std::size_t at = text.find(needle, text.size() / 2) + needle.size();
@@ -169,6 +180,11 @@ void BM_DidChangeSyntaxErrorToDiagnostics(benchmark::State& state) {
   didChangeLatency(state, &Harness::nextSyntaxErrorEdit);
 }
 
+// And for an edit outside every rule: the whole program is analysed again.
+void BM_DidChangeDeclarationToDiagnostics(benchmark::State& state) {
+  didChangeLatency(state, &Harness::nextDeclarationEdit);
+}
+
 void BM_Completion(benchmark::State& state) {
   Harness h(static_cast<int>(state.range(0)));
   Json position = h.positionAfter("container(1, 0.5, 1, ");
@@ -239,6 +255,8 @@ BENCHMARK(BM_DidChangeToDiagnostics)->Arg(1000)->Iterations(200)->Unit(benchmark
 BENCHMARK(BM_DidChangeToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DidChangeGraphToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DidChangeSyntaxErrorToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DidChangeDeclarationToDiagnostics)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DidChangeDeclarationToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Completion)->Arg(1000)->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Completion)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hover)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond);
