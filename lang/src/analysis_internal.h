@@ -275,9 +275,11 @@ class Analyzer {
   // --- reanalysis (analysis_reuse.cpp)
   // Parses a file, taking unchanged declarations over from the earlier program.
   ParseResult parseReusing(FileId id, const SourceFile& source, const ParseOptions& options);
-  // Whether everything that resolving a rule body reads besides the body itself (files, symbols
-  // with their ranges, defaults and part metadata, start) is as in the program taken over.
-  bool sameDependencies() const;
+  // Whether everything that resolving a rule body reads besides the body itself (files, symbols,
+  // part metadata, start) is as in the program taken over. An attribute whose type, range or
+  // default alone changed is marked in changedValues_ instead: only the rules using it are
+  // resolved again (an edit of an attribute declaration is common, and cheap that way).
+  bool sameDependencies();
   // Resolves a rule body, or adds the earlier facts of an unchanged one; keeps the facts.
   void resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol);
   // Adds the facts of a rule body taken over unchanged, if they still hold.
@@ -350,7 +352,8 @@ class Analyzer {
   const AnalysisOptions& options_;
   Program* earlier_ = nullptr;     // reanalyze(): the program being taken over
   AnalysisMemo* memo_ = nullptr;   // reanalyze(): the memo being built for the next time
-  bool reuseFacts_ = false;        // the earlier rule facts hold (same dependencies)
+  bool reuseFacts_ = false;        // the earlier rule facts hold (same dependencies) …
+  std::vector<bool> changedValues_;  // … except for rules that use an attribute marked here
   std::vector<std::pair<SymbolId, SourceLocation>>* recordingUses_ = nullptr;  // while recording facts
   // The last reparse of the root: the one declaration it parsed afresh when it took every other
   // over (null otherwise).

@@ -129,7 +129,7 @@ ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const Pa
   return parsed;
 }
 
-bool Analyzer::sameDependencies() const {
+bool Analyzer::sameDependencies() {
   // Compared field by field with the program taken over: cheaper than a fingerprint of each.
   const Program& before = *earlier_;
   const AnalysisMemo& memo = *before.memo;
@@ -139,14 +139,20 @@ bool Analyzer::sameDependencies() const {
     return false;
   for (std::size_t f = 0; f < program_.files.size(); ++f)
     if (before.files[f]->path != program_.files[f]->path) return false;
+  changedValues_.clear();
   for (std::size_t i = 0; i < program_.symbols.size(); ++i) {
     const Symbol& a = before.symbols[i];
     const Symbol& b = program_.symbols[i];
     // Part metadata by identity: a provider hands out a new description when a part changes.
-    if (a.kind != b.kind || a.definition.file != b.definition.file || a.origin != b.origin || a.type != b.type ||
-        a.hasRange != b.hasRange || a.min != b.min || a.max != b.max || a.defaultValue != b.defaultValue ||
-        a.info != b.info || a.name != b.name || a.resolvedPath != b.resolvedPath)
+    if (a.kind != b.kind || a.definition.file != b.definition.file || a.origin != b.origin || a.info != b.info ||
+        a.name != b.name || a.resolvedPath != b.resolvedPath)
       return false;
+    // What a use of an attribute reads (attributeInterval, its type): only its users depend on it.
+    if (a.type != b.type || a.hasRange != b.hasRange || a.min != b.min || a.max != b.max ||
+        a.defaultValue != b.defaultValue) {
+      changedValues_.resize(program_.symbols.size());
+      changedValues_[i] = true;
+    }
   }
   return true;
 }
@@ -155,6 +161,9 @@ bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol,
   if (!reuseFacts_ || !earlier || !earlier->reusable) return false;
   RuleFacts& facts = *earlier;
   if (overlapsSyntaxError(file, rule.range) || suggestionsMade_ + facts.suggestions >= suggestionLimit()) return false;
+  if (!changedValues_.empty())
+    for (const auto& use : facts.uses)
+      if (changedValues_[use.first]) return false;
 
   if (const std::int64_t delta = std::int64_t{rule.range.begin} - facts.recordedAt) {
     for (auto& d : facts.diagnostics) {

@@ -2,6 +2,7 @@
 // analyze() gives: the same findings, symbols, uses, call graph and resolution of every name.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -219,11 +220,50 @@ TEST_CASE("reanalysis takes unchanged declarations over instead of parsing them"
   CHECK(second->memo->rulesTakenOver == 50);
   REQUIRE_SAME_AS_FRESH(*second, *mcl::analyze("/p/main.mcl", buffers));
 
-  // A changed attribute range changes what every body's checks find: all are resolved again.
+  // A changed attribute range changes what the checks of every body using it find: those are
+  // resolved again, Leaf (which does not use it) is taken over.
   text.replace(text.find("(0, 1, 0.5)"), 11, "(0, 2, 0.5)");
   auto third = mcl::reanalyze(second.get(), "/p/main.mcl", buffers);
-  CHECK(third->memo->rulesTakenOver == 0);
+  CHECK(third->memo->rulesTakenOver == 1);
   REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
+}
+
+TEST_CASE("a changed attribute declaration resolves again only the rules that use it", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  std::string text = "attr float power (0, 1, 0.5);\nattr float wear (0, 1, 0.5);\nmodel Body \"parts/body\";\nstart R0;\n";
+  for (int i = 0; i < 10; ++i) {
+    const std::string next = i + 1 < 10 ? "R" + std::to_string(i + 1) : "Leaf";
+    text += "R" + std::to_string(i) + " -> " + (i == 3 ? "wear" : "power") + " > 0.5 ? container(" + next +
+            ") : render(Body);\n";
+  }
+  text += "Leaf -> render(Body);\n";
+  buffers.files["/p/main.mcl"] = text;
+  auto first = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  auto constantConditions = [](const mcl::Program& p) {
+    return std::count_if(p.diagnostics.begin(), p.diagnostics.end(), [](const mcl::Diagnostic& d) { return d.code == "MCL104"; });
+  };
+  REQUIRE(constantConditions(*first) == 0);
+
+  // `wear` can no longer exceed 0.5: R3's condition is constant. R3 alone is resolved again.
+  std::string& edited = buffers.files["/p/main.mcl"];
+  edited.replace(edited.find("(0, 1, 0.5);\nmodel"), 11, "(0, 0.4, 0.2)");
+  auto second = mcl::reanalyze(first.get(), "/p/main.mcl", buffers);
+  CHECK(second->memo->rulesTakenOver == 10);  // R0…R9 and Leaf but R3
+  CHECK(constantConditions(*second) == 1);
+  REQUIRE_SAME_AS_FRESH(*second, *mcl::analyze("/p/main.mcl", buffers));
+
+  // Its type changes (a bool cannot be compared with a number): again R3 alone.
+  edited.replace(edited.find("attr float wear (0, 0.4, 0.2)"), 29, "attr bool wear");
+  auto third = mcl::reanalyze(second.get(), "/p/main.mcl", buffers);
+  CHECK(third->memo->rulesTakenOver == 10);
+  CHECK(third->hasErrors());
+  REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
+
+  // A declaration renamed is a new name: every rule is resolved again.
+  edited.replace(edited.find("attr bool wear"), 14, "attr float tear (0, 1)");
+  auto fourth = mcl::reanalyze(third.get(), "/p/main.mcl", buffers);
+  CHECK(fourth->memo->rulesTakenOver == 0);
+  REQUIRE_SAME_AS_FRESH(*fourth, *mcl::analyze("/p/main.mcl", buffers));
 }
 
 TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis][incremental]") {
