@@ -125,6 +125,9 @@ class Groups {
 // without resolving the body (when neither the body nor what it depends on changed).
 struct RuleFacts {
   const ast::RuleDecl* rule = nullptr;  // whose facts these are
+  // The rule's symbol when they were recorded: kNoSymbol for a duplicate definition (MCL008),
+  // whose calls are outside the graph. Facts hold only for the same symbol.
+  SymbolId symbol = kNoSymbol;
   bool local = false;     // every finding, use and anchor lies inside the rule
   bool reusable = false;  // local, no syntax error touches the rule, suggestions were not capped
   // Set while a reanalysis takes the rule over unchanged (same file).

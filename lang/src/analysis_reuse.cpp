@@ -158,7 +158,7 @@ bool Analyzer::sameDependencies() {
 }
 
 bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier) {
-  if (!reuseFacts_ || !earlier || !earlier->reusable) return false;
+  if (!reuseFacts_ || !earlier || !earlier->reusable || earlier->symbol != ruleSymbol) return false;
   RuleFacts& facts = *earlier;
   if (overlapsSyntaxError(file, rule.range) || suggestionsMade_ + facts.suggestions >= suggestionLimit()) return false;
   if (!changedValues_.empty())
@@ -219,6 +219,7 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   facts.local = factsInside(facts, file, rule.range);
   facts.reusable = facts.local && !overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
   facts.recordedAt = rule.range.begin;
+  facts.symbol = ruleSymbol;
   memo_->keep(rule, std::move(facts));
 }
 
@@ -489,6 +490,7 @@ bool Analyzer::tryPatch() {
   facts.local = true;
   facts.reusable = !overlapsSyntaxError(0, fresh.range);
   facts.recordedAt = fresh.range.begin;
+  facts.symbol = rule;
   const std::uint32_t slot = replaced.factsSlot;
   facts.rule = &fresh;
   fresh.factsSlot = slot;

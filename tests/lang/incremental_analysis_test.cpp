@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -122,6 +123,16 @@ void randomEdit(std::string& text, std::mt19937& random) {
   }
 }
 
+// The random tests' seed: fixed, so that CI is reproducible, unless MCL_TEST_SEED chooses
+// another (docs/hacking.md: hunting with many seeds).
+bool seedChosen() {
+  const char* chosen = std::getenv("MCL_TEST_SEED");
+  return chosen && *chosen;
+}
+std::uint32_t seedOr(std::uint32_t fixed) {
+  return seedChosen() ? static_cast<std::uint32_t>(std::strtoul(std::getenv("MCL_TEST_SEED"), nullptr, 10)) : fixed;
+}
+
 // The first line where two descriptions differ, for a readable failure.
 std::string firstDifference(const std::string& a, const std::string& b) {
   std::istringstream x(a), y(b);
@@ -172,18 +183,19 @@ TEST_CASE("reanalysis equals a fresh analysis after every edit", "[analysis][inc
 TEST_CASE("reanalysis equals a fresh analysis through random edits", "[analysis][incremental]") {
   mcl::test::MemoryLoader buffers;
   buffers.files["/p/main.mcl"] = generated(12);
-  std::mt19937 random(7);
+  std::mt19937 random(seedOr(7));
   std::size_t takenOver = 0;
   auto incremental = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
   CHECK(incremental->memo->patchable);
   for (int step = 0; step < 300; ++step) {
     randomEdit(buffers.files["/p/main.mcl"], random);
     incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
-    INFO("after edit " << step);
+    INFO("seed " << seedOr(7) << ", after edit " << step);
     REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
     takenOver += incremental->memo->rulesTakenOver;
   }
-  CHECK(takenOver > 100);  // the edits exercised taking facts over, not only resolving
+  // The fixed seed's edits exercise taking facts over, not only resolving (another seed's may not).
+  if (!seedChosen()) CHECK(takenOver > 100);
 }
 
 TEST_CASE("reanalysis of the examples equals a fresh analysis through random edits", "[analysis][incremental]") {
@@ -194,12 +206,12 @@ TEST_CASE("reanalysis of the examples equals a fresh analysis through random edi
     mcl::test::MemoryLoader buffers;
     for (const auto& entry : fs::recursive_directory_iterator(examples))
       if (entry.path().extension() == ".mcl") buffers.files[entry.path().string()] = mcl::test::readFile(entry.path());
-    std::mt19937 random(11);
+    std::mt19937 random(seedOr(11));
     auto incremental = mcl::reanalyze(nullptr, path, buffers);
     for (int step = 0; step < 60; ++step) {
       randomEdit(buffers.files[path], random);
       incremental = mcl::reanalyze(incremental.get(), path, buffers);
-      INFO(root << " after edit " << step);
+      INFO(root << ", seed " << seedOr(11) << ", after edit " << step);
       REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze(path, buffers));
     }
   }
@@ -225,6 +237,27 @@ TEST_CASE("reanalysis takes unchanged declarations over instead of parsing them"
   text.replace(text.find("(0, 1, 0.5)"), 11, "(0, 2, 0.5)");
   auto third = mcl::reanalyze(second.get(), "/p/main.mcl", buffers);
   CHECK(third->memo->rulesTakenOver == 1);
+  REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
+}
+
+// Found with MCL_TEST_SEED=21: a rule that an edit makes a duplicate (MCL008) kept its calls in
+// the call graph, so a rule reachable only through it was not reported unreachable.
+TEST_CASE("a rule that becomes a second definition leaves the call graph", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  std::string& text = buffers.files["/p/main.mcl"];
+  text = "model Body \"parts/body\";\nstart R0;\nR0 -> container(R1);\nR1 -> container(R2);\nR2 -> render(Body);\n";
+  auto first = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  auto unreachable = [](const mcl::Program& p) {
+    return std::count_if(p.diagnostics.begin(), p.diagnostics.end(), [](const mcl::Diagnostic& d) { return d.code == "MCL101"; });
+  };
+  REQUIRE(unreachable(*first) == 0);
+  text.insert(text.find("R1 ->"), "R1 -> render(Body);\n");  // now the first R1; the old one is the second
+  auto second = mcl::reanalyze(first.get(), "/p/main.mcl", buffers);
+  CHECK(unreachable(*second) == 1);  // R2, called only by the second definition
+  REQUIRE_SAME_AS_FRESH(*second, *mcl::analyze("/p/main.mcl", buffers));
+  text.erase(text.find("R1 -> render(Body);\n"), 20);
+  auto third = mcl::reanalyze(second.get(), "/p/main.mcl", buffers);
+  CHECK(unreachable(*third) == 0);
   REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
 }
 
@@ -343,7 +376,7 @@ TEST_CASE("patched reanalyses equal fresh analyses through random edits inside b
   mcl::test::MemoryLoader buffers;
   std::string& text = buffers.files["/p/main.mcl"];
   text = generated(30);
-  std::mt19937 random(3);
+  std::mt19937 random(seedOr(3));
   auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
   std::size_t patched = 0;
   std::size_t brokenAt = std::string::npos;
@@ -404,9 +437,9 @@ TEST_CASE("patched reanalyses equal fresh analyses through random edits inside b
       }
     }
     program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
-    INFO("after edit " << step);
+    INFO("seed " << seedOr(3) << ", after edit " << step);
     REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
     patched += program->memo->patched;
   }
-  CHECK(patched > steps * 3 / 4);
+  if (!seedChosen()) CHECK(patched > steps * 3 / 4);  // as above: a property of the fixed seed's edits
 }
