@@ -198,12 +198,16 @@ for target, prefix, limit in (
         fmt(p50, 2) + " ms" if p50 is not None else "", "%.2f×" % (p99 / p50) if p99 and p50 else "",
         p99 <= limit if p99 is not None else None)
 for name, what in (("BM_DidChangeGraphToDiagnostics", "an edit that changes what the graph checks read (a render)"),
-                   ("BM_DidChangeSyntaxErrorToDiagnostics", "a syntax error appearing and going (a parenthesis)")):
+                   ("BM_DidChangeSyntaxErrorToDiagnostics", "a syntax error appearing and going (a parenthesis)"),
+                   ("BM_DidChangeDeclarationToDiagnostics", None)):
     p99, p99sp = lsp_stat(name + "/20000/", "p99_ms")
     p50, _ = lsp_stat(name + "/20000/", "p50_ms")
-    row("… %s, 20 000 lines, under 16 ms (p99)" % what,
-        fmt(p99, 2) + " ms" if p99 is not None else "n/a", p99sp, "p50 of the same run", fmt(p50, 2) + " ms" if p50 is not None else "",
-        "%.2f×" % (p99 / p50) if p99 and p50 else "", p99 <= 16 if p99 is not None else None)
+    # An edit outside every rule takes the full re-analysis: reported, not held to the frame.
+    label = ("… %s, 20 000 lines, under 16 ms (p99)" % what if what else
+             "… an edit outside every rule (an attribute's default: full re-analysis), 20 000 lines (p99; reported)")
+    row(label, fmt(p99, 2) + " ms" if p99 is not None else "n/a", p99sp, "p50 of the same run",
+        fmt(p50, 2) + " ms" if p50 is not None else "", "%.2f×" % (p99 / p50) if p99 and p50 else "",
+        (p99 <= 16 if p99 is not None else None) if what else None)
 for lines in (1000, 20000):
     p99, p99sp = lsp_stat("BM_Hover/%d/" % lines, "p99_ms")
     p50, _ = lsp_stat("BM_Hover/%d/" % lines, "p50_ms")

@@ -1,5 +1,7 @@
 #include "mcl/lsp/lsp_server.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <deque>
@@ -742,6 +744,14 @@ int runServer(std::istream& in, std::ostream& out, Workspace& workspace, Preview
     }
     if (dispatcher.exitRequested()) return dispatcher.exitCode();
   }
+}
+
+void keepFreedMemoryForReuse() {
+  // Free memory at the top of the heap is returned only past 128 MiB (default: 128 KiB, raised
+  // dynamically); blocks under 32 MiB (the most glibc allows here) come from the heap, not from
+  // mmap, so that freeing them keeps them.
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
 }
 
 }  // namespace mcl::lsp

@@ -151,6 +151,7 @@ mcl::lsp::PreviewOutcome preview(mcl::engine::PartCache& parts, const mcl::Progr
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcl::lsp::keepFreedMemoryForReuse();
   mcl::engine::PartCache parts;
   mcl::checker::ConfigResolver configs;
   mcl::lsp::WorkspaceOptions options;

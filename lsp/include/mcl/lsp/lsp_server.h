@@ -83,6 +83,13 @@ class LspServer {
   std::uint64_t nextResultId_ = 0;
 };
 
+// Tells the allocator (glibc) to keep freed memory for reuse instead of handing it back to the
+// system after every edit: each re-analysis frees the earlier program and builds a new one of
+// about the same size, and memory handed back comes again as page faults (on a 20 000-line file,
+// about a sixth of an edit outside every rule). The server's resident size then stays at its
+// peak, which it reaches anyway. mcl-lsp calls it first; bench_lsp too, to measure the same.
+void keepFreedMemoryForReuse();
+
 // Runs the server on a byte stream until `exit` or the end of input; returns the exit status
 // (0 after shutdown, 1 without). Messages are read on a second thread so that $/cancelRequest
 // reaches requests that are still queued.
