@@ -179,9 +179,14 @@ bool parseFloatList(std::string_view text, std::vector<float>& out, std::size_t&
     if (*p == '+') ++p;  // from_chars rejects a leading '+', COLLADA exporters write it
     auto [next, ec] = std::from_chars(p, end, value);
     if (ec == std::errc::result_out_of_range) {
-      // Beyond float: a magnitude too small for it is as good as zero; one too large is no coordinate.
-      const std::string_view token(p, std::size_t(next - p));
-      if (token.find("e-") == std::string_view::npos && token.find("E-") == std::string_view::npos) {
+      // Beyond float: a magnitude too small for it is as good as zero; one too large is no
+      // coordinate. Which of the two, a double tells (beyond a double too, the exponent's sign).
+      double wide = 0;
+      const bool tiny = std::from_chars(p, end, wide).ec == std::errc()
+                            ? std::fabs(wide) < 1
+                            : std::string_view(p, std::size_t(next - p)).find_first_of("eE") != std::string_view::npos &&
+                                  std::string_view(p, std::size_t(next - p)).find('-', 1) != std::string_view::npos;
+      if (!tiny) {
         badOffset = std::size_t(start - begin);
         notFinite = true;
         return false;

@@ -386,7 +386,7 @@ struct SyntaxSink {
   TextRange rangeOf(antlr4::Token* token) const {
     if (!token || token->getType() == antlr4::Token::EOF) return {chunkEnd, chunkEnd};
     // A token conjured by error recovery has no text; callers that know a better place say so
-    // (see TreeBuilder::tokenAfter), this keeps any other use inside the file.
+    // (see AstBuilder::tokenAfter), this keeps any other use inside the file.
     if (token->getStartIndex() == INVALID_INDEX) return {chunkEnd, chunkEnd};
     // Token indices are byte offsets (see parseChunk).
     std::uint32_t b = static_cast<std::uint32_t>(token->getStartIndex());

@@ -62,8 +62,9 @@ TEST_CASE("magnitudes too small for a float read as zero, denormals as themselve
   std::vector<float> values;
   std::size_t badOffset = 0;
   bool notFinite = false;
-  REQUIRE(parseFloatList("1e-50 -3.5e-60 1e-39 2", values, badOffset, notFinite));
-  REQUIRE(values.size() == 4);
+  REQUIRE(parseFloatList("1e-50 -3.5e-60 1e-39 2 1e-400", values, badOffset, notFinite));
+  REQUIRE(values.size() == 5);
+  CHECK(values[4] == 0.0f);  // beyond a double too
   CHECK(values[0] == 0.0f);
   CHECK(values[1] == 0.0f);
   CHECK(std::signbit(values[1]));
@@ -91,6 +92,10 @@ TEST_CASE("float arrays point at the first token that is no number", "[collada][
   CHECK(notFinite);  // reported as too large, not as "not a number"
   values.clear();
   CHECK_FALSE(parseFloatList("1 -2.5E+40 3", values, badOffset, notFinite));
+  CHECK(badOffset == 2);
+  CHECK(notFinite);
+  // A negative exponent does not make a number small: 10^48 is still too large.
+  CHECK_FALSE(parseFloatList("1 1000000000000000000000000000000000000000000000000000e-4", values, badOffset, notFinite));
   CHECK(badOffset == 2);
   CHECK(notFinite);
   values.clear();
