@@ -181,11 +181,11 @@ bool parseFloatList(std::string_view text, std::vector<float>& out, std::size_t&
     if (ec == std::errc::result_out_of_range) {
       // Beyond float: a magnitude too small for it is as good as zero; one too large is no
       // coordinate. Which of the two, a double tells (beyond a double too, the exponent's sign).
+      // (Past its first character, a '-' in a number is the exponent's.)
       double wide = 0;
       const bool tiny = std::from_chars(p, end, wide).ec == std::errc()
                             ? std::fabs(wide) < 1
-                            : std::string_view(p, std::size_t(next - p)).find_first_of("eE") != std::string_view::npos &&
-                                  std::string_view(p, std::size_t(next - p)).find('-', 1) != std::string_view::npos;
+                            : std::string_view(p, std::size_t(next - p)).find('-', 1) != std::string_view::npos;
       if (!tiny) {
         badOffset = std::size_t(start - begin);
         notFinite = true;

@@ -133,6 +133,11 @@ std::uint32_t seedOr(std::uint32_t fixed) {
   return seedChosen() ? static_cast<std::uint32_t>(std::strtoul(std::getenv("MCL_TEST_SEED"), nullptr, 10)) : fixed;
 }
 
+std::ptrdiff_t findingsWithCode(const mcl::Program& program, const char* code) {
+  return std::count_if(program.diagnostics.begin(), program.diagnostics.end(),
+                       [&](const mcl::Diagnostic& d) { return d.code == code; });
+}
+
 // The first line where two descriptions differ, for a readable failure.
 std::string firstDifference(const std::string& a, const std::string& b) {
   std::istringstream x(a), y(b);
@@ -247,17 +252,14 @@ TEST_CASE("a rule that becomes a second definition leaves the call graph", "[ana
   std::string& text = buffers.files["/p/main.mcl"];
   text = "model Body \"parts/body\";\nstart R0;\nR0 -> container(R1);\nR1 -> container(R2);\nR2 -> render(Body);\n";
   auto first = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
-  auto unreachable = [](const mcl::Program& p) {
-    return std::count_if(p.diagnostics.begin(), p.diagnostics.end(), [](const mcl::Diagnostic& d) { return d.code == "MCL101"; });
-  };
-  REQUIRE(unreachable(*first) == 0);
+  REQUIRE(findingsWithCode(*first, "MCL101") == 0);
   text.insert(text.find("R1 ->"), "R1 -> render(Body);\n");  // now the first R1; the old one is the second
   auto second = mcl::reanalyze(first.get(), "/p/main.mcl", buffers);
-  CHECK(unreachable(*second) == 1);  // R2, called only by the second definition
+  CHECK(findingsWithCode(*second, "MCL101") == 1);  // R2, called only by the second definition
   REQUIRE_SAME_AS_FRESH(*second, *mcl::analyze("/p/main.mcl", buffers));
   text.erase(text.find("R1 -> render(Body);\n"), 20);
   auto third = mcl::reanalyze(second.get(), "/p/main.mcl", buffers);
-  CHECK(unreachable(*third) == 0);
+  CHECK(findingsWithCode(*third, "MCL101") == 0);
   REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
 }
 
@@ -272,17 +274,14 @@ TEST_CASE("a changed attribute declaration resolves again only the rules that us
   text += "Leaf -> render(Body);\n";
   buffers.files["/p/main.mcl"] = text;
   auto first = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
-  auto constantConditions = [](const mcl::Program& p) {
-    return std::count_if(p.diagnostics.begin(), p.diagnostics.end(), [](const mcl::Diagnostic& d) { return d.code == "MCL104"; });
-  };
-  REQUIRE(constantConditions(*first) == 0);
+  REQUIRE(findingsWithCode(*first, "MCL104") == 0);
 
   // `wear` can no longer exceed 0.5: R3's condition is constant. R3 alone is resolved again.
   std::string& edited = buffers.files["/p/main.mcl"];
   edited.replace(edited.find("(0, 1, 0.5);\nmodel"), 11, "(0, 0.4, 0.2)");
   auto second = mcl::reanalyze(first.get(), "/p/main.mcl", buffers);
   CHECK(second->memo->rulesTakenOver == 10);  // R0…R9 and Leaf but R3
-  CHECK(constantConditions(*second) == 1);
+  CHECK(findingsWithCode(*second, "MCL104") == 1);
   REQUIRE_SAME_AS_FRESH(*second, *mcl::analyze("/p/main.mcl", buffers));
 
   // Its type changes (a bool cannot be compared with a number): again R3 alone.
