@@ -1,7 +1,10 @@
-"""Builds the example part library procedurally and exports every part as COLLADA.
+"""Builds the example part library procedurally and exports every part as COLLADA and glTF.
 
 Run headless (scripts/make-parts.sh does this):
-    blender -b --factory-startup -P examples/parts/make_parts.py -- <output folder>
+    blender -b --factory-startup -P examples/parts/make_parts.py -- <output folder> [--format dae|glb|both] [part...]
+
+Each part is written as <name>.dae (Blender's COLLADA exporter) and <name>.glb (Blender's glTF
+exporter, set up by mcl_part_export.py, beside this script), from the same object.
 
 Conventions (see docs/examples.md):
 - Geometry is authored in the generator's frame: +X left, +Y up, +Z front, metres. It is turned
@@ -25,6 +28,9 @@ import sys
 import bmesh
 import bpy
 from mathutils import Vector
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mcl_part_export  # noqa: E402  (the glTF export settings of the MCL convention)
 
 # ---------------------------------------------------------------- colours (paint layer)
 PRIMARY = (1.0, 1.0, 1.0)
@@ -209,7 +215,7 @@ def to_blender(v):
     return Vector((v[0], -v[2], v[1]))
 
 
-def finish_and_export(part, folder, report):
+def finish_and_export(part, folder, report, formats=("dae", "glb")):
     bm = part.body
     bmesh.ops.remove_doubles(bm, verts=list(bm.verts), dist=1e-6)
     bmesh.ops.recalc_face_normals(bm, faces=list(bm.faces))
@@ -329,12 +335,22 @@ def finish_and_export(part, folder, report):
                 if d > 1e-6:
                     moved_anchors.setdefault(aname, []).append(name)
 
+    # The paint layer is the active and render colour layer (the glTF exporter writes the render
+    # layer as COLOR_0; bmesh leaves the last layer created active).
+    colors = obj.data.color_attributes
+    colors.active_color_index = colors.render_color_index = colors.find("paint")
     for o in bpy.context.scene.objects:
         o.select_set(o == obj)
     bpy.context.view_layer.objects.active = obj
-    path = os.path.join(folder, part.name + ".dae")
-    bpy.ops.wm.collada_export(filepath=path, selected=True, include_shapekeys=True,
-                              apply_modifiers=False, triangulate=True, limit_precision=True)
+    if "dae" in formats:
+        path = os.path.join(folder, part.name + ".dae")
+        bpy.ops.wm.collada_export(filepath=path, selected=True, include_shapekeys=True,
+                                  apply_modifiers=False, triangulate=True, limit_precision=True)
+    if "glb" in formats:
+        # (mcl_part_export leaves the face tags out: they only served to colour the faces.)
+        _, warnings = mcl_part_export.export_part([obj], os.path.join(folder, part.name + ".glb"), verbose=False)
+        for w in warnings:
+            print(f"make_parts: {part.name}.glb: {w}")
     report.append((part.name, tris, [k for k, _ in part.keys], [a for a, _ in part.anchors], moved_anchors))
     bpy.data.objects.remove(obj)
 
@@ -1248,6 +1264,14 @@ def all_parts():
 
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    formats = ("dae", "glb")
+    if "--format" in argv:
+        i = argv.index("--format")
+        choice = argv[i + 1] if i + 1 < len(argv) else ""
+        formats = {"dae": ("dae",), "glb": ("glb",), "both": ("dae", "glb")}.get(choice)
+        if formats is None:
+            sys.exit(f"make_parts: --format takes dae, glb or both, not '{choice}'")
+        del argv[i:i + 2]
     folder = os.path.abspath(argv[0] if argv else os.path.dirname(os.path.abspath(__file__)))
     only = set(argv[1:])
     os.makedirs(folder, exist_ok=True)
@@ -1260,7 +1284,7 @@ def main():
             part.body.free()
             part.extras.free()
             continue
-        finish_and_export(part, folder, report)
+        finish_and_export(part, folder, report, formats)
     unknown = sorted(only - built)
     if unknown:
         sys.exit(f"make_parts: no part named {', '.join(unknown)}; the parts are: {', '.join(sorted(built))}")
