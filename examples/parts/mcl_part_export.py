@@ -178,6 +178,10 @@ def check_part(objects, scene):
         if o.modifiers:
             warnings.append(f"'{o.name}' has modifiers ({', '.join(m.name for m in o.modifiers)}): they are not applied "
                             f"(applying them would drop the shape keys)")
+        if (4, 1, 0) <= exporter_version() < (4, 2, 0) and any(s.material for s in o.material_slots):
+            warnings.append(f"'{o.name}' has a material: the glTF exporter of Blender 4.1 writes COLOR_0 only when the "
+                            f"material's node tree uses the colour layer (a Color Attribute node); 4.2 and later "
+                            f"are told to write the render layer")
         if len(ca) and not (0 <= ca.render_color_index < len(ca)):
             warnings.append(f"'{o.name}' has no render colour layer: '{paint_layer_name(me)}' is exported as the paint layer")
         paint = paint_layer_name(me)
@@ -233,6 +237,9 @@ def evaluate(objects, weights=None, depsgraph=None):
     weights = weights or {}
     meshes = [o for o in objects if o.type == "MESH"]
     saved = []
+    muted = [m for o in meshes for m in o.modifiers if m.show_viewport]
+    for m in muted:  # the export leaves modifiers out, so does its evaluation
+        m.show_viewport = False
     for o in meshes:
         if o.data.shape_keys:
             for k in o.data.shape_keys.key_blocks[1:]:
@@ -272,6 +279,8 @@ def evaluate(objects, weights=None, depsgraph=None):
     for k, value, smin, smax in saved:
         k.value = value
         k.slider_min, k.slider_max = smin, smax
+    for m in muted:
+        m.show_viewport = True
     bpy.context.view_layer.update()
     return {"bbox": {"min": lo, "max": hi}, "anchors": anchors, "static_anchors": dict(sorted(statics.items()))}
 
