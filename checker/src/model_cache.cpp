@@ -51,7 +51,7 @@ nlohmann::json toJson(const ModelInfo& info) {
 std::shared_ptr<const ModelInfo> fromJson(const nlohmann::json& j) {
   auto info = std::make_shared<ModelInfo>();
   int status = j.at("status").get<int>();
-  if (status < 0 || status > 2) return nullptr;
+  if (status < 0 || status > static_cast<int>(ModelInfo::Status::Refused)) return nullptr;
   info->status = static_cast<ModelInfo::Status>(status);
   info->error = j.at("error").get<std::string>();
   info->errorLine = j.at("errorLine").get<std::uint32_t>();
@@ -80,7 +80,9 @@ CachedModelProvider::CachedModelProvider(ModelProvider& inner, std::string direc
 
 std::shared_ptr<const ModelInfo> CachedModelProvider::describe(const std::string& path) {
   FileStamp file = stampOf(path);
-  if (!file.exists || directory_.empty()) return inner_.describe(path);  // "not found" is cheap to see
+  // A .gltf depends on its buffer files too, which its own stamp does not show: never cached.
+  const bool dependsOnOtherFiles = path.size() > 5 && path.compare(path.size() - 5, 5, ".gltf") == 0;
+  if (!file.exists || directory_.empty() || dependsOnOtherFiles) return inner_.describe(path);  // "not found" is cheap to see
   const std::string entry = directory_ + "/" + entryName(path);
   if (auto text = readFile(entry)) {
     nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);

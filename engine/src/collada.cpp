@@ -26,6 +26,7 @@
 
 #include "collada_text.h"
 #include "describe_internal.h"
+#include "part_building.h"
 
 namespace mcl::engine {
 
@@ -369,7 +370,6 @@ class Loader {
   void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
   std::vector<float> floats(const XMLElement* e, std::size_t expected);
   void finish(Part& part);
-  static void addNormalDeltas(Part& part);
 
   std::string_view text_;
   std::string path_;
@@ -1340,38 +1340,6 @@ bool Loader::mapBulkText(const std::vector<std::string_view>& spans) {
   return true;
 }
 
-// How each key turns the normals: the area-weighted normal of the faces around each render
-// vertex (split vertices see only their own faces, so hard edges stay hard), at weight 1 minus
-// at weight 0. Added to the file's normal by the generator, like the position deltas.
-void Loader::addNormalDeltas(Part& part) {
-  const std::size_t n = part.positions.size();
-  auto vertexNormals = [&](const std::vector<glm::vec3>& positions, std::vector<glm::vec3>& out) {
-    out.assign(n, glm::vec3(0.0f));
-    for (std::size_t i = 0; i + 2 < part.indices.size(); i += 3) {
-      const std::uint32_t a = part.indices[i], b = part.indices[i + 1], c = part.indices[i + 2];
-      const glm::vec3 face = glm::cross(positions[b] - positions[a], positions[c] - positions[a]);
-      out[a] += face, out[b] += face, out[c] += face;
-    }
-    for (auto& normal : out) {
-      const float length = glm::length(normal);
-      normal = length > 1e-20f ? normal / length : glm::vec3(0.0f);
-    }
-  };
-  std::vector<glm::vec3> base, morphed, moved;
-  for (auto& key : part.shapeKeys) {
-    bool moves = false;
-    for (const auto& delta : key.positionDeltas) moves |= delta != glm::vec3(0.0f);
-    if (!moves) continue;
-    if (base.empty()) vertexNormals(part.positions, base);
-    moved = part.positions;
-    for (std::size_t v = 0; v < n; ++v) moved[v] += key.positionDeltas[v];
-    vertexNormals(moved, morphed);
-    key.normalDeltas.resize(n);
-    for (std::size_t v = 0; v < n; ++v)
-      key.normalDeltas[v] = base[v] == glm::vec3(0.0f) || morphed[v] == glm::vec3(0.0f) ? glm::vec3(0.0f) : morphed[v] - base[v];
-  }
-}
-
 std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
   using tinyxml2::XMLError;
   std::string what;
@@ -1594,45 +1562,6 @@ auto loadText(std::string_view text, const std::string& path, LoadError& error, 
     error.message = std::string("cannot read the file: ") + e.what();
   }
   return {};
-}
-
-// Reads the file's bytes within the size limit; false with `error` filled when it cannot.
-bool readPartFile(const std::string& path, LoadError& error, const LoadLimits& limits, std::string& bytes) {
-  error = LoadError{};
-  error.path = path;
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    error.notFound = true;
-    error.message = "file not found";
-    return false;
-  }
-  if (std::filesystem::is_directory(status)) {
-    error.message = "this is a directory, not a COLLADA file";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) {
-    error.message = "the file exists but cannot be opened for reading";
-    return false;
-  }
-  const std::streamoff size = in.tellg();
-  if (size < 0) {
-    error.message = "cannot read the file (is it a directory?)";
-    return false;
-  }
-  if (std::size_t(size) > limits.maxFileBytes) {
-    error.message = "the file is " + std::to_string(size) + " bytes, more than the limit of " +
-                    std::to_string(limits.maxFileBytes);
-    return false;
-  }
-  bytes.resize(std::size_t(size));
-  in.seekg(0);
-  if (!in.read(bytes.data(), size)) {
-    error.message = "cannot read the file";
-    return false;
-  }
-  return true;
 }
 
 std::shared_ptr<Part> takePart(Loader& loader) { return loader.part(); }

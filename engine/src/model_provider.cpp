@@ -1,6 +1,7 @@
 #include "mcl/engine/model_provider.h"
 
 #include "describe_internal.h"
+#include "mcl/engine/part_file.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -92,18 +93,20 @@ std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path
   fresh->size = stamp.size;
   std::shared_ptr<ModelInfo> info;
   if (wantPart) {
-    if (auto loaded = loadColladaFile(path, fresh->error, limits_)) {
+    if (auto loaded = loadPartFile(path, fresh->error, limits_)) {
       info = std::make_shared<ModelInfo>(describePart(*loaded));
       fresh->part = std::move(loaded);
     }
   } else {
     // Only the metadata: the same parse and errors, a fraction of the work and memory.
-    info = describeColladaFile(path, fresh->error, limits_);
+    info = describePartFile(path, fresh->error, limits_);
   }
   if (!info) {
     info = std::make_shared<ModelInfo>();
     info->path = path;
-    info->status = fresh->error.notFound ? ModelInfo::Status::NotFound : ModelInfo::Status::Unreadable;
+    info->status = fresh->error.notFound  ? ModelInfo::Status::NotFound
+                   : fresh->error.refused ? ModelInfo::Status::Refused
+                                          : ModelInfo::Status::Unreadable;
     info->error = fresh->error.message;
     info->errorLine = fresh->error.line;
     info->errorColumn = fresh->error.column;
@@ -113,6 +116,18 @@ std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path
   ++loads_;
   entries_[path] = fresh;
   return fresh;
+}
+
+std::vector<std::string> PartCache::candidates(const std::string& extensionless) const {
+  return partFileCandidates(extensionless);
+}
+
+std::string PartCache::locate(const std::string& extensionless) {
+  const std::vector<std::string> files = partFileCandidates(extensionless);
+  std::error_code ec;
+  for (const auto& file : files)
+    if (std::filesystem::is_regular_file(file, ec)) return file;
+  return files.front();
 }
 
 std::shared_ptr<const ModelInfo> PartCache::describe(const std::string& path) {

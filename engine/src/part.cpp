@@ -1,6 +1,11 @@
 #include "mcl/engine/part.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "part_building.h"
 
 namespace mcl::engine {
 
@@ -49,6 +54,78 @@ std::vector<float> Part::fileWeights() const {
   weights.reserve(shapeKeys.size());
   for (const auto& key : shapeKeys) weights.push_back(key.fileWeight);
   return weights;
+}
+
+// Reads the file's bytes within the size limit; false with `error` filled when it cannot.
+bool readPartFile(const std::string& path, LoadError& error, const LoadLimits& limits, std::string& bytes) {
+  error = LoadError{};
+  error.path = path;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    error.notFound = true;
+    error.message = "file not found";
+    return false;
+  }
+  if (std::filesystem::is_directory(status)) {
+    error.message = "this is a directory, not a part file";
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) {
+    error.message = "the file exists but cannot be opened for reading";
+    return false;
+  }
+  const std::streamoff size = in.tellg();
+  if (size < 0) {
+    error.message = "cannot read the file (is it a directory?)";
+    return false;
+  }
+  if (std::size_t(size) > limits.maxFileBytes) {
+    error.message = "the file is " + std::to_string(size) + " bytes, more than the limit of " +
+                    std::to_string(limits.maxFileBytes);
+    return false;
+  }
+  bytes.resize(std::size_t(size));
+  in.seekg(0);
+  if (!in.read(bytes.data(), size)) {
+    error.message = "cannot read the file";
+    return false;
+  }
+  return true;
+}
+
+
+// How each key turns the normals: the area-weighted normal of the faces around each render
+// vertex (split vertices see only their own faces, so hard edges stay hard), at weight 1 minus
+// at weight 0. Added to the file's normal by the generator, like the position deltas.
+void addNormalDeltas(Part& part) {
+  const std::size_t n = part.positions.size();
+  auto vertexNormals = [&](const std::vector<glm::vec3>& positions, std::vector<glm::vec3>& out) {
+    out.assign(n, glm::vec3(0.0f));
+    for (std::size_t i = 0; i + 2 < part.indices.size(); i += 3) {
+      const std::uint32_t a = part.indices[i], b = part.indices[i + 1], c = part.indices[i + 2];
+      const glm::vec3 face = glm::cross(positions[b] - positions[a], positions[c] - positions[a]);
+      out[a] += face, out[b] += face, out[c] += face;
+    }
+    for (auto& normal : out) {
+      const float length = glm::length(normal);
+      normal = length > 1e-20f ? normal / length : glm::vec3(0.0f);
+    }
+  };
+  std::vector<glm::vec3> base, morphed, moved;
+  for (auto& key : part.shapeKeys) {
+    bool moves = false;
+    for (const auto& delta : key.positionDeltas) moves |= delta != glm::vec3(0.0f);
+    if (!moves) continue;
+    if (base.empty()) vertexNormals(part.positions, base);
+    moved = part.positions;
+    for (std::size_t v = 0; v < n; ++v) moved[v] += key.positionDeltas[v];
+    vertexNormals(moved, morphed);
+    key.normalDeltas.resize(n);
+    for (std::size_t v = 0; v < n; ++v)
+      key.normalDeltas[v] = base[v] == glm::vec3(0.0f) || morphed[v] == glm::vec3(0.0f) ? glm::vec3(0.0f) : morphed[v] - base[v];
+  }
 }
 
 }  // namespace mcl::engine

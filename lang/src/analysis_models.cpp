@@ -1,6 +1,7 @@
 // Checks that need part metadata from a ModelProvider: model files (MCL010, MCL011), anchors
 // (MCL012), shape keys (MCL105) and the gap check (MCL106). Without a provider they are skipped.
 #include <algorithm>
+#include <cctype>
 #include <atomic>
 #include <system_error>
 #include <thread>
@@ -20,6 +21,24 @@ std::string joinQuoted(const std::vector<std::string>& names, std::size_t limit 
 }
 
 std::string baseName(const std::string& path) { return path.substr(path.rfind('/') + 1); }
+
+std::vector<std::string> extensionsOf(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const auto& p : paths) out.push_back(p.substr(p.rfind('.')));
+  return out;
+}
+
+// The part format a file name stands for, in messages (the engine reads by the same rule).
+const char* partFormatOf(const std::string& path) {
+  auto endsWith = [&](const char* suffix) {
+    const std::string s(suffix);
+    if (path.size() < s.size()) return false;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (std::tolower(static_cast<unsigned char>(path[path.size() - s.size() + i])) != s[i]) return false;
+    return true;
+  };
+  return endsWith(".glb") || endsWith(".gltf") ? "glTF" : "COLLADA";
+}
 
 }  // namespace
 
@@ -65,13 +84,28 @@ void Analyzer::reportModelLoadErrors() {
       continue;
     }
     if (!options_.models || s.resolvedPath.empty()) continue;  // empty: refused (MCL019)
-    // The path as written, with the `.dae` the loader added, so that the author recognises it.
+    // The path as written, with the extension of the file it named, so that the author
+    // recognises it; an extensionless path that found nothing lists every file it tried.
     std::string written = decl.path;
-    if (baseName(written).find('.') == std::string::npos) written += ".dae";
+    const bool extensionless = baseName(written).find('.') == std::string::npos;
+    if (extensionless) written += s.resolvedPath.substr(s.resolvedPath.rfind('.'));
     if (!s.info || s.info->status == ModelInfo::Status::NotFound) {
-      auto& d = report("MCL010", Severity::Error, file, decl.pathRange,
-                       "model file '" + written + "' of model '" + s.name + "' not found");
-      note(d, file, decl.pathRange, "looked for '" + s.resolvedPath + "'");
+      if (extensionless) {
+        const std::string base = s.resolvedPath.substr(0, s.resolvedPath.rfind('.'));
+        std::vector<std::string> tried = options_.models->candidates(base);
+        auto& d = report("MCL010", Severity::Error, file, decl.pathRange,
+                         "model file '" + decl.path + "' of model '" + s.name + "' not found (tried " +
+                             joinQuoted(extensionsOf(tried)) + ")");
+        note(d, file, decl.pathRange, "looked for " + joinQuoted(tried));
+      } else {
+        auto& d = report("MCL010", Severity::Error, file, decl.pathRange,
+                         "model file '" + written + "' of model '" + s.name + "' not found");
+        note(d, file, decl.pathRange, "looked for '" + s.resolvedPath + "'");
+      }
+    } else if (s.info->status == ModelInfo::Status::Refused) {
+      auto& d = report("MCL019", Severity::Error, file, decl.pathRange,
+                       "model file '" + written + "' of model '" + s.name + "' names a file it may not read: " + s.info->error);
+      note(d, file, decl.pathRange, (s.info->path.empty() ? s.resolvedPath : s.info->path) + ": " + s.info->error);
     } else if (s.info->status == ModelInfo::Status::Unreadable) {
       const std::string partFile = s.info->path.empty() ? s.resolvedPath : s.info->path;
       std::string where = baseName(partFile);
@@ -80,7 +114,8 @@ void Analyzer::reportModelLoadErrors() {
         if (s.info->errorColumn) where += ":" + std::to_string(s.info->errorColumn);
       }
       auto& d = report("MCL011", Severity::Error, file, decl.pathRange,
-                       "model file '" + written + "' cannot be read as COLLADA: " + s.info->error + " (at " + where + ")");
+                       "model file '" + written + "' cannot be read as " + partFormatOf(partFile) + ": " + s.info->error +
+                           " (at " + where + ")");
       std::string location = partFile;
       if (s.info->errorLine) location += ":" + std::to_string(s.info->errorLine);
       if (s.info->errorColumn) location += ":" + std::to_string(s.info->errorColumn);

@@ -232,7 +232,8 @@ void Analyzer::declareModel(FileId file, ast::ModelDecl& decl) {
   if (!decl.path.empty()) {
     s.resolvedPath = resolveRelative(program_.file(file).path, decl.path);
     const std::string base = s.resolvedPath.substr(s.resolvedPath.rfind('/') + 1);
-    if (base.find('.') == std::string::npos) s.resolvedPath += ".dae";
+    if (base.find('.') == std::string::npos)
+      s.resolvedPath = options_.models ? options_.models->locate(s.resolvedPath) : s.resolvedPath + ".dae";
     // A refused part is never described nor loaded: nothing reads an empty path.
     if (refusePath(file, decl.pathRange, "model", decl.path, s.resolvedPath)) s.resolvedPath.clear();
   }

@@ -268,7 +268,9 @@ void LspServer::registerHandlers() {
     // Part files and includes change outside the editor (a re-export from Blender): ask the
     // client to tell us, when it can watch files for us.
     if (!registerWatchers_) return;
-    Json watchers = Json::array({Json{{"globPattern", "**/*.dae"}}, Json{{"globPattern", "**/*.mcl"}}});
+    Json watchers = Json::array();
+    for (const char* pattern : {"**/*.dae", "**/*.glb", "**/*.gltf", "**/*.bin", "**/*.mcl"})
+      watchers.push_back(Json{{"globPattern", pattern}});
     dispatcher_.request("client/registerCapability",
                         Json{{"registrations", {{{"id", "mcl-watched-files"}, {"method", "workspace/didChangeWatchedFiles"},
                                                  {"registerOptions", {{"watchers", watchers}}}}}}});

@@ -181,11 +181,27 @@ std::vector<std::string> Workspace::openPaths() const {
 }
 
 void Workspace::fileChangedOnDisk(const std::string& path) {
-  bool isModel = path.size() > 4 && path.compare(path.size() - 4, 4, ".dae") == 0;
+  auto endsWith = [&](const char* suffix) {
+    const std::size_t n = std::char_traits<char>::length(suffix);
+    return path.size() > n && path.compare(path.size() - n, n, suffix) == 0;
+  };
+  const bool isModel = endsWith(".dae") || endsWith(".glb") || endsWith(".gltf");
   if (isModel && options_.forgetModel) options_.forgetModel(path);
+  // A .gltf reads its buffers beside it: a changed .bin changes every .gltf part of that folder.
+  const std::string folder = path.substr(0, path.rfind('/') + 1);
+  auto readsBuffer = [&](const std::string& model) {
+    return endsWith(".bin") && model.size() > 5 && model.compare(model.size() - 5, 5, ".gltf") == 0 &&
+           model.compare(0, folder.size(), folder) == 0 && model.find('/', folder.size()) == std::string::npos;
+  };
   for (auto& entry : documents_) {
     Document& doc = *entry.second;
-    if (doc.path == path || doc.files.count(path) || doc.models.count(path)) {
+    bool bufferChanged = false;
+    for (const auto& model : doc.models)
+      if (readsBuffer(model)) {
+        bufferChanged = true;
+        if (options_.forgetModel) options_.forgetModel(model);
+      }
+    if (doc.path == path || doc.files.count(path) || doc.models.count(path) || bufferChanged) {
       doc.dirty = true;
       stale_.insert(doc.path);
       // Documents analysed as part of this one are stale too.
@@ -222,7 +238,14 @@ void Workspace::analyse(Document& doc) {
   doc.models.clear();
   for (const auto& file : doc.program->files) doc.files.insert(file->path);
   for (const auto& symbol : doc.program->symbols)
-    if (symbol.kind == SymbolKind::Model && !symbol.resolvedPath.empty()) doc.models.insert(symbol.resolvedPath);
+    if (symbol.kind == SymbolKind::Model && !symbol.resolvedPath.empty()) {
+      doc.models.insert(symbol.resolvedPath);
+      // A path without an extension may name another format once such a file appears.
+      const std::string& resolved = symbol.resolvedPath;
+      const std::size_t dot = resolved.rfind('.');
+      if (dot != std::string::npos && dot > resolved.rfind('/') && options_.models)
+        for (const auto& candidate : options_.models->candidates(resolved.substr(0, dot))) doc.models.insert(candidate);
+    }
 }
 
 const Program* Workspace::covering(Document& doc) {

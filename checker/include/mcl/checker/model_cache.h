@@ -19,6 +19,10 @@ class CachedModelProvider final : public ModelProvider {
   // identifies the loader that wrote an entry (entries of another build are ignored).
   CachedModelProvider(ModelProvider& inner, std::string directory, std::string toolStamp);
   std::shared_ptr<const ModelInfo> describe(const std::string& path) override;
+  std::vector<std::string> candidates(const std::string& extensionless) const override {
+    return inner_.candidates(extensionless);
+  }
+  std::string locate(const std::string& extensionless) override { return inner_.locate(extensionless); }
 
   std::size_t hits() const;
   std::size_t misses() const;

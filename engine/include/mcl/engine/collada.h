@@ -19,6 +19,7 @@ struct LoadError {
   std::uint32_t line = 0;    // 1-based; 0 when the error concerns the whole file
   std::uint32_t column = 0;  // 1-based; 0 when unknown
   bool notFound = false;     // the file does not exist (MCL010 rather than MCL011)
+  bool refused = false;      // the part names a file outside the folders it may read (MCL019)
 
   // "path:line:col", the line and column left off when unknown.
   std::string location() const;

@@ -30,8 +30,11 @@ class PartCache : public ModelProvider {
 
   // ModelProvider: never throws; NotFound or Unreadable (with the error's line) on failure.
   // Reads only the part's metadata (describeColladaFile) unless the part is already loaded or
-  // the cache was made with Describe::WholePart.
+  // the cache was made with Describe::WholePart. Any format part_file.h reads.
   std::shared_ptr<const ModelInfo> describe(const std::string& path) override;
+  // An extensionless model path names the first of .glb, .gltf and .dae that exists (part_file.h).
+  std::vector<std::string> candidates(const std::string& extensionless) const override;
+  std::string locate(const std::string& extensionless) override;
 
   // The full part for the generator; nullptr with `error` filled (when given) on failure. Loads
   // the file again when only its metadata was read so far.

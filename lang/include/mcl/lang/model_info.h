@@ -1,4 +1,4 @@
-// What the front end needs to know about a model part file, without knowing COLLADA.
+// What the front end needs to know about a model part file, without knowing COLLADA or glTF.
 // engine/ implements ModelProvider with its part loader; tests can supply a fake.
 #pragma once
 #include <array>
@@ -18,7 +18,8 @@ struct AnchorInfo {
 };
 
 struct ModelInfo {
-  enum class Status { Ok, NotFound, Unreadable };
+  // Refused: the part names another file (a glTF buffer) that it may not read (MCL019).
+  enum class Status { Ok, NotFound, Unreadable, Refused };
   Status status = Status::Ok;
   // For Unreadable: why, and where in the part file (1-based line, 0 when unknown).
   std::string error;
@@ -47,10 +48,17 @@ struct ModelInfo {
 class ModelProvider {
  public:
   virtual ~ModelProvider() = default;
-  // Describes the part at `path` (absolute, normalised, `.dae` already appended when the rule
-  // file left it off). Must not throw; a missing or broken file is reported through Status.
+  // Describes the part at `path` (absolute, normalised, as locate() chose it when the rule file
+  // left the extension off). Must not throw; a missing or broken file is reported through Status.
   // Implementations cache, and must be safe to call from several threads.
   virtual std::shared_ptr<const ModelInfo> describe(const std::string& path) = 0;
+
+  // The files a model path without an extension may name, in the order they are tried.
+  virtual std::vector<std::string> candidates(const std::string& extensionless) const {
+    return {extensionless + ".dae"};
+  }
+  // The first candidate that exists, else the first candidate.
+  virtual std::string locate(const std::string& extensionless) { return candidates(extensionless).front(); }
 };
 
 }  // namespace mcl

@@ -1,0 +1,28 @@
+// One entry point for every part format: the loader is chosen by the file's extension (.glb and
+// .gltf: glTF 2.0, anything else: COLLADA), and a model path without an extension is looked up
+// as .glb, .gltf and .dae in that order (docs/parts.md, "Which file a model path names").
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mcl/engine/collada.h"
+#include "mcl/engine/part.h"
+#include "mcl/lang/model_info.h"
+
+namespace mcl::engine {
+
+enum class PartFormat { Collada, Gltf };
+
+// The format `path`'s extension names (case-insensitive); COLLADA for every other name.
+PartFormat partFormatOf(const std::string& path);
+const char* partFormatName(PartFormat format);  // "COLLADA", "glTF"
+
+// The files an extensionless model path may name, in the order they are tried.
+std::vector<std::string> partFileCandidates(const std::string& extensionless);
+
+std::shared_ptr<Part> loadPartFile(const std::string& path, LoadError& error, const LoadLimits& limits = {});
+// Metadata only where the format's loader has such a path (COLLADA), else describePart of a load.
+std::shared_ptr<ModelInfo> describePartFile(const std::string& path, LoadError& error, const LoadLimits& limits = {});
+
+}  // namespace mcl::engine

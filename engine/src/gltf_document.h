@@ -1,0 +1,92 @@
+// Internal to the engine: the data layer of the glTF part reader — the .glb/.gltf container, the
+// JSON document, buffers (GLB chunk, data: URIs, files beside the part) and accessors decoded to
+// floats or indices with every bound checked. The scene and the Part are built in gltf_reader.cpp.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mcl/engine/collada.h"  // LoadLimits
+
+namespace mcl::engine::gltf_detail {
+
+using Json = nlohmann::json;
+
+// Thrown inside the reader and turned into a LoadError at its entry points; nothing else escapes.
+struct GltfFailure {
+  std::string message;
+  bool refused = false;  // an external file the path policy does not allow (MCL019)
+};
+[[noreturn]] void fail(std::string message);
+
+// The JSON path of an element in messages: "meshes[2].primitives[0]".
+std::string at(std::string_view array, std::size_t index);
+
+// Typed reads of JSON members: absent gives the fallback, a value of the wrong type fails with
+// the member's path.
+std::size_t indexMember(const Json& object, const char* key, const std::string& where, std::size_t fallback);
+double numberMember(const Json& object, const char* key, const std::string& where, double fallback);
+const Json* arrayMember(const Json& object, const char* key, const std::string& where);
+const Json* objectMember(const Json& object, const char* key, const std::string& where);
+std::string stringMember(const Json& object, const char* key, const std::string& where);
+
+// An accessor decoded: `components` values per element, `count` elements.
+struct DecodedFloats {
+  std::vector<float> values;
+  std::size_t count = 0;
+  int components = 0;
+};
+
+class GltfDocument {
+ public:
+  // Parses the container and the JSON, checks asset.version and extensionsRequired. `path` is
+  // the part file (messages, and the folder external buffers are read from).
+  GltfDocument(std::string_view bytes, std::string path, const LoadLimits& limits);
+
+  const Json& json() const { return json_; }
+  const std::string& path() const { return path_; }
+
+  // The top-level array `name`, empty when absent.
+  const Json& array(const char* name) const;
+  // The element `index` of the top-level array `name`, failing with `where` when out of range.
+  const Json& element(const char* name, std::size_t index, const std::string& where) const;
+
+  // Accessor `index` as floats (normalized integers mapped to [-1, 1] / [0, 1], others as their
+  // value), sparse substitution applied; NaN and infinities refused. `allowedTypes` lists the
+  // accepted `type`s ("VEC3", ...); `maxCount` bounds accessors without a buffer view.
+  DecodedFloats floats(std::size_t index, std::initializer_list<const char*> allowedTypes, const std::string& usedBy,
+                       std::size_t maxCount);
+  // An index accessor (SCALAR, unsigned byte/short/int), every value below `vertexCount`.
+  std::vector<std::uint32_t> indices(std::size_t index, std::size_t vertexCount, const std::string& usedBy);
+  // The `count` of accessor `index` (validated), for sizing before decoding.
+  std::size_t accessorCount(std::size_t index, const std::string& usedBy) const;
+
+ private:
+  struct ViewBytes {
+    std::string_view bytes;    // the view's bytes
+    std::size_t stride = 0;    // 0: tightly packed
+  };
+  void parseContainer(std::string_view bytes);
+  void checkExtensions() const;
+  std::string_view buffer(std::size_t index);
+  ViewBytes view(std::size_t index, const std::string& where);
+  std::string readExternal(const std::string& uri, const std::string& where, std::size_t expectedBytes);
+  // Decodes `count` elements of `components` values of `componentType` from `bytes` (stride 0:
+  // packed) into `out` starting at element `first`... as floats.
+  void decode(std::string_view bytes, std::size_t stride, std::size_t count, int components, int componentType,
+              bool normalized, const std::string& where, float* out) const;
+
+  std::string path_;
+  LoadLimits limits_;
+  Json json_;
+  std::string_view binChunk_;
+  bool hasBinChunk_ = false;
+  std::vector<std::string> loaded_;      // decoded data: URIs and external files, by buffer index
+  std::vector<bool> isLoaded_;
+  std::size_t externalBytes_ = 0;
+};
+
+}  // namespace mcl::engine::gltf_detail
