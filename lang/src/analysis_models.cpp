@@ -28,6 +28,13 @@ std::vector<std::string> extensionsOf(const std::vector<std::string>& paths) {
   return out;
 }
 
+// "a, b or c".
+std::string joinAlternatives(const std::vector<std::string>& words) {
+  std::string text;
+  for (std::size_t i = 0; i < words.size(); ++i) text += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+  return text;
+}
+
 // The part format a file name stands for, in messages (the engine reads by the same rule).
 const char* partFormatOf(const std::string& path) {
   auto endsWith = [&](const char* suffix) {
@@ -90,12 +97,12 @@ void Analyzer::reportModelLoadErrors() {
     const bool extensionless = baseName(written).find('.') == std::string::npos;
     if (extensionless) written += s.resolvedPath.substr(s.resolvedPath.rfind('.'));
     if (!s.info || s.info->status == ModelInfo::Status::NotFound) {
-      if (extensionless) {
+      if (extensionless && options_.models->candidates("").size() > 1) {
         const std::string base = s.resolvedPath.substr(0, s.resolvedPath.rfind('.'));
         std::vector<std::string> tried = options_.models->candidates(base);
         auto& d = report("MCL010", Severity::Error, file, decl.pathRange,
-                         "model file '" + decl.path + "' of model '" + s.name + "' not found (tried " +
-                             joinQuoted(extensionsOf(tried)) + ")");
+                         "model file '" + decl.path + "' of model '" + s.name + "' not found (no " +
+                             joinAlternatives(extensionsOf(tried)) + " file of that name)");
         note(d, file, decl.pathRange, "looked for " + joinQuoted(tried));
       } else {
         auto& d = report("MCL010", Severity::Error, file, decl.pathRange,

@@ -373,6 +373,47 @@ TEST_CASE("model-aware checks read the parts; --no-models skips them", "[cli][mo
   CHECK(codesOf(runCheck("--no-models --format gcc models.mcl", fixtures() / "models").out).empty());
 }
 
+TEST_CASE("glTF parts: an extensionless path prefers .glb, then .gltf, then .dae; broken and escaping parts",
+          "[cli][models][gltf]") {
+  fs::path dir = fs::path(MCL_CHECKER_WORK_DIR) / "gltf-parts";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "parts");
+  fs::copy_file(fs::path(MCL_SOURCE_DIR) / "examples/parts/car_front.glb", dir / "parts/front.glb");
+  writeAll(dir / "car.mcl",
+           "model Front \"parts/front\";\nstart Car;\nCar -> render(Front), snap_container(Front.hood_centre, Car2);\n"
+           "Car2 -> render(Front);\n");
+  // The .glb is read: its anchors are the COLLADA part's, under the same names.
+  auto found = runCheck("--no-cache --format gcc car.mcl", dir);
+  CHECK(found.out.find("error[MCL012]: model 'Front' has no anchor 'hood_centre'; did you mean 'hood_center'?") !=
+        std::string::npos);
+  // Nothing of that name: the message says which files were looked for.
+  writeAll(dir / "missing.mcl", "model Roof \"parts/roof\";\nstart Car;\nCar -> render(Roof);\n");
+  auto missing = runCheck("--no-cache missing.mcl", dir);
+  CHECK(missing.out.find("error[MCL010]: model file 'parts/roof' of model 'Roof' not found (no .glb, .gltf or .dae file of "
+                         "that name)") != std::string::npos);
+  CHECK(missing.out.find("parts/roof.glb', '") != std::string::npos);
+  // A broken .glb is MCL011 naming the format and what is wrong.
+  std::string glb = readAll(dir / "parts/front.glb");
+  writeAll(dir / "parts/broken.glb", glb.substr(0, glb.size() / 2));
+  writeAll(dir / "broken.mcl", "model B \"parts/broken\";\nstart Car;\nCar -> render(B);\n");
+  auto broken = runCheck("--no-cache --format gcc broken.mcl", dir);
+  CHECK(broken.status == 1);
+  CHECK(broken.out.find("error[MCL011]: model file 'parts/broken.glb' cannot be read as glTF: the .glb file is truncated") !=
+        std::string::npos);
+  // A .gltf whose buffer lies outside the part's folder is refused unread (MCL019).
+  writeAll(dir / "parts/escape.gltf",
+           R"({"asset":{"version":"2.0"},"buffers":[{"uri":"../secret.bin","byteLength":12}],)"
+           R"("bufferViews":[{"buffer":0,"byteLength":12}],"accessors":[{"bufferView":0,"componentType":5126,"count":1,"type":"VEC3"}],)"
+           R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})");
+  writeAll(dir / "secret.bin", std::string(12, '\0'));
+  writeAll(dir / "escape.mcl", "model E \"parts/escape.gltf\";\nstart Car;\nCar -> render(E);\n");
+  auto escape = runCheck("--no-cache --format gcc escape.mcl", dir);
+  CHECK(escape.status == 1);
+  CHECK(escape.out.find("error[MCL019]: model file 'parts/escape.gltf' of model 'E' names a file it may not read") !=
+        std::string::npos);
+  CHECK(escape.out.find("'../secret.bin' lies outside the part's folder") != std::string::npos);
+}
+
 TEST_CASE("the part metadata cache gives the same findings and notices changed parts", "[cli][models][cache]") {
   fs::path dir = fs::path(MCL_CHECKER_WORK_DIR) / "cache-test";
   fs::remove_all(dir);
