@@ -8,18 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf_binary.h"
 #include "mcl/engine/export.h"
 
 namespace mcl::engine {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-constexpr std::uint32_t kArrayBuffer = 34962;
-constexpr std::uint32_t kElementArrayBuffer = 34963;
-constexpr std::uint32_t kFloat = 5126;
-constexpr std::uint32_t kUnsignedInt = 5125;
-constexpr std::uint32_t kTriangles = 4;
+using namespace gltf_binary;
 
 bool isWritable(const SceneMesh& mesh) {
   return !mesh.positions.empty() && mesh.indices.size() >= 3 && mesh.normals.size() == mesh.positions.size() &&
@@ -187,65 +183,14 @@ Json buildDocument(const Scene& scene, const ExportOptions& options, BufferBuild
   return document;
 }
 
-void padTo4(std::string& bytes, char fill) {
-  while (bytes.size() % 4 != 0) bytes.push_back(fill);
-}
-
-void appendU32(std::string& out, std::uint32_t value) {
-  const char bytes[4] = {static_cast<char>(value & 0xff), static_cast<char>((value >> 8) & 0xff),
-                         static_cast<char>((value >> 16) & 0xff), static_cast<char>((value >> 24) & 0xff)};
-  out.append(bytes, 4);
-}
-
-std::string base64(const std::string& bytes) {
-  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const std::uint32_t v = (std::uint8_t(bytes[i]) << 16) | (std::uint8_t(bytes[i + 1]) << 8) | std::uint8_t(bytes[i + 2]);
-    out += digits[v >> 18];
-    out += digits[(v >> 12) & 63];
-    out += digits[(v >> 6) & 63];
-    out += digits[v & 63];
-  }
-  if (i < bytes.size()) {
-    std::uint32_t v = std::uint8_t(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= std::uint8_t(bytes[i + 1]) << 8;
-    out += digits[v >> 18];
-    out += digits[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? digits[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
-
 }  // namespace
 
 void writeGlb(const Scene& scene, const ExportOptions& options, std::string& out) {
   BufferBuilder buffer;
   Json document = buildDocument(scene, options, buffer);
   if (!buffer.empty()) document["buffers"] = Json::array({{{"byteLength", buffer.byteLength()}}});
-  std::string json = document.dump();
-  padTo4(json, ' ');
-  const bool hasBin = !buffer.empty();
-  const std::size_t binLength = (buffer.byteLength() + 3) / 4 * 4;
-  const std::size_t total = 12 + 8 + json.size() + (hasBin ? 8 + binLength : 0);
-
-  out.clear();
-  out.reserve(total);
-  out.append("glTF", 4);
-  appendU32(out, 2);
-  appendU32(out, static_cast<std::uint32_t>(total));
-  appendU32(out, static_cast<std::uint32_t>(json.size()));
-  out.append("JSON", 4);
-  out += json;
-  if (hasBin) {
-    appendU32(out, static_cast<std::uint32_t>(binLength));
-    out.append("BIN\0", 4);
-    buffer.appendTo(out);
-    padTo4(out, '\0');
-  }
+  const std::size_t binLength = buffer.empty() ? 0 : buffer.byteLength();
+  writeGlbContainer(document.dump(), binLength, [&](std::string& glb) { buffer.appendTo(glb); }, out);
 }
 
 void writeGltf(const Scene& scene, const ExportOptions& options, std::string& out) {
@@ -255,7 +200,7 @@ void writeGltf(const Scene& scene, const ExportOptions& options, std::string& ou
     std::string bytes;
     buffer.appendTo(bytes);
     document["buffers"] = Json::array(
-        {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}});
+        {{{"byteLength", bytes.size()}, {"uri", std::string(kOctetStreamDataUri) + base64(bytes)}}});
   }
   out = document.dump(1, '\t');
   out += '\n';
