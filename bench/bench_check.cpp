@@ -101,6 +101,8 @@ std::string generateProgram(const std::vector<std::string>& parts, std::size_t r
 
 struct Fixture {
   fs::path medium;
+  fs::path mediumGltf;  // the same program over the same 31 parts exported as .glb
+  bool gltfOk = false;
   std::vector<std::string> corpus;  // 100 rule files
   std::size_t corpusBytes = 0;
   bool ok = false;
@@ -133,6 +135,20 @@ const Fixture& fixture() {
     options.models = &models;
     mcl::checker::check({x.medium.string()}, options);
     x.ok = models.loadCount() == 31;
+    std::vector<std::string> glbParts;
+    for (const auto& part : partFiles(31)) {
+      const std::string glb = part.substr(0, part.size() - 4) + ".glb";
+      if (fs::exists(glb)) glbParts.push_back(glb);
+    }
+    if (glbParts.size() == 31) {
+      glbParts = copyParts(glbParts, "parts-gltf");
+      x.mediumGltf = kWork / "medium-gltf.mcl";
+      std::ofstream(x.mediumGltf) << generateProgram(glbParts, 43, "");
+      mcl::engine::PartCache gltfModels;
+      options.models = &gltfModels;
+      mcl::checker::check({x.mediumGltf.string()}, options);
+      x.gltfOk = gltfModels.loadCount() == 31;
+    }
     return x;
   }();
   return f;
@@ -198,6 +214,11 @@ void coldProcess(benchmark::State& state, std::vector<std::string> argv, bool ne
 void BM_ColdStartTrue(benchmark::State& state) { coldProcess(state, {"/bin/true"}, false); }
 void BM_ColdCheckMedium(benchmark::State& state) {
   coldProcess(state, {kMclCheck, "--no-cache", "--format", "gcc", fixture().medium.string()}, true);
+}
+// The same program with every part a .glb (Blender's glTF export of the same parts).
+void BM_ColdCheckMediumGltf(benchmark::State& state) {
+  if (!fixture().gltfOk) return state.SkipWithError("the 31 parts have no .glb beside them, or the check did not read them");
+  coldProcess(state, {kMclCheck, "--no-cache", "--format", "gcc", fixture().mediumGltf.string()}, true);
 }
 void BM_ColdCheckMediumOneJob(benchmark::State& state) {
   coldProcess(state, {kMclCheck, "--jobs", "1", "--no-cache", "--format", "gcc", fixture().medium.string()}, true);
@@ -265,6 +286,7 @@ void BM_LexFiles(benchmark::State& state) {
 
 BENCHMARK(BM_ColdStartTrue)->Name("ColdStart/True")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMedium)->Name("ColdCheck/Medium")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
+BENCHMARK(BM_ColdCheckMediumGltf)->Name("ColdCheck/MediumGltf")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMediumOneJob)->Name("ColdCheck/OneJob")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMediumCached)->Name("ColdCheck/Cached")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK(BM_ColdCheckMediumNoModels)->Name("ColdCheck/NoModels")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(30);

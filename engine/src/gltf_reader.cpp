@@ -35,13 +35,43 @@ using namespace gltf_detail;
 constexpr float kWhiteLuminance = 0.5f;
 constexpr int kTriangles = 4, kTriangleStrip = 5, kTriangleFan = 6;
 
-// The white test of a COLLADA anchor, on the colour as authored (see gltf_convention.h).
+// The white test of a COLLADA anchor, on the colour as authored (see gltf_convention.h). Anchor
+// layers are black and white: those two need no conversion.
 bool isWhite(const float* linear) {
   using gltf_convention::srgbFromLinear;
+  if (linear[0] <= 0.0f && linear[1] <= 0.0f && linear[2] <= 0.0f) return false;
+  if (linear[0] >= 1.0f && linear[1] >= 1.0f && linear[2] >= 1.0f) return true;
   return 0.2126f * srgbFromLinear(linear[0]) + 0.7152f * srgbFromLinear(linear[1]) +
              0.0722f * srgbFromLinear(linear[2]) >=
          kWhiteLuminance;
 }
+
+// Paint colours repeat from vertex to vertex: the last conversion is kept.
+class PaintDecoder {
+ public:
+  glm::vec3 operator()(const float* linear) {
+    if (std::memcmp(linear, last_, sizeof last_) != 0) {
+      std::memcpy(last_, linear, sizeof last_);
+      using gltf_convention::srgbFromLinear;
+      decoded_ = glm::vec3(srgbFromLinear(linear[0]), srgbFromLinear(linear[1]), srgbFromLinear(linear[2]));
+    }
+    return decoded_;
+  }
+
+ private:
+  float last_[3] = {-1.0f, -1.0f, -1.0f};
+  glm::vec3 decoded_{0.0f};
+};
+
+// The welded positions of one mesh instance, by a hash of place and shape-key motion.
+struct Welds {
+  struct Entry {
+    std::uint32_t vertex;    // the first render vertex at that position
+    std::size_t position;    // its welded index within the instance
+  };
+  std::unordered_multimap<std::uint64_t, Entry> byHash;
+  std::size_t count = 0;
+};
 
 // One shape key of the part while it is built: deltas per render vertex so far.
 struct KeyInProgress {
@@ -52,7 +82,10 @@ struct KeyInProgress {
 
 class GltfReader {
  public:
-  GltfReader(GltfDocument& doc, const LoadLimits& limits) : doc_(doc), limits_(limits) {}
+  // `forDescription`: only describePart() will read the part, so the normals the keys turn are
+  // not computed.
+  GltfReader(GltfDocument& doc, const LoadLimits& limits, bool forDescription)
+      : doc_(doc), limits_(limits), forDescription_(forDescription) {}
 
   std::shared_ptr<Part> run() {
     collectJoints();
@@ -211,7 +244,7 @@ class GltfReader {
       for (const Json& x : *w) weights.push_back(x.is_number() ? x.get<float>() : 0.0f);
 
     std::size_t targetCount = SIZE_MAX;
-    std::unordered_map<std::string, std::size_t> weldOf;  // welded positions of this instance
+    Welds weldOf;  // welded positions of this instance
     for (std::size_t p = 0; p < primitives->size(); ++p) {
       const std::string pw = where + ".primitives[" + std::to_string(p) + "]";
       const Json& prim = (*primitives)[p];
@@ -228,7 +261,7 @@ class GltfReader {
              std::to_string(targetCount) + " (glTF requires the same number on every primitive)");
       addPrimitive(prim, pw, targets, names, weights, world, linear, normalMatrix, mirrored, weldOf);
     }
-    weldBase_ += weldOf.size();
+    weldBase_ += weldOf.count;
   }
 
   std::size_t keyIndex(const std::string& name, float fileWeight) {
@@ -242,7 +275,7 @@ class GltfReader {
 
   void addPrimitive(const Json& prim, const std::string& pw, const Json* targets, const std::vector<std::string>& names,
                     const std::vector<float>& weights, const glm::mat4& world, const glm::mat3& linear,
-                    const glm::mat3& normalMatrix, bool mirrored, std::unordered_map<std::string, std::size_t>& weldOf) {
+                    const glm::mat3& normalMatrix, bool mirrored, Welds& weldOf) {
     const Json* attributes = objectMember(prim, "attributes", pw);
     if (!attributes || !attributes->contains("POSITION")) fail(pw + " has no POSITION attribute");
     const int mode = int(indexMember(prim, "mode", pw, kTriangles));
@@ -346,10 +379,8 @@ class GltfReader {
       glm::vec4 col(1.0f);
       if (color.count) {
         const float* src = &color.values[v * std::size_t(color.components)];
-        using gltf_convention::srgbFromLinear;
         // Alpha is not a colour: it stays as stored.
-        col = glm::vec4(srgbFromLinear(src[0]), srgbFromLinear(src[1]), srgbFromLinear(src[2]),
-                        color.components == 4 ? std::clamp(src[3], 0.0f, 1.0f) : 1.0f);
+        col = glm::vec4(paint_(src), color.components == 4 ? std::clamp(src[3], 0.0f, 1.0f) : 1.0f);
       }
       colors_.push_back(col);
       if (texcoord.count) {
@@ -362,10 +393,7 @@ class GltfReader {
         if (targetDeltas[t].count) keys_[keyOfTarget[t]].deltas.back() = linear * at3(targetDeltas[t], v);
       // Corners that a modelling tool keeps as one vertex (same place, same shape-key motion)
       // share a position index, so anchors and vertex counts see that vertex once.
-      std::string weldKey(reinterpret_cast<const char*>(&positions_.back()), sizeof(glm::vec3));
-      for (const auto& key : keys_) weldKey.append(reinterpret_cast<const char*>(&key.deltas.back()), sizeof(glm::vec3));
-      auto [it, inserted] = weldOf.try_emplace(std::move(weldKey), weldOf.size());
-      positionIndex_.push_back(std::uint32_t(weldBase_ + it->second));
+      positionIndex_.push_back(std::uint32_t(weldBase_ + weld(weldOf, id)));
       for (const auto& [anchor, white] : layers)
         if (white[v]) anchorPositions_[anchorSlot(anchor)].push_back(id);
       if (!flat) vertexOf[v] = id;
@@ -373,6 +401,31 @@ class GltfReader {
     }
     if (keys_.size() * positions_.size() > limits_.maxShapeKeyValues)
       fail("the part has more shape-key values than the limit of " + std::to_string(limits_.maxShapeKeyValues));
+  }
+
+  // The welded position of render vertex `id`: the first earlier vertex of this instance at the
+  // same place that every shape key moves the same way, else a new one.
+  std::size_t weld(Welds& welds, std::uint32_t id) {
+    auto bits = [](std::uint64_t h, const glm::vec3& v) {
+      std::uint32_t w[3];
+      std::memcpy(w, &v, sizeof w);
+      for (std::uint32_t x : w) h = (h ^ x) * 1099511628211ULL;
+      return h;
+    };
+    // By place alone: a key that appears with a later primitive extends every earlier vertex.
+    const std::uint64_t hash = bits(1469598103934665603ULL, positions_[id]);
+    auto same = [&](std::uint32_t other) {
+      if (std::memcmp(&positions_[other], &positions_[id], sizeof(glm::vec3)) != 0) return false;
+      for (const auto& key : keys_)
+        if (std::memcmp(&key.deltas[other], &key.deltas[id], sizeof(glm::vec3)) != 0) return false;
+      return true;
+    };
+    auto range = welds.byHash.equal_range(hash);
+    for (auto it = range.first; it != range.second; ++it)
+      if (same(it->second.vertex)) return it->second.position;
+    const std::size_t position = welds.count++;
+    welds.byHash.emplace(hash, Welds::Entry{id, position});
+    return position;
   }
 
   std::size_t anchorSlot(const std::string& name) {
@@ -403,7 +456,7 @@ class GltfReader {
       shapeKey.positionDeltas = std::move(key.deltas);
       part->shapeKeys.push_back(std::move(shapeKey));
     }
-    addNormalDeltas(*part);
+    if (!forDescription_) addNormalDeltas(*part);
     for (std::size_t a = 0; a < anchorNames_.size(); ++a) {
       ColorAnchor anchor;
       anchor.name = anchorNames_[a];
@@ -429,6 +482,7 @@ class GltfReader {
 
   GltfDocument& doc_;
   LoadLimits limits_;
+  bool forDescription_ = false;
   std::unordered_set<std::size_t> joints_;
   std::vector<std::size_t> path_;
   std::size_t visits_ = 0;
@@ -444,19 +498,22 @@ class GltfReader {
   std::vector<std::vector<std::uint32_t>> anchorPositions_;
   std::vector<StaticAnchor> staticAnchors_;
   std::unordered_set<std::string> staticNames_;
+  PaintDecoder paint_;
 };
 
 }  // namespace
 
-std::shared_ptr<Part> loadGltfBytes(std::string_view bytes, const std::string& path, LoadError& error,
-                                    const LoadLimits& limits) {
+namespace {
+
+std::shared_ptr<Part> readGltf(std::string_view bytes, const std::string& path, LoadError& error,
+                               const LoadLimits& limits, bool forDescription) {
   error = LoadError{};
   error.path = path;
   try {
     if (bytes.size() > limits.maxFileBytes)
       fail("the file is " + std::to_string(bytes.size()) + " bytes, more than the limit of " + std::to_string(limits.maxFileBytes));
     GltfDocument doc(bytes, path, limits);
-    GltfReader reader(doc, limits);
+    GltfReader reader(doc, limits, forDescription);
     return reader.run();
   } catch (const GltfFailure& failure) {
     error.message = failure.message;
@@ -469,14 +526,23 @@ std::shared_ptr<Part> loadGltfBytes(std::string_view bytes, const std::string& p
   return nullptr;
 }
 
+}  // namespace
+
+std::shared_ptr<Part> loadGltfBytes(std::string_view bytes, const std::string& path, LoadError& error,
+                                    const LoadLimits& limits) {
+  return readGltf(bytes, path, error, limits, false);
+}
+
 std::shared_ptr<Part> loadGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
   std::string bytes;
   if (!readPartFile(path, error, limits, bytes)) return nullptr;
-  return loadGltfBytes(bytes, path, error, limits);
+  return readGltf(bytes, path, error, limits, false);
 }
 
 std::shared_ptr<ModelInfo> describeGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
-  auto part = loadGltfFile(path, error, limits);
+  std::string bytes;
+  if (!readPartFile(path, error, limits, bytes)) return nullptr;
+  auto part = readGltf(bytes, path, error, limits, true);
   return part ? std::make_shared<ModelInfo>(describePart(*part)) : nullptr;
 }
 
