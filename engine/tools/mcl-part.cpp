@@ -1,13 +1,17 @@
-// mcl-part: what a COLLADA part exposes to the rules and where its anchors land, at chosen
-// shape-key weights. Part authors use it to see what the generator will see.
+// mcl-part: what a part (COLLADA or glTF) exposes to the rules and where its anchors land, at
+// chosen shape-key weights. Part authors use it to see what the generator will see, and to
+// convert a part to glTF (--convert).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <iostream>
 
-#include "mcl/engine/collada.h"
+#include "mcl/engine/part_file.h"
+#include "mcl/engine/part_writer.h"
+#include "mcl/lang/source.h"
 
 namespace {
 
@@ -17,26 +21,72 @@ Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
 
 // "path:line:col: error[MCLxxx]: message", as the checker reports a part it cannot use.
 int reportLoadError(const mcl::engine::LoadError& error) {
-  std::cerr << error.location() << ": error[" << (error.notFound ? "MCL010" : "MCL011") << "]: " << error.message
-            << '\n';
+  const char* code = error.notFound ? "MCL010" : error.refused ? "MCL019" : "MCL011";
+  std::cerr << error.location() << ": error[" << code << "]: " << error.message << '\n';
   return 1;
+}
+
+// The extension of `path` in lower case, empty when the file name has none.
+std::string extensionOf(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
+  std::string extension = path.substr(dot + 1);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+// --convert: the part at `input` written as a glTF part to `output` (.glb or .gltf).
+int convert(const std::string& input, const std::string& output) {
+  const std::string extension = extensionOf(output);
+  if (extension != "glb" && extension != "gltf") {
+    std::cerr << "mcl-part: error: cannot convert to '" << output << "': the output must be a .glb or .gltf file\n";
+    return 1;
+  }
+  mcl::engine::LoadError loadError;
+  const auto part = mcl::engine::loadPartFile(input, loadError);
+  if (!part) return reportLoadError(loadError);
+  for (const std::string& loss : mcl::engine::partGltfLosses(*part))
+    std::cerr << input << ": warning: " << loss << '\n';
+  std::string bytes, writeError;
+  if (extension == "glb") mcl::engine::writePartGlb(*part, bytes);
+  else mcl::engine::writePartGltf(*part, bytes);
+  if (!mcl::writeFileAtomically(output, bytes, writeError)) {
+    std::cerr << "mcl-part: error: " << writeError << '\n';
+    return 1;
+  }
+  std::cerr << "mcl-part: wrote " << output << ": " << part->positions.size() << " vertices, " << part->triangleCount()
+            << " triangles, " << part->shapeKeys.size() << " shape keys, "
+            << part->colorAnchors.size() + part->staticAnchors.size() << " anchors\n";
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Shows a COLLADA part's shape keys, anchors and bounds (Y-up metres) at given shape-key weights."};
-  std::string path;
+  CLI::App app{"Shows a part's shape keys, anchors and bounds (Y-up metres) at given shape-key weights, or converts "
+                "the part to glTF.\n"
+                "  mcl-part PART [--weight key=value]... [--file-weights] [--json]\n"
+                "  mcl-part --convert PART -o OUT.glb|OUT.gltf"};
+  std::string path, output;
   std::vector<std::string> weightArgs;
-  bool fileWeights = false, json = false;
-  app.add_option("part", path, "the .dae file")->required();
-  app.add_option("--weight,-w", weightArgs, "shape-key weight key=value (any real number); repeatable");
-  app.add_flag("--file-weights", fileWeights, "start from the MORPH_WEIGHTs stored in the file (default: all 0)");
-  app.add_flag("--json", json, "print JSON");
+  bool fileWeights = false, json = false, convertPart = false;
+  app.add_option("part", path, "the part: .dae (COLLADA), .glb or .gltf")->required();
+  auto* weightOption =
+      app.add_option("--weight,-w", weightArgs, "shape-key weight key=value (any real number); repeatable");
+  auto* fileWeightsOption =
+      app.add_flag("--file-weights", fileWeights, "start from the weights stored in the file (default: all 0)");
+  auto* jsonOption = app.add_flag("--json", json, "print JSON");
+  auto* convertOption = app.add_flag("--convert", convertPart,
+                                     "write the part as a glTF part (same shape keys, anchors and paint) to -o");
+  auto* outputOption = app.add_option("--output,-o", output, "with --convert: the file to write, .glb or .gltf");
+  convertOption->needs(outputOption)->excludes(weightOption)->excludes(fileWeightsOption)->excludes(jsonOption);
+  outputOption->needs(convertOption);
   CLI11_PARSE(app, argc, argv);
 
+  if (convertPart) return convert(path, output);
+
   mcl::engine::LoadError error;
-  const auto part = mcl::engine::loadColladaFile(path, error);
+  const auto part = mcl::engine::loadPartFile(path, error);
   if (!part) return reportLoadError(error);
 
   std::vector<float> weights = fileWeights ? part->fileWeights() : std::vector<float>(part->shapeKeys.size(), 0.0f);
