@@ -35,6 +35,10 @@ inline float linearFromSrgb(float c) {
   return c >= 1.0f ? 1.0f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
+// Texture coordinates: glTF's V runs downwards from the top of the image, COLLADA's upwards; a
+// Part holds them as COLLADA does.
+inline float flippedV(float v) { return 1.0f - v; }
+
 // A shape key for a morph target that has no name in mesh.extras.targetNames: `target_<index>`,
 // counting the mesh's targets from 0.
 inline std::string unnamedTargetName(std::size_t index) { return "target_" + std::to_string(index); }

@@ -13,7 +13,8 @@
 
 namespace mcl::engine::gltf_detail {
 
-using Json = nlohmann::json;
+// Members keep the file's order: anchors are listed in the order of their colour layers.
+using Json = nlohmann::ordered_json;
 
 // Thrown inside the reader and turned into a LoadError at its entry points; nothing else escapes.
 struct GltfFailure {

@@ -290,20 +290,21 @@ class GltfReader {
         fail(pw + ": " + what + " has " + std::to_string(d.count) + " elements, POSITION has " + std::to_string(n));
     };
     DecodedFloats normal, color, texcoord;
-    if (attribute("NORMAL") != SIZE_MAX) {
+    // A description needs places, motion and anchors only: shading data is not decoded for it.
+    if (attribute("NORMAL") != SIZE_MAX && !forDescription_) {
       normal = doc_.floats(attribute("NORMAL"), {"VEC3"}, aw + ".NORMAL", bound);
       sameCount(normal, "NORMAL");
     }
-    if (attribute(gltf_convention::kPaintAttribute.data()) != SIZE_MAX) {
+    if (attribute(gltf_convention::kPaintAttribute.data()) != SIZE_MAX && !forDescription_) {
       color = doc_.floats(attribute(gltf_convention::kPaintAttribute.data()), {"VEC3", "VEC4"}, aw + ".COLOR_0", bound);
       sameCount(color, "COLOR_0");
     }
-    if (attribute("TEXCOORD_0") != SIZE_MAX) {
+    if (attribute("TEXCOORD_0") != SIZE_MAX && !forDescription_) {
       texcoord = doc_.floats(attribute("TEXCOORD_0"), {"VEC2"}, aw + ".TEXCOORD_0", bound);
       sameCount(texcoord, "TEXCOORD_0");
     }
     // Anchor layers: colour-like custom attributes.
-    std::vector<std::pair<std::string, std::vector<bool>>> layers;
+    std::vector<std::pair<std::size_t, std::vector<bool>>> layers;  // anchor slot, white per vertex
     for (auto it = attributes->begin(); it != attributes->end(); ++it) {
       const std::string anchor = anchorNameOfAttribute(it.key());
       if (anchor.empty()) continue;
@@ -315,7 +316,8 @@ class GltfReader {
       sameCount(layer, it.key());
       std::vector<bool> white(n);
       for (std::size_t v = 0; v < n; ++v) white[v] = isWhite(&layer.values[v * std::size_t(layer.components)]);
-      layers.emplace_back(anchor, std::move(white));
+      // Slotted now, in the file's order: a layer painted all black is still an anchor, as in COLLADA.
+      layers.emplace_back(anchorSlot(anchor), std::move(white));
     }
     // Morph targets: POSITION deltas, in the node's frame.
     std::vector<std::size_t> keyOfTarget;
@@ -342,7 +344,7 @@ class GltfReader {
     if (triangles_ + corners.size() / 3 > limits_.maxTriangles)
       fail("the part has more than " + std::to_string(limits_.maxTriangles) + " triangles");
     triangles_ += corners.size() / 3;
-    const bool flat = normal.count == 0;  // glTF: no normals means flat shading
+    const bool flat = normal.count == 0 && !forDescription_;  // glTF: no normals means flat shading
     std::vector<std::uint32_t> vertexOf(flat ? 0 : n, UINT32_MAX);
     auto at3 = [](const DecodedFloats& d, std::size_t v) {
       return glm::vec3(d.values[v * 3], d.values[v * 3 + 1], d.values[v * 3 + 2]);
@@ -370,23 +372,23 @@ class GltfReader {
       const auto id = std::uint32_t(positions_.size());
       positions_.push_back(glm::vec3(world * glm::vec4(at3(position, v), 1.0f)));
       glm::vec3 nrm = faceNormal;
-      if (!flat) {
+      if (normal.count) {
         nrm = normalMatrix * at3(normal, v);
         const float length = glm::length(nrm);
         nrm = length > 1e-20f ? nrm / length : glm::vec3(0, 1, 0);
       }
-      normals_.push_back(nrm);
+      if (!forDescription_) normals_.push_back(nrm);
       glm::vec4 col(1.0f);
       if (color.count) {
         const float* src = &color.values[v * std::size_t(color.components)];
         // Alpha is not a colour: it stays as stored.
         col = glm::vec4(paint_(src), color.components == 4 ? std::clamp(src[3], 0.0f, 1.0f) : 1.0f);
       }
-      colors_.push_back(col);
+      if (!forDescription_) colors_.push_back(col);
       if (texcoord.count) {
         anyTexcoord_ = true;
         texcoords_.resize(positions_.size() - 1, glm::vec2(0.0f));
-        texcoords_.push_back(glm::vec2(texcoord.values[v * 2], texcoord.values[v * 2 + 1]));
+        texcoords_.push_back(glm::vec2(texcoord.values[v * 2], gltf_convention::flippedV(texcoord.values[v * 2 + 1])));
       }
       for (auto& key : keys_) key.deltas.push_back(glm::vec3(0.0f));
       for (std::size_t t = 0; t < keyOfTarget.size(); ++t)
@@ -394,8 +396,8 @@ class GltfReader {
       // Corners that a modelling tool keeps as one vertex (same place, same shape-key motion)
       // share a position index, so anchors and vertex counts see that vertex once.
       positionIndex_.push_back(std::uint32_t(weldBase_ + weld(weldOf, id)));
-      for (const auto& [anchor, white] : layers)
-        if (white[v]) anchorPositions_[anchorSlot(anchor)].push_back(id);
+      for (const auto& [slot, white] : layers)
+        if (white[v]) anchorPositions_[slot].push_back(id);
       if (!flat) vertexOf[v] = id;
       indices_.push_back(id);
     }

@@ -132,8 +132,11 @@ Json primitiveJson(const Part& part, BinaryBuffer& buffer) {
   Json attributes(Json::value_t::object);
   attributes["POSITION"] = buffer.addVectors(part.positions, true);
   if (part.normals.size() == n) attributes["NORMAL"] = buffer.addVectors(part.normals, false);
-  // As the Part holds them, which is how the reader takes TEXCOORD_0 back.
-  if (part.texcoords.size() == n) attributes["TEXCOORD_0"] = buffer.addVectors(part.texcoords, false);
+  if (part.texcoords.size() == n) {
+    std::vector<glm::vec2> texcoords = part.texcoords;
+    for (auto& t : texcoords) t.y = gltf_convention::flippedV(t.y);
+    attributes["TEXCOORD_0"] = buffer.addVectors(texcoords, false);
+  }
   if (part.colors.size() == n)
     attributes[std::string(gltf_convention::kPaintAttribute)] = buffer.addVectors(linearColors(part.colors), false);
   // Anchor layers are pure white and black, the same in sRGB and linear: written without conversion.

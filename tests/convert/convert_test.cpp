@@ -489,14 +489,14 @@ std::shared_ptr<Part> writtenAndRead(const Part& part) {
 
 }  // namespace
 
-TEST_CASE("colour anchors keep their order", "[convert][!mayfail]") {
+TEST_CASE("colour anchors keep their order", "[convert]") {
   const auto copy = writtenAndRead(quadWithAnchors());
   std::vector<std::string> names;
   for (const auto& anchor : copy->colorAnchors) names.push_back(anchor.name);
   CHECK(names == std::vector<std::string>{"rear", "front", "unpainted"});
 }
 
-TEST_CASE("an anchor without white vertices stays an anchor", "[convert][!mayfail]") {
+TEST_CASE("an anchor without white vertices stays an anchor", "[convert]") {
   const Part part = quadWithAnchors();
   const auto copy = writtenAndRead(part);
   glm::vec3 want, got;
