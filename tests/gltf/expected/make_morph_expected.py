@@ -12,6 +12,9 @@ triangle counts of the default scene, and per weight set the bounding box of the
 positions (base + sum of w_i * delta_i, in world space: deltas turned by the node's linear part)
 and a handful of sampled vertices: their position at weight 0 (to find them in the loaded part
 whatever order or welding it uses) and at the weights of the set.
+
+It also writes tests/gltf/expected/corpus.json: for the corpus files a reader must load
+(CORPUS_GOOD), the triangle and vertex counts of the default scene and its bounding box.
 """
 import base64
 import json
