@@ -289,11 +289,17 @@ bool Analyzer::tryPatch() {
   const std::int64_t delta = std::int64_t(program_.files[0]->text.size()) - std::int64_t(before.files[0]->text.size());
   if (now.begin != was.begin || std::int64_t(now.end) != std::int64_t(was.end) + delta || fresh.nameRange != replaced.nameRange)
     return false;
-  // Part metadata must be the very descriptions the earlier analysis used.
-  for (const Symbol& s : before.symbols)
-    if (s.kind == SymbolKind::Model && !s.resolvedPath.empty() && options_.models &&
-        options_.models->describe(s.resolvedPath) != s.info)
+  // Part metadata must be the very descriptions the earlier analysis used, of the same files: a
+  // path without an extension names another file once a part of another format appears.
+  for (const Symbol& s : before.symbols) {
+    if (s.kind != SymbolKind::Model || s.resolvedPath.empty() || !options_.models) continue;
+    if (options_.models->describe(s.resolvedPath) != s.info) return false;
+    const auto* decl = static_cast<const ast::ModelDecl*>(s.decl);
+    const std::string& written = decl->path;
+    if (written.substr(written.rfind('/') + 1).find('.') == std::string::npos &&
+        options_.models->locate(s.resolvedPath.substr(0, s.resolvedPath.rfind('.'))) != s.resolvedPath)
       return false;
+  }
   // Findings in the rule must be its body's own (they are replaced); no other may point into it.
   // Syntax errors (MCL001, with their notes) may lie only in the edited rule, before and after:
   // they change what the graph checks read (a broken rule may render anything, names in its text

@@ -733,3 +733,52 @@ TEST_CASE("10 000 random edits keep memory flat", "[lsp][server][robustness]") {
 #endif
   CHECK(s.client.alive());
 }
+
+TEST_CASE("glTF parts in the editor: hover, anchor completion, MCL012, and a .glb that appears wins", "[lsp][server][gltf]") {
+  Project project;
+  fs::copy_file(fs::path(MCL_SOURCE_DIR) / "examples/parts/car_front.glb", project.dir / "parts/front.glb");
+  std::string text =
+      "model Front \"parts/front\";\nstart Car;\nCar -> render(Front), snap_container(Front.hood_centre, Car2);\n"
+      "Car2 -> ;\n";
+  const std::string uri = uriOf(project.dir / "car.mcl");
+  LspClient client;
+  client.initialize();
+  client.open(uri, text);
+  auto published = client.waitDiagnostics(uri);
+  REQUIRE(published);
+  bool unknownAnchor = false;
+  for (const auto& d : (*published)["params"]["diagnostics"]) {
+    unknownAnchor |= d["code"] == "MCL012" && d["message"].get<std::string>().find("hood_center") != std::string::npos;
+    CHECK(d["code"] != "MCL010");
+  }
+  CHECK(unknownAnchor);
+
+  Json hover = client.result("textDocument/hover", at(uri, pos(text, "render(Front)", 1, 8)));
+  const std::string hoverText = hover["contents"]["value"];
+  CHECK(hoverText.find("front.glb") != std::string::npos);  // the file the extensionless path chose
+  CHECK(hoverText.find("hood_center") != std::string::npos);
+  CHECK(hoverText.find("triangles") != std::string::npos);
+
+  std::string typing = text;
+  typing.insert(typing.rfind("Car2 -> ") + 8, "snap_container(Front.");
+  client.notify("textDocument/didChange",
+                Json{{"textDocument", {{"uri", uri}, {"version", 2}}}, {"contentChanges", {{{"text", typing}}}}});
+  auto anchors = labels(client.result("textDocument/completion", at(uri, pos(typing, "(Front.", 2, 7))));
+  CHECK(has(anchors, "hood_center"));
+  CHECK(has(anchors, "wheel_left"));
+
+  // A COLLADA part of the same name is found first; a .glb exported next to it takes over.
+  fs::remove(project.dir / "parts/front.glb");
+  fs::copy_file(project.dir / "parts/cabin.dae", project.dir / "parts/front.dae");
+  client.notify("workspace/didChangeWatchedFiles",
+                Json{{"changes", {{{"uri", uriOf(project.dir / "parts/front.glb")}, {"type", 3}}}}});
+  client.waitDiagnostics(uri);
+  Json daeHover = client.result("textDocument/hover", at(uri, pos(typing, "render(Front)", 1, 8)));
+  CHECK(daeHover["contents"]["value"].get<std::string>().find("front.dae") != std::string::npos);
+  fs::copy_file(fs::path(MCL_SOURCE_DIR) / "examples/parts/car_front.glb", project.dir / "parts/front.glb");
+  client.notify("workspace/didChangeWatchedFiles",
+                Json{{"changes", {{{"uri", uriOf(project.dir / "parts/front.glb")}, {"type", 1}}}}});
+  client.waitDiagnostics(uri);
+  Json glbHover = client.result("textDocument/hover", at(uri, pos(typing, "render(Front)", 1, 8)));
+  CHECK(glbHover["contents"]["value"].get<std::string>().find("front.glb") != std::string::npos);
+}
