@@ -176,6 +176,11 @@ class GltfReader {
       fail("the scene reaches more than " + std::to_string(limits_.maxNodeVisits) + " nodes");
     if (std::find(path_.begin(), path_.end(), index) != path_.end())
       fail(where + " is its own ancestor: the node hierarchy has a cycle");
+    // glTF nodes form trees: a node reached twice has two parents (or is a root and a child),
+    // which would also let a small file name a huge number of paths.
+    if (reached_.size() < doc_.array("nodes").size()) reached_.resize(doc_.array("nodes").size(), false);
+    if (reached_[index]) fail(where + " is reached twice from the scene: a glTF node has at most one parent");
+    reached_[index] = true;
     const Json& node = doc_.element("nodes", index, "a scene");
     const glm::mat4 world = parent * localTransform(node, where);
     const bool hasMesh = node.contains("mesh");
@@ -487,6 +492,7 @@ class GltfReader {
   bool forDescription_ = false;
   std::unordered_set<std::size_t> joints_;
   std::vector<std::size_t> path_;
+  std::vector<bool> reached_;  // by node index
   std::size_t visits_ = 0;
   std::size_t triangles_ = 0;
   std::size_t weldBase_ = 0;
