@@ -168,6 +168,34 @@ if col:
 else:
     row("Load COLLADA parts ≥ 5× faster than assimp", "n/a", "", "", "", "", None)
 
+# --- glTF parts: the bundled parts as .glb against the same parts as .dae, and against assimp
+gl, _ = load("bench_gltf_load")
+if gl:
+    names = sorted({b["run_name"].split("/")[1] for b in gl["benchmarks"] if b["run_name"].startswith("LoadGlb/")})
+    sums = {"glb": 0.0, "dae": 0.0, "proc": 0.0, "assimp": 0.0}
+    per_part = []
+    for n in names:
+        glb_t, _ = stat(gl, "LoadGlb/" + n, "cpu_time")
+        dae_t, _ = stat(gl, "LoadDae/" + n, "cpu_time")
+        proc_t, _ = stat(gl, "McLPartProcess/" + n, "real_time")
+        asm_t, _ = stat(gl, "AssimpInfo/" + n, "real_time")
+        if glb_t and dae_t and proc_t and asm_t:
+            sums["glb"] += glb_t; sums["dae"] += dae_t; sums["proc"] += proc_t; sums["assimp"] += asm_t
+            per_part.append("| `%s` | %s | %s | %s | %s | %s | %s |" % (
+                n, fmt(glb_t, 1), fmt(dae_t, 1), fmt(dae_t / glb_t, 1) + "×", fmt(proc_t, 2), fmt(asm_t, 2),
+                fmt(asm_t / proc_t, 1) + "×"))
+    if per_part:
+        gu = unit(gl, "LoadGlb/" + names[0])
+        row("Load the bundled parts as .glb (in process, CPU time, sum over %d parts; reported)" % len(per_part),
+            fmt(sums["glb"], 1) + " " + gu, "", "the same parts as .dae", fmt(sums["dae"], 1) + " " + gu,
+            "%.1f× faster" % (sums["dae"] / sums["glb"]), None)
+        row("… `mcl-part --json` on the .glb as a fresh process (reported)", fmt(sums["proc"], 1) + " ms", "",
+            "`assimp info` on the same .glb", fmt(sums["assimp"], 1) + " ms", "%.1f×" % (sums["assimp"] / sums["proc"]),
+            None)
+        notes.append("### glTF parts (medians; in process in %s, processes in ms: the child's CPU time)\n\n"
+                     "| part | loadGltfFile .glb | loadColladaFile .dae | .dae ÷ .glb | mcl-part .glb | assimp info .glb "
+                     "| assimp ÷ mcl-part |\n|---|---|---|---|---|---|---|\n" % gu + "\n".join(per_part))
+
 # --- front end: language server figures (proxy) and linear scaling
 fe, _ = load("bench_frontend")
 pa1k, pa1ksp = stat(fe, "BM_ParseAnalyze/1000", "real_time")
