@@ -24,8 +24,17 @@ import {
   PreviewResult,
 } from './protocol';
 import type { PreviewBackend } from './previewController';
+import { ServerDocuments } from './serverDocuments';
 import { ServerLocation, SERVER_SETTING, locateServer, nodeLocatorEnvironment, restoreBundledExecutable } from './serverLocator';
 import { ServerStatus } from './serverStatus';
+
+/** The documents the client keeps open on the server. */
+export const DOCUMENT_SELECTOR = [
+  { scheme: 'file', language: 'mcl' },
+  { scheme: 'untitled', language: 'mcl' },
+];
+
+const NOT_RUNNING = 'mcl-lsp is not running. Run "MCL: Restart Language Server" or check the "mcl.server.path" setting.';
 
 export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
   private client: LanguageClient | undefined;
@@ -35,6 +44,8 @@ export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
   /** Fires after the server (re)started, so open previews ask again. */
   private readonly startedEmitter = new vscode.EventEmitter<void>();
   readonly onDidStart = this.startedEmitter.event;
+  /** The documents the current server has been sent `didOpen` for. */
+  private readonly documents = new ServerDocuments();
 
   constructor(private readonly extensionPath: string) {}
 
@@ -63,21 +74,35 @@ export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
       debug: { command: location.path, args, transport: TransportKind.stdio },
     };
     const clientOptions: LanguageClientOptions = {
-      documentSelector: [
-        { scheme: 'file', language: 'mcl' },
-        { scheme: 'untitled', language: 'mcl' },
-      ],
+      documentSelector: DOCUMENT_SELECTOR,
       synchronize: { fileEvents: vscode.workspace.createFileSystemWatcher('**/*.{mcl,dae}') },
       outputChannel: this.output,
       errorHandler: {
         error: (): ErrorHandlerResult => ({ action: ErrorAction.Continue }),
         closed: (): CloseHandlerResult => this.onServerClosed(),
       },
+      // Tracks what is open on the server, so that the preview's requests can wait for it.
+      middleware: {
+        didOpen: async (document, next) => {
+          await next(document);
+          if (this.client === client) this.documents.opened(document.uri.toString());
+        },
+        didClose: async (document, next) => {
+          if (this.client === client) this.documents.closed(document.uri.toString());
+          await next(document);
+        },
+      },
     };
     // The id 'mcl' makes the client read the `mcl.trace.server` setting.
     const client = new LanguageClient('mcl', 'MCL Language Server', serverOptions, clientOptions);
     this.client = client;
     client.onDidChangeState((event) => {
+      if (this.client === client) {
+        // Starting again after a crash: the new process has nothing open until the client
+        // re-sends didOpen, which it does only after `initialized`.
+        if (event.newState === State.Starting) this.documents.serverStarting();
+        if (event.newState === State.Stopped) this.documents.serverStopped(new Error(`mcl-lsp stopped (${location.path}).`));
+      }
       if (event.newState === State.Running) {
         this.status.show({ kind: 'running', path: location.path, source: location.source });
         this.startedEmitter.fire();
@@ -116,6 +141,7 @@ export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
     this.crashPolicy.reset();
     const old = this.client;
     this.client = undefined;
+    this.documents.serverStopped(new Error('mcl-lsp was restarted.'));
     if (old !== undefined) {
       try {
         await old.stop();
@@ -127,18 +153,38 @@ export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
   }
 
   private runningClient(): LanguageClient {
-    if (this.client === undefined || this.client.state !== State.Running) {
-      throw new Error('mcl-lsp is not running. Run "MCL: Restart Language Server" or check the "mcl.server.path" setting.');
-    }
+    if (this.client === undefined || this.client.state !== State.Running) throw new Error(NOT_RUNNING);
     return this.client;
   }
 
-  attributes(params: AttributesParams): Promise<AttributesResult> {
-    return this.runningClient().sendRequest<AttributesResult>(AttributesRequestMethod, params);
+  /**
+   * The client to ask about `uri`, once the server has the document open. The server answers
+   * only for open documents (else error -32602 "the document is not open"). Right after a
+   * (re)start the client reports itself running before it has re-sent didOpen, so a request
+   * for a document the editor has open waits for that didOpen (or fails when the server stops
+   * first). A document the client will not open on the server is asked about at once and the
+   * server's error says why.
+   */
+  private async clientFor(uri: string): Promise<LanguageClient> {
+    const client = this.client;
+    if (client === undefined || client.state === State.Stopped) throw new Error(NOT_RUNNING);
+    if (!this.documents.isOpen(uri) && this.willOpenOnServer(uri)) await this.documents.whenOpen(uri);
+    return this.runningClient();
   }
 
-  preview(params: PreviewParams): Promise<PreviewResult> {
-    return this.runningClient().sendRequest<PreviewResult>(PreviewRequestMethod, params);
+  private willOpenOnServer(uri: string): boolean {
+    const document = vscode.workspace.textDocuments.find((d) => d.uri.toString() === uri);
+    return document !== undefined && vscode.languages.match(DOCUMENT_SELECTOR, document) > 0;
+  }
+
+  async attributes(params: AttributesParams): Promise<AttributesResult> {
+    const client = await this.clientFor(params.textDocument.uri);
+    return client.sendRequest<AttributesResult>(AttributesRequestMethod, params);
+  }
+
+  async preview(params: PreviewParams): Promise<PreviewResult> {
+    const client = await this.clientFor(params.textDocument.uri);
+    return client.sendRequest<PreviewResult>(PreviewRequestMethod, params);
   }
 
   async dispose(): Promise<void> {
@@ -146,6 +192,7 @@ export class ServerSupervisor implements PreviewBackend, vscode.Disposable {
     this.client = undefined;
     this.status.dispose();
     this.startedEmitter.dispose();
+    this.documents.serverStopped(new Error('mcl-lsp was shut down.'));
     if (client !== undefined) await client.stop();
     this.output.dispose();
   }

@@ -99,7 +99,8 @@ export class PreviewController implements vscode.Disposable {
       await vscode.workspace.openTextDocument(uri);
       result = await this.backend.attributes({ textDocument: { uri: uri.toString() } });
     } catch (error) {
-      if (!this.disposed) await this.post({ type: 'unavailable', message: describeError(error) });
+      // A failure of an older request (say, from before a restart) must not hide a newer answer.
+      if (generation === this.refreshGeneration && !this.disposed) await this.post({ type: 'unavailable', message: describeError(error) });
       return;
     }
     // A slower answer for an older text must not overwrite a newer one.

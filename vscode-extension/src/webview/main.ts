@@ -44,9 +44,14 @@ const panel = new ControlPanel(byId('controls'), (name, value) => {
   if (autoGenerate) generate();
 });
 
+function hideSelection(): void {
+  selection.hidden = true;
+  selection.textContent = '';
+}
+
 const viewer = new Viewer(byId<HTMLCanvasElement>('viewport'), (picked) => {
   if (picked === undefined) {
-    selection.hidden = true;
+    hideSelection();
     return;
   }
   const { node } = picked;
@@ -115,13 +120,21 @@ function applyOptions(options: ViewOptions): void {
 }
 
 function onAttributes(message: Extract<HostToPage, { type: 'attributes' }>): void {
+  const otherDocument = message.documentUri !== documentUri;
+  if (otherDocument) {
+    // The preview follows another file: its controls start at that file's defaults, even for
+    // attributes of the same name and type, and the part picked in the last file is gone.
+    values = {};
+    viewer.clearSelection();
+    hideSelection();
+  }
   documentName.textContent = message.documentName;
   documentUri = message.documentUri;
   const hasErrors = (message.diagnostics ?? []).some((d) => d.severity === 1);
   // A file too broken to analyse reports no attributes; keep the controls the user was using.
-  const keepOld = message.attributes.length === 0 && hasErrors && attributes.length > 0;
+  const keepOld = !otherDocument && message.attributes.length === 0 && hasErrors && attributes.length > 0;
   // Most edits leave the attributes as they were: then the controls stay (and keep focus).
-  if (!keepOld && JSON.stringify(message.attributes) !== JSON.stringify(attributes)) {
+  if (!keepOld && (otherDocument || JSON.stringify(message.attributes) !== JSON.stringify(attributes))) {
     attributes = message.attributes;
     values = reconcileValues(attributes, values);
     panel.build(attributes, values);

@@ -282,6 +282,12 @@ export class Viewer {
     });
   }
 
+  /** Un-highlights the picked part (the caller hides its label). */
+  clearSelection(): void {
+    this.highlight(undefined);
+    this.requestRender();
+  }
+
   private highlight(node: PreviewNode | undefined): void {
     for (const mesh of this.highlighted) setEmissive(mesh, 0x000000);
     this.highlighted = [];

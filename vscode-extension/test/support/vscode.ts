@@ -165,6 +165,7 @@ export function resetRecorded(): void {
   panelSerializers.clear();
   executedCommands.length = 0;
   workspace.workspaceFolders = undefined;
+  workspace.textDocuments.length = 0;
 }
 
 function message(level: 'info' | 'warning' | 'error') {
@@ -292,10 +293,18 @@ export const window = {
   },
 };
 
+/** A document open in the editor (an entry of `workspace.textDocuments`). */
+export interface FakeTextDocument {
+  uri: Uri;
+  languageId: string;
+}
+
 export const workspace = {
+  /** The documents the editor has open; the fake language client opens these on its server. */
+  textDocuments: [] as FakeTextDocument[],
   openTextDocument(uri: Uri) {
     recorded.openedDocuments.push(uri);
-    return Promise.resolve({ uri });
+    return Promise.resolve(workspace.textDocuments.find((d) => d.uri.toString() === uri.toString()) ?? { uri });
   },
   fs: {
     writeFile(uri: Uri, content: Uint8Array): Promise<void> {
@@ -313,6 +322,16 @@ export const workspace = {
   },
   getConfiguration(section: string) {
     return { get: <T>(key: string, fallback: T): T => (`${section}.${key}` in settings ? (settings[`${section}.${key}`] as T) : fallback) };
+  },
+};
+
+export const languages = {
+  /** As VS Code's for selectors of `{ scheme, language }`: 10 for a match, else 0. */
+  match(selector: Array<{ scheme?: string; language?: string }>, document: FakeTextDocument): number {
+    const matches = selector.some(
+      (s) => (s.scheme === undefined || s.scheme === document.uri.scheme) && (s.language === undefined || s.language === document.languageId),
+    );
+    return matches ? 10 : 0;
   },
 };
 

@@ -4,7 +4,8 @@ import * as assert from 'node:assert/strict';
 import * as fs from 'fs';
 import * as os from 'os';
 import * as path from 'path';
-import { answers, executedCommands, recorded, resetRecorded, settings } from '../support/vscode';
+import * as vscode from 'vscode';
+import { answers, executedCommands, recorded, resetRecorded, settings, workspace } from '../support/vscode';
 import { behaviour, clients, CloseAction, State } from '../support/languageclient';
 import { ServerSupervisor } from '../../src/client';
 
@@ -16,6 +17,8 @@ beforeEach(() => {
   resetRecorded();
   clients.length = 0;
   behaviour.startError = undefined;
+  behaviour.serverNeedsOpenDocuments = false;
+  behaviour.answer = undefined;
   dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mcl-client-'));
   fakeServer = path.join(dir, 'mcl-lsp');
   fs.writeFileSync(fakeServer, '#!/bin/sh\n');
@@ -97,4 +100,61 @@ test('custom requests go to the running server; without one they fail with advic
   clients[0].setState(State.Stopped);
   assert.match(statusItem().text, /error/, 'a stopped server shows in the status bar');
   await assert.rejects(async () => supervisor.preview({ textDocument: { uri: 'file:///a.mcl' }, values: {}, seed: 0 }), /not running/);
+});
+
+const carUri = vscode.Uri.file('/projects/cars/car.mcl');
+const car = carUri.toString();
+
+test('after a restart and after a crash, a request made as soon as the server runs waits for didOpen', async () => {
+  settings['mcl.server.path'] = fakeServer;
+  behaviour.serverNeedsOpenDocuments = true;
+  behaviour.answer = () => ({ attributes: [] });
+  workspace.textDocuments.push({ uri: carUri, languageId: 'mcl' });
+  const supervisor = new ServerSupervisor(dir);
+  // What the preview does: ask again whenever the server (re)started.
+  const answered: Array<Promise<unknown>> = [];
+  supervisor.onDidStart(() => answered.push(supervisor.attributes({ textDocument: { uri: car } })));
+
+  await supervisor.start();
+  await Promise.all(answered);
+  assert.deepEqual(clients[0].wire, ['initialize', 'initialized', `textDocument/didOpen ${car}`, `mcl/attributes ${car}`]);
+
+  // "MCL: Restart Language Server": a new client, whose server has nothing open at first.
+  await supervisor.restart();
+  assert.equal(answered.length, 2);
+  assert.deepEqual(await answered[1], { attributes: [] }, 'not "the document is not open"');
+  assert.deepEqual(clients[1].wire, ['initialize', 'initialized', `textDocument/didOpen ${car}`, `mcl/attributes ${car}`]);
+
+  // The server process dies; the same client starts a new one and opens the document again.
+  clients[1].wire.length = 0;
+  await clients[1].crash();
+  assert.equal(answered.length, 3);
+  assert.deepEqual(await answered[2], { attributes: [] });
+  assert.deepEqual(clients[1].wire, ['initialize', 'initialized', `textDocument/didOpen ${car}`, `mcl/attributes ${car}`]);
+
+  // Once the document is open, requests go at once.
+  await supervisor.preview({ textDocument: { uri: car }, values: {}, seed: 1 });
+  assert.equal(clients[1].wire.at(-1), `mcl/preview ${car}`);
+});
+
+test('a request waiting for its didOpen fails when the server stops; a document the editor has not open is asked about at once', async () => {
+  settings['mcl.server.path'] = fakeServer;
+  behaviour.serverNeedsOpenDocuments = true;
+  const supervisor = new ServerSupervisor(dir);
+  await supervisor.start();
+  await settle();
+
+  // Not open in the editor: the client will never open it on the server, so nothing to wait for.
+  await assert.rejects(async () => supervisor.attributes({ textDocument: { uri: car } }), /the document is not open/);
+
+  // Open in the editor, but its didOpen has not gone out yet: the request waits ...
+  workspace.textDocuments.push({ uri: carUri, languageId: 'mcl' });
+  let settled = false;
+  const waiting = supervisor.attributes({ textDocument: { uri: car } }).finally(() => (settled = true));
+  await settle();
+  assert.equal(settled, false, 'the request waits for didOpen');
+  assert.equal(clients[0].wire.filter((m) => m.startsWith('mcl/')).length, 1, 'and has not been sent');
+  // ... and fails, instead of hanging, when the server stops before it.
+  clients[0].setState(State.Stopped);
+  await assert.rejects(waiting, /mcl-lsp stopped/);
 });
