@@ -201,6 +201,7 @@ GltfDocument::GltfDocument(std::string_view bytes, std::string path, const LoadL
   for (const char* top : {"scenes", "nodes", "meshes", "accessors", "bufferViews", "buffers"})
     arrayMember(json_, top, "the document");
   checkExtensions();
+  checkCommonMembers();
   const std::size_t buffers = array("buffers").size();
   loaded_.resize(buffers);
   isLoaded_.assign(buffers, false);
@@ -226,6 +227,9 @@ void GltfDocument::parseContainer(std::string_view bytes) {
       if (chunkLength > length - offset - 8)
         fail("the .glb chunk at byte " + std::to_string(offset) + " says it has " + std::to_string(chunkLength) +
              " bytes, but only " + std::to_string(length - offset - 8) + " follow");
+      if (chunkLength % 4 != 0)
+        fail("the .glb chunk at byte " + std::to_string(offset) + " has " + std::to_string(chunkLength) +
+             " bytes, which is not a multiple of 4 (chunks are padded to 4-byte boundaries)");
       const std::string_view data = bytes.substr(offset + 8, chunkLength);
       if (first) {
         if (type != kJsonChunk) fail("the first .glb chunk must be JSON, it is of type 0x" + [&] {
@@ -241,7 +245,6 @@ void GltfDocument::parseContainer(std::string_view bytes) {
         hasBinChunk_ = true;
       }  // chunks of other types are skipped, as the specification asks
       offset += 8 + chunkLength;
-      offset += (4 - offset % 4) % 4;  // chunks are 4-byte aligned; a missing final pad is tolerated
     }
     if (first) fail("the .glb file has no JSON chunk");
   }
@@ -259,6 +262,73 @@ void GltfDocument::parseContainer(std::string_view bytes) {
     const std::size_t line = what.find("line ");
     if (line != std::string::npos) what = what.substr(line);
     fail("not valid JSON: " + what);
+  }
+}
+
+namespace {
+
+// `extensions` of any glTF object: an object of objects.
+void checkExtensionsMember(const Json& object, const std::string& where) {
+  if (const Json* extensions = objectMember(object, "extensions", where))
+    for (auto it = extensions->begin(); it != extensions->end(); ++it)
+      if (!it->is_object()) fail(where + ".extensions." + it.key() + " must be an object, not a " + std::string(it->type_name()));
+}
+
+void checkTextureInfo(const Json& material, const char* key, const std::string& where) {
+  const Json* info = objectMember(material, key, where);
+  if (!info) return;
+  const std::string w = where + "." + key;
+  indexMember(*info, "index", w, 0);
+  indexMember(*info, "texCoord", w, 0);
+  numberMember(*info, "scale", w, 1);
+  numberMember(*info, "strength", w, 1);
+  checkExtensionsMember(*info, w);
+}
+
+void checkNumbers(const Json& object, const char* key, std::size_t count, const std::string& where) {
+  const Json* a = arrayMember(object, key, where);
+  if (!a) return;
+  if (a->size() != count) fail(where + "." + key + " has " + std::to_string(a->size()) + " numbers, not " + std::to_string(count));
+  for (const Json& x : *a)
+    if (!x.is_number()) fail(where + "." + key + " holds a " + std::string(x.type_name()) + ", not a number");
+}
+
+}  // namespace
+
+// The members every object may have, and the materials' (which parts do not use yet, but a file
+// whose materials break the schema is broken): a wrong type anywhere is reported, not skipped.
+void GltfDocument::checkCommonMembers() const {
+  for (const char* top : {"scenes", "nodes", "meshes", "materials", "textures", "images", "samplers", "accessors",
+                          "bufferViews", "buffers", "cameras", "skins", "animations"}) {
+    const Json* elements = arrayMember(json_, top, "the document");
+    if (!elements) continue;
+    for (std::size_t i = 0; i < elements->size(); ++i) {
+      const Json& e = (*elements)[i];
+      const std::string where = at(top, i);
+      if (!e.is_object()) fail(where + " must be an object, not a " + std::string(e.type_name()));
+      stringMember(e, "name", where);
+      checkExtensionsMember(e, where);
+    }
+  }
+  const Json& materials = array("materials");
+  for (std::size_t i = 0; i < materials.size(); ++i) {
+    const Json& m = materials[i];
+    const std::string where = at("materials", i);
+    if (const Json* pbr = objectMember(m, "pbrMetallicRoughness", where)) {
+      const std::string w = where + ".pbrMetallicRoughness";
+      checkNumbers(*pbr, "baseColorFactor", 4, w);
+      numberMember(*pbr, "metallicFactor", w, 1);
+      numberMember(*pbr, "roughnessFactor", w, 1);
+      checkTextureInfo(*pbr, "baseColorTexture", w);
+      checkTextureInfo(*pbr, "metallicRoughnessTexture", w);
+      checkExtensionsMember(*pbr, w);
+    }
+    for (const char* texture : {"normalTexture", "occlusionTexture", "emissiveTexture"}) checkTextureInfo(m, texture, where);
+    checkNumbers(m, "emissiveFactor", 3, where);
+    stringMember(m, "alphaMode", where);
+    numberMember(m, "alphaCutoff", where, 0.5);
+    if (auto it = m.find("doubleSided"); it != m.end() && !it->is_boolean())
+      fail(where + ".doubleSided must be true or false, not a " + std::string(it->type_name()));
   }
 }
 

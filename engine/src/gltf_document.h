@@ -72,6 +72,7 @@ class GltfDocument {
   };
   void parseContainer(std::string_view bytes);
   void checkExtensions() const;
+  void checkCommonMembers() const;
   std::string_view buffer(std::size_t index);
   ViewBytes view(std::size_t index, const std::string& where);
   std::string readExternal(const std::string& uri, const std::string& where, std::size_t expectedBytes);

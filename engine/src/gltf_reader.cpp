@@ -350,7 +350,11 @@ class GltfReader {
       fail("the part has more than " + std::to_string(limits_.maxTriangles) + " triangles");
     triangles_ += corners.size() / 3;
     const bool flat = normal.count == 0 && !forDescription_;  // glTF: no normals means flat shading
-    std::vector<std::uint32_t> vertexOf(flat ? 0 : n, UINT32_MAX);
+    // The render vertices made of each glTF vertex: with computed (flat) normals one per
+    // distinct face normal, chained through `earlierOf` (indexed from `firstId`).
+    std::vector<std::uint32_t> vertexOf(n, UINT32_MAX), earlierOf;
+    const auto firstId = std::uint32_t(positions_.size());
+    auto finite = [](const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
     auto at3 = [](const DecodedFloats& d, std::size_t v) {
       return glm::vec3(d.values[v * 3], d.values[v * 3 + 1], d.values[v * 3 + 2]);
     };
@@ -368,19 +372,24 @@ class GltfReader {
         const float length = glm::length(faceNormal);
         faceNormal = length > 1e-20f ? faceNormal / length : glm::vec3(0, 1, 0);
       }
-      if (!flat && vertexOf[v] != UINT32_MAX) {
-        indices_.push_back(vertexOf[v]);
+      std::uint32_t reuse = vertexOf[v];
+      if (flat)
+        while (reuse != UINT32_MAX && normals_[reuse] != faceNormal) reuse = earlierOf[reuse - firstId];
+      if (reuse != UINT32_MAX) {
+        indices_.push_back(reuse);
         continue;
       }
       if (positions_.size() >= limits_.maxPositions)
         fail("the part would have more than " + std::to_string(limits_.maxPositions) + " vertices");
       const auto id = std::uint32_t(positions_.size());
       positions_.push_back(glm::vec3(world * glm::vec4(at3(position, v), 1.0f)));
+      if (!finite(positions_.back()))
+        fail(pw + ": the node transform takes vertex " + std::to_string(v) + " beyond the range of a float");
       glm::vec3 nrm = faceNormal;
       if (normal.count) {
         nrm = normalMatrix * at3(normal, v);
         const float length = glm::length(nrm);
-        nrm = length > 1e-20f ? nrm / length : glm::vec3(0, 1, 0);
+        nrm = length > 1e-20f && std::isfinite(length) ? nrm / length : glm::vec3(0, 1, 0);
       }
       if (!forDescription_) normals_.push_back(nrm);
       glm::vec4 col(1.0f);
@@ -397,13 +406,20 @@ class GltfReader {
       }
       for (auto& key : keys_) key.deltas.push_back(glm::vec3(0.0f));
       for (std::size_t t = 0; t < keyOfTarget.size(); ++t)
-        if (targetDeltas[t].count) keys_[keyOfTarget[t]].deltas.back() = linear * at3(targetDeltas[t], v);
+        if (targetDeltas[t].count) {
+          glm::vec3& delta = keys_[keyOfTarget[t]].deltas.back();
+          delta = linear * at3(targetDeltas[t], v);
+          if (!finite(delta))
+            fail(pw + ".targets[" + std::to_string(t) + "]: the node transform takes the offset of vertex " +
+                 std::to_string(v) + " beyond the range of a float");
+        }
       // Corners that a modelling tool keeps as one vertex (same place, same shape-key motion)
       // share a position index, so anchors and vertex counts see that vertex once.
       positionIndex_.push_back(std::uint32_t(weldBase_ + weld(weldOf, id)));
       for (const auto& [slot, white] : layers)
         if (white[v]) anchorPositions_[slot].push_back(id);
-      if (!flat) vertexOf[v] = id;
+      earlierOf.push_back(vertexOf[v]);
+      vertexOf[v] = id;
       indices_.push_back(id);
     }
     if (keys_.size() * positions_.size() > limits_.maxShapeKeyValues)
