@@ -2,12 +2,14 @@
 // examples/parts/make_parts.py) are the same parts as their COLLADA exports: the same shape keys
 // and anchors under the same names, at the same places for every weight set, the same bounds and
 // triangles; and describing a glTF part gives what describing its loaded Part gives.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "gltf_validator.h"
 #include "mcl/engine/gltf.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/engine/part_file.h"
@@ -114,4 +116,24 @@ TEST_CASE("describing a glTF part gives what describing the loaded part gives", 
       CHECK(described->anchors[i].keysMovingRegion == full.anchors[i].keysMovingRegion);
     }
   }
+}
+
+TEST_CASE("every glTF part the project ships passes glTF-Validator without errors or warnings", "[gltf][bundled][validator]") {
+  std::vector<std::string> files;
+  for (const fs::path& folder : {fs::path(MCL_SOURCE_DIR) / "examples/parts", fs::path(MCL_SOURCE_DIR) / "tests/gltf/fixtures"})
+    for (const auto& e : fs::directory_iterator(folder))
+      if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  REQUIRE(files.size() >= 41);
+  const auto outcome = mcl::test::validateGltfFiles(files);
+  if (outcome.skipped) {
+    WARN("glTF-Validator unavailable; shipped parts not validated");
+    return;
+  }
+  INFO(outcome.output);
+  CHECK(outcome.passed);
+  std::size_t clean = 0;
+  const std::string cleanSummary = ": 0 errors, 0 warnings,";
+  for (std::size_t at = 0; (at = outcome.output.find(cleanSummary, at)) != std::string::npos; ++at) ++clean;
+  CHECK(clean == files.size());
 }
