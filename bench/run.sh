@@ -106,6 +106,12 @@ if tc:
     row("… the same with mcl-check's part metadata cache warm (second run)", fmt(tc) + " ms", tcsp, "start of `/bin/true`",
         fmt(b, 3) + " ms", fmt(tc / b, 1) + "×" if b else "n/a", tc < 20)
 row("… peak memory of that process: < 30 MB", fmt(peak, 1) + " MB", "", "", "", "", peak < 30 if peak else None)
+tg, tgsp = stat(check, "ColdCheck/MediumGltf", "real_time")
+peakg, _ = stat(check, "ColdCheck/MediumGltf", "peak_MB")
+if tg:
+    row("The same program with the 31 parts as glTF (.glb), fresh process: < 10 ms", fmt(tg) + " ms", tgsp,
+        "the same over .dae parts", fmt(t) + " ms", fmt(t / tg, 1) + "× faster" if t else "n/a", tg < 10)
+    row("… peak memory of that process: < 10 MB", fmt(peakg, 1) + " MB", "", "", "", "", peakg < 10 if peakg else None)
 # Files per second over 100 generated rule files, one job and all cores, against reading them.
 def jobs_of(name):  # "Files/jobs/2" or "Files/jobs/2/real_time"
     parts = name.split("/")
@@ -186,12 +192,15 @@ if gl:
                 fmt(asm_t / proc_t, 1) + "×"))
     if per_part:
         gu = unit(gl, "LoadGlb/" + names[0])
-        row("Load the bundled parts as .glb (in process, CPU time, sum over %d parts; reported)" % len(per_part),
-            fmt(sums["glb"], 1) + " " + gu, "", "the same parts as .dae", fmt(sums["dae"], 1) + " " + gu,
-            "%.1f× faster" % (sums["dae"] / sums["glb"]), None)
-        row("… `mcl-part --json` on the .glb as a fresh process (reported)", fmt(sums["proc"], 1) + " ms", "",
-            "`assimp info` on the same .glb", fmt(sums["assimp"], 1) + " ms", "%.1f×" % (sums["assimp"] / sums["proc"]),
-            None)
+        to_ms = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}.get(gu, 1.0)
+        row("Load glTF parts ≥ 5× faster than assimp (the bundled .glb in process, CPU time, sum over %d parts)" % len(per_part),
+            fmt(sums["glb"] * to_ms, 2) + " ms", "", "`assimp info` on the same .glb (process)", fmt(sums["assimp"], 1) + " ms",
+            "%.1f×" % (sums["assimp"] / (sums["glb"] * to_ms)), sums["assimp"] / (sums["glb"] * to_ms) >= 5)
+        row("… as a fresh process (`mcl-part --json` vs `assimp info`)", fmt(sums["proc"], 1) + " ms", "",
+            "`assimp info`", fmt(sums["assimp"], 1) + " ms", "%.1f×" % (sums["assimp"] / sums["proc"]),
+            sums["assimp"] / sums["proc"] >= 5)
+        row("… the same parts as .dae in process (reported)", fmt(sums["dae"] * to_ms, 2) + " ms", "",
+            "the .glb in process", fmt(sums["glb"] * to_ms, 2) + " ms", "%.1f× slower" % (sums["dae"] / sums["glb"]), None)
         notes.append("### glTF parts (medians; in process in %s, processes in ms: the child's CPU time)\n\n"
                      "| part | loadGltfFile .glb | loadColladaFile .dae | .dae ÷ .glb | mcl-part .glb | assimp info .glb "
                      "| assimp ÷ mcl-part |\n|---|---|---|---|---|---|---|\n" % gu + "\n".join(per_part))
