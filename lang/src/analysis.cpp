@@ -218,6 +218,7 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
   if (memo_) {
     memo_->startIsValid = startIsValid_;
     memo_->allModelsLoaded = allModelsLoaded_;
+    memo_->unknownRange = unknownRange_;
     memo_->models = options_.models;
     reuseFacts_ = earlier_ && sameDependencies();
   }

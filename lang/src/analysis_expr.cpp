@@ -111,6 +111,13 @@ Interval Analyzer::attributeInterval(const Symbol& s) const {
   return {-kInf, kInf, whole};
 }
 
+Value Analyzer::attributeValue(SymbolId id) const {
+  const Symbol& s = program_.symbols[id];
+  if (s.type == ast::AttrType::Bool) return Value::ofBool(true, true);
+  if (id < unknownRange_.size() && unknownRange_[id]) return Value::unknownNumber();
+  return Value::ofNumber(attributeInterval(s));
+}
+
 Value Analyzer::check(ast::Expr& expr, const Scope& scope) {
   // Checked once at the top of each expression tree; the recursion below is then bounded.
   if (checkDepth_ == 0 && exprDepth(expr) > kMaxExpressionDepth) {
@@ -175,11 +182,9 @@ Value Analyzer::checkNode(ast::Expr& expr, const Scope& scope) {
 
 Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
   if (scope.quantified && (expr.name == "index" || expr.name == "count")) {
-    if (expr.name == "count") {
-      expr.role = ast::VariableRole::Count;
-      return Value::ofNumber(scope.count);
-    }
-    expr.role = ast::VariableRole::Index;
+    expr.role = expr.name == "count" ? ast::VariableRole::Count : ast::VariableRole::Index;
+    if (!scope.countKnown) return Value::unknownNumber();
+    if (expr.name == "count") return Value::ofNumber(scope.count);
     return Value::ofNumber({0, std::max(0.0, scope.count.hi - 1), true});
   }
   const SymbolId id = program_.lookup(SymbolKind::Attribute, expr.name);
@@ -187,10 +192,9 @@ Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
     expr.role = ast::VariableRole::Attribute;
     expr.symbol = id;
     addUse(id, scope.file, expr.nameRange);
-    const Symbol& s = program_.symbols[id];
-    if (s.type == ast::AttrType::Bool) return Value::ofBool(true, true);
-    return Value::ofNumber(attributeInterval(s));
+    return attributeValue(id);
   }
+  ++unknownVariables_;
   if (expr.name == "index" || expr.name == "count") {
     report("MCL004", Severity::Error, scope.file, expr.nameRange,
            "'" + expr.name + "' is only defined in the arguments of a quantified call, such as "
@@ -219,9 +223,7 @@ Value Analyzer::checkName(ast::Expr& expr, const Scope& scope) {
     expr.role = ast::VariableRole::Attribute;
     expr.symbol = attribute;
     addUse(attribute, scope.file, expr.nameRange);
-    const Symbol& s = program_.symbols[attribute];
-    if (s.type == ast::AttrType::Bool) return Value::ofBool(true, true);
-    return Value::ofNumber(attributeInterval(s));
+    return attributeValue(attribute);
   }
   const char* what = nullptr;
   if (findAlignment(expr.name)) {
@@ -240,6 +242,7 @@ Value Analyzer::checkName(ast::Expr& expr, const Scope& scope) {
            "'" + expr.name + "' is " + what + ", not a value; a number or bool is needed here");
     return Value::error();
   }
+  ++unknownVariables_;
   auto& d = report("MCL004", Severity::Error, scope.file, expr.nameRange,
                    "unknown variable '" + expr.name + "' (variables start with a lower-case letter)");
   suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange);
@@ -254,8 +257,10 @@ Value Analyzer::checkUnary(ast::Expr& expr, const Scope& scope) {
     if (v.type == Type::Bool)
       report("MCL014", Severity::Error, scope.file, operand.range,
              "'-' needs a number, but '" + textOf(scope.file, operand.range) + "' is a bool");
-    if (v.type != Type::Number) return v.type == Type::Bool ? Value::ofNumber({}) : Value::error();
-    return Value::ofNumber(negate(v.number));
+    if (v.type != Type::Number) return v.type == Type::Bool ? Value::unknownNumber() : Value::error();
+    Value negated = Value::ofNumber(negate(v.number));
+    negated.known = v.known;
+    return negated;
   }
   if (v.type == Type::Number)
     report("MCL014", Severity::Error, scope.file, operand.range,
@@ -286,7 +291,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
     case Op::Modulo: {
       const bool okLeft = need(a, left, Type::Number, "is arithmetic on numbers");
       const bool okRight = need(b, right, Type::Number, "is arithmetic on numbers");
-      if (!okLeft || !okRight) return Value::ofNumber({});
+      if (!okLeft || !okRight || !a.known || !b.known) return Value::unknownNumber();
       if (expr.binaryOp == Op::Add) return Value::ofNumber(add(a.number, b.number));
       if (expr.binaryOp == Op::Subtract) return Value::ofNumber(subtract(a.number, b.number));
       if (expr.binaryOp == Op::Multiply) return Value::ofNumber(multiply(a.number, b.number));
@@ -299,7 +304,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
         const std::string ranges = attributeRanges(right, program_);
         if (!ranges.empty() && !b.number.isConstant()) message += "; " + ranges;
         report("MCL109", Severity::Warning, scope.file, right.range, message);
-        return Value::ofNumber({});
+        return Value::unknownNumber();
       }
       return Value::ofNumber(expr.binaryOp == Op::Divide ? divide(a.number, b.number) : modulo(a.number, b.number));
     }
@@ -309,7 +314,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
     case Op::GreaterEqual: {
       const bool okLeft = need(a, left, Type::Number, "compares numbers");
       const bool okRight = need(b, right, Type::Number, "compares numbers");
-      if (!okLeft || !okRight) return Value::ofBool(true, true);
+      if (!okLeft || !okRight || !a.known || !b.known) return Value::ofBool(true, true);
       const Interval& x = a.number;
       const Interval& y = b.number;
       switch (expr.binaryOp) {
@@ -328,7 +333,9 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
                "'" + op + "' compares a " + typeName(a.type) + " with a " + typeName(b.type));
         return Value::ofBool(true, true);
       }
-      if (a.type == Type::Number) {
+      if (a.type == Type::Number && !(a.known && b.known)) {
+        canBeEqual = canDiffer = true;
+      } else if (a.type == Type::Number) {
         canBeEqual = a.number.lo <= b.number.hi && b.number.lo <= a.number.hi;
         canDiffer = !(a.number.isConstant() && b.number.isConstant() && a.number.lo == b.number.lo);
       } else {
@@ -374,18 +381,18 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
            "'" + expr.name + "' takes " + std::to_string(function->params.size()) +
                (function->params.size() == 1 ? " argument" : " arguments") + ", not " + std::to_string(args.size()) +
                ": " + signature);
-    return Value::ofNumber({});
+    return Value::unknownNumber();
   }
   bool numeric = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i].type == Type::Number) continue;
+    if (args[i].type == Type::Number && args[i].known) continue;
     numeric = false;
     if (args[i].type == Type::Bool)
       report("MCL014", Severity::Error, scope.file, expr.operands[i]->range,
              "argument " + std::to_string(i + 1) + " of " + signature + " must be a number, but '" +
                  textOf(scope.file, expr.operands[i]->range) + "' is a bool");
   }
-  if (!numeric) return Value::ofNumber({});
+  if (!numeric) return Value::unknownNumber();
   auto arg = [&](std::size_t i) { return args[i].number; };
   const std::string name = expr.name;
   if (name == "min") return Value::ofNumber(intervalMin(arg(0), arg(1)));
@@ -453,7 +460,7 @@ void Analyzer::checkCondition(ast::Expr& condition, const Scope& scope, Value& v
 
 void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& value) {
   value = checkNumber(quantity, scope, "a quantifier");
-  if (value.type != Type::Number) return;
+  if (value.type != Type::Number || !value.known) return;
   const Interval& n = value.number;
   if (n.lo >= 0 && n.whole) return;  // the usual case: nothing to say, so no text is made
   const std::string text = textOf(scope.file, quantity.range);

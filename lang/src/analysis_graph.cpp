@@ -36,14 +36,18 @@ void Analyzer::checkReachability() {
   if (!startIsValid_) return;  // without a start every rule would be "unreachable": MCL009 says it
   std::vector<SymbolId> queue{program_.start};
   program_.reachable[program_.start] = true;
+  bool reachesUnknown = false;  // a reachable call of an unknown rule may reach any rule
   for (std::size_t head = 0; head < queue.size(); ++head)
     for (std::size_t e : outEdges_[queue[head]]) {
       const SymbolId to = edges_[e].to;
-      if (!program_.reachable[to]) {
+      if (to == kNoSymbol) {
+        reachesUnknown = true;
+      } else if (!program_.reachable[to]) {
         program_.reachable[to] = true;
         queue.push_back(to);
       }
     }
+  if (reachesUnknown) return;
   const std::string& startName = program_.symbols[program_.start].name;
   for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
     const Symbol& s = program_.symbols[id];
@@ -57,9 +61,10 @@ void Analyzer::checkReachability() {
 // that a 10 000-rule chain cannot overflow the stack. A component with a cycle recurses forever.
 void Analyzer::checkCycles() {
   const std::size_t n = program_.symbols.size();
-  if (std::all_of(edges_.begin(), edges_.end(), [](const CallEdge& e) { return e.mayBeSkipped; })) return;
-  Groups forced;  // unstoppable edges per rule
-  forced.build(n, edges_.size(), [&](std::size_t e) { return edges_[e].mayBeSkipped ? n : edges_[e].from; });
+  auto forcedEdge = [](const CallEdge& e) { return !e.mayBeSkipped && e.to != kNoSymbol; };
+  if (std::none_of(edges_.begin(), edges_.end(), forcedEdge)) return;
+  Groups forced;  // unstoppable edges of known rules per rule
+  forced.build(n, edges_.size(), [&](std::size_t e) { return forcedEdge(edges_[e]) ? edges_[e].from : n; });
 
   constexpr std::uint32_t kUnvisited = ~std::uint32_t{0};
   std::vector<std::uint32_t> index(n, kUnvisited), low(n, 0), component(n, kUnvisited);
@@ -114,7 +119,7 @@ void Analyzer::checkCycles() {
   std::vector<bool> reported(components, false);
   for (std::size_t e = 0; e < edges_.size(); ++e) {
     const CallEdge& edge = edges_[e];
-    if (edge.mayBeSkipped) continue;
+    if (!forcedEdge(edge)) continue;
     const std::uint32_t c = component[edge.from];
     if (c == kUnvisited || c != component[edge.to] || reported[c]) continue;
     if (componentSize[c] == 1 && edge.from != edge.to) continue;
@@ -167,19 +172,15 @@ void Analyzer::checkEmptySubtrees() {
     if (program_.symbols[id].kind == SymbolKind::Rule && program_.symbols[id].decl &&
         overlapsSyntaxError(program_.symbols[id].definition.file, program_.symbols[id].decl->range))
       mark(id);
-  // A container call whose rule is unknown (already an error) may render anything.
-  for (SymbolId id = 0; id < n; ++id)
-    for (const auto& site : program_.callsOf[id])
-      if (site.call->rule == kNoSymbol && site.call->overload &&
-          site.call->overload->function != BuiltinFunction::Render &&
-          site.call->overload->function != BuiltinFunction::Shape)
-        mark(id);
-  Groups callers;  // per rule: the edges into it
+  // A call of an unknown rule (already an error) may render anything.
+  for (const auto& edge : edges_)
+    if (edge.to == kNoSymbol) mark(edge.from);
+  Groups callers;  // per rule: the edges into it (an unknown callee is left out: kNoSymbol >= n)
   callers.build(n, edges_.size(), [&](std::size_t e) { return edges_[e].to; });
   for (std::size_t head = 0; head < queue.size(); ++head)
     for (std::size_t e : callers[queue[head]]) mark(edges_[e].from);
   for (const auto& edge : edges_) {
-    if (mayRender[edge.to]) continue;
+    if (edge.to == kNoSymbol || mayRender[edge.to]) continue;
     const std::string& name = program_.symbols[edge.to].name;
     report("MCL110", Severity::Warning, edge.file, ruleArgRange(*edge.call, edge.to),
            "the container made for rule '" + name + "' renders nothing: neither '" + name +
@@ -188,15 +189,19 @@ void Analyzer::checkEmptySubtrees() {
 }
 
 void Analyzer::checkUnused() {
+  // A render of an unknown model may render any model, an unknown variable use any attribute.
+  const bool unknownRender =
+      std::any_of(renders_.begin(), renders_.end(), [](const RenderSite& r) { return r.model == kNoSymbol; });
   for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
     const Symbol& s = program_.symbols[id];
     if ((s.kind == SymbolKind::Model || s.kind == SymbolKind::Attribute) && mentionedInBrokenText(s.name)) continue;
     if (s.kind == SymbolKind::Model && renderCountOfModel_[id] == 0) {
+      if (unknownRender) continue;
       report("MCL102", Severity::Warning, s.definition.file, s.definition.range,
              "model '" + s.name + "' is never rendered" +
                  (s.uses.empty() ? std::string() : std::string(" (no render(") + s.name + ") anywhere)"));
     } else if (s.kind == SymbolKind::Attribute && s.origin == AttrOrigin::Declared && s.uses.empty() &&
-               s.name != "width" && s.name != "height" && s.name != "length" && !knownShapeKeys_.count(s.name)) {
+               unknownVariables_ == 0 && s.name != "width" && s.name != "height" && s.name != "length" && !knownShapeKeys_.count(s.name)) {
       // The sizes are read by the root container, and an attribute named like a shape key weights
       // that key in every part, even when no rule names them.
       report("MCL103", Severity::Warning, s.definition.file, s.definition.range,
@@ -219,9 +224,13 @@ void Analyzer::checkSnapOrder() {
   if (words == 0) return;
   auto bits = [&](std::vector<std::uint64_t>& set, SymbolId rule) { return set.data() + rule * words; };
   std::vector<std::uint64_t> renderedIn(n * words, 0), available(n * words, ~std::uint64_t{0});
-  for (const auto& render : renders_)
-    if (render.rule != kNoSymbol && render.model != kNoSymbol)
+  for (const auto& render : renders_) {
+    if (render.rule == kNoSymbol) continue;
+    if (render.model == kNoSymbol)  // an unknown model may be any of them
+      std::fill_n(bits(renderedIn, render.rule), words, ~std::uint64_t{0});
+    else
       bits(renderedIn, render.rule)[bitOfModel[render.model] / 64] |= std::uint64_t{1} << (bitOfModel[render.model] % 64);
+  }
   std::fill_n(bits(available, program_.start), words, 0);
 
   // Sets only shrink, so the work list terminates; each rule is revisited only when a caller's set changed.
@@ -235,7 +244,8 @@ void Analyzer::checkSnapOrder() {
     for (std::size_t w = 0; w < words; ++w) flowing[w] = bits(available, from)[w] | bits(renderedIn, from)[w];
     for (std::size_t e : outEdges_[from]) {
       const SymbolId to = edges_[e].to;
-      if (to == program_.start) continue;  // the start's own top level has nothing above it
+      // The start's own top level has nothing above it; an unknown callee has no snaps to check.
+      if (to == program_.start || to == kNoSymbol) continue;
       bool changed = false;
       std::uint64_t* target = bits(available, to);
       for (std::size_t w = 0; w < words; ++w) {

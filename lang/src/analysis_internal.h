@@ -43,10 +43,15 @@ struct Value {
   Interval number;         // Number
   bool canBeTrue = true;   // Bool
   bool canBeFalse = true;  // Bool
+  // False when the number depends on something already reported (an unknown name, a type
+  // mismatch, a possible division by zero): its interval is no evidence, so no interval check
+  // (MCL107, MCL109) concludes from it. An unknown bool is simply one that can be either.
+  bool known = true;
 
-  static Value error() { return {}; }
-  static Value ofNumber(Interval interval) { return {Type::Number, interval, true, true}; }
-  static Value ofBool(bool canBeTrue, bool canBeFalse) { return {Type::Bool, {}, canBeTrue, canBeFalse}; }
+  static Value error() { return {Type::Error, {}, true, true, false}; }
+  static Value ofNumber(Interval interval) { return {Type::Number, interval, true, true, true}; }
+  static Value unknownNumber() { return {Type::Number, {}, true, true, false}; }
+  static Value ofBool(bool canBeTrue, bool canBeFalse) { return {Type::Bool, {}, canBeTrue, canBeFalse, true}; }
 };
 
 // What is in scope while an expression is checked.
@@ -55,10 +60,31 @@ struct Scope {
   bool startRule = false;          // `parent` has no container here (MCL007)
   bool quantified = false;         // inside the arguments of `call(...) * n`: index and count exist
   Interval count;                  // possible values of `count` when quantified
+  bool countKnown = true;          // false when the quantifier is itself unknown (see Value::known)
   std::string_view ruleName;       // for messages
 };
 
-// A call of one rule from another, with whether anything on the way can prevent it.
+// Unknown is not absent. A reference that failed to resolve has already been reported as an
+// error; what it would have named is unknown, so no later check may conclude from its absence.
+// Resolution keeps each such reference as a wildcard, and this is the rule every check follows:
+//   - a call that may run a rule but names none that exists (an unknown rule, an unknown
+//     function, a container call without a matching overload) is a CallEdge to kNoSymbol: it may
+//     call any rule. A reachable one leaves no rule "unreachable" (MCL101), its rule "renders"
+//     (MCL110), and the gap check (MCL106) looks no deeper than the level it may reach;
+//   - a render without a known model (an unknown model, an unknown function, no matching
+//     overload) is a RenderSite of kNoSymbol: it may render any model. No model is then "never
+//     rendered" (MCL102), and it counts as rendering every model above the snaps below it (MCL108);
+//   - an unknown variable (MCL004) may have meant any attribute: no attribute is then "never
+//     used" (MCL103);
+//   - a number computed from an error is not known (Value::known), and neither are `index` and
+//     `count` of an unknown quantifier nor a number attribute whose declaration is an error
+//     (MCL013, a syntax error): no interval check (MCL104, MCL107, MCL109) concludes from them.
+// Checks that conclude from presence (a cycle nothing stops, a snap to an unrendered model on a
+// known path) only lose what the wildcard cannot add. A failed snap target (unknown model) makes
+// no snap at all, so nothing is concluded about it either.
+
+// A call of one rule from another, with whether anything on the way can prevent it. `to` is
+// kNoSymbol for a call of an unknown rule (see above).
 struct CallEdge {
   SymbolId from = kNoSymbol;
   SymbolId to = kNoSymbol;
@@ -67,7 +93,8 @@ struct CallEdge {
   bool mayBeSkipped = true;  // a condition that can be false for it, or a quantifier that can be < 1
 };
 
-// One render(Model) call, for MCL102 and the subtree checks.
+// One render(Model) call, for MCL102 and the subtree checks; `model` is kNoSymbol for a render of
+// an unknown model (see above).
 struct RenderSite {
   SymbolId rule = kNoSymbol;
   SymbolId model = kNoSymbol;
@@ -143,6 +170,7 @@ struct RuleFacts {
   std::vector<SnapSite> snaps;
   std::vector<AnchorUse> anchors;
   std::size_t suggestions = 0;
+  std::size_t unknownVariables = 0;  // MCL004s that may have meant an attribute
 };
 
 // Expressions nest at most this deep; a deeper one gets one MCL001 (an error, so nothing generates
@@ -202,6 +230,7 @@ struct AnalysisMemo {
   // What rule bodies depend on besides the symbols (Analyzer::sameDependencies).
   bool startIsValid = false;
   bool allModelsLoaded = false;
+  std::vector<bool> unknownRange;  // Analyzer::unknownRange_
   const ModelProvider* models = nullptr;
   std::vector<detail::RuleFacts> rules;  // indexed by RuleDecl::factsSlot
   // The facts kept for `rule`, or null.
@@ -324,6 +353,7 @@ class Analyzer {
   Value checkBinary(ast::Expr& expr, const Scope& scope);
   Value checkMathCall(ast::Expr& expr, const Scope& scope);
   Interval attributeInterval(const Symbol& symbol) const;
+  Value attributeValue(SymbolId attribute) const;  // of a use; unknown when its declaration is an error
   void checkCondition(ast::Expr& condition, const Scope& scope, Value& value);
   void checkQuantity(ast::Expr& quantity, const Scope& scope, Value& value);
 
@@ -371,6 +401,8 @@ class Analyzer {
   std::vector<RenderSite> renders_;
   std::vector<SnapSite> snaps_;
   std::vector<std::size_t> renderCountOfModel_;  // indexed by SymbolId
+  std::size_t unknownVariables_ = 0;  // unknown variables in rule bodies, which may mean any attribute
+  std::vector<bool> unknownRange_;    // by SymbolId: a number attribute whose declaration is an error
   std::unordered_set<std::string> knownShapeKeys_;
   std::vector<AnchorUse> anchorUses_;
   std::vector<std::vector<TextRange>> syntaxErrors_;  // per file, lossy MCL001 ranges in order

@@ -172,18 +172,25 @@ void Analyzer::checkGaps() {
 
     std::vector<SymbolId> level{call.rule}, seen{call.rule};
     std::vector<std::size_t> rendered;
+    // A call of an unknown rule may render at the next level, which is then the last one looked at.
+    bool lastLevel = false;
     for (std::size_t depth = 0; depth < kMaxLevels && !level.empty() && rendered.empty(); ++depth) {
       std::vector<SymbolId> next;
+      bool unknownCallee = false;
       for (SymbolId rule : level) {
         for (std::size_t r : rendersOfRule_[rule]) rendered.push_back(r);
         for (std::size_t e : outEdges_[rule]) {
           const SymbolId to = edges_[e].to;
-          if (seen.size() < kMaxRules && std::find(seen.begin(), seen.end(), to) == seen.end()) {
+          if (to == kNoSymbol) {
+            unknownCallee = true;
+          } else if (seen.size() < kMaxRules && std::find(seen.begin(), seen.end(), to) == seen.end()) {
             seen.push_back(to);
             next.push_back(to);
           }
         }
       }
+      if (lastLevel) break;
+      lastLevel = unknownCallee;
       level = std::move(next);
     }
 

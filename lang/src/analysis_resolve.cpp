@@ -75,7 +75,8 @@ bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope s
     Value quantity;
     checkQuantity(*branch.quantity, scope, quantity);
     callScope.quantified = true;
-    if (quantity.type == Type::Number) {
+    callScope.countKnown = quantity.type == Type::Number && quantity.known;
+    if (callScope.countKnown) {
       const double lo = std::floor(quantity.number.lo), hi = std::floor(quantity.number.hi);
       // Inside the call at least one copy exists, so count >= 1 there.
       callScope.count = {std::max(1.0, lo), std::max(1.0, hi), true};
@@ -88,8 +89,10 @@ bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope s
   resolveCall(branch.call, callScope, ruleSymbol);
   if (ruleSymbol != kNoSymbol) {
     program_.callsOf[ruleSymbol].push_back({&branch.call, &item, ruleSymbol});
-    if (branch.call.rule != kNoSymbol)
-      edges_.push_back({ruleSymbol, branch.call.rule, &branch.call, scope.file, mayBeSkipped});
+    // A call that may run a rule but names no known one may run any (analysis_internal.h).
+    const bool runsRule = branch.call.rule != kNoSymbol || (!branch.call.callee.empty() &&
+                                                            branch.call.callee != "render" && branch.call.callee != "shape");
+    if (runsRule) edges_.push_back({ruleSymbol, branch.call.rule, &branch.call, scope.file, mayBeSkipped});
   }
   return mayBeSkipped;
 }

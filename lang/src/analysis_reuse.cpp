@@ -148,8 +148,9 @@ bool Analyzer::sameDependencies() {
         a.name != b.name || a.resolvedPath != b.resolvedPath)
       return false;
     // What a use of an attribute reads (attributeInterval, its type): only its users depend on it.
+    auto unknownRange = [](const std::vector<bool>& flags, std::size_t id) { return id < flags.size() && flags[id]; };
     if (a.type != b.type || a.hasRange != b.hasRange || a.min != b.min || a.max != b.max ||
-        a.defaultValue != b.defaultValue) {
+        a.defaultValue != b.defaultValue || unknownRange(memo.unknownRange, i) != unknownRange(unknownRange_, i)) {
       changedValues_.resize(program_.symbols.size());
       changedValues_[i] = true;
     }
@@ -186,6 +187,7 @@ bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol,
   append(snaps_, facts.snaps);
   append(anchorUses_, facts.anchors);
   suggestionsMade_ += facts.suggestions;
+  unknownVariables_ += facts.unknownVariables;
   facts.takenOver = false;
   facts.recordedAt = rule.range.begin;
   memo_->keep(rule, std::move(facts));
@@ -201,7 +203,8 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   if (earlier) clearResolution(rule);  // taken over, but its resolution may no longer hold
 
   const std::size_t diagnostics = program_.diagnostics.size(), edges = edges_.size(), renders = renders_.size(),
-                    snaps = snaps_.size(), anchors = anchorUses_.size(), suggestions = suggestionsMade_;
+                    snaps = snaps_.size(), anchors = anchorUses_.size(), suggestions = suggestionsMade_,
+                    unknownVariables = unknownVariables_;
   const std::size_t calls = ruleSymbol != kNoSymbol ? program_.callsOf[ruleSymbol].size() : 0;
   RuleFacts facts;
   recordingUses_ = &facts.uses;
@@ -215,6 +218,7 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   facts.snaps = tail(snaps_, snaps);
   facts.anchors = tail(anchorUses_, anchors);
   facts.suggestions = suggestionsMade_ - suggestions;
+  facts.unknownVariables = unknownVariables_ - unknownVariables;
   // Facts can be moved with the rule only when everything they point at moves with it.
   facts.local = factsInside(facts, file, rule.range);
   facts.reusable = facts.local && !overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
@@ -260,7 +264,9 @@ bool sameFromOutside(const RuleFacts& before, const RuleFacts& after) {
   auto sameCalls = [](const CallSite& a, const CallSite& b) {
     return a.call->rule == b.call->rule && a.call->model == b.call->model && a.call->overload == b.call->overload;
   };
-  return std::equal(before.edges.begin(), before.edges.end(), after.edges.begin(), after.edges.end(), sameEdges) &&
+  // An unknown variable keeps every attribute from being "never used" (MCL103).
+  return (before.unknownVariables > 0) == (after.unknownVariables > 0) &&
+         std::equal(before.edges.begin(), before.edges.end(), after.edges.begin(), after.edges.end(), sameEdges) &&
          std::equal(before.renders.begin(), before.renders.end(), after.renders.begin(), after.renders.end(), sameRenders) &&
          std::equal(before.snaps.begin(), before.snaps.end(), after.snaps.begin(), after.snaps.end(), sameSnaps) &&
          std::equal(before.calls.begin(), before.calls.end(), after.calls.begin(), after.calls.end(), sameCalls);
@@ -348,6 +354,7 @@ bool Analyzer::tryPatch() {
   program_.start = before.start;
   startIsValid_ = old.startIsValid;
   allModelsLoaded_ = old.allModelsLoaded;
+  unknownRange_ = old.unknownRange;
   suggestionsMade_ = old.suggestions - oldFacts->suggestions;
   renderCountOfModel_.assign(program_.symbols.size(), 0);
   for (const Symbol& s : program_.symbols)
@@ -370,6 +377,7 @@ bool Analyzer::tryPatch() {
   facts.snaps = std::move(snaps_);
   facts.anchors = std::move(anchorUses_);
   facts.suggestions = suggestionsMade_ - (old.suggestions - oldFacts->suggestions);
+  facts.unknownVariables = unknownVariables_;
 
   const bool local = suggestionsMade_ < suggestionLimit() && factsInside(facts, 0, now);
   // The graph checks' findings stay as they are when the body looks the same to them, with every
@@ -404,7 +412,9 @@ bool Analyzer::tryPatch() {
     program_.start = kNoSymbol;
     startIsValid_ = false;
     allModelsLoaded_ = true;
+    unknownRange_.clear();
     suggestionsMade_ = 0;
+    unknownVariables_ = 0;
     renderCountOfModel_.clear();
     knownShapeKeys_.clear();
     edges_.clear();
@@ -510,6 +520,7 @@ bool Analyzer::tryPatch() {
     renders_.clear();
     snaps_.clear();
     renderCountOfModel_.assign(program_.symbols.size(), 0);
+    unknownVariables_ = 0;
     for (const auto& decl : program_.trees[0].decls) {
       if (decl->kind != ast::DeclKind::Rule) continue;
       const RuleFacts* kept = memo_->factsOf(static_cast<const ast::RuleDecl&>(*decl));
@@ -519,6 +530,7 @@ bool Analyzer::tryPatch() {
       for (const auto& render : kept->renders)
         if (render.model != kNoSymbol) ++renderCountOfModel_[render.model];
       append(snaps_, kept->snaps);
+      unknownVariables_ += kept->unknownVariables;
     }
     analyseGraph();
     checkGaps();
@@ -527,6 +539,7 @@ bool Analyzer::tryPatch() {
   capFindings();
   memo_->startIsValid = startIsValid_;
   memo_->allModelsLoaded = allModelsLoaded_;
+  memo_->unknownRange = unknownRange_;
   memo_->models = options_.models;
   memo_->suggestions = suggestionsMade_;
   memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;

@@ -108,20 +108,26 @@ void Analyzer::declareAttribute(FileId file, ast::AttrDecl& decl) {
     validateAttribute(file, decl, scratch);
     return;
   }
-  const SymbolId existing = program_.lookup(SymbolKind::Attribute, decl.name);
-  Symbol* symbol;
-  if (existing != kNoSymbol) {  // a built-in size, redeclared to change its range or default
-    symbol = &program_.symbols[existing];
-  } else {
+  SymbolId id = program_.lookup(SymbolKind::Attribute, decl.name);
+  if (id == kNoSymbol) {  // else a built-in size, redeclared to change its range or default
     Symbol s;
     s.kind = SymbolKind::Attribute;
     s.name = decl.name;
-    symbol = &program_.symbols[addSymbol(std::move(s))];
+    id = addSymbol(std::move(s));
   }
-  symbol->origin = AttrOrigin::Declared;
-  symbol->definition = {file, decl.nameRange};
-  symbol->decl = &decl;
-  validateAttribute(file, decl, *symbol);
+  Symbol& symbol = program_.symbols[id];
+  symbol.origin = AttrOrigin::Declared;
+  symbol.definition = {file, decl.nameRange};
+  symbol.decl = &decl;
+  const std::size_t findings = program_.diagnostics.size();
+  validateAttribute(file, decl, symbol);
+  // A declaration that is an error, or lost text to a syntax error, leaves the range unknown, not
+  // unbounded: no interval check concludes from it (analysis_internal.h).
+  if (symbol.type != ast::AttrType::Bool &&
+      (program_.diagnostics.size() != findings || overlapsSyntaxError(file, decl.range))) {
+    if (unknownRange_.size() <= id) unknownRange_.resize(id + 1);
+    unknownRange_[id] = true;
+  }
 }
 
 void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol& s) {

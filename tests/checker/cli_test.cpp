@@ -56,9 +56,9 @@ TEST_CASE("text format: first line, excerpt with underline, notes, fix hints, su
         "    5 | Car -> container(Wheel), render(Body);\n"
         "      |                  ^~~~~\n"
         "  help: replace with 'Wheels' (safe fix)\n"
-        "bad.mcl:6:1: warning[MCL101]: rule 'Wheels' is not reachable from start rule 'Car'\n"
-        "    6 | Wheels -> ;\n"
-        "      | ^~~~~~\n"
+        "bad.mcl:8:7: warning[MCL102]: model 'Spare' is never rendered\n"
+        "    8 | model Spare \"spare\";\n"
+        "      |       ^~~~~\n"
         "2 errors, 1 warning in 1 file\n"
         "1 finding has a safe fix (run with --fix)\n");
 }
@@ -79,7 +79,7 @@ TEST_CASE("gcc format prints only the first lines", "[cli][gcc]") {
   CHECK(r.out ==
         "bad.mcl:3:12: error[MCL008]: attribute 'width' is defined twice\n"
         "bad.mcl:5:18: error[MCL002]: unknown rule 'Wheel'; did you mean 'Wheels'?\n"
-        "bad.mcl:6:1: warning[MCL101]: rule 'Wheels' is not reachable from start rule 'Car'\n");
+        "bad.mcl:8:7: warning[MCL102]: model 'Spare' is never rendered\n");
 }
 
 TEST_CASE("exit status: 0 clean or warnings only, 1 errors or --werror, 2 usage and I/O", "[cli][exit]") {
@@ -122,7 +122,7 @@ TEST_CASE("colour only on a terminal or with --color=always", "[cli][text]") {
   CHECK(runCheck("--no-models bad.mcl", dir).out.find('\x1b') == std::string::npos);  // stdout is a file here
   auto coloured = runCheck("--no-models --color=always bad.mcl", dir);
   CHECK(coloured.out.find("\x1b[1;31merror[MCL008]") != std::string::npos);
-  CHECK(coloured.out.find("\x1b[1;35mwarning[MCL101]") != std::string::npos);
+  CHECK(coloured.out.find("\x1b[1;35mwarning[MCL102]") != std::string::npos);
 }
 
 TEST_CASE("json: one document with offsets, lines, columns, notes and fixes", "[cli][json]") {
@@ -328,12 +328,12 @@ TEST_CASE("--select and --ignore by code and prefix", "[cli][select]") {
   auto codes = [&](const std::string& args) {
     return codesOf(runCheck("--no-models --format gcc " + args + " bad.mcl warn.mcl", dir).out);
   };
-  CHECK(codes("") == std::vector<std::string>{"MCL008", "MCL002", "MCL101", "MCL103"});
-  CHECK(codes("--select MCL1") == std::vector<std::string>{"MCL101", "MCL103"});
+  CHECK(codes("") == std::vector<std::string>{"MCL008", "MCL002", "MCL102", "MCL103"});
+  CHECK(codes("--select MCL1") == std::vector<std::string>{"MCL102", "MCL103"});
   CHECK(codes("--select MCL002,MCL103") == std::vector<std::string>{"MCL002", "MCL103"});
-  CHECK(codes("--select MCL0 --select MCL101") == std::vector<std::string>{"MCL008", "MCL002", "MCL101"});
+  CHECK(codes("--select MCL0 --select MCL102") == std::vector<std::string>{"MCL008", "MCL002", "MCL102"});
   CHECK(codes("--ignore MCL1") == std::vector<std::string>{"MCL008", "MCL002"});
-  CHECK(codes("--select MCL --ignore mcl00") == std::vector<std::string>{"MCL101", "MCL103"});
+  CHECK(codes("--select MCL --ignore mcl00") == std::vector<std::string>{"MCL102", "MCL103"});
   // Exit status follows what is left.
   CHECK(runCheck("--no-models --ignore MCL0 bad.mcl", dir).status == 0);
 }

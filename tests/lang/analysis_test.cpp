@@ -236,8 +236,8 @@ TEST_CASE("unknown names get a safe fix when one candidate is close, and the fix
           "[analysis][fixes]") {
   auto a = analyseText("model Hood \"h\";\nstart Car;\nCar -> container(Bdy);\nBody -> render(Hood);\n");
   const auto& p = *a->program;
-  // Body stays unreachable until the name is fixed: a true warning about the program as it stands.
-  REQUIRE(codes(p) == std::vector<std::string>{"MCL002", "MCL101"});
+  // Whether Body is reachable is unknown until the name is fixed: the error alone is reported.
+  REQUIRE(codes(p) == std::vector<std::string>{"MCL002"});
   const auto& d = p.diagnostics[0];
   CHECK(d.where.range == mcl::TextRange{offsetOf(p, "Bdy"), offsetOf(p, "Bdy") + 3});
   REQUIRE(d.fixes.size() == 1);

@@ -357,9 +357,33 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   CHECK(program->memo->graphChecked);
   CHECK(edit("spare > 0.3", "power > 0.3", 14));
   CHECK(edit("power > 0.3", "seats > 3", 15));
+  // An unknown variable may mean any attribute: while it is there, 'spare' is not "never used".
+  CHECK(edit("power > 0.3", "powr > 0.3", 16));
+  CHECK(program->memo->graphChecked);
+  CHECK(findingsWithCode(*program, "MCL103") == 0);
+  CHECK(edit("powr > 0.3", "power > 0.3", 16));
+  CHECK(findingsWithCode(*program, "MCL103") == 1);
+  // A render of an unknown model may render any model, a call of an unknown function run any rule.
+  CHECK(edit("render(Wheel) * seats", "render(Wheal) * seats", 17));
+  CHECK(edit("render(Wheal) * seats", "render(Wheel) * seats", 17));
+  CHECK(edit("container(R19)", "contaner(R19)", 18));
+  CHECK(edit("contaner(R19)", "container(R19)", 18));
   // A cycle nothing can stop (MCL017, with notes in other rules) appears and goes again.
   CHECK(edit("container(R11)", "container(R11), container(R5)", 10));
   CHECK(edit("container(R11), container(R5)", "container(R11)", 10));
+  // An attribute declaration that becomes an error and is repaired: its range is unknown meanwhile,
+  // so the rules that use it are resolved again (no division by zero is concluded from it).
+  text.replace(text.find("attr int seats (2, 9, 4)"), 24, "attr int seats (9, 2, 4)");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  CHECK(findingsWithCode(*program, "MCL109") == 0);
+  text.replace(text.find("attr int seats (9, 2, 4)"), 24, "attr int seats (0, 9, 4)");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  CHECK(findingsWithCode(*program, "MCL109") > 0);
+  text.replace(text.find("attr int seats (0, 9, 4)"), 24, "attr int seats (2, 9, 4)");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
   // Facts taken over after patches still land where their rules are now.
   text.replace(text.find("attr float power (0, 1, 0.5)"), 28, "attr float power (0, 2, 0.5)");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
