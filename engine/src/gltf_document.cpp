@@ -492,31 +492,75 @@ void GltfDocument::decode(std::string_view bytes, std::size_t stride, std::size_
   }
 }
 
-DecodedFloats GltfDocument::floats(std::size_t index, std::initializer_list<const char*> allowedTypes,
-                                   const std::string& usedBy, std::size_t maxCount) {
-  const std::string where = at("accessors", index);
+GltfDocument::Layout GltfDocument::layoutOf(std::size_t index, std::initializer_list<const char*> allowedTypes,
+                                            const std::string& usedBy) const {
+  Layout l;
+  l.where = at("accessors", index);
   const Json& a = element("accessors", index, usedBy);
-  const std::size_t count = accessorCount(index, usedBy);
-  const std::string type = stringMember(a, "type", where);
+  l.count = accessorCount(index, usedBy);
+  const std::string type = stringMember(a, "type", l.where);
   if (std::none_of(allowedTypes.begin(), allowedTypes.end(), [&](const char* t) { return type == t; })) {
     std::string allowed;
     for (const char* t : allowedTypes) allowed += (allowed.empty() ? "" : " or ") + std::string(t);
-    fail(where + " (" + usedBy + ") is of type '" + type + "', not " + allowed);
+    fail(l.where + " (" + usedBy + ") is of type '" + type + "', not " + allowed);
   }
-  const int componentType = int(indexMember(a, "componentType", where, 0));
-  if (componentSize(componentType) == 0)
-    fail(where + ".componentType " + std::to_string(componentType) + " is not a glTF component type");
-  if (componentType == kUnsignedInt) fail(where + " (" + usedBy + ") has unsigned int components, which vertex data may not use");
+  l.componentType = int(indexMember(a, "componentType", l.where, 0));
+  if (componentSize(l.componentType) == 0)
+    fail(l.where + ".componentType " + std::to_string(l.componentType) + " is not a glTF component type");
+  if (l.componentType == kUnsignedInt)
+    fail(l.where + " (" + usedBy + ") has unsigned int components, which vertex data may not use");
   auto normalizedIt = a.find("normalized");
-  if (normalizedIt != a.end() && !normalizedIt->is_boolean()) fail(where + ".normalized must be true or false");
-  const bool normalized = normalizedIt != a.end() && normalizedIt->get<bool>();
-  const int components = componentsOf(type);
+  if (normalizedIt != a.end() && !normalizedIt->is_boolean()) fail(l.where + ".normalized must be true or false");
+  l.normalized = normalizedIt != a.end() && normalizedIt->get<bool>();
+  l.components = componentsOf(type);
+  l.offset = indexMember(a, "byteOffset", l.where, 0);
+  l.sparse = a.contains("sparse");
+  l.hasView = a.contains("bufferView");
+  if (l.hasView) l.view = indexMember(a, "bufferView", l.where, 0);
+  return l;
+}
+
+std::vector<bool> GltfDocument::flags(std::size_t index, std::initializer_list<const char*> allowedTypes,
+                                      const std::string& usedBy, std::size_t maxCount, bool (*test)(const float*)) {
+  const Layout l = layoutOf(index, allowedTypes, usedBy);
+  std::vector<bool> out(l.count);
+  if (l.sparse || !l.hasView) {  // rare: decoded whole
+    const DecodedFloats all = floats(index, allowedTypes, usedBy, maxCount);
+    for (std::size_t i = 0; i < all.count; ++i) out[i] = test(&all.values[i * std::size_t(all.components)]);
+    return out;
+  }
+  // Anchor layers are most of a part's bytes: streamed in chunks instead of decoded whole.
+  const ViewBytes v = view(l.view, l.where);
+  if (l.offset > v.bytes.size())
+    fail(l.where + ".byteOffset " + std::to_string(l.offset) + " lies past its buffer view of " + std::to_string(v.bytes.size()) + " bytes");
+  const std::size_t element = std::size_t(componentSize(l.componentType) * l.components);
+  const std::size_t stride = v.stride ? v.stride : element;
+  checkFits(v.bytes.size() - l.offset, stride, element, l.count, l.where);
+  constexpr std::size_t kChunk = 256;
+  float values[kChunk * 4];
+  for (std::size_t first = 0; first < l.count; first += kChunk) {
+    const std::size_t n = std::min(kChunk, l.count - first);
+    decode(v.bytes.substr(l.offset + first * stride), v.stride, n, l.components, l.componentType, l.normalized, l.where,
+           values);
+    for (std::size_t i = 0; i < n; ++i) out[first + i] = test(&values[i * std::size_t(l.components)]);
+  }
+  return out;
+}
+
+DecodedFloats GltfDocument::floats(std::size_t index, std::initializer_list<const char*> allowedTypes,
+                                   const std::string& usedBy, std::size_t maxCount) {
+  const Layout l = layoutOf(index, allowedTypes, usedBy);
+  const Json& a = element("accessors", index, usedBy);
+  const std::string& where = l.where;
+  const std::size_t count = l.count;
+  const int componentType = l.componentType, components = l.components;
+  const bool normalized = l.normalized;
   DecodedFloats out;
   out.count = count;
   out.components = components;
-  const std::size_t offset = indexMember(a, "byteOffset", where, 0);
-  if (a.contains("bufferView")) {
-    const ViewBytes v = view(indexMember(a, "bufferView", where, 0), where);
+  const std::size_t offset = l.offset;
+  if (l.hasView) {
+    const ViewBytes v = view(l.view, where);
     if (offset > v.bytes.size()) fail(where + ".byteOffset " + std::to_string(offset) + " lies past its buffer view of " + std::to_string(v.bytes.size()) + " bytes");
     // Checked before the allocation, which the view's real size therefore bounds.
     const std::size_t element = std::size_t(componentSize(componentType) * components);

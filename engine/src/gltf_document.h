@@ -60,12 +60,24 @@ class GltfDocument {
   // accepted `type`s ("VEC3", ...); `maxCount` bounds accessors without a buffer view.
   DecodedFloats floats(std::size_t index, std::initializer_list<const char*> allowedTypes, const std::string& usedBy,
                        std::size_t maxCount);
+  // `test` of each element of accessor `index` (decoded as floats() does), without holding them
+  // all: for anchor layers.
+  std::vector<bool> flags(std::size_t index, std::initializer_list<const char*> allowedTypes, const std::string& usedBy,
+                          std::size_t maxCount, bool (*test)(const float*));
   // An index accessor (SCALAR, unsigned byte/short/int), every value below `vertexCount`.
   std::vector<std::uint32_t> indices(std::size_t index, std::size_t vertexCount, const std::string& usedBy);
   // The `count` of accessor `index` (validated), for sizing before decoding.
   std::size_t accessorCount(std::size_t index, const std::string& usedBy) const;
 
  private:
+  // An accessor's validated description.
+  struct Layout {
+    std::string where;
+    std::size_t count = 0, offset = 0, view = 0;
+    int components = 0, componentType = 0;
+    bool normalized = false, sparse = false, hasView = false;
+  };
+  Layout layoutOf(std::size_t index, std::initializer_list<const char*> allowedTypes, const std::string& usedBy) const;
   struct ViewBytes {
     std::string_view bytes;    // the view's bytes
     std::size_t stride = 0;    // 0: tightly packed

@@ -63,14 +63,31 @@ class PaintDecoder {
   glm::vec3 decoded_{0.0f};
 };
 
-// The welded positions of one mesh instance, by a hash of place and shape-key motion.
+// The welded positions of one mesh instance: an open-addressing table from a hash of a render
+// vertex's place to the first render vertex there and its welded index.
 struct Welds {
   struct Entry {
-    std::uint32_t vertex;    // the first render vertex at that position
-    std::size_t position;    // its welded index within the instance
+    std::uint64_t hash = 0;
+    std::uint32_t vertex = UINT32_MAX;  // UINT32_MAX: empty slot
+    std::uint32_t position = 0;
   };
-  std::unordered_multimap<std::uint64_t, Entry> byHash;
-  std::size_t count = 0;
+  std::vector<Entry> slots = std::vector<Entry>(64);
+  std::size_t count = 0;   // welded positions
+  std::size_t filled = 0;  // used slots
+
+  void grow() {
+    std::vector<Entry> old(slots.size() * 2);
+    old.swap(slots);
+    for (const Entry& e : old)
+      if (e.vertex != UINT32_MAX) slots[slotFor(e.hash, [](const Entry&) { return false; })] = e;
+  }
+  // The slot holding an entry with `hash` that `same` accepts, else the empty slot where it goes.
+  template <class Same>
+  std::size_t slotFor(std::uint64_t hash, Same same) const {
+    const std::size_t mask = slots.size() - 1;
+    for (std::size_t i = std::size_t(hash) & mask;; i = (i + 1) & mask)
+      if (slots[i].vertex == UINT32_MAX || (slots[i].hash == hash && same(slots[i]))) return i;
+  }
 };
 
 // One shape key of the part while it is built: deltas per render vertex so far.
@@ -317,10 +334,9 @@ class GltfReader {
       const Json& a = doc_.element("accessors", accessor, aw + "." + it.key());
       const std::string type = stringMember(a, "type", at("accessors", accessor));
       if (type != "VEC3" && type != "VEC4") continue;  // not a colour layer: some other custom data
-      const DecodedFloats layer = doc_.floats(accessor, {"VEC3", "VEC4"}, aw + "." + it.key(), bound);
-      sameCount(layer, it.key());
-      std::vector<bool> white(n);
-      for (std::size_t v = 0; v < n; ++v) white[v] = isWhite(&layer.values[v * std::size_t(layer.components)]);
+      std::vector<bool> white = doc_.flags(accessor, {"VEC3", "VEC4"}, aw + "." + it.key(), bound, isWhite);
+      if (white.size() != n)
+        fail(pw + ": " + it.key() + " has " + std::to_string(white.size()) + " elements, POSITION has " + std::to_string(n));
       // Slotted now, in the file's order: a layer painted all black is still an anchor, as in COLLADA.
       layers.emplace_back(anchorSlot(anchor), std::move(white));
     }
@@ -358,6 +374,16 @@ class GltfReader {
     auto at3 = [](const DecodedFloats& d, std::size_t v) {
       return glm::vec3(d.values[v * 3], d.values[v * 3 + 1], d.values[v * 3 + 2]);
     };
+    // Every key's offsets are sized ahead for the vertices this primitive adds (zero where a key
+    // does not move them) and trimmed after; the allocation stays within twice the limit, which
+    // is checked exactly at the end.
+    const std::size_t valueBound = 2 * limits_.maxShapeKeyValues / std::max<std::size_t>(keys_.size(), 1);
+    auto sizeKeysFor = [&](std::size_t vertices) {
+      if (!keys_.empty() && vertices > valueBound)
+        fail("the part has more shape-key values than the limit of " + std::to_string(limits_.maxShapeKeyValues));
+      for (auto& key : keys_) key.deltas.resize(vertices, glm::vec3(0.0f));
+    };
+    sizeKeysFor(std::min(positions_.size() + (flat ? corners.size() : n), std::max(valueBound, positions_.size())));
     glm::vec3 faceNormal(0.0f);
     for (std::size_t c = 0; c < corners.size(); ++c) {
       const std::size_t triangle = c / 3 * 3;
@@ -382,6 +408,8 @@ class GltfReader {
       if (positions_.size() >= limits_.maxPositions)
         fail("the part would have more than " + std::to_string(limits_.maxPositions) + " vertices");
       const auto id = std::uint32_t(positions_.size());
+      if (!keys_.empty() && keys_.front().deltas.size() <= id)
+        sizeKeysFor(std::max<std::size_t>(id + 1, std::min<std::size_t>(id + 1 + id / 2, valueBound)));
       positions_.push_back(glm::vec3(world * glm::vec4(at3(position, v), 1.0f)));
       if (!finite(positions_.back()))
         fail(pw + ": the node transform takes vertex " + std::to_string(v) + " beyond the range of a float");
@@ -404,10 +432,9 @@ class GltfReader {
         texcoords_.resize(positions_.size() - 1, glm::vec2(0.0f));
         texcoords_.push_back(glm::vec2(texcoord.values[v * 2], gltf_convention::flippedV(texcoord.values[v * 2 + 1])));
       }
-      for (auto& key : keys_) key.deltas.push_back(glm::vec3(0.0f));
       for (std::size_t t = 0; t < keyOfTarget.size(); ++t)
         if (targetDeltas[t].count) {
-          glm::vec3& delta = keys_[keyOfTarget[t]].deltas.back();
+          glm::vec3& delta = keys_[keyOfTarget[t]].deltas[id];
           delta = linear * at3(targetDeltas[t], v);
           if (!finite(delta))
             fail(pw + ".targets[" + std::to_string(t) + "]: the node transform takes the offset of vertex " +
@@ -422,6 +449,7 @@ class GltfReader {
       vertexOf[v] = id;
       indices_.push_back(id);
     }
+    for (auto& key : keys_) key.deltas.resize(positions_.size());
     if (keys_.size() * positions_.size() > limits_.maxShapeKeyValues)
       fail("the part has more shape-key values than the limit of " + std::to_string(limits_.maxShapeKeyValues));
   }
@@ -443,12 +471,13 @@ class GltfReader {
         if (std::memcmp(&key.deltas[other], &key.deltas[id], sizeof(glm::vec3)) != 0) return false;
       return true;
     };
-    auto range = welds.byHash.equal_range(hash);
-    for (auto it = range.first; it != range.second; ++it)
-      if (same(it->second.vertex)) return it->second.position;
-    const std::size_t position = welds.count++;
-    welds.byHash.emplace(hash, Welds::Entry{id, position});
-    return position;
+    if ((welds.filled + 1) * 2 > welds.slots.size()) welds.grow();
+    const std::size_t slot = welds.slotFor(hash, [&](const Welds::Entry& e) { return same(e.vertex); });
+    Welds::Entry& entry = welds.slots[slot];
+    if (entry.vertex != UINT32_MAX) return entry.position;
+    entry = {hash, id, std::uint32_t(welds.count)};
+    ++welds.filled;
+    return welds.count++;
   }
 
   std::size_t anchorSlot(const std::string& name) {
