@@ -7,6 +7,7 @@
 // times (for the processes: the child's user + system time from wait4), so that other work on a
 // shared machine skews the ratio less; wall times are printed alongside. Each ratio is given for
 // the mean and for the best iteration (the best is the least disturbed by other load).
+#include "bench_support.h"
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
@@ -30,6 +31,9 @@ extern char** environ;
 
 namespace {
 
+using mcl::bench::runQuietly;
+using mcl::bench::threadCpuSeconds;
+
 const std::string kCorpus = std::string(MCL_SOURCE_DIR) + "/../shared/corpus/";
 const std::string kMclPart = std::string(MCL_BINARY_DIR) + "/engine/mcl-part";
 const char* const kAssimp = "/usr/bin/assimp";
@@ -46,33 +50,6 @@ const std::vector<std::string> kFiles = {
     "morph_vertices_with_position_normal_texture_color.dae",
 };
 
-// Runs a program with its output discarded; returns its exit status (-1 when it could not start)
-// and the CPU seconds it used.
-int runQuietly(const std::vector<std::string>& argv, double& cpuSeconds) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return -1;
-  int status = 0;
-  struct rusage usage {};
-  wait4(pid, &status, 0, &usage);
-  cpuSeconds = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-               1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-double threadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 void loadInProcess(benchmark::State& state, const std::string& file) {
   const std::string path = kCorpus + file;

@@ -10,6 +10,7 @@
 // wait4), so that other work on a shared machine skews the ratios less; each ratio is given for
 // the mean and for the best iteration. When examples/parts/ has no .glb files they are made with
 // `mcl-part --convert` into the build tree; without mcl-part the run says so and measures nothing.
+#include "bench_support.h"
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
@@ -34,6 +35,9 @@ extern char** environ;
 
 namespace {
 
+using mcl::bench::runQuietly;
+using mcl::bench::threadCpuSeconds;
+
 namespace fs = std::filesystem;
 
 const std::string kParts = std::string(MCL_SOURCE_DIR) + "/examples/parts";
@@ -45,33 +49,6 @@ struct PartFiles {
   std::string name, glb, dae;
 };
 
-// Runs a program with its output discarded; returns its exit status (-1 when it could not start)
-// and the CPU seconds it used.
-int runQuietly(const std::vector<std::string>& argv, double& cpuSeconds) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return -1;
-  int status = 0;
-  struct rusage usage {};
-  wait4(pid, &status, 0, &usage);
-  cpuSeconds = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-               1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-double threadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 // The bundled parts that exist in both formats; .glb files made with mcl-part --convert when
 // examples/parts/ has none.

@@ -132,8 +132,6 @@ TEST_CASE("every glTF part the project ships passes glTF-Validator without error
   }
   INFO(outcome.output);
   CHECK(outcome.passed);
-  std::size_t clean = 0;
-  const std::string cleanSummary = ": 0 errors, 0 warnings,";
-  for (std::size_t at = 0; (at = outcome.output.find(cleanSummary, at)) != std::string::npos; ++at) ++clean;
-  CHECK(clean == files.size());
+  // Zero warnings as well: the summary line of every file says so.
+  CHECK(mcl::test::countCleanFiles(outcome) == files.size());
 }

@@ -314,10 +314,7 @@ TEST_CASE("converted parts pass glTF-Validator", "[convert][validator]") {
   INFO(outcome.output);
   CHECK(outcome.passed);
   // Zero warnings as well: the summary line of every file says so.
-  std::size_t clean = 0;
-  const std::string cleanSummary = ": 0 errors, 0 warnings,";
-  for (std::size_t at = 0; (at = outcome.output.find(cleanSummary, at)) != std::string::npos; ++at) ++clean;
-  CHECK(clean == files.size());
+  CHECK(mcl::test::countCleanFiles(outcome) == files.size());
 }
 
 TEST_CASE("conversion is deterministic and the tool writes what the writer makes", "[convert]") {

@@ -73,4 +73,11 @@ std::string outputDirectory(const std::string& name) {
   return dir;
 }
 
+std::size_t countCleanFiles(const ValidationOutcome& outcome) {
+  const std::string cleanSummary = ": 0 errors, 0 warnings,";
+  std::size_t clean = 0;
+  for (std::size_t at = 0; (at = outcome.output.find(cleanSummary, at)) != std::string::npos; ++at) ++clean;
+  return clean;
+}
+
 }  // namespace mcl::test

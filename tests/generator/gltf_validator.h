@@ -2,6 +2,7 @@
 // files the tests wrote. Installs it with `npm ci` on first use; without node/npm the check is
 // skipped with a WARN, so the C++ tests still run on a machine without Node.
 #pragma once
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ struct ValidationOutcome {
 };
 
 ValidationOutcome validateGltfFiles(const std::vector<std::string>& paths);
+
+// How many files of a validation had neither errors nor warnings (their report line says so).
+std::size_t countCleanFiles(const ValidationOutcome& outcome);
 
 // A fresh folder under the build tree for the files one test writes.
 std::string outputDirectory(const std::string& name);
