@@ -20,8 +20,10 @@ target_compile_options(mcl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# One library target per top-level folder: mcl_lang, mcl_engine, mcl_checker, mcl_lsp.
+# One library target per top-level folder: mcl_lang, mcl_project (what every tool shares), mcl_engine,
+# mcl_checker, mcl_lsp.
 add_subdirectory(lang)
+add_subdirectory(project)
 foreach(dir engine checker lsp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

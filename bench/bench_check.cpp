@@ -128,7 +128,7 @@ const Fixture& fixture() {
       x.corpusBytes += text.size();
     }
     // The measurements mean something only if the check reads every part (not refused paths).
-    mcl::checker::ConfigResolver configs(nullptr, false);
+    mcl::project::ConfigResolver configs(nullptr, false);
     mcl::checker::CheckOptions options;
     options.configs = &configs;
     mcl::engine::PartCache models;
@@ -236,7 +236,7 @@ void BM_ColdCheckMediumNoModels(benchmark::State& state) {
 void BM_Files(benchmark::State& state) {
   const Fixture& f = fixture();
   if (!f.ok) return state.SkipWithError("fewer than 31 parts found, or the check did not read them");
-  mcl::checker::ConfigResolver configs(nullptr, false);
+  mcl::project::ConfigResolver configs(nullptr, false);
   mcl::checker::CheckOptions options;
   options.jobs = static_cast<unsigned>(state.range(0));
   options.configs = &configs;

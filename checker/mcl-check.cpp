@@ -12,18 +12,18 @@
 #include <CLI/CLI.hpp>
 
 #include "mcl/checker/check.h"
-#include "mcl/checker/config.h"
 #include "mcl/checker/discovery.h"
 #include "mcl/checker/model_cache.h"
 #include "mcl/checker/report.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lang/codes.h"
 #include "mcl/lang/source.h"
+#include "mcl/project/config.h"
+#include "mcl/project/finalize.h"
+#include "mcl/project/policy.h"
+#include "mcl/project/version.h"
 
 
-#ifndef MCL_VERSION
-#define MCL_VERSION "0.0.0"
-#endif
 #ifndef MCL_DOCS_URL
 #define MCL_DOCS_URL ""
 #endif
@@ -97,7 +97,7 @@ int run(int argc, char** argv) {
   app.add_option("--docs-url", docsUrl, "base URL of the documentation, for the help links in SARIF");
   app.add_flag("-q,--quiet", quiet, "text format: print the findings without the summary");
   app.add_flag("--list-codes", listCodes, "list every diagnostic code with its default severity and exit");
-  app.set_version_flag("--version", std::string("mcl-check ") + MCL_VERSION);
+  app.set_version_flag("--version", std::string("mcl-check ") + mcl::project::kVersion);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -124,17 +124,20 @@ int run(int argc, char** argv) {
   for (const auto& list : selectors)
     for (const std::string& s : list)
       if (!mcl::isKnownSelector(s)) return usage("'" + s + "' is not a diagnostic code or a prefix of one (see --list-codes)");
+  for (const std::string& s : selectors[1])
+    if (mcl::project::isLockedCode(s))
+      return usage("--ignore " + s + ": " + s + " cannot be turned off: " + std::string(mcl::project::fixedSeverityRemedy(s)));
 
-  std::shared_ptr<const mcl::checker::Config> explicitConfig;
+  std::shared_ptr<const mcl::project::Config> explicitConfig;
   if (!configPath.empty()) {
     std::string absolute = mcl::normalizePath(configPath);
-    auto text = mcl::checker::readFile(absolute);
+    auto text = mcl::project::readFile(absolute);
     if (!text) return usage("cannot read the configuration file '" + configPath + "'");
     std::string error;
-    explicitConfig = mcl::checker::parseConfig(absolute, *text, error);
+    explicitConfig = mcl::project::parseConfig(absolute, *text, error);
     if (!explicitConfig) return usage(error);
   }
-  mcl::checker::ConfigResolver configs(explicitConfig, !noConfig);
+  mcl::project::ConfigResolver configs(explicitConfig, !noConfig);
 
   mcl::checker::Discovery discovery = mcl::checker::discoverFiles(paths, configs);
   int status = kExitClean;
@@ -160,7 +163,7 @@ int run(int argc, char** argv) {
     if (std::filesystem::is_directory(path)) options.paths.allowedRoots.push_back(mcl::normalizePath(path));
   mcl::engine::PartCache parts;
   mcl::checker::CachedModelProvider cachedParts(parts, noCache ? std::string() : cacheDir,
-                                                mcl::checker::currentToolStamp(MCL_VERSION));
+                                                mcl::checker::currentToolStamp(mcl::project::kVersion));
   if (!noModels) options.models = &cachedParts;
 
   mcl::checker::OutputOptions out;
@@ -176,11 +179,11 @@ int run(int argc, char** argv) {
     auto policy = unsafeFixes ? mcl::FixPolicy::SafeAndUnsafe : mcl::FixPolicy::SafeOnly;
     mcl::checker::FixOutcome outcome = mcl::checker::fixFiles(discovery.files, options, policy);
     for (const std::string& path : outcome.reverted)
-      std::cerr << "mcl-check: warning: '" << mcl::checker::displayPath(path, out.baseDirectory)
+      std::cerr << "mcl-check: warning: '" << mcl::project::displayPath(path, out.baseDirectory)
                 << "': some fixes were not applied because they introduced errors\n";
     if (diff) {
       for (const auto& [path, after] : outcome.fixed)
-        std::cout << mcl::checker::unifiedDiff(mcl::checker::displayPath(path, out.baseDirectory),
+        std::cout << mcl::checker::unifiedDiff(mcl::project::displayPath(path, out.baseDirectory),
                                                outcome.original.at(path), after);
       for (const auto& error : outcome.report.ioErrors) std::cerr << "mcl-check: error: " << error << "\n";
       if (!outcome.report.ioErrors.empty() || status == kExitUsage) return kExitUsage;
@@ -223,7 +226,8 @@ int run(int argc, char** argv) {
     }
   }
   if (status == kExitUsage) return status;
-  bool failing = report.count(mcl::Severity::Error) > 0 || (werror && report.count(mcl::Severity::Warning) > 0);
+  // The rule mcl-gen and the editor's preview apply too: a file with an error left is not generated.
+  bool failing = !mcl::project::mayGenerate(report.diagnostics) || (werror && report.count(mcl::Severity::Warning) > 0);
   return failing ? kExitFindings : kExitClean;
 }
 

@@ -12,7 +12,7 @@
 #include <iterator>
 
 #include "mcl/checker/check.h"
-#include "mcl/checker/config.h"
+#include "mcl/project/config.h"
 #include "mcl/checker/discovery.h"
 #include "mcl/checker/report.h"
 #include "mcl/lang/format.h"
@@ -46,15 +46,15 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  mcl::checker::ConfigResolver configs;
+  mcl::project::ConfigResolver configs;
   mcl::checker::Discovery found = mcl::checker::discoverFiles(inputs, configs);
   for (const auto& error : found.errors) std::cerr << "mcl-fmt: " << error << "\n";
   if (!found.errors.empty()) return 2;
 
   int status = 0;
   for (const auto& path : found.files) {
-    auto text = mcl::checker::readFile(path);
-    std::string shown = mcl::checker::displayPath(path, std::filesystem::current_path().string());
+    auto text = mcl::project::readFile(path);
+    std::string shown = mcl::project::displayPath(path, std::filesystem::current_path().string());
     if (!text) {
       std::cerr << shown << ": cannot be read\n";
       status = 2;

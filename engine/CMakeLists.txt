@@ -15,7 +15,6 @@ file(GLOB MCL_ENGINE_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*
 foreach(tool ${MCL_ENGINE_TOOLS})
   get_filename_component(name ${tool} NAME_WE)
   add_executable(${name} ${tool})
-  target_link_libraries(${name} PRIVATE mcl_engine CLI11::CLI11 mcl_warnings)
+  # The project layer: configuration, finalize and the generation rule, the renderer, the version.
+  target_link_libraries(${name} PRIVATE mcl_engine mcl_project CLI11::CLI11 mcl_warnings)
 endforeach()
-# mcl-gen reads the allowedRoots of .mcl-check.json like mcl-check does (one parser, the checker's).
-target_link_libraries(mcl-gen PRIVATE mcl_checker)

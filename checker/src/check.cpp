@@ -14,26 +14,11 @@
 #include <tuple>
 
 #include "mcl/lang/analysis.h"
-#include "mcl/lang/codes.h"
-#include "mcl/lang/suppressions.h"
+#include "mcl/project/finalize.h"
+#include "mcl/project/overlay_loader.h"
 
 namespace mcl::checker {
 namespace {
-
-// Serves overlay texts first, then the disk. Read-only after construction: safe across threads.
-class OverlayLoader final : public SourceLoader {
- public:
-  explicit OverlayLoader(const Overlay& overlay) : overlay_(overlay) {}
-  std::optional<std::string> read(const std::string& path) override {
-    auto hit = overlay_.find(path);
-    if (hit != overlay_.end()) return hit->second;
-    return disk_.read(path);
-  }
-
- private:
-  const Overlay& overlay_;
-  FileSystemLoader disk_;
-};
 
 // What one root file's analysis left, with file ids local to its program.
 struct RootResult {
@@ -45,32 +30,14 @@ struct RootResult {
   std::vector<Diagnostic> diagnostics;
 };
 
-bool anySelectorMatches(const std::vector<std::string>& selectors, const std::string& code) {
-  return std::any_of(selectors.begin(), selectors.end(),
-                     [&](const std::string& s) { return selectorMatches(s, code); });
-}
-
-// Severity overrides, ignored paths and --select/--ignore; false when `d` is dropped.
-bool applyFilters(Diagnostic& d, const std::vector<std::unique_ptr<SourceFile>>& files, const CheckOptions& options) {
-  if (d.where.file < files.size() && options.configs) {
-    const std::string& path = files[d.where.file]->path;
-    if (auto config = options.configs->forFile(path)) {
-      if (config->ignores(path)) return false;
-      auto severity = config->severityFor(d.code, d.severity);
-      if (!severity) return false;
-      d.severity = *severity;
-    }
-  }
-  if (!options.select.empty() && !anySelectorMatches(options.select, d.code)) return false;
-  if (anySelectorMatches(options.ignore, d.code)) return false;
-  return true;
-}
-
 RootResult checkRoot(const std::string& root, const CheckOptions& options, const Overlay& overlay,
                      unsigned modelThreads) {
   RootResult result;
   result.root = root;
-  OverlayLoader loader(overlay);
+  project::OverlayLoader loader([&overlay](const std::string& path) {
+    auto hit = overlay.find(path);
+    return hit == overlay.end() ? nullptr : &hit->second;
+  });
   if (!loader.read(root)) {
     result.readable = false;
     return result;
@@ -78,20 +45,15 @@ RootResult checkRoot(const std::string& root, const CheckOptions& options, const
   AnalysisOptions analysisOptions;
   analysisOptions.models = options.models;
   analysisOptions.modelThreads = modelThreads;
-  analysisOptions.paths = pathPolicyFor(root, options.paths, options.configs);
+  analysisOptions.paths = project::pathPolicyFor(root, options.paths, options.configs);
   std::unique_ptr<Program> program = analyze(root, loader, analysisOptions);
-  std::vector<Diagnostic> diagnostics = program->diagnostics;
-  // Without a model provider the model-aware codes are not checked: their suppressions are not "unused".
-  std::function<bool(std::string_view)> checked;
-  if (!options.models)
-    checked = [](std::string_view code) {
-      for (const char* modelAware : {"MCL010", "MCL011", "MCL012", "MCL105", "MCL106", "MCL108"})
-        if (code == modelAware) return false;
-      return true;
-    };
-  applySuppressions(program->files, program->trees, diagnostics, checked);
-  for (Diagnostic& d : diagnostics)
-    if (applyFilters(d, program->files, options)) result.diagnostics.push_back(std::move(d));
+  project::FinalizeOptions finalizing;
+  finalizing.configs = options.configs;
+  finalizing.select = options.select;
+  finalizing.ignore = options.ignore;
+  finalizing.modelsRead = options.models != nullptr;
+  project::finalize(*program, finalizing);
+  result.diagnostics = std::move(program->diagnostics);
   result.files = std::move(program->files);
   for (const auto& f : result.files) result.paths.push_back(f ? f->path : std::string());
   return result;

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <set>
 
-#include "mcl/checker/glob.h"
+#include "mcl/project/glob.h"
 #include "mcl/lang/source.h"
 
 namespace mcl::checker {
@@ -46,7 +46,7 @@ std::string globBase(const std::string& pattern) {
     std::size_t slash = pattern.find('/', start);
     if (slash == std::string::npos) break;
     std::string segment = pattern.substr(start, slash - start);
-    if (hasGlobCharacters(segment)) break;
+    if (project::hasGlobCharacters(segment)) break;
     base = pattern.substr(0, slash + 1);
     start = slash + 1;
   }
@@ -65,11 +65,11 @@ std::size_t expandGlob(const std::string& pattern, std::set<std::string>& out, s
     std::string relative = it->path().lexically_relative(root).generic_string();
     std::error_code typeError;
     bool folder = it->is_directory(typeError);
-    if (folder && skippedFolder(it->path()) && !globMatch(rest, relative)) {
+    if (folder && skippedFolder(it->path()) && !project::globMatch(rest, relative)) {
       it.disable_recursion_pending();
       continue;
     }
-    if (!globMatch(rest, relative)) continue;
+    if (!project::globMatch(rest, relative)) continue;
     ++matches;
     if (folder) {
       addFolder(it->path(), out, errors);
@@ -83,7 +83,7 @@ std::size_t expandGlob(const std::string& pattern, std::set<std::string>& out, s
 
 }  // namespace
 
-Discovery discoverFiles(const std::vector<std::string>& arguments, ConfigResolver& configs) {
+Discovery discoverFiles(const std::vector<std::string>& arguments, project::ConfigResolver& configs) {
   Discovery result;
   std::set<std::string> found;
   for (const std::string& argument : arguments) {
@@ -95,7 +95,7 @@ Discovery discoverFiles(const std::vector<std::string>& arguments, ConfigResolve
       found.insert(normalizePath(argument));
     } else if (!ec && fs::exists(status)) {
       result.errors.push_back("'" + argument + "': not a regular file");
-    } else if (hasGlobCharacters(argument)) {
+    } else if (project::hasGlobCharacters(argument)) {
       if (expandGlob(argument, found, result.errors) == 0)
         result.errors.push_back("'" + argument + "': no file matches this pattern");
     } else {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mcl/checker/check.h"
-#include "mcl/checker/config.h"
+#include "mcl/project/config.h"
 #include "mcl/lang/source.h"
 
 namespace mcl::checker {
@@ -84,7 +84,7 @@ std::shared_ptr<const ModelInfo> CachedModelProvider::describe(const std::string
   const bool dependsOnOtherFiles = path.size() > 5 && path.compare(path.size() - 5, 5, ".gltf") == 0;
   if (!file.exists || directory_.empty() || dependsOnOtherFiles) return inner_.describe(path);  // "not found" is cheap to see
   const std::string entry = directory_ + "/" + entryName(path);
-  if (auto text = readFile(entry)) {
+  if (auto text = project::readFile(entry)) {
     nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
     try {
       if (j.is_object() && j.value("format", 0) == kFormat && j.value("tool", "") == stamp_ &&

@@ -6,94 +6,24 @@
 #include <nlohmann/json.hpp>
 
 #include "mcl/lang/codes.h"
+#include "mcl/project/version.h"
 
-#ifndef MCL_VERSION
-#define MCL_VERSION "0.0.0"
-#endif
 
 namespace mcl::checker {
 namespace {
 
-using nlohmann::ordered_json;
+using project::displayPath;
+using project::Position;
+using project::positionOf;
 
-struct Palette {
-  bool on = false;
-  const char* paint(const char* code) const { return on ? code : ""; }
-  const char* bold() const { return paint("\x1b[1m"); }
-  const char* reset() const { return paint("\x1b[0m"); }
-  const char* caret() const { return paint("\x1b[1;32m"); }
-  const char* severity(Severity s) const {
-    switch (s) {
-      case Severity::Error: return paint("\x1b[1;31m");
-      case Severity::Warning: return paint("\x1b[1;35m");
-      default: return paint("\x1b[1;36m");
-    }
-  }
-  const char* note() const { return paint("\x1b[1;36m"); }
-};
+using nlohmann::ordered_json;
 
 std::string plural(std::size_t n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
-bool isContinuationByte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
-
-// Control characters from a rule file must not reach the terminal (an ESC could rewrite the
-// screen): each becomes '?', one column wide like the character it replaces.
-std::string printable(std::string_view text) {
-  std::string out(text);
-  for (char& c : out)
-    if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f) c = '?';
-  return out;
-}
-
 const SourceFile* fileOf(const Report& report, const SourceLocation& where) {
   return where.file < report.files.size() ? report.files[where.file].get() : nullptr;
-}
-
-// The source line of `range` with a `^~~~` marker under it, gcc style.
-void writeExcerpt(std::ostream& out, const SourceFile& file, TextRange range, const Palette& palette) {
-  std::uint32_t offset = std::min<std::uint32_t>(range.begin, static_cast<std::uint32_t>(file.text.size()));
-  std::uint32_t line = file.lines.toLineColumn(offset, ColumnUnit::Utf8Bytes).line;
-  std::uint32_t start = file.lines.lineStart(line);
-  std::uint32_t end = file.lines.lineEnd(line);
-  std::string_view text = std::string_view(file.text).substr(start, end - start);
-  char gutter[16];
-  std::snprintf(gutter, sizeof gutter, "%5u", line + 1);
-  out << gutter << " | " << printable(text) << "\n";
-  out << "      | ";
-  for (std::uint32_t i = start; i < offset; ++i) {
-    char c = file.text[i];
-    if (c == '\t') out << '\t';
-    else if (!isContinuationByte(c)) out << ' ';
-  }
-  std::uint32_t markEnd = std::min(std::max(range.end, offset), end);
-  out << palette.caret() << '^';
-  bool first = true;
-  for (std::uint32_t i = offset; i < markEnd; ++i) {
-    if (isContinuationByte(file.text[i])) continue;
-    if (first) {
-      first = false;  // the caret stands for the first character
-      continue;
-    }
-    out << '~';
-  }
-  out << palette.reset() << "\n";
-}
-
-void writeLocation(std::ostream& out, const Report& report, const SourceLocation& where, const OutputOptions& options) {
-  const SourceFile* file = fileOf(report, where);
-  if (!file) return;
-  Position p = positionOf(*file, where.range.begin);
-  out << displayPath(file->path, options.baseDirectory) << ":" << p.line << ":" << p.column << ": ";
-}
-
-void writeFirstLine(std::ostream& out, const Report& report, const Diagnostic& d, const OutputOptions& options,
-                    const Palette& palette) {
-  out << palette.bold();
-  writeLocation(out, report, d.where, options);
-  out << palette.reset() << palette.severity(d.severity) << severityName(d.severity) << "[" << d.code << "]"
-      << palette.reset() << palette.bold() << ": " << palette.reset() << printable(d.message) << "\n";
 }
 
 std::size_t countFixable(const Report& report, Applicability applicability) {
@@ -103,32 +33,19 @@ std::size_t countFixable(const Report& report, Applicability applicability) {
 }
 
 void writeText(std::ostream& out, const Report& report, const OutputOptions& options, bool excerpts) {
-  Palette palette{options.color && excerpts};
-  for (const Diagnostic& d : report.diagnostics) {
-    writeFirstLine(out, report, d, options, palette);
-    if (!excerpts) continue;
-    if (const SourceFile* file = fileOf(report, d.where)) writeExcerpt(out, *file, d.where.range, palette);
-    for (const RelatedNote& note : d.notes) {
-      // A note about the finding's own place (or none) needs no second excerpt.
-      const SourceFile* file = fileOf(report, note.where);
-      if (!file || note.where == d.where) {
-        out << "  " << palette.note() << "note" << palette.reset() << ": " << printable(note.message) << "\n";
-        continue;
-      }
-      out << palette.bold();
-      writeLocation(out, report, note.where, options);
-      out << palette.reset() << palette.note() << "note" << palette.reset() << ": " << printable(note.message) << "\n";
-      writeExcerpt(out, *file, note.where.range, palette);
-    }
-    for (const Fix& fix : d.fixes)
-      out << "  " << palette.note() << "help" << palette.reset() << ": " << printable(fix.title) << " ("
-          << (fix.applicability == Applicability::Safe ? "safe fix" : "unsafe fix") << ")\n";
-  }
+  project::RenderOptions render;
+  render.style = excerpts ? project::RenderStyle::Text : project::RenderStyle::Gcc;
+  render.color = options.color && excerpts;
+  render.baseDirectory = options.baseDirectory;
+  auto files = [&report](FileId id) { return id < report.files.size() ? report.files[id].get() : nullptr; };
+  for (const Diagnostic& d : report.diagnostics) project::renderDiagnostic(out, d, files, render);
+  const char* bold = render.color ? "\x1b[1m" : "";
+  const char* reset = render.color ? "\x1b[0m" : "";
   if (!excerpts || !options.summary) return;
   if (options.fixing) out << "fixed " << plural(options.fixesApplied, "finding") << "\n";
-  out << palette.bold() << plural(report.count(Severity::Error), "error") << ", "
+  out << bold << plural(report.count(Severity::Error), "error") << ", "
       << plural(report.count(Severity::Warning), "warning") << " in " << plural(report.checkedFiles, "file")
-      << palette.reset() << "\n";
+      << reset << "\n";
   if (!options.fixing) {
     std::size_t safe = countFixable(report, Applicability::Safe);
     std::size_t unsafe = countFixable(report, Applicability::Unsafe);
@@ -196,7 +113,7 @@ void writeJson(std::ostream& out, const Report& report, const OutputOptions& opt
   }
   ordered_json document = {
       {"version", 1},
-      {"tool", {{"name", "mcl-check"}, {"version", MCL_VERSION}}},
+      {"tool", {{"name", "mcl-check"}, {"version", project::kVersion}}},
       {"summary",
        {{"files", report.checkedFiles},
         {"errors", report.count(Severity::Error)},
@@ -322,8 +239,8 @@ void writeSarif(std::ostream& out, const Report& report, const OutputOptions& op
       {"tool",
        {{"driver",
          {{"name", "mcl-check"},
-          {"version", MCL_VERSION},
-          {"semanticVersion", MCL_VERSION},
+          {"version", project::kVersion},
+          {"semanticVersion", project::kVersion},
           {"informationUri", options.docsUrl + "checker.md"},
           {"rules", std::move(rules)}}}}},
   };
@@ -346,18 +263,6 @@ std::optional<Format> parseFormat(const std::string& name) {
   if (name == "json") return Format::Json;
   if (name == "sarif") return Format::Sarif;
   return std::nullopt;
-}
-
-std::string displayPath(const std::string& path, const std::string& base) {
-  if (base.empty()) return path;
-  std::string prefix = base.back() == '/' ? base : base + "/";
-  if (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0) return path.substr(prefix.size());
-  return path;
-}
-
-Position positionOf(const SourceFile& file, std::uint32_t offset) {
-  LineColumn lc = file.lines.toLineColumn(offset, ColumnUnit::Utf8Bytes);
-  return {lc.line + 1, lc.column + 1};
 }
 
 void writeReport(std::ostream& out, const Report& report, const OutputOptions& options) {

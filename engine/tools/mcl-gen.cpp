@@ -15,37 +15,32 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "mcl/checker/config.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lang/source.h"
+#include "mcl/project/config.h"
+#include "mcl/project/finalize.h"
+#include "mcl/project/render.h"
+#include "mcl/project/version.h"
 
 using namespace mcl;
 using namespace mcl::engine;
 
 namespace {
 
-std::string displayPath(const std::string& path) {
-  std::error_code error;
-  const auto cwd = std::filesystem::current_path(error);
-  if (error) return path;
-  const std::string base = cwd.string() + "/";
-  return path.rfind(base, 0) == 0 ? path.substr(base.size()) : path;
-}
+using project::displayPath;
 
-// "path:line:col: error[CODE]: message", the form mcl-check's gcc output uses.
+// Findings as mcl-check's text format prints them (the renderer every tool uses).
 void printDiagnostic(const Program* program, const Diagnostic& d) {
-  const auto locate = [&](const SourceLocation& where) -> std::string {
-    if (!program || where.file == kNoFile || where.file >= program->files.size()) return "mcl-gen";
-    const SourceFile& file = program->file(where.file);
-    const LineColumn lc = file.lines.toLineColumn(where.range.begin, ColumnUnit::Utf8Bytes);
-    return displayPath(file.path) + ":" + std::to_string(lc.line + 1) + ":" + std::to_string(lc.column + 1);
+  project::RenderOptions render;
+  render.style = project::RenderStyle::Text;
+  render.baseDirectory = std::filesystem::current_path().string();
+  render.tool = "mcl-gen";
+  auto files = [program](FileId id) -> const SourceFile* {
+    return program && id < program->files.size() ? &program->file(id) : nullptr;
   };
-  std::fprintf(stderr, "%s: %s[%s]: %s\n", locate(d.where).c_str(), severityName(d.severity), d.code.c_str(),
-               d.message.c_str());
-  for (const auto& note : d.notes)
-    std::fprintf(stderr, "%s: note: %s\n", locate(note.where).c_str(), note.message.c_str());
+  project::renderDiagnostic(std::cerr, d, files, render);
 }
 
 const char* originName(AttrOrigin origin) {
@@ -196,6 +191,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-depth", limits.maxDepth, "limit of nested containers (default 64)");
   app.add_option("--max-containers", limits.maxContainers, "limit of containers per vehicle (default 100000)");
   app.add_option("--max-triangles", limits.maxTriangles, "limit of triangles per vehicle (default 5000000)");
+  app.set_version_flag("--version", std::string("mcl-gen ") + project::kVersion);
   CLI11_PARSE(app, argc, argv);
 
   GenerationRequest request;
@@ -232,16 +228,21 @@ int main(int argc, char** argv) {
   PartCache parts(LoadLimits{}, PartCache::Describe::WholePart);  // every part is generated from next
   AnalysisOptions options;
   options.models = &parts;
-  mcl::checker::ConfigResolver configs;
-  options.paths = mcl::checker::pathPolicyFor(rootPath, paths, &configs);
+  project::ConfigResolver configs;
+  options.paths = project::pathPolicyFor(rootPath, paths, &configs);
   const auto program = analyze(rootPath, loader, options);
-  bool hasErrors = false;
-  for (const auto& d : program->diagnostics)
-    if (d.severity == Severity::Error) {
-      printDiagnostic(program.get(), d);
-      hasErrors = true;
-    }
-  if (hasErrors) {
+  // The findings mcl-check and the editor report (suppressions, the configuration), and the same
+  // rule on them: an error left means nothing is generated.
+  project::FinalizeOptions finalizing;
+  finalizing.configs = &configs;
+  project::finalize(*program, finalizing);
+  for (const std::string& error : configs.errors()) {
+    std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
+    return 2;
+  }
+  if (!project::mayGenerate(program->diagnostics)) {
+    for (const auto& d : program->diagnostics)
+      if (d.severity == Severity::Error) printDiagnostic(program.get(), d);
     std::fprintf(stderr, "mcl-gen: %s has errors; nothing generated\n", displayPath(rootPath).c_str());
     return 1;
   }

@@ -12,6 +12,8 @@
 #include "mcl/engine/part_file.h"
 #include "mcl/engine/part_writer.h"
 #include "mcl/lang/source.h"
+#include "mcl/project/render.h"
+#include "mcl/project/version.h"
 
 namespace {
 
@@ -22,7 +24,7 @@ Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
 // "path:line:col: error[MCLxxx]: message", as the checker reports a part it cannot use.
 int reportLoadError(const mcl::engine::LoadError& error) {
   const char* code = error.notFound ? "MCL010" : error.refused ? "MCL019" : "MCL011";
-  std::cerr << error.location() << ": error[" << code << "]: " << error.message << '\n';
+  mcl::project::renderFinding(std::cerr, error.location(), mcl::Severity::Error, code, error.message);
   return 1;
 }
 
@@ -81,6 +83,7 @@ int main(int argc, char** argv) {
   auto* outputOption = app.add_option("--output,-o", output, "with --convert: the file to write, .glb or .gltf");
   convertOption->needs(outputOption)->excludes(weightOption)->excludes(fileWeightsOption)->excludes(jsonOption);
   outputOption->needs(convertOption);
+  app.set_version_flag("--version", std::string("mcl-part ") + mcl::project::kVersion);
   CLI11_PARSE(app, argc, argv);
 
   if (convertPart) return convert(path, output);

@@ -5,26 +5,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mcl/lang/suppressions.h"
+#include "mcl/project/finalize.h"
 #include "workspace_internal.h"
 
 namespace mcl::lsp {
-
-// Open buffers win over the disk, for the root file and for every include.
-class Workspace::OverlayLoader final : public SourceLoader {
- public:
-  explicit OverlayLoader(const std::map<std::string, std::unique_ptr<Document>>& documents)
-      : documents_(documents) {}
-  std::optional<std::string> read(const std::string& path) override {
-    auto it = documents_.find(path);
-    if (it != documents_.end()) return it->second->text;
-    return disk_.read(path);
-  }
-
- private:
-  const std::map<std::string, std::unique_ptr<Document>>& documents_;
-  FileSystemLoader disk_;
-};
 
 namespace walk {
 
@@ -69,7 +53,11 @@ bool isKeyword(const std::string& word) {
 }
 
 Workspace::Workspace(WorkspaceOptions options)
-    : options_(std::move(options)), loader_(std::make_unique<OverlayLoader>(documents_)) {}
+    : options_(std::move(options)),
+      loader_(std::make_unique<project::OverlayLoader>([this](const std::string& path) -> const std::string* {
+        Document* doc = find(path);
+        return doc ? &doc->text : nullptr;
+      })) {}
 
 Workspace::~Workspace() = default;
 
@@ -222,7 +210,7 @@ std::vector<std::string> Workspace::takeStale() {
 void Workspace::analyse(Document& doc) {
   AnalysisOptions options;
   options.models = options_.models;
-  if (options_.pathPolicy) options.paths = options_.pathPolicy(doc.path);
+  options.paths = project::pathPolicyFor(doc.path, {}, options_.configs);
   options.paths.allowedRoots.insert(options.paths.allowedRoots.end(), workspaceFolders_.begin(),
                                     workspaceFolders_.end());
   // Only the declarations an edit touched are parsed again, and only the rule bodies it touched
@@ -230,9 +218,17 @@ void Workspace::analyse(Document& doc) {
   std::unique_ptr<Program> earlier = std::move(doc.program);
   doc.program = reanalyze(earlier.get(), doc.path, *loader_, options);
   retire(std::move(earlier));
-  // The same post-processing as mcl-check, so that both report the same findings.
-  applySuppressions(doc.program->files, doc.program->trees, doc.program->diagnostics);
-  if (options_.configure) options_.configure(*doc.program, doc.program->diagnostics);
+  // The step every tool runs, so that the editor shows what mcl-check reports and the preview
+  // refuses what mcl-gen refuses.
+  project::FinalizeOptions finalizing;
+  finalizing.configs = options_.configs;
+  finalizing.modelsRead = options_.models != nullptr;
+  project::finalize(*doc.program, finalizing);
+  // mcl-check and mcl-gen stop on a refused configuration; the editor shows it in the file.
+  if (options_.configs)
+    if (auto refused = project::configurationError(*options_.configs, doc.path)) {
+      doc.program->diagnostics.insert(doc.program->diagnostics.begin(), std::move(*refused));
+    }
   doc.dirty = false;
   doc.files.clear();
   doc.models.clear();

@@ -1,14 +1,19 @@
 // mcl-lsp: the MCL language server on stdin/stdout, or `--check FILE` to run every feature once
 // on one file from the command line and print what it found.
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
-#include "mcl/checker/config.h"
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lsp/lsp_server.h"
 #include "mcl/lsp/workspace.h"
+#include "mcl/project/config.h"
+#include "mcl/project/finalize.h"
+#include "mcl/project/render.h"
+#include "mcl/project/version.h"
 
 namespace {
 
@@ -18,10 +23,6 @@ const char* kUsage =
     "  --check FILE    analyse FILE, run every editor feature on it once, print the findings\n"
     "  --help          this text\n"
     "  --version       print the version\n";
-
-std::string where(const mcl::lsp::Span& span) {
-  return span.path + ":" + std::to_string(span.start.line + 1) + ":" + std::to_string(span.start.column + 1);
-}
 
 // Like clangd --check: the whole pipeline once, so that a crash or a slow step is reproducible
 // without an editor.
@@ -36,12 +37,21 @@ int check(const std::string& file, mcl::lsp::Workspace& workspace) {
   }
   workspace.setColumnUnit(mcl::ColumnUnit::Utf8Bytes);
   workspace.open(path, *text, 1);
-  auto diagnostics = workspace.programDiagnostics(path);
+  const mcl::Program* program = workspace.program(path);
+  std::vector<mcl::Diagnostic> diagnostics = program->diagnostics;
+  // Errors first, as the editor's problem list shows them.
+  std::stable_sort(diagnostics.begin(), diagnostics.end(), [](const mcl::Diagnostic& a, const mcl::Diagnostic& b) {
+    return static_cast<int>(a.severity) < static_cast<int>(b.severity);
+  });
+  mcl::project::RenderOptions render;
+  render.style = mcl::project::RenderStyle::Gcc;
+  render.baseDirectory = std::filesystem::current_path().string();
+  render.tool = "mcl-lsp";
+  auto files = [program](mcl::FileId id) { return id < program->files.size() ? &program->file(id) : nullptr; };
   std::size_t errors = 0;
   for (const auto& d : diagnostics) {
     if (d.severity == mcl::Severity::Error) ++errors;
-    std::cout << where(d.span) << ": " << mcl::severityName(d.severity) << ": " << d.message << " [" << d.code
-              << "]\n";
+    mcl::project::renderDiagnostic(std::cout, d, files, render);
   }
   auto symbols = workspace.documentSymbols(path);
   std::size_t hovers = 0, definitions = 0, references = 0, completions = 0;
@@ -67,40 +77,20 @@ int check(const std::string& file, mcl::lsp::Workspace& workspace) {
   return errors ? 1 : 0;
 }
 
-// The folder configuration mcl-check reads (severity overrides, ignored paths), applied the
-// same way so that the editor shows what CI reports.
-void configure(mcl::checker::ConfigResolver& configs, const mcl::Program& program,
-               std::vector<mcl::Diagnostic>& diagnostics) {
-  std::vector<mcl::Diagnostic> kept;
-  for (auto& d : diagnostics) {
-    if (d.where.file < program.files.size()) {
-      const std::string& path = program.file(d.where.file).path;
-      if (auto config = configs.forFile(path)) {
-        if (config->ignores(path)) continue;
-        auto severity = config->severityFor(d.code, d.severity);
-        if (!severity) continue;
-        d.severity = *severity;
-      }
-    }
-    kept.push_back(std::move(d));
-  }
-  diagnostics = std::move(kept);
-}
-
 // mcl/preview: the generator mcl-gen runs, on the editor's current program.
 mcl::lsp::PreviewOutcome preview(mcl::engine::PartCache& parts, const mcl::Program& program,
                                  const mcl::lsp::PreviewRequest& request) {
   using namespace mcl;
   lsp::PreviewOutcome outcome;
   auto firstError = [&](const std::vector<Diagnostic>& diagnostics) {
-    for (const auto& d : diagnostics)
-      if (d.severity == Severity::Error) {
-        outcome.error = d.code + " " + d.message;
-        outcome.errorWhere = d.where;
-        return true;
-      }
-    return false;
+    const Diagnostic* blocker = project::generationBlocker(diagnostics);
+    if (!blocker) return false;
+    outcome.error = blocker->code + " " + blocker->message;
+    outcome.errorWhere = blocker->where;
+    return true;
   };
+  // The program's findings are finalized (Workspace::analyse): the rule mcl-check and mcl-gen apply.
+  if (firstError(program.diagnostics)) return outcome;
   std::vector<Diagnostic> diagnostics;
   auto source = [&parts](const std::string& path, std::string& error) {
     engine::LoadError loadError;
@@ -153,16 +143,11 @@ mcl::lsp::PreviewOutcome preview(mcl::engine::PartCache& parts, const mcl::Progr
 int main(int argc, char** argv) {
   mcl::lsp::keepFreedMemoryForReuse();
   mcl::engine::PartCache parts;
-  mcl::checker::ConfigResolver configs;
+  mcl::project::ConfigResolver configs;
   mcl::lsp::WorkspaceOptions options;
   options.models = &parts;
   options.forgetModel = [&parts](const std::string& path) { parts.invalidate(path); };
-  options.configure = [&configs](const mcl::Program& program, std::vector<mcl::Diagnostic>& diagnostics) {
-    configure(configs, program, diagnostics);
-  };
-  options.pathPolicy = [&configs](const std::string& rootPath) {
-    return mcl::checker::pathPolicyFor(rootPath, {}, &configs);
-  };
+  options.configs = &configs;
   mcl::lsp::PreviewGenerator generator = [&parts](const mcl::Program& program, const mcl::lsp::PreviewRequest& request) {
     return preview(parts, program, request);
   };
@@ -171,7 +156,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
-    std::cout << "mcl-lsp 1.1.0\n";
+    std::cout << "mcl-lsp " << mcl::project::kVersion << "\n";
     return 0;
   }
   if (argc >= 2 && !std::strcmp(argv[1], "--check")) {

@@ -1,12 +1,13 @@
 // mcl_checker's own pieces: globs, configuration files and the unified diff.
 #include <catch2/catch.hpp>
 
-#include "mcl/checker/config.h"
-#include "mcl/checker/glob.h"
+#include "mcl/project/config.h"
+#include "mcl/project/glob.h"
 #include "mcl/checker/report.h"
 
 using namespace mcl;
 using namespace mcl::checker;
+using namespace mcl::project;
 
 TEST_CASE("globs: * and ? stay in a segment, ** spans segments, classes", "[glob]") {
   CHECK(globMatch("*.mcl", "car.mcl"));

@@ -50,8 +50,8 @@ TEST_CASE("mcl-lsp --check runs the pipeline once and prints the findings", "[ls
   int status = ::pclose(pipe);
   INFO(output);
   CHECK(WEXITSTATUS(status) == 1);  // errors found
-  CHECK(output.find(file.string() + ":2:18: error: unknown rule 'Whel'") != std::string::npos);
-  CHECK(output.find("[MCL002]") != std::string::npos);
+  // The gcc form every tool prints (project/render.h).
+  CHECK(output.find(file.string() + ":2:18: error[MCL002]: unknown rule 'Whel'") != std::string::npos);
   CHECK(output.find("symbols") != std::string::npos);
   fs::remove_all(dir);
 }

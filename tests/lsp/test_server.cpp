@@ -123,7 +123,7 @@ TEST_CASE("server publishes the diagnostics mcl-check reports", "[lsp][server]")
 
   // The same file through the checker library, with the same part loader.
   mcl::engine::PartCache parts;
-  mcl::checker::ConfigResolver configs;
+  mcl::project::ConfigResolver configs;
   mcl::checker::CheckOptions options;
   options.models = &parts;
   options.configs = &configs;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "mcl/checker/config.h"
+#include "mcl/project/config.h"
 #include "mcl/lang/diagnostic.h"
 #include "mcl/lang/fixes.h"
 #include "mcl/lang/model_info.h"
@@ -19,7 +19,7 @@ struct CheckOptions {
   std::vector<std::string> ignore;  // code selectors to drop (applied after select)
   unsigned jobs = 0;                // 0: one per core
   ModelProvider* models = nullptr;  // null: model-aware checks are skipped
-  ConfigResolver* configs = nullptr;
+  project::ConfigResolver* configs = nullptr;
   // Where include and model paths may lead; each root file's configuration adds its allowedRoots.
   PathPolicy paths;
 };

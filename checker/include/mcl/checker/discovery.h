@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "mcl/checker/config.h"
+#include "mcl/project/config.h"
 
 namespace mcl::checker {
 
@@ -18,6 +18,6 @@ struct Discovery {
 // folders are not followed). A glob (`*`, `?`, `[...]`, `**`) is expanded relative to the current
 // folder; a glob that matches nothing is an error. Files matching an "ignore" glob of their
 // configuration are left out.
-Discovery discoverFiles(const std::vector<std::string>& arguments, ConfigResolver& configs);
+Discovery discoverFiles(const std::vector<std::string>& arguments, project::ConfigResolver& configs);
 
 }  // namespace mcl::checker

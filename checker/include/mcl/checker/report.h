@@ -1,11 +1,13 @@
 // The output formats of mcl-check: text, gcc, json and sarif (schemas in docs/checker.md), and
-// the unified diff of --diff.
+// the unified diff of --diff. Text and gcc findings are printed by project/render.h, as every tool
+// prints them.
 #pragma once
 #include <optional>
 #include <ostream>
 #include <string>
 
 #include "mcl/checker/check.h"
+#include "mcl/project/render.h"
 
 namespace mcl::checker {
 
@@ -23,16 +25,6 @@ struct OutputOptions {
 };
 
 void writeReport(std::ostream& out, const Report& report, const OutputOptions& options);
-
-// `path` relative to `base` when it lies below it, else unchanged.
-std::string displayPath(const std::string& path, const std::string& base);
-
-// 1-based line and column (UTF-8 bytes) of `offset`.
-struct Position {
-  std::uint32_t line = 1;
-  std::uint32_t column = 1;
-};
-Position positionOf(const SourceFile& file, std::uint32_t offset);
 
 // A unified diff (3 lines of context) from `before` to `after`; empty when they are equal.
 std::string unifiedDiff(const std::string& label, const std::string& before, const std::string& after);

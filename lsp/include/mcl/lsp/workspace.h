@@ -15,6 +15,8 @@
 #include "mcl/lang/analysis.h"
 #include "mcl/lang/diagnostic.h"
 #include "mcl/lang/source.h"
+#include "mcl/project/config.h"
+#include "mcl/project/overlay_loader.h"
 
 namespace mcl::lsp {
 
@@ -162,12 +164,11 @@ struct AttributeView {
 struct WorkspaceOptions {
   ModelProvider* models = nullptr;              // null: model-aware checks are skipped
   std::function<void(const std::string& path)> forgetModel;  // drops a cached part after it changed
-  // Per-folder configuration of the checker (severity overrides, ignored paths), applied after
-  // suppressions exactly as mcl-check applies it. Empty: diagnostics as the analysis gives them.
-  std::function<void(const Program& program, std::vector<Diagnostic>& diagnostics)> configure;
-  // The path policy a document is analysed under (mcl-lsp: checker::pathPolicyFor); the
-  // editor's workspace folders are added to its allowed roots. Empty: PathPolicy's defaults.
-  std::function<PathPolicy(const std::string& rootPath)> pathPolicy;
+  // The project configuration (.mcl-check.json): its allowedRoots widen the path policy a
+  // document is analysed under (the editor's workspace folders are added too), and its severity
+  // overrides and ignored paths are applied by project::finalize, as in every tool. Null: no
+  // configuration files, suppressions only.
+  project::ConfigResolver* configs = nullptr;
   // What the editor can make the server hold: the bytes of one document (as the analysis allows
   // for one rule file), of all open documents together, and their number.
   std::size_t maxDocumentBytes = kMaxSourceBytes;
@@ -254,8 +255,7 @@ class Workspace {
   ColumnUnit unit_ = ColumnUnit::Utf16CodeUnits;
   std::map<std::string, std::unique_ptr<Document>> documents_;
   std::set<std::string> stale_;
-  class OverlayLoader;
-  std::unique_ptr<OverlayLoader> loader_;
+  std::unique_ptr<project::OverlayLoader> loader_;  // open buffers win over the disk
   std::vector<std::string> workspaceFolders_;
   std::vector<std::future<void>> retiring_;  // pending retire()s; declared last, so waited for first
 };

@@ -1,4 +1,5 @@
-// `.mcl-check.json`: per-folder settings of mcl-check, found by walking up from each checked file.
+// `.mcl-check.json`: per-folder settings of every tool (mcl-check, mcl-gen, mcl-lsp), found by
+// walking up from each rule file.
 // The nearest file wins (no merging), so a sub-project can set its own rules. Schema: docs/checker.md.
 //
 //   {
@@ -17,7 +18,7 @@
 #include "mcl/lang/diagnostic.h"
 #include "mcl/lang/path_policy.h"
 
-namespace mcl::checker {
+namespace mcl::project {
 
 inline constexpr const char* kConfigFileName = ".mcl-check.json";
 
@@ -36,7 +37,8 @@ struct Config {
   std::vector<std::string> allowedRoots;
 
   // The severity `code` gets under this configuration: the override with the longest matching
-  // selector, else `original`; nullopt when the code is turned off.
+  // selector, else `original`; nullopt when the code is turned off. A code of fixed severity
+  // (policy.h) always keeps `original`.
   std::optional<Severity> severityFor(const std::string& code, Severity original) const;
   // True when `path` (absolute) lies under `directory` and matches an "ignore" glob. A glob
   // without '/' is matched against the file name and against every folder name on the way.
@@ -44,7 +46,7 @@ struct Config {
 };
 
 // Parses the text of a configuration file. On failure returns nullptr and sets `error` to
-// "path:line:col: message".
+// "path:line:col: message" (also when a code of fixed severity is turned off or lowered).
 std::shared_ptr<const Config> parseConfig(const std::string& path, const std::string& text, std::string& error);
 
 // Finds and caches the configuration for each folder. Safe to use from several threads.
@@ -59,6 +61,9 @@ class ConfigResolver {
   // configuration file are remembered (see errors()) and that folder is treated as unconfigured.
   std::shared_ptr<const Config> forFile(const std::string& path);
   std::vector<std::string> errors() const;
+  // Why the nearest configuration file of `path` was refused ("file:line:col: message"), or
+  // nullopt when it was read (or there is none).
+  std::optional<std::string> errorFor(const std::string& path);
 
  private:
   std::shared_ptr<const Config> forDirectory(const std::string& directory);
@@ -68,7 +73,16 @@ class ConfigResolver {
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const Config>> cache_;  // folder → nearest config or null
   std::vector<std::string> errors_;
+  std::map<std::string, std::string> errorByFile_;  // refused configuration file → why
 };
+
+// The code of the finding the language server shows in a rule file whose configuration was
+// refused (the command-line tools stop with a usage error instead). Not a diagnostic code of the
+// language: no suppression, severity override or selector applies to it.
+inline constexpr const char* kConfigurationErrorCode = "config";
+
+// That finding for the rule file `rootPath`, or nullopt when its configuration is fine.
+std::optional<Diagnostic> configurationError(ConfigResolver& configs, const std::string& rootPath);
 
 // `base` with the allowedRoots of the configuration that applies to `rootFile` added: the path
 // policy mcl-check and mcl-lsp analyse that file under.
@@ -77,4 +91,4 @@ PathPolicy pathPolicyFor(const std::string& rootFile, PathPolicy base, ConfigRes
 // Reads a whole file; nullopt when it cannot be read.
 std::optional<std::string> readFile(const std::string& path);
 
-}  // namespace mcl::checker
+}  // namespace mcl::project

@@ -1,8 +1,8 @@
-#include "mcl/checker/glob.h"
+#include "mcl/project/glob.h"
 
 #include <vector>
 
-namespace mcl::checker {
+namespace mcl::project {
 namespace {
 
 std::vector<std::string_view> splitSegments(std::string_view path) {
@@ -100,4 +100,4 @@ bool hasGlobCharacters(std::string_view text) {
   return text.find_first_of("*?[") != std::string_view::npos;
 }
 
-}  // namespace mcl::checker
+}  // namespace mcl::project

@@ -1,4 +1,4 @@
-#include "mcl/checker/config.h"
+#include "mcl/project/config.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -7,11 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mcl/checker/glob.h"
 #include "mcl/lang/codes.h"
 #include "mcl/lang/source.h"
+#include "mcl/project/glob.h"
+#include "mcl/project/policy.h"
 
-namespace mcl::checker {
+namespace mcl::project {
 namespace fs = std::filesystem;
 
 std::optional<std::string> readFile(const std::string& path) {
@@ -24,6 +25,7 @@ std::optional<std::string> readFile(const std::string& path) {
 }
 
 std::optional<Severity> Config::severityFor(const std::string& code, Severity original) const {
+  if (hasFixedSeverity(code)) return original;  // a prefix such as "MCL0" never reaches an error code
   const SeverityOverride* best = nullptr;
   for (const auto& o : severities)
     if (selectorMatches(o.selector, code) && (!best || o.selector.size() > best->selector.size())) best = &o;
@@ -115,6 +117,14 @@ std::shared_ptr<const Config> parseConfig(const std::string& path, const std::st
         if (!s->is_string() || !parseSeverityName(s->get<std::string>(), severity))
           return fail("\"severity\": the value of '" + s.key() +
                       "' must be one of \"error\", \"warning\", \"info\", \"hint\", \"off\"");
+        if (hasFixedSeverity(s.key()) && severity != Severity::Error) {
+          // Where the key is written, for the editor's jump-to-location.
+          std::size_t at = text.find("\"" + s.key() + "\"");
+          LineColumn lc = lineColumnAt(text, at == std::string::npos ? 0 : at);
+          error = path + ":" + std::to_string(lc.line + 1) + ":" + std::to_string(lc.column + 1) + ": \"severity\": " +
+                  s.key() + " cannot be turned off or lowered: " + std::string(fixedSeverityRemedy(s.key()));
+          return nullptr;
+        }
         config->severities.push_back({s.key(), severity});
       }
     } else if (it.key() == "ignore") {
@@ -171,6 +181,7 @@ std::shared_ptr<const Config> ConfigResolver::forDirectory(const std::string& di
     if (!found) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (std::find(errors_.begin(), errors_.end(), error) == errors_.end()) errors_.push_back(error);
+      errorByFile_[candidate] = error;
     }
   } else {
     fs::path parent = fs::path(directory).parent_path();
@@ -181,9 +192,33 @@ std::shared_ptr<const Config> ConfigResolver::forDirectory(const std::string& di
   return found;
 }
 
+std::optional<std::string> ConfigResolver::errorFor(const std::string& path) {
+  if (explicit_ || !search_) return std::nullopt;
+  forFile(path);  // reads, and remembers, every configuration on the way up
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (fs::path folder = directoryOf(path);; folder = folder.parent_path()) {
+    const std::string candidate = (folder / kConfigFileName).string();
+    auto hit = errorByFile_.find(candidate);
+    if (hit != errorByFile_.end()) return hit->second;
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec) || folder.parent_path() == folder || folder.empty()) return std::nullopt;
+  }
+}
+
+std::optional<Diagnostic> configurationError(ConfigResolver& configs, const std::string& rootPath) {
+  auto error = configs.errorFor(rootPath);
+  if (!error) return std::nullopt;
+  Diagnostic d;
+  d.code = kConfigurationErrorCode;
+  d.severity = Severity::Error;
+  d.where = {FileId{0}, {0, 0}};
+  d.message = "the project configuration is refused, so nothing is generated: " + *error;
+  return d;
+}
+
 std::vector<std::string> ConfigResolver::errors() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return errors_;
 }
 
-}  // namespace mcl::checker
+}  // namespace mcl::project

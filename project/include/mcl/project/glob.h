@@ -2,7 +2,7 @@
 #pragma once
 #include <string_view>
 
-namespace mcl::checker {
+namespace mcl::project {
 
 // Matches `path` (segments separated by '/') against `pattern`: `*` and `?` stay within one
 // segment, `[abc]`/`[a-z]`/`[!abc]` match one character, and a `**` segment matches any number
@@ -11,4 +11,4 @@ bool globMatch(std::string_view pattern, std::string_view path);
 
 bool hasGlobCharacters(std::string_view text);
 
-}  // namespace mcl::checker
+}  // namespace mcl::project
