@@ -25,7 +25,7 @@ set(MCL_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -
 set(MCL_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in its CTest test")
 set(MCL_FUZZ_RSS_MB 2048 CACHE STRING "Memory limit (MB) of one fuzz run")
 
-foreach(lib mcl_grammar mcl_lang mcl_engine mcl_checker mcl_lsp)
+foreach(lib mcl_grammar mcl_lang mcl_project mcl_engine mcl_checker mcl_lsp)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${MCL_FUZZ_SANITIZERS})
     target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
