@@ -8,7 +8,6 @@
 #include "mcl/lang/codes.h"
 #include "mcl/project/version.h"
 
-
 namespace mcl::checker {
 namespace {
 

@@ -35,7 +35,8 @@ using project::displayPath;
 void printDiagnostic(const Program* program, const Diagnostic& d) {
   project::RenderOptions render;
   render.style = project::RenderStyle::Text;
-  render.baseDirectory = std::filesystem::current_path().string();
+  std::error_code error;
+  render.baseDirectory = std::filesystem::current_path(error).string();
   render.tool = "mcl-gen";
   auto files = [program](FileId id) -> const SourceFile* {
     return program && id < program->files.size() ? &program->file(id) : nullptr;

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "mcl/lang/source.h"
+#include "mcl/project/version.h"
 
 namespace mcl::lsp {
 
@@ -236,7 +237,7 @@ Json LspServer::initialize(const Json& params) {
   };
   capabilities["documentFormattingProvider"] = true;
   capabilities["documentRangeFormattingProvider"] = true;
-  return Json{{"capabilities", capabilities}, {"serverInfo", {{"name", "mcl-lsp"}, {"version", "1.1.0"}}}};
+  return Json{{"capabilities", capabilities}, {"serverInfo", {{"name", "mcl-lsp"}, {"version", project::kVersion}}}};
 }
 
 void LspServer::publishStale() {

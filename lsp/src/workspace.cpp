@@ -216,8 +216,10 @@ void Workspace::analyse(Document& doc) {
   // Only the declarations an edit touched are parsed again, and only the rule bodies it touched
   // (or that depend on what it changed) are resolved again.
   std::unique_ptr<Program> earlier = std::move(doc.program);
+  if (earlier) earlier->diagnostics = std::move(doc.analysisFindings);
   doc.program = reanalyze(earlier.get(), doc.path, *loader_, options);
   retire(std::move(earlier));
+  doc.analysisFindings = doc.program->diagnostics;
   // The step every tool runs, so that the editor shows what mcl-check reports and the preview
   // refuses what mcl-gen refuses.
   project::FinalizeOptions finalizing;
@@ -226,9 +228,8 @@ void Workspace::analyse(Document& doc) {
   project::finalize(*doc.program, finalizing);
   // mcl-check and mcl-gen stop on a refused configuration; the editor shows it in the file.
   if (options_.configs)
-    if (auto refused = project::configurationError(*options_.configs, doc.path)) {
+    if (auto refused = project::configurationError(*options_.configs, doc.path))
       doc.program->diagnostics.insert(doc.program->diagnostics.begin(), std::move(*refused));
-    }
   doc.dirty = false;
   doc.files.clear();
   doc.models.clear();

@@ -18,6 +18,10 @@ struct Workspace::Document {
   std::int64_t version = 0;
   // Its own analysis as a root file; stays empty while another open document includes it.
   std::unique_ptr<Program> program;
+  // The findings of that analysis before project::finalize: what reanalyze() takes over, so that
+  // a patched analysis starts from the analysis's own findings, not from finalized ones (which
+  // would gain a second MCL111 for each unused suppression on every patch).
+  std::vector<Diagnostic> analysisFindings;
   bool dirty = true;
   std::set<std::string> files;   // every file of its last program (itself and its includes)
   std::set<std::string> models;  // every model part path its last program resolved

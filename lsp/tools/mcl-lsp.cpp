@@ -45,7 +45,8 @@ int check(const std::string& file, mcl::lsp::Workspace& workspace) {
   });
   mcl::project::RenderOptions render;
   render.style = mcl::project::RenderStyle::Gcc;
-  render.baseDirectory = std::filesystem::current_path().string();
+  std::error_code error;
+  render.baseDirectory = std::filesystem::current_path(error).string();
   render.tool = "mcl-lsp";
   auto files = [program](mcl::FileId id) { return id < program->files.size() ? &program->file(id) : nullptr; };
   std::size_t errors = 0;

@@ -782,3 +782,32 @@ TEST_CASE("glTF parts in the editor: hover, anchor completion, MCL012, and a .gl
   Json glbHover = client.result("textDocument/hover", at(uri, pos(typing, "render(Front)", 1, 8)));
   CHECK(glbHover["contents"]["value"].get<std::string>().find("front.glb") != std::string::npos);
 }
+
+TEST_CASE("edits patched into a document keep one finding per unused suppression", "[lsp][server]") {
+  // The patched analysis starts from the analysis's own findings, not from the finalized ones.
+  Project project;
+  const std::string text = "start Car;\nCar -> container(1, 1, 1, Bottom, Car);  // mcl-ignore MCL103\n"
+                           "Other -> container(1, 1, 1, Bottom, Car);\n";
+  writeFile(project.dir / "car.mcl", text);
+  LspClient client;
+  client.initialize();
+  client.open(project.carUri(), text);
+  auto count111 = [](const Json& published) {
+    int n = 0;
+    for (const auto& d : published["params"]["diagnostics"]) n += d["code"] == "MCL111";
+    return n;
+  };
+  auto first = client.waitDiagnostics(project.carUri());
+  REQUIRE(first);
+  CHECK(count111(*first) == 1);
+  for (int version = 2; version <= 4; ++version) {
+    client.notify("textDocument/didChange",
+                  Json{{"textDocument", {{"uri", project.carUri()}, {"version", version}}},
+                       {"contentChanges", Json::array({Json{{"range", {{"start", {{"line", 2}, {"character", 20}}},
+                                                                        {"end", {{"line", 2}, {"character", 20}}}}},
+                                                             {"text", " "}}})}});
+    auto published = client.waitDiagnostics(project.carUri());
+    REQUIRE(published);
+    CHECK(count111(*published) == 1);
+  }
+}

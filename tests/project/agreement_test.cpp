@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "lsp_client.h"
+#include "mcl/project/version.h"
 
 namespace fs = std::filesystem;
 using mcl::test::LspClient;
@@ -176,4 +177,21 @@ TEST_CASE("a configuration that turns a locked code off names the way out", "[pr
   CHECK(run("'" MCL_CHECK_BINARY "' --no-config --ignore MCL019 " + quoted(base / "ws/car.mcl")) == 2);
   CHECK(run("'" MCL_CHECK_BINARY "' --no-config --ignore MCL0 " + quoted(base / "ws/car.mcl")) == 1);
   fs::remove_all(base);
+}
+
+TEST_CASE("every tool prints the one version", "[project][version]") {
+  for (const char* tool : {MCL_CHECK_BINARY, MCL_GEN_BINARY, MCL_LSP_BINARY}) {
+    const std::string command = std::string("'") + tool + "' --version";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    REQUIRE(pipe);
+    std::string output;
+    std::array<char, 256> buffer;
+    while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+    ::pclose(pipe);
+    INFO(tool);
+    CHECK(output.find(std::string(" ") + mcl::project::kVersion) != std::string::npos);
+  }
+  LspClient client;
+  Json initialized = client.initialize();
+  CHECK(initialized["serverInfo"]["version"] == mcl::project::kVersion);
 }
