@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -51,4 +52,18 @@ TEST_CASE("no tool includes another tool's headers; libraries include only the l
   requireOnly("lsp/src", {"lang", "project", "lsp"});
   requireOnly("lsp/include", {"lang", "project", "lsp"});
   requireOnly("lsp/tools", {"lang", "project", "engine", "lsp"});
+}
+
+TEST_CASE("no tool's build links another tool's library", "[project][layering]") {
+  auto text = [](const std::string& file) {
+    std::ifstream in(fs::path(MCL_SOURCE_DIR) / file);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  CHECK(text("engine/CMakeLists.txt").find("mcl_checker") == std::string::npos);
+  CHECK(text("engine/CMakeLists.txt").find("mcl_lsp") == std::string::npos);
+  CHECK(text("lsp/CMakeLists.txt").find("mcl_checker") == std::string::npos);
+  CHECK(text("checker/CMakeLists.txt").find("mcl_lsp") == std::string::npos);
+  CHECK(text("project/CMakeLists.txt").find("mcl_engine") == std::string::npos);
+  CHECK(text("project/CMakeLists.txt").find("mcl_checker") == std::string::npos);
+  CHECK(text("project/CMakeLists.txt").find("mcl_lsp") == std::string::npos);
 }
