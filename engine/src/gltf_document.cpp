@@ -249,13 +249,25 @@ void GltfDocument::parseContainer(std::string_view bytes) {
     if (first) fail("the .glb file has no JSON chunk");
   }
   if (text.size() >= 3 && std::memcmp(text.data(), "\xEF\xBB\xBF", 3) == 0) text.remove_prefix(3);
-  // Nesting is bounded before anything is built: parts are shallow, hostile files are not.
-  auto limitDepth = [](int depth, Json::parse_event_t, Json&) {
-    if (depth > kMaxJsonDepth) fail("the JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-    return true;
-  };
+  // Nesting is bounded before anything is built: parts are shallow, hostile files are not. (A
+  // scan of our own: nlohmann's parser with a callback costs time quadratic in the elements.)
+  int depth = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') ++i;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) fail("the JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
   try {
-    json_ = Json::parse(text.begin(), text.end(), limitDepth);
+    json_ = Json::parse(text.begin(), text.end());
   } catch (const Json::exception& e) {
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." → from "line".
