@@ -268,18 +268,21 @@ TEST_CASE("every bundled part and loader fixture converts to .glb and .gltf", "[
   }
 }
 
+// As processes, at the weight sets that move every key at once (each key alone is compared in
+// process below): a process per file and set is most of this suite's time under the sanitizers.
 TEST_CASE("mcl-part --json describes a converted part as its source at every weight set", "[convert]") {
   for (const fs::path& source : conversions().sources) {
     const auto part = load(source.string());
-    for (const char* extension : {".glb", ".gltf"}) {
-      const std::string converted = convertedPath(source, extension);
-      for (const WeightSet& set : weightSets(*part)) {
-        INFO(converted << " at " << set.label);
-        const std::string weights = weightArguments(*part, set);
-        const Run original = mclPart(quoted(source.string()) + weights + " --json");
+    for (const WeightSet& set : weightSets(*part)) {
+      if (set.label.size() > 5 && set.label.compare(set.label.size() - 5, 5, " at 1") == 0) continue;
+      const std::string weights = weightArguments(*part, set);
+      const Run original = mclPart(quoted(source.string()) + weights + " --json");
+      INFO(source.filename().string() << " at " << set.label << "\n" << original.err);
+      REQUIRE(original.status == 0);
+      for (const char* extension : {".glb", ".gltf"}) {
+        const std::string converted = convertedPath(source, extension);
         const Run copy = mclPart(quoted(converted) + weights + " --json");
-        INFO(original.err << copy.err);
-        REQUIRE(original.status == 0);
+        INFO(converted << "\n" << copy.err);
         REQUIRE(copy.status == 0);
         checkSameDescription(nlohmann::json::parse(original.out), nlohmann::json::parse(copy.out));
       }
