@@ -53,7 +53,8 @@ def aggregate(data, run_name, what="median"):
         name = b.get("run_name", "")
         # Iteration counts and manual time add suffixes: "ColdCheck/Medium/iterations:30/manual_time".
         if (name == run_name or name.startswith(run_name + "/iterations:") or name.startswith(run_name + "/manual_time")
-                or name.startswith(run_name + "/real_time")) and b.get("aggregate_name") == what:
+                or name.startswith(run_name + "/real_time") or name.startswith(run_name + "/min_time:")) \
+                and b.get("aggregate_name") == what:
             return b
     return None
 
