@@ -36,6 +36,7 @@ extern char** environ;
 namespace {
 
 using mcl::bench::runQuietly;
+using mcl::bench::runProcess;
 using mcl::bench::threadCpuSeconds;
 
 namespace fs = std::filesystem;
@@ -106,26 +107,6 @@ void loadInProcess(benchmark::State& state, const std::string& path, LoadFn load
   state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(fs::file_size(path)));
 }
 
-void runProcess(benchmark::State& state, std::vector<std::string> argv) {
-  if (!fs::exists(argv[0])) {
-    state.SkipWithError((argv[0] + " is not installed or not built").c_str());
-    return;
-  }
-  double wall = 0, best = 1e9;
-  for (auto _ : state) {
-    double cpu = 0;
-    const auto start = std::chrono::steady_clock::now();
-    if (runQuietly(argv, cpu) != 0) {
-      state.SkipWithError(("failed: " + argv[0] + " " + argv[1] + " " + argv[2]).c_str());
-      return;
-    }
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    state.SetIterationTime(cpu);
-    best = std::min(best, cpu);
-  }
-  state.counters["wall_ms"] = 1e3 * wall / double(state.iterations());
-  state.counters["best_ms"] = 1e3 * best;
-}
 
 // Collects times per benchmark name, for the ratios printed after the run.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -1,12 +1,16 @@
 // Shared by the benchmark programs that time other programs: a child process with its output
-// discarded, and this thread's CPU time.
+// discarded, a benchmark of such runs, and this thread's CPU time.
 #pragma once
+#include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -40,6 +44,31 @@ inline double threadCpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// One benchmark iteration per run of `argv`: the child's CPU time is the iteration's time;
+// wall time and the best run are counters.
+inline void runProcess(benchmark::State& state, std::vector<std::string> argv) {
+  if (!std::filesystem::exists(argv[0])) {
+    state.SkipWithError((argv[0] + " is not installed or not built").c_str());
+    return;
+  }
+  double wall = 0, best = 1e9;
+  for (auto _ : state) {
+    double cpu = 0;
+    const auto start = std::chrono::steady_clock::now();
+    if (runQuietly(argv, cpu) != 0) {
+      std::string command;
+      for (const auto& a : argv) command += (command.empty() ? "" : " ") + a;
+      state.SkipWithError(("failed: " + command).c_str());
+      return;
+    }
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.SetIterationTime(cpu);
+    best = std::min(best, cpu);
+  }
+  state.counters["wall_ms"] = 1e3 * wall / double(state.iterations());
+  state.counters["best_ms"] = 1e3 * best;
 }
 
 }  // namespace mcl::bench

@@ -89,7 +89,7 @@ class GltfDocument {
   ViewBytes view(std::size_t index, const std::string& where);
   std::string readExternal(const std::string& uri, const std::string& where, std::size_t expectedBytes);
   // Decodes `count` elements of `components` values of `componentType` from `bytes` (stride 0:
-  // packed) into `out` starting at element `first`... as floats.
+  // packed) into `out` as floats, refusing NaN and infinities.
   void decode(std::string_view bytes, std::size_t stride, std::size_t count, int components, int componentType,
               bool normalized, const std::string& where, float* out) const;
 
