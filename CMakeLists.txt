@@ -20,6 +20,24 @@ target_compile_options(mcl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# The command-line tools are linked statically where the toolchain can: a short-lived process
+# (`mcl-check` in a pre-commit hook, `mcl-part --json` in a script) otherwise spends more time
+# loading and relocating the C++ runtime than checking (docs/architecture.md, "Static tools").
+# Sanitizer builds cannot link statically and keep the shared runtime.
+include(CheckCXXSourceCompiles)
+set(MCL_STATIC_TOOLS_DEFAULT OFF)
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize" AND NOT MCL_FUZZ)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+  check_cxx_source_compiles("#include <thread>\nint main() { std::thread t([] {}); t.join(); }" MCL_CAN_LINK_STATIC)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  set(MCL_STATIC_TOOLS_DEFAULT ${MCL_CAN_LINK_STATIC})
+endif()
+option(MCL_STATIC_TOOLS "Link the command-line tools statically" ${MCL_STATIC_TOOLS_DEFAULT})
+add_library(mcl_tool_linking INTERFACE)
+if(MCL_STATIC_TOOLS)
+  target_link_options(mcl_tool_linking INTERFACE -static)
+endif()
+
 # One library target per top-level folder: mcl_lang, mcl_project (what every tool shares), mcl_engine,
 # mcl_checker, mcl_lsp.
 add_subdirectory(lang)

@@ -14,9 +14,9 @@ target_link_libraries(mcl_checker PUBLIC mcl_project mcl_lang Threads::Threads P
 # The executable supplies the engine's part loader (PartCache) for the model-aware checks
 # (MCL010-012, 105, 106, 108); the library only sees lang's ModelProvider interface.
 add_executable(mcl-check mcl-check.cpp)
-target_link_libraries(mcl-check PRIVATE mcl_checker mcl_engine CLI11::CLI11 mcl_warnings)
+target_link_libraries(mcl-check PRIVATE mcl_checker mcl_engine CLI11::CLI11 mcl_warnings mcl_tool_linking)
 target_compile_definitions(mcl-check PRIVATE MCL_DOCS_URL="${MCL_DOCS_URL}")
 
 # mcl-fmt: the formatter of lang on the checker's file discovery and atomic writes.
 add_executable(mcl-fmt mcl-fmt.cpp)
-target_link_libraries(mcl-fmt PRIVATE mcl_checker CLI11::CLI11 mcl_warnings)
+target_link_libraries(mcl-fmt PRIVATE mcl_checker CLI11::CLI11 mcl_warnings mcl_tool_linking)

@@ -18,6 +18,7 @@
 #include "mcl/engine/model_provider.h"
 #include "mcl/lang/codes.h"
 #include "mcl/lang/source.h"
+#include "mcl/project/allocator.h"
 #include "mcl/project/config.h"
 #include "mcl/project/finalize.h"
 #include "mcl/project/policy.h"
@@ -234,6 +235,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcl::project::keepFreedMemoryForReuse();
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {

@@ -1,14 +1,12 @@
-# mcl_engine: COLLADA part loader, model metadata for lang, generator, glTF/OBJ export.
+# mcl_engine: part loaders (COLLADA, glTF), model metadata for lang, generator, glTF/OBJ export.
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 
 file(GLOB MCL_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mcl_engine STATIC ${MCL_ENGINE_SOURCES})
 target_include_directories(mcl_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mcl_engine PUBLIC mcl_lang glm::glm nlohmann_json::nlohmann_json Threads::Threads
-                                 PRIVATE PkgConfig::TINYXML2 mcl_warnings)
+                                 PRIVATE mcl_warnings)
 
 # Command-line tools: engine/tools/<name>.cpp → executable <name> (mcl-gen, mcl-part).
 file(GLOB MCL_ENGINE_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
@@ -16,5 +14,5 @@ foreach(tool ${MCL_ENGINE_TOOLS})
   get_filename_component(name ${tool} NAME_WE)
   add_executable(${name} ${tool})
   # The project layer: configuration, finalize and the generation rule, the renderer, the version.
-  target_link_libraries(${name} PRIVATE mcl_engine mcl_project CLI11::CLI11 mcl_warnings)
+  target_link_libraries(${name} PRIVATE mcl_engine mcl_project CLI11::CLI11 mcl_warnings mcl_tool_linking)
 endforeach()

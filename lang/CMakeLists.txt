@@ -22,7 +22,8 @@ add_custom_command(
   OUTPUT ${MCL_GEN_SOURCES} ${MCL_GEN_DIR}/MCLLexer.h ${MCL_GEN_DIR}/MCLParser.h
   COMMAND ${ANTLR4_TOOL} -Dlanguage=Cpp -no-listener -no-visitor -package mcl::grammar
           -o ${MCL_GEN_DIR} -Xexact-output-dir ${MCL_GRAMMAR}
-  DEPENDS ${MCL_GRAMMAR}
+  COMMAND ${CMAKE_COMMAND} "-DSOURCES=${MCL_GEN_SOURCES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/defer_atn_deserialization.cmake
+  DEPENDS ${MCL_GRAMMAR} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/defer_atn_deserialization.cmake
   COMMENT "Generating the MCL parser with ANTLR"
   VERBATIM)
 

@@ -6,4 +6,4 @@ target_include_directories(mcl_lsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mcl_lsp PUBLIC mcl_project mcl_lang nlohmann_json::nlohmann_json Threads::Threads PRIVATE mcl_warnings)
 
 add_executable(mcl-lsp ${CMAKE_CURRENT_SOURCE_DIR}/tools/mcl-lsp.cpp)
-target_link_libraries(mcl-lsp PRIVATE mcl_lsp mcl_engine mcl_project mcl_warnings)
+target_link_libraries(mcl-lsp PRIVATE mcl_lsp mcl_engine mcl_project mcl_warnings mcl_tool_linking)

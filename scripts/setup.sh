@@ -4,8 +4,8 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
-  antlr4 libantlr4-runtime-dev
-  nlohmann-json3-dev libtinyxml2-dev libglm-dev libcli11-dev
+  antlr4 libantlr4-runtime-dev uuid-dev
+  nlohmann-json3-dev libglm-dev libcli11-dev
   catch2 libbenchmark-dev
   assimp-utils
   clang libclang-rt-14-dev

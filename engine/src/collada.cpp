@@ -4,7 +4,7 @@
 // into a LoadError at the top; nothing else escapes.
 #include "mcl/engine/collada.h"
 
-#include <tinyxml2.h>
+#include "xml_document.h"
 
 #include <algorithm>
 #include <charconv>
@@ -43,7 +43,7 @@ std::string LoadError::format() const { return location() + ": " + message; }
 
 namespace {
 
-using tinyxml2::XMLElement;
+using xml::Element;
 using namespace collada_detail;
 using namespace describe_detail;
 
@@ -74,7 +74,7 @@ struct Mesh {
     // The colour of an item (RGBA, alpha 1 when the source has three components).
     glm::vec4 colorOf(std::uint32_t item) const;
   };
-  const XMLElement* element = nullptr;
+  const Element* element = nullptr;
   std::vector<glm::vec3> positions;
   std::vector<std::uint32_t> cornerPosition;
   std::vector<glm::vec3> cornerNormal;  // always filled (computed where the file has none)
@@ -100,7 +100,7 @@ struct Deformed {
 struct Source {
   const std::vector<float>* values = nullptr;
   std::size_t count = 0, stride = 1, offset = 0;
-  const XMLElement* element = nullptr;
+  const Element* element = nullptr;
   std::string name;  // the source's name attribute, else its id
   float at(std::size_t item, std::size_t component) const { return (*values)[offset + item * stride + component]; }
 };
@@ -115,7 +115,7 @@ glm::vec4 Mesh::ColorSet::colorOf(std::uint32_t item) const {
 
 struct Input {
   std::string semantic;
-  const XMLElement* source = nullptr;
+  const Element* source = nullptr;
   std::uint32_t offset = 0;
   int set = 0;
 };
@@ -143,7 +143,7 @@ class ReusedBuffer {
   std::string& text_;
 };
 struct FileBytes;      // the file as read
-struct HollowedText;   // the document without its number arrays, for tinyxml2
+struct HollowedText;   // the document without its number arrays, for the XML reader
 
 // XML's whitespace; std::isspace is a library call per character on hot paths.
 inline bool isXmlSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
@@ -167,18 +167,18 @@ class Loader {
 
  private:
   // --- errors -----------------------------------------------------------------------------
-  [[noreturn]] void fail(const XMLElement* at, const std::string& message) const {
+  [[noreturn]] void fail(const Element* at, const std::string& message) const {
     LoadFailure failure{message, 0, 0};
     if (at) {
-      failure.line = std::uint32_t(std::max(at->GetLineNum(), 0));
-      failure.column = columnOf(failure.line, std::string("<") + at->Name());
+      failure.line = std::uint32_t(std::max(at->line(), 0));
+      failure.column = columnOf(failure.line, std::string("<") + at->name());
     }
     throw failure;
   }
   // For a bad token inside an element's text: the line and column of the token itself.
-  [[noreturn]] void failInText(const XMLElement* at, std::string_view elementText, std::size_t offset,
+  [[noreturn]] void failInText(const Element* at, std::string_view elementText, std::size_t offset,
                                const std::string& message) const {
-    std::uint32_t line = std::uint32_t(std::max(at->GetLineNum(), 0));
+    std::uint32_t line = std::uint32_t(std::max(at->line(), 0));
     line += std::uint32_t(std::count(elementText.begin(), elementText.begin() + std::ptrdiff_t(offset), '\n'));
     std::size_t tokenEnd = offset;
     while (tokenEnd < elementText.size() && !isXmlSpace(elementText[tokenEnd]) &&
@@ -201,24 +201,24 @@ class Loader {
   }
 
   // --- XML helpers --------------------------------------------------------------------------
-  std::string_view textOf(const XMLElement* e) const {
+  std::string_view textOf(const Element* e) const {
     if (!bulkText_.empty()) {
       auto it = bulkText_.find(e);
       if (it != bulkText_.end()) return it->second;
     }
-    const tinyxml2::XMLNode* first = e->FirstChild();
-    if (first && first->ToText() && !first->NextSibling()) return first->Value();
+    const xml::Node* first = e->firstChild();
+    if (first && first->isText() && !first->nextSibling()) return first->value();
     if (!first) return {};
     // Text split by comments or CDATA sections: joined, and kept alive with the loader.
     std::string joined;
-    for (const tinyxml2::XMLNode* n = first; n; n = n->NextSibling())
-      if (n->ToText()) joined += n->Value();
+    for (const xml::Node* n = first; n; n = n->nextSibling())
+      if (n->isText()) joined += n->value();
     return joinedTexts_.emplace_back(std::move(joined));
   }
   bool hollowBulkText(std::string& hollowed, std::vector<std::string_view>& spans) const;
   bool mapBulkText(const std::vector<std::string_view>& spans);
-  static const char* attr(const XMLElement* e, const char* name) { return e->Attribute(name); }
-  std::size_t unsignedAttr(const XMLElement* e, const char* name, std::size_t fallback) const {
+  static const char* attr(const Element* e, const char* name) { return e->attribute(name); }
+  std::size_t unsignedAttr(const Element* e, const char* name, std::size_t fallback) const {
     const char* value = attr(e, name);
     if (!value) return fallback;
     std::vector<std::uint32_t> parsed;
@@ -228,42 +228,42 @@ class Loader {
     return parsed[0];
   }
   // Resolves a "#id" reference; a reference into another file is refused.
-  const XMLElement* resolve(const XMLElement* from, const char* attributeName, const char* expectedTag) const {
+  const Element* resolve(const Element* from, const char* attributeName, const char* expectedTag) const {
     const char* url = attr(from, attributeName);
-    if (!url || !*url) fail(from, std::string("<") + from->Name() + "> has no " + attributeName + " attribute");
+    if (!url || !*url) fail(from, std::string("<") + from->name() + "> has no " + attributeName + " attribute");
     return resolveUrl(from, url, expectedTag);
   }
-  const XMLElement* resolveUrl(const XMLElement* from, std::string_view url, const char* expectedTag) const {
+  const Element* resolveUrl(const Element* from, std::string_view url, const char* expectedTag) const {
     if (url.empty() || url[0] != '#')
       fail(from, "reference '" + std::string(url) +
                      "' points outside this file; only references within the file (#id) are followed");
     return findId(from, url.substr(1), expectedTag);
   }
-  const XMLElement* findId(const XMLElement* from, std::string_view id, const char* expectedTag) const {
+  const Element* findId(const Element* from, std::string_view id, const char* expectedTag) const {
     auto it = ids_.find(id);
     if (it == ids_.end())
       fail(from, "reference to '" + std::string(id) + "', but no element has that id");
-    if (expectedTag && std::strcmp(it->second->Name(), expectedTag) != 0)
-      fail(from, "'" + std::string(id) + "' is a <" + it->second->Name() + ">, expected a <" + expectedTag + ">");
+    if (expectedTag && std::strcmp(it->second->name(), expectedTag) != 0)
+      fail(from, "'" + std::string(id) + "' is a <" + it->second->name() + ">, expected a <" + expectedTag + ">");
     return it->second;
   }
-  void indexIds(const XMLElement* root) {
-    // Iterative walk: the document depth is bounded by tinyxml2, but no recursion is needed here.
-    std::vector<const XMLElement*> stack{root};
+  void indexIds(const Element* root) {
+    // Iterative walk: the document depth is bounded by the XML reader, but no recursion is needed here.
+    std::vector<const Element*> stack{root};
     while (!stack.empty()) {
-      const XMLElement* e = stack.back();
+      const Element* e = stack.back();
       stack.pop_back();
-      if (const char* id = e->Attribute("id")) ids_.emplace(std::string_view(id), e);
-      for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+      if (const char* id = e->attribute("id")) ids_.emplace(std::string_view(id), e);
+      for (const Element* c = e->firstChildElement(); c; c = c->nextSiblingElement()) stack.push_back(c);
     }
   }
 
   // --- arrays and sources -----------------------------------------------------------------
-  const std::vector<float>& floatArray(const XMLElement* array) {
+  const std::vector<float>& floatArray(const Element* array) {
     auto it = floatArrays_.find(array);
     if (it != floatArrays_.end()) return it->second;
-    if (std::strcmp(array->Name(), "float_array") != 0)
-      fail(array, std::string("expected a <float_array>, found <") + array->Name() + ">");
+    if (std::strcmp(array->name(), "float_array") != 0)
+      fail(array, std::string("expected a <float_array>, found <") + array->name() + ">");
     std::vector<float> values;
     const std::string_view body = textOf(array);
     values.reserve(body.size() / 4);
@@ -278,7 +278,7 @@ class Loader {
     return floatArrays_.emplace(array, std::move(values)).first->second;
   }
 
-  const Source& source(const XMLElement* sourceElement, std::size_t components) {
+  const Source& source(const Element* sourceElement, std::size_t components) {
     auto it = sources_.find(sourceElement);
     if (it == sources_.end()) it = sources_.emplace(sourceElement, readSource(sourceElement)).first;
     const Source& s = it->second;
@@ -288,25 +288,25 @@ class Loader {
     return s;
   }
 
-  Source readSource(const XMLElement* sourceElement) {
-    if (std::strcmp(sourceElement->Name(), "source") != 0)
-      fail(sourceElement, std::string("expected a <source>, found <") + sourceElement->Name() + ">");
-    const XMLElement* technique = sourceElement->FirstChildElement("technique_common");
-    const XMLElement* accessor = technique ? technique->FirstChildElement("accessor") : nullptr;
+  Source readSource(const Element* sourceElement) {
+    if (std::strcmp(sourceElement->name(), "source") != 0)
+      fail(sourceElement, std::string("expected a <source>, found <") + sourceElement->name() + ">");
+    const Element* technique = sourceElement->firstChildElement("technique_common");
+    const Element* accessor = technique ? technique->firstChildElement("accessor") : nullptr;
     if (!accessor) fail(sourceElement, "<source> has no <technique_common><accessor>");
     Source s;
     s.element = accessor;
     const char* name = attr(sourceElement, "name");
     const char* id = attr(sourceElement, "id");
     s.name = name ? name : (id ? id : "");
-    const XMLElement* array = resolve(accessor, "source", nullptr);
+    const Element* array = resolve(accessor, "source", nullptr);
     s.values = &floatArray(array);
     s.count = unsignedAttr(accessor, "count", 0);
     s.stride = unsignedAttr(accessor, "stride", 1);
     s.offset = unsignedAttr(accessor, "offset", 0);
     if (s.stride == 0) fail(accessor, "accessor stride is 0");
     std::size_t params = 0;
-    for (const XMLElement* p = accessor->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) ++params;
+    for (const Element* p = accessor->firstChildElement("param"); p; p = p->nextSiblingElement("param")) ++params;
     const std::size_t used = std::max<std::size_t>(std::min(params, s.stride), 1);
     if (s.count > 0 && (s.offset + (s.count - 1) * s.stride + used > s.values->size() ||
                         s.count > s.values->size()))
@@ -316,23 +316,23 @@ class Loader {
     return s;
   }
 
-  std::vector<std::string> nameArray(const XMLElement* sourceElement) {
-    const XMLElement* array = sourceElement->FirstChildElement("IDREF_array");
-    if (!array) array = sourceElement->FirstChildElement("Name_array");
+  std::vector<std::string> nameArray(const Element* sourceElement) {
+    const Element* array = sourceElement->firstChildElement("IDREF_array");
+    if (!array) array = sourceElement->firstChildElement("Name_array");
     if (!array) fail(sourceElement, "expected an <IDREF_array> or <Name_array> in this <source>");
     std::vector<std::string> names;
     std::istringstream words{std::string(textOf(array))};
     for (std::string w; words >> w;) names.push_back(w);
     const std::size_t declared = unsignedAttr(array, "count", names.size());
     if (declared != names.size())
-      fail(array, std::string("<") + array->Name() + "> count=\"" + std::to_string(declared) + "\" but it holds " +
+      fail(array, std::string("<") + array->name() + "> count=\"" + std::to_string(declared) + "\" but it holds " +
                       std::to_string(names.size()) + " names");
     return names;
   }
 
-  std::vector<Input> inputsOf(const XMLElement* parent) {
+  std::vector<Input> inputsOf(const Element* parent) {
     std::vector<Input> inputs;
-    for (const XMLElement* in = parent->FirstChildElement("input"); in; in = in->NextSiblingElement("input")) {
+    for (const Element* in = parent->firstChildElement("input"); in; in = in->nextSiblingElement("input")) {
       Input input;
       const char* semantic = attr(in, "semantic");
       if (!semantic) fail(in, "<input> has no semantic");
@@ -348,19 +348,19 @@ class Loader {
   }
 
   // --- meshes -----------------------------------------------------------------------------
-  const Mesh& mesh(const XMLElement* geometry);
-  void readPrimitive(const XMLElement* primitive, const XMLElement* verticesElement, Mesh& mesh);
+  const Mesh& mesh(const Element* geometry);
+  void readPrimitive(const Element* primitive, const Element* verticesElement, Mesh& mesh);
   static void triangulate(const std::vector<glm::vec3>& points, std::vector<std::uint32_t>& out);
 
   // --- controllers and scene ----------------------------------------------------------------
-  Deformed deformed(const XMLElement* from, const char* url, int depth);
-  void applyMorph(const XMLElement* morph, Deformed& base);
-  void applySkin(const XMLElement* skin, Deformed& base);
-  glm::mat4 localTransform(const XMLElement* node);
-  void computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth);
-  void walkNode(const XMLElement* node, const glm::mat4& parent, int depth);
+  Deformed deformed(const Element* from, const char* url, int depth);
+  void applyMorph(const Element* morph, Deformed& base);
+  void applySkin(const Element* skin, Deformed& base);
+  glm::mat4 localTransform(const Element* node);
+  void computeNodeWorlds(const Element* node, const glm::mat4& parent, int depth);
+  void walkNode(const Element* node, const glm::mat4& parent, int depth);
   // instance_node can reuse a node many times at every level: bound the whole walk, not just its depth.
-  void countNodeVisit(const XMLElement* node) {
+  void countNodeVisit(const Element* node) {
     if (++nodeVisits_ > limits_.maxNodeVisits)
       fail(node, "the scene reaches more than " + std::to_string(limits_.maxNodeVisits) +
                      " nodes through instance_node; is a library node instanced exponentially often?");
@@ -368,23 +368,23 @@ class Loader {
   std::size_t nodeVisits_ = 0;
   std::size_t shapeKeyValues_ = 0;
   void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
-  std::vector<float> floats(const XMLElement* e, std::size_t expected);
+  std::vector<float> floats(const Element* e, std::size_t expected);
   void finish(Part& part);
 
   std::string_view text_;
   std::string path_;
   LoadLimits limits_;
-  tinyxml2::XMLDocument doc_;
-  std::unordered_map<std::string_view, const XMLElement*> ids_;
-  std::unordered_map<const XMLElement*, std::vector<float>> floatArrays_;
-  std::unordered_map<const XMLElement*, Source> sources_;
-  std::unordered_map<const XMLElement*, Mesh> meshes_;
-  std::unordered_map<const XMLElement*, glm::mat4> nodeWorlds_;
-  std::vector<const XMLElement*> sceneNodes_;  // the keys of nodeWorlds_ in the order the scene reaches them
+  xml::Document doc_;
+  std::unordered_map<std::string_view, const Element*> ids_;
+  std::unordered_map<const Element*, std::vector<float>> floatArrays_;
+  std::unordered_map<const Element*, Source> sources_;
+  std::unordered_map<const Element*, Mesh> meshes_;
+  std::unordered_map<const Element*, glm::mat4> nodeWorlds_;
+  std::vector<const Element*> sceneNodes_;  // the keys of nodeWorlds_ in the order the scene reaches them
   // Contents of the number-array elements, read straight from the file text (see hollowBulkText).
-  std::unordered_map<const XMLElement*, std::string_view> bulkText_;
+  std::unordered_map<const Element*, std::string_view> bulkText_;
   mutable std::deque<std::string> joinedTexts_;
-  std::unordered_set<const XMLElement*> controllersUsedInScene_;
+  std::unordered_set<const Element*> controllersUsedInScene_;
   glm::mat4 toYUpMetres_{1.0f};
 
   // The part being assembled.
@@ -424,7 +424,7 @@ class Loader {
   std::vector<StaticAnchor> staticAnchors_;
 };
 
-std::vector<float> Loader::floats(const XMLElement* e, std::size_t expected) {
+std::vector<float> Loader::floats(const Element* e, std::size_t expected) {
   std::vector<float> values;
   const std::string_view body = textOf(e);
   std::size_t bad = 0;
@@ -432,21 +432,21 @@ std::vector<float> Loader::floats(const XMLElement* e, std::size_t expected) {
   if (!parseFloatList(body, values, bad, notFinite))
     failInText(e, body, bad, notFinite ? "NaN, infinite or too large a value (beyond ±3.4e38)" : "not a number:");
   if (expected && values.size() != expected)
-    fail(e, std::string("<") + e->Name() + "> needs " + std::to_string(expected) + " numbers, it has " +
+    fail(e, std::string("<") + e->name() + "> needs " + std::to_string(expected) + " numbers, it has " +
                 std::to_string(values.size()));
   return values;
 }
 
-const Mesh& Loader::mesh(const XMLElement* geometry) {
+const Mesh& Loader::mesh(const Element* geometry) {
   auto found = meshes_.find(geometry);
   if (found != meshes_.end()) return found->second;
   Mesh m;
   m.element = geometry;
-  const XMLElement* meshElement = geometry->FirstChildElement("mesh");
+  const Element* meshElement = geometry->firstChildElement("mesh");
   if (meshElement) {
-    const XMLElement* vertices = meshElement->FirstChildElement("vertices");
+    const Element* vertices = meshElement->firstChildElement("vertices");
     if (!vertices) fail(meshElement, "<mesh> has no <vertices>");
-    const XMLElement* positionSource = nullptr;
+    const Element* positionSource = nullptr;
     for (const Input& in : inputsOf(vertices))
       if (in.semantic == "POSITION") positionSource = in.source;
     if (!positionSource) fail(vertices, "<vertices> has no POSITION input");
@@ -455,7 +455,7 @@ const Mesh& Loader::mesh(const XMLElement* geometry) {
     m.positions.resize(p.count);
     for (std::size_t i = 0; i < p.count; ++i)
       m.positions[i] = {p.at(i, 0), p.at(i, 1), p.stride >= 3 ? p.at(i, 2) : 0.0f};
-    for (const XMLElement* prim = meshElement->FirstChildElement(); prim; prim = prim->NextSiblingElement())
+    for (const Element* prim = meshElement->firstChildElement(); prim; prim = prim->nextSiblingElement())
       readPrimitive(prim, vertices, m);
   }
   // Normals the file left out: area-weighted per position, so shared positions stay smooth.
@@ -480,8 +480,8 @@ const Mesh& Loader::mesh(const XMLElement* geometry) {
   return meshes_.emplace(geometry, std::move(m)).first->second;
 }
 
-void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesElement, Mesh& m) {
-  const std::string kind = prim->Name();
+void Loader::readPrimitive(const Element* prim, const Element* verticesElement, Mesh& m) {
+  const std::string kind = prim->name();
   const bool polygons = kind == "polygons", polylist = kind == "polylist", triangles = kind == "triangles";
   const bool fans = kind == "trifans", strips = kind == "tristrips";
   if (!polygons && !polylist && !triangles && !fans && !strips) return;  // lines, linestrips, vertices, source, extra
@@ -548,8 +548,8 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
   const std::uint32_t stride = maxOffset + 1;
 
   std::vector<std::uint32_t> indices;
-  const XMLElement* currentP = prim;
-  auto readIndices = [&](const XMLElement* p) {
+  const Element* currentP = prim;
+  auto readIndices = [&](const Element* p) {
     currentP = p;
     indices.clear();
     const std::string_view body = textOf(p);
@@ -637,7 +637,7 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
   const std::size_t declaredCount = unsignedAttr(prim, "count", 0);
   if (triangles) {
     std::vector<std::uint32_t> all;
-    for (const XMLElement* p = prim->FirstChildElement("p"); p; p = p->NextSiblingElement("p")) {
+    for (const Element* p = prim->firstChildElement("p"); p; p = p->nextSiblingElement("p")) {
       readIndices(p);
       all.insert(all.end(), indices.begin(), indices.end());
     }
@@ -653,8 +653,8 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
     reserveCorners(triangleCount * 3);
     for (std::size_t c = 0; c < triangleCount * 3; ++c) emitCorner(&indices[c * stride]);
   } else if (polylist) {
-    const XMLElement* vcountElement = prim->FirstChildElement("vcount");
-    const XMLElement* p = prim->FirstChildElement("p");
+    const Element* vcountElement = prim->firstChildElement("vcount");
+    const Element* p = prim->firstChildElement("p");
     if (!p) {
       if (declaredCount == 0) return;
       fail(prim, "<polylist> has no <p>");
@@ -686,10 +686,10 @@ void Loader::readPrimitive(const XMLElement* prim, const XMLElement* verticesEle
     // <polygons>, <trifans>, <tristrips>: one <p> per face (or fan, or strip); <ph> wraps a
     // face with holes, of which the outer boundary is kept.
     std::size_t faces = 0;
-    for (const XMLElement* child = prim->FirstChildElement(); child; child = child->NextSiblingElement()) {
-      const XMLElement* p = nullptr;
-      if (std::strcmp(child->Name(), "p") == 0) p = child;
-      else if (std::strcmp(child->Name(), "ph") == 0) p = child->FirstChildElement("p");
+    for (const Element* child = prim->firstChildElement(); child; child = child->nextSiblingElement()) {
+      const Element* p = nullptr;
+      if (std::strcmp(child->name(), "p") == 0) p = child;
+      else if (std::strcmp(child->name(), "ph") == 0) p = child->firstChildElement("p");
       if (!p) continue;
       ++faces;
       readIndices(p);
@@ -797,10 +797,10 @@ void Loader::triangulate(const std::vector<glm::vec3>& points, std::vector<std::
 
 // --- controllers ------------------------------------------------------------------------------
 
-Deformed Loader::deformed(const XMLElement* from, const char* url, int depth) {
+Deformed Loader::deformed(const Element* from, const char* url, int depth) {
   if (depth > 32) fail(from, "controllers are nested more than 32 deep (a cycle?)");
-  const XMLElement* target = resolveUrl(from, url ? url : "", nullptr);
-  const std::string tag = target->Name();
+  const Element* target = resolveUrl(from, url ? url : "", nullptr);
+  const std::string tag = target->name();
   if (tag == "geometry") {
     Deformed d;
     d.mesh = &mesh(target);
@@ -808,12 +808,12 @@ Deformed Loader::deformed(const XMLElement* from, const char* url, int depth) {
     return d;
   }
   if (tag != "controller") fail(from, "'" + std::string(url) + "' is a <" + tag + ">, expected a geometry or controller");
-  if (const XMLElement* morph = target->FirstChildElement("morph")) {
+  if (const Element* morph = target->firstChildElement("morph")) {
     Deformed d = deformed(morph, attr(morph, "source"), depth + 1);
     applyMorph(morph, d);
     return d;
   }
-  if (const XMLElement* skin = target->FirstChildElement("skin")) {
+  if (const Element* skin = target->firstChildElement("skin")) {
     Deformed d = deformed(skin, attr(skin, "source"), depth + 1);
     applySkin(skin, d);
     return d;
@@ -821,18 +821,18 @@ Deformed Loader::deformed(const XMLElement* from, const char* url, int depth) {
   fail(target, "<controller> has neither <morph> nor <skin>");
 }
 
-void Loader::applyMorph(const XMLElement* morph, Deformed& base) {
+void Loader::applyMorph(const Element* morph, Deformed& base) {
   MorphMethod method = MorphMethod::Normalized;
   if (const char* m = attr(morph, "method")) {
     if (std::strcmp(m, "RELATIVE") == 0) method = MorphMethod::Relative;
     else if (std::strcmp(m, "NORMALIZED") != 0)
       fail(morph, std::string("unknown morph method \"") + m + "\" (NORMALIZED or RELATIVE)");
   }
-  const XMLElement* targets = morph->FirstChildElement("targets");
+  const Element* targets = morph->firstChildElement("targets");
   if (!targets) fail(morph, "<morph> has no <targets>");
   std::vector<std::string> targetIds;
   std::vector<float> weights;
-  const XMLElement* weightsAt = targets;
+  const Element* weightsAt = targets;
   for (const Input& in : inputsOf(targets)) {
     if (in.semantic == "MORPH_TARGET") targetIds = nameArray(in.source);
     if (in.semantic == "MORPH_WEIGHT") {
@@ -849,7 +849,7 @@ void Loader::applyMorph(const XMLElement* morph, Deformed& base) {
     fail(morph, "the shape keys would hold more than " + std::to_string(limits_.maxShapeKeyValues) +
                     " positions in all (targets × positions)");
   for (std::size_t t = 0; t < targetIds.size(); ++t) {
-    const XMLElement* geometry = findId(targets, targetIds[t], "geometry");
+    const Element* geometry = findId(targets, targetIds[t], "geometry");
     const Mesh& target = mesh(geometry);
     if (target.positions.size() < base.positions.size())
       fail(geometry, "morph target '" + targetIds[t] + "' has " + std::to_string(target.positions.size()) +
@@ -869,12 +869,12 @@ void Loader::applyMorph(const XMLElement* morph, Deformed& base) {
 
 // Linear blend skinning at the pose the scene gives the joints. The result stays in the space
 // of the node that instances the controller (the conformance suite bakes it that way).
-void Loader::applySkin(const XMLElement* skin, Deformed& base) {
+void Loader::applySkin(const Element* skin, Deformed& base) {
   glm::mat4 bindShape(1.0f);
-  if (const XMLElement* bsm = skin->FirstChildElement("bind_shape_matrix"))
+  if (const Element* bsm = skin->firstChildElement("bind_shape_matrix"))
     bindShape = glm::transpose(glm::make_mat4(floats(bsm, 16).data()));
-  const XMLElement* joints = skin->FirstChildElement("joints");
-  const XMLElement* weightsElement = skin->FirstChildElement("vertex_weights");
+  const Element* joints = skin->firstChildElement("joints");
+  const Element* weightsElement = skin->firstChildElement("vertex_weights");
   if (!joints || !weightsElement) fail(skin, "<skin> needs <joints> and <vertex_weights>");
   std::vector<std::string> jointNames;
   std::vector<glm::mat4> inverseBind;
@@ -882,7 +882,7 @@ void Loader::applySkin(const XMLElement* skin, Deformed& base) {
   for (const Input& in : inputsOf(joints)) {
     if (in.semantic == "JOINT") {
       jointNames = nameArray(in.source);
-      namesAreSids = in.source->FirstChildElement("Name_array") != nullptr;
+      namesAreSids = in.source->firstChildElement("Name_array") != nullptr;
     } else if (in.semantic == "INV_BIND_MATRIX") {
       const Source& s = source(in.source, 16);
       for (std::size_t i = 0; i < s.count; ++i) {
@@ -898,21 +898,21 @@ void Loader::applySkin(const XMLElement* skin, Deformed& base) {
   // Joint poses: ids, or sids searched in the whole scene.
   std::vector<glm::mat4> skinning(jointNames.size());
   for (std::size_t j = 0; j < jointNames.size(); ++j) {
-    const XMLElement* node = nullptr;
+    const Element* node = nullptr;
     if (!namesAreSids) {
       auto it = ids_.find(jointNames[j]);
       if (it != ids_.end()) node = it->second;
     }
     if (!node)
       // In scene order: with several skeletons using the same sids, every load picks the same one.
-      for (const XMLElement* candidate : sceneNodes_) {
-        const char* sid = candidate->Attribute("sid");
+      for (const Element* candidate : sceneNodes_) {
+        const char* sid = candidate->attribute("sid");
         if (sid && jointNames[j] == sid) {
           node = candidate;
           break;
         }
       }
-    if (!node || std::strcmp(node->Name(), "node") != 0)
+    if (!node || std::strcmp(node->name(), "node") != 0)
       fail(joints, "joint '" + jointNames[j] + "' is not a node of this file");
     auto world = nodeWorlds_.find(node);
     glm::mat4 jointWorld(1.0f);
@@ -920,7 +920,7 @@ void Loader::applySkin(const XMLElement* skin, Deformed& base) {
       jointWorld = world->second;
     } else {
       // A joint outside the scene (a skeleton in library_nodes): its own chain of parents.
-      for (const XMLElement* n = node; n && std::strcmp(n->Name(), "node") == 0; n = n->Parent()->ToElement())
+      for (const Element* n = node; n && std::strcmp(n->name(), "node") == 0; n = n->parent())
         jointWorld = localTransform(n) * jointWorld;
     }
     skinning[j] = jointWorld * inverseBind[j] * bindShape;
@@ -940,8 +940,8 @@ void Loader::applySkin(const XMLElement* skin, Deformed& base) {
                              std::to_string(base.positions.size()) + " positions");
   std::vector<std::uint32_t> vcount, v;
   std::size_t bad = 0;
-  const XMLElement* vcountElement = weightsElement->FirstChildElement("vcount");
-  const XMLElement* vElement = weightsElement->FirstChildElement("v");
+  const Element* vcountElement = weightsElement->firstChildElement("vcount");
+  const Element* vElement = weightsElement->firstChildElement("v");
   if (!vcountElement || !vElement) fail(weightsElement, "<vertex_weights> needs <vcount> and <v>");
   if (!parseIndexList(textOf(vcountElement), vcount, bad)) failInText(vcountElement, textOf(vcountElement), bad, "bad count:");
   // JOINT index -1 means the bind shape itself; read <v> as signed for that one value.
@@ -990,10 +990,10 @@ void Loader::applySkin(const XMLElement* skin, Deformed& base) {
 
 // --- scene ------------------------------------------------------------------------------------
 
-glm::mat4 Loader::localTransform(const XMLElement* node) {
+glm::mat4 Loader::localTransform(const Element* node) {
   glm::mat4 m(1.0f);
-  for (const XMLElement* t = node->FirstChildElement(); t; t = t->NextSiblingElement()) {
-    const std::string_view name = t->Name();
+  for (const Element* t = node->firstChildElement(); t; t = t->nextSiblingElement()) {
+    const std::string_view name = t->name();
     if (name == "matrix") {
       m *= glm::transpose(glm::make_mat4(floats(t, 16).data()));
     } else if (name == "translate") {
@@ -1021,27 +1021,27 @@ glm::mat4 Loader::localTransform(const XMLElement* node) {
   return m;
 }
 
-void Loader::computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth) {
+void Loader::computeNodeWorlds(const Element* node, const glm::mat4& parent, int depth) {
   if (depth > limits_.maxNodeDepth) fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep");
   countNodeVisit(node);
   const glm::mat4 world = parent * localTransform(node);
   if (nodeWorlds_.insert_or_assign(node, world).second) sceneNodes_.push_back(node);
-  for (const XMLElement* child = node->FirstChildElement("node"); child; child = child->NextSiblingElement("node"))
+  for (const Element* child = node->firstChildElement("node"); child; child = child->nextSiblingElement("node"))
     computeNodeWorlds(child, world, depth + 1);
-  for (const XMLElement* in = node->FirstChildElement("instance_node"); in; in = in->NextSiblingElement("instance_node"))
+  for (const Element* in = node->firstChildElement("instance_node"); in; in = in->nextSiblingElement("instance_node"))
     computeNodeWorlds(resolve(in, "url", "node"), world, depth + 1);
-  for (const XMLElement* ic = node->FirstChildElement("instance_controller"); ic;
-       ic = ic->NextSiblingElement("instance_controller")) {
+  for (const Element* ic = node->firstChildElement("instance_controller"); ic;
+       ic = ic->nextSiblingElement("instance_controller")) {
     const char* url = attr(ic, "url");
     if (!url || url[0] != '#') continue;  // reported when the scene is walked
     // Every controller in the chain counts as used by the scene.
     auto it = ids_.find(std::string_view(url + 1));
     for (int guard = 0; it != ids_.end() && guard < 32; ++guard) {
-      const XMLElement* controller = it->second;
-      if (std::strcmp(controller->Name(), "controller") != 0) break;
+      const Element* controller = it->second;
+      if (std::strcmp(controller->name(), "controller") != 0) break;
       controllersUsedInScene_.insert(controller);
-      const XMLElement* deformer = controller->FirstChildElement("morph");
-      if (!deformer) deformer = controller->FirstChildElement("skin");
+      const Element* deformer = controller->firstChildElement("morph");
+      if (!deformer) deformer = controller->firstChildElement("skin");
       const char* source = deformer ? attr(deformer, "source") : nullptr;
       if (!source || source[0] != '#') break;
       it = ids_.find(std::string_view(source + 1));
@@ -1049,25 +1049,25 @@ void Loader::computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, 
   }
 }
 
-void Loader::walkNode(const XMLElement* node, const glm::mat4& parent, int depth) {
+void Loader::walkNode(const Element* node, const glm::mat4& parent, int depth) {
   if (depth > limits_.maxNodeDepth)
     fail(node, "nodes are nested more than " + std::to_string(limits_.maxNodeDepth) + " deep (an instance_node cycle?)");
   countNodeVisit(node);
   const glm::mat4 world = parent * localTransform(node);
   bool instancesSomething = false;
-  for (const XMLElement* child = node->FirstChildElement(); child; child = child->NextSiblingElement()) {
-    const std::string_view name = child->Name();
+  for (const Element* child = node->firstChildElement(); child; child = child->nextSiblingElement()) {
+    const std::string_view name = child->name();
     if (name.substr(0, 9) == "instance_") instancesSomething = true;
     if (name == "instance_geometry") {
-      const XMLElement* geometry = resolve(child, "url", "geometry");
+      const Element* geometry = resolve(child, "url", "geometry");
       Deformed d;
       d.mesh = &mesh(geometry);
       d.positions = d.mesh->positions;
       // Shape keys of a morph the scene never instances (Blender's exporter writes this).
-      for (const XMLElement* lib = doc_.RootElement()->FirstChildElement("library_controllers"); lib;
-           lib = lib->NextSiblingElement("library_controllers"))
-        for (const XMLElement* c = lib->FirstChildElement("controller"); c; c = c->NextSiblingElement("controller")) {
-          const XMLElement* morph = c->FirstChildElement("morph");
+      for (const Element* lib = doc_.rootElement()->firstChildElement("library_controllers"); lib;
+           lib = lib->nextSiblingElement("library_controllers"))
+        for (const Element* c = lib->firstChildElement("controller"); c; c = c->nextSiblingElement("controller")) {
+          const Element* morph = c->firstChildElement("morph");
           if (!morph || controllersUsedInScene_.count(c)) continue;
           const char* source = attr(morph, "source");
           if (source && std::string_view(source) == attr(child, "url")) applyMorph(morph, d);
@@ -1224,8 +1224,8 @@ void Loader::finish(Part& part) {
   }
 }
 
-// The number arrays are most of a file's bytes. tinyxml2 would scan them, copy them and
-// normalise them character by character; instead they are cut out of the text it parses (their
+// The number arrays are most of a file's bytes. The XML reader would scan them and copy them;
+// instead they are cut out of the text it parses (their
 // newlines kept, so line numbers stay right) and read in place. Returns false, and the document
 // is parsed whole, when anything unusual (markup inside an array, an unterminated construct)
 // makes the cut uncertain.
@@ -1320,18 +1320,18 @@ bool Loader::hollowBulkText(std::string& hollowed, std::vector<std::string_view>
 bool Loader::mapBulkText(const std::vector<std::string_view>& spans) {
   // The tree's array elements in document order pair with the spans cut out, one for one.
   std::size_t next = 0;
-  std::vector<const XMLElement*> stack{doc_.RootElement()};
-  std::vector<std::pair<const XMLElement*, std::string_view>> pairs;
+  std::vector<const Element*> stack{doc_.rootElement()};
+  std::vector<std::pair<const Element*, std::string_view>> pairs;
   while (!stack.empty()) {
-    const XMLElement* e = stack.back();
+    const Element* e = stack.back();
     stack.pop_back();
-    if (isBulkTag(e->Name())) {
+    if (isBulkTag(e->name())) {
       if (next >= spans.size()) return false;
       pairs.emplace_back(e, spans[next++]);
     }
     // Children pushed last-first so they pop in document order.
-    std::vector<const XMLElement*> children;
-    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) children.push_back(c);
+    std::vector<const Element*> children;
+    for (const Element* c = e->firstChildElement(); c; c = c->nextSiblingElement()) children.push_back(c);
     for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
   }
   if (next != spans.size()) return false;
@@ -1340,26 +1340,22 @@ bool Loader::mapBulkText(const std::vector<std::string_view>& spans) {
   return true;
 }
 
-std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
-  using tinyxml2::XMLError;
+std::string describeXmlError(const xml::Document& doc) {
   std::string what;
-  switch (doc.ErrorID()) {
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the file is empty (no XML element)";
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "an end tag does not match its start tag"; break;
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "an element is not closed or is malformed"; break;
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute is malformed"; break;
-    case tinyxml2::XML_ERROR_PARSING_TEXT: what = "text is malformed"; break;
-    case tinyxml2::XML_ERROR_PARSING_CDATA: what = "a CDATA section is malformed"; break;
-    case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "a comment is not closed"; break;
-    case tinyxml2::XML_ERROR_PARSING_DECLARATION: what = "an XML declaration is malformed"; break;
-    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: what = "a <! or <? construct is malformed"; break;
-    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: what = "elements are nested too deeply"; break;
-    default: what = "the XML is malformed"; break;
+  switch (doc.error()) {
+    case xml::XmlError::EmptyDocument: return "the file is empty (no XML element)";
+    case xml::XmlError::MismatchedElement: what = "an end tag does not match its start tag"; break;
+    case xml::XmlError::MalformedElement: what = "an element is not closed or is malformed"; break;
+    case xml::XmlError::MalformedAttribute: what = "an attribute is malformed"; break;
+    case xml::XmlError::MalformedText: what = "text is malformed"; break;
+    case xml::XmlError::MalformedCdata: what = "a CDATA section is malformed"; break;
+    case xml::XmlError::MalformedComment: what = "a comment is not closed"; break;
+    case xml::XmlError::MalformedDeclaration: what = "an XML declaration is malformed"; break;
+    case xml::XmlError::MalformedMarkup: what = "a <! or <? construct is malformed"; break;
+    case xml::XmlError::DepthExceeded: what = "elements are nested too deeply"; break;
+    case xml::XmlError::None: what = "the XML is malformed"; break;
   }
-  std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
-  // tinyxml2's own text names the element or attribute; keep the part after "Line number=N: ".
-  const auto colon = detail.find(": ");
-  if (colon != std::string::npos && colon + 2 < detail.size()) what += " (" + detail.substr(colon + 2) + ")";
+  if (!doc.errorDetail().empty()) what += " (" + doc.errorDetail() + ")";
   return "malformed XML: " + what;
 }
 
@@ -1370,33 +1366,30 @@ void Loader::run() {
     throw LoadFailure{"document type declarations (<!DOCTYPE>) are not allowed in COLLADA parts", line,
                       columnOf(line, "<!DOCTYPE")};
   }
-  ReusedBuffer<HollowedText> hollowedBuffer;  // tinyxml2 parses a copy: needed only until then
+  ReusedBuffer<HollowedText> hollowedBuffer;  // the XML reader parses a copy: needed only until then
   std::string& hollowed = hollowedBuffer.text();
   std::vector<std::string_view> bulkSpans;
   bool hollow = hollowBulkText(hollowed, bulkSpans);
-  if (hollow) {
-    doc_.Parse(hollowed.data(), hollowed.size());
-    hollow = !doc_.Error() && doc_.RootElement() && mapBulkText(bulkSpans);
-  }
+  if (hollow) hollow = doc_.parse(hollowed.data(), hollowed.size()) && mapBulkText(bulkSpans);
   if (!hollow) {  // the whole text, so errors and odd documents are judged as written
     bulkText_.clear();
-    doc_.Parse(text_.data(), text_.size());
+    doc_.parse(text_.data(), text_.size());
   }
-  if (doc_.Error()) {
-    const auto line = std::uint32_t(std::max(doc_.ErrorLineNum(), 0));
+  if (doc_.error() != xml::XmlError::None) {
+    const auto line = std::uint32_t(std::max(doc_.errorLine(), 0));
     throw LoadFailure{describeXmlError(doc_), line, 0};
   }
-  const XMLElement* root = doc_.RootElement();
+  const Element* root = doc_.rootElement();
   if (!root) throw LoadFailure{"the file has no XML element", 0, 0};
-  if (std::strcmp(root->Name(), "COLLADA") != 0)
-    fail(root, std::string("not a COLLADA document: the root element is <") + root->Name() + ">, expected <COLLADA>");
+  if (std::strcmp(root->name(), "COLLADA") != 0)
+    fail(root, std::string("not a COLLADA document: the root element is <") + root->name() + ">, expected <COLLADA>");
   indexIds(root);
 
   // Units and up axis → Y-up metres, +Z front (Blender's −Y front maps to +Z).
   float metres = 1.0f;
   glm::mat4 axes(1.0f);
-  if (const XMLElement* asset = root->FirstChildElement("asset")) {
-    if (const XMLElement* unit = asset->FirstChildElement("unit")) {
+  if (const Element* asset = root->firstChildElement("asset")) {
+    if (const Element* unit = asset->firstChildElement("unit")) {
       if (const char* meter = attr(unit, "meter")) {
           std::vector<float> value;
         std::size_t bad = 0;
@@ -1406,7 +1399,7 @@ void Loader::run() {
         metres = value[0];
       }
     }
-    if (const XMLElement* up = asset->FirstChildElement("up_axis")) {
+    if (const Element* up = asset->firstChildElement("up_axis")) {
       std::string axis(textOf(up));
       axis.erase(0, axis.find_first_not_of(" \t\r\n"));
       axis.erase(axis.find_last_not_of(" \t\r\n") + 1);
@@ -1418,36 +1411,36 @@ void Loader::run() {
   toYUpMetres_ = glm::scale(axes, glm::vec3(metres));
 
   // The scene: the one <scene> instances, else the first visual scene.
-  const XMLElement* visualScene = nullptr;
-  if (const XMLElement* scene = root->FirstChildElement("scene"))
-    if (const XMLElement* ivs = scene->FirstChildElement("instance_visual_scene"))
+  const Element* visualScene = nullptr;
+  if (const Element* scene = root->firstChildElement("scene"))
+    if (const Element* ivs = scene->firstChildElement("instance_visual_scene"))
       visualScene = resolve(ivs, "url", "visual_scene");
   if (!visualScene)
-    if (const XMLElement* lib = root->FirstChildElement("library_visual_scenes"))
-      visualScene = lib->FirstChildElement("visual_scene");
+    if (const Element* lib = root->firstChildElement("library_visual_scenes"))
+      visualScene = lib->firstChildElement("visual_scene");
 
   if (visualScene) {
-    for (const XMLElement* node = visualScene->FirstChildElement("node"); node; node = node->NextSiblingElement("node"))
+    for (const Element* node = visualScene->firstChildElement("node"); node; node = node->nextSiblingElement("node"))
       computeNodeWorlds(node, glm::mat4(1.0f), 0);
-    for (const XMLElement* node = visualScene->FirstChildElement("node"); node; node = node->NextSiblingElement("node"))
+    for (const Element* node = visualScene->firstChildElement("node"); node; node = node->nextSiblingElement("node"))
       walkNode(node, glm::mat4(1.0f), 0);
   } else {
     // No scene: every geometry that is not a morph target or a controller's source, with its
     // morphs; skins need a scene for their joints and are skipped.
     std::unordered_set<std::string_view> notStandalone;
-    for (const XMLElement* lib = root->FirstChildElement("library_controllers"); lib;
-         lib = lib->NextSiblingElement("library_controllers"))
-      for (const XMLElement* c = lib->FirstChildElement("controller"); c; c = c->NextSiblingElement("controller"))
-        for (const XMLElement* deformer = c->FirstChildElement(); deformer; deformer = deformer->NextSiblingElement()) {
+    for (const Element* lib = root->firstChildElement("library_controllers"); lib;
+         lib = lib->nextSiblingElement("library_controllers"))
+      for (const Element* c = lib->firstChildElement("controller"); c; c = c->nextSiblingElement("controller"))
+        for (const Element* deformer = c->firstChildElement(); deformer; deformer = deformer->nextSiblingElement()) {
           if (const char* source = attr(deformer, "source"); source && source[0] == '#') notStandalone.insert(source + 1);
-          if (const XMLElement* targets = deformer->FirstChildElement("targets"))
+          if (const Element* targets = deformer->firstChildElement("targets"))
             for (const Input& in : inputsOf(targets))
               if (in.semantic == "MORPH_TARGET")
-                for (const std::string& id : nameArray(in.source)) notStandalone.insert(findId(in.source, id, nullptr)->Attribute("id"));
+                for (const std::string& id : nameArray(in.source)) notStandalone.insert(findId(in.source, id, nullptr)->attribute("id"));
         }
-    for (const XMLElement* lib = root->FirstChildElement("library_geometries"); lib;
-         lib = lib->NextSiblingElement("library_geometries"))
-      for (const XMLElement* g = lib->FirstChildElement("geometry"); g; g = g->NextSiblingElement("geometry")) {
+    for (const Element* lib = root->firstChildElement("library_geometries"); lib;
+         lib = lib->nextSiblingElement("library_geometries"))
+      for (const Element* g = lib->firstChildElement("geometry"); g; g = g->nextSiblingElement("geometry")) {
         const char* id = attr(g, "id");
         if (id && notStandalone.count(id)) continue;
         Deformed d;
@@ -1455,11 +1448,11 @@ void Loader::run() {
         d.positions = d.mesh->positions;
         addInstance(d, glm::mat4(1.0f));
       }
-    for (const XMLElement* lib = root->FirstChildElement("library_controllers"); lib;
-         lib = lib->NextSiblingElement("library_controllers"))
-      for (const XMLElement* c = lib->FirstChildElement("controller"); c; c = c->NextSiblingElement("controller")) {
+    for (const Element* lib = root->firstChildElement("library_controllers"); lib;
+         lib = lib->nextSiblingElement("library_controllers"))
+      for (const Element* c = lib->firstChildElement("controller"); c; c = c->nextSiblingElement("controller")) {
         const char* id = attr(c, "id");
-        if (!c->FirstChildElement("morph") || (id && notStandalone.count(id))) continue;
+        if (!c->firstChildElement("morph") || (id && notStandalone.count(id))) continue;
         const std::string url = std::string("#") + (id ? id : "");
         addInstance(deformed(c, url.c_str(), 0), glm::mat4(1.0f));
       }

@@ -1,4 +1,4 @@
-// Internal to the COLLADA loader: turning the raw bytes of a file into UTF-8 text that tinyxml2 can
+// Internal to the COLLADA loader: turning the raw bytes of a file into UTF-8 text that the XML reader can
 // parse, and fast, allocation-free number parsing for the large arrays of a mesh.
 #pragma once
 #include <cstdint>

@@ -463,44 +463,44 @@ void GltfDocument::decode(std::string_view bytes, std::size_t stride, std::size_
   const std::size_t element = size * std::size_t(components);
   if (stride == 0) stride = element;
   checkFits(bytes.size(), stride, element, count, where);
-  for (std::size_t i = 0; i < count; ++i) {
-    const char* p = bytes.data() + i * stride;
-    for (int c = 0; c < components; ++c, p += size) {
-      float v = 0;
-      switch (componentType) {
-        case kFloat: std::memcpy(&v, p, 4); break;
-        case kByte: {
-          const auto x = static_cast<std::int8_t>(*p);
-          v = normalized ? std::max(float(x) / 127.0f, -1.0f) : float(x);
-          break;
-        }
-        case kUnsignedByte: {
-          const auto x = static_cast<std::uint8_t>(*p);
-          v = normalized ? float(x) / 255.0f : float(x);
-          break;
-        }
-        case kShort: {
-          std::int16_t x;
-          std::memcpy(&x, p, 2);
-          v = normalized ? std::max(float(x) / 32767.0f, -1.0f) : float(x);
-          break;
-        }
-        case kUnsignedShort: {
-          std::uint16_t x;
-          std::memcpy(&x, p, 2);
-          v = normalized ? float(x) / 65535.0f : float(x);
-          break;
-        }
-        case kUnsignedInt: {
-          std::uint32_t x;
-          std::memcpy(&x, p, 4);
-          v = float(x);
-          break;
-        }
-      }
-      if (!std::isfinite(v)) fail(where + " holds NaN or an infinite value at element " + std::to_string(i));
-      out[i * std::size_t(components) + std::size_t(c)] = v;
+  if (componentType == kFloat) {  // most of a part's data: copied whole, then checked in one sweep
+    if (stride == element) {
+      std::memcpy(out, bytes.data(), count * element);
+    } else {
+      for (std::size_t i = 0; i < count; ++i) std::memcpy(out + i * std::size_t(components), bytes.data() + i * stride, element);
     }
+    const std::size_t values = count * std::size_t(components);
+    auto notFinite = [&](std::size_t i) {
+      std::uint32_t bits;
+      std::memcpy(&bits, &out[i], 4);
+      return (bits & 0x7f800000u) == 0x7f800000u;  // exponent all ones: an infinity or a NaN
+    };
+    bool any = false;
+    for (std::size_t i = 0; i < values; ++i) any |= notFinite(i);
+    if (any)
+      for (std::size_t i = 0; i < values; ++i)
+        if (notFinite(i)) fail(where + " holds NaN or an infinite value at element " + std::to_string(i / std::size_t(components)));
+    return;
+  }
+  // Integers, which are always finite: one loop per type, with the conversion chosen outside it.
+  // Normalized values are divided (not multiplied by a reciprocal) as the glTF spec writes it.
+  auto convert = [&](auto sample, bool normalize, float divisor) {
+    using Integer = decltype(sample);
+    for (std::size_t i = 0; i < count; ++i) {
+      const char* p = bytes.data() + i * stride;
+      for (int c = 0; c < components; ++c) {
+        Integer x;
+        std::memcpy(&x, p + std::size_t(c) * sizeof(Integer), sizeof(Integer));
+        out[i * std::size_t(components) + std::size_t(c)] = normalize ? std::max(float(x) / divisor, -1.0f) : float(x);
+      }
+    }
+  };
+  switch (componentType) {
+    case kByte: return convert(std::int8_t(), normalized, 127.0f);
+    case kUnsignedByte: return convert(std::uint8_t(), normalized, 255.0f);
+    case kShort: return convert(std::int16_t(), normalized, 32767.0f);
+    case kUnsignedShort: return convert(std::uint16_t(), normalized, 65535.0f);
+    case kUnsignedInt: return convert(std::uint32_t(), false, 1.0f);
   }
 }
 
@@ -632,14 +632,24 @@ std::vector<std::uint32_t> GltfDocument::indices(std::size_t index, std::size_t 
          std::to_string(v.bytes.size() - std::min(offset, v.bytes.size())) + " bytes its buffer view holds");
   std::vector<std::uint32_t> out(count);
   const char* p = v.bytes.data() + offset;
-  for (std::size_t i = 0; i < count; ++i) {
-    std::uint32_t x = 0;
-    std::memcpy(&x, p + i * size, size);
-    if (x >= vertexCount)
-      fail(where + ": index " + std::to_string(x) + " at position " + std::to_string(i) + " is out of range (" + usedBy +
-           " has " + std::to_string(vertexCount) + " vertices)");
-    out[i] = x;
-  }
+  // One loop per index size, so that each compiles to a plain widening copy.
+  auto widen = [&](auto narrow) {
+    using Index = decltype(narrow);
+    std::uint32_t largest = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      Index x;
+      std::memcpy(&x, p + i * sizeof(Index), sizeof(Index));
+      out[i] = x;
+      largest = std::max<std::uint32_t>(largest, x);
+    }
+    return largest;
+  };
+  const std::uint32_t largest = size == 1 ? widen(std::uint8_t()) : size == 2 ? widen(std::uint16_t()) : widen(std::uint32_t());
+  if (largest >= vertexCount)
+    for (std::size_t i = 0; i < count; ++i)
+      if (out[i] >= vertexCount)
+        fail(where + ": index " + std::to_string(out[i]) + " at position " + std::to_string(i) + " is out of range (" +
+             usedBy + " has " + std::to_string(vertexCount) + " vertices)");
   return out;
 }
 

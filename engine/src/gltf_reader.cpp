@@ -75,8 +75,15 @@ struct Welds {
   std::size_t count = 0;   // welded positions
   std::size_t filled = 0;  // used slots
 
-  void grow() {
-    std::vector<Entry> old(slots.size() * 2);
+  void grow() { rehash(slots.size() * 2); }
+  // Room for `more` entries at most half full, in one rehash: a primitive's vertex count is known.
+  void reserve(std::size_t more) {
+    std::size_t size = slots.size();
+    while ((filled + more) * 2 > size) size *= 2;
+    if (size != slots.size()) rehash(size);
+  }
+  void rehash(std::size_t size) {
+    std::vector<Entry> old(size);
     old.swap(slots);
     for (const Entry& e : old)
       if (e.vertex != UINT32_MAX) slots[slotFor(e.hash, [](const Entry&) { return false; })] = e;
@@ -384,6 +391,7 @@ class GltfReader {
       for (auto& key : keys_) key.deltas.resize(vertices, glm::vec3(0.0f));
     };
     sizeKeysFor(std::min(positions_.size() + (flat ? corners.size() : n), std::max(valueBound, positions_.size())));
+    weldOf.reserve(std::min(n, limits_.maxPositions));
     glm::vec3 faceNormal(0.0f);
     for (std::size_t c = 0; c < corners.size(); ++c) {
       const std::size_t triangle = c / 3 * 3;

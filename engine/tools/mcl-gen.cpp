@@ -19,6 +19,7 @@
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lang/source.h"
+#include "mcl/project/allocator.h"
 #include "mcl/project/config.h"
 #include "mcl/project/finalize.h"
 #include "mcl/project/render.h"
@@ -161,6 +162,7 @@ class ProgressBar {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcl::project::keepFreedMemoryForReuse();
   CLI::App app{"Generates vehicles from an MCL rule file as glTF 2.0 (.glb/.gltf) or OBJ"};
   std::string input, output, primary, secondary, outDir = ".";
   std::vector<std::string> settings;

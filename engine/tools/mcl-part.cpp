@@ -12,6 +12,7 @@
 #include "mcl/engine/part_file.h"
 #include "mcl/engine/part_writer.h"
 #include "mcl/lang/source.h"
+#include "mcl/project/allocator.h"
 #include "mcl/project/render.h"
 #include "mcl/project/version.h"
 
@@ -65,6 +66,7 @@ int convert(const std::string& input, const std::string& output) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcl::project::keepFreedMemoryForReuse();
   CLI::App app{"Shows a part's shape keys, anchors and bounds (Y-up metres) at given shape-key weights, or converts "
                 "the part to glTF.\n"
                 "  mcl-part PART [--weight key=value]... [--file-weights] [--json]\n"

@@ -4,7 +4,7 @@
 # mcl-part command line.
 mcl_add_test(collada_tests
   SOURCES collada_test_support.cpp test_features.cpp test_bad_input.cpp test_conformance.cpp test_corpus.cpp
-          test_part_cache.cpp test_mcl_part.cpp test_metadata.cpp test_number_text.cpp
+          test_part_cache.cpp test_mcl_part.cpp test_metadata.cpp test_number_text.cpp test_xml_reader.cpp
   LIBS mcl_engine)
 if(TARGET mcl-part)
   add_dependencies(collada_tests mcl-part)

@@ -53,11 +53,11 @@ TEST_CASE("the valid baseline of the bad-input table loads", "[collada][bad-inpu
   CHECK(mcl::engine::loadColladaText(meshDocument(kGoodPositions, "9", "0 1 2"), "good.dae", error));
 }
 
-TEST_CASE("malformed XML reports the line tinyxml2 stopped at", "[collada][bad-input]") {
+TEST_CASE("malformed XML reports the line the reader stopped at and what it found", "[collada][bad-input]") {
   const std::string text = "<?xml version=\"1.0\"?>\n<COLLADA>\n  <asset>\n  </assit>\n</COLLADA>\n";
   const auto error = loadError(text);
-  CHECK(error.message.find("malformed XML") != std::string::npos);
-  CHECK(error.line >= 3);
+  CHECK(error.message == "malformed XML: an end tag does not match its start tag (</assit> closes <asset> (line 3))");
+  CHECK(error.line == 4);
 }
 
 TEST_CASE("a document that is not COLLADA is refused", "[collada][bad-input]") {

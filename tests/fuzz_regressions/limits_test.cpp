@@ -100,7 +100,7 @@ TEST_CASE("COLLADA: node nesting deeper than the limit is refused, not recursed 
   auto part = engine::loadColladaText(colladaDocument(1, 40), "deep.dae", error, limits);
   REQUIRE_FALSE(part);
   CHECK_THAT(error.message, Catch::Contains("nested more than 32"));
-  // The default limit on a document far deeper than it (tinyxml2 itself stops at its own depth).
+  // The default limit on a document far deeper than it (the XML reader itself stops at its own depth).
   error = {};
   CHECK_FALSE(engine::loadColladaText(colladaDocument(1, 5000), "very-deep.dae", error));
   CHECK_FALSE(error.message.empty());
