@@ -594,14 +594,23 @@ std::shared_ptr<Part> loadGltfBytes(std::string_view bytes, const std::string& p
   return readGltf(bytes, path, error, limits, false);
 }
 
+// The file's bytes are needed only while its part is read: one buffer per thread, reused, so that
+// reading many parts neither zero-fills nor faults in fresh memory for each.
+namespace {
+std::string& partBytes() {
+  thread_local std::string bytes;
+  return bytes;
+}
+}  // namespace
+
 std::shared_ptr<Part> loadGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
-  std::string bytes;
+  std::string& bytes = partBytes();
   if (!readPartFile(path, error, limits, bytes)) return nullptr;
   return readGltf(bytes, path, error, limits, false);
 }
 
 std::shared_ptr<ModelInfo> describeGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
-  std::string bytes;
+  std::string& bytes = partBytes();
   if (!readPartFile(path, error, limits, bytes)) return nullptr;
   auto part = readGltf(bytes, path, error, limits, true);
   return part ? std::make_shared<ModelInfo>(describePart(*part)) : nullptr;

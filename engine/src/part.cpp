@@ -1,8 +1,12 @@
 #include "mcl/engine/part.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 #include "part_building.h"
@@ -71,24 +75,35 @@ bool readPartFile(const std::string& path, LoadError& error, const LoadLimits& l
     error.message = "this is a directory, not a part file";
     return false;
   }
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) {
+  // POSIX calls rather than a stream: one fstat for the size and reads straight into `bytes`.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
     error.message = "the file exists but cannot be opened for reading";
     return false;
   }
-  const std::streamoff size = in.tellg();
-  if (size < 0) {
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
     error.message = "cannot read the file (is it a directory?)";
     return false;
   }
-  if (std::size_t(size) > limits.maxFileBytes) {
+  const auto size = std::size_t(info.st_size);
+  if (size > limits.maxFileBytes) {
+    ::close(fd);
     error.message = "the file is " + std::to_string(size) + " bytes, more than the limit of " +
                     std::to_string(limits.maxFileBytes);
     return false;
   }
-  bytes.resize(std::size_t(size));
-  in.seekg(0);
-  if (!in.read(bytes.data(), size)) {
+  bytes.resize(size);
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::read(fd, bytes.data() + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += std::size_t(n);
+  }
+  ::close(fd);
+  if (done != size) {
     error.message = "cannot read the file";
     return false;
   }
