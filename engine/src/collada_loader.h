@@ -1,0 +1,230 @@
+// Internal to the COLLADA loader: the loader's state and the types it builds a part from, shared
+// by its parts — collada_xml.cpp (errors, XML helpers, arrays and sources, the number arrays cut
+// out of the text), collada_mesh.cpp (meshes and their primitives), collada_controllers.cpp
+// (morphs and skins), collada_scene.cpp (the node tree, instances, the part) and collada.cpp
+// (the document as a whole, the description, the entry points). One pass over the XML tree
+// builds an id index; geometry, sources and controllers are then parsed on demand as the visual
+// scene (or, without one, the libraries) reaches them. Every failure is a LoadFailure thrown at
+// the element that is wrong and turned into a LoadError at the top; nothing else escapes.
+#pragma once
+#include <tinyxml2.h>
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mcl/engine/collada.h"
+#include "mcl/engine/model_provider.h"
+#include "mcl/engine/part.h"
+
+namespace mcl::engine::collada_detail {
+
+using tinyxml2::XMLElement;
+
+struct LoadFailure {
+  std::string message;
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+};
+
+constexpr float kWhiteLuminance = 0.5f;
+// Marks a corner whose primitive has no value for a colour set or normal.
+constexpr float kAbsent = -1e30f;
+constexpr std::uint32_t kNoColor = UINT32_MAX;
+
+// A triangulated <mesh>: positions per COLLADA position index, and per triangle corner the
+// position index and the corner's attributes.
+struct Source;
+struct Mesh {
+  struct ColorSet {
+    std::string name;
+    // Per corner: its colour's item in `sources`, counted through them one after another
+    // (kNoColor where a primitive lacked the set); 4 bytes a corner, the colours stay in the
+    // sources. Primitives may give one set different sources.
+    std::vector<std::uint32_t> perCorner;
+    std::vector<const Source*> sources;
+    std::vector<std::uint32_t> firstItem;  // parallel to sources: the number of source item 0
+    std::uint32_t items = 0;
+    // The colour of an item (RGBA, alpha 1 when the source has three components).
+    glm::vec4 colorOf(std::uint32_t item) const;
+  };
+  const XMLElement* element = nullptr;
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> cornerPosition;
+  std::vector<glm::vec3> cornerNormal;  // always filled (computed where the file has none)
+  std::vector<glm::vec2> cornerTexcoord;  // empty when no primitive has TEXCOORD
+  std::vector<ColorSet> colorSets;
+};
+
+struct DeformedKey {
+  std::string name;
+  MorphMethod method = MorphMethod::Normalized;
+  float fileWeight = 0;
+  std::vector<glm::vec3> deltas;  // per position index of the mesh
+};
+
+// A mesh after its controllers: positions possibly skinned, plus the shape keys on it.
+struct Deformed {
+  const Mesh* mesh = nullptr;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::mat3> normalTransforms;  // per position, empty unless skinned
+  std::vector<DeformedKey> keys;
+};
+
+struct Source {
+  const std::vector<float>* values = nullptr;
+  std::size_t count = 0, stride = 1, offset = 0;
+  const XMLElement* element = nullptr;
+  std::string name;  // the source's name attribute, else its id
+  float at(std::size_t item, std::size_t component) const { return (*values)[offset + item * stride + component]; }
+};
+
+// In the header: the scene reads a colour per corner.
+inline glm::vec4 Mesh::ColorSet::colorOf(std::uint32_t item) const {
+  std::size_t s = sources.size() - 1;
+  while (firstItem[s] > item) --s;
+  const Source& source = *sources[s];
+  const std::size_t i = item - firstItem[s];
+  return {source.at(i, 0), source.at(i, 1), source.at(i, 2), source.stride >= 4 ? source.at(i, 3) : 1.0f};
+}
+
+struct Input {
+  std::string semantic;
+  const XMLElement* source = nullptr;
+  std::uint32_t offset = 0;
+  int set = 0;
+};
+
+// XML's whitespace; std::isspace is a library call per character on hot paths.
+inline bool isXmlSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+
+// Whether an anchor layer's colour marks its region (luminance at least kWhiteLuminance).
+inline bool isWhite(const glm::vec4& c) {
+  return c.x != kAbsent && 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z >= kWhiteLuminance;
+}
+
+class Loader {
+ public:
+  // `describeOnly`: describe() will be asked, part() not; render vertices are not welded then.
+  Loader(std::string_view text, const std::string& path, const LoadLimits& limits, bool describeOnly = false)
+      : text_(text), path_(path), limits_(limits), describeOnly_(describeOnly) {}
+
+  // Parses and validates the whole document; every LoadFailure is thrown from here.
+  void run();
+  // After run(): the part, or only what the front end needs of it (the same as describePart of
+  // the part, without building its per-vertex arrays and shape-key normals).
+  std::shared_ptr<Part> part();
+  ModelInfo describe() const;
+
+ private:
+  // --- errors -----------------------------------------------------------------------------
+  [[noreturn]] void fail(const XMLElement* at, const std::string& message) const;
+  // For a bad token inside an element's text: the line and column of the token itself.
+  [[noreturn]] void failInText(const XMLElement* at, std::string_view elementText, std::size_t offset,
+                               const std::string& message) const;
+  std::uint32_t columnOf(std::uint32_t line, const std::string& needle) const;
+
+  // --- XML helpers --------------------------------------------------------------------------
+  std::string_view textOf(const XMLElement* e) const;
+  bool hollowBulkText(std::string& hollowed, std::vector<std::string_view>& spans) const;
+  bool mapBulkText(const std::vector<std::string_view>& spans);
+  static const char* attr(const XMLElement* e, const char* name) { return e->Attribute(name); }
+  std::size_t unsignedAttr(const XMLElement* e, const char* name, std::size_t fallback) const;
+  // Resolves a "#id" reference; a reference into another file is refused.
+  const XMLElement* resolve(const XMLElement* from, const char* attributeName, const char* expectedTag) const;
+  const XMLElement* resolveUrl(const XMLElement* from, std::string_view url, const char* expectedTag) const;
+  const XMLElement* findId(const XMLElement* from, std::string_view id, const char* expectedTag) const;
+  void indexIds(const XMLElement* root);
+
+  // --- arrays and sources -----------------------------------------------------------------
+  const std::vector<float>& floatArray(const XMLElement* array);
+  const Source& source(const XMLElement* sourceElement, std::size_t components);
+  Source readSource(const XMLElement* sourceElement);
+  std::vector<std::string> nameArray(const XMLElement* sourceElement);
+  std::vector<Input> inputsOf(const XMLElement* parent);
+
+  // --- meshes -----------------------------------------------------------------------------
+  const Mesh& mesh(const XMLElement* geometry);
+  void readPrimitive(const XMLElement* primitive, const XMLElement* verticesElement, Mesh& mesh);
+  class PrimitiveReader;  // readPrimitive's state (collada_mesh.cpp)
+  static void triangulate(const std::vector<glm::vec3>& points, std::vector<std::uint32_t>& out);
+
+  // --- controllers and scene ----------------------------------------------------------------
+  Deformed deformed(const XMLElement* from, const char* url, int depth);
+  void applyMorph(const XMLElement* morph, Deformed& base);
+  void applySkin(const XMLElement* skin, Deformed& base);
+  glm::mat4 localTransform(const XMLElement* node);
+  void computeNodeWorlds(const XMLElement* node, const glm::mat4& parent, int depth);
+  void walkNode(const XMLElement* node, const glm::mat4& parent, int depth);
+  // instance_node can reuse a node many times at every level: bound the whole walk, not just its depth.
+  void countNodeVisit(const XMLElement* node);
+  std::size_t nodeVisits_ = 0;
+  std::size_t shapeKeyValues_ = 0;
+  void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
+  std::vector<float> floats(const XMLElement* e, std::size_t expected);
+  void finish(Part& part);
+
+  std::string_view text_;
+  std::string path_;
+  LoadLimits limits_;
+  tinyxml2::XMLDocument doc_;
+  std::unordered_map<std::string_view, const XMLElement*> ids_;
+  std::unordered_map<const XMLElement*, std::vector<float>> floatArrays_;
+  std::unordered_map<const XMLElement*, Source> sources_;
+  std::unordered_map<const XMLElement*, Mesh> meshes_;
+  std::unordered_map<const XMLElement*, glm::mat4> nodeWorlds_;
+  std::vector<const XMLElement*> sceneNodes_;  // the keys of nodeWorlds_ in the order the scene reaches them
+  // Contents of the number-array elements, read straight from the file text (see hollowBulkText).
+  std::unordered_map<const XMLElement*, std::string_view> bulkText_;
+  mutable std::deque<std::string> joinedTexts_;
+  std::unordered_set<const XMLElement*> controllersUsedInScene_;
+  glm::mat4 toYUpMetres_{1.0f};
+
+  // The part being assembled.
+  struct VertexKey {
+    std::uint32_t position;
+    glm::vec3 normal;
+    glm::vec4 color;
+    glm::vec2 texcoord;
+    bool operator==(const VertexKey& o) const {
+      return position == o.position && normal == o.normal && color == o.color && texcoord == o.texcoord;
+    }
+  };
+  struct KeySegment {
+    std::uint32_t firstPosition;
+    std::vector<glm::vec3> deltas;
+  };
+  struct PartKey {
+    std::string name;
+    float fileWeight = 0;
+    std::vector<KeySegment> segments;
+  };
+  std::vector<glm::vec3> globalPositions_;
+  // Render vertices, deduplicated per position: the corners of one position are few, so a
+  // chain per position beats hashing every corner.
+  std::vector<VertexKey> vertices_;
+  std::vector<std::uint32_t> firstVertexOfPosition_;  // UINT32_MAX: none yet
+  std::vector<std::uint32_t> nextVertexOfPosition_;   // parallel to vertices_
+  std::vector<std::uint32_t> indices_;
+  bool anyTexcoord_ = false;
+  const bool describeOnly_;
+  std::vector<bool> positionUsed_;  // describeOnly_: positions that some triangle corner uses
+  std::size_t triangles_ = 0;       // describeOnly_: triangles seen
+  std::vector<PartKey> keys_;
+  std::optional<MorphMethod> morphMethod_;
+  std::map<std::string, std::set<std::uint32_t>> anchorPositions_;  // name → white position indices
+  std::vector<std::string> anchorOrder_;
+  std::vector<StaticAnchor> staticAnchors_;
+};
+
+}  // namespace mcl::engine::collada_detail
