@@ -1,0 +1,143 @@
+// reparse: an edit changes a run of chunks; the chunks before and after it are taken over from
+// the earlier parse, their declarations and comments moved by the edit's length.
+#include <algorithm>
+
+#include "mcl/lang/incremental.h"
+#include "parser_internal.h"
+
+namespace mcl {
+namespace {
+
+using parser_detail::ChunkResult;
+
+// Moves every range of a declaration by `delta` (a reused declaration in its new place).
+// Iterative: a chain `a + b + c …` nests as deep as it is long.
+void shiftRange(TextRange& r, std::int64_t delta) {
+  if (r.begin == 0 && r.end == 0) return;  // a range the node does not have (no name, no arguments)
+  r.begin = static_cast<std::uint32_t>(r.begin + delta);
+  r.end = static_cast<std::uint32_t>(r.end + delta);
+}
+void shiftExprs(std::vector<ast::Expr*>& pending, std::int64_t delta) {
+  while (!pending.empty()) {
+    ast::Expr* e = pending.back();
+    pending.pop_back();
+    shiftRange(e->range, delta);
+    shiftRange(e->nameRange, delta);
+    shiftRange(e->memberRange, delta);
+    shiftRange(e->opRange, delta);
+    for (auto& child : e->operands)
+      if (child) pending.push_back(child.get());
+  }
+}
+void shiftBranch(ast::Branch& b, std::int64_t delta, std::vector<ast::Expr*>& pending) {
+  shiftRange(b.range, delta);
+  shiftRange(b.call.range, delta);
+  shiftRange(b.call.calleeRange, delta);
+  shiftRange(b.call.argsRange, delta);
+  for (auto& a : b.call.args)
+    if (a) pending.push_back(a.get());
+  if (b.quantity) pending.push_back(b.quantity.get());
+}
+void shiftDecl(ast::Decl& decl, std::int64_t delta, std::vector<ast::Expr*>& pending) {
+  if (delta == 0) return;
+  shiftRange(decl.range, delta);
+  shiftRange(decl.nameRange, delta);
+  switch (decl.kind) {
+    case ast::DeclKind::Attr: {
+      auto& a = static_cast<ast::AttrDecl&>(decl);
+      shiftRange(a.typeRange, delta);
+      shiftRange(a.argsRange, delta);
+      for (auto& arg : a.args)
+        if (arg) pending.push_back(arg.get());
+      break;
+    }
+    case ast::DeclKind::Model: shiftRange(static_cast<ast::ModelDecl&>(decl).pathRange, delta); break;
+    case ast::DeclKind::Include: shiftRange(static_cast<ast::IncludeDecl&>(decl).pathRange, delta); break;
+    case ast::DeclKind::Start: break;
+    case ast::DeclKind::Rule: {
+      auto& r = static_cast<ast::RuleDecl&>(decl);
+      shiftRange(r.arrowRange, delta);
+      for (auto& item : r.items) {
+        shiftRange(item.range, delta);
+        if (item.condition) pending.push_back(item.condition.get());
+        shiftBranch(item.then, delta, pending);
+        if (item.otherwise) shiftBranch(*item.otherwise, delta, pending);
+      }
+      break;
+    }
+  }
+  shiftExprs(pending, delta);
+}
+
+}  // namespace
+
+ParseResult reparse(FileId file, std::string_view text, EarlierParse earlier, const ParseOptions& options) {
+  if (!earlier.tree || !earlier.chunks) return parse(file, text, options);
+  const std::vector<ParsedChunk>& before = *earlier.chunks;
+  std::vector<TextRange> chunks = parser_detail::resplit(text, earlier.text, before);
+  auto same = [&](const ParsedChunk& old, TextRange now) {
+    return old.clean && old.range.size() == now.size() && old.range.end <= earlier.text.size() &&
+           earlier.text.compare(old.range.begin, old.range.size(), text.substr(now.begin, now.size())) == 0;
+  };
+  // The common prefix and suffix of the two chunk lists; what lies between is parsed.
+  const std::size_t n = before.size(), m = chunks.size();
+  std::size_t prefix = 0, suffix = 0;
+  while (prefix < n && prefix < m && same(before[prefix], chunks[prefix])) ++prefix;
+  while (suffix < n - prefix && suffix < m - prefix && same(before[n - 1 - suffix], chunks[m - 1 - suffix])) ++suffix;
+
+  // Which earlier declarations and comments lie in each earlier chunk (both lists are in order).
+  std::vector<std::size_t> firstDecl(n + 1), firstComment(n + 1);
+  {
+    auto& decls = earlier.tree->decls;
+    auto& comments = earlier.tree->comments;
+    std::size_t d = 0, c = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      while (d < decls.size() && decls[d]->range.begin < before[k].range.begin) ++d;
+      firstDecl[k] = d;
+      while (c < comments.size() && comments[c].range.begin < before[k].range.begin) ++c;
+      firstComment[k] = c;
+    }
+    firstDecl[n] = decls.size();
+    firstComment[n] = comments.size();
+  }
+
+  ParseResult result;
+  result.tree.file = file;
+  result.chunks.reserve(m);
+  result.tree.decls.reserve(earlier.tree->decls.size() + 1);
+  result.tree.comments.reserve(earlier.tree->comments.size() + 1);
+  std::vector<ast::Expr*> pending;  // shiftDecl's work list, reused
+  auto take = [&](std::size_t old, TextRange now) {
+    const std::int64_t delta = static_cast<std::int64_t>(now.begin) - before[old].range.begin;
+    for (std::size_t d = firstDecl[old]; d < firstDecl[old + 1]; ++d) {
+      auto& decl = earlier.tree->decls[d];
+      if (!decl || decl->range.begin >= before[old].range.end) continue;
+      shiftDecl(*decl, delta, pending);
+      result.reused.push_back({decl.get(), delta});
+      result.tree.decls.push_back(std::move(decl));
+    }
+    for (std::size_t c = firstComment[old]; c < firstComment[old + 1]; ++c) {
+      ast::Comment comment = earlier.tree->comments[c];
+      if (comment.range.begin >= before[old].range.end) continue;
+      shiftRange(comment.range, delta);
+      result.tree.comments.push_back(comment);
+    }
+    result.chunks.push_back({now, true});
+  };
+  for (std::size_t k = 0; k < prefix; ++k) take(k, chunks[k]);
+  for (std::size_t k = prefix; k < m - suffix; ++k) {
+    ChunkResult part = parser_detail::parseChunk(file, text, chunks[k], options.directParser);
+    result.chunks.push_back({chunks[k], part.diagnostics.empty()});
+    for (auto& d : part.decls) result.tree.decls.push_back(std::move(d));
+    for (auto& c : part.comments) result.tree.comments.push_back(c);
+    for (auto& d : part.diagnostics) result.diagnostics.push_back(std::move(d));
+  }
+  for (std::size_t k = m - suffix; k < m; ++k) take(n - (m - k), chunks[k]);
+  // What was not taken stays behind, in order, without the holes the moves left.
+  auto& rest = earlier.tree->decls;
+  rest.erase(std::remove(rest.begin(), rest.end(), nullptr), rest.end());
+  parser_detail::assemble(result, text, options);
+  return result;
+}
+
+}  // namespace mcl
