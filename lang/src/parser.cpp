@@ -1,11 +1,12 @@
 // Text → AST. The file is first split into declaration chunks (each ends at a ';' or where the
 // next declaration evidently starts), and each chunk is lexed and parsed on its own. This bounds
 // error recovery to one declaration, so a broken rule never swallows the next one, and it lets an
-// editor re-parse only the chunks an edit touched (reparse).
+// editor re-parse only the chunks an edit touched (reparse). This file parses a chunk and
+// assembles the file; the other parts of the parser are listed in parser_internal.h.
 #include "mcl/lang/parser.h"
 
-#include <thread>
 #include <cstring>
+#include <thread>
 
 #include "antlr_support.h"
 #include "direct_parser.h"
