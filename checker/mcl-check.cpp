@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -59,6 +60,40 @@ bool colorWanted(const std::string& mode, bool toFile) {
   const char* noColor = std::getenv("NO_COLOR");
   const char* term = std::getenv("TERM");
   return isatty(STDOUT_FILENO) && !(noColor && *noColor) && !(term && std::string(term) == "dumb");
+}
+
+// --fix and --diff: the fixes of every file, with what is left reported as a check would. With
+// --diff they are printed and the exit status is returned; with --fix they are written (a file
+// that cannot be written sets `status`) and `report` holds what is left.
+std::optional<int> runFixes(const std::vector<std::string>& files, const mcl::checker::CheckOptions& options,
+                            mcl::FixPolicy policy, bool diff, mcl::checker::OutputOptions& out,
+                            mcl::checker::Report& report, int& status) {
+  mcl::checker::FixOutcome outcome = mcl::checker::fixFiles(files, options, policy);
+  for (const std::string& path : outcome.reverted)
+    std::cerr << "mcl-check: warning: '" << mcl::project::displayPath(path, out.baseDirectory)
+              << "': some fixes were not applied because they introduced errors\n";
+  if (diff) {
+    for (const auto& [path, after] : outcome.fixed)
+      std::cout << mcl::checker::unifiedDiff(mcl::project::displayPath(path, out.baseDirectory),
+                                             outcome.original.at(path), after);
+    for (const auto& error : outcome.report.ioErrors) std::cerr << "mcl-check: error: " << error << "\n";
+    if (!outcome.report.ioErrors.empty() || status == kExitUsage) return kExitUsage;
+    return outcome.fixed.empty() ? kExitClean : kExitFindings;
+  }
+  for (const auto& [path, after] : outcome.fixed) {
+    std::string error;
+    if (!mcl::writeFileAtomically(path, after, error)) {
+      std::cerr << "mcl-check: error: " << error << "\n";
+      status = kExitUsage;
+    }
+  }
+  out.fixing = true;
+  out.fixesApplied = outcome.fixesApplied;
+  if (out.format != mcl::checker::Format::Text)  // machine formats keep stdout to themselves
+    std::cerr << "mcl-check: fixed " << outcome.fixesApplied << (outcome.fixesApplied == 1 ? " finding" : " findings")
+              << " in " << outcome.fixed.size() << (outcome.fixed.size() == 1 ? " file" : " files") << "\n";
+  report = std::move(outcome.report);
+  return std::nullopt;
 }
 
 int run(int argc, char** argv) {
@@ -176,32 +211,8 @@ int run(int argc, char** argv) {
 
   mcl::checker::Report report;
   if (fix || diff) {
-    auto policy = unsafeFixes ? mcl::FixPolicy::SafeAndUnsafe : mcl::FixPolicy::SafeOnly;
-    mcl::checker::FixOutcome outcome = mcl::checker::fixFiles(discovery.files, options, policy);
-    for (const std::string& path : outcome.reverted)
-      std::cerr << "mcl-check: warning: '" << mcl::project::displayPath(path, out.baseDirectory)
-                << "': some fixes were not applied because they introduced errors\n";
-    if (diff) {
-      for (const auto& [path, after] : outcome.fixed)
-        std::cout << mcl::checker::unifiedDiff(mcl::project::displayPath(path, out.baseDirectory),
-                                               outcome.original.at(path), after);
-      for (const auto& error : outcome.report.ioErrors) std::cerr << "mcl-check: error: " << error << "\n";
-      if (!outcome.report.ioErrors.empty() || status == kExitUsage) return kExitUsage;
-      return outcome.fixed.empty() ? kExitClean : kExitFindings;
-    }
-    for (const auto& [path, after] : outcome.fixed) {
-      std::string error;
-      if (!mcl::writeFileAtomically(path, after, error)) {
-        std::cerr << "mcl-check: error: " << error << "\n";
-        status = kExitUsage;
-      }
-    }
-    out.fixing = true;
-    out.fixesApplied = outcome.fixesApplied;
-    if (out.format != mcl::checker::Format::Text)  // machine formats keep stdout to themselves
-      std::cerr << "mcl-check: fixed " << outcome.fixesApplied << (outcome.fixesApplied == 1 ? " finding" : " findings")
-                << " in " << outcome.fixed.size() << (outcome.fixed.size() == 1 ? " file" : " files") << "\n";
-    report = std::move(outcome.report);
+    const auto policy = unsafeFixes ? mcl::FixPolicy::SafeAndUnsafe : mcl::FixPolicy::SafeOnly;
+    if (const auto diffStatus = runFixes(discovery.files, options, policy, diff, out, report, status)) return *diffStatus;
   } else {
     report = mcl::checker::check(discovery.files, options);
   }

@@ -24,15 +24,6 @@ constexpr std::uint32_t kDeepestSupported = 250;
 constexpr std::uint32_t kDeepestSupported = 1000;
 #endif
 
-Diagnostic makeError(const char* code, SourceLocation where, std::string message) {
-  Diagnostic d;
-  d.code = code;
-  d.severity = Severity::Error;
-  d.where = where;
-  d.message = std::move(message);
-  return d;
-}
-
 std::string formatNumber(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", value);
@@ -711,6 +702,15 @@ PreviewResult generatePreview(const CompiledProgram& program, const GenerationRe
     result.nodes.push_back(std::move(out));
   }
   return result;
+}
+
+Diagnostic makeError(const char* code, SourceLocation where, std::string message) {
+  Diagnostic d;
+  d.code = code;
+  d.severity = Severity::Error;
+  d.where = where;
+  d.message = std::move(message);
+  return d;
 }
 
 }  // namespace mcl::engine

@@ -26,12 +26,7 @@ class Compiler {
 
  private:
   void error(const char* code, SourceLocation where, std::string message) {
-    Diagnostic d;
-    d.code = code;
-    d.severity = Severity::Error;
-    d.where = where;
-    d.message = std::move(message);
-    diagnostics_.push_back(std::move(d));
+    diagnostics_.push_back(makeError(code, where, std::move(message)));
     failed_ = true;
   }
 

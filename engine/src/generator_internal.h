@@ -98,6 +98,9 @@ inline std::uint64_t mix64(std::uint64_t x) {
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
   return x ^ (x >> 31);
 }
+// An error of compiling or running a program, at `where`.
+Diagnostic makeError(const char* code, SourceLocation where, std::string message);
+
 // Uniform in [0, 1) from a hash.
 inline double unitInterval(std::uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 

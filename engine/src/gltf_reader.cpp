@@ -295,6 +295,54 @@ class GltfReader {
     return keys_.size() - 1;
   }
 
+  // An anchor layer of a primitive: its anchor's slot and, per vertex, whether it is white.
+  using AnchorLayer = std::pair<std::size_t, std::vector<bool>>;
+
+  // Anchor layers: colour-like custom attributes of the primitive `pw` of `n` vertices.
+  std::vector<AnchorLayer> anchorLayers(const Json& attributes, const std::string& pw, std::size_t n) {
+    const std::string aw = pw + ".attributes";
+    const std::size_t bound = limits_.maxPositions;
+    std::vector<AnchorLayer> layers;
+    for (auto it = attributes.begin(); it != attributes.end(); ++it) {
+      const std::string anchor = anchorNameOfAttribute(it.key());
+      if (anchor.empty()) continue;
+      const std::size_t accessor = indexMember(attributes, it.key().c_str(), aw, 0);
+      const Json& a = doc_.element("accessors", accessor, aw + "." + it.key());
+      const std::string type = stringMember(a, "type", at("accessors", accessor));
+      if (type != "VEC3" && type != "VEC4") continue;  // not a colour layer: some other custom data
+      std::vector<bool> white = doc_.flags(accessor, {"VEC3", "VEC4"}, aw + "." + it.key(), bound, isWhite);
+      if (white.size() != n)
+        fail(pw + ": " + it.key() + " has " + std::to_string(white.size()) + " elements, POSITION has " + std::to_string(n));
+      // Slotted now, in the file's order: a layer painted all black is still an anchor, as in COLLADA.
+      layers.emplace_back(anchorSlot(anchor), std::move(white));
+    }
+    return layers;
+  }
+
+  // The morph targets of the primitive `pw`: the shape key of each and its POSITION deltas
+  // (empty when the target has none), each checked by `sameCount` against the vertex count.
+  template <class SameCount>
+  void readTargets(const Json& targets, const std::string& pw, const std::vector<std::string>& names,
+                   const std::vector<float>& weights, const SameCount& sameCount, std::vector<std::size_t>& keyOfTarget,
+                   std::vector<DecodedFloats>& targetDeltas) {
+    const std::size_t bound = limits_.maxPositions;
+    std::unordered_set<std::string> seen;
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      const std::string tw = pw + ".targets[" + std::to_string(t) + "]";
+      if (!targets[t].is_object()) fail(tw + " must be an object");
+      std::string name = t < names.size() && !names[t].empty() ? names[t] : gltf_convention::unnamedTargetName(t);
+      if (!seen.insert(name).second) fail(tw + " is named '" + name + "' like an earlier target of the same mesh");
+      keyOfTarget.push_back(keyIndex(name, t < weights.size() ? weights[t] : 0.0f));
+      DecodedFloats d;
+      const std::size_t accessor = indexMember(targets[t], "POSITION", tw, SIZE_MAX);
+      if (accessor != SIZE_MAX) {
+        d = doc_.floats(accessor, {"VEC3"}, tw + ".POSITION", bound);
+        sameCount(d, tw + ".POSITION");
+      }
+      targetDeltas.push_back(std::move(d));
+    }
+  }
+
   void addPrimitive(const Json& prim, const std::string& pw, const Json* targets, const std::vector<std::string>& names,
                     const std::vector<float>& weights, const glm::mat4& world, const glm::mat3& linear,
                     const glm::mat3& normalMatrix, bool mirrored, Welds& weldOf) {
@@ -325,41 +373,11 @@ class GltfReader {
       texcoord = doc_.floats(attribute("TEXCOORD_0"), {"VEC2"}, aw + ".TEXCOORD_0", bound);
       sameCount(texcoord, "TEXCOORD_0");
     }
-    // Anchor layers: colour-like custom attributes.
-    std::vector<std::pair<std::size_t, std::vector<bool>>> layers;  // anchor slot, white per vertex
-    for (auto it = attributes->begin(); it != attributes->end(); ++it) {
-      const std::string anchor = anchorNameOfAttribute(it.key());
-      if (anchor.empty()) continue;
-      const std::size_t accessor = indexMember(*attributes, it.key().c_str(), aw, 0);
-      const Json& a = doc_.element("accessors", accessor, aw + "." + it.key());
-      const std::string type = stringMember(a, "type", at("accessors", accessor));
-      if (type != "VEC3" && type != "VEC4") continue;  // not a colour layer: some other custom data
-      std::vector<bool> white = doc_.flags(accessor, {"VEC3", "VEC4"}, aw + "." + it.key(), bound, isWhite);
-      if (white.size() != n)
-        fail(pw + ": " + it.key() + " has " + std::to_string(white.size()) + " elements, POSITION has " + std::to_string(n));
-      // Slotted now, in the file's order: a layer painted all black is still an anchor, as in COLLADA.
-      layers.emplace_back(anchorSlot(anchor), std::move(white));
-    }
+    const std::vector<AnchorLayer> layers = anchorLayers(*attributes, pw, n);
     // Morph targets: POSITION deltas, in the node's frame.
     std::vector<std::size_t> keyOfTarget;
     std::vector<DecodedFloats> targetDeltas;
-    if (targets) {
-      std::unordered_set<std::string> seen;
-      for (std::size_t t = 0; t < targets->size(); ++t) {
-        const std::string tw = pw + ".targets[" + std::to_string(t) + "]";
-        if (!(*targets)[t].is_object()) fail(tw + " must be an object");
-        std::string name = t < names.size() && !names[t].empty() ? names[t] : gltf_convention::unnamedTargetName(t);
-        if (!seen.insert(name).second) fail(tw + " is named '" + name + "' like an earlier target of the same mesh");
-        keyOfTarget.push_back(keyIndex(name, t < weights.size() ? weights[t] : 0.0f));
-        DecodedFloats d;
-        const std::size_t accessor = indexMember((*targets)[t], "POSITION", tw, SIZE_MAX);
-        if (accessor != SIZE_MAX) {
-          d = doc_.floats(accessor, {"VEC3"}, tw + ".POSITION", bound);
-          sameCount(d, tw + ".POSITION");
-        }
-        targetDeltas.push_back(std::move(d));
-      }
-    }
+    if (targets) readTargets(*targets, pw, names, weights, sameCount, keyOfTarget, targetDeltas);
 
     const std::vector<std::uint32_t> corners = triangles(prim, pw, n);
     if (triangles_ + corners.size() / 3 > limits_.maxTriangles)

@@ -19,6 +19,14 @@ void appendNumber(std::string& out, std::size_t value) {
   out.append(text, result.ptr);
 }
 
+// " x y z": the three numbers of a vertex line, each after a space.
+void appendNumbers(std::string& out, const glm::vec3& v) {
+  for (int k = 0; k < 3; ++k) {
+    out += ' ';
+    appendNumber(out, v[k]);
+  }
+}
+
 // OBJ names end at white space.
 std::string objName(const std::string& name) {
   std::string out = name;
@@ -49,30 +57,16 @@ void writeObj(const Scene& scene, std::string& out) {
     }
     const bool hasColors = mesh.colors.size() == mesh.positions.size();
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      const glm::vec3 p = origin + mesh.positions[v];
-      out += "v ";
-      appendNumber(out, p.x);
-      out += ' ';
-      appendNumber(out, p.y);
-      out += ' ';
-      appendNumber(out, p.z);
-      if (hasColors) {
-        for (int c = 0; c < 3; ++c) {
-          out += ' ';
-          appendNumber(out, mesh.colors[v][c]);
-        }
-      }
+      out += 'v';
+      appendNumbers(out, origin + mesh.positions[v]);
+      if (hasColors) appendNumbers(out, glm::vec3(mesh.colors[v]));  // RGB; OBJ has no alpha
       out += '\n';
     }
     const bool hasNormals = mesh.normals.size() == mesh.positions.size();
     if (hasNormals)
       for (const glm::vec3& n : mesh.normals) {
-        out += "vn ";
-        appendNumber(out, n.x);
-        out += ' ';
-        appendNumber(out, n.y);
-        out += ' ';
-        appendNumber(out, n.z);
+        out += "vn";
+        appendNumbers(out, n);
         out += '\n';
       }
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {

@@ -44,15 +44,6 @@ void printDiagnostic(const Program* program, const Diagnostic& d) {
   project::renderDiagnostic(std::cerr, d, files, render);
 }
 
-const char* originName(AttrOrigin origin) {
-  switch (origin) {
-    case AttrOrigin::Declared: return "declared";
-    case AttrOrigin::BuiltIn: return "builtin";
-    case AttrOrigin::ShapeKey: return "shapeKey";
-  }
-  return "declared";
-}
-
 void printAttributes(const Program& program, const CompiledProgram& compiled, bool json) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const AttributeSlot& slot : compiled.attributes()) {
@@ -68,7 +59,7 @@ void printAttributes(const Program& program, const CompiledProgram& compiled, bo
     }
     if (slot.type == ast::AttrType::Bool) a["default"] = slot.defaultValue != 0;
     else a["default"] = number(slot.defaultValue);
-    a["origin"] = originName(slot.origin);
+    a["origin"] = attrOriginName(slot.origin);
     if (slot.definition.file != kNoFile && slot.definition.file < program.files.size()) {
       const SourceFile& file = program.file(slot.definition.file);
       const LineColumn lc = file.lines.toLineColumn(slot.definition.range.begin, ColumnUnit::Utf8Bytes);
@@ -157,6 +148,99 @@ class ProgressBar {
   std::atomic<std::size_t> done_{0};
   std::mutex mutex_;
 };
+
+// How the vehicles are written.
+struct VehicleOutput {
+  OutputFormat format = OutputFormat::Glb;
+  std::string stem;                // the rule file's name without its extension
+  const char* extension = ".glb";  // of the format
+  ExportOptions exportOptions;
+  bool dryRun = false;  // generate, write nothing
+};
+
+// One vehicle into `path`.
+int generateOne(const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,
+                const GenerationRequest& request, const VehicleOutput& out, const std::string& path, bool tree) {
+  Generator generator(compiled);
+  Scene scene;
+  std::vector<Diagnostic> errors;
+  if (!generator.generate(request, scene, errors)) {
+    for (const auto& d : errors) printDiagnostic(&program, d);
+    return 1;
+  }
+  if (tree) printTree(program, scene);
+  if (out.dryRun) {
+    std::fprintf(stderr, "mcl-gen: %zu containers, %zu parts, %zu triangles (dry run, nothing written)\n",
+                 scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
+    return 0;
+  }
+  std::string bytes, error;
+  writeScene(scene, out.format, out.exportOptions, bytes);
+  if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
+    std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
+    return 1;
+  }
+  std::fprintf(stderr, "mcl-gen: wrote %s: %zu containers, %zu parts, %zu triangles\n", path.c_str(),
+               scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
+  return 0;
+}
+
+// `count` vehicles into `outDir`: workers take the next vehicle number; each vehicle i uses
+// seed S + i.
+int generateBatch(const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,
+                  const GenerationRequest& request, const VehicleOutput& out, std::size_t count, unsigned jobs,
+                  const std::string& outDir) {
+  if (!out.dryRun) {
+    std::error_code error;
+    std::filesystem::create_directories(outDir, error);
+    if (error) {
+      std::fprintf(stderr, "mcl-gen: error: cannot create %s: %s\n", outDir.c_str(), error.message().c_str());
+      return 1;
+    }
+  }
+  std::atomic<std::size_t> next{0}, failed{0}, triangles{0};
+  std::mutex printMutex;
+  ProgressBar progress(count, true);
+  const auto started = std::chrono::steady_clock::now();
+  const auto work = [&] {
+    Generator generator(compiled);
+    Scene scene;
+    std::string bytes, error;
+    std::vector<Diagnostic> errors;
+    for (std::size_t i; (i = next++) < count;) {
+      GenerationRequest vehicle = request;
+      vehicle.seed = request.seed + i;
+      errors.clear();
+      if (!generator.generate(vehicle, scene, errors)) {
+        ++failed;
+        std::lock_guard<std::mutex> lock(printMutex);
+        std::fprintf(stderr, "mcl-gen: seed %llu:\n", static_cast<unsigned long long>(vehicle.seed));
+        for (const auto& d : errors) printDiagnostic(&program, d);
+      } else {
+        triangles += scene.triangleCount();
+        if (!out.dryRun) {
+          writeScene(scene, out.format, out.exportOptions, bytes);
+          const std::string path = outDir + "/" + out.stem + "-" + std::to_string(vehicle.seed) + out.extension;
+          if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
+            ++failed;
+            std::lock_guard<std::mutex> lock(printMutex);
+            std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
+          }
+        }
+      }
+      progress.advance();
+    }
+  };
+  std::vector<std::thread> workers;
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(jobs, count));
+  for (unsigned t = 0; t < threads; ++t) workers.emplace_back(work);
+  for (auto& worker : workers) worker.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::fprintf(stderr, "mcl-gen: %zu of %zu vehicles in %.3f s (%.0f vehicles/s, %zu triangles)%s\n",
+               count - failed.load(), count, seconds, count / std::max(seconds, 1e-9), triangles.load(),
+               out.dryRun ? ", nothing written" : "");
+  return failed > 0 ? 1 : 0;
+}
 
 }  // namespace
 
@@ -258,85 +342,12 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  const std::string stem = std::filesystem::path(rootPath).stem().string();
-  const char* extension = format == OutputFormat::Glb ? ".glb" : format == OutputFormat::Gltf ? ".gltf" : ".obj";
-  ExportOptions exportOptions;
-
-  if (count == 0) {
-    Generator generator(compiled);
-    Scene scene;
-    std::vector<Diagnostic> errors;
-    if (!generator.generate(request, scene, errors)) {
-      for (const auto& d : errors) printDiagnostic(program.get(), d);
-      return 1;
-    }
-    if (tree) printTree(*program, scene);
-    if (dryRun) {
-      std::fprintf(stderr, "mcl-gen: %zu containers, %zu parts, %zu triangles (dry run, nothing written)\n",
-                   scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
-      return 0;
-    }
-    const std::string path = output.empty() ? stem + extension : output;
-    std::string bytes, error;
-    writeScene(scene, format, exportOptions, bytes);
-    if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
-      std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
-      return 1;
-    }
-    std::fprintf(stderr, "mcl-gen: wrote %s: %zu containers, %zu parts, %zu triangles\n", path.c_str(),
-                 scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
-    return 0;
-  }
-
-  // Batch: workers take the next vehicle number; each vehicle i uses seed S + i.
-  if (!dryRun) {
-    std::error_code error;
-    std::filesystem::create_directories(outDir, error);
-    if (error) {
-      std::fprintf(stderr, "mcl-gen: error: cannot create %s: %s\n", outDir.c_str(), error.message().c_str());
-      return 1;
-    }
-  }
-  std::atomic<std::size_t> next{0}, failed{0}, triangles{0};
-  std::mutex printMutex;
-  ProgressBar progress(count, true);
-  const auto started = std::chrono::steady_clock::now();
-  const auto work = [&] {
-    Generator generator(compiled);
-    Scene scene;
-    std::string bytes, error;
-    std::vector<Diagnostic> errors;
-    for (std::size_t i; (i = next++) < count;) {
-      GenerationRequest vehicle = request;
-      vehicle.seed = seed + i;
-      errors.clear();
-      if (!generator.generate(vehicle, scene, errors)) {
-        ++failed;
-        std::lock_guard<std::mutex> lock(printMutex);
-        std::fprintf(stderr, "mcl-gen: seed %llu:\n", static_cast<unsigned long long>(vehicle.seed));
-        for (const auto& d : errors) printDiagnostic(program.get(), d);
-      } else {
-        triangles += scene.triangleCount();
-        if (!dryRun) {
-          writeScene(scene, format, exportOptions, bytes);
-          const std::string path = outDir + "/" + stem + "-" + std::to_string(vehicle.seed) + extension;
-          if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
-            ++failed;
-            std::lock_guard<std::mutex> lock(printMutex);
-            std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
-          }
-        }
-      }
-      progress.advance();
-    }
-  };
-  std::vector<std::thread> workers;
-  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(jobs, count));
-  for (unsigned t = 0; t < threads; ++t) workers.emplace_back(work);
-  for (auto& worker : workers) worker.join();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  std::fprintf(stderr, "mcl-gen: %zu of %zu vehicles in %.3f s (%.0f vehicles/s, %zu triangles)%s\n",
-               count - failed.load(), count, seconds, count / std::max(seconds, 1e-9), triangles.load(),
-               dryRun ? ", nothing written" : "");
-  return failed > 0 ? 1 : 0;
+  VehicleOutput out;
+  out.format = format;
+  out.stem = std::filesystem::path(rootPath).stem().string();
+  out.extension = format == OutputFormat::Glb ? ".glb" : format == OutputFormat::Gltf ? ".gltf" : ".obj";
+  out.dryRun = dryRun;
+  if (count == 0)
+    return generateOne(*program, compiled, request, out, output.empty() ? out.stem + out.extension : output, tree);
+  return generateBatch(*program, compiled, request, out, count, jobs, outDir);
 }

@@ -1,5 +1,7 @@
 #include "direct_parser.h"
 
+#include <type_traits>
+
 #include "MCLLexer.h"
 #include "ast_building.h"
 
@@ -22,9 +24,9 @@ class DirectParser {
     std::unique_ptr<ast::Decl> decl;
     switch (peek()) {
       case MCLLexer::ATTR: decl = attr(); break;
-      case MCLLexer::MODEL: decl = pathDeclaration<ast::ModelDecl>(true); break;
-      case MCLLexer::INCLUDE: decl = pathDeclaration<ast::IncludeDecl>(false); break;
-      case MCLLexer::START: decl = start(); break;
+      case MCLLexer::MODEL: decl = keywordDeclaration<ast::ModelDecl>(true); break;
+      case MCLLexer::INCLUDE: decl = keywordDeclaration<ast::IncludeDecl>(false); break;
+      case MCLLexer::START: decl = keywordDeclaration<ast::StartDecl>(true); break;
       case MCLLexer::NAME: case MCLLexer::VARIABLE: decl = rule(); break;
       default: throw NotWellFormed{};
     }
@@ -74,26 +76,19 @@ class DirectParser {
     return decl;
   }
 
-  // `model Name "path";` and `include "path";`
-  template <class PathDecl>
-  std::unique_ptr<ast::Decl> pathDeclaration(bool named) {
-    auto decl = std::make_unique<PathDecl>();
+  // `model Name "path";`, `include "path";` and `start Name;`: a keyword, then a name unless
+  // `named` is false, then a path unless the declaration has none.
+  template <class KeywordDecl>
+  std::unique_ptr<ast::Decl> keywordDeclaration(bool named) {
+    auto decl = std::make_unique<KeywordDecl>();
     std::size_t first = next_;
     take();
     if (named) name(*decl);
-    const auto& path = expect(MCLLexer::STRING);
-    decl->pathRange = rangeOf(path);
-    decl->path = unquoteString(text_.substr(path.begin, path.end - path.begin));
-    expect(MCLLexer::SEMI);
-    decl->range = since(first);
-    return decl;
-  }
-
-  std::unique_ptr<ast::Decl> start() {
-    auto decl = std::make_unique<ast::StartDecl>();
-    std::size_t first = next_;
-    take();
-    name(*decl);
+    if constexpr (!std::is_same_v<KeywordDecl, ast::StartDecl>) {
+      const auto& path = expect(MCLLexer::STRING);
+      decl->pathRange = rangeOf(path);
+      decl->path = unquoteString(text_.substr(path.begin, path.end - path.begin));
+    }
     expect(MCLLexer::SEMI);
     decl->range = since(first);
     return decl;
