@@ -187,6 +187,26 @@ TEST_CASE("every annotated code has a section in docs/diagnostics.md", "[fixture
   }
 }
 
+TEST_CASE("every code of the table is documented with a bad and a good example", "[docs]") {
+  std::ifstream in(fs::path(MCL_SOURCE_DIR) / "docs/diagnostics.md");
+  REQUIRE(in);
+  std::stringstream read;
+  read << in.rdbuf();
+  const std::string docs = read.str();
+  REQUIRE(mcl::diagnosticCodes().size() > 30);
+  for (const mcl::CodeInfo& info : mcl::diagnosticCodes()) {
+    INFO(info.code);
+    const std::size_t heading = docs.find("\n## " + std::string(info.code) + " — ");
+    REQUIRE(heading != std::string::npos);
+    const std::size_t next = docs.find("\n## ", heading + 1);
+    const std::string section = docs.substr(heading, next == std::string::npos ? std::string::npos : next - heading);
+    // "Bad:" (what triggers it), then "Good:" (what to write instead).
+    const std::size_t bad = section.find("Bad:");
+    CHECK(bad != std::string::npos);
+    CHECK(section.find("Good:", bad == std::string::npos ? 0 : bad) != std::string::npos);
+  }
+}
+
 TEST_CASE("annotations are read with exact columns", "[fixtures]") {
   mcl::SourceFile file(0, "/x/a.mcl",
                        "Car -> render(Hood);\n"
