@@ -3,7 +3,7 @@
 # present it only runs dpkg-query and returns.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config python3
   antlr4 libantlr4-runtime-dev
   nlohmann-json3-dev libtinyxml2-dev libglm-dev libcli11-dev
   catch2 libbenchmark-dev
