@@ -5,7 +5,7 @@
 # into the constructors, where a function-local static runs it once, thread-safely, the first time
 # a file needs the ANTLR parser. It fails the build if the generated code no longer has the shape
 # it expects, rather than leaving the start-up cost silently in place.
-#   cmake -DSOURCES="MCLLexer.cpp;MCLParser.cpp" -P defer_atn_deserialization.cmake
+#   cmake "-DSOURCES=<the generated lexer and parser .cpp files>" -P defer_atn_deserialization.cmake
 foreach(source ${SOURCES})
   get_filename_component(class ${source} NAME_WE)
   file(READ ${source} text)
