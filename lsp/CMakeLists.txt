@@ -1,6 +1,8 @@
-# mcl_lsp: the language server as a library (stream reader, dispatcher, workspace, LSP layer),
+# mcl_lsp: the language server as a library (stream reader, workspace, the typed server in
+# src/server, and the protocol layer in src/protocol: JSON-RPC, JSON conversion, method table),
 # and the mcl-lsp program that serves it over stdio.
-file(GLOB MCL_LSP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB MCL_LSP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/protocol/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/server/*.cpp)
 add_library(mcl_lsp STATIC ${MCL_LSP_SOURCES})
 target_include_directories(mcl_lsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mcl_lsp PUBLIC mcl_project mcl_lang nlohmann_json::nlohmann_json Threads::Threads PRIVATE mcl_warnings)

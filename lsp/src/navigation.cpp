@@ -385,18 +385,6 @@ std::vector<SymbolView> Workspace::workspaceSymbols(const std::string& query) {
   return out;
 }
 
-const std::vector<const char*>& tokenTypeNames() {
-  static const std::vector<const char*> names = {"function", "class",  "variable", "property",
-                                                 "enumMember", "property", "enumMember", "macro",
-                                                 "function", "number", "variable", "comment"};
-  return names;
-}
-
-const std::vector<const char*>& tokenModifierNames() {
-  static const std::vector<const char*> names = {"declaration", "defaultLibrary"};
-  return names;
-}
-
 std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
   Document* doc = find(path);
   if (!doc) return {};

@@ -9,6 +9,7 @@
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lsp/lsp_server.h"
+#include "mcl/lsp/runtime.h"
 #include "mcl/lsp/workspace.h"
 #include "mcl/project/config.h"
 #include "mcl/project/finalize.h"
@@ -108,7 +109,7 @@ mcl::lsp::PreviewOutcome preview(mcl::engine::PartCache& parts, const mcl::Progr
   generation.seed = request.seed;
   generation.ignoreUnknownAttributes = true;  // the panel may be one edit behind the file
   for (const auto& [name, value] : request.values)
-    generation.values.push_back({name, value.is_boolean() ? (value.get<bool>() ? 1.0 : 0.0) : value.get<double>()});
+    generation.values.push_back({name, value});
   generation.colors.original = request.originalColors;
   if (!request.primaryColor.empty() && !engine::parseHexColor(request.primaryColor, generation.colors.primary)) {
     outcome.error = "primaryColor must be #rrggbb, not \"" + request.primaryColor + "\"";
@@ -142,6 +143,9 @@ mcl::lsp::PreviewOutcome preview(mcl::engine::PartCache& parts, const mcl::Progr
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Process-wide, so made here and not by the protocol code: the server frees and rebuilds a
+  // program of about the same size on every edit, and memory handed back to the system after
+  // each comes again as page faults (runtime.h has the figures).
   mcl::lsp::keepFreedMemoryForReuse();
   mcl::engine::PartCache parts;
   mcl::project::ConfigResolver configs;

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "mcl/lsp/dispatcher.h"
+#include "mcl/lsp/protocol/dispatcher.h"
 
 using mcl::lsp::Dispatcher;
 using mcl::lsp::RpcError;

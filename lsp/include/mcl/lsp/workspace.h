@@ -114,13 +114,11 @@ struct SymbolView {
   Span selection;  // its name
 };
 
-// Semantic token types, in the order of the legend the server announces.
+// Semantic token types; the protocol layer announces their LSP names in this order.
 enum class TokenType : std::uint32_t {
   Rule, Model, Attribute, ShapeKey, Anchor, Field, Alignment, Builtin, Function, Number, Variable, Comment,
 };
 enum TokenModifier : std::uint32_t { kDeclaration = 1, kDefaultLibrary = 2 };
-const std::vector<const char*>& tokenTypeNames();
-const std::vector<const char*>& tokenModifierNames();
 
 struct SemanticToken {
   std::uint32_t line = 0, column = 0, length = 0;

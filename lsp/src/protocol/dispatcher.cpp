@@ -1,4 +1,4 @@
-#include "mcl/lsp/dispatcher.h"
+#include "mcl/lsp/protocol/dispatcher.h"
 
 namespace mcl::lsp {
 

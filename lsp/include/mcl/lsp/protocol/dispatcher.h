@@ -5,34 +5,14 @@
 #include <map>
 #include <mutex>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "mcl/lsp/protocol/errors.h"
+
 namespace mcl::lsp {
-
-namespace error_code {
-inline constexpr int ParseError = -32700;
-inline constexpr int InvalidRequest = -32600;
-inline constexpr int MethodNotFound = -32601;
-inline constexpr int InvalidParams = -32602;
-inline constexpr int InternalError = -32603;
-inline constexpr int ServerNotInitialized = -32002;
-inline constexpr int RequestFailed = -32803;
-inline constexpr int RequestCancelled = -32800;
-}  // namespace error_code
-
-// Thrown by a handler to answer its request with a specific error.
-class RpcError : public std::runtime_error {
- public:
-  RpcError(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
-  int code() const { return code_; }
-
- private:
-  int code_;
-};
 
 class Dispatcher {
  public:
