@@ -1,6 +1,7 @@
 #include "lexer.h"
 
 #include "MCLLexer.h"
+#include "mcl/lang/tokens.h"
 
 namespace mcl::lexer {
 namespace {
@@ -12,47 +13,46 @@ bool isLowerStart(char c) { return (c >= 'a' && c <= 'z') || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isIdentChar(char c) { return isUpper(c) || isLowerStart(c) || isDigit(c); }
 
-std::uint32_t keywordOrVariable(std::string_view word) {
-  switch (word.size()) {
-    case 2:
-      if (word == "or") return L::OR;
-      break;
-    case 3:
-      if (word == "int") return L::INT;
-      if (word == "and") return L::AND;
-      if (word == "not") return L::NOT;
-      break;
-    case 4:
-      if (word == "attr") return L::ATTR;
-      if (word == "bool") return L::BOOL;
-      if (word == "true") return L::TRUE;
-      break;
-    case 5:
-      if (word == "model") return L::MODEL;
-      if (word == "start") return L::START;
-      if (word == "float") return L::FLOAT;
-      if (word == "false") return L::FALSE;
-      if (word == "shape") return L::SHAPE;
-      break;
-    case 6:
-      if (word == "parent") return L::PARENT;
-      if (word == "render") return L::RENDER;
-      if (word == "mirror") return L::MIRROR;
-      break;
-    case 7:
-      if (word == "include") return L::INCLUDE;
-      if (word == "texture") return L::TEXTURE;
-      break;
-    case 9:
-      if (word == "container") return L::CONTAINER;
-      break;
-    case 14:
-      if (word == "snap_container") return L::SNAP_CONTAINER;
-      break;
-    default:
-      break;
+// The reserved words: the one list of them (the grammar's keyword rules), shortest first so
+// that a word is compared only with those of its length.
+struct Reserved {
+  std::string_view word;
+  std::uint32_t type;
+};
+constexpr Reserved kReserved[] = {
+    {"or", L::OR},         {"int", L::INT},         {"and", L::AND},         {"not", L::NOT},
+    {"attr", L::ATTR},     {"bool", L::BOOL},       {"true", L::TRUE},       {"model", L::MODEL},
+    {"start", L::START},   {"float", L::FLOAT},     {"false", L::FALSE},     {"shape", L::SHAPE},
+    {"parent", L::PARENT}, {"render", L::RENDER},   {"mirror", L::MIRROR},   {"include", L::INCLUDE},
+    {"texture", L::TEXTURE}, {"container", L::CONTAINER}, {"snap_container", L::SNAP_CONTAINER},
+};
+constexpr std::size_t kReservedCount = sizeof(kReserved) / sizeof(kReserved[0]);
+constexpr std::size_t kLongestReserved = 14;
+
+// firstOfLength[n]: the index of the first reserved word of n letters or more.
+struct LengthIndex {
+  std::uint8_t firstOfLength[kLongestReserved + 2]{};
+  constexpr LengthIndex() {
+    std::size_t at = 0;
+    for (std::size_t n = 0; n <= kLongestReserved + 1; ++n) {
+      while (at < kReservedCount && kReserved[at].word.size() < n) ++at;
+      firstOfLength[n] = static_cast<std::uint8_t>(at);
+    }
   }
+};
+constexpr LengthIndex kByLength;
+
+std::uint32_t keywordOrVariable(std::string_view word) {
+  if (word.size() > kLongestReserved) return L::VARIABLE;
+  for (std::size_t i = kByLength.firstOfLength[word.size()]; i < kByLength.firstOfLength[word.size() + 1]; ++i)
+    if (kReserved[i].word == word) return kReserved[i].type;
   return L::VARIABLE;
+}
+
+bool isReservedType(std::uint32_t type) {
+  for (const auto& r : kReserved)
+    if (r.type == type) return true;
+  return false;
 }
 
 // Length of the code point starting at text[i] (1 for a stray byte).
@@ -193,3 +193,46 @@ std::vector<Token> lex(std::string_view text, bool startsFile) {
 }
 
 }  // namespace mcl::lexer
+
+namespace mcl {
+
+std::vector<SourceToken> tokenize(std::string_view text, bool startsFile) {
+  using L = grammar::MCLLexer;
+  std::vector<lexer::Token> raw = lexer::lex(text, startsFile);
+  std::vector<SourceToken> out;
+  out.reserve(raw.size());
+  for (const auto& t : raw) {
+    TokenKind kind = TokenKind::Punctuation;
+    switch (t.type) {
+      case L::NAME: kind = TokenKind::Name; break;
+      case L::VARIABLE: kind = TokenKind::Variable; break;
+      case L::NUMBER: kind = TokenKind::Number; break;
+      case L::STRING: kind = TokenKind::String; break;
+      case L::UNTERMINATED_STRING: kind = TokenKind::UnterminatedString; break;
+      case L::LINE_COMMENT: case L::BLOCK_COMMENT: kind = TokenKind::Comment; break;
+      case L::UNTERMINATED_COMMENT: kind = TokenKind::UnterminatedComment; break;
+      case L::UNKNOWN_CHAR: kind = TokenKind::Unknown; break;
+      default: kind = lexer::isReservedType(t.type) ? TokenKind::Keyword : TokenKind::Punctuation; break;
+    }
+    out.push_back({kind, t.begin, t.end});
+  }
+  return out;
+}
+
+const std::vector<std::string_view>& reservedWords() {
+  static const std::vector<std::string_view> words = [] {
+    std::vector<std::string_view> out;
+    for (const auto& r : lexer::kReserved) out.push_back(r.word);
+    return out;
+  }();
+  return words;
+}
+
+bool isReservedWord(std::string_view word) { return lexer::keywordOrVariable(word) != grammar::MCLLexer::VARIABLE; }
+
+bool isSingleToken(std::string_view text, TokenKind kind) {
+  std::vector<SourceToken> tokens = tokenize(text, false);
+  return tokens.size() == 1 && tokens[0].kind == kind && tokens[0].begin == 0 && tokens[0].end == text.size();
+}
+
+}  // namespace mcl

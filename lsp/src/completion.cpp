@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "mcl/lang/builtins.h"
+#include "mcl/lang/tokens.h"
 #include "mcl/lsp/workspace.h"
 #include "workspace_internal.h"
 
@@ -16,67 +17,55 @@ struct Token {
   std::string text;
 };
 
-bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
 // The tokens of the declaration the cursor is in: from the last top-level `;` before `cursor`
-// up to `cursor`. `insideCommentOrString` is set when the cursor is in one.
+// up to `cursor`, by the language's lexer on the text before the cursor (so that a word being
+// typed ends there). `insideCommentOrString` is set when the cursor is in a comment or a string.
 std::vector<Token> tokensBefore(const std::string& text, std::uint32_t from, std::uint32_t cursor,
                                 bool& insideCommentOrString) {
   std::vector<Token> tokens;
   insideCommentOrString = false;
-  std::uint32_t i = from;
   cursor = std::min<std::uint32_t>(cursor, static_cast<std::uint32_t>(text.size()));
-  while (i < cursor) {
-    char c = text[i];
-    if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
-      std::size_t nl = text.find('\n', i);
-      if (nl == std::string::npos || nl >= cursor) {
+  from = std::min(from, cursor);
+  const std::string_view before = std::string_view(text).substr(from, cursor - from);
+  for (const SourceToken& t : tokenize(before, from == 0)) {
+    const std::uint32_t begin = from + t.begin, end = from + t.end;
+    switch (t.kind) {
+      case TokenKind::Comment:
+        // A line comment runs to the end of its line: one that reaches the cursor holds it.
+        if (end == cursor && text.compare(begin, 2, "//") == 0) insideCommentOrString = true;
+        if (insideCommentOrString) return tokens;
+        continue;
+      case TokenKind::UnterminatedComment:
         insideCommentOrString = true;
         return tokens;
-      }
-      i = static_cast<std::uint32_t>(nl);
-      continue;
+      case TokenKind::UnterminatedString:
+        // Open at the cursor unless a line break ended it first.
+        if (end == cursor || (text[end] != '\n' && text[end] != '\r')) {
+          insideCommentOrString = true;
+          return tokens;
+        }
+        tokens.push_back({Token::String, begin, end, text.substr(begin, end - begin)});
+        continue;
+      case TokenKind::String:
+        tokens.push_back({Token::String, begin, end, text.substr(begin, end - begin)});
+        continue;
+      case TokenKind::Name:
+      case TokenKind::Variable:
+      case TokenKind::Keyword:
+        tokens.push_back({Token::Word, begin, end, text.substr(begin, end - begin)});
+        continue;
+      case TokenKind::Number:
+        tokens.push_back({Token::Number, begin, end, text.substr(begin, end - begin)});
+        continue;
+      case TokenKind::Punctuation:
+      case TokenKind::Unknown:
+        if (text[begin] == ';') {
+          tokens.clear();  // a new declaration starts
+          continue;
+        }
+        tokens.push_back({Token::Punct, begin, end, text.substr(begin, end - begin)});
+        continue;
     }
-    if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
-      std::size_t close = text.find("*/", i + 2);
-      if (close == std::string::npos || close + 2 > cursor) {
-        insideCommentOrString = true;
-        return tokens;
-      }
-      i = static_cast<std::uint32_t>(close + 2);
-      continue;
-    }
-    if (c == '"') {
-      std::uint32_t j = i + 1;
-      while (j < text.size() && text[j] != '"' && text[j] != '\n') j += text[j] == '\\' ? 2 : 1;
-      if (j >= cursor) {
-        insideCommentOrString = true;
-        return tokens;
-      }
-      tokens.push_back({Token::String, i, j + 1, text.substr(i, j + 1 - i)});
-      i = j + 1;
-      continue;
-    }
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      ++i;
-      continue;
-    }
-    if (isWordChar(c) || (c == '.' && i + 1 < cursor && std::isdigit(static_cast<unsigned char>(text[i + 1])))) {
-      std::uint32_t j = i;
-      bool digits = std::isdigit(static_cast<unsigned char>(c)) || c == '.';
-      while (j < cursor && (isWordChar(text[j]) || (digits && text[j] == '.'))) ++j;
-      tokens.push_back({digits ? Token::Number : Token::Word, i, j, text.substr(i, j - i)});
-      i = j;
-      continue;
-    }
-    if (c == ';') {
-      tokens.clear();  // a new declaration starts
-      ++i;
-      continue;
-    }
-    std::uint32_t len = (c == '-' && i + 1 < cursor && text[i + 1] == '>') ? 2 : 1;
-    tokens.push_back({Token::Punct, i, i + len, text.substr(i, len)});
-    i += len;
   }
   return tokens;
 }

@@ -7,6 +7,7 @@
 #include "mcl/lang/builtins.h"
 #include "mcl/lang/fixes.h"
 #include "mcl/lang/format.h"
+#include "mcl/lang/tokens.h"
 #include "mcl/lsp/workspace.h"
 #include "workspace_internal.h"
 
@@ -52,29 +53,35 @@ std::string mathSignature(const MathFunction& f) {
   return text + ")";
 }
 
-bool isRuleName(const std::string& name) {
-  if (name.empty() || !std::isupper(static_cast<unsigned char>(name[0]))) return false;
-  return std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
-
-bool isVariableName(const std::string& name) {
-  if (name.empty() || !(std::islower(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
-  return std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
-
 bool isDimension(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
 
 }  // namespace
 
-std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at) {
+std::optional<Workspace::Located> Workspace::locate(const std::string& path, LineColumn at) {
   Document* doc = find(path);
   if (!doc) return std::nullopt;
   const Program& prog = *covering(*doc);
   auto fid = fileIn(prog, *doc);
   if (!fid) return std::nullopt;
-  std::uint32_t offset = offsetOf(*doc, at);
+  return Located{prog, *fid, offsetOf(*doc, at)};
+}
 
-  if (auto anchor = prog.anchorAt(*fid, offset)) {
+std::optional<Workspace::SymbolUnderCursor> Workspace::symbolUnder(const std::string& path, LineColumn at) {
+  auto located = locate(path, at);
+  if (!located) return std::nullopt;
+  auto hit = located->program.symbolAt(located->file, located->offset);
+  if (!hit) return std::nullopt;
+  const Symbol* s = located->program.symbol(hit->symbol);
+  if (!s) return std::nullopt;
+  return SymbolUnderCursor{*located, *hit, s};
+}
+
+std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at) {
+  auto located = locate(path, at);
+  if (!located) return std::nullopt;
+  const auto& [prog, fid, offset] = *located;
+
+  if (auto anchor = prog.anchorAt(fid, offset)) {
     const Symbol* model = prog.symbol(anchor->model);
     std::string text = "**anchor** `" + anchor->anchor + "`";
     if (model) {
@@ -86,7 +93,7 @@ std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at
     }
     return HoverView{text, spanOf(prog, anchor->where)};
   }
-  if (auto hit = prog.symbolAt(*fid, offset)) {
+  if (auto hit = prog.symbolAt(fid, offset)) {
     const Symbol* s = prog.symbol(hit->symbol);
     if (!s) return std::nullopt;
     std::string text;
@@ -146,41 +153,41 @@ std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at
   }
   // Built-in functions, maths functions, alignments, parent fields.
   std::optional<HoverView> found;
-  walk::forEachCall(prog.trees[*fid], [&](const ast::Call& call, const ast::RuleDecl&) {
+  walk::forEachCall(prog.trees[fid], [&](const ast::Call& call, const ast::RuleDecl&) {
     if (!found && call.calleeRange.touches(offset) && isBuiltinCallee(call.callee))
       found = HoverView{"**built-in** `" + call.callee + "`\n\n" + overloadList(call.callee),
-                        spanOf(prog, {*fid, call.calleeRange})};
+                        spanOf(prog, {fid, call.calleeRange})};
   });
   if (found) return found;
-  walk::forEachExpr(prog.trees[*fid], [&](const ast::Expr& e) {
+  walk::forEachExpr(prog.trees[fid], [&](const ast::Expr& e) {
     if (found) return;
     if (e.kind == ast::ExprKind::Call && e.nameRange.touches(offset))
       if (const MathFunction* f = findMathFunction(e.name))
-        found = HoverView{"**function** `" + mathSignature(*f) + "`\n\n" + f->summary, spanOf(prog, {*fid, e.nameRange})};
+        found = HoverView{"**function** `" + mathSignature(*f) + "`\n\n" + f->summary, spanOf(prog, {fid, e.nameRange})};
     if (e.kind == ast::ExprKind::Name && e.range.touches(offset))
       if (const AlignmentName* a = findAlignment(e.name)) {
         static const char* axes[] = {"x", "y", "z"};
         std::string where = a->axis < 0 ? "centred on every axis" : std::string("aligns on ") + axes[a->axis];
-        found = HoverView{"**alignment** `" + e.name + "`: " + where, spanOf(prog, {*fid, e.range})};
+        found = HoverView{"**alignment** `" + e.name + "`: " + where, spanOf(prog, {fid, e.range})};
       }
     if (e.kind == ast::ExprKind::ParentField && e.memberRange.touches(offset))
       found = HoverView{"`parent." + e.member + "`: the " + e.member + " in metres of the container this rule runs in",
-                        spanOf(prog, {*fid, e.range})};
+                        spanOf(prog, {fid, e.range})};
     if (e.kind == ast::ExprKind::Variable && e.range.touches(offset) &&
         (e.role == ast::VariableRole::Index || e.role == ast::VariableRole::Count))
       found = HoverView{e.role == ast::VariableRole::Index ? "`index`: 0 … count-1 inside a quantified call"
                                                            : "`count`: the quantity of the enclosing quantified call",
-                        spanOf(prog, {*fid, e.range})};
+                        spanOf(prog, {fid, e.range})};
   });
   if (found) return found;
-  for (const auto& decl : prog.trees[*fid].decls) {
+  for (const auto& decl : prog.trees[fid].decls) {
     if (const auto* inc = ast::as<ast::IncludeDecl>(*decl); inc && inc->pathRange.touches(offset))
-      return HoverView{"`" + resolveRelative(doc->path, inc->path) + "`", spanOf(prog, {*fid, inc->pathRange})};
+      return HoverView{"`" + resolveRelative(path, inc->path) + "`", spanOf(prog, {fid, inc->pathRange})};
     if (const auto* model = ast::as<ast::ModelDecl>(*decl); model && model->pathRange.touches(offset)) {
       SymbolId id = prog.lookup(SymbolKind::Model, model->name);
       const Symbol* s = prog.symbol(id);
       std::string file = s ? modelPathOf(prog, *s) : std::string();
-      if (!file.empty()) return HoverView{"`" + file + "`", spanOf(prog, {*fid, model->pathRange})};
+      if (!file.empty()) return HoverView{"`" + file + "`", spanOf(prog, {fid, model->pathRange})};
     }
   }
   return std::nullopt;
@@ -199,14 +206,11 @@ std::string modelFileFor(const std::string& fromFile, const std::string& written
 }  // namespace
 
 std::vector<Span> Workspace::definition(const std::string& path, LineColumn at) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
-  std::uint32_t offset = offsetOf(*doc, at);
-  const std::string& filePath = prog.file(*fid).path;
-  for (const auto& decl : prog.trees[*fid].decls) {
+  auto located = locate(path, at);
+  if (!located) return {};
+  const auto& [prog, fid, offset] = *located;
+  const std::string& filePath = prog.file(fid).path;
+  for (const auto& decl : prog.trees[fid].decls) {
     if (const auto* inc = ast::as<ast::IncludeDecl>(*decl); inc && inc->pathRange.touches(offset))
       return {Span{resolveRelative(filePath, inc->path), {}, {}}};
     if (const auto* model = ast::as<ast::ModelDecl>(*decl); model && model->pathRange.touches(offset)) {
@@ -215,12 +219,12 @@ std::vector<Span> Workspace::definition(const std::string& path, LineColumn at) 
       return {Span{target, {}, {}}};
     }
   }
-  if (auto anchor = prog.anchorAt(*fid, offset)) {
+  if (auto anchor = prog.anchorAt(fid, offset)) {
     // The anchor lives in the part file; its model's declaration is the nearest place in MCL.
     if (const Symbol* s = prog.symbol(anchor->model))
       if (s->definition.file != kNoFile) return {spanOf(prog, s->definition)};
   }
-  if (auto hit = prog.symbolAt(*fid, offset)) {
+  if (auto hit = prog.symbolAt(fid, offset)) {
     const Symbol* s = prog.symbol(hit->symbol);
     if (s && s->definition.file != kNoFile) return {spanOf(prog, s->definition)};
   }
@@ -228,15 +232,10 @@ std::vector<Span> Workspace::definition(const std::string& path, LineColumn at) 
 }
 
 std::vector<Span> Workspace::references(const std::string& path, LineColumn at, bool includeDeclaration) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
-  auto hit = prog.symbolAt(*fid, offsetOf(*doc, at));
-  if (!hit) return {};
-  const Symbol* s = prog.symbol(hit->symbol);
-  if (!s) return {};
+  auto under = symbolUnder(path, at);
+  if (!under) return {};
+  const Program& prog = under->at.program;
+  const Symbol* s = under->symbol;
   std::vector<Span> out;
   if (includeDeclaration && s->definition.file != kNoFile) out.push_back(spanOf(prog, s->definition));
   for (const auto& use : s->uses) out.push_back(spanOf(prog, use));
@@ -244,55 +243,43 @@ std::vector<Span> Workspace::references(const std::string& path, LineColumn at, 
 }
 
 std::vector<HighlightView> Workspace::highlights(const std::string& path, LineColumn at) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
-  auto hit = prog.symbolAt(*fid, offsetOf(*doc, at));
-  if (!hit) return {};
-  const Symbol* s = prog.symbol(hit->symbol);
-  if (!s) return {};
+  auto under = symbolUnder(path, at);
+  if (!under) return {};
+  const Program& prog = under->at.program;
+  const Symbol* s = under->symbol;
   std::vector<HighlightView> out;
-  if (s->definition.file == *fid) out.push_back({spanOf(prog, s->definition), true});
+  if (s->definition.file == under->at.file) out.push_back({spanOf(prog, s->definition), true});
   for (const auto& use : s->uses)
-    if (use.file == *fid) out.push_back({spanOf(prog, use), false});
+    if (use.file == under->at.file) out.push_back({spanOf(prog, use), false});
   return out;
 }
 
 std::optional<RenameTarget> Workspace::prepareRename(const std::string& path, LineColumn at) {
-  Document* doc = find(path);
-  if (!doc) return std::nullopt;
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return std::nullopt;
-  auto hit = prog.symbolAt(*fid, offsetOf(*doc, at));
-  if (!hit) return std::nullopt;
-  const Symbol* s = prog.symbol(hit->symbol);
-  if (!s || s->definition.file == kNoFile) return std::nullopt;  // built-ins have no declaration to rename
+  auto under = symbolUnder(path, at);
+  if (!under) return std::nullopt;
+  const Symbol* s = under->symbol;
+  if (s->definition.file == kNoFile) return std::nullopt;  // built-ins have no declaration to rename
   if (s->kind == SymbolKind::Attribute && (s->origin != AttrOrigin::Declared || isDimension(s->name)))
     return std::nullopt;
-  return RenameTarget{spanOf(prog, hit->where), s->name};
+  return RenameTarget{spanOf(under->at.program, under->hit.where), s->name};
 }
 
 std::vector<Edit> Workspace::rename(const std::string& path, LineColumn at, const std::string& newName) {
-  Document* doc = find(path);
-  if (!doc) throw std::invalid_argument("the document is not open");
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  auto hit = fid ? prog.symbolAt(*fid, offsetOf(*doc, at)) : std::nullopt;
-  const Symbol* s = hit ? prog.symbol(hit->symbol) : nullptr;
-  if (!s) throw std::invalid_argument("there is no rule, model or attribute here to rename");
+  if (!find(path)) throw std::invalid_argument("the document is not open");
+  auto under = symbolUnder(path, at);
+  if (!under) throw std::invalid_argument("there is no rule, model or attribute here to rename");
+  const Program& prog = under->at.program;
+  const Symbol* s = under->symbol;
   if (s->definition.file == kNoFile) throw std::invalid_argument("'" + s->name + "' is built in and cannot be renamed");
   if (s->kind == SymbolKind::Attribute) {
     if (s->origin == AttrOrigin::ShapeKey)
       throw std::invalid_argument("'" + s->name + "' is a shape key; rename it in the model file");
     if (isDimension(s->name)) throw std::invalid_argument("'" + s->name + "' is a built-in dimension");
-    if (!isVariableName(newName) || isKeyword(newName) || newName == "index" || newName == "count" ||
+    if (!isSingleToken(newName, TokenKind::Variable) || newName == "index" || newName == "count" ||
         findMathFunction(newName) || isBuiltinCallee(newName))
       throw std::invalid_argument("'" + newName + "' is not a valid attribute name (lower case, not a keyword or built-in)");
   } else {
-    if (!isRuleName(newName) || findAlignment(newName))
+    if (!isSingleToken(newName, TokenKind::Name) || findAlignment(newName))
       throw std::invalid_argument("'" + newName + "' is not a valid " +
                                   (s->kind == SymbolKind::Rule ? "rule" : "model") +
                                   " name (starts upper case, not an alignment)");
@@ -306,16 +293,14 @@ std::vector<Edit> Workspace::rename(const std::string& path, LineColumn at, cons
 }
 
 std::vector<SymbolView> Workspace::documentSymbols(const std::string& path) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
+  auto located = locate(path, {});
+  if (!located) return {};
+  const auto& [prog, fid, offset] = *located;
   std::vector<SymbolView> out;
-  for (const auto& decl : prog.trees[*fid].decls) {
+  for (const auto& decl : prog.trees[fid].decls) {
     SymbolView view;
-    view.range = spanOf(prog, {*fid, decl->range});
-    view.selection = spanOf(prog, {*fid, decl->nameRange});
+    view.range = spanOf(prog, {fid, decl->range});
+    view.selection = spanOf(prog, {fid, decl->nameRange});
     view.name = decl->name;
     switch (decl->kind) {
       case ast::DeclKind::Attr:
@@ -330,7 +315,7 @@ std::vector<SymbolView> Workspace::documentSymbols(const std::string& path) {
         const auto& inc = static_cast<const ast::IncludeDecl&>(*decl);
         view.category = SymbolCategory::Include;
         view.name = "include \"" + inc.path + "\"";
-        view.selection = spanOf(prog, {*fid, inc.pathRange});
+        view.selection = spanOf(prog, {fid, inc.pathRange});
         break;
       }
       case ast::DeclKind::Start:
@@ -386,11 +371,9 @@ std::vector<SymbolView> Workspace::workspaceSymbols(const std::string& query) {
 }
 
 std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
+  auto located = locate(path, {});
+  if (!located) return {};
+  const auto& [prog, fid, offset] = *located;
   struct Raw {
     TextRange range;
     TokenType type;
@@ -400,7 +383,7 @@ std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
   auto add = [&](TextRange range, TokenType type, std::uint32_t modifiers = 0) {
     if (range.size() > 0) raw.push_back({range, type, modifiers});
   };
-  const ast::File& tree = prog.trees[*fid];
+  const ast::File& tree = prog.trees[fid];
   for (const auto& decl : tree.decls) {
     switch (decl->kind) {
       case ast::DeclKind::Attr: add(decl->nameRange, TokenType::Attribute, kDeclaration); break;
@@ -445,7 +428,7 @@ std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
   std::sort(raw.begin(), raw.end(), [](const Raw& a, const Raw& b) { return a.range.begin < b.range.begin; });
   std::vector<SemanticToken> out;
   std::uint32_t lastEnd = 0;
-  const LineIndex& lines = prog.file(*fid).lines;
+  const LineIndex& lines = prog.file(fid).lines;
   for (const auto& r : raw) {
     if (!out.empty() && r.range.begin < lastEnd) continue;  // overlapping tokens are not allowed
     LineColumn start = lines.toLineColumn(r.range.begin, unit_);
@@ -458,21 +441,19 @@ std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
 }
 
 std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
-  const LineIndex& lines = prog.file(*fid).lines;
+  auto located = locate(path, {});
+  if (!located) return {};
+  const auto& [prog, fid, offset] = *located;
+  const LineIndex& lines = prog.file(fid).lines;
   std::vector<FoldView> out;
-  for (const auto& decl : prog.trees[*fid].decls) {
+  for (const auto& decl : prog.trees[fid].decls) {
     std::uint32_t a = lines.toLineColumn(decl->range.begin, unit_).line;
     std::uint32_t b = lines.toLineColumn(decl->range.end, unit_).line;
     if (b > a) out.push_back({a, b, false});
   }
   // Block comments, and runs of line comments on consecutive lines.
   std::optional<FoldView> run;
-  for (const auto& c : prog.trees[*fid].comments) {
+  for (const auto& c : prog.trees[fid].comments) {
     std::uint32_t a = lines.toLineColumn(c.range.begin, unit_).line;
     std::uint32_t b = lines.toLineColumn(c.range.end, unit_).line;
     if (c.block) {
@@ -492,12 +473,9 @@ std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
 }
 
 std::vector<Span> Workspace::selectionChain(const std::string& path, LineColumn at) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
-  std::uint32_t offset = offsetOf(*doc, at);
+  auto located = locate(path, at);
+  if (!located) return {};
+  const auto& [prog, fid, offset] = *located;
   std::vector<TextRange> ranges;
   auto consider = [&](TextRange r) {
     if (r.touches(offset) && r.size() > 0) ranges.push_back(r);
@@ -517,7 +495,7 @@ std::vector<Span> Workspace::selectionChain(const std::string& path, LineColumn 
     for (const auto& arg : b.call.args) considerExpr(arg);
     considerExpr(b.quantity);
   };
-  for (const auto& decl : prog.trees[*fid].decls) {
+  for (const auto& decl : prog.trees[fid].decls) {
     if (!decl->range.touches(offset)) continue;
     consider(decl->range);
     consider(decl->nameRange);
@@ -536,7 +514,7 @@ std::vector<Span> Workspace::selectionChain(const std::string& path, LineColumn 
     if (const auto* model = ast::as<ast::ModelDecl>(*decl)) consider(model->pathRange);
     if (const auto* inc = ast::as<ast::IncludeDecl>(*decl)) consider(inc->pathRange);
   }
-  consider({0, static_cast<std::uint32_t>(prog.file(*fid).text.size())});
+  consider({0, static_cast<std::uint32_t>(prog.file(fid).text.size())});
   // Innermost first; each range must contain the one before it.
   std::sort(ranges.begin(), ranges.end(), [](TextRange a, TextRange b) {
     return a.size() != b.size() ? a.size() < b.size() : a.begin < b.begin;
@@ -545,7 +523,7 @@ std::vector<Span> Workspace::selectionChain(const std::string& path, LineColumn 
   std::optional<TextRange> last;
   for (const auto& r : ranges) {
     if (last && (r == *last || r.begin > last->begin || r.end < last->end)) continue;
-    out.push_back(spanOf(prog, {*fid, r}));
+    out.push_back(spanOf(prog, {fid, r}));
     last = r;
   }
   if (out.empty()) out.push_back(Span{path, at, at});
@@ -554,15 +532,14 @@ std::vector<Span> Workspace::selectionChain(const std::string& path, LineColumn 
 
 std::vector<CodeActionView> Workspace::codeActions(const std::string& path, LineColumn start, LineColumn end,
                                                    bool wantFixAll) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
-  std::uint32_t a = offsetOf(*doc, start), b = offsetOf(*doc, end);
+  auto located = locate(path, {});
+  if (!located) return {};
+  const auto& [prog, fid, offset] = *located;
+  const Document& doc = *find(path);
+  std::uint32_t a = offsetOf(doc, start), b = offsetOf(doc, end);
   std::vector<CodeActionView> out;
   for (const auto& d : prog.diagnostics) {
-    if (d.where.file != *fid || d.fixes.empty()) continue;
+    if (d.where.file != fid || d.fixes.empty()) continue;
     if (!(d.where.range.begin <= b && a <= d.where.range.end)) continue;
     DiagnosticView view = viewOf(prog, d);
     for (std::size_t i = 0; i < d.fixes.size(); ++i) {
@@ -580,9 +557,9 @@ std::vector<CodeActionView> Workspace::codeActions(const std::string& path, Line
     CodeActionView fixAll;
     fixAll.title = "Fix all safe MCL problems";
     fixAll.fixAll = true;
-    for (const TextEdit& e : editsForFile(chosen, *fid)) fixAll.edits.push_back({spanOf(prog, e.where), e.newText});
+    for (const TextEdit& e : editsForFile(chosen, fid)) fixAll.edits.push_back({spanOf(prog, e.where), e.newText});
     for (const auto& c : chosen)
-      if (prog.diagnostics[c.diagnostic].where.file == *fid) fixAll.diagnostics.push_back(viewOf(prog, prog.diagnostics[c.diagnostic]));
+      if (prog.diagnostics[c.diagnostic].where.file == fid) fixAll.diagnostics.push_back(viewOf(prog, prog.diagnostics[c.diagnostic]));
     if (!fixAll.edits.empty()) out.push_back(std::move(fixAll));
   }
   return out;
@@ -606,20 +583,19 @@ std::vector<Edit> Workspace::format(const std::string& path, std::optional<std::
 }
 
 std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineColumn start, LineColumn end) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
-  std::uint32_t a = offsetOf(*doc, start), b = offsetOf(*doc, end);
-  const LineIndex& lines = prog.file(*fid).lines;
+  auto located = locate(path, {});
+  if (!located) return {};
+  const auto& [prog, fid, offset] = *located;
+  const Document& doc = *find(path);
+  std::uint32_t a = offsetOf(doc, start), b = offsetOf(doc, end);
+  const LineIndex& lines = prog.file(fid).lines;
   std::vector<std::pair<std::uint32_t, std::string>> raw;
   auto hint = [&](const ast::Expr& arg, const char* name) {
     if (arg.range.begin < a || arg.range.begin > b) return;
     if (arg.kind == ast::ExprKind::Variable && arg.name == name) return;  // `sx` passed as sx says it already
     raw.push_back({arg.range.begin, std::string(name) + ":"});
   };
-  walk::forEachCall(prog.trees[*fid], [&](const ast::Call& call, const ast::RuleDecl&) {
+  walk::forEachCall(prog.trees[fid], [&](const ast::Call& call, const ast::RuleDecl&) {
     if (!call.overload) return;
     for (std::size_t i = 0; i < call.args.size() && i < call.overload->params.size(); ++i) {
       const BuiltinParam& p = call.overload->params[i];
@@ -627,38 +603,36 @@ std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineCo
       if (call.args[i] && (p.kind == ValueKind::Number)) hint(*call.args[i], p.name);
     }
   });
-  walk::forEachExpr(prog.trees[*fid], [&](const ast::Expr& e) {
+  walk::forEachExpr(prog.trees[fid], [&](const ast::Expr& e) {
     if (e.kind != ast::ExprKind::Call || !e.function || e.function->params.size() < 2) return;
     for (std::size_t i = 0; i < e.operands.size() && i < e.function->params.size(); ++i)
       if (e.operands[i]) hint(*e.operands[i], e.function->params[i]);
   });
   std::sort(raw.begin(), raw.end());
   std::vector<InlayHintView> out;
-  for (auto& [offset, label] : raw) out.push_back({lines.toLineColumn(offset, unit_), std::move(label)});
+  for (auto& [at, label] : raw) out.push_back({lines.toLineColumn(at, unit_), std::move(label)});
   return out;
 }
 
 std::vector<LinkView> Workspace::documentLinks(const std::string& path) {
-  Document* doc = find(path);
-  if (!doc) return {};
-  const Program& prog = *covering(*doc);
-  auto fid = fileIn(prog, *doc);
-  if (!fid) return {};
-  const std::string& filePath = prog.file(*fid).path;
+  auto located = locate(path, {});
+  if (!located) return {};
+  const auto& [prog, fid, offset] = *located;
+  const std::string& filePath = prog.file(fid).path;
   std::vector<LinkView> out;
   auto inside = [](TextRange quoted) {
     // The link covers the path, not its quotes.
     if (quoted.size() >= 2) return TextRange{quoted.begin + 1, quoted.end - 1};
     return quoted;
   };
-  for (const auto& decl : prog.trees[*fid].decls) {
+  for (const auto& decl : prog.trees[fid].decls) {
     if (const auto* inc = ast::as<ast::IncludeDecl>(*decl); inc && !inc->path.empty())
-      out.push_back({spanOf(prog, {*fid, inside(inc->pathRange)}), resolveRelative(filePath, inc->path)});
+      out.push_back({spanOf(prog, {fid, inside(inc->pathRange)}), resolveRelative(filePath, inc->path)});
     if (const auto* model = ast::as<ast::ModelDecl>(*decl); model && !model->path.empty()) {
       const Symbol* s = prog.symbol(prog.lookup(SymbolKind::Model, model->name));
       std::string target = s && s->decl == decl.get() && !s->resolvedPath.empty() ? s->resolvedPath
                                                                                   : modelFileFor(filePath, model->path);
-      out.push_back({spanOf(prog, {*fid, inside(model->pathRange)}), target});
+      out.push_back({spanOf(prog, {fid, inside(model->pathRange)}), target});
     }
   }
   return out;

@@ -46,12 +46,6 @@ void forEachCall(const ast::File& tree, const std::function<void(const ast::Call
 
 }  // namespace walk
 
-bool isKeyword(const std::string& word) {
-  static const std::set<std::string> keywords = {"attr", "model", "start", "parent", "int", "float", "bool",
-                                                 "true", "false", "include", "and", "or", "not", "texture"};
-  return keywords.count(word) > 0;
-}
-
 Workspace::Workspace(WorkspaceOptions options)
     : options_(std::move(options)),
       loader_(std::make_unique<project::OverlayLoader>([this](const std::string& path) -> const std::string* {

@@ -41,6 +41,4 @@ void forEachCall(const ast::File& tree, const std::function<void(const ast::Call
 
 }  // namespace walk
 
-bool isKeyword(const std::string& word);
-
 }  // namespace mcl::lsp

@@ -244,6 +244,21 @@ class Workspace {
   Span spanOf(const Program& program, const SourceLocation& where) const;
   DiagnosticView viewOf(const Program& program, const Diagnostic& diagnostic) const;
   std::optional<FileId> fileIn(const Program& program, const Document& doc) const;
+  // Where a query at `at` of an open document starts: the program covering it, the document's
+  // file in that program and the cursor's offset. Nothing for an unknown document.
+  struct Located {
+    const Program& program;
+    FileId file;
+    std::uint32_t offset;
+  };
+  std::optional<Located> locate(const std::string& path, LineColumn at);
+  // … and the symbol whose name is under the cursor.
+  struct SymbolUnderCursor {
+    Located at;
+    Program::Hit hit;
+    const Symbol* symbol = nullptr;
+  };
+  std::optional<SymbolUnderCursor> symbolUnder(const std::string& path, LineColumn at);
   CompletionList completeAll(const std::string& path, LineColumn at);  // before narrowing
   std::uint32_t scanStart(const Document& doc, std::uint32_t cursor) const;
   // Sets the text, or drops it when it is over a size limit (MCL020 until it fits again).
