@@ -155,6 +155,63 @@ std::string snippetFor(const MathFunction& f) {
   return text + ")";
 }
 
+// The candidates of each kind, from the last analysis (`prog` may be null).
+struct Candidates {
+  CompletionList& list;
+  const Program* prog;
+
+  void add(std::string label, CompletionKind kind, std::string detail = {}, std::string documentation = {},
+           std::string insert = {}, bool snippet = false) {
+    list.items.push_back({std::move(label), kind, std::move(detail), std::move(documentation), std::move(insert), snippet});
+  }
+  template <class Fn>
+  void symbolsOf(SymbolKind kind, Fn&& fn) {
+    if (!prog) return;
+    for (const auto& s : prog->symbols)
+      if (s.kind == kind) fn(s);
+  }
+  void rules() {
+    symbolsOf(SymbolKind::Rule, [&](const Symbol& s) {
+      add(s.name, CompletionKind::Rule, "rule", s.decl ? s.decl->doc : std::string());
+    });
+  }
+  void models(bool withDot) {
+    symbolsOf(SymbolKind::Model, [&](const Symbol& s) {
+      add(s.name, CompletionKind::Model, "model " + (s.resolvedPath.empty() ? std::string() : s.resolvedPath),
+          s.decl ? s.decl->doc : std::string(), withDot ? s.name + "." : std::string());
+    });
+  }
+  void alignments() {
+    for (const auto& a : alignmentNames()) add(a.name, CompletionKind::Alignment, "alignment");
+  }
+  void shapeKeys() {
+    std::set<std::string> keys;
+    symbolsOf(SymbolKind::Attribute, [&](const Symbol& s) {
+      if (s.origin == AttrOrigin::ShapeKey) keys.insert(s.name);
+    });
+    symbolsOf(SymbolKind::Model, [&](const Symbol& s) {
+      if (s.info)
+        for (const auto& k : s.info->shapeKeys) keys.insert(k);
+    });
+    for (const auto& k : keys) add(k, CompletionKind::ShapeKey, "shape key");
+  }
+  void expression() {
+    symbolsOf(SymbolKind::Attribute, [&](const Symbol& s) {
+      const char* what = s.origin == AttrOrigin::ShapeKey ? "shape key" : ast::attrTypeName(s.type);
+      add(s.name, s.origin == AttrOrigin::ShapeKey ? CompletionKind::ShapeKey : CompletionKind::Attribute, what,
+          s.decl ? s.decl->doc : std::string());
+    });
+    for (const auto& f : mathFunctions()) add(f.name, CompletionKind::Function, "function", f.summary, snippetFor(f), true);
+    add("parent", CompletionKind::Keyword, "the parent container's size", {}, "parent.");
+    add("index", CompletionKind::Keyword, "0 … count-1 inside a quantified call");
+    add("count", CompletionKind::Keyword, "the quantity of a quantified call");
+    for (const char* word : {"true", "false", "not", "and", "or"}) add(word, CompletionKind::Keyword);
+  }
+  void calls() {
+    for (const auto& o : builtinOverloads()) add(o.label(), CompletionKind::Snippet, "built-in", o.summary, snippetFor(o), true);
+  }
+};
+
 }  // namespace
 
 namespace {
@@ -257,72 +314,20 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
   auto tokenAt = [&](std::size_t back) -> const Token* { return end >= back ? &tokens[end - back] : nullptr; };
 
   list.items.reserve(prog ? prog->symbols.size() + 64 : 64);
-  auto add = [&](std::string label, CompletionKind kind, std::string detail = {}, std::string documentation = {},
-                 std::string insert = {}, bool snippet = false) {
-    list.items.push_back({std::move(label), kind, std::move(detail), std::move(documentation), std::move(insert), snippet});
-  };
-  auto symbolsOf = [&](SymbolKind kind, const std::function<void(const Symbol&)>& fn) {
-    if (!prog) return;
-    for (const auto& s : prog->symbols)
-      if (s.kind == kind) fn(s);
-  };
-  auto addRules = [&] {
-    symbolsOf(SymbolKind::Rule, [&](const Symbol& s) {
-      add(s.name, CompletionKind::Rule, "rule", s.decl ? s.decl->doc : std::string());
-    });
-  };
-  auto addModels = [&](bool withDot) {
-    symbolsOf(SymbolKind::Model, [&](const Symbol& s) {
-      add(s.name, CompletionKind::Model, "model " + (s.resolvedPath.empty() ? std::string() : s.resolvedPath),
-          s.decl ? s.decl->doc : std::string(), withDot ? s.name + "." : std::string());
-    });
-  };
-  auto addAlignments = [&] {
-    for (const auto& a : alignmentNames()) add(a.name, CompletionKind::Alignment, "alignment");
-  };
-  auto addShapeKeys = [&] {
-    std::set<std::string> keys;
-    symbolsOf(SymbolKind::Attribute, [&](const Symbol& s) {
-      if (s.origin == AttrOrigin::ShapeKey) keys.insert(s.name);
-    });
-    symbolsOf(SymbolKind::Model, [&](const Symbol& s) {
-      if (s.info)
-        for (const auto& k : s.info->shapeKeys) keys.insert(k);
-    });
-    for (const auto& k : keys) add(k, CompletionKind::ShapeKey, "shape key");
-  };
-  auto addExpression = [&] {
-    symbolsOf(SymbolKind::Attribute, [&](const Symbol& s) {
-      const char* what = s.origin == AttrOrigin::ShapeKey ? "shape key" : ast::attrTypeName(s.type);
-      add(s.name, s.origin == AttrOrigin::ShapeKey ? CompletionKind::ShapeKey : CompletionKind::Attribute, what,
-          s.decl ? s.decl->doc : std::string());
-    });
-    for (const auto& f : mathFunctions()) add(f.name, CompletionKind::Function, "function", f.summary, snippetFor(f), true);
-    add("parent", CompletionKind::Keyword, "the parent container's size", {}, "parent.");
-    add("index", CompletionKind::Keyword, "0 … count-1 inside a quantified call");
-    add("count", CompletionKind::Keyword, "the quantity of a quantified call");
-    for (const char* word : {"true", "false", "not", "and", "or"}) add(word, CompletionKind::Keyword);
-  };
-  auto addCalls = [&] {
-    std::set<std::string> seen;
-    for (const auto& o : builtinOverloads()) {
-      add(o.label(), CompletionKind::Snippet, "built-in", o.summary, snippetFor(o), true);
-      seen.insert(o.callee);
-    }
-  };
+  Candidates candidates{list, prog};
 
   // After `X.`: anchors of model X, or the fields of parent.
   if (const Token* dot = tokenAt(1); dot && dot->text == ".") {
     const Token* owner = tokenAt(2);
     if (owner && owner->text == "parent") {
-      for (const char* field : parentFields()) add(field, CompletionKind::Field, "parent container size (m)");
+      for (const char* field : parentFields()) candidates.add(field, CompletionKind::Field, "parent container size (m)");
       return list;
     }
     if (owner && owner->kind == Token::Word && prog) {
       const Symbol* model = prog->symbol(prog->lookup(SymbolKind::Model, owner->text));
       if (model && model->info)
         for (const auto& a : model->info->anchors)
-          add(a.name, CompletionKind::Anchor, "anchor of " + model->name,
+          candidates.add(a.name, CompletionKind::Anchor, "anchor of " + model->name,
               "(" + std::to_string(a.position[0]) + ", " + std::to_string(a.position[1]) + ", " +
                   std::to_string(a.position[2]) + ")");
     }
@@ -330,25 +335,25 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
   }
 
   if (end == 0) {  // the start of a declaration
-    add("attr", CompletionKind::Snippet, "attribute", {}, "attr ${1|float,int,bool|} ${2:name} (${3:0}, ${4:1}, ${5:0});", true);
-    add("model", CompletionKind::Snippet, "model part", {}, "model ${1:Name} \"${2:path}\";", true);
-    add("include", CompletionKind::Snippet, "include a file", {}, "include \"${1:file.mcl}\";", true);
-    add("start", CompletionKind::Snippet, "start rule", {}, "start ${1:Rule};", true);
-    add("rule", CompletionKind::Snippet, "rule", {}, "${1:Name} -> ${2:render(${3:Model})};", true);
+    candidates.add("attr", CompletionKind::Snippet, "attribute", {}, "attr ${1|float,int,bool|} ${2:name} (${3:0}, ${4:1}, ${5:0});", true);
+    candidates.add("model", CompletionKind::Snippet, "model part", {}, "model ${1:Name} \"${2:path}\";", true);
+    candidates.add("include", CompletionKind::Snippet, "include a file", {}, "include \"${1:file.mcl}\";", true);
+    candidates.add("start", CompletionKind::Snippet, "start rule", {}, "start ${1:Rule};", true);
+    candidates.add("rule", CompletionKind::Snippet, "rule", {}, "${1:Name} -> ${2:render(${3:Model})};", true);
     return list;
   }
   const std::string& first = tokens[0].text;
   if (first == "attr") {
     if (end == 1) {
-      for (const char* type : {"int", "float", "bool"}) add(type, CompletionKind::Type, "attribute type");
+      for (const char* type : {"int", "float", "bool"}) candidates.add(type, CompletionKind::Type, "attribute type");
       return list;
     }
     if (openCall(tokens, end).found || std::any_of(tokens.begin(), tokens.begin() + end, [](const Token& t) { return t.text == "("; }))
-      addExpression();
+      candidates.expression();
     return list;
   }
   if (first == "start") {
-    if (end == 1) addRules();
+    if (end == 1) candidates.rules();
     return list;
   }
   if (first == "model" || first == "include") return list;
@@ -367,31 +372,31 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
     if (expected.empty())
       for (const auto* o : overloadsOf(call.callee))
         if (o->params.size() > call.argIndex) expected.insert(o->params[call.argIndex].kind);
-    if (expected.count(ValueKind::Rule)) addRules();
-    if (expected.count(ValueKind::Model)) addModels(false);
-    if (expected.count(ValueKind::Anchor)) addModels(true);
-    if (expected.count(ValueKind::Alignment)) addAlignments();
-    if (expected.count(ValueKind::ShapeKey)) addShapeKeys();
-    if (expected.count(ValueKind::Number)) addExpression();
+    if (expected.count(ValueKind::Rule)) candidates.rules();
+    if (expected.count(ValueKind::Model)) candidates.models(false);
+    if (expected.count(ValueKind::Anchor)) candidates.models(true);
+    if (expected.count(ValueKind::Alignment)) candidates.alignments();
+    if (expected.count(ValueKind::ShapeKey)) candidates.shapeKeys();
+    if (expected.count(ValueKind::Number)) candidates.expression();
     return list;
   }
   if (call.found) {  // inside a maths function or parentheses of an expression
-    addExpression();
+    candidates.expression();
     return list;
   }
   const Token* previous = tokenAt(1);
   std::string p = previous ? previous->text : std::string();
   if (p == "->" || p == "," || p == ":") {
-    addCalls();
-    addExpression();  // a condition may start here
+    candidates.calls();
+    candidates.expression();  // a condition may start here
     return list;
   }
   if (p == "?") {
-    addCalls();
+    candidates.calls();
     return list;
   }
   if (p == ")") return list;  // after a call: `*`, `,`, `;` follow; nothing to complete
-  addExpression();
+  candidates.expression();
   return list;
 }
 
