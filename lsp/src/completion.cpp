@@ -29,6 +29,7 @@ std::vector<Token> tokensBefore(const std::string& text, std::uint32_t from, std
   const std::string_view before = std::string_view(text).substr(from, cursor - from);
   for (const SourceToken& t : tokenize(before, from == 0)) {
     const std::uint32_t begin = from + t.begin, end = from + t.end;
+    Token::Kind kind = Token::Punct;
     switch (t.kind) {
       case TokenKind::Comment:
         // A line comment runs to the end of its line: one that reaches the cursor holds it.
@@ -44,28 +45,22 @@ std::vector<Token> tokensBefore(const std::string& text, std::uint32_t from, std
           insideCommentOrString = true;
           return tokens;
         }
-        tokens.push_back({Token::String, begin, end, text.substr(begin, end - begin)});
-        continue;
-      case TokenKind::String:
-        tokens.push_back({Token::String, begin, end, text.substr(begin, end - begin)});
-        continue;
+        kind = Token::String;
+        break;
+      case TokenKind::String: kind = Token::String; break;
       case TokenKind::Name:
       case TokenKind::Variable:
-      case TokenKind::Keyword:
-        tokens.push_back({Token::Word, begin, end, text.substr(begin, end - begin)});
-        continue;
-      case TokenKind::Number:
-        tokens.push_back({Token::Number, begin, end, text.substr(begin, end - begin)});
-        continue;
+      case TokenKind::Keyword: kind = Token::Word; break;
+      case TokenKind::Number: kind = Token::Number; break;
       case TokenKind::Punctuation:
       case TokenKind::Unknown:
         if (text[begin] == ';') {
           tokens.clear();  // a new declaration starts
           continue;
         }
-        tokens.push_back({Token::Punct, begin, end, text.substr(begin, end - begin)});
-        continue;
+        break;
     }
+    tokens.push_back({kind, begin, end, text.substr(begin, end - begin)});
   }
   return tokens;
 }

@@ -1,43 +1,42 @@
 #include "server_enums.h"
 
+#include <utility>
+
 namespace mcl::lsp {
 
+namespace {
+
+template <class Enum, std::size_t N>
+int numberOf(const std::pair<Enum, int> (&table)[N], Enum value, int fallback) {
+  for (const auto& [e, number] : table)
+    if (e == value) return number;
+  return fallback;
+}
+
+}  // namespace
+
 int severityNumber(Severity s) {
-  switch (s) {
-    case Severity::Error: return 1;
-    case Severity::Warning: return 2;
-    case Severity::Info: return 3;
-    case Severity::Hint: return 4;
-  }
-  return 1;
+  static constexpr std::pair<Severity, int> table[] = {
+      {Severity::Error, 1}, {Severity::Warning, 2}, {Severity::Info, 3}, {Severity::Hint, 4}};
+  return numberOf(table, s, 1);
 }
 
 int completionKindNumber(CompletionKind k) {
-  switch (k) {
-    case CompletionKind::Rule: return 3;        // Function
-    case CompletionKind::Model: return 7;       // Class
-    case CompletionKind::Attribute: return 6;   // Variable
-    case CompletionKind::ShapeKey: return 6;
-    case CompletionKind::Anchor: return 10;     // Property
-    case CompletionKind::Field: return 5;       // Field
-    case CompletionKind::Alignment: return 20;  // EnumMember
-    case CompletionKind::Function: return 3;
-    case CompletionKind::Keyword: return 14;
-    case CompletionKind::Snippet: return 15;
-    case CompletionKind::Type: return 25;       // TypeParameter
-  }
-  return 1;
+  using K = CompletionKind;
+  // LSP: 3 Function, 5 Field, 6 Variable, 7 Class, 10 Property, 14 Keyword, 15 Snippet,
+  // 20 EnumMember, 25 TypeParameter.
+  static constexpr std::pair<K, int> table[] = {
+      {K::Rule, 3},       {K::Model, 7},    {K::Attribute, 6}, {K::ShapeKey, 6}, {K::Anchor, 10}, {K::Field, 5},
+      {K::Alignment, 20}, {K::Function, 3}, {K::Keyword, 14},  {K::Snippet, 15}, {K::Type, 25}};
+  return numberOf(table, k, 1);
 }
 
 int symbolKindNumber(SymbolCategory c) {
-  switch (c) {
-    case SymbolCategory::Attribute: return 13;  // Variable
-    case SymbolCategory::Model: return 5;       // Class
-    case SymbolCategory::Include: return 1;     // File
-    case SymbolCategory::Start: return 24;      // Event
-    case SymbolCategory::Rule: return 12;       // Function
-  }
-  return 12;
+  using C = SymbolCategory;
+  // LSP: 1 File, 5 Class, 12 Function, 13 Variable, 24 Event.
+  static constexpr std::pair<C, int> table[] = {
+      {C::Attribute, 13}, {C::Model, 5}, {C::Include, 1}, {C::Start, 24}, {C::Rule, 12}};
+  return numberOf(table, c, 12);
 }
 
 bool isUnnecessaryCode(const std::string& code) { return code == "MCL101" || code == "MCL102" || code == "MCL103"; }
