@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mcl/lsp/preview.h"
+#include "mcl/lsp/protocol/errors.h"  // RpcError: what a handler throws for a request it refuses
 #include "mcl/lsp/protocol/types.h"
 #include "mcl/lsp/workspace.h"
 
