@@ -13,6 +13,7 @@
 #include "mcl/engine/model_provider.h"
 #include "mcl/lsp/lsp_server.h"
 #include "mcl/lsp/workspace.h"
+#include "mcl/project/allocator.h"
 
 namespace {
 
@@ -52,7 +53,7 @@ struct Harness {
   }
   explicit Harness(int lines)
       : workspace(options(parts)), server(workspace, [this](const Json& m) { sent.push_back(m); }) {
-    mcl::lsp::keepFreedMemoryForReuse();  // as mcl-lsp does
+    mcl::project::keepFreedMemoryForReuse();  // as mcl-lsp does
     text = generate(lines);
     // The parts lie in the source tree: it is the workspace, so the rule file may reach them.
     handle({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"},

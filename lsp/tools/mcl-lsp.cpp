@@ -9,8 +9,8 @@
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lsp/lsp_server.h"
-#include "mcl/lsp/runtime.h"
 #include "mcl/lsp/workspace.h"
+#include "mcl/project/allocator.h"
 #include "mcl/project/config.h"
 #include "mcl/project/finalize.h"
 #include "mcl/project/render.h"
@@ -143,10 +143,8 @@ mcl::lsp::PreviewOutcome preview(mcl::engine::PartCache& parts, const mcl::Progr
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Process-wide, so made here and not by the protocol code: the server frees and rebuilds a
-  // program of about the same size on every edit, and memory handed back to the system after
-  // each comes again as page faults (runtime.h has the figures).
-  mcl::lsp::keepFreedMemoryForReuse();
+  // Process-wide, so made here and not by the protocol code (allocator.h has the figures).
+  mcl::project::keepFreedMemoryForReuse();
   mcl::engine::PartCache parts;
   mcl::project::ConfigResolver configs;
   mcl::lsp::WorkspaceOptions options;

@@ -8,10 +8,11 @@ namespace mcl::project {
 
 void keepFreedMemoryForReuse() {
 #if defined(__GLIBC__)
-  // Allocations up to 256 MB from the heap, and no trimming below that: the limits on what one
-  // part may hold (LoadLimits) keep a run's peak far below it.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // Free memory at the top of the heap is returned only past 128 MiB (default: 128 KiB, raised
+  // dynamically); blocks under 32 MiB (the most glibc allows here) come from the heap, not from
+  // mmap, so that freeing them keeps them.
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
 }
 

@@ -150,7 +150,7 @@ AttributesResult LanguageServer::attributes(const AttributesParams& params) {
     AttributeInfo& info = out.attributes.emplace_back();
     info.name = a.name;
     info.type = ast::attrTypeName(a.type);
-    info.origin = a.origin == AttrOrigin::Declared ? "declared" : a.origin == AttrOrigin::BuiltIn ? "builtin" : "shapeKey";
+    info.origin = attrOriginName(a.origin);
     info.group = a.group;
     if (a.hasRange) {
       info.min = a.min;

@@ -21,7 +21,7 @@ namespace mcl {
 
 enum class SymbolKind : unsigned char { Attribute, Model, Rule };
 enum class AttrOrigin : unsigned char { Declared, BuiltIn, ShapeKey };
-// An origin as `mcl-gen --attrs --json` and the editor's mcl/attributes name it.
+// An origin as `mcl-gen --attrs --json` and the editor's attribute controls name it.
 inline const char* attrOriginName(AttrOrigin origin) {
   static constexpr const char* kNames[] = {"declared", "builtin", "shapeKey"};
   return kNames[static_cast<unsigned>(origin)];

@@ -10,7 +10,6 @@
 #include "mcl/lsp/message_reader.h"
 #include "mcl/lsp/preview.h"
 #include "mcl/lsp/protocol/dispatcher.h"
-#include "mcl/lsp/runtime.h"  // keepFreedMemoryForReuse(), for the programs that embed the server
 #include "mcl/lsp/uri.h"
 #include "mcl/lsp/workspace.h"
 

@@ -1,13 +1,18 @@
-// How a tool's process asks the C library's allocator to behave, set once at the start of main().
+// How a program's allocator (glibc's) treats freed memory, set once at the start of main() by
+// each tool and by mcl-lsp: process-wide, so never by library code, which may be embedded in a
+// process that tunes its allocator differently.
 #pragma once
 
 namespace mcl::project {
 
-// For a short-lived run over many part files (mcl-check, mcl-part, mcl-gen): large buffers come
-// from the heap and stay there for the next file instead of being mapped and unmapped per file.
-// Each unmap of a multi-threaded process costs every core a TLB shoot-down, and each fresh map
-// costs a page fault per page touched; on a cold check of 31 parts that was a third of the CPU
-// time (docs/performance.md). Memory is returned when the process ends, moments later.
+// Keep freed memory for reuse instead of handing it back to the system. Memory handed back comes
+// again as page faults, and unmapping it costs every core of a multi-threaded process a TLB
+// shoot-down:
+// - a check reads one part after another into buffers of about the same size (the cold check of
+//   31 .glb parts spent a third of its CPU time so);
+// - the language server frees and rebuilds a program of about the same size on every edit (an
+//   edit outside every rule of a 20 000-line file: p50 14.4 → 12.9 ms in bench_lsp).
+// The resident size then stays at its peak, which the process reaches anyway.
 void keepFreedMemoryForReuse();
 
 }  // namespace mcl::project
