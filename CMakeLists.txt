@@ -13,6 +13,37 @@ option(MCL_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(MCL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MCL_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# The libraries are linked into shared objects too (the Python module), so all code is
+# position independent; on x86-64 this costs nothing measurable (bench/bench_generate).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# The Python module (python/, docs/python.md). AUTO (the default) builds it whenever Python's
+# headers and Debian's pybind11-dev are found, decided again at every configure, so a build
+# folder first configured without them (scripts/quickstart.sh) gains the module once
+# scripts/setup.sh has installed them. Debian's interpreter comes first (python3-numpy and
+# python3-pytest install for it), not whichever python3 is earlier in PATH.
+set(MCL_BUILD_PYTHON AUTO CACHE STRING "Build the Python module mcl: AUTO (when found), ON or OFF")
+set_property(CACHE MCL_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+set(MCL_PYTHON_MODULE OFF)
+if(MCL_BUILD_PYTHON STREQUAL "OFF")
+  find_package(Python3 COMPONENTS Interpreter)  # the batch tests run under pytest
+else()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(MCL_PYTHON_MODULE ON)
+  elseif(MCL_BUILD_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "MCL_BUILD_PYTHON is ON but Python's headers or pybind11 were not found "
+                        "(Debian: apt-get install python3-dev pybind11-dev)")
+  endif()
+endif()
+message(STATUS "Python module mcl: ${MCL_PYTHON_MODULE} (MCL_BUILD_PYTHON=${MCL_BUILD_PYTHON})")
+
 # Warnings apply to our own targets only, never to generated ANTLR code.
 add_library(mcl_warnings INTERFACE)
 target_compile_options(mcl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
@@ -24,9 +55,17 @@ find_package(nlohmann_json 3 REQUIRED)
 # mcl_checker, mcl_lsp.
 add_subdirectory(lang)
 add_subdirectory(project)
-foreach(dir engine checker lsp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+foreach(dir engine checker lsp python)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND (NOT dir STREQUAL "python" OR MCL_PYTHON_MODULE))
     add_subdirectory(${dir})
+  endif()
+endforeach()
+
+# What the README's first command builds (scripts/quickstart.sh): the command-line tools alone.
+add_custom_target(mcl_tools)
+foreach(tool mcl-check mcl-fmt mcl-gen mcl-part mcl-lsp)
+  if(TARGET ${tool})
+    add_dependencies(mcl_tools ${tool})
   endif()
 endforeach()
 

@@ -17,7 +17,10 @@ benches=()
 for src in bench/bench_*.cpp; do benches+=("$(basename "$src" .cpp)"); done
 # The cold-process benchmarks start these programs of the same build.
 tools=(mcl-check mcl-part)
-cmake --build "$build" -j "$(nproc)" --target "${benches[@]}" "${tools[@]}"
+# The Python module, when this build has it (bench/bench_python.py).
+python_module=()
+cmake --build "$build" --target help | grep -q '^mcl_python:' && python_module=(mcl_python)
+cmake --build "$build" -j "$(nproc)" --target "${benches[@]}" "${tools[@]}" "${python_module[@]}"
 
 rm -rf "$results"
 mkdir -p "$results"
@@ -28,6 +31,13 @@ for bench in "${benches[@]}"; do
     --benchmark_out="$results/$bench.json" --benchmark_out_format=json | tee "$results/$bench.txt"
   echo "== bench/run.sh: $bench took $(($(date +%s) - t0)) s"
 done
+
+if [ ${#python_module[@]} -gt 0 ]; then
+  echo "== bench/run.sh: bench_python"
+  python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+  PYTHONPATH="$build/python" "${python:-python3}" "$root/bench/bench_python.py" --repetitions "$repetitions" \
+    --json "$results/bench_python.json" | tee "$results/bench_python.txt"
+fi
 
 python3 - "$results" "$repetitions" > "$results/performance.md" <<'PY'
 # Reads the JSON and console output of the benchmarks and prints docs/performance.md.
@@ -144,6 +154,20 @@ if mem:
         "peak after 100", "%.1f MB" % a, "%.3f" % r, r <= 1.10)
 else:
     row("Memory flat: peak after 10 000 vehicles within 10 % of peak after 100", "n/a", "", "", "", "", None)
+
+# --- the Python module against the C++ library, one process (bench/bench_python.py)
+py_path = os.path.join(results, "bench_python.json")
+if os.path.exists(py_path):
+    with open(py_path) as f:
+        pyb = json.load(f)
+    row("Generate through the Python module (generate + .glb bytes): ≤ 1.2× the C++ library's time per vehicle",
+        "%.1f µs/vehicle" % pyb["python_us_per_vehicle"], "CPU time, median of %d; wall ratio %.2f×" % (
+            pyb["repetitions"], pyb["wall_ratio"]),
+        "the C++ library in the same process", "%.1f µs/vehicle" % pyb["cpp_us_per_vehicle"],
+        "%.2f×" % pyb["ratio"], pyb["ratio"] <= 1.2)
+else:
+    row("Generate through the Python module: ≤ 1.2× the C++ library's time per vehicle", "n/a (no module built)",
+        "", "", "", "", None)
 
 # --- COLLADA
 col, col_text = load("bench_collada_load")

@@ -8,7 +8,10 @@ if(TARGET antlr4_static)
   get_target_property(MCL_ANTLR4_ARCHIVE antlr4_static IMPORTED_LOCATION_NONE)
 endif()
 if(MCL_ANTLR4_ARCHIVE AND EXISTS "${MCL_ANTLR4_ARCHIVE}")
-  set(MCL_ANTLR4_RUNTIME antlr4_static)
+  # Debian's archive is not position independent, so a shared object that links mcl_lang (the
+  # Python module) takes the shared runtime; executables keep the archive.
+  set(MCL_ANTLR4_RUNTIME
+      "$<IF:$<IN_LIST:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY;MODULE_LIBRARY>,antlr4_shared,antlr4_static>")
 else()
   set(MCL_ANTLR4_RUNTIME antlr4_shared)
 endif()

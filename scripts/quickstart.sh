@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, check the bundled example and generate a vehicle.
+# The main job: install what the tools need, build the tools (not the tests, benchmarks or the
+# Python module: scripts/test.sh builds those in the same folder), check the bundled example and
+# generate a vehicle.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/scripts/setup.sh"
-"$root/scripts/build.sh"
+"$root/scripts/setup.sh" --tools
+"$root/scripts/build.sh" --tools
 build=${MCL_BUILD_DIR:-$root/build}
 example=${1:-$root/examples/hatchback/hatchback.mcl}
 echo "== mcl-check $example"

@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "mcl/engine/attribute_values.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
@@ -53,21 +54,22 @@ const char* originName(AttrOrigin origin) {
   return "declared";
 }
 
+// A value of `slot` as JSON: ints as whole numbers, bools as true / false.
+nlohmann::ordered_json valueJson(const AttributeSlot& slot, double v) {
+  if (slot.type == ast::AttrType::Bool) return v != 0;
+  if (slot.type == ast::AttrType::Int) return static_cast<long long>(v);
+  return v;
+}
+
 void printAttributes(const Program& program, const CompiledProgram& compiled, bool json) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const AttributeSlot& slot : compiled.attributes()) {
     nlohmann::ordered_json a = {{"name", slot.name}, {"type", ast::attrTypeName(slot.type)}};
-    // Ints print as whole numbers, bools as true / false.
-    const auto number = [&](double v) {
-      return slot.type == ast::AttrType::Int ? nlohmann::ordered_json(static_cast<long long>(v))
-                                             : nlohmann::ordered_json(v);
-    };
     if (slot.hasRange && slot.type != ast::AttrType::Bool) {
-      a["min"] = number(slot.min);
-      a["max"] = number(slot.max);
+      a["min"] = valueJson(slot, slot.min);
+      a["max"] = valueJson(slot, slot.max);
     }
-    if (slot.type == ast::AttrType::Bool) a["default"] = slot.defaultValue != 0;
-    else a["default"] = number(slot.defaultValue);
+    a["default"] = valueJson(slot, slot.defaultValue);
     a["origin"] = originName(slot.origin);
     if (slot.definition.file != kNoFile && slot.definition.file < program.files.size()) {
       const SourceFile& file = program.file(slot.definition.file);
@@ -116,27 +118,6 @@ void printTree(const Program& program, const Scene& scene) {
   }
 }
 
-bool parseSetting(const std::string& text, AttributeValue& out, std::string& error) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    error = "--set expects name=value, got '" + text + "'";
-    return false;
-  }
-  out.name = text.substr(0, eq);
-  const std::string value = text.substr(eq + 1);
-  if (value == "true" || value == "false") {
-    out.value = value == "true" ? 1 : 0;
-    return true;
-  }
-  char* end = nullptr;
-  out.value = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0') {
-    error = "--set " + out.name + ": '" + value + "' is not a number, true or false";
-    return false;
-  }
-  return true;
-}
-
 class ProgressBar {
  public:
   ProgressBar(std::size_t total, bool enabled) : total_(total), enabled_(enabled && ::isatty(2)) {}
@@ -158,79 +139,286 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
-}  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"Generates vehicles from an MCL rule file as glTF 2.0 (.glb/.gltf) or OBJ"};
-  std::string input, output, primary, secondary, outDir = ".";
+// --shard I/K: the I-th (0-based, like SLURM_ARRAY_TASK_ID and JOB_COMPLETION_INDEX) of K
+// contiguous blocks of the batch's vehicle numbers 0 … N-1.
+struct Shard {
+  std::uint64_t index = 0, count = 1;
+  bool given = false;
+};
+
+bool parseShard(const std::string& text, Shard& shard, std::string& error) {
+  const auto slash = text.find('/');
+  const auto whole = [](const std::string& digits, std::uint64_t& out) {
+    if (digits.empty() || digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+    out = std::stoull(digits);
+    return true;
+  };
+  if (slash == std::string::npos || !whole(text.substr(0, slash), shard.index) ||
+      !whole(text.substr(slash + 1), shard.count)) {
+    error = "--shard expects I/K (two whole numbers, e.g. 0/4), got '" + text + "'";
+    return false;
+  }
+  if (shard.count == 0 || shard.count > 0xffffffffu || shard.index >= shard.count) {
+    error = "--shard " + text + ": needs 0 <= I < K <= 4294967295 (I is 0-based, as SLURM_ARRAY_TASK_ID and "
+            "JOB_COMPLETION_INDEX count)";
+    return false;
+  }
+  shard.given = true;
+  return true;
+}
+
+// Vehicles [begin, end) of a batch of `total`: block I of K holds floor(I·N/K) … floor((I+1)·N/K),
+// so the blocks are disjoint, cover the batch in order and differ in size by at most one.
+std::pair<std::size_t, std::size_t> shardBlock(std::size_t total, const Shard& shard) {
+  // floor(N·i/K) without overflow: N = q·K + r, and r·i < K² fits since K < 2^32 (parseShard).
+  const std::uint64_t q = total / shard.count, r = total % shard.count;
+  const auto edge = [&](std::uint64_t i) { return static_cast<std::size_t>(q * i + r * i / shard.count); };
+  return {edge(shard.index), edge(shard.index + 1)};
+}
+
+// manifest.jsonl, or manifest-I-of-K.jsonl with I as wide as K so that the shards' names sort in
+// batch order (cat manifest-*-of-K.jsonl is the whole batch's manifest).
+std::string defaultManifestName(const Shard& shard) {
+  if (!shard.given) return "manifest.jsonl";
+  std::string index = std::to_string(shard.index);
+  const std::string count = std::to_string(shard.count);
+  index.insert(0, count.size() - index.size(), '0');
+  return "manifest-" + index + "-of-" + count + ".jsonl";
+}
+
+// One manifest line: the file, the seed, the attribute values used, triangles and the box of the
+// geometry in the vehicle's frame; a vehicle that failed has "file": null and its first error.
+std::string manifestLine(const CompiledProgram& compiled, const GenerationRequest& request, const Scene* scene,
+                         const std::string& file, const std::vector<Diagnostic>& errors) {
+  nlohmann::ordered_json line;
+  line["file"] = scene ? nlohmann::ordered_json(file) : nlohmann::ordered_json();
+  line["seed"] = request.seed;
+  std::vector<double> values;
+  std::vector<Diagnostic> unused;
+  nlohmann::ordered_json named = nlohmann::ordered_json::object();
+  if (compiled.resolveAttributes(request, values, unused))
+    for (std::size_t a = 0; a < values.size() && a < compiled.attributes().size(); ++a)
+      named[compiled.attributes()[a].name] = valueJson(compiled.attributes()[a], values[a]);
+  line["values"] = std::move(named);
+  if (!scene) {
+    const Diagnostic* first = errors.empty() ? nullptr : &errors.front();
+    line["error"] = {{"code", first ? first->code : ""}, {"message", first ? first->message : "not generated"}};
+    return line.dump();
+  }
+  line["triangles"] = scene->triangleCount();
+  glm::vec3 lo, hi;
+  if (scene->bounds(lo, hi))
+    line["bounds"] = {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}};
+  else
+    line["bounds"] = nullptr;
+  return line.dump();
+}
+
+struct Options {
+  std::string input, output, primary, secondary, outDir = ".", shardText, manifest;
   std::vector<std::string> settings;
   PathPolicy paths;
   std::uint64_t seed = 0;
   std::size_t count = 0;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool randomize = false, originalColors = false, listAttributes = false, json = false, tree = false,
-       dryRun = false, keepMorphs = false;
+       dryRun = false, keepMorphs = false, noManifest = false;
   Limits limits;
-  app.add_option("file", input, "the .mcl rule file")->required();
-  app.add_option("--set", settings, "set an attribute: name=value (repeatable; bools true/false)");
-  app.add_option("--seed", seed, "generation seed (rand() and --randomize draw from it)");
-  app.add_flag("--randomize", randomize, "draw every attribute not --set uniformly in its range");
-  app.add_option("--primary", primary, "colour of the paint layer's white, #rrggbb");
-  app.add_option("--secondary", secondary, "colour of the paint layer's black, #rrggbb");
-  app.add_flag("--original-colors", originalColors, "keep the colours as modelled");
-  app.add_option("-o,--output", output, "output file: .glb, .gltf or .obj (default: FILE's name with .glb)");
-  app.add_flag("--keep-morphs", keepMorphs, "write shape keys as glTF morph targets with the weights used");
-  app.add_flag("--attrs", listAttributes, "list the program's attributes and exit");
-  app.add_flag("--json", json, "with --attrs: print JSON");
-  app.add_flag("--tree", tree, "print the container tree with rule names and source lines");
-  app.add_option("--count", count, "generate N vehicles with seeds S, S+1, ...");
-  app.add_option("--jobs", jobs, "with --count: worker threads (default: all cores)")->check(CLI::PositiveNumber);
-  app.add_option("--out-dir", outDir, "with --count: folder for the files (NAME-SEED.EXT)");
-  app.add_flag("--dry-run", dryRun, "generate but write nothing");
-  app.add_option("--allow-root", paths.allowedRoots,
-                 "let include and model paths reach files under this folder too (repeatable; MCL019)");
-  app.add_option("--max-depth", limits.maxDepth, "limit of nested containers (default 64)");
-  app.add_option("--max-containers", limits.maxContainers, "limit of containers per vehicle (default 100000)");
-  app.add_option("--max-triangles", limits.maxTriangles, "limit of triangles per vehicle (default 5000000)");
-  app.set_version_flag("--version", std::string("mcl-gen ") + project::kVersion);
-  CLI11_PARSE(app, argc, argv);
+  Shard shard;
+};
 
-  GenerationRequest request;
-  request.seed = seed;
-  request.randomize = randomize;
-  request.keepMorphs = keepMorphs;
-  request.limits = limits;
-  request.colors.original = originalColors;
-  for (const auto& text : settings) {
+void addOptions(CLI::App& app, Options& o) {
+  app.add_option("file", o.input, "the .mcl rule file")->required();
+  app.add_option("--set", o.settings, "set an attribute: name=value (repeatable; bools true/false)");
+  app.add_option("--seed", o.seed, "generation seed (rand() and --randomize draw from it)");
+  app.add_flag("--randomize", o.randomize, "draw every attribute not --set uniformly in its range");
+  app.add_option("--primary", o.primary, "colour of the paint layer's white, #rrggbb");
+  app.add_option("--secondary", o.secondary, "colour of the paint layer's black, #rrggbb");
+  app.add_flag("--original-colors", o.originalColors, "keep the colours as modelled");
+  app.add_option("-o,--output", o.output, "output file: .glb, .gltf or .obj (default: FILE's name with .glb)");
+  app.add_flag("--keep-morphs", o.keepMorphs, "write shape keys as glTF morph targets with the weights used");
+  app.add_flag("--attrs", o.listAttributes, "list the program's attributes and exit");
+  app.add_flag("--json", o.json, "with --attrs: print JSON");
+  app.add_flag("--tree", o.tree, "print the container tree with rule names and source lines");
+  app.add_option("--count", o.count, "generate N vehicles with seeds S, S+1, ...");
+  app.add_option("--shard", o.shardText,
+                 "with --count: generate only block I (0-based) of K contiguous blocks of the batch, I/K");
+  app.add_option("--jobs", o.jobs, "with --count: worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  app.add_option("--out-dir", o.outDir, "with --count: folder for the files (NAME-SEED.EXT)");
+  app.add_option("--manifest", o.manifest,
+                 "with --count: the JSON-lines manifest (default: OUT-DIR/manifest.jsonl, or manifest-I-of-K.jsonl)");
+  app.add_flag("--no-manifest", o.noManifest, "with --count: write no manifest");
+  app.add_flag("--dry-run", o.dryRun, "generate but write nothing");
+  app.add_option("--allow-root", o.paths.allowedRoots,
+                 "let include and model paths reach files under this folder too (repeatable; MCL019)");
+  app.add_option("--max-depth", o.limits.maxDepth, "limit of nested containers (default 64)");
+  app.add_option("--max-containers", o.limits.maxContainers, "limit of containers per vehicle (default 100000)");
+  app.add_option("--max-triangles", o.limits.maxTriangles, "limit of triangles per vehicle (default 5000000)");
+  app.set_version_flag("--version", std::string("mcl-gen ") + project::kVersion);
+}
+
+// The request the options describe; false with `error` set on a bad --set, colour or --shard.
+bool buildRequest(Options& o, GenerationRequest& request, std::string& error) {
+  request.seed = o.seed;
+  request.randomize = o.randomize;
+  request.keepMorphs = o.keepMorphs;
+  request.limits = o.limits;
+  request.colors.original = o.originalColors;
+  for (const auto& text : o.settings) {
     AttributeValue value;
-    std::string error;
-    if (!parseSetting(text, value, error)) {
-      std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
-      return 2;
+    if (!parseAttributeSetting(text, value, error)) {
+      error = "--set " + error;
+      return false;
     }
     request.values.push_back(value);
   }
-  if (!primary.empty() && !parseHexColor(primary, request.colors.primary)) {
-    std::fprintf(stderr, "mcl-gen: error: --primary expects #rrggbb, got '%s'\n", primary.c_str());
-    return 2;
+  if (!o.primary.empty() && !parseHexColor(o.primary, request.colors.primary)) {
+    error = "--primary expects #rrggbb, got '" + o.primary + "'";
+    return false;
   }
-  if (!secondary.empty() && !parseHexColor(secondary, request.colors.secondary)) {
-    std::fprintf(stderr, "mcl-gen: error: --secondary expects #rrggbb, got '%s'\n", secondary.c_str());
+  if (!o.secondary.empty() && !parseHexColor(o.secondary, request.colors.secondary)) {
+    error = "--secondary expects #rrggbb, got '" + o.secondary + "'";
+    return false;
+  }
+  if (!o.shardText.empty() && !parseShard(o.shardText, o.shard, error)) return false;
+  const bool batchOnly = o.shard.given || !o.manifest.empty() || o.noManifest;
+  if (o.count == 0 && batchOnly) {
+    error = std::string(o.shard.given ? "--shard" : o.noManifest ? "--no-manifest" : "--manifest") +
+            " needs --count N (a batch)";
+    return false;
+  }
+  return true;
+}
+
+int generateOne(const Options& o, const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,
+                const GenerationRequest& request, OutputFormat format, const std::string& defaultPath) {
+  Generator generator(compiled);
+  Scene scene;
+  std::vector<Diagnostic> errors;
+  if (!generator.generate(request, scene, errors)) {
+    for (const auto& d : errors) printDiagnostic(&program, d);
+    return 1;
+  }
+  if (o.tree) printTree(program, scene);
+  if (o.dryRun) {
+    std::fprintf(stderr, "mcl-gen: %zu containers, %zu parts, %zu triangles (dry run, nothing written)\n",
+                 scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
+    return 0;
+  }
+  const std::string path = o.output.empty() ? defaultPath : o.output;
+  std::string bytes, error;
+  writeScene(scene, format, ExportOptions{}, bytes);
+  if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
+    std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
+    return 1;
+  }
+  std::fprintf(stderr, "mcl-gen: wrote %s: %zu containers, %zu parts, %zu triangles\n", path.c_str(),
+               scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
+  return 0;
+}
+
+// Batch: vehicle i (of the shard's block) uses seed S + i; workers take the next number.
+int generateBatch(const Options& o, const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,
+                  const GenerationRequest& request, OutputFormat format, const std::string& stem,
+                  const std::string& extension) {
+  const auto [begin, end] = shardBlock(o.count, o.shard);
+  const bool writeManifest = !o.dryRun && !o.noManifest;
+  const std::string manifestPath = !o.manifest.empty() ? o.manifest : o.outDir + "/" + defaultManifestName(o.shard);
+  if (!o.dryRun) {
+    std::error_code error;
+    std::filesystem::create_directories(o.outDir, error);
+    if (error) {
+      std::fprintf(stderr, "mcl-gen: error: cannot create %s: %s\n", o.outDir.c_str(), error.message().c_str());
+      return 1;
+    }
+  }
+  std::vector<std::string> lines(end - begin);  // in batch order, whatever order workers finish in
+  std::atomic<std::size_t> next{begin}, failed{0}, triangles{0};
+  std::mutex printMutex;
+  ProgressBar progress(end - begin, true);
+  const auto started = std::chrono::steady_clock::now();
+  const auto work = [&] {
+    Generator generator(compiled);
+    Scene scene;
+    std::string bytes, error;
+    std::vector<Diagnostic> errors;
+    for (std::size_t i; (i = next++) < end;) {
+      GenerationRequest vehicle = request;
+      vehicle.seed = o.seed + i;
+      errors.clear();
+      const std::string file = stem + "-" + std::to_string(vehicle.seed) + extension;
+      bool ok = generator.generate(vehicle, scene, errors);
+      if (!ok) {
+        std::lock_guard<std::mutex> lock(printMutex);
+        std::fprintf(stderr, "mcl-gen: seed %llu:\n", static_cast<unsigned long long>(vehicle.seed));
+        for (const auto& d : errors) printDiagnostic(&program, d);
+      } else if (!o.dryRun) {
+        writeScene(scene, format, ExportOptions{}, bytes);
+        if (!writeFileAtomically(o.outDir + "/" + file, bytes, error, /*durable=*/false)) {
+          ok = false;
+          errors.push_back(Diagnostic{"", Severity::Error, {}, error, {}, {}});
+          std::lock_guard<std::mutex> lock(printMutex);
+          std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
+        }
+      }
+      if (ok) triangles += scene.triangleCount();
+      else ++failed;
+      if (writeManifest) lines[i - begin] = manifestLine(*compiled, vehicle, ok ? &scene : nullptr, file, errors);
+      progress.advance();
+    }
+  };
+  std::vector<std::thread> workers;
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(o.jobs, end - begin));
+  for (unsigned t = 0; t < threads; ++t) workers.emplace_back(work);
+  for (auto& worker : workers) worker.join();
+  if (writeManifest) {
+    std::string text, error;
+    for (const std::string& line : lines) text += line + "\n";
+    if (!writeFileAtomically(manifestPath, text, error, /*durable=*/false)) {
+      std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
+      return 1;
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::size_t made = end - begin;
+  std::string shardNote;
+  if (o.shard.given)
+    shardNote = " (shard " + o.shardText + ": vehicles " + std::to_string(begin) + " to " +
+                std::to_string(end) + " of " + std::to_string(o.count) + ", end excluded)";
+  std::fprintf(stderr, "mcl-gen: %zu of %zu vehicles%s in %.3f s (%.0f vehicles/s, %zu triangles)%s\n",
+               made - failed.load(), made, shardNote.c_str(), seconds, made / std::max(seconds, 1e-9),
+               triangles.load(), o.dryRun ? ", nothing written" : "");
+  return failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Generates vehicles from an MCL rule file as glTF 2.0 (.glb/.gltf) or OBJ"};
+  Options o;
+  addOptions(app, o);
+  CLI11_PARSE(app, argc, argv);
+
+  GenerationRequest request;
+  std::string requestError;
+  if (!buildRequest(o, request, requestError)) {
+    std::fprintf(stderr, "mcl-gen: error: %s\n", requestError.c_str());
     return 2;
   }
   OutputFormat format = OutputFormat::Glb;
-  if (!output.empty() && !formatFromPath(output, format)) {
-    std::fprintf(stderr, "mcl-gen: error: -o %s: the file name must end in .glb, .gltf or .obj\n", output.c_str());
+  if (!o.output.empty() && !formatFromPath(o.output, format)) {
+    std::fprintf(stderr, "mcl-gen: error: -o %s: the file name must end in .glb, .gltf or .obj\n", o.output.c_str());
     return 2;
   }
 
-  const std::string rootPath = normalizePath(std::filesystem::absolute(input).string());
+  const std::string rootPath = normalizePath(std::filesystem::absolute(o.input).string());
   FileSystemLoader loader;
   PartCache parts(LoadLimits{}, PartCache::Describe::WholePart);  // every part is generated from next
   AnalysisOptions options;
   options.models = &parts;
   project::ConfigResolver configs;
-  options.paths = project::pathPolicyFor(rootPath, paths, &configs);
+  options.paths = project::pathPolicyFor(rootPath, o.paths, &configs);
   const auto program = analyze(rootPath, loader, options);
   // The findings mcl-check and the editor report (suppressions, the configuration), and the same
   // rule on them: an error left means nothing is generated.
@@ -253,90 +441,13 @@ int main(int argc, char** argv) {
     for (const auto& d : compileErrors) printDiagnostic(program.get(), d);
     return 1;
   }
-  if (listAttributes) {
-    printAttributes(*program, *compiled, json);
+  if (o.listAttributes) {
+    printAttributes(*program, *compiled, o.json);
     return 0;
   }
 
   const std::string stem = std::filesystem::path(rootPath).stem().string();
   const char* extension = format == OutputFormat::Glb ? ".glb" : format == OutputFormat::Gltf ? ".gltf" : ".obj";
-  ExportOptions exportOptions;
-
-  if (count == 0) {
-    Generator generator(compiled);
-    Scene scene;
-    std::vector<Diagnostic> errors;
-    if (!generator.generate(request, scene, errors)) {
-      for (const auto& d : errors) printDiagnostic(program.get(), d);
-      return 1;
-    }
-    if (tree) printTree(*program, scene);
-    if (dryRun) {
-      std::fprintf(stderr, "mcl-gen: %zu containers, %zu parts, %zu triangles (dry run, nothing written)\n",
-                   scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
-      return 0;
-    }
-    const std::string path = output.empty() ? stem + extension : output;
-    std::string bytes, error;
-    writeScene(scene, format, exportOptions, bytes);
-    if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
-      std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
-      return 1;
-    }
-    std::fprintf(stderr, "mcl-gen: wrote %s: %zu containers, %zu parts, %zu triangles\n", path.c_str(),
-                 scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
-    return 0;
-  }
-
-  // Batch: workers take the next vehicle number; each vehicle i uses seed S + i.
-  if (!dryRun) {
-    std::error_code error;
-    std::filesystem::create_directories(outDir, error);
-    if (error) {
-      std::fprintf(stderr, "mcl-gen: error: cannot create %s: %s\n", outDir.c_str(), error.message().c_str());
-      return 1;
-    }
-  }
-  std::atomic<std::size_t> next{0}, failed{0}, triangles{0};
-  std::mutex printMutex;
-  ProgressBar progress(count, true);
-  const auto started = std::chrono::steady_clock::now();
-  const auto work = [&] {
-    Generator generator(compiled);
-    Scene scene;
-    std::string bytes, error;
-    std::vector<Diagnostic> errors;
-    for (std::size_t i; (i = next++) < count;) {
-      GenerationRequest vehicle = request;
-      vehicle.seed = seed + i;
-      errors.clear();
-      if (!generator.generate(vehicle, scene, errors)) {
-        ++failed;
-        std::lock_guard<std::mutex> lock(printMutex);
-        std::fprintf(stderr, "mcl-gen: seed %llu:\n", static_cast<unsigned long long>(vehicle.seed));
-        for (const auto& d : errors) printDiagnostic(program.get(), d);
-      } else {
-        triangles += scene.triangleCount();
-        if (!dryRun) {
-          writeScene(scene, format, exportOptions, bytes);
-          const std::string path = outDir + "/" + stem + "-" + std::to_string(vehicle.seed) + extension;
-          if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
-            ++failed;
-            std::lock_guard<std::mutex> lock(printMutex);
-            std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
-          }
-        }
-      }
-      progress.advance();
-    }
-  };
-  std::vector<std::thread> workers;
-  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(jobs, count));
-  for (unsigned t = 0; t < threads; ++t) workers.emplace_back(work);
-  for (auto& worker : workers) worker.join();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  std::fprintf(stderr, "mcl-gen: %zu of %zu vehicles in %.3f s (%.0f vehicles/s, %zu triangles)%s\n",
-               count - failed.load(), count, seconds, count / std::max(seconds, 1e-9), triangles.load(),
-               dryRun ? ", nothing written" : "");
-  return failed > 0 ? 1 : 0;
+  if (o.count == 0) return generateOne(o, *program, compiled, request, format, stem + extension);
+  return generateBatch(o, *program, compiled, request, format, stem, extension);
 }

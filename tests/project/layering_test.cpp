@@ -52,6 +52,7 @@ TEST_CASE("no tool includes another tool's headers; libraries include only the l
   requireOnly("lsp/src", {"lang", "project", "lsp"});
   requireOnly("lsp/include", {"lang", "project", "lsp"});
   requireOnly("lsp/tools", {"lang", "project", "engine", "lsp"});
+  requireOnly("python", {"lang", "project", "engine"});  // the Python module stands where mcl-gen stands
 }
 
 TEST_CASE("no tool's build links another tool's library", "[project][layering]") {
@@ -66,4 +67,6 @@ TEST_CASE("no tool's build links another tool's library", "[project][layering]")
   CHECK(text("project/CMakeLists.txt").find("mcl_engine") == std::string::npos);
   CHECK(text("project/CMakeLists.txt").find("mcl_checker") == std::string::npos);
   CHECK(text("project/CMakeLists.txt").find("mcl_lsp") == std::string::npos);
+  CHECK(text("python/CMakeLists.txt").find("mcl_checker") == std::string::npos);
+  CHECK(text("python/CMakeLists.txt").find("mcl_lsp") == std::string::npos);
 }

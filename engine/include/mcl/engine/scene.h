@@ -62,6 +62,9 @@ struct Scene {
 
   std::size_t triangleCount() const;
   std::size_t vertexCount() const;
+  // The box around every mesh vertex in the vehicle's frame (meshes sit at their container's
+  // origin; with keep-morphs the base shape); false, leaving `min`/`max` alone, when there is none.
+  bool bounds(glm::vec3& min, glm::vec3& max) const;
   void clear();
 };
 
