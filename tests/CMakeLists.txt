@@ -21,6 +21,17 @@ function(mcl_add_test name)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
+# mcl_add_pytest(NAME ENVIRONMENT vars...): the pytest suite of this folder as one CTest test,
+# with mcl-gen of this build in MCL_GEN. pytest exits 5 when it collects no test, which CTest
+# counts as a failure like any other exit status but 0.
+function(mcl_add_pytest name)
+  cmake_parse_arguments(T "" "" "ENVIRONMENT" ${ARGN})
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} -B -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
+  set(environment "MCL_GEN=$<TARGET_FILE:mcl-gen>" "MCL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${T_ENVIRONMENT})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${environment}" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
 # Every subfolder with a CMakeLists.txt is a test area (lang, collada, generator, checker, lsp, ...).
 file(GLOB MCL_TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${MCL_TEST_AREAS})

@@ -273,14 +273,14 @@ bool buildRequest(Options& o, GenerationRequest& request, std::string& error) {
     }
     request.values.push_back(value);
   }
-  if (!o.primary.empty() && !parseHexColor(o.primary, request.colors.primary)) {
-    error = "--primary expects #rrggbb, got '" + o.primary + "'";
+  const auto color = [&error](const std::string& text, const char* option, glm::vec3& linear) {
+    if (text.empty() || parseHexColor(text, linear)) return true;
+    error = std::string(option) + " expects #rrggbb, got '" + text + "'";
     return false;
-  }
-  if (!o.secondary.empty() && !parseHexColor(o.secondary, request.colors.secondary)) {
-    error = "--secondary expects #rrggbb, got '" + o.secondary + "'";
+  };
+  if (!color(o.primary, "--primary", request.colors.primary) ||
+      !color(o.secondary, "--secondary", request.colors.secondary))
     return false;
-  }
   if (!o.shardText.empty() && !parseShard(o.shardText, o.shard, error)) return false;
   const bool batchOnly = o.shard.given || !o.manifest.empty() || o.noManifest;
   if (o.count == 0 && batchOnly) {

@@ -233,3 +233,10 @@ def test_values_are_those_of_the_batch_manifest(tmp_path, mcl_gen):
         np.testing.assert_allclose(vehicle.bounds[0], entry["bounds"]["min"], rtol=0, atol=0)
         np.testing.assert_allclose(vehicle.bounds[1], entry["bounds"]["max"], rtol=0, atol=0)
         assert (tmp_path / entry["file"]).read_bytes() == vehicle.glb
+
+
+def test_values_none_and_empty_are_the_defaults(hatchback):
+    defaults = hatchback.generate(seed=1).glb
+    assert hatchback.generate(seed=1, values=None).glb == defaults
+    assert hatchback.generate(seed=1, values={}).glb == defaults
+    assert hatchback.generate(seed=1, values={"seats": 3}).glb != defaults

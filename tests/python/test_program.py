@@ -143,3 +143,11 @@ def test_attributes_are_what_mcl_gen_lists(mcl_gen):
     seats = next(a for a in found if a.name == "seats")
     assert (seats.type, seats.min, seats.max, seats.default) == ("int", 2, 5, 5)
     assert next(a for a in found if a.name == "has_spoiler").default is False
+
+
+def test_load_text_without_a_path_stands_for_a_file_in_the_current_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    program = mcl.load_text(BROKEN)
+    assert program.path == str(tmp_path / "untitled.mcl")
+    assert program.errors[0].file == str(tmp_path / "untitled.mcl") and program.errors[0].line == 3
+    assert not (tmp_path / "untitled.mcl").exists()  # nothing is written
