@@ -7,10 +7,11 @@
 #                              (scripts/quickstart.sh)
 set -euo pipefail
 # Configuring needs Catch2 and Google Benchmark even when only the tools are built (CMake finds
-# them once for the whole tree); both are header/small library packages.
+# them once for the whole tree); both are header/small library packages. uuid-dev: Debian's
+# static ANTLR runtime links libuuid, and libantlr4-runtime-dev does not depend on it.
 packages=(
   build-essential cmake ninja-build pkg-config
-  antlr4 libantlr4-runtime-dev
+  antlr4 libantlr4-runtime-dev uuid-dev
   nlohmann-json3-dev libtinyxml2-dev libglm-dev libcli11-dev
   catch2 libbenchmark-dev
 )

@@ -34,11 +34,13 @@ std::shared_ptr<Session> loadSession(const std::string& path, const std::optiona
 // The request of Program.generate(): values go through the same conversion as mcl-gen --set.
 engine::GenerationRequest buildRequest(const Session& session, std::uint64_t seed, const py::object& values,
                                        bool randomize, const std::optional<std::string>& primary,
-                                       const std::optional<std::string>& secondary, bool originalColors) {
+                                       const std::optional<std::string>& secondary, bool originalColors,
+                                       const engine::Limits& limits) {
   engine::GenerationRequest request;
   request.seed = seed;
   request.randomize = randomize;
   request.colors.original = originalColors;
+  request.limits = limits;
   if (!values.is_none() && !py::isinstance<py::dict>(values)) throw py::type_error("values: expected a dict");
   const py::dict named = values.is_none() ? py::dict() : values.cast<py::dict>();
   for (const auto& [key, value] : named) {
@@ -79,10 +81,17 @@ const engine::CompiledProgram& generatable(const Session& session) {
 std::shared_ptr<VehicleResult> generate(const std::shared_ptr<Session>& session, std::uint64_t seed,
                                         const py::object& values, bool randomize,
                                         const std::optional<std::string>& primary,
-                                        const std::optional<std::string>& secondary, bool originalColors) {
+                                        const std::optional<std::string>& secondary, bool originalColors,
+                                        std::optional<std::uint32_t> maxDepth,
+                                        std::optional<std::uint32_t> maxContainers,
+                                        std::optional<std::uint64_t> maxTriangles) {
   generatable(*session);
+  engine::Limits limits;  // mcl-gen's --max-depth, --max-containers, --max-triangles
+  limits.maxDepth = maxDepth.value_or(limits.maxDepth);
+  limits.maxContainers = maxContainers.value_or(limits.maxContainers);
+  limits.maxTriangles = maxTriangles.value_or(limits.maxTriangles);
   const engine::GenerationRequest request =
-      buildRequest(*session, seed, values, randomize, primary, secondary, originalColors);
+      buildRequest(*session, seed, values, randomize, primary, secondary, originalColors, limits);
   auto vehicle = std::make_shared<VehicleResult>();
   vehicle->session = session;
   vehicle->seed = seed;
@@ -163,6 +172,8 @@ PYBIND11_MODULE(_mcl, m) {
            "raise ProgramError (or ConfigError) when the program may not be generated")
       .def("generate", &generate, py::arg("seed") = 0, py::arg("values") = py::none(), py::arg("randomize") = false,
            py::arg("primary") = py::none(), py::arg("secondary") = py::none(), py::arg("original_colors") = false,
+           py::arg("max_depth") = py::none(), py::arg("max_containers") = py::none(),
+           py::arg("max_triangles") = py::none(),
            "generate one vehicle (releases the GIL while generating)")
       .def("__repr__", [](const Session& s) {
         return "<mcl.Program " + s.path() + (s.compiled() ? "" : " (has errors)") + ">";

@@ -1,6 +1,6 @@
 # mcl-gen --shard, run as schedulers run it (pytest over processes; GNU parallel).
 if(NOT Python3_Interpreter_FOUND)
-  message(WARNING "python3 not found: batch_tests are not registered")
+  message(STATUS "python3 not found: batch_tests are not registered (scripts/setup.sh installs it)")
   return()
 endif()
 mcl_add_pytest(batch_tests)

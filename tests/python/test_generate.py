@@ -240,3 +240,31 @@ def test_values_none_and_empty_are_the_defaults(hatchback):
     assert hatchback.generate(seed=1, values=None).glb == defaults
     assert hatchback.generate(seed=1, values={}).glb == defaults
     assert hatchback.generate(seed=1, values={"seats": 3}).glb != defaults
+
+
+def test_a_vehicle_without_geometry_has_empty_arrays_and_no_bounds(tmp_path, mcl_gen):
+    text = "start Car;\nCar -> container(0.5, 1, 1, Left, Box);\nBox -> 1 < 0 ? container(Car);\n"
+    program = mcl.load_text(text, tmp_path / "empty.mcl")
+    assert program.may_generate and {d.severity for d in program.diagnostics} == {"warning"}
+    vehicle = program.generate()
+    assert vehicle.bounds is None and vehicle.parts == [] and vehicle.triangle_count == 0
+    assert vehicle.positions.shape == (0, 3) and vehicle.colors.shape == (0, 4) and vehicle.indices.shape == (0, 3)
+    (tmp_path / "empty.mcl").write_text(text)
+    assert mcl_gen(tmp_path / "empty.mcl", "-o", tmp_path / "empty.glb").returncode == 0
+    assert vehicle.glb == (tmp_path / "empty.glb").read_bytes()
+
+
+def test_limits_are_those_of_mcl_gen(tmp_path, mcl_gen):
+    program = mcl.load(LIMITS)
+    with pytest.raises(mcl.GenerationError) as deep:
+        program.generate(values={"n": 100})
+    assert "64" in str(deep.value)
+    raised = program.generate(values={"n": 100}, max_depth=128)
+    assert mcl_gen(LIMITS, "--set", "n=100", "--max-depth", 128, "-o", tmp_path / "deep.glb").returncode == 0
+    assert raised.glb == (tmp_path / "deep.glb").read_bytes()
+    with pytest.raises(mcl.GenerationError) as containers:
+        program.generate(max_containers=3)
+    assert containers.value.code == "MCL203"
+    with pytest.raises(mcl.GenerationError) as triangles:
+        program.generate(max_triangles=10)
+    assert triangles.value.code == "MCL204"
