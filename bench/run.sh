@@ -34,7 +34,8 @@ done
 
 if [ ${#python_module[@]} -gt 0 ]; then
   echo "== bench/run.sh: bench_python"
-  python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+  # The interpreter the module was built for (FindPython3 keeps it in _Python3_EXECUTABLE).
+  python=$(sed -n 's/^_\{0,1\}Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt" | tail -1)
   PYTHONPATH="$build/python" "${python:-python3}" "$root/bench/bench_python.py" --repetitions "$repetitions" \
     --json "$results/bench_python.json" | tee "$results/bench_python.txt"
 fi
