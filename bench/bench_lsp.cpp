@@ -7,6 +7,7 @@
 #include <chrono>
 #include <fstream>
 #include <malloc.h>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ std::string generate(int lines) {
   text += "Leaf -> render(Cabin);\n";
   return text;
 }
+
+// The same shape with `rules` rules (two lines each) after the 44 lines of declarations.
+int linesForRules(int rules) { return 2 * rules + 44; }
 
 struct Harness {
   mcl::engine::PartCache parts;
@@ -87,6 +91,32 @@ struct Harness {
             {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
                         {"contentChanges", {{{"range", range}, {"text", inserted}}}}}}};
   }
+  // `removed` bytes at `column` of `line` become `inserted` (columns count bytes: the text is ASCII).
+  Json changeAt(std::size_t line, std::size_t column, std::size_t removed, const std::string& inserted) {
+    const std::size_t start = lineStart(line);
+    text.replace(start + column, removed, inserted);
+    Json range{{"start", {{"line", line}, {"character", column}}}, {"end", {{"line", line}, {"character", column + removed}}}};
+    return {{"jsonrpc", "2.0"}, {"method", "textDocument/didChange"},
+            {"params", {{"textDocument", {{"uri", uri}, {"version", ++version}}},
+                        {"contentChanges", {{{"range", range}, {"text", inserted}}}}}}};
+  }
+  Json hoverAt(std::size_t line, std::size_t column, int id) const {
+    return {{"jsonrpc", "2.0"}, {"id", id}, {"method", "textDocument/hover"},
+            {"params", {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", column}}}}}};
+  }
+  std::size_t lineStart(std::size_t line) const {
+    std::size_t start = 0;
+    for (std::size_t l = 0; l < line; ++l) start = text.find('\n', start) + 1;
+    return start;
+  }
+  std::size_t lineLength(std::size_t line) const {
+    const std::size_t start = lineStart(line);
+    const std::size_t end = text.find('\n', start);
+    return (end == std::string::npos ? text.size() : end) - start;
+  }
+  std::size_t lineCount() const { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+  // Whether the last message sent answers request `id`.
+  bool answered(int id) const { return !sent.empty() && sent.back().value("id", -1) == id && sent.back().contains("result"); }
   void edit() { handle(nextEdit()); }
   // Types a digit after the condition's 0.5, or deletes it again: the edit a user makes.
   Json nextEdit() {
@@ -186,6 +216,64 @@ void BM_DidChangeDeclarationToDiagnostics(benchmark::State& state) {
   didChangeLatency(state, &Harness::nextDeclarationEdit);
 }
 
+// What a user typing waits for: didChange, then a hover on the edited line, until its answer (the
+// hover needs the analysis of the new text). `nextEdit(line, column)` makes the change and says
+// where to hover; each iteration is an edit and then its undo, both timed.
+template <class NextEdit>
+void typingLatency(benchmark::State& state, Harness& h, NextEdit&& nextEdit) {
+  std::vector<double> ms;
+  int id = 100;
+  for (auto _ : state) {
+    for (int half = 0; half < 2; ++half) {
+      std::size_t line = 0, column = 0;
+      const Json change = nextEdit(half == 1, line, column);
+      const Json hover = h.hoverAt(line, column, ++id);
+      timed(state, ms, [&] {
+        h.handle(change);
+        h.handle(hover);
+      });
+      if (!h.answered(id)) state.SkipWithError("the hover was not answered");
+      h.sent.clear();
+      h.server.publishStale();  // the idle loop's publish, after the answer
+      h.sent.clear();
+    }
+  }
+  const std::string* served = h.workspace.text("/bench/generated.mcl");
+  if (!served || *served != h.text) state.SkipWithError("the server's text differs from the edited text");
+  report(state, ms);
+}
+
+// The headline: a keystroke (a space or a letter) at a random position of a random line of a
+// file of state.range(0) rules, and its undo. Fixed seed, so every run types the same keys.
+void BM_KeystrokeAnywhere(benchmark::State& state) {
+  Harness h(linesForRules(static_cast<int>(state.range(0))));
+  std::mt19937 random(14);
+  const std::size_t lines = h.lineCount();
+  std::size_t line = 0, column = 0;
+  typingLatency(state, h, [&](bool undo, std::size_t& hoverLine, std::size_t& hoverColumn) {
+    if (!undo) {
+      line = std::uniform_int_distribution<std::size_t>(0, lines - 1)(random);
+      column = std::uniform_int_distribution<std::size_t>(0, h.lineLength(line))(random);
+    }
+    hoverLine = line;
+    hoverColumn = column;
+    static const char* keys[] = {" ", "x"};
+    return undo ? h.changeAt(line, column, 1, "") : h.changeAt(line, column, 0, keys[random() % 2]);
+  });
+}
+
+// An edit outside every rule: an attribute's default (0.5 → 0.55 and back), hovering on its line.
+void BM_AttributeDefaultEdit(benchmark::State& state) {
+  Harness h(linesForRules(static_cast<int>(state.range(0))));
+  const std::size_t line = 20;  // "attr float a20 (0, 1, 0.5);"
+  const std::size_t column = h.text.find(", 0.5", h.lineStart(line)) + 5 - h.lineStart(line);
+  typingLatency(state, h, [&](bool undo, std::size_t& hoverLine, std::size_t& hoverColumn) {
+    hoverLine = line;
+    hoverColumn = 12;  // on the name a20
+    return undo ? h.changeAt(line, column, 1, "") : h.changeAt(line, column, 0, "5");
+  });
+}
+
 void BM_Completion(benchmark::State& state) {
   Harness h(static_cast<int>(state.range(0)));
   Json position = h.positionAfter("container(1, 0.5, 1, ");
@@ -252,6 +340,9 @@ void BM_MemoryPerDocument(benchmark::State& state) {
 }  // namespace
 
 // Fewer samples at 20 000 lines: each one re-analyses the whole file.
+BENCHMARK(BM_KeystrokeAnywhere)->Arg(20000)->Iterations(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KeystrokeAnywhere)->Arg(2000)->Iterations(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AttributeDefaultEdit)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DidChangeToDiagnostics)->Arg(1000)->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DidChangeToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DidChangeGraphToDiagnostics)->Arg(20000)->Iterations(30)->Unit(benchmark::kMillisecond);

@@ -24,13 +24,8 @@ constexpr std::uint32_t kDeepestSupported = 250;
 constexpr std::uint32_t kDeepestSupported = 1000;
 #endif
 
-Diagnostic makeError(const char* code, SourceLocation where, std::string message) {
-  Diagnostic d;
-  d.code = code;
-  d.severity = Severity::Error;
-  d.where = where;
-  d.message = std::move(message);
-  return d;
+Diagnostic makeError(Code code, SourceLocation where, std::string message) {
+  return makeDiagnostic(code, where, std::move(message));
 }
 
 std::string formatNumber(double value) {
@@ -87,7 +82,7 @@ bool CompiledProgram::resolveAttributes(const GenerationRequest& request, std::v
       std::string message = "unknown attribute '" + v.name + "'";
       const auto near = nearestNames(v.name, names);
       if (!near.empty()) message += "; did you mean '" + near.front() + "'?";
-      errors.push_back(makeError(codes::kAttributeValue, data_->startLocation, message));
+      errors.push_back(makeError(codes::InvalidAttributeValue, data_->startLocation, message));
       ok = false;
       continue;
     }
@@ -100,7 +95,7 @@ bool CompiledProgram::resolveAttributes(const GenerationRequest& request, std::v
     else if (s.hasRange && (v.value < s.min || v.value > s.max))
       problem = "is outside its range [" + formatNumber(s.min) + ", " + formatNumber(s.max) + "]";
     if (!problem.empty()) {
-      errors.push_back(makeError(codes::kAttributeValue, where,
+      errors.push_back(makeError(codes::InvalidAttributeValue, where,
                                  "attribute '" + s.name + "' = " + formatNumber(v.value) + " " + problem));
       ok = false;
       continue;
@@ -267,7 +262,7 @@ class Run {
 
   // ---- errors ----
 
-  bool fail(const char* code, SourceLocation where, const std::string& message, std::uint32_t container) {
+  bool fail(Code code, SourceLocation where, const std::string& message, std::uint32_t container) {
     errors_.push_back(makeError(code, where, message + " (rule chain: " + ruleChain(scene_, container) + ")"));
     return false;
   }
@@ -275,7 +270,7 @@ class Run {
   bool checkSize(const glm::dvec3& size, SourceLocation where, const char* what) {
     for (int axis = 0; axis < 3; ++axis)
       if (!std::isfinite(size[axis]) || size[axis] < 0) {
-        errors_.push_back(makeError(codes::kNotFinite, where,
+        errors_.push_back(makeError(codes::InvalidNumber, where,
                                     std::string(what) + " must be finite and not negative, got " +
                                         formatNumber(size[axis]) + " on " + "xyz"[axis]));
         return false;
@@ -327,12 +322,12 @@ class Run {
 
   bool checkNewContainer(std::uint32_t parent, const CompiledCall& call) {
     if (scene_.nodes.size() >= request_.limits.maxContainers)
-      return fail(codes::kContainerLimit, call.location,
+      return fail(codes::ContainerLimit, call.location,
                   "more than " + std::to_string(request_.limits.maxContainers) + " containers", parent);
     // Rules recurse on the C++ stack, so the depth a request may ask for is capped.
     const std::uint32_t maxDepth = std::min(request_.limits.maxDepth, kDeepestSupported);
     if (w_.containers[parent].depth + 1 > maxDepth)
-      return fail(codes::kRecursionLimit, call.location,
+      return fail(codes::DepthLimit, call.location,
                   "containers nested deeper than " + std::to_string(maxDepth) + " levels", parent);
     return true;
   }
@@ -355,11 +350,11 @@ class Run {
       if (call->quantity != kNone) {
         const double n = eval(call->quantity, container, 0, 1);
         if (!(n >= 0)) {
-          return fail(codes::kNegativeQuantity, data_.exprs[call->quantity].location,
+          return fail(codes::NegativeQuantifier, data_.exprs[call->quantity].location,
                       "quantifier is " + formatNumber(n) + "; it must not be negative", container);
         }
         if (n > request_.limits.maxContainers)
-          return fail(codes::kContainerLimit, data_.exprs[call->quantity].location,
+          return fail(codes::ContainerLimit, data_.exprs[call->quantity].location,
                       "quantifier " + formatNumber(n) + " exceeds the limit of " +
                           std::to_string(request_.limits.maxContainers) + " containers",
                       container);
@@ -376,7 +371,7 @@ class Run {
       for (std::uint32_t copy = 0; copy < decision.copies; ++copy) {
         const double value = eval(decision.call->shapeValue, container, copy, decision.copies);
         if (!std::isfinite(value))
-          return fail(codes::kNotFinite, decision.call->location,
+          return fail(codes::InvalidNumber, decision.call->location,
                       "shape key '" + data_.shapeKeys[decision.call->shapeKey].name + "' weight is " +
                           formatNumber(value), container);
         w_.shapes.push_back({decision.call->shapeKey, value});
@@ -416,7 +411,7 @@ class Run {
     for (int axis = 0; axis < 3; ++axis) {
       factors[axis] = call.scale[axis] == kNone ? 1.0 : eval(call.scale[axis], container, copy, copies);
       if (!std::isfinite(factors[axis]) || factors[axis] < 0)
-        return fail(codes::kNotFinite, call.scale[axis] == kNone ? call.location : data_.exprs[call.scale[axis]].location,
+        return fail(codes::InvalidNumber, call.scale[axis] == kNone ? call.location : data_.exprs[call.scale[axis]].location,
                     std::string("scale factor ") + "xyz"[axis] + " is " + formatNumber(factors[axis]) +
                         "; it must be finite and not negative",
                     container);
@@ -493,13 +488,13 @@ class Run {
                                  w_.weights.begin() + w_.renders[r].weightsBegin + keys);
         glm::vec3 local;
         if (!model.part->anchorPosition(call.anchor, w_.scratchWeights, local))
-          return fail(codes::kSnapWithoutModel, call.location, "model " + model.name + " has no anchor '" + call.anchor + "'",
+          return fail(codes::SnapTargetMissing, call.location, "model " + model.name + " has no anchor '" + call.anchor + "'",
                       container);
         out = holder.origin + holder.scale * glm::dvec3(local);
         return true;
       }
     }
-    return fail(codes::kSnapWithoutModel, call.location,
+    return fail(codes::SnapTargetMissing, call.location,
                 "snap_container: model " + model.name + " is not rendered in this container or an ancestor", container);
   }
 
@@ -522,7 +517,7 @@ class Run {
     const Part& part = *model.part;
     const std::size_t triangles = part.indices.size() / 3;
     if (w_.triangles + triangles > request_.limits.maxTriangles)
-      return fail(codes::kTriangleLimit, call.location,
+      return fail(codes::TriangleLimit, call.location,
                   "more than " + std::to_string(request_.limits.maxTriangles) + " triangles", container);
     w_.triangles += triangles;
 

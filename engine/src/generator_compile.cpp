@@ -25,13 +25,8 @@ class Compiler {
   }
 
  private:
-  void error(const char* code, SourceLocation where, std::string message) {
-    Diagnostic d;
-    d.code = code;
-    d.severity = Severity::Error;
-    d.where = where;
-    d.message = std::move(message);
-    diagnostics_.push_back(std::move(d));
+  void error(Code code, SourceLocation where, std::string message) {
+    diagnostics_.push_back(makeDiagnostic(code, where, std::move(message)));
     failed_ = true;
   }
 
@@ -116,7 +111,7 @@ class Compiler {
     std::string why;
     model.part = parts_ ? parts_(s.resolvedPath, why) : nullptr;
     if (!model.part)
-      error(codes::kPartUnavailable, s.definition.file == kNoFile ? use : s.definition,
+      error(codes::PartNotLoadable, s.definition.file == kNoFile ? use : s.definition,
             "model " + s.name + ": part " + s.resolvedPath + " cannot be loaded" + (why.empty() ? "" : ": " + why));
     else
       describeVertices(model);
@@ -160,7 +155,7 @@ class Compiler {
       data_->rules.push_back(std::move(rule));
     }
     if (program_.start == kNoSymbol || !ruleOfSymbol_.count(program_.start)) {
-      error(codes::kProgramHasErrors, {program_.files.empty() ? kNoFile : FileId{0}, {}}, "the program has no start rule");
+      error(codes::ProgramHasErrors, {program_.files.empty() ? kNoFile : FileId{0}, {}}, "the program has no start rule");
       return;
     }
     data_->startRule = ruleOfSymbol_[program_.start];
@@ -195,14 +190,14 @@ class Compiler {
     out.location = {file, call.range};
     out.quantity = branch.quantity ? compileExpr(*branch.quantity, file) : kNone;
     if (!call.overload) {
-      error(codes::kProgramHasErrors, out.location, "call to " + call.callee + " was not resolved");
+      error(codes::ProgramHasErrors, out.location, "call to " + call.callee + " was not resolved");
       return out;
     }
     out.function = call.overload->function;
     for (int axis = 0; axis < 3; ++axis) out.align[axis] = call.align[axis];
     if (call.rule != kNoSymbol) {
       const auto it = ruleOfSymbol_.find(call.rule);
-      if (it == ruleOfSymbol_.end()) error(codes::kProgramHasErrors, out.location, "unknown rule in " + call.callee);
+      if (it == ruleOfSymbol_.end()) error(codes::ProgramHasErrors, out.location, "unknown rule in " + call.callee);
       else out.rule = it->second;
     }
     if (call.model != kNoSymbol) out.model = modelIndex(call.model, out.location);
@@ -221,7 +216,7 @@ class Compiler {
       }
     }
     if (out.function == BuiltinFunction::Shape && (out.shapeKey == kNone || out.shapeValue == kNone))
-      error(codes::kProgramHasErrors, out.location, "shape() needs a key and a value");
+      error(codes::ProgramHasErrors, out.location, "shape() needs a key and a value");
     return out;
   }
 
@@ -294,7 +289,7 @@ class Compiler {
       }
       default: break;
     }
-    error(codes::kProgramHasErrors, {file, e.range}, "expression cannot be evaluated");
+    error(codes::ProgramHasErrors, {file, e.range}, "expression cannot be evaluated");
     push(Op::Const, depth, maxDepth, 0);
   }
 
@@ -353,11 +348,8 @@ class Compiler {
 std::shared_ptr<const CompiledProgram> CompiledProgram::compile(const Program& program, const PartSource& parts,
                                                                 std::vector<Diagnostic>& diagnostics) {
   if (program.hasErrors()) {
-    Diagnostic d;
-    d.code = codes::kProgramHasErrors;
-    if (!program.files.empty()) d.where = {FileId{0}, {}};
-    d.message = "the program has errors; nothing is generated until they are fixed";
-    diagnostics.push_back(std::move(d));
+    diagnostics.push_back(makeDiagnostic(codes::ProgramHasErrors, program.files.empty() ? SourceLocation{} : SourceLocation{FileId{0}, {}},
+                                         "the program has errors; nothing is generated until they are fixed"));
     return nullptr;
   }
   auto data = Compiler(program, parts, diagnostics).run();

@@ -11,6 +11,7 @@
 
 #include "mcl/engine/part_file.h"
 #include "mcl/engine/part_writer.h"
+#include "mcl/lang/codes.h"
 #include "mcl/lang/source.h"
 #include "mcl/project/render.h"
 #include "mcl/project/version.h"
@@ -23,8 +24,10 @@ Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
 
 // "path:line:col: error[MCLxxx]: message", as the checker reports a part it cannot use.
 int reportLoadError(const mcl::engine::LoadError& error) {
-  const char* code = error.notFound ? "MCL010" : error.refused ? "MCL019" : "MCL011";
-  mcl::project::renderFinding(std::cerr, error.location(), mcl::Severity::Error, code, error.message);
+  const mcl::Code code = error.notFound  ? mcl::codes::ModelFileNotFound
+                         : error.refused ? mcl::codes::PathOutsideWorkspace
+                                         : mcl::codes::ModelFileUnreadable;
+  mcl::project::renderFinding(std::cerr, error.location(), code.severity(), code.code(), error.message);
   return 1;
 }
 

@@ -15,22 +15,12 @@ std::string fileName(const std::string& path) { return path.substr(path.rfind('/
 }  // namespace
 
 const char* typeName(Type type) {
-  switch (type) {
-    case Type::Number: return "number";
-    case Type::Bool: return "bool";
-    case Type::Error: return "error";
-  }
-  return "?";
+  static const char* const names[] = {"number", "bool", "error"};  // by Type
+  return names[static_cast<std::size_t>(type)];
 }
 
-Diagnostic& Analyzer::report(const char* code, Severity severity, FileId file, TextRange range,
-                             std::string message) {
-  Diagnostic d;
-  d.code = code;
-  d.severity = severity;
-  d.where = {file, range};
-  d.message = std::move(message);
-  program_.diagnostics.push_back(std::move(d));
+Diagnostic& Analyzer::report(Code code, FileId file, TextRange range, std::string message) {
+  program_.diagnostics.push_back(makeDiagnostic(code, {file, range}, std::move(message)));
   return program_.diagnostics.back();
 }
 
@@ -91,7 +81,7 @@ FileId Analyzer::loadFile(const std::string& path, std::string text) {
   for (auto& d : parsed.diagnostics) {
     // An error with a fix (a missing comma or semicolon) was repaired exactly in the tree; only
     // the others may have cost text.
-    if (d.code == "MCL001" && d.fixes.empty()) syntaxErrors_.back().push_back(d.where.range);
+    if (hasCode(d, codes::SyntaxError) && d.fixes.empty()) syntaxErrors_.back().push_back(d.where.range);
     program_.diagnostics.push_back(std::move(d));
   }
   std::sort(syntaxErrors_.back().begin(), syntaxErrors_.back().end(),
@@ -145,7 +135,7 @@ void Analyzer::followIncludes(FileId file, std::vector<FileId>& chain, std::vect
     if (known != fileByPath_.end()) {
       auto onChain = std::find(chain.begin(), chain.end(), known->second);
       if (onChain == chain.end()) continue;  // reached before by another way: its declarations joined once
-      auto& d = report("MCL016", Severity::Error, file, include->pathRange,
+      auto& d = report(codes::IncludeProblem, file, include->pathRange,
                        "include cycle: '" + include->path + "' is already being included");
       for (std::size_t k = static_cast<std::size_t>(onChain - chain.begin()) + 1; k < chain.size(); ++k)
         note(d, chain[k - 1], via[k - 1]->pathRange,
@@ -153,14 +143,14 @@ void Analyzer::followIncludes(FileId file, std::vector<FileId>& chain, std::vect
       continue;
     }
     if (include->path.empty()) {
-      report("MCL016", Severity::Error, file, include->pathRange, "include path is empty");
+      report(codes::IncludeProblem, file, include->pathRange, "include path is empty");
       continue;
     }
     if (refusePath(file, include->pathRange, "include", include->path, path)) continue;
     std::optional<std::string> text = loader_.read(path);
     if (text && refuseText(file, include->pathRange, path, text->size())) continue;
     if (!text) {
-      auto& d = report("MCL016", Severity::Error, file, include->pathRange,
+      auto& d = report(codes::IncludeProblem, file, include->pathRange,
                        "include file '" + include->path + "' not found");
       note(d, file, include->pathRange, "looked for '" + path + "'");
       for (std::size_t k = 1; k < chain.size(); ++k)
@@ -189,7 +179,7 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
   const FileId root = loadFile(path, text && !tooLarge ? std::move(*text) : std::string());
   if (!text || tooLarge) {
     if (tooLarge) refuseText(root, {0, 0}, path, rootBytes);
-    else report("MCL016", Severity::Error, root, {0, 0}, "cannot read '" + rootPath + "'");
+    else report(codes::IncludeProblem, root, {0, 0}, "cannot read '" + rootPath + "'");
     // An empty program with the built-ins, so that every per-symbol table has its size; "no
     // start" and the like would only be noise.
     declareBuiltins();

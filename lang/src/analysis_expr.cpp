@@ -121,7 +121,7 @@ Value Analyzer::attributeValue(SymbolId id) const {
 Value Analyzer::check(ast::Expr& expr, const Scope& scope) {
   // Checked once at the top of each expression tree; the recursion below is then bounded.
   if (checkDepth_ == 0 && exprDepth(expr) > kMaxExpressionDepth) {
-    report("MCL001", Severity::Error, scope.file, expr.range,
+    report(codes::SyntaxError, scope.file, expr.range,
            "expression nested more than " + std::to_string(kMaxExpressionDepth) +
                " levels deep; split it into smaller parts");
     return Value::error();
@@ -145,7 +145,7 @@ Value Analyzer::checkNode(ast::Expr& expr, const Scope& scope) {
         expr.symbol = model;
         addUse(model, scope.file, expr.nameRange);
       }
-      report("MCL014", Severity::Error, scope.file, expr.range,
+      report(codes::TypeMismatch, scope.file, expr.range,
              "'" + expr.name + "." + expr.member +
                  "' is an anchor (a point on a model), not a value; anchors are arguments of snap_container");
       return Value::error();
@@ -156,13 +156,13 @@ Value Analyzer::checkNode(ast::Expr& expr, const Scope& scope) {
       const auto& fields = parentFields();
       const bool known = std::any_of(fields.begin(), fields.end(), [&](const char* f) { return expr.member == f; });
       if (!known) {
-        auto& d = report("MCL004", Severity::Error, scope.file, expr.memberRange,
+        auto& d = report(codes::UnknownVariable, scope.file, expr.memberRange,
                          "'parent' has no field '" + expr.member + "' (it has width, height and length)");
         suggest(d, expr.member, {fields.begin(), fields.end()}, scope.file, expr.memberRange);
         return Value::error();
       }
       if (scope.startRule) {
-        auto& d = report("MCL007", Severity::Error, scope.file, expr.range,
+        auto& d = report(codes::ParentWithoutContainer, scope.file, expr.range,
                          "'parent." + expr.member + "' in start rule '" + std::string(scope.ruleName) +
                              "': the start rule runs in no container; use '" + expr.member +
                              "', the vehicle's size");
@@ -180,6 +180,12 @@ Value Analyzer::checkNode(ast::Expr& expr, const Scope& scope) {
   return Value::error();
 }
 
+SymbolId Analyzer::bindAttribute(ast::Expr& expr, const Scope& scope) {
+  const SymbolId id = bindName(SymbolKind::Attribute, expr, scope);
+  if (id != kNoSymbol) expr.role = ast::VariableRole::Attribute;
+  return id;
+}
+
 Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
   if (scope.quantified && (expr.name == "index" || expr.name == "count")) {
     expr.role = expr.name == "count" ? ast::VariableRole::Count : ast::VariableRole::Index;
@@ -187,21 +193,15 @@ Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
     if (expr.name == "count") return Value::ofNumber(scope.count);
     return Value::ofNumber({0, std::max(0.0, scope.count.hi - 1), true});
   }
-  const SymbolId id = program_.lookup(SymbolKind::Attribute, expr.name);
-  if (id != kNoSymbol) {
-    expr.role = ast::VariableRole::Attribute;
-    expr.symbol = id;
-    addUse(id, scope.file, expr.nameRange);
-    return attributeValue(id);
-  }
+  if (const SymbolId id = bindAttribute(expr, scope); id != kNoSymbol) return attributeValue(id);
   ++unknownVariables_;
   if (expr.name == "index" || expr.name == "count") {
-    report("MCL004", Severity::Error, scope.file, expr.nameRange,
+    report(codes::UnknownVariable, scope.file, expr.nameRange,
            "'" + expr.name + "' is only defined in the arguments of a quantified call, such as "
            "`container(Slot) * 3`");
     return Value::error();
   }
-  auto& d = report("MCL004", Severity::Error, scope.file, expr.nameRange, "unknown variable '" + expr.name + "'");
+  auto& d = report(codes::UnknownVariable, scope.file, expr.nameRange, "unknown variable '" + expr.name + "'");
   if (scope.quantified) {
     auto candidates = namesOfKind(SymbolKind::Attribute);
     candidates.insert(candidates.end(), {"index", "count"});
@@ -218,13 +218,7 @@ Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
 Value Analyzer::checkName(ast::Expr& expr, const Scope& scope) {
   // An attribute declared with an upper-case name (MCL018) still resolves, so that its uses do
   // not pile up follow-on errors.
-  const SymbolId attribute = program_.lookup(SymbolKind::Attribute, expr.name);
-  if (attribute != kNoSymbol) {
-    expr.role = ast::VariableRole::Attribute;
-    expr.symbol = attribute;
-    addUse(attribute, scope.file, expr.nameRange);
-    return attributeValue(attribute);
-  }
+  if (const SymbolId attribute = bindAttribute(expr, scope); attribute != kNoSymbol) return attributeValue(attribute);
   const char* what = nullptr;
   if (findAlignment(expr.name)) {
     what = "an alignment name";
@@ -238,12 +232,12 @@ Value Analyzer::checkName(ast::Expr& expr, const Scope& scope) {
     what = "a model name";
   }
   if (what) {
-    report("MCL014", Severity::Error, scope.file, expr.range,
+    report(codes::TypeMismatch, scope.file, expr.range,
            "'" + expr.name + "' is " + what + ", not a value; a number or bool is needed here");
     return Value::error();
   }
   ++unknownVariables_;
-  auto& d = report("MCL004", Severity::Error, scope.file, expr.nameRange,
+  auto& d = report(codes::UnknownVariable, scope.file, expr.nameRange,
                    "unknown variable '" + expr.name + "' (variables start with a lower-case letter)");
   suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange);
   return Value::error();
@@ -255,7 +249,7 @@ Value Analyzer::checkUnary(ast::Expr& expr, const Scope& scope) {
   const Value v = check(operand, scope);
   if (expr.unaryOp == ast::UnaryOp::Negate) {
     if (v.type == Type::Bool)
-      report("MCL014", Severity::Error, scope.file, operand.range,
+      report(codes::TypeMismatch, scope.file, operand.range,
              "'-' needs a number, but '" + textOf(scope.file, operand.range) + "' is a bool");
     if (v.type != Type::Number) return v.type == Type::Bool ? Value::unknownNumber() : Value::error();
     Value negated = Value::ofNumber(negate(v.number));
@@ -263,7 +257,7 @@ Value Analyzer::checkUnary(ast::Expr& expr, const Scope& scope) {
     return negated;
   }
   if (v.type == Type::Number)
-    report("MCL014", Severity::Error, scope.file, operand.range,
+    report(codes::TypeMismatch, scope.file, operand.range,
            "'not' needs a bool, but '" + textOf(scope.file, operand.range) + "' is a number");
   if (v.type != Type::Bool) return v.type == Type::Number ? Value::ofBool(true, true) : Value::error();
   return Value::ofBool(v.canBeFalse, v.canBeTrue);
@@ -278,7 +272,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
   const std::string op = ast::opSpelling(expr.binaryOp);
   auto need = [&](const Value& v, const ast::Expr& operand, Type wanted, const char* why) {
     if (v.type == Type::Error || v.type == wanted) return v.type == wanted;
-    report("MCL014", Severity::Error, scope.file, operand.range,
+    report(codes::TypeMismatch, scope.file, operand.range,
            "'" + op + "' " + why + ", but '" + textOf(scope.file, operand.range) + "' is a " + typeName(v.type));
     return false;
   };
@@ -303,7 +297,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
                                         describeInterval(b.number) + ")";
         const std::string ranges = attributeRanges(right, program_);
         if (!ranges.empty() && !b.number.isConstant()) message += "; " + ranges;
-        report("MCL109", Severity::Warning, scope.file, right.range, message);
+        report(codes::PossibleDivisionByZero, scope.file, right.range, message);
         return Value::unknownNumber();
       }
       return Value::ofNumber(expr.binaryOp == Op::Divide ? divide(a.number, b.number) : modulo(a.number, b.number));
@@ -329,7 +323,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
       if (a.type == Type::Error || b.type == Type::Error) return Value::ofBool(true, true);
       bool canBeEqual, canDiffer;
       if (a.type != b.type) {
-        report("MCL014", Severity::Error, scope.file, expr.opRange,
+        report(codes::TypeMismatch, scope.file, expr.opRange,
                "'" + op + "' compares a " + typeName(a.type) + " with a " + typeName(b.type));
         return Value::ofBool(true, true);
       }
@@ -364,7 +358,7 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
     std::string message = "unknown function '" + expr.name + "'";
     if (isBuiltinCallee(expr.name))
       message = "'" + expr.name + "' is called in a rule body, not inside an expression";
-    auto& d = report("MCL006", Severity::Error, scope.file, expr.nameRange, message);
+    auto& d = report(codes::UnknownFunction, scope.file, expr.nameRange, message);
     if (!isBuiltinCallee(expr.name)) {
       std::vector<std::string> names;
       for (const auto& f : mathFunctions()) names.push_back(f.name);
@@ -377,7 +371,7 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
   for (std::size_t i = 0; i < function->params.size(); ++i) signature += (i ? ", " : "") + std::string(function->params[i]);
   signature += ")";
   if (args.size() != function->params.size()) {
-    report("MCL005", Severity::Error, scope.file, expr.nameRange,
+    report(codes::NoMatchingOverload, scope.file, expr.nameRange,
            "'" + expr.name + "' takes " + std::to_string(function->params.size()) +
                (function->params.size() == 1 ? " argument" : " arguments") + ", not " + std::to_string(args.size()) +
                ": " + signature);
@@ -388,7 +382,7 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
     if (args[i].type == Type::Number && args[i].known) continue;
     numeric = false;
     if (args[i].type == Type::Bool)
-      report("MCL014", Severity::Error, scope.file, expr.operands[i]->range,
+      report(codes::TypeMismatch, scope.file, expr.operands[i]->range,
              "argument " + std::to_string(i + 1) + " of " + signature + " must be a number, but '" +
                  textOf(scope.file, expr.operands[i]->range) + "' is a bool");
   }
@@ -429,7 +423,7 @@ std::string Subject::text() const {
 Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const Subject& what) {
   Value v = check(expr, scope);
   if (v.type == Type::Bool) {
-    report("MCL014", Severity::Error, scope.file, expr.range,
+    report(codes::TypeMismatch, scope.file, expr.range,
            what.text() + " must be a number, but '" + textOf(scope.file, expr.range) + "' is a bool");
     return Value::error();
   }
@@ -439,7 +433,7 @@ Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const Subject& 
 Value Analyzer::checkBool(ast::Expr& expr, const Scope& scope, const char* what) {
   Value v = check(expr, scope);
   if (v.type == Type::Number) {
-    report("MCL014", Severity::Error, scope.file, expr.range,
+    report(codes::TypeMismatch, scope.file, expr.range,
            std::string(what) + " must be true or false, but '" + textOf(scope.file, expr.range) +
                "' is a number; compare it, e.g. '" + textOf(scope.file, expr.range) + " > 0'");
     return Value::error();
@@ -455,7 +449,7 @@ void Analyzer::checkCondition(ast::Expr& condition, const Scope& scope, Value& v
                         (value.canBeTrue ? "true" : "false") + " over the attributes' ranges";
   const std::string ranges = attributeRanges(condition, program_);
   if (!ranges.empty()) message += " (" + ranges + ")";
-  report("MCL104", Severity::Warning, scope.file, condition.range, message);
+  report(codes::ConstantCondition, scope.file, condition.range, message);
 }
 
 void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& value) {
@@ -467,18 +461,18 @@ void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& val
   std::string ranges = attributeRanges(quantity, program_);
   ranges = ranges.empty() ? "" : "; " + ranges;
   if (n.hi < 0) {
-    report("MCL107", Severity::Warning, scope.file, quantity.range,
+    report(codes::SuspiciousQuantifier, scope.file, quantity.range,
            "quantifier '" + text + "' is always negative (" + describeInterval(n) + "), which is a runtime error" + ranges);
     return;
   }
   if (n.lo < 0) {
-    report("MCL107", Severity::Warning, scope.file, quantity.range,
+    report(codes::SuspiciousQuantifier, scope.file, quantity.range,
            "quantifier '" + text + "' may be negative (it is " + describeInterval(n) + "), which is a runtime error" +
                ranges);
     return;
   }
   if (!n.whole) {
-    auto& d = report("MCL107", Severity::Warning, scope.file, quantity.range,
+    auto& d = report(codes::SuspiciousQuantifier, scope.file, quantity.range,
                      "quantifier '" + text + "' is not always a whole number (it is " + describeInterval(n) +
                          "); the call runs floor(n) times" + ranges);
     // floor() is what the generator applies anyway: writing it out changes nothing but clarity.

@@ -52,7 +52,7 @@ void Analyzer::checkReachability() {
   for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
     const Symbol& s = program_.symbols[id];
     if (s.kind != SymbolKind::Rule || program_.reachable[id] || mentionedInBrokenText(s.name)) continue;
-    report("MCL101", Severity::Warning, s.definition.file, s.definition.range,
+    report(codes::UnreachableRule, s.definition.file, s.definition.range,
            "rule '" + s.name + "' is not reachable from start rule '" + startName + "'");
   }
 }
@@ -147,7 +147,7 @@ void Analyzer::checkCycles() {
     }
     std::string chain = program_.symbols[edge.from].name + " -> " + program_.symbols[edge.to].name;
     for (std::size_t f : path) chain += " -> " + program_.symbols[edges_[f].to].name;
-    auto& d = report("MCL017", Severity::Error, edge.file, ruleArgRange(*edge.call, edge.to),
+    auto& d = report(codes::UnstoppableRecursion, edge.file, ruleArgRange(*edge.call, edge.to),
                      "rule '" + program_.symbols[edge.from].name + "' recurses without end (" + chain +
                          "): no condition or quantifier on this cycle can stop it");
     for (std::size_t f : path)
@@ -182,7 +182,7 @@ void Analyzer::checkEmptySubtrees() {
   for (const auto& edge : edges_) {
     if (edge.to == kNoSymbol || mayRender[edge.to]) continue;
     const std::string& name = program_.symbols[edge.to].name;
-    report("MCL110", Severity::Warning, edge.file, ruleArgRange(*edge.call, edge.to),
+    report(codes::EmptyContainerSubtree, edge.file, ruleArgRange(*edge.call, edge.to),
            "the container made for rule '" + name + "' renders nothing: neither '" + name +
                "' nor any rule it calls renders a model");
   }
@@ -197,14 +197,14 @@ void Analyzer::checkUnused() {
     if ((s.kind == SymbolKind::Model || s.kind == SymbolKind::Attribute) && mentionedInBrokenText(s.name)) continue;
     if (s.kind == SymbolKind::Model && renderCountOfModel_[id] == 0) {
       if (unknownRender) continue;
-      report("MCL102", Severity::Warning, s.definition.file, s.definition.range,
+      report(codes::UnusedModel, s.definition.file, s.definition.range,
              "model '" + s.name + "' is never rendered" +
                  (s.uses.empty() ? std::string() : std::string(" (no render(") + s.name + ") anywhere)"));
     } else if (s.kind == SymbolKind::Attribute && s.origin == AttrOrigin::Declared && s.uses.empty() &&
                unknownVariables_ == 0 && s.name != "width" && s.name != "height" && s.name != "length" && !knownShapeKeys_.count(s.name)) {
       // The sizes are read by the root container, and an attribute named like a shape key weights
       // that key in every part, even when no rule names them.
-      report("MCL103", Severity::Warning, s.definition.file, s.definition.range,
+      report(codes::UnusedAttribute, s.definition.file, s.definition.range,
              "attribute '" + s.name + "' is never used");
     }
   }
@@ -268,7 +268,7 @@ void Analyzer::checkSnapOrder() {
     const std::uint64_t mask = std::uint64_t{1} << (bit % 64);
     if ((bits(renderedIn, snap.rule)[bit / 64] | bits(available, snap.rule)[bit / 64]) & mask) continue;
     const std::string& name = program_.symbols[model].name;
-    auto& d = report("MCL108", Severity::Warning, snap.file, snap.anchorArg->range,
+    auto& d = report(codes::SnapToUnrenderedModel, snap.file, snap.anchorArg->range,
                      "snap to '" + name + "." + snap.anchorArg->member + "', but model '" + name +
                          "' is not rendered in this container or an ancestor on every path from start; render(" + name +
                          ") in rule '" + program_.symbols[snap.rule].name + "' or in every rule that leads to it");

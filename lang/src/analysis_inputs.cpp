@@ -20,7 +20,7 @@ bool Analyzer::refusePath(FileId file, TextRange range, const char* kind, const 
                           const std::string& resolved) {
   const std::string why = paths_ ? paths_->refusal(program_.file(file).path, written, resolved) : std::string();
   if (why.empty()) return false;
-  auto& d = report("MCL019", Severity::Error, file, range,
+  auto& d = report(codes::PathOutsideWorkspace, file, range,
                    std::string(kind) + " path '" + written + "' is not allowed: " + why);
   std::string folders;
   for (const auto& root : paths_->roots()) folders += (folders.empty() ? "'" : ", '") + root + "'";
@@ -42,7 +42,7 @@ bool Analyzer::refuseText(FileId file, TextRange range, const std::string& path,
   } else {
     return false;
   }
-  report("MCL020", Severity::Error, file, range, message);
+  report(codes::InputLimit, file, range, message);
   return true;
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "mcl/lang/analysis.h"
+#include "mcl/lang/codes.h"
 #include "mcl/lang/parser.h"
 
 namespace mcl::detail {
@@ -264,7 +265,8 @@ class Analyzer {
   void run(const std::string& rootPath, Program* earlier = nullptr, bool keepMemo = false);
 
   // --- diagnostics (analysis.cpp)
-  Diagnostic& report(const char* code, Severity severity, FileId file, TextRange range, std::string message);
+  // A finding of `code` at its default severity (the table's).
+  Diagnostic& report(Code code, FileId file, TextRange range, std::string message);
   static void note(Diagnostic& d, FileId file, TextRange range, std::string message);
   // Adds "did you mean" to `d` and, when exactly one candidate is close, a fix replacing `range`.
   // Each search costs time linear in the candidates, so a run makes a bounded number of them: a
@@ -338,6 +340,11 @@ class Analyzer {
   bool resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
   void resolveShapeKeyArg(ast::Expr& arg, const Scope& scope);
   void addUse(SymbolId symbol, FileId file, TextRange range);
+  // Resolves the name `name` as a symbol of `kind`: sets its symbol and records the use. Returns
+  // kNoSymbol, having changed nothing, when there is none.
+  SymbolId bindName(SymbolKind kind, ast::Expr& name, const Scope& scope);
+  // `code` at the name with "did you mean" among the names of `kind`.
+  void reportUnknownName(Code code, SymbolKind kind, const ast::Expr& name, const Scope& scope, std::string message);
 
  public:
   // --- expressions (analysis_expr.cpp): resolves names, checks types, computes intervals.
@@ -348,6 +355,7 @@ class Analyzer {
  private:
   Value checkNode(ast::Expr& expr, const Scope& scope);
   Value checkVariable(ast::Expr& expr, const Scope& scope);
+  SymbolId bindAttribute(ast::Expr& expr, const Scope& scope);  // bindName, as a variable
   Value checkName(ast::Expr& expr, const Scope& scope);
   Value checkUnary(ast::Expr& expr, const Scope& scope);
   Value checkBinary(ast::Expr& expr, const Scope& scope);

@@ -87,7 +87,7 @@ void Analyzer::reportModelLoadErrors() {
     const auto& decl = static_cast<const ast::ModelDecl&>(*s.decl);
     const FileId file = s.definition.file;
     if (decl.path.empty()) {
-      report("MCL010", Severity::Error, file, decl.pathRange, "model '" + s.name + "' has an empty path");
+      report(codes::ModelFileNotFound, file, decl.pathRange, "model '" + s.name + "' has an empty path");
       continue;
     }
     if (!options_.models || s.resolvedPath.empty()) continue;  // empty: refused (MCL019)
@@ -100,17 +100,17 @@ void Analyzer::reportModelLoadErrors() {
       if (extensionless && options_.models->candidates("").size() > 1) {
         const std::string base = s.resolvedPath.substr(0, s.resolvedPath.rfind('.'));
         std::vector<std::string> tried = options_.models->candidates(base);
-        auto& d = report("MCL010", Severity::Error, file, decl.pathRange,
+        auto& d = report(codes::ModelFileNotFound, file, decl.pathRange,
                          "model file '" + decl.path + "' of model '" + s.name + "' not found (no " +
                              joinAlternatives(extensionsOf(tried)) + " file of that name)");
         note(d, file, decl.pathRange, "looked for " + joinQuoted(tried));
       } else {
-        auto& d = report("MCL010", Severity::Error, file, decl.pathRange,
+        auto& d = report(codes::ModelFileNotFound, file, decl.pathRange,
                          "model file '" + written + "' of model '" + s.name + "' not found");
         note(d, file, decl.pathRange, "looked for '" + s.resolvedPath + "'");
       }
     } else if (s.info->status == ModelInfo::Status::Refused) {
-      auto& d = report("MCL019", Severity::Error, file, decl.pathRange,
+      auto& d = report(codes::PathOutsideWorkspace, file, decl.pathRange,
                        "model file '" + written + "' of model '" + s.name + "' names a file it may not read: " + s.info->error);
       note(d, file, decl.pathRange, (s.info->path.empty() ? s.resolvedPath : s.info->path) + ": " + s.info->error);
     } else if (s.info->status == ModelInfo::Status::Unreadable) {
@@ -120,7 +120,7 @@ void Analyzer::reportModelLoadErrors() {
         where += ":" + std::to_string(s.info->errorLine);
         if (s.info->errorColumn) where += ":" + std::to_string(s.info->errorColumn);
       }
-      auto& d = report("MCL011", Severity::Error, file, decl.pathRange,
+      auto& d = report(codes::ModelFileUnreadable, file, decl.pathRange,
                        "model file '" + written + "' cannot be read as " + partFormatOf(partFile) + ": " + s.info->error +
                            " (at " + where + ")");
       std::string location = partFile;
@@ -140,7 +140,7 @@ void Analyzer::checkAnchor(ast::Expr& arg, const Scope& scope, SymbolId model) {
   for (const auto& a : s.info->anchors) names.push_back(a.name);
   std::string message = "model '" + s.name + "' has no anchor '" + arg.member + "'";
   if (names.empty()) message += " (it has no anchors)";
-  auto& d = report("MCL012", Severity::Error, scope.file, arg.memberRange, message);
+  auto& d = report(codes::UnknownAnchor, scope.file, arg.memberRange, message);
   suggest(d, arg.member, names, scope.file, arg.memberRange);
   if (!names.empty()) d.message += " (its anchors: " + joinQuoted(names) + ")";
 }
@@ -149,7 +149,7 @@ void Analyzer::checkShapeKeyKnown(const ast::Expr& arg, const Scope& scope) {
   // Only when every part is known: a key of a part that failed to load is not "found in no model".
   if (!options_.models || !allModelsLoaded_) return;
   if (knownShapeKeys_.count(arg.name)) return;
-  auto& d = report("MCL105", Severity::Warning, scope.file, arg.nameRange,
+  auto& d = report(codes::UnknownShapeKey, scope.file, arg.nameRange,
                    "shape key '" + arg.name + "' is found in no model");
   std::vector<std::string> keys(knownShapeKeys_.begin(), knownShapeKeys_.end());
   std::sort(keys.begin(), keys.end());
@@ -205,7 +205,7 @@ void Analyzer::checkGaps() {
         if (!part.info->hasShapeKey(key)) missing.push_back(key);
       if (missing.empty()) continue;
       const bool one = missing.size() == 1;
-      auto& d = report("MCL106", Severity::Warning, snap.file, snap.anchorArg->range,
+      auto& d = report(codes::ShapeKeyGap, snap.file, snap.anchorArg->range,
                        std::string(one ? "shape key " : "shape keys ") + joinQuoted(missing) + (one ? " moves" : " move") +
                            " anchor '" + call.anchor + "' of model '" + anchored.name + "', but model '" + part.name +
                            "', snapped there, has no key of that name: a gap opens when " +

@@ -107,7 +107,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
       message = "'" + call.callee + "' is a maths function: use it inside an argument, not as an item of a rule";
     else if (rule != kNoSymbol)
       message += "; to run rule '" + call.callee + "' in a child container, write container(" + call.callee + ")";
-    auto& d = report("MCL006", Severity::Error, scope.file, call.calleeRange, message);
+    auto& d = report(codes::UnknownFunction, scope.file, call.calleeRange, message);
     if (rule != kNoSymbol && call.args.empty()) {
       d.fixes.push_back({"write container(" + call.callee + ")", Applicability::Unsafe,
                          {{{scope.file, call.range}, "container(" + call.callee + ")"}}});
@@ -181,7 +181,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     while (sizes < call.args.size() && call.args[sizes] && isSize(*call.args[sizes])) ++sizes;
     if (sizes != 0 && sizes != 3) {
       const TextRange span{call.args[0]->range.begin, call.args[sizes - 1]->range.end};
-      auto& d = report("MCL005", Severity::Error, scope.file, span,
+      auto& d = report(codes::NoMatchingOverload, scope.file, span,
                        "no overload of '" + call.callee + "' takes these arguments: the sizes come as three numbers " +
                            "(sx, sy, sz), found " + std::to_string(sizes));
       listOverloads(d);
@@ -211,7 +211,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
       if (k++) takes += k == counts.size() ? " or " : ", ";
       takes += std::to_string(c);
     }
-    auto& d = report("MCL005", Severity::Error, scope.file, call.calleeRange,
+    auto& d = report(codes::NoMatchingOverload, scope.file, call.calleeRange,
                      "no overload of '" + call.callee + "' takes " + std::to_string(call.args.size()) +
                          (call.args.size() == 1 ? " argument" : " arguments") + " (it takes " + takes + ")");
     listOverloads(d);
@@ -250,7 +250,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
           case Shape::Variable: found += " (a variable)"; break;
           default: found += " (a value)"; break;
         }
-        auto& d = report("MCL005", Severity::Error, scope.file, arg.range,
+        auto& d = report(codes::NoMatchingOverload, scope.file, arg.range,
                          "no overload of '" + call.callee + "' takes these arguments: " + argument.text() + " must be " +
                              article(param.kind) + " " + valueKindName(param.kind) + ", found " + found +
                              (param.kind == ValueKind::Alignment && shapeOf(arg) != Shape::Name
@@ -272,7 +272,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
       case ValueKind::Alignment: {
         const AlignmentName* alignment = findAlignment(arg.name);
         if (!alignment) {
-          auto& d = report("MCL015", Severity::Error, scope.file, arg.range,
+          auto& d = report(codes::InvalidAlignment, scope.file, arg.range,
                            "unknown alignment '" + arg.name + "' (alignments are Left, Right, Bottom, Top, Back, "
                            "Front and Center)");
           std::vector<std::string> names;
@@ -289,7 +289,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
                                     ? "alignment '" + arg.name + "' is given twice"
                                     : "'" + first.name + "' and '" + arg.name + "' contradict each other: both align the " +
                                           axisName + " axis, and at most one alignment per axis is allowed";
-          auto& d = report("MCL015", Severity::Error, scope.file, arg.range, message);
+          auto& d = report(codes::InvalidAlignment, scope.file, arg.range, message);
           note(d, scope.file, first.range, "'" + first.name + "' aligns the " + axisName + " axis here");
           break;
         }
@@ -341,12 +341,24 @@ void Analyzer::resolveLoosely(ast::Call& call, const Scope& scope, const std::ve
   }
 }
 
-bool Analyzer::resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
-  const SymbolId id = program_.lookup(SymbolKind::Rule, arg.name);
+SymbolId Analyzer::bindName(SymbolKind kind, ast::Expr& name, const Scope& scope) {
+  const SymbolId id = program_.lookup(kind, name.name);
   if (id != kNoSymbol) {
-    arg.symbol = id;
+    name.symbol = id;
+    addUse(id, scope.file, name.nameRange);
+  }
+  return id;
+}
+
+void Analyzer::reportUnknownName(Code code, SymbolKind kind, const ast::Expr& name, const Scope& scope,
+                                 std::string message) {
+  auto& d = report(code, scope.file, name.nameRange, std::move(message));
+  suggest(d, name.name, namesOfKind(kind), scope.file, name.nameRange);
+}
+
+bool Analyzer::resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
+  if (const SymbolId id = bindName(SymbolKind::Rule, arg, scope); id != kNoSymbol) {
     call.rule = id;
-    addUse(id, scope.file, arg.nameRange);
     return true;
   }
   std::string message = "unknown rule '" + arg.name + "'";
@@ -354,24 +366,19 @@ bool Analyzer::resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scop
     message += " ('" + arg.name + "' is an alignment; the last argument of '" + call.callee + "' is the rule to run)";
   else if (program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol)
     message += " ('" + arg.name + "' is a model; '" + call.callee + "' runs a rule, render(" + arg.name + ") draws the model)";
-  auto& d = report("MCL002", Severity::Error, scope.file, arg.nameRange, message);
-  suggest(d, arg.name, namesOfKind(SymbolKind::Rule), scope.file, arg.nameRange);
+  reportUnknownName(codes::UnknownRule, SymbolKind::Rule, arg, scope, std::move(message));
   return false;
 }
 
 bool Analyzer::resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
-  const SymbolId id = program_.lookup(SymbolKind::Model, arg.name);
-  if (id != kNoSymbol) {
-    arg.symbol = id;
+  if (const SymbolId id = bindName(SymbolKind::Model, arg, scope); id != kNoSymbol) {
     call.model = id;
-    addUse(id, scope.file, arg.nameRange);
     return true;
   }
   std::string message = "unknown model '" + arg.name + "'";
   if (program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol)
     message += " ('" + arg.name + "' is a rule; declare the part with `model " + arg.name + " \"path\";`)";
-  auto& d = report("MCL003", Severity::Error, scope.file, arg.nameRange, message);
-  suggest(d, arg.name, namesOfKind(SymbolKind::Model), scope.file, arg.nameRange);
+  reportUnknownName(codes::UnknownModel, SymbolKind::Model, arg, scope, std::move(message));
   return false;
 }
 
@@ -382,7 +389,7 @@ bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& sc
     std::string message = "unknown model '" + arg.name + "'";
     if (program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol)
       message += " ('" + arg.name + "' is a rule; anchors belong to models)";
-    auto& d = report("MCL003", Severity::Error, scope.file, arg.nameRange, message);
+    auto& d = report(codes::UnknownModel, scope.file, arg.nameRange, message);
     suggest(d, arg.name, namesOfKind(SymbolKind::Model), scope.file, arg.nameRange);
     // Renaming to a model that lacks the anchor would only trade this error for MCL012.
     for (auto& fix : d.fixes) {

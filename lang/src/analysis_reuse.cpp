@@ -247,8 +247,9 @@ namespace {
 // Findings of the graph and snap checks (analyseGraph, checkGaps): a patch that changes what
 // they read drops them all and runs those checks again.
 bool isGraphFinding(const Diagnostic& d) {
-  for (const char* code : {"MCL017", "MCL101", "MCL102", "MCL103", "MCL106", "MCL108", "MCL110"})
-    if (d.code == code) return true;
+  for (Code code : {codes::UnstoppableRecursion, codes::UnreachableRule, codes::UnusedModel, codes::UnusedAttribute,
+                    codes::ShapeKeyGap, codes::SnapToUnrenderedModel, codes::EmptyContainerSubtree})
+    if (hasCode(d, code)) return true;
   return false;
 }
 
@@ -320,7 +321,7 @@ bool Analyzer::tryPatch() {
   for (const Diagnostic& d : program_.diagnostics)
     if (!insideWith(d, now)) return false;
   for (const Diagnostic& d : before.diagnostics)
-    if (d.code == "MCL001") {
+    if (hasCode(d, codes::SyntaxError)) {
       if (!insideWith(d, was)) return false;
       syntaxErrors = true;
     }
@@ -342,7 +343,7 @@ bool Analyzer::tryPatch() {
       continue;
     }
     const bool own = inside(d.where, 0, was);
-    findingsInside += own && d.code != "MCL001";  // syntax errors are the parser's, not the body's
+    findingsInside += own && !hasCode(d, codes::SyntaxError);  // syntax errors are the parser's, not the body's
     if (!own && pointsInto(d)) return false;
   }
   if (findingsInside != oldFacts->diagnostics.size()) return false;

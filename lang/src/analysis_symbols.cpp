@@ -36,12 +36,22 @@ bool hasErrorNode(const ast::Expr& expr) {
 }
 
 const char* kindNoun(SymbolKind kind) {
-  switch (kind) {
-    case SymbolKind::Attribute: return "attribute";
-    case SymbolKind::Model: return "model";
-    case SymbolKind::Rule: return "rule";
-  }
-  return "name";
+  static const char* const nouns[] = {"attribute", "model", "rule"};  // by SymbolKind
+  return nouns[static_cast<std::size_t>(kind)];
+}
+
+// A float attribute the program does not declare (a built-in size, a shape key), with its range.
+Symbol floatAttribute(std::string name, AttrOrigin origin, double min, double max, double defaultValue) {
+  Symbol s;
+  s.kind = SymbolKind::Attribute;
+  s.name = std::move(name);
+  s.origin = origin;
+  s.type = ast::AttrType::Float;
+  s.hasRange = true;
+  s.min = min;
+  s.max = max;
+  s.defaultValue = defaultValue;
+  return s;
 }
 
 }  // namespace
@@ -56,18 +66,9 @@ SymbolId Analyzer::addSymbol(Symbol symbol) {
 void Analyzer::declareBuiltins() {
   const std::pair<const char*, double> sizes[] = {{"width", 1.8}, {"height", 1.5}, {"length", 4.2}};
   for (const auto& [name, defaultValue] : sizes) {
-    Symbol s;
-    s.kind = SymbolKind::Attribute;
-    s.name = name;
-    s.origin = AttrOrigin::BuiltIn;
-    s.type = ast::AttrType::Float;
     // The spec gives only defaults; a vehicle between 10 cm and 100 m keeps sizes positive, which
     // the interval checks rely on (docs/language.md).
-    s.hasRange = true;
-    s.min = 0.1;
-    s.max = 100;
-    s.defaultValue = defaultValue;
-    addSymbol(std::move(s));
+    addSymbol(floatAttribute(name, AttrOrigin::BuiltIn, 0.1, 100, defaultValue));
   }
 }
 
@@ -76,7 +77,7 @@ bool Analyzer::reportDuplicate(SymbolKind kind, const std::string& name, FileId 
   if (existing == kNoSymbol) return false;
   const Symbol& first = program_.symbols[existing];
   if (first.kind == SymbolKind::Attribute && first.origin == AttrOrigin::BuiltIn) return false;
-  auto& d = report("MCL008", Severity::Error, file, range,
+  auto& d = report(codes::DuplicateDefinition, file, range,
                    std::string(kindNoun(kind)) + " '" + name + "' is defined twice");
   if (first.definition.file != kNoFile) note(d, first.definition.file, first.definition.range, "first defined here");
   return true;
@@ -138,14 +139,14 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
     s.min = s.max = s.defaultValue = 0;
   }  // a redeclared size keeps its built-in range and default unless the declaration gives new ones
   if (size && decl.type == ast::AttrType::Bool) {
-    report("MCL013", Severity::Error, file, decl.typeRange,
+    report(codes::InvalidAttributeDeclaration, file, decl.typeRange,
            "'" + decl.name + "' is the vehicle's size in metres; it cannot be a bool");
     s.type = ast::AttrType::Float;
     return;
   }
   const auto& args = decl.args;
   if (decl.argsRange.size() > 0 && args.empty()) {
-    report("MCL013", Severity::Error, file, decl.argsRange,
+    report(codes::InvalidAttributeDeclaration, file, decl.argsRange,
            "empty argument list for attribute '" + decl.name +
                "': write (min, max) or (min, max, default), or leave the parentheses off");
     return;
@@ -156,7 +157,7 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
   bool constant = true;
   for (const auto& arg : args) {
     if (const ast::Expr* bad = firstNonConstant(*arg)) {
-      report("MCL013", Severity::Error, file, bad->range,
+      report(codes::InvalidAttributeDeclaration, file, bad->range,
              "the range and default of attribute '" + decl.name + "' must be constants; '" +
                  textOf(file, bad->range) + "' is not");
       constant = false;
@@ -170,13 +171,13 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
 
   if (decl.type == ast::AttrType::Bool) {
     if (args.size() > 1) {
-      report("MCL013", Severity::Error, file, decl.argsRange,
+      report(codes::InvalidAttributeDeclaration, file, decl.argsRange,
              "bool attribute '" + decl.name + "' cannot have a range; write (true) or (false) for a default");
     } else if (args.size() == 1) {
       if (values[0].type == Type::Bool) {
         s.defaultValue = values[0].canBeTrue && !values[0].canBeFalse ? 1 : 0;
       } else if (values[0].type == Type::Number) {
-        report("MCL013", Severity::Error, file, args[0]->range,
+        report(codes::InvalidAttributeDeclaration, file, args[0]->range,
                "the default of bool attribute '" + decl.name + "' must be true or false");
       }
     }
@@ -184,7 +185,7 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
   }
 
   if (args.size() == 1 || args.size() > 3) {
-    report("MCL013", Severity::Error, file, decl.argsRange,
+    report(codes::InvalidAttributeDeclaration, file, decl.argsRange,
            "attribute '" + decl.name + "' takes (min, max) or (min, max, default), not " +
                std::to_string(args.size()) + (args.size() == 1 ? " argument" : " arguments"));
     return;
@@ -193,14 +194,14 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
   bool numeric = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (values[i].type == Type::Bool) {
-      report("MCL013", Severity::Error, file, args[i]->range,
+      report(codes::InvalidAttributeDeclaration, file, args[i]->range,
              std::string(i == 2 ? "the default" : i == 0 ? "the minimum" : "the maximum") + " of " +
                  ast::attrTypeName(decl.type) + " attribute '" + decl.name + "' must be a number");
       numeric = false;
     } else if (values[i].type != Type::Number) {
       numeric = false;
     } else if (decl.type == ast::AttrType::Int && !values[i].number.whole) {
-      report("MCL013", Severity::Error, file, args[i]->range,
+      report(codes::InvalidAttributeDeclaration, file, args[i]->range,
              "int attribute '" + decl.name + "' needs whole numbers; " + formatNumber(values[i].number.lo) +
                  " is not");
       numeric = false;
@@ -209,14 +210,14 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
   if (!numeric) return;
   const double min = values[0].number.lo, max = values[1].number.lo;
   if (min > max) {
-    report("MCL013", Severity::Error, file, decl.argsRange,
+    report(codes::InvalidAttributeDeclaration, file, decl.argsRange,
            "the minimum of attribute '" + decl.name + "' (" + formatNumber(min) + ") is greater than its maximum (" +
                formatNumber(max) + ")");
     return;
   }
   const double defaultValue = args.size() == 3 ? values[2].number.lo : min;
   if (defaultValue < min || defaultValue > max) {
-    report("MCL013", Severity::Error, file, args[2]->range,
+    report(codes::InvalidAttributeDeclaration, file, args[2]->range,
            "the default of attribute '" + decl.name + "' (" + formatNumber(defaultValue) + ") is outside its range [" +
                formatNumber(min) + ", " + formatNumber(max) + "]");
     return;
@@ -273,16 +274,7 @@ void Analyzer::declareShapeKeyAttributes() {
     for (const auto& key : info->shapeKeys) {
       knownShapeKeys_.insert(key);
       if (program_.lookup(SymbolKind::Attribute, key) != kNoSymbol) continue;  // a declared attr wins
-      Symbol s;
-      s.kind = SymbolKind::Attribute;
-      s.name = key;
-      s.origin = AttrOrigin::ShapeKey;
-      s.type = ast::AttrType::Float;
-      s.hasRange = true;
-      s.min = 0;
-      s.max = 1;
-      s.defaultValue = 0;
-      addSymbol(std::move(s));
+      addSymbol(floatAttribute(key, AttrOrigin::ShapeKey, 0, 1, 0));
     }
   }
 }
@@ -300,7 +292,7 @@ void Analyzer::resolveStart() {
         addUse(rule, file, start.nameRange);
       }
       if (first) {
-        auto& d = report("MCL009", Severity::Error, file, start.nameRange,
+        auto& d = report(codes::StartProblem, file, start.nameRange,
                          "more than one start declaration: the program already starts with '" + first->name + "'");
         note(d, firstFile, first->nameRange, "first start declaration");
         continue;
@@ -308,7 +300,7 @@ void Analyzer::resolveStart() {
       first = &start;
       firstFile = file;
       if (rule == kNoSymbol) {
-        auto& d = report("MCL009", Severity::Error, file, start.nameRange,
+        auto& d = report(codes::StartProblem, file, start.nameRange,
                          "start names unknown rule '" + start.name + "'");
         suggest(d, start.name, namesOfKind(SymbolKind::Rule), file, start.nameRange);
       }
@@ -324,7 +316,7 @@ void Analyzer::resolveStart() {
   for (FileId file = 0; file < program_.trees.size(); ++file) {
     for (auto& decl : program_.trees[file].decls) {
       if (decl->kind != ast::DeclKind::Rule || decl->name.empty()) continue;
-      auto& d = report("MCL009", Severity::Error, file, decl->nameRange,
+      auto& d = report(codes::StartProblem, file, decl->nameRange,
                        "the program has no start declaration; add `start " + decl->name + ";` to begin with this rule");
       d.fixes.push_back({"add `start " + decl->name + ";`", Applicability::Unsafe,
                          {{{file, {decl->range.begin, decl->range.begin}}, "start " + decl->name + ";\n\n"}}});
@@ -332,7 +324,7 @@ void Analyzer::resolveStart() {
     }
   }
   const auto end = static_cast<std::uint32_t>(program_.file(0).text.size());
-  report("MCL009", Severity::Error, 0, {end, end}, "the program has no start declaration and no rules");
+  report(codes::StartProblem, 0, {end, end}, "the program has no start declaration and no rules");
 }
 
 void Analyzer::checkNaming() {
@@ -343,7 +335,7 @@ void Analyzer::checkNaming() {
     const bool upper = std::isupper(first) != 0;
     const bool wantUpper = s.kind != SymbolKind::Attribute;
     if (upper == wantUpper) continue;
-    auto& d = report("MCL018", Severity::Error, s.definition.file, s.definition.range,
+    auto& d = report(codes::WrongNameCase, s.definition.file, s.definition.range,
                      std::string(kindNoun(s.kind)) + " name '" + s.name + "' must start with " +
                          (wantUpper ? "an upper-case letter" : "a lower-case letter") +
                          (wantUpper ? " (names of rules and models are Names)" : " (attributes are variables)"));

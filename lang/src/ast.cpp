@@ -24,12 +24,8 @@ const char* opSpelling(BinaryOp op) {
 const char* opSpelling(UnaryOp op) { return op == UnaryOp::Negate ? "-" : "not"; }
 
 const char* attrTypeName(AttrType type) {
-  switch (type) {
-    case AttrType::Int: return "int";
-    case AttrType::Float: return "float";
-    case AttrType::Bool: return "bool";
-  }
-  return "?";
+  static const char* const names[] = {"int", "float", "bool"};  // by AttrType
+  return names[static_cast<std::size_t>(type)];
 }
 
 }  // namespace mcl::ast

@@ -2,55 +2,58 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 
 namespace mcl {
 
+namespace {
+
+constexpr bool isDigit(char c) { return c >= '0' && c <= '9'; }
+constexpr bool isUpper(char c) { return c >= 'A' && c <= 'Z'; }
+constexpr bool isLetter(char c) { return isUpper(c) || (c >= 'a' && c <= 'z'); }
+
+constexpr bool wellFormed(const CodeInfo& info) {
+  const char* c = info.code;
+  if (!(c[0] == 'M' && c[1] == 'C' && c[2] == 'L' && isDigit(c[3]) && isDigit(c[4]) && isDigit(c[5]) && !c[6]))
+    return false;
+  if (!isUpper(info.name[0])) return false;
+  for (const char* n = info.name; *n; ++n)
+    if (!isLetter(*n)) return false;
+  std::size_t titleLength = 0;
+  while (info.title[titleLength]) ++titleLength;
+  return titleLength > 3;
+}
+
+constexpr bool less(const char* a, const char* b) {
+  while (*a && *a == *b) ++a, ++b;
+  return static_cast<unsigned char>(*a) < static_cast<unsigned char>(*b);
+}
+
+// The table is checked when it is compiled: every code is MCLnnn with a PascalCase name and a
+// title, and the numbers are strictly increasing (so unique).
+constexpr bool tableIsValid() {
+  for (std::size_t i = 0; i < kCodeCount; ++i) {
+    if (!wellFormed(detail::kCodeTable[i])) return false;
+    if (i && !less(detail::kCodeTable[i - 1].code, detail::kCodeTable[i].code)) return false;
+  }
+  return true;
+}
+static_assert(tableIsValid(), "codes.h: a malformed row, or rows out of order");
+
+}  // namespace
+
 const std::vector<CodeInfo>& diagnosticCodes() {
-  static const std::vector<CodeInfo> codes = {
-      {"MCL001", Severity::Error, "SyntaxError", "syntax error"},
-      {"MCL002", Severity::Error, "UnknownRule", "unknown rule"},
-      {"MCL003", Severity::Error, "UnknownModel", "unknown model"},
-      {"MCL004", Severity::Error, "UnknownVariable", "unknown variable"},
-      {"MCL005", Severity::Error, "NoMatchingOverload", "no overload of a built-in takes these arguments"},
-      {"MCL006", Severity::Error, "UnknownFunction", "unknown function"},
-      {"MCL007", Severity::Error, "ParentWithoutContainer", "'parent' where no parent container exists"},
-      {"MCL008", Severity::Error, "DuplicateDefinition", "name defined twice"},
-      {"MCL009", Severity::Error, "StartProblem", "no start rule, more than one, or an unknown one"},
-      {"MCL010", Severity::Error, "ModelFileNotFound", "model file not found"},
-      {"MCL011", Severity::Error, "ModelFileUnreadable", "model file cannot be read as COLLADA or glTF"},
-      {"MCL012", Severity::Error, "UnknownAnchor", "unknown anchor on a model"},
-      {"MCL013", Severity::Error, "InvalidAttributeDeclaration", "invalid attribute declaration"},
-      {"MCL014", Severity::Error, "TypeMismatch", "type mismatch"},
-      {"MCL015", Severity::Error, "InvalidAlignment", "unknown alignment, or two on one axis"},
-      {"MCL016", Severity::Error, "IncludeProblem", "include file not found, or include cycle"},
-      {"MCL017", Severity::Error, "UnstoppableRecursion", "rule recursion that nothing can stop"},
-      {"MCL018", Severity::Error, "WrongNameCase", "name with the wrong initial case for its kind"},
-      {"MCL019", Severity::Error, "PathOutsideWorkspace", "include or model path (or a file a glTF part names) that is absolute or leads outside the workspace"},
-      {"MCL020", Severity::Error, "InputLimit", "rule file or program larger than a limit"},
-      {"MCL101", Severity::Warning, "UnreachableRule", "rule not reachable from start"},
-      {"MCL102", Severity::Warning, "UnusedModel", "model never rendered"},
-      {"MCL103", Severity::Warning, "UnusedAttribute", "attribute never used"},
-      {"MCL104", Severity::Warning, "ConstantCondition", "condition always true or always false"},
-      {"MCL105", Severity::Warning, "UnknownShapeKey", "shape key name found in no model"},
-      {"MCL106", Severity::Warning, "ShapeKeyGap", "shape key missing on a touching neighbour part"},
-      {"MCL107", Severity::Warning, "SuspiciousQuantifier", "quantifier that is not a whole number or may be negative"},
-      {"MCL108", Severity::Warning, "SnapToUnrenderedModel", "snap to a model not rendered in this container or an ancestor"},
-      {"MCL109", Severity::Warning, "PossibleDivisionByZero", "division by zero possible"},
-      {"MCL110", Severity::Warning, "EmptyContainerSubtree", "container subtree that renders nothing"},
-      {"MCL111", Severity::Warning, "UnusedSuppression", "suppression comment that suppresses nothing"},
-      {"MCL112", Severity::Warning, "InvalidSuppression", "suppression comment without a valid code"},
-      // Generation errors: reported by the generator (mcl-gen, the editor's preview) at run time.
-      {"MCL201", Severity::Error, "InvalidAttributeValue", "attribute value unknown, of the wrong type or outside its range"},
-      {"MCL202", Severity::Error, "DepthLimit", "containers nested deeper than the depth limit"},
-      {"MCL203", Severity::Error, "ContainerLimit", "more containers than the limit"},
-      {"MCL204", Severity::Error, "TriangleLimit", "more triangles than the limit"},
-      {"MCL205", Severity::Error, "NegativeQuantifier", "negative or undefined quantifier"},
-      {"MCL206", Severity::Error, "SnapTargetMissing", "snap to a model not rendered here or to a missing anchor"},
-      {"MCL207", Severity::Error, "PartNotLoadable", "a rendered part cannot be loaded"},
-      {"MCL208", Severity::Error, "InvalidNumber", "scale, size or weight that is not a finite number"},
-      {"MCL209", Severity::Error, "ProgramHasErrors", "the program has analysis errors; nothing is generated"},
-  };
+  static const std::vector<CodeInfo> codes(std::begin(detail::kCodeTable), std::end(detail::kCodeTable));
   return codes;
+}
+
+Diagnostic makeDiagnostic(Code code, SourceLocation where, std::string message) {
+  Diagnostic d;
+  d.code = code.code();
+  d.severity = code.severity();
+  d.where = where;
+  d.message = std::move(message);
+  return d;
 }
 
 const CodeInfo* findCode(std::string_view code) {

@@ -99,13 +99,8 @@ TextEdit removeEntry(const Suppression& s, std::size_t index) {
   return {{s.file, range}, ""};
 }
 
-Diagnostic makeWarning(const char* code, SourceLocation where, std::string message, Fix fix) {
-  Diagnostic d;
-  d.code = code;
-  const CodeInfo* info = findCode(code);
-  d.severity = info ? info->severity : Severity::Warning;
-  d.where = where;
-  d.message = std::move(message);
+Diagnostic makeWarning(Code code, SourceLocation where, std::string message, Fix fix) {
+  Diagnostic d = makeDiagnostic(code, where, std::move(message));
   d.fixes.push_back(std::move(fix));
   return d;
 }
@@ -192,7 +187,7 @@ void applySuppressions(const std::vector<std::unique_ptr<SourceFile>>& files,
       const SourceFile& file = *files[f];
       const char* directive = s.wholeFile ? "mcl-ignore-file" : "mcl-ignore";
       if (s.entries.empty()) {
-        added.push_back(makeWarning("MCL112", {file.id, s.comment},
+        added.push_back(makeWarning(codes::InvalidSuppression, {file.id, s.comment},
                                     std::string("'") + directive + "' names no code; write the codes it suppresses, e.g. '// " +
                                         directive + " MCL101'",
                                     {"remove the empty suppression", Applicability::Safe, {removeComment(file, s)}}));
@@ -202,8 +197,8 @@ void applySuppressions(const std::vector<std::unique_ptr<SourceFile>>& files,
       // warnings themselves (judged by `cover` below, never reported as unused).
       auto stays = [&](std::size_t e) {
         const std::string& selector = s.entries[e].selector;
-        return isKnownSelector(selector) && (fs.used[i][e] || selectorMatches(selector, "MCL111") ||
-                                             selectorMatches(selector, "MCL112") || !anyChecked(selector));
+        return isKnownSelector(selector) && (fs.used[i][e] || selectorMatches(selector, codes::UnusedSuppression.code()) ||
+                                             selectorMatches(selector, codes::InvalidSuppression.code()) || !anyChecked(selector));
       };
       std::size_t remaining = 0;
       for (std::size_t e = 0; e < s.entries.size(); ++e)
@@ -224,7 +219,7 @@ void applySuppressions(const std::vector<std::unique_ptr<SourceFile>>& files,
         std::string message;
         if (!known) {
           message = "'" + entry.selector + "' in '" + directive + "' is not a diagnostic code or a prefix of one";
-          added.push_back(makeWarning("MCL112", {file.id, entry.range}, std::move(message), std::move(fix)));
+          added.push_back(makeWarning(codes::InvalidSuppression, {file.id, entry.range}, std::move(message), std::move(fix)));
         } else {
           if (s.wholeFile)
             message = "'" + std::string(directive) + " " + entry.selector + "' suppresses nothing: no " +
@@ -232,7 +227,7 @@ void applySuppressions(const std::vector<std::unique_ptr<SourceFile>>& files,
           else
             message = "'" + std::string(directive) + " " + entry.selector + "' suppresses nothing: no " +
                       entry.selector + " finding on line " + std::to_string(s.targetLine + 1);
-          added.push_back(makeWarning("MCL111", {file.id, entry.range}, std::move(message), std::move(fix)));
+          added.push_back(makeWarning(codes::UnusedSuppression, {file.id, entry.range}, std::move(message), std::move(fix)));
         }
       }
     }

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "mcl/lang/codes.h"
 #include "mcl/lang/source.h"
 #include "mcl/project/version.h"
 
@@ -171,7 +172,7 @@ Json LspServer::diagnosticJson(const DiagnosticView& d) const {
     for (const auto& n : d.notes) related.push_back(Json{{"location", locationJson(n.span)}, {"message", n.message}});
     j["relatedInformation"] = related;
   }
-  if (d.code == "MCL101" || d.code == "MCL102" || d.code == "MCL103") j["tags"] = Json::array({1});  // Unnecessary
+  if (d.code == codes::UnreachableRule.code() || d.code == codes::UnusedModel.code() || d.code == codes::UnusedAttribute.code()) j["tags"] = Json::array({1});  // Unnecessary
   return j;
 }
 
@@ -287,7 +288,7 @@ void LspServer::registerHandlers() {
     // for "no problems".
     dispatcher_.notify("window/showMessage", Json{{"type", 1}, {"message", "mcl-lsp: " + refusal}});
     DiagnosticView limit;
-    limit.code = "MCL020";
+    limit.code = codes::InputLimit.code();
     limit.span.path = path;
     limit.message = refusal;
     if (pushDiagnostics_)

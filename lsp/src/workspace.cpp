@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mcl/lang/codes.h"
 #include "mcl/project/finalize.h"
 #include "workspace_internal.h"
 
@@ -306,7 +307,7 @@ std::vector<DiagnosticView> Workspace::diagnostics(const std::string& path) {
   if (!doc) return {};
   if (doc->refusedBytes) {
     DiagnosticView limit;
-    limit.code = "MCL020";
+    limit.code = codes::InputLimit.code();
     limit.span.path = doc->path;
     limit.message = "the document has " + std::to_string(doc->refusedBytes) + " bytes, over the limit of " +
                     std::to_string(options_.maxDocumentBytes) + " bytes for one document (or " +

@@ -15,8 +15,9 @@ bool anySelectorMatches(const std::vector<std::string>& selectors, const std::st
 }
 
 bool isModelAware(std::string_view code) {
-  for (const char* modelAware : {"MCL010", "MCL011", "MCL012", "MCL105", "MCL106", "MCL108"})
-    if (code == modelAware) return true;
+  for (Code modelAware : {codes::ModelFileNotFound, codes::ModelFileUnreadable, codes::UnknownAnchor,
+                          codes::UnknownShapeKey, codes::ShapeKeyGap, codes::SnapToUnrenderedModel})
+    if (code == modelAware.code()) return true;
   return false;
 }
 

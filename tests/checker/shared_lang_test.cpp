@@ -1,11 +1,8 @@
 // The lang pieces mcl-check and mcl-lsp share: the code table, suppression comments, fixes.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
-#include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 
 #include "mcl/lang/codes.h"
 #include "mcl/lang/fixes.h"
@@ -43,43 +40,31 @@ std::uint32_t offsetOf(const std::string& text, const std::string& needle) {
   return static_cast<std::uint32_t>(at);
 }
 
-std::string readFileText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
-TEST_CASE("the code table is sorted, unique and covers every code the sources emit", "[codes]") {
+TEST_CASE("the code table is sorted and unique, and its handles name their rows", "[codes]") {
+  // Sources name codes by handle (codes::UnknownRule), so the compiler rejects a code that is not
+  // in the table; codes.cpp checks the table's form when it is compiled. What is left to see here
+  // is what the tools read at run time: the table through diagnosticCodes() and findCode().
   const auto& codes = diagnosticCodes();
+  REQUIRE(codes.size() == kCodeCount);
   std::set<std::string> seen;
   for (std::size_t i = 0; i < codes.size(); ++i) {
     CHECK(std::regex_match(codes[i].code, std::regex("MCL[0-9]{3}")));
     CHECK(seen.insert(codes[i].code).second);
     if (i) CHECK(std::string(codes[i - 1].code) < codes[i].code);
-    CHECK(std::string(codes[i].title).size() > 3);
     CHECK(std::regex_match(codes[i].name, std::regex("[A-Z][A-Za-z]+")));
+    CHECK(findCode(codes[i].code) == &detail::kCodeTable[i]);
   }
-  // Every "MCLnnn" literal in lang, engine, checker and lsp sources must be in the table.
-  namespace fs = std::filesystem;
-  std::regex literal("\"(MCL[0-9]{3})\"");
-  std::size_t scanned = 0;
-  for (const char* area : {"lang/src", "engine/src", "checker/src", "lsp/src"}) {
-    fs::path dir = fs::path(MCL_SOURCE_DIR) / area;
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-      if (entry.path().extension() != ".cpp" && entry.path().extension() != ".h") continue;
-      std::string text = readFileText(entry.path().string());
-      for (std::sregex_iterator it(text.begin(), text.end(), literal), end; it != end; ++it) {
-        ++scanned;
-        INFO(entry.path().string() << " uses " << (*it)[1]);
-        CHECK(findCode((*it)[1].str()) != nullptr);
-      }
-    }
-  }
-  CHECK(scanned > 20);
+  CHECK(std::string(mcl::codes::UnknownRule.code()) == "MCL002");
+  CHECK(std::string(mcl::codes::DepthLimit.name()) == "DepthLimit");
+  CHECK(mcl::codes::SnapTargetMissing.severity() == Severity::Error);
+  CHECK(mcl::codes::UnusedModel.severity() == Severity::Warning);
+  const Diagnostic d = makeDiagnostic(mcl::codes::UnusedAttribute, {0, {1, 2}}, "attribute 'a' is never used");
+  CHECK(d.code == "MCL103");
+  CHECK(d.severity == Severity::Warning);
+  CHECK(hasCode(d, mcl::codes::UnusedAttribute));
+  CHECK_FALSE(hasCode(d, mcl::codes::UnusedModel));
 }
 
 TEST_CASE("code selectors are codes or prefixes, case-insensitive", "[codes]") {

@@ -203,16 +203,16 @@ TEST_CASE("generator: depth, container and triangle limits stop the example car 
   auto compiled = engine::CompiledProgram::compile(*program, engine::partSource(parts), diagnostics);
   REQUIRE(compiled);
   struct Case {
-    const char* code;
+    Code code;
     engine::Limits limits;
   };
   engine::Limits depth, containers, triangles;
   depth.maxDepth = 0;
   containers.maxContainers = 1;
   triangles.maxTriangles = 10;
-  for (const Case& c : {Case{engine::codes::kRecursionLimit, depth}, Case{engine::codes::kContainerLimit, containers},
-                        Case{engine::codes::kTriangleLimit, triangles}}) {
-    INFO(c.code);
+  for (const Case& c : {Case{codes::DepthLimit, depth}, Case{codes::ContainerLimit, containers},
+                        Case{codes::TriangleLimit, triangles}}) {
+    INFO(c.code.code());
     engine::GenerationRequest request;
     request.limits = c.limits;
     engine::Generator generator(compiled);
@@ -220,7 +220,7 @@ TEST_CASE("generator: depth, container and triangle limits stop the example car 
     std::vector<Diagnostic> errors;
     CHECK_FALSE(generator.generate(request, scene, errors));
     REQUIRE_FALSE(errors.empty());
-    CHECK(errors.front().code == c.code);
+    CHECK(hasCode(errors.front(), c.code));
     CHECK_FALSE(errors.front().message.empty());
   }
 }

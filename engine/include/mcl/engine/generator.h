@@ -20,22 +20,12 @@
 #include "mcl/engine/part.h"
 #include "mcl/engine/scene.h"
 #include "mcl/lang/analysis.h"
+#include "mcl/lang/codes.h"
 #include "mcl/lang/diagnostic.h"
 
 namespace mcl::engine {
 
-// Generation error codes (the analysis owns MCL0xx/1xx; these arise only while generating).
-namespace codes {
-inline constexpr const char* kAttributeValue = "MCL201";     // unknown name, wrong type, outside the range
-inline constexpr const char* kRecursionLimit = "MCL202";
-inline constexpr const char* kContainerLimit = "MCL203";
-inline constexpr const char* kTriangleLimit = "MCL204";
-inline constexpr const char* kNegativeQuantity = "MCL205";
-inline constexpr const char* kSnapWithoutModel = "MCL206";   // snap to a model not rendered above
-inline constexpr const char* kPartUnavailable = "MCL207";    // a rendered part could not be loaded
-inline constexpr const char* kNotFinite = "MCL208";          // a size or weight became NaN or infinite
-inline constexpr const char* kProgramHasErrors = "MCL209";   // the analysis reported errors
-}  // namespace codes
+// Generation errors use the handles of mcl/lang/codes.h (codes::DepthLimit, …, MCL2xx).
 
 // Supplies the loaded part for an absolute part path; null with `error` set when it cannot.
 // Called once per model while compiling; the part cache implements it.
