@@ -225,6 +225,17 @@ def lsp_stat(prefix, field):
         if b.get("run_name", "").startswith(prefix) and b.get("aggregate_name") == "median":
             return stat(lsp, b["run_name"], field)
     return None, ""
+# The headline: what a user typing waits for, didChange to the answer of a hover on the edited line.
+for target, prefix, limit in (
+        ("Language server: a keystroke anywhere in a 20 000-rule file and its undo, didChange to the hover's answer, under 16 ms (p99)",
+         "BM_KeystrokeAnywhere/20000/", 16),
+        ("… the same in a 2 000-rule file (p99; reported)", "BM_KeystrokeAnywhere/2000/", None),
+        ("… an attribute's default (an edit outside every rule), 20 000 rules, under 16 ms (p99)", "BM_AttributeDefaultEdit/20000/", 16)):
+    p99, p99sp = lsp_stat(prefix, "p99_ms")
+    p50, _ = lsp_stat(prefix, "p50_ms")
+    row(target, fmt(p99, 2) + " ms" if p99 is not None else "n/a (no bench_lsp)", p99sp, "p50 of the same run",
+        fmt(p50, 2) + " ms" if p50 is not None else "", "%.2f×" % (p99 / p50) if p99 and p50 else "",
+        p99 <= limit if p99 is not None and limit else None)
 for target, prefix, limit in (
         ("Language server: diagnostics within 10 ms of a change on a 1 000-line file (p99)", "BM_DidChangeToDiagnostics/1000/", 10),
         ("Language server: completion under 5 ms (p99, 1 000 lines)", "BM_Completion/1000/", 5),

@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "analysis_internal.h"
+#include "passes/pass.h"
 #include "mcl/lang/parser.h"
 
 namespace mcl {
@@ -14,12 +15,33 @@ namespace {
 std::string fileName(const std::string& path) { return path.substr(path.rfind('/') + 1); }
 }  // namespace
 
+// Sorts `items` by `key` (32 bits), stably: a comparison sort below a few thousand items, above
+// that two counting passes of 16 bits, linear in the items. The language server builds the
+// position index of a 20 000-rule program (some 150 000 names) after every edit it is asked about.
+template <class T, class Key>
+void sortByOffset(std::vector<T>& items, Key key) {
+  if (items.size() < 4096) {
+    std::stable_sort(items.begin(), items.end(), [&](const T& a, const T& b) { return key(a) < key(b); });
+    return;
+  }
+  std::vector<T> sorted(items.size());
+  std::vector<std::uint32_t> next(65537);
+  for (int shift = 0; shift < 32; shift += 16) {
+    std::fill(next.begin(), next.end(), 0);
+    for (const T& item : items) ++next[((key(item) >> shift) & 0xFFFFu) + 1];
+    for (std::size_t d = 1; d < next.size(); ++d) next[d] += next[d - 1];
+    for (T& item : items) sorted[next[(key(item) >> shift) & 0xFFFFu]++] = std::move(item);
+    items.swap(sorted);
+  }
+}
+
 const char* typeName(Type type) {
   static const char* const names[] = {"number", "bool", "error"};  // by Type
   return names[static_cast<std::size_t>(type)];
 }
 
 Diagnostic& Analyzer::report(Code code, FileId file, TextRange range, std::string message) {
+  if (!resolverPass().codes.has(code)) countUndeclared(resolverPass(), code);
   program_.diagnostics.push_back(makeDiagnostic(code, {file, range}, std::move(message)));
   return program_.diagnostics.back();
 }
@@ -77,21 +99,21 @@ FileId Analyzer::loadFile(const std::string& path, std::string text) {
     memo_->chunks[id] = std::move(parsed.chunks);
   }
   program_.trees.push_back(std::move(parsed.tree));
-  syntaxErrors_.emplace_back();
+  facts_.syntaxErrors.emplace_back();
   for (auto& d : parsed.diagnostics) {
     // An error with a fix (a missing comma or semicolon) was repaired exactly in the tree; only
     // the others may have cost text.
-    if (hasCode(d, codes::SyntaxError) && d.fixes.empty()) syntaxErrors_.back().push_back(d.where.range);
+    if (hasCode(d, codes::SyntaxError) && d.fixes.empty()) facts_.syntaxErrors.back().push_back(d.where.range);
     program_.diagnostics.push_back(std::move(d));
   }
-  std::sort(syntaxErrors_.back().begin(), syntaxErrors_.back().end(),
+  std::sort(facts_.syntaxErrors.back().begin(), facts_.syntaxErrors.back().end(),
             [](const TextRange& a, const TextRange& b) { return a.begin < b.begin; });
   return id;
 }
 
-bool Analyzer::overlapsSyntaxError(FileId file, TextRange range) const {
-  if (file >= syntaxErrors_.size() || syntaxErrors_[file].empty()) return false;
-  const auto& errors = syntaxErrors_[file];
+bool Facts::overlapsSyntaxError(FileId file, TextRange range) const {
+  if (file >= syntaxErrors.size() || syntaxErrors[file].empty()) return false;
+  const auto& errors = syntaxErrors[file];
   // The first error that ends at or after the range's start; it overlaps when it begins before
   // the range's end (an empty error range at the very end counts).
   auto it = std::lower_bound(errors.begin(), errors.end(), range.begin,
@@ -102,17 +124,17 @@ bool Analyzer::overlapsSyntaxError(FileId file, TextRange range) const {
 
 void Analyzer::collectBrokenDeclarations() {
   for (FileId file = 0; file < program_.trees.size(); ++file) {
-    if (syntaxErrors_[file].empty()) continue;
+    if (facts_.syntaxErrors[file].empty()) continue;
     const std::string& text = program_.file(file).text;
     for (const auto& decl : program_.trees[file].decls)
-      if (overlapsSyntaxError(file, decl->range) && decl->range.end <= text.size())
-        brokenDeclarations_.push_back(std::string_view(text).substr(decl->range.begin, decl->range.size()));
+      if (facts_.overlapsSyntaxError(file, decl->range) && decl->range.end <= text.size())
+        facts_.brokenDeclarations.push_back(std::string_view(text).substr(decl->range.begin, decl->range.size()));
   }
 }
 
-bool Analyzer::mentionedInBrokenText(const std::string& name) const {
+bool Facts::mentionedInBrokenText(const std::string& name) const {
   auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-  for (std::string_view text : brokenDeclarations_) {
+  for (std::string_view text : brokenDeclarations) {
     for (std::size_t at = text.find(name); at != std::string_view::npos; at = text.find(name, at + 1)) {
       const bool startsWord = at == 0 || !isWordChar(text[at - 1]);
       const bool endsWord = at + name.size() >= text.size() || !isWordChar(text[at + name.size()]);
@@ -206,17 +228,15 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
   }
   resolveStart();
   if (memo_) {
-    memo_->startIsValid = startIsValid_;
-    memo_->allModelsLoaded = allModelsLoaded_;
+    memo_->startIsValid = facts_.startIsValid;
+    memo_->allModelsLoaded = facts_.allModelsLoaded;
     memo_->unknownRange = unknownRange_;
     memo_->models = options_.models;
     reuseFacts_ = earlier_ && sameDependencies();
   }
   resolveRules();
-  checkNaming();
-  analyseGraph();
   reportModelLoadErrors();
-  checkGaps();
+  runPasses(std::vector<bool>(checkPasses().size(), true));
   finish();
   if (memo_) {
     memo_->suggestions = suggestionsMade_;
@@ -224,6 +244,24 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
     memo_->paths = options_.paths;
     memo_->patchable = patchable();
   }
+}
+
+void Analyzer::runPasses(const std::vector<bool>& run) {
+  const auto& passes = checkPasses();
+  if (passesRead(run, kCallGraph | kRenders)) facts_.indexGraph(program_.symbols.size());
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    if (!run[i]) continue;
+    PassContext context(program_, facts_, options_, passes[i]);
+    passes[i].run(context);
+    if (memo_) memo_->passesRun.push_back(passes[i].name);
+  }
+}
+
+bool Analyzer::passesRead(const std::vector<bool>& run, unsigned facts) {
+  const auto& passes = checkPasses();
+  for (std::size_t i = 0; i < passes.size(); ++i)
+    if (run[i] && (passes[i].reads & facts)) return true;
+  return false;
 }
 
 void Analyzer::finish() {
@@ -236,8 +274,8 @@ void Analyzer::finish() {
     if (!std::is_sorted(symbol.uses.begin(), symbol.uses.end(), inOrder))
       std::sort(symbol.uses.begin(), symbol.uses.end(), inOrder);
 
-  program_.anchorRefs.reserve(anchorUses_.size());
-  for (auto& use : anchorUses_) program_.anchorRefs.push_back({use.range, use.model, use.anchor, use.file});
+  program_.anchorRefs.reserve(facts_.anchorUses.size());
+  for (auto& use : facts_.anchorUses) program_.anchorRefs.push_back({use.range, use.model, use.anchor, use.file});
 
   // Cap per file after sorting, so that the findings kept are the first ones in the text.
   sortDiagnostics(program_.diagnostics);
@@ -285,6 +323,13 @@ SymbolId Program::lookup(SymbolKind kind, const std::string& name) const {
 const Program::PositionIndex& Program::positions() const {
   std::call_once(positionsBuilt_, [&] {
     positions_.names.assign(files.size(), {});
+    std::vector<std::size_t> perFile(files.size(), 0);
+    for (const Symbol& symbol : symbols) {
+      if (symbol.definition.file < files.size()) ++perFile[symbol.definition.file];
+      for (const auto& use : symbol.uses)
+        if (use.file < files.size()) ++perFile[use.file];
+    }
+    for (std::size_t f = 0; f < files.size(); ++f) positions_.names[f].reserve(perFile[f]);
     for (SymbolId id = 0; id < symbols.size(); ++id) {
       const Symbol& symbol = symbols[id];
       if (symbol.definition.file < files.size())
@@ -292,14 +337,12 @@ const Program::PositionIndex& Program::positions() const {
       for (const auto& use : symbol.uses)
         if (use.file < files.size()) positions_.names[use.file].push_back({use.range, id, false});
     }
-    for (auto& names : positions_.names)
-      std::sort(names.begin(), names.end(), [](const NameRef& a, const NameRef& b) { return a.range.begin < b.range.begin; });
+    for (auto& names : positions_.names) detail::sortByOffset(names, [](const NameRef& ref) { return ref.range.begin; });
     positions_.anchors.assign(files.size(), {});
     for (const auto& ref : anchorRefs)
       if (ref.file < files.size()) positions_.anchors[ref.file].push_back(&ref);
     for (auto& anchors : positions_.anchors)
-      std::sort(anchors.begin(), anchors.end(),
-                [](const AnchorRef* a, const AnchorRef* b) { return a->range.begin < b->range.begin; });
+      detail::sortByOffset(anchors, [](const AnchorRef* ref) { return ref->range.begin; });
   });
   return positions_;
 }

@@ -121,9 +121,11 @@ Value Analyzer::attributeValue(SymbolId id) const {
 Value Analyzer::check(ast::Expr& expr, const Scope& scope) {
   // Checked once at the top of each expression tree; the recursion below is then bounded.
   if (checkDepth_ == 0 && exprDepth(expr) > kMaxExpressionDepth) {
-    report(codes::SyntaxError, scope.file, expr.range,
-           "expression nested more than " + std::to_string(kMaxExpressionDepth) +
-               " levels deep; split it into smaller parts");
+    // The parser's code (a tree too deep for the analysis is a limit of the syntax), not one the
+    // resolver reports of its own: hence not through report().
+    program_.diagnostics.push_back(makeDiagnostic(codes::SyntaxError, {scope.file, expr.range},
+                                                  "expression nested more than " + std::to_string(kMaxExpressionDepth) +
+                                                      " levels deep; split it into smaller parts"));
     return Value::error();
   }
   ++checkDepth_;
@@ -194,7 +196,7 @@ Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
     return Value::ofNumber({0, std::max(0.0, scope.count.hi - 1), true});
   }
   if (const SymbolId id = bindAttribute(expr, scope); id != kNoSymbol) return attributeValue(id);
-  ++unknownVariables_;
+  ++facts_.unknownVariables;
   if (expr.name == "index" || expr.name == "count") {
     report(codes::UnknownVariable, scope.file, expr.nameRange,
            "'" + expr.name + "' is only defined in the arguments of a quantified call, such as "
@@ -236,7 +238,7 @@ Value Analyzer::checkName(ast::Expr& expr, const Scope& scope) {
            "'" + expr.name + "' is " + what + ", not a value; a number or bool is needed here");
     return Value::error();
   }
-  ++unknownVariables_;
+  ++facts_.unknownVariables;
   auto& d = report(codes::UnknownVariable, scope.file, expr.nameRange,
                    "unknown variable '" + expr.name + "' (variables start with a lower-case letter)");
   suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange);
@@ -276,6 +278,12 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
            "'" + op + "' " + why + ", but '" + textOf(scope.file, operand.range) + "' is a " + typeName(v.type));
     return false;
   };
+  // Both operands are numbers (each mismatch reported) whose values are known.
+  auto knownNumbers = [&](const char* why) {
+    const bool okLeft = need(a, left, Type::Number, why);
+    const bool okRight = need(b, right, Type::Number, why);
+    return okLeft && okRight && a.known && b.known;
+  };
   using Op = ast::BinaryOp;
   switch (expr.binaryOp) {
     case Op::Add:
@@ -283,9 +291,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
     case Op::Multiply:
     case Op::Divide:
     case Op::Modulo: {
-      const bool okLeft = need(a, left, Type::Number, "is arithmetic on numbers");
-      const bool okRight = need(b, right, Type::Number, "is arithmetic on numbers");
-      if (!okLeft || !okRight || !a.known || !b.known) return Value::unknownNumber();
+      if (!knownNumbers("is arithmetic on numbers")) return Value::unknownNumber();
       if (expr.binaryOp == Op::Add) return Value::ofNumber(add(a.number, b.number));
       if (expr.binaryOp == Op::Subtract) return Value::ofNumber(subtract(a.number, b.number));
       if (expr.binaryOp == Op::Multiply) return Value::ofNumber(multiply(a.number, b.number));
@@ -306,9 +312,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
     case Op::LessEqual:
     case Op::Greater:
     case Op::GreaterEqual: {
-      const bool okLeft = need(a, left, Type::Number, "compares numbers");
-      const bool okRight = need(b, right, Type::Number, "compares numbers");
-      if (!okLeft || !okRight || !a.known || !b.known) return Value::ofBool(true, true);
+      if (!knownNumbers("compares numbers")) return Value::ofBool(true, true);
       const Interval& x = a.number;
       const Interval& y = b.number;
       switch (expr.binaryOp) {

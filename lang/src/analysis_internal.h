@@ -1,11 +1,12 @@
 // Internal state of one analyze() run, shared by the analysis_*.cpp files. Each file implements
 // one stage; analysis.cpp runs them in order:
 //   load (analysis.cpp)           files, includes, parsing
-//   declare (analysis_symbols)    symbols, attribute checks, models, start, naming
+//   declare (analysis_symbols)    symbols, attribute checks, models, start
 //   resolve (analysis_resolve)    rule bodies: calls, overloads, rule/model/anchor/alignment args
 //   expressions (analysis_expr)   variables, types and interval evaluation (MCL104, MCL107, MCL109)
-//   graph (analysis_graph)        reachability, cycles, unused and empty things, snap order
-//   models (analysis_models)      checks that need part metadata
+//   models (analysis_models)      part metadata: load errors, anchors, shape keys
+// They are the resolver: what they find is the program's facts (Program, Facts). The check passes
+// (passes/*.cpp, the table in passes/passes.cpp) run after it and read only facts.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -149,6 +150,36 @@ class Groups {
   std::vector<std::uint32_t> first_, items_;
 };
 
+// The program's facts beyond the Program itself: what the resolver finds and the check passes
+// (passes/) read. Each field is one kind of fact (passes/pass.h, FactKind), so that a reanalysis
+// can tell which passes an edit concerns.
+struct Facts {
+  std::vector<CallEdge> edges;                      // CallGraph
+  std::vector<RenderSite> renders;                  // Renders
+  std::vector<SnapSite> snaps;                      // Snaps
+  std::vector<std::size_t> renderCountOfModel;      // Renders, by SymbolId
+  std::size_t unknownVariables = 0;                 // Uses: unknown variables, which may mean any attribute
+  std::unordered_set<std::string> knownShapeKeys;   // Models
+  std::vector<AnchorUse> anchorUses;                // for the language server's anchor lookups
+  std::vector<std::vector<TextRange>> syntaxErrors;   // Syntax: per file, lossy MCL001 ranges in order
+  std::vector<std::string_view> brokenDeclarations;  // Syntax: text of declarations with a syntax error
+  bool startIsValid = false;                        // Symbols
+  bool allModelsLoaded = true;  // Models: false when a model could not be described (or no provider)
+  Groups outEdges;       // per rule: indexes into edges (indexGraph)
+  Groups rendersOfRule;  // per rule: indexes into renders (indexGraph)
+
+  // Builds outEdges and rendersOfRule from edges and renders, for `symbols` symbols.
+  void indexGraph(std::size_t symbols) {
+    outEdges.build(symbols, edges.size(), [&](std::size_t e) { return edges[e].from; });
+    rendersOfRule.build(symbols, renders.size(), [&](std::size_t r) { return renders[r].rule; });
+  }
+  // Whether a syntax error that cost text (one the parser could not repair exactly, i.e. without a
+  // fix) lies in `range`: findings there would be follow-on errors.
+  bool overlapsSyntaxError(FileId file, TextRange range) const;
+  // Whether `name` occurs as a word in a declaration with a syntax error, where a use may be lost.
+  bool mentionedInBrokenText(const std::string& name) const;
+};
+
 // What resolving one rule body added to the analysis, kept so that a reanalysis can add it again
 // without resolving the body (when neither the body nor what it depends on changed).
 struct RuleFacts {
@@ -163,13 +194,13 @@ struct RuleFacts {
   // Where the rule began when these positions were right: a rule moved since then moves them by
   // the difference when they are taken over (a patched reanalysis moves rules but not facts).
   std::uint32_t recordedAt = 0;
-  std::vector<Diagnostic> diagnostics;
-  std::vector<std::pair<SymbolId, SourceLocation>> uses;
-  std::vector<CallSite> calls;
-  std::vector<CallEdge> edges;
-  std::vector<RenderSite> renders;
-  std::vector<SnapSite> snaps;
-  std::vector<AnchorUse> anchors;
+  std::vector<Diagnostic> diagnostics;                      // the body's findings
+  std::vector<std::pair<SymbolId, SourceLocation>> uses;   // kUses, kUsePresence
+  std::vector<CallSite> calls;                             // kCallGraph (Program::callsOf)
+  std::vector<CallEdge> edges;                             // kCallGraph
+  std::vector<RenderSite> renders;                         // kRenders
+  std::vector<SnapSite> snaps;                             // kSnaps
+  std::vector<AnchorUse> anchors;                          // for Program::anchorRefs
   std::size_t suggestions = 0;
   std::size_t unknownVariables = 0;  // MCL004s that may have meant an attribute
 };
@@ -205,6 +236,11 @@ void walkExpr(const ast::Expr& root, Fn&& fn) {
       if (*it) push(it->get());
   }
 }
+
+// "attribute", "model", "rule".
+const char* kindNoun(SymbolKind kind);
+// "'a', 'b', 'c'", with "… (n more)" past `limit` names.
+std::string joinQuoted(const std::vector<std::string>& names, std::size_t limit = 12);
 
 // The depth of `root` (1 for a leaf), counted without recursion.
 std::size_t exprDepth(const ast::Expr& root);
@@ -251,7 +287,11 @@ struct AnalysisMemo {
   // findings dropped by the per-file cap (syntax errors are checked there: all in the edited rule).
   bool patchable = false;
   bool patched = false;  // this analysis patched the earlier program instead of rebuilding it
-  bool graphChecked = false;  // … and ran the graph checks again, the patched rule having changed them
+  // The check passes this analysis ran (by name; all of them unless it patched the program).
+  std::vector<const char*> passesRun;
+  bool ran(const char* pass) const {
+    return std::any_of(passesRun.begin(), passesRun.end(), [&](const char* p) { return std::string_view(p) == pass; });
+  }
 };
 }  // namespace mcl
 
@@ -282,11 +322,6 @@ class Analyzer {
   // --- load (analysis.cpp)
   FileId loadFile(const std::string& path, std::string text);
   void collectBrokenDeclarations();
-  // Whether a syntax error that cost text (one the parser could not repair exactly, i.e. without a
-  // fix) lies in `range`: findings there would be follow-on errors.
-  bool overlapsSyntaxError(FileId file, TextRange range) const;
-  // Whether `name` occurs as a word in a declaration with a syntax error, where a use may be lost.
-  bool mentionedInBrokenText(const std::string& name) const;
   void followIncludes(FileId file, std::vector<FileId>& chain, std::vector<const ast::IncludeDecl*>& via);
   void finish();
   // Keeps the first maxDiagnosticsPerFile findings of each file (they must be sorted), with a
@@ -302,7 +337,6 @@ class Analyzer {
   void declareRule(FileId file, ast::RuleDecl& decl);
   void declareShapeKeyAttributes();
   void resolveStart();
-  void checkNaming();
   SymbolId addSymbol(Symbol symbol);
   bool reportDuplicate(SymbolKind kind, const std::string& name, FileId file, TextRange range);
 
@@ -322,6 +356,14 @@ class Analyzer {
   // only that rule's facts and runs the graph checks again if the rule changed what they read.
   // Returns false, having changed nothing, when the edit needs the whole analysis.
   bool tryPatch();
+  struct Patch;  // what tryPatch() works with (analysis_reuse.cpp)
+  bool patchApplies(Patch& p);        // the edit is one a patch can take, no finding stands in the way
+  void resolvePatchedRule(Patch& p);  // the new body against the earlier symbol table; which passes run again
+  void undoPatch(Patch& p);           // the earlier program as it was (the facts were not local)
+  void commitPatchedFindings(Patch& p);
+  void commitPatchedPositions(Patch& p);  // definitions, uses, anchors moved; the rule's own replaced
+  void commitPatchedMemo(Patch& p);       // the memo, the passes that run again, the cap
+  static void moveAfter(const Patch& p, SourceLocation& at);  // by the edit's length, if after the rule
   bool patchable() const;
   // Clears what analysis filled into the root's declarations taken over without their facts:
   // deferred past tryPatch(), which keeps the earlier resolution of every declaration.
@@ -333,6 +375,11 @@ class Analyzer {
   // Returns whether the branch can be skipped at run time (quantifier possibly < 1).
   bool resolveBranch(ast::Branch& branch, const ast::Item& item, Scope scope, SymbolId ruleSymbol, bool conditionMaySkip);
   void resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSymbol);
+  void resolveUnknownFunction(ast::Call& call, const Scope& scope, SymbolId ruleSymbol);  // MCL006
+  bool accepts(ValueKind kind, const ast::Expr& arg) const;  // whether `arg` can be of `kind`
+  std::string describeArgument(const ast::Expr& arg, FileId file) const;  // "'x' (a rule)", in messages
+  // An alignment argument: MCL015 for an unknown one or a second on one axis (`byAxis`).
+  void resolveAlignmentArg(ast::Expr& arg, ast::Call& call, const Scope& scope, const ast::Expr* (&byAxis)[3]);
   // `done`: arguments already checked, which must not be reported twice.
   void resolveLoosely(ast::Call& call, const Scope& scope, const std::vector<bool>* done = nullptr);
   bool resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
@@ -365,13 +412,11 @@ class Analyzer {
   void checkCondition(ast::Expr& condition, const Scope& scope, Value& value);
   void checkQuantity(ast::Expr& quantity, const Scope& scope, Value& value);
 
-  // --- graph (analysis_graph.cpp)
-  void analyseGraph();
-  void checkReachability();
-  void checkCycles();
-  void checkEmptySubtrees();
-  void checkUnused();
-  void checkSnapOrder();
+  // --- check passes (passes/): run those of the pass table selected by `run` (by index), on the
+  // facts as they are now; returns their names.
+  void runPasses(const std::vector<bool>& run);
+  // Whether one of the passes selected by `run` reads one of `facts` (FactKind bits).
+  static bool passesRead(const std::vector<bool>& run, unsigned facts);
 
   // --- inputs (analysis_inputs.cpp): what a program may make the tools read
   // MCL019 when the path `written` at `range`, resolved to `resolved`, is refused by the policy.
@@ -385,7 +430,6 @@ class Analyzer {
   void reportModelLoadErrors();
   void checkAnchor(ast::Expr& arg, const Scope& scope, SymbolId model);
   void checkShapeKeyKnown(const ast::Expr& arg, const Scope& scope);
-  void checkGaps();
   bool allModelsLoaded() const;
 
   Program& program_;
@@ -405,24 +449,12 @@ class Analyzer {
   std::unique_ptr<PathConfinement> paths_;  // made in run(), from the root file
   std::size_t programBytes_ = 0;            // bytes of every file loaded so far
   std::vector<SymbolId> ruleSymbols_;  // per rule declaration in order; kNoSymbol for a duplicate
-  std::vector<CallEdge> edges_;
-  std::vector<RenderSite> renders_;
-  std::vector<SnapSite> snaps_;
-  std::vector<std::size_t> renderCountOfModel_;  // indexed by SymbolId
-  std::size_t unknownVariables_ = 0;  // unknown variables in rule bodies, which may mean any attribute
+  Facts facts_;
   std::vector<bool> unknownRange_;    // by SymbolId: a number attribute whose declaration is an error
-  std::unordered_set<std::string> knownShapeKeys_;
-  std::vector<AnchorUse> anchorUses_;
-  std::vector<std::vector<TextRange>> syntaxErrors_;  // per file, lossy MCL001 ranges in order
-  std::vector<std::string_view> brokenDeclarations_;  // text of declarations with a syntax error
   std::size_t checkDepth_ = 0;  // nesting of check() calls
   std::size_t suggestionsMade_ = 0;
   std::vector<std::string> namesByKind_[3];
   bool namesByKindReady_[3] = {false, false, false};
-  bool startIsValid_ = false;
-  bool allModelsLoaded_ = true;  // false when a model could not be described (or no provider)
-  Groups outEdges_;      // per rule: indexes into edges_
-  Groups rendersOfRule_;  // per rule: indexes into renders_
 };
 
 // Interval arithmetic of the expression checker.

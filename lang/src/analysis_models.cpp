@@ -1,5 +1,6 @@
-// Checks that need part metadata from a ModelProvider: model files (MCL010, MCL011), anchors
-// (MCL012), shape keys (MCL105) and the gap check (MCL106). Without a provider they are skipped.
+// Part metadata from a ModelProvider, read while resolving: model files (MCL010, MCL011), anchors
+// (MCL012) and shape keys (MCL105). The gap check that reads it afterwards is the models pass
+// (passes/models.cpp). Without a provider they are skipped.
 #include <algorithm>
 #include <cctype>
 #include <atomic>
@@ -13,12 +14,6 @@ namespace mcl::detail {
 
 namespace {
 
-std::string joinQuoted(const std::vector<std::string>& names, std::size_t limit = 12) {
-  std::string text;
-  for (std::size_t i = 0; i < names.size() && i < limit; ++i) text += (i ? ", '" : "'") + names[i] + "'";
-  if (names.size() > limit) text += ", … (" + std::to_string(names.size() - limit) + " more)";
-  return text;
-}
 
 std::string baseName(const std::string& path) { return path.substr(path.rfind('/') + 1); }
 
@@ -49,14 +44,21 @@ const char* partFormatOf(const std::string& path) {
 
 }  // namespace
 
-bool Analyzer::allModelsLoaded() const { return allModelsLoaded_; }
+std::string joinQuoted(const std::vector<std::string>& names, std::size_t limit) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size() && i < limit; ++i) text += (i ? ", '" : "'") + names[i] + "'";
+  if (names.size() > limit) text += ", … (" + std::to_string(names.size() - limit) + " more)";
+  return text;
+}
+
+bool Analyzer::allModelsLoaded() const { return facts_.allModelsLoaded; }
 
 void Analyzer::describeModels() {
   std::vector<Symbol*> models;
   for (auto& s : program_.symbols) {
     if (s.kind != SymbolKind::Model) continue;
     if (!options_.models || s.resolvedPath.empty()) {
-      allModelsLoaded_ = false;
+      facts_.allModelsLoaded = false;
       continue;
     }
     models.push_back(&s);
@@ -78,7 +80,7 @@ void Analyzer::describeModels() {
   describeNext();
   for (auto& t : threads) t.join();
   for (const Symbol* s : models)
-    if (!s->info || s->info->status != ModelInfo::Status::Ok) allModelsLoaded_ = false;
+    if (!s->info || s->info->status != ModelInfo::Status::Ok) facts_.allModelsLoaded = false;
 }
 
 void Analyzer::reportModelLoadErrors() {
@@ -147,72 +149,14 @@ void Analyzer::checkAnchor(ast::Expr& arg, const Scope& scope, SymbolId model) {
 
 void Analyzer::checkShapeKeyKnown(const ast::Expr& arg, const Scope& scope) {
   // Only when every part is known: a key of a part that failed to load is not "found in no model".
-  if (!options_.models || !allModelsLoaded_) return;
-  if (knownShapeKeys_.count(arg.name)) return;
+  if (!options_.models || !facts_.allModelsLoaded) return;
+  if (facts_.knownShapeKeys.count(arg.name)) return;
   auto& d = report(codes::UnknownShapeKey, scope.file, arg.nameRange,
                    "shape key '" + arg.name + "' is found in no model");
-  std::vector<std::string> keys(knownShapeKeys_.begin(), knownShapeKeys_.end());
+  std::vector<std::string> keys(facts_.knownShapeKeys.begin(), facts_.knownShapeKeys.end());
   std::sort(keys.begin(), keys.end());
   suggest(d, arg.name, keys, scope.file, arg.nameRange);
 }
 
-// For each snap_container(..., A.anchor, R): the models rendered at the first level of R's subtree
-// that renders anything (R itself, else the rules it calls, ...), bounded so that the check stays
-// linear, must have every shape key that moves the anchor's region.
-void Analyzer::checkGaps() {
-  if (!options_.models) return;
-  constexpr std::size_t kMaxLevels = 4, kMaxRules = 256;
-  for (const auto& snap : snaps_) {
-    const ast::Call& call = *snap.call;
-    if (call.rule == kNoSymbol || !snap.anchorArg) continue;
-    const Symbol& anchored = program_.symbols[call.model];
-    if (!anchored.info || anchored.info->status != ModelInfo::Status::Ok) continue;
-    const AnchorInfo* anchor = anchored.info->findAnchor(call.anchor);
-    if (!anchor || anchor->keysMovingRegion.empty()) continue;
-
-    std::vector<SymbolId> level{call.rule}, seen{call.rule};
-    std::vector<std::size_t> rendered;
-    // A call of an unknown rule may render at the next level, which is then the last one looked at.
-    bool lastLevel = false;
-    for (std::size_t depth = 0; depth < kMaxLevels && !level.empty() && rendered.empty(); ++depth) {
-      std::vector<SymbolId> next;
-      bool unknownCallee = false;
-      for (SymbolId rule : level) {
-        for (std::size_t r : rendersOfRule_[rule]) rendered.push_back(r);
-        for (std::size_t e : outEdges_[rule]) {
-          const SymbolId to = edges_[e].to;
-          if (to == kNoSymbol) {
-            unknownCallee = true;
-          } else if (seen.size() < kMaxRules && std::find(seen.begin(), seen.end(), to) == seen.end()) {
-            seen.push_back(to);
-            next.push_back(to);
-          }
-        }
-      }
-      if (lastLevel) break;
-      lastLevel = unknownCallee;
-      level = std::move(next);
-    }
-
-    std::unordered_set<SymbolId> done;
-    for (std::size_t r : rendered) {
-      const RenderSite& render = renders_[r];
-      if (render.model == kNoSymbol || render.model == call.model || !done.insert(render.model).second) continue;
-      const Symbol& part = program_.symbols[render.model];
-      if (!part.info || part.info->status != ModelInfo::Status::Ok) continue;
-      std::vector<std::string> missing;
-      for (const auto& key : anchor->keysMovingRegion)
-        if (!part.info->hasShapeKey(key)) missing.push_back(key);
-      if (missing.empty()) continue;
-      const bool one = missing.size() == 1;
-      auto& d = report(codes::ShapeKeyGap, snap.file, snap.anchorArg->range,
-                       std::string(one ? "shape key " : "shape keys ") + joinQuoted(missing) + (one ? " moves" : " move") +
-                           " anchor '" + call.anchor + "' of model '" + anchored.name + "', but model '" + part.name +
-                           "', snapped there, has no key of that name: a gap opens when " +
-                           (one ? "it changes" : "they change"));
-      note(d, render.file, render.call->range, "'" + part.name + "' is rendered here");
-    }
-  }
-}
 
 }  // namespace mcl::detail

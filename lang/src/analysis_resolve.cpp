@@ -28,7 +28,7 @@ const char* article(ValueKind kind) { return kind == ValueKind::Alignment ? "an"
 
 void Analyzer::resolveRules() {
   program_.callsOf.assign(program_.symbols.size(), {});
-  renderCountOfModel_.assign(program_.symbols.size(), 0);
+  facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
   if (memo_) memo_->rules.reserve(ruleSymbols_.size());
   if (reuseFacts_)  // the same symbols as before: expect as many uses of each
     for (SymbolId id = 0; id < program_.symbols.size(); ++id)
@@ -49,7 +49,7 @@ void Analyzer::resolveRules() {
 void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol) {
   Scope scope;
   scope.file = file;
-  scope.startRule = startIsValid_ && ruleSymbol == program_.start;
+  scope.startRule = facts_.startIsValid && ruleSymbol == program_.start;
   scope.ruleName = rule.name;
   for (auto& item : rule.items) {
     bool mayBeFalse = true, mayBeTrue = true;
@@ -69,7 +69,7 @@ void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSy
 bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope scope, SymbolId ruleSymbol,
                              bool conditionMaySkip) {
   // A repaired item may have lost the condition or quantifier that stops a recursion.
-  bool mayBeSkipped = conditionMaySkip || overlapsSyntaxError(scope.file, item.range);
+  bool mayBeSkipped = conditionMaySkip || facts_.overlapsSyntaxError(scope.file, item.range);
   Scope callScope = scope;
   if (branch.quantity) {
     Value quantity;
@@ -92,41 +92,101 @@ bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope s
     // A call that may run a rule but names no known one may run any (analysis_internal.h).
     const bool runsRule = branch.call.rule != kNoSymbol || (!branch.call.callee.empty() &&
                                                             branch.call.callee != "render" && branch.call.callee != "shape");
-    if (runsRule) edges_.push_back({ruleSymbol, branch.call.rule, &branch.call, scope.file, mayBeSkipped});
+    if (runsRule) facts_.edges.push_back({ruleSymbol, branch.call.rule, &branch.call, scope.file, mayBeSkipped});
   }
   return mayBeSkipped;
+}
+
+void Analyzer::resolveUnknownFunction(ast::Call& call, const Scope& scope, SymbolId ruleSymbol) {
+  std::string message = "unknown function '" + call.callee + "'";
+  const SymbolId rule = program_.lookup(SymbolKind::Rule, call.callee);
+  if (findMathFunction(call.callee))
+    message = "'" + call.callee + "' is a maths function: use it inside an argument, not as an item of a rule";
+  else if (rule != kNoSymbol)
+    message += "; to run rule '" + call.callee + "' in a child container, write container(" + call.callee + ")";
+  auto& d = report(codes::UnknownFunction, scope.file, call.calleeRange, message);
+  if (rule != kNoSymbol && call.args.empty()) {
+    d.fixes.push_back({"write container(" + call.callee + ")", Applicability::Unsafe,
+                       {{{scope.file, call.range}, "container(" + call.callee + ")"}}});
+  } else if (!findMathFunction(call.callee) && rule == kNoSymbol) {
+    std::vector<std::string> callees;
+    for (const auto& o : builtinOverloads())
+      if (callees.empty() || callees.back() != o.callee) callees.push_back(o.callee);
+    suggest(d, call.callee, callees, scope.file, call.calleeRange);
+  }
+  resolveLoosely(call, scope);
+  // An unknown function may stand for anything; count it as rendering so that MCL110 stays quiet.
+  facts_.renders.push_back({ruleSymbol, kNoSymbol, &call, scope.file});
+}
+
+bool Analyzer::accepts(ValueKind kind, const ast::Expr& arg) const {
+  const Shape shape = shapeOf(arg);
+  if (shape == Shape::Any) return true;
+  switch (kind) {
+    case ValueKind::Number:
+      return shape == Shape::Value || shape == Shape::Variable ||
+             (shape == Shape::Name && program_.lookup(SymbolKind::Attribute, arg.name) != kNoSymbol);
+    case ValueKind::Rule:
+      return shape == Shape::Name || (shape == Shape::Variable && program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol);
+    case ValueKind::Model:
+      return shape == Shape::Name || (shape == Shape::Variable && program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol);
+    case ValueKind::Anchor: return shape == Shape::Anchor;
+    case ValueKind::Alignment: return shape == Shape::Name;
+    case ValueKind::ShapeKey: return shape == Shape::Variable;
+    default: return false;
+  }
+}
+
+std::string Analyzer::describeArgument(const ast::Expr& arg, FileId file) const {
+  const std::string found = "'" + textOf(file, arg.range) + "'";
+  switch (shapeOf(arg)) {
+    case Shape::Name:
+      return found + (findAlignment(arg.name)                                         ? " (an alignment)"
+                      : program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol  ? " (a rule)"
+                      : program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol ? " (a model)"
+                                                                                  : " (a name)");
+    case Shape::Anchor: return found + " (an anchor)";
+    case Shape::Variable: return found + " (a variable)";
+    default: return found + " (a value)";
+  }
+}
+
+void Analyzer::resolveAlignmentArg(ast::Expr& arg, ast::Call& call, const Scope& scope, const ast::Expr* (&byAxis)[3]) {
+  const AlignmentName* alignment = findAlignment(arg.name);
+  if (!alignment) {
+    auto& d = report(codes::InvalidAlignment, scope.file, arg.range,
+                     "unknown alignment '" + arg.name + "' (alignments are Left, Right, Bottom, Top, Back, "
+                     "Front and Center)");
+    std::vector<std::string> names;
+    for (const auto& a : alignmentNames()) names.push_back(a.name);
+    suggest(d, arg.name, names, scope.file, arg.range);
+    return;
+  }
+  if (alignment->axis < 0) return;  // Center occupies no axis
+  const int axis = alignment->axis;
+  if (const ast::Expr* first = byAxis[axis]) {
+    const char* axisName = axis == 0 ? "x" : axis == 1 ? "y" : "z";
+    std::string message = first->name == arg.name
+                              ? "alignment '" + arg.name + "' is given twice"
+                              : "'" + first->name + "' and '" + arg.name + "' contradict each other: both align the " +
+                                    axisName + " axis, and at most one alignment per axis is allowed";
+    auto& d = report(codes::InvalidAlignment, scope.file, arg.range, message);
+    note(d, scope.file, first->range, "'" + first->name + "' aligns the " + axisName + " axis here");
+    return;
+  }
+  byAxis[axis] = &arg;
+  call.align[axis] = static_cast<std::int8_t>(alignment->side);
 }
 
 void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSymbol) {
   if (call.callee.empty()) return;  // what the parser could not read, it reported
   const auto& overloads = overloadsOf(call.callee);
-  if (overloads.empty()) {
-    std::string message = "unknown function '" + call.callee + "'";
-    const SymbolId rule = program_.lookup(SymbolKind::Rule, call.callee);
-    if (findMathFunction(call.callee))
-      message = "'" + call.callee + "' is a maths function: use it inside an argument, not as an item of a rule";
-    else if (rule != kNoSymbol)
-      message += "; to run rule '" + call.callee + "' in a child container, write container(" + call.callee + ")";
-    auto& d = report(codes::UnknownFunction, scope.file, call.calleeRange, message);
-    if (rule != kNoSymbol && call.args.empty()) {
-      d.fixes.push_back({"write container(" + call.callee + ")", Applicability::Unsafe,
-                         {{{scope.file, call.range}, "container(" + call.callee + ")"}}});
-    } else if (!findMathFunction(call.callee) && rule == kNoSymbol) {
-      std::vector<std::string> callees;
-      for (const auto& o : builtinOverloads())
-        if (callees.empty() || callees.back() != o.callee) callees.push_back(o.callee);
-      suggest(d, call.callee, callees, scope.file, call.calleeRange);
-    }
-    resolveLoosely(call, scope);
-    // An unknown function may stand for anything; count it as rendering so that MCL110 stays quiet.
-    renders_.push_back({ruleSymbol, kNoSymbol, &call, scope.file});
-    return;
-  }
+  if (overloads.empty()) return resolveUnknownFunction(call, scope, ruleSymbol);
 
   // A call that lost text to a syntax error: its arguments may be shifted or missing, so only
   // resolve the names that are there and leave the rest to the syntax error. (A call the parser
   // repaired exactly, such as a missing comma, is checked in full.)
-  bool repaired = overlapsSyntaxError(scope.file, call.range);
+  bool repaired = facts_.overlapsSyntaxError(scope.file, call.range);
   for (const auto& arg : call.args)
     if (!arg) repaired = true;
     else walkExpr(*arg, [&](const ast::Expr& e) { repaired = repaired || e.kind == ast::ExprKind::Error; });
@@ -139,31 +199,12 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
       if (s.kind == SymbolKind::Model) call.model = arg->symbol;
     }
     if (call.callee == "render") {
-      renders_.push_back({ruleSymbol, call.model, &call, scope.file});
-      if (call.model != kNoSymbol) ++renderCountOfModel_[call.model];
+      facts_.renders.push_back({ruleSymbol, call.model, &call, scope.file});
+      if (call.model != kNoSymbol) ++facts_.renderCountOfModel[call.model];
     }
     return;
   }
 
-  auto accepts = [&](ValueKind kind, const ast::Expr& arg) {
-    const Shape shape = shapeOf(arg);
-    if (shape == Shape::Any) return true;
-    switch (kind) {
-      case ValueKind::Number:
-        return shape == Shape::Value || shape == Shape::Variable ||
-               (shape == Shape::Name && program_.lookup(SymbolKind::Attribute, arg.name) != kNoSymbol);
-      case ValueKind::Rule:
-        return shape == Shape::Name ||
-               (shape == Shape::Variable && program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol);
-      case ValueKind::Model:
-        return shape == Shape::Name ||
-               (shape == Shape::Variable && program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol);
-      case ValueKind::Anchor: return shape == Shape::Anchor;
-      case ValueKind::Alignment: return shape == Shape::Name;
-      case ValueKind::ShapeKey: return shape == Shape::Variable;
-      default: return false;
-    }
-  };
   auto listOverloads = [&](Diagnostic& d) {
     for (const auto* o : overloads) note(d, scope.file, call.calleeRange, "candidate: " + o->label());
   };
@@ -216,15 +257,14 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
                          (call.args.size() == 1 ? " argument" : " arguments") + " (it takes " + takes + ")");
     listOverloads(d);
     resolveLoosely(call, scope);
-    if (call.callee == "render") renders_.push_back({ruleSymbol, kNoSymbol, &call, scope.file});
+    if (call.callee == "render") facts_.renders.push_back({ruleSymbol, kNoSymbol, &call, scope.file});
     return;
   }
 
   call.overload = best;
   bool reported = false;
   std::vector<bool> done(call.args.size(), false);
-  bool seenAxis[3] = {false, false, false};
-  const ast::Expr* axisArg[3] = {nullptr, nullptr, nullptr};
+  const ast::Expr* byAxis[3] = {nullptr, nullptr, nullptr};  // the alignment given for each axis
   bool firstAlignment = true;
   for (std::size_t i = 0; i < call.args.size(); ++i) {
     if (!call.args[i]) continue;
@@ -238,18 +278,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     const Subject argument(call, i, param.name);
     if (!accepts(param.kind, arg)) {
       if (!reported) {
-        std::string found = "'" + textOf(scope.file, arg.range) + "'";
-        switch (shapeOf(arg)) {
-          case Shape::Name:
-            found += findAlignment(arg.name) ? " (an alignment)"
-                     : program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol ? " (a rule)"
-                     : program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol ? " (a model)"
-                                                                                  : " (a name)";
-            break;
-          case Shape::Anchor: found += " (an anchor)"; break;
-          case Shape::Variable: found += " (a variable)"; break;
-          default: found += " (a value)"; break;
-        }
+        const std::string found = describeArgument(arg, scope.file);
         auto& d = report(codes::NoMatchingOverload, scope.file, arg.range,
                          "no overload of '" + call.callee + "' takes these arguments: " + argument.text() + " must be " +
                              article(param.kind) + " " + valueKindName(param.kind) + ", found " + found +
@@ -269,48 +298,20 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
       case ValueKind::Model: resolveModelArg(arg, call, scope); break;
       case ValueKind::Anchor: resolveAnchorArg(arg, call, scope); break;
       case ValueKind::ShapeKey: resolveShapeKeyArg(arg, scope); break;
-      case ValueKind::Alignment: {
-        const AlignmentName* alignment = findAlignment(arg.name);
-        if (!alignment) {
-          auto& d = report(codes::InvalidAlignment, scope.file, arg.range,
-                           "unknown alignment '" + arg.name + "' (alignments are Left, Right, Bottom, Top, Back, "
-                           "Front and Center)");
-          std::vector<std::string> names;
-          for (const auto& a : alignmentNames()) names.push_back(a.name);
-          suggest(d, arg.name, names, scope.file, arg.range);
-          break;
-        }
-        if (alignment->axis < 0) break;  // Center occupies no axis
-        const int axis = alignment->axis;
-        if (seenAxis[axis]) {
-          const ast::Expr& first = *axisArg[axis];
-          const char* axisName = axis == 0 ? "x" : axis == 1 ? "y" : "z";
-          std::string message = first.name == arg.name
-                                    ? "alignment '" + arg.name + "' is given twice"
-                                    : "'" + first.name + "' and '" + arg.name + "' contradict each other: both align the " +
-                                          axisName + " axis, and at most one alignment per axis is allowed";
-          auto& d = report(codes::InvalidAlignment, scope.file, arg.range, message);
-          note(d, scope.file, first.range, "'" + first.name + "' aligns the " + axisName + " axis here");
-          break;
-        }
-        seenAxis[axis] = true;
-        axisArg[axis] = &arg;
-        call.align[axis] = static_cast<std::int8_t>(alignment->side);
-        break;
-      }
+      case ValueKind::Alignment: resolveAlignmentArg(arg, call, scope, byAxis); break;
       default: break;
     }
   }
   if (reported) resolveLoosely(call, scope, &done);
   if (best->function == BuiltinFunction::Render) {
-    renders_.push_back({ruleSymbol, call.model, &call, scope.file});
-    if (call.model != kNoSymbol) ++renderCountOfModel_[call.model];
+    facts_.renders.push_back({ruleSymbol, call.model, &call, scope.file});
+    if (call.model != kNoSymbol) ++facts_.renderCountOfModel[call.model];
   }
   if (best->function == BuiltinFunction::SnapContainer && call.model != kNoSymbol && !reported) {
     const ast::Expr* anchorArg = nullptr;
     for (std::size_t i = 0; i < call.args.size(); ++i)
       if (best->params[i].kind == ValueKind::Anchor) anchorArg = call.args[i].get();
-    snaps_.push_back({ruleSymbol, &call, anchorArg, scope.file});
+    facts_.snaps.push_back({ruleSymbol, &call, anchorArg, scope.file});
   }
 }
 
@@ -402,7 +403,7 @@ bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& sc
   arg.symbol = id;
   call.model = id;
   addUse(id, scope.file, arg.nameRange);
-  anchorUses_.push_back({scope.file, arg.memberRange, id, arg.member});
+  facts_.anchorUses.push_back({scope.file, arg.memberRange, id, arg.member});
   checkAnchor(arg, scope, id);
   return true;
 }

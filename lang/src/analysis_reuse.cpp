@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "analysis_internal.h"
+#include "passes/pass.h"
 #include "mcl/lang/incremental.h"
 
 namespace mcl::detail {
@@ -133,7 +134,7 @@ bool Analyzer::sameDependencies() {
   // Compared field by field with the program taken over: cheaper than a fingerprint of each.
   const Program& before = *earlier_;
   const AnalysisMemo& memo = *before.memo;
-  if (memo.startIsValid != startIsValid_ || memo.allModelsLoaded != allModelsLoaded_ ||
+  if (memo.startIsValid != facts_.startIsValid || memo.allModelsLoaded != facts_.allModelsLoaded ||
       memo.models != options_.models || before.start != program_.start ||
       before.files.size() != program_.files.size() || before.symbols.size() != program_.symbols.size())
     return false;
@@ -161,7 +162,7 @@ bool Analyzer::sameDependencies() {
 bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier) {
   if (!reuseFacts_ || !earlier || !earlier->reusable || earlier->symbol != ruleSymbol) return false;
   RuleFacts& facts = *earlier;
-  if (overlapsSyntaxError(file, rule.range) || suggestionsMade_ + facts.suggestions >= suggestionLimit()) return false;
+  if (facts_.overlapsSyntaxError(file, rule.range) || suggestionsMade_ + facts.suggestions >= suggestionLimit()) return false;
   if (!changedValues_.empty())
     for (const auto& use : facts.uses)
       if (changedValues_[use.first]) return false;
@@ -180,14 +181,14 @@ bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol,
   append(program_.diagnostics, facts.diagnostics);
   for (const auto& use : facts.uses) program_.symbols[use.first].uses.push_back(use.second);
   if (ruleSymbol != kNoSymbol) append(program_.callsOf[ruleSymbol], facts.calls);
-  append(edges_, facts.edges);
-  append(renders_, facts.renders);
+  append(facts_.edges, facts.edges);
+  append(facts_.renders, facts.renders);
   for (const auto& render : facts.renders)
-    if (render.model != kNoSymbol) ++renderCountOfModel_[render.model];
-  append(snaps_, facts.snaps);
-  append(anchorUses_, facts.anchors);
+    if (render.model != kNoSymbol) ++facts_.renderCountOfModel[render.model];
+  append(facts_.snaps, facts.snaps);
+  append(facts_.anchorUses, facts.anchors);
   suggestionsMade_ += facts.suggestions;
-  unknownVariables_ += facts.unknownVariables;
+  facts_.unknownVariables += facts.unknownVariables;
   facts.takenOver = false;
   facts.recordedAt = rule.range.begin;
   memo_->keep(rule, std::move(facts));
@@ -202,9 +203,9 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   if (replayRule(file, rule, ruleSymbol, earlier)) return;
   if (earlier) clearResolution(rule);  // taken over, but its resolution may no longer hold
 
-  const std::size_t diagnostics = program_.diagnostics.size(), edges = edges_.size(), renders = renders_.size(),
-                    snaps = snaps_.size(), anchors = anchorUses_.size(), suggestions = suggestionsMade_,
-                    unknownVariables = unknownVariables_;
+  const std::size_t diagnostics = program_.diagnostics.size(), edges = facts_.edges.size(), renders = facts_.renders.size(),
+                    snaps = facts_.snaps.size(), anchors = facts_.anchorUses.size(), suggestions = suggestionsMade_,
+                    unknownVariables = facts_.unknownVariables;
   const std::size_t calls = ruleSymbol != kNoSymbol ? program_.callsOf[ruleSymbol].size() : 0;
   RuleFacts facts;
   recordingUses_ = &facts.uses;
@@ -213,15 +214,15 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
 
   facts.diagnostics = tail(program_.diagnostics, diagnostics);
   if (ruleSymbol != kNoSymbol) facts.calls = tail(program_.callsOf[ruleSymbol], calls);
-  facts.edges = tail(edges_, edges);
-  facts.renders = tail(renders_, renders);
-  facts.snaps = tail(snaps_, snaps);
-  facts.anchors = tail(anchorUses_, anchors);
+  facts.edges = tail(facts_.edges, edges);
+  facts.renders = tail(facts_.renders, renders);
+  facts.snaps = tail(facts_.snaps, snaps);
+  facts.anchors = tail(facts_.anchorUses, anchors);
   facts.suggestions = suggestionsMade_ - suggestions;
-  facts.unknownVariables = unknownVariables_ - unknownVariables;
+  facts.unknownVariables = facts_.unknownVariables - unknownVariables;
   // Facts can be moved with the rule only when everything they point at moves with it.
   facts.local = factsInside(facts, file, rule.range);
-  facts.reusable = facts.local && !overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
+  facts.reusable = facts.local && !facts_.overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
   facts.recordedAt = rule.range.begin;
   facts.symbol = ruleSymbol;
   memo_->keep(rule, std::move(facts));
@@ -244,18 +245,9 @@ bool Analyzer::patchable() const {
 
 namespace {
 
-// Findings of the graph and snap checks (analyseGraph, checkGaps): a patch that changes what
-// they read drops them all and runs those checks again.
-bool isGraphFinding(const Diagnostic& d) {
-  for (Code code : {codes::UnstoppableRecursion, codes::UnreachableRule, codes::UnusedModel, codes::UnusedAttribute,
-                    codes::ShapeKeyGap, codes::SnapToUnrenderedModel, codes::EmptyContainerSubtree})
-    if (hasCode(d, code)) return true;
-  return false;
-}
-
-// Whether two resolutions of a rule body look the same to the graph analysis and the model checks,
-// which read only these. (The unused-name checks read whether a name is used at all: tryPatch.)
-bool sameFromOutside(const RuleFacts& before, const RuleFacts& after) {
+// The kinds of fact (passes/pass.h) in which two resolutions of a rule body differ, as far as the
+// body's edges, renders, snaps, calls and unknown variables tell. (Uses: tryPatch.)
+unsigned changedFacts(const RuleFacts& before, const RuleFacts& after) {
   auto sameEdges = [](const CallEdge& a, const CallEdge& b) { return a.to == b.to && a.mayBeSkipped == b.mayBeSkipped; };
   auto sameRenders = [](const RenderSite& a, const RenderSite& b) { return a.model == b.model; };
   auto sameSnaps = [](const SnapSite& a, const SnapSite& b) {
@@ -265,36 +257,78 @@ bool sameFromOutside(const RuleFacts& before, const RuleFacts& after) {
   auto sameCalls = [](const CallSite& a, const CallSite& b) {
     return a.call->rule == b.call->rule && a.call->model == b.call->model && a.call->overload == b.call->overload;
   };
+  auto same = [](const auto& a, const auto& b, auto equal) { return std::equal(a.begin(), a.end(), b.begin(), b.end(), equal); };
+  unsigned changed = 0;
   // An unknown variable keeps every attribute from being "never used" (MCL103).
-  return (before.unknownVariables > 0) == (after.unknownVariables > 0) &&
-         std::equal(before.edges.begin(), before.edges.end(), after.edges.begin(), after.edges.end(), sameEdges) &&
-         std::equal(before.renders.begin(), before.renders.end(), after.renders.begin(), after.renders.end(), sameRenders) &&
-         std::equal(before.snaps.begin(), before.snaps.end(), after.snaps.begin(), after.snaps.end(), sameSnaps) &&
-         std::equal(before.calls.begin(), before.calls.end(), after.calls.begin(), after.calls.end(), sameCalls);
+  if ((before.unknownVariables > 0) != (after.unknownVariables > 0)) changed |= kUsePresence;
+  if (!same(before.edges, after.edges, sameEdges) || !same(before.calls, after.calls, sameCalls)) changed |= kCallGraph;
+  if (!same(before.renders, after.renders, sameRenders)) changed |= kRenders;
+  if (!same(before.snaps, after.snaps, sameSnaps)) changed |= kSnaps;
+  return changed;
 }
 
 }  // namespace
 
+// What tryPatch() works with, from the checks to the commit.
+struct Analyzer::Patch {
+  Patch(Program& earlier, AnalysisMemo& memo) : before(earlier), old(memo) {}
+  Program& before;
+  AnalysisMemo& old;
+  ast::RuleDecl* fresh = nullptr;     // the rule as parsed now
+  ast::RuleDecl* replaced = nullptr;  // the rule it replaces, in the earlier program
+  RuleFacts* oldFacts = nullptr;
+  SymbolId rule = kNoSymbol;
+  TextRange was, now;       // the rule's range before and after the edit
+  std::int64_t delta = 0;   // how far everything after the rule moves
+  bool syntaxErrors = false;  // before or after, in the rule
+  std::size_t findingsInside = 0;  // the earlier findings of the body (replaced)
+  std::vector<bool> rerun;         // by check pass: runs again after the patch
+  bool anyRerun = false;
+  std::vector<Diagnostic> parseFindings;
+  std::vector<CallSite> oldCalls;
+  RuleFacts facts;                      // of the new body
+  std::vector<std::uint32_t> newUses;   // by symbol: uses the new body added
+};
+
 bool Analyzer::tryPatch() {
-  Program& before = *earlier_;
-  AnalysisMemo& old = *before.memo;
+  Patch p(*earlier_, *earlier_->memo);
+  if (!patchApplies(p)) return false;
+  resolvePatchedRule(p);
+  if (suggestionsMade_ >= suggestionLimit() || !factsInside(p.facts, 0, p.now)) {
+    undoPatch(p);
+    return false;
+  }
+  commitPatchedFindings(p);
+  commitPatchedPositions(p);
+  commitPatchedMemo(p);
+  return true;
+}
+
+bool Analyzer::patchApplies(Patch& p) {
+  Program& before = p.before;
+  AnalysisMemo& old = p.old;
   if (!old.patchable || !onlyFreshDecl_ || onlyFreshDecl_->kind != ast::DeclKind::Rule ||
       before.files.size() != 1 || before.trees.size() != 1 || before.trees[0].decls.size() != 1 ||
       before.trees[0].decls[0]->kind != ast::DeclKind::Rule || old.models != options_.models ||
       old.maxDiagnosticsPerFile != options_.maxDiagnosticsPerFile || old.paths.confine != options_.paths.confine ||
       old.paths.allowedRoots != options_.paths.allowedRoots || before.files[0]->path != program_.files[0]->path)
     return false;
-  auto& fresh = static_cast<ast::RuleDecl&>(*onlyFreshDecl_);
-  auto& replaced = static_cast<ast::RuleDecl&>(*before.trees[0].decls[0]);
-  RuleFacts* oldFacts = old.factsOf(replaced);
-  const SymbolId rule = before.lookup(SymbolKind::Rule, replaced.name);
-  if (!oldFacts || !oldFacts->local || fresh.name != replaced.name || rule == kNoSymbol ||
-      before.symbols[rule].decl != &replaced)
+  p.fresh = static_cast<ast::RuleDecl*>(onlyFreshDecl_);
+  p.replaced = static_cast<ast::RuleDecl*>(before.trees[0].decls[0].get());
+  p.oldFacts = old.factsOf(*p.replaced);
+  p.rule = before.lookup(SymbolKind::Rule, p.replaced->name);
+  if (!p.oldFacts || !p.oldFacts->local || p.fresh->name != p.replaced->name || p.rule == kNoSymbol ||
+      before.symbols[p.rule].decl != p.replaced)
     return false;
-  // The edit lies inside the rule: before it nothing moved, after it everything by `delta`.
-  const TextRange was = replaced.range, now = fresh.range;
-  const std::int64_t delta = std::int64_t(program_.files[0]->text.size()) - std::int64_t(before.files[0]->text.size());
-  if (now.begin != was.begin || std::int64_t(now.end) != std::int64_t(was.end) + delta || fresh.nameRange != replaced.nameRange)
+  // The edit lies inside the rule, or in the space or comments before it in its chunk (the whole
+  // rule moved): before it nothing moved, after it everything by `delta`.
+  const TextRange was = p.was = p.replaced->range, now = p.now = p.fresh->range;
+  p.delta = std::int64_t(program_.files[0]->text.size()) - std::int64_t(before.files[0]->text.size());
+  const std::int64_t ruleMoved = std::int64_t(now.begin) - std::int64_t(was.begin);
+  TextRange nameNow = p.replaced->nameRange;
+  if (ruleMoved != 0) shift(nameNow, p.delta);
+  if ((ruleMoved != 0 && ruleMoved != p.delta) || std::int64_t(now.end) != std::int64_t(was.end) + p.delta ||
+      p.fresh->nameRange != nameNow)
     return false;
   // Part metadata must be the very descriptions the earlier analysis used, of the same files: a
   // path without an extension names another file once a part of another format appears.
@@ -309,9 +343,9 @@ bool Analyzer::tryPatch() {
   }
   // Findings in the rule must be its body's own (they are replaced); no other may point into it.
   // Syntax errors (MCL001, with their notes) may lie only in the edited rule, before and after:
-  // they change what the graph checks read (a broken rule may render anything, names in its text
+  // they change what the passes read (a broken rule may render anything, names in its text
   // count as used), so those run again.
-  bool syntaxErrors = !program_.diagnostics.empty();
+  p.syntaxErrors = !program_.diagnostics.empty();
   auto insideWith = [](const Diagnostic& d, const TextRange& range) {
     if (!inside(d.where, 0, range)) return false;
     for (const auto& n : d.notes)
@@ -323,9 +357,8 @@ bool Analyzer::tryPatch() {
   for (const Diagnostic& d : before.diagnostics)
     if (hasCode(d, codes::SyntaxError)) {
       if (!insideWith(d, was)) return false;
-      syntaxErrors = true;
+      p.syntaxErrors = true;
     }
-  // A graph finding in or into the rule may have moved with the edit: those checks run again.
   auto pointsInto = [&](const Diagnostic& d) {
     if (overlaps(d.where, 0, was) || inside(d.where, 0, was)) return true;
     for (const auto& n : d.notes)
@@ -335,134 +368,149 @@ bool Analyzer::tryPatch() {
         if (overlaps(e.where, 0, was)) return true;
     return false;
   };
-  bool graphFindingInRule = false;
-  std::size_t findingsInside = 0;
+  // A check pass whose finding points into the rule runs again (the finding may have moved with
+  // the edit); so does one that reads a kind of fact the new body changed (resolvePatchedRule).
+  const std::vector<Pass>& passes = checkPasses();
+  p.rerun.assign(passes.size(), false);
   for (const Diagnostic& d : before.diagnostics) {
-    if (isGraphFinding(d)) {
-      graphFindingInRule = graphFindingInRule || pointsInto(d);
+    if (const Pass* pass = checkPassOf(d.code)) {
+      if (pointsInto(d)) p.rerun[static_cast<std::size_t>(pass - passes.data())] = true;
       continue;
     }
     const bool own = inside(d.where, 0, was);
-    findingsInside += own && !hasCode(d, codes::SyntaxError);  // syntax errors are the parser's, not the body's
+    p.findingsInside += own && !hasCode(d, codes::SyntaxError);  // syntax errors are the parser's, not the body's
     if (!own && pointsInto(d)) return false;
   }
-  if (findingsInside != oldFacts->diagnostics.size()) return false;
+  return p.findingsInside == p.oldFacts->diagnostics.size();
+}
 
+void Analyzer::resolvePatchedRule(Patch& p) {
   // Resolve the new body against the earlier symbol table, recording what it adds.
+  Program& before = p.before;
+  AnalysisMemo& old = p.old;
   program_.symbols = std::move(before.symbols);
   for (int k = 0; k < 3; ++k) program_.symbolsByName[k] = std::move(before.symbolsByName[k]);
   program_.callsOf = std::move(before.callsOf);
   program_.start = before.start;
-  startIsValid_ = old.startIsValid;
-  allModelsLoaded_ = old.allModelsLoaded;
+  facts_.startIsValid = old.startIsValid;
+  facts_.allModelsLoaded = old.allModelsLoaded;
   unknownRange_ = old.unknownRange;
-  suggestionsMade_ = old.suggestions - oldFacts->suggestions;
-  renderCountOfModel_.assign(program_.symbols.size(), 0);
+  suggestionsMade_ = old.suggestions - p.oldFacts->suggestions;
+  facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
   for (const Symbol& s : program_.symbols)
     if (s.kind == SymbolKind::Model && s.info && s.info->status == ModelInfo::Status::Ok)
-      knownShapeKeys_.insert(s.info->shapeKeys.begin(), s.info->shapeKeys.end());
-  std::vector<CallSite> oldCalls = std::move(program_.callsOf[rule]);
-  program_.callsOf[rule].clear();
-  std::vector<Diagnostic> parseFindings = std::move(program_.diagnostics);
+      facts_.knownShapeKeys.insert(s.info->shapeKeys.begin(), s.info->shapeKeys.end());
+  p.oldCalls = std::move(program_.callsOf[p.rule]);
+  program_.callsOf[p.rule].clear();
+  p.parseFindings = std::move(program_.diagnostics);
   program_.diagnostics.clear();
   collectBrokenDeclarations();
-  RuleFacts facts;
+  RuleFacts& facts = p.facts;
   recordingUses_ = &facts.uses;
-  resolveRuleBody(0, fresh, rule);
+  resolveRuleBody(0, *p.fresh, p.rule);
   recordingUses_ = nullptr;
   facts.diagnostics = std::move(program_.diagnostics);
   program_.diagnostics.clear();
-  facts.calls = program_.callsOf[rule];
-  facts.edges = std::move(edges_);
-  facts.renders = std::move(renders_);
-  facts.snaps = std::move(snaps_);
-  facts.anchors = std::move(anchorUses_);
-  facts.suggestions = suggestionsMade_ - (old.suggestions - oldFacts->suggestions);
-  facts.unknownVariables = unknownVariables_;
+  facts.calls = program_.callsOf[p.rule];
+  facts.edges = std::move(facts_.edges);
+  facts.renders = std::move(facts_.renders);
+  facts.snaps = std::move(facts_.snaps);
+  facts.anchors = std::move(facts_.anchorUses);
+  facts.suggestions = suggestionsMade_ - (old.suggestions - p.oldFacts->suggestions);
+  facts.unknownVariables = facts_.unknownVariables;
 
-  const bool local = suggestionsMade_ < suggestionLimit() && factsInside(facts, 0, now);
-  // The graph checks' findings stay as they are when the body looks the same to them, with every
-  // name used, or unused, as it was (MCL102, MCL103); else they are found again after the patch.
+  // What changed, by kind of fact; each pass that reads one of them runs again after the patch,
+  // the others keep their findings (moved with the text).
+  unsigned changed = changedFacts(*p.oldFacts, facts);
+  if (p.syntaxErrors) changed |= kSyntax;  // a broken rule may render anything, names in its text count as used
   std::vector<std::int32_t> useChange(program_.symbols.size(), 0);
-  for (const auto& use : oldFacts->uses) --useChange[use.first];
+  for (const auto& use : p.oldFacts->uses) --useChange[use.first];
   for (const auto& use : facts.uses) ++useChange[use.first];
-  std::vector<std::uint32_t> newUses(program_.symbols.size(), 0);
-  for (const auto& use : facts.uses) ++newUses[use.first];
-  bool keepGraph = !syntaxErrors && !graphFindingInRule && sameFromOutside(*oldFacts, facts);
-  for (SymbolId id = 0; id < program_.symbols.size() && keepGraph; ++id) {
+  p.newUses.assign(program_.symbols.size(), 0);
+  for (const auto& use : facts.uses) ++p.newUses[use.first];
+  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
     if (useChange[id] == 0) continue;
-    const std::int64_t usesBefore = std::int64_t(program_.symbols[id].uses.size()) - newUses[id];
-    keepGraph = (usesBefore > 0) == (usesBefore + useChange[id] > 0);
+    changed |= kUses;
+    const std::int64_t usesBefore = std::int64_t(program_.symbols[id].uses.size()) - p.newUses[id];
+    if ((usesBefore > 0) != (usesBefore + useChange[id] > 0)) changed |= kUsePresence;
   }
-  if (!local) {
-    // Undo: the earlier program gets its tables back as they were; the full analysis follows.
-    program_.diagnostics = std::move(parseFindings);
-    brokenDeclarations_.clear();
-    for (auto it = facts.uses.rbegin(); it != facts.uses.rend(); ++it) program_.symbols[it->first].uses.pop_back();
-    program_.callsOf[rule] = std::move(oldCalls);
-    before.symbols = std::move(program_.symbols);
-    for (int k = 0; k < 3; ++k) before.symbolsByName[k] = std::move(program_.symbolsByName[k]);
-    before.callsOf = std::move(program_.callsOf);
-    program_.symbols.clear();
-    program_.callsOf.clear();
-    for (int k = 0; k < 3; ++k) {
-      program_.symbolsByName[k].clear();
-      namesByKind_[k].clear();
-      namesByKindReady_[k] = false;
-    }
-    program_.start = kNoSymbol;
-    startIsValid_ = false;
-    allModelsLoaded_ = true;
-    unknownRange_.clear();
-    suggestionsMade_ = 0;
-    unknownVariables_ = 0;
-    renderCountOfModel_.clear();
-    knownShapeKeys_.clear();
-    edges_.clear();
-    renders_.clear();
-    snaps_.clear();
-    anchorUses_.clear();
-    clearResolution(fresh);
-    return false;
+  const std::vector<Pass>& passes = checkPasses();
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    p.rerun[i] = p.rerun[i] || (passes[i].reads & changed) != 0;
+    p.anyRerun = p.anyRerun || p.rerun[i];
   }
+}
 
-  // Commit. Everything after the rule moves by `delta`; the rule's own facts are replaced.
-  auto move = [&](SourceLocation& at) {
-    if (at.file == 0 && at.range.begin >= was.end) shift(at.range, delta);
-  };
+void Analyzer::undoPatch(Patch& p) {
+  // The earlier program gets its tables back as they were; the full analysis follows.
+  Program& before = p.before;
+  program_.diagnostics = std::move(p.parseFindings);
+  facts_.brokenDeclarations.clear();
+  for (auto it = p.facts.uses.rbegin(); it != p.facts.uses.rend(); ++it) program_.symbols[it->first].uses.pop_back();
+  program_.callsOf[p.rule] = std::move(p.oldCalls);
+  before.symbols = std::move(program_.symbols);
+  for (int k = 0; k < 3; ++k) before.symbolsByName[k] = std::move(program_.symbolsByName[k]);
+  before.callsOf = std::move(program_.callsOf);
+  program_.symbols.clear();
+  program_.callsOf.clear();
+  for (int k = 0; k < 3; ++k) {
+    program_.symbolsByName[k].clear();
+    namesByKind_[k].clear();
+    namesByKindReady_[k] = false;
+  }
+  program_.start = kNoSymbol;
+  unknownRange_.clear();
+  suggestionsMade_ = 0;
+  std::vector<std::vector<TextRange>> syntaxErrors = std::move(facts_.syntaxErrors);  // the parse's, kept
+  facts_ = Facts();
+  facts_.syntaxErrors = std::move(syntaxErrors);
+  clearResolution(*p.fresh);
+}
+
+void Analyzer::commitPatchedFindings(Patch& p) {
+  // Everything after the rule moves by `delta`; the rule's own findings and those of the passes
+  // that run again are dropped.
+  const std::vector<Pass>& passes = checkPasses();
   std::vector<Diagnostic> diagnostics;
-  diagnostics.reserve(before.diagnostics.size() - findingsInside + facts.diagnostics.size());
-  for (Diagnostic& d : before.diagnostics) {
-    const bool graph = isGraphFinding(d);
-    if ((graph && !keepGraph) || (!graph && inside(d.where, 0, was))) continue;
-    move(d.where);
-    for (auto& n : d.notes) move(n.where);
+  diagnostics.reserve(p.before.diagnostics.size() - p.findingsInside + p.facts.diagnostics.size());
+  for (Diagnostic& d : p.before.diagnostics) {
+    const Pass* pass = checkPassOf(d.code);
+    if (pass ? p.rerun[static_cast<std::size_t>(pass - passes.data())] : inside(d.where, 0, p.was)) continue;
+    moveAfter(p, d.where);
+    for (auto& n : d.notes) moveAfter(p, n.where);
     for (auto& f : d.fixes)
-      for (auto& e : f.edits) move(e.where);
+      for (auto& e : f.edits) moveAfter(p, e.where);
     diagnostics.push_back(std::move(d));
   }
-  for (Diagnostic& d : parseFindings) diagnostics.push_back(std::move(d));
-  for (const Diagnostic& d : facts.diagnostics) diagnostics.push_back(d);
+  for (Diagnostic& d : p.parseFindings) diagnostics.push_back(std::move(d));
+  for (const Diagnostic& d : p.facts.diagnostics) diagnostics.push_back(d);
   program_.diagnostics = std::move(diagnostics);
+}
 
+void Analyzer::moveAfter(const Patch& p, SourceLocation& at) {
+  if (at.file == 0 && at.range.begin >= p.was.end) shift(at.range, p.delta);
+}
+
+void Analyzer::commitPatchedPositions(Patch& p) {
+  const TextRange was = p.was;
   std::vector<SourceLocation> merged;
   auto inOrder = [](const SourceLocation& a, const SourceLocation& b) {
     return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
   };
   for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
     Symbol& s = program_.symbols[id];
-    if (id == rule) {
-      s.decl = &fresh;
-      s.definition.range = fresh.nameRange;
+    if (id == p.rule) {
+      s.decl = p.fresh;
+      s.definition.range = p.fresh->nameRange;
     } else {
-      move(s.definition);
+      moveAfter(p, s.definition);
     }
     auto& uses = s.uses;
-    const std::size_t added = newUses[id], kept = uses.size() - added;
+    const std::size_t added = p.newUses[id], kept = uses.size() - added;
     bool touches = added > 0;
     for (std::size_t u = 0; u < kept && !touches; ++u) touches = inside(uses[u], 0, was);
     if (!touches) {
-      for (auto& use : uses) move(use);
+      for (auto& use : uses) moveAfter(p, use);
       continue;
     }
     // Earlier uses before the rule, the rule's new ones, then the earlier ones after it, moved.
@@ -475,71 +523,77 @@ bool Analyzer::tryPatch() {
     for (std::size_t u = 0; u < kept; ++u)
       if (uses[u].file == 0 && uses[u].range.begin >= was.end) {
         merged.push_back(uses[u]);
-        shift(merged.back().range, delta);
+        shift(merged.back().range, p.delta);
       }
     if (!std::is_sorted(merged.begin(), merged.end(), inOrder)) std::sort(merged.begin(), merged.end(), inOrder);
     uses.assign(merged.begin(), merged.end());
   }
 
-  program_.startDecl = before.startDecl;
-  if (keepGraph) program_.reachable = std::move(before.reachable);
+  program_.startDecl = p.before.startDecl;
+  // Program::reachable is the graph pass's; it stays when that pass does not run again.
+  const std::vector<Pass>& passes = checkPasses();
+  for (std::size_t i = 0; i < passes.size(); ++i)
+    if (passes[i].run == runGraphPass && !p.rerun[i]) program_.reachable = std::move(p.before.reachable);
   std::vector<Program::AnchorRef> anchors;
-  anchors.reserve(before.anchorRefs.size() - oldFacts->anchors.size() + facts.anchors.size());
+  anchors.reserve(p.before.anchorRefs.size() - p.oldFacts->anchors.size() + p.facts.anchors.size());
   bool placed = false;
   auto placeNew = [&] {
-    for (const auto& use : facts.anchors) anchors.push_back({use.range, use.model, use.anchor, use.file});
+    for (const auto& use : p.facts.anchors) anchors.push_back({use.range, use.model, use.anchor, use.file});
     placed = true;
   };
-  for (auto& ref : before.anchorRefs) {
+  for (auto& ref : p.before.anchorRefs) {
     SourceLocation at{ref.file, ref.range};
     if (inside(at, 0, was)) continue;
     if (!placed && ref.file == 0 && ref.range.begin >= was.end) placeNew();
-    move(at);
+    moveAfter(p, at);
     ref.range = at.range;
     anchors.push_back(std::move(ref));
   }
   if (!placed) placeNew();
   program_.anchorRefs = std::move(anchors);
+}
 
-  // The memo: every rule keeps its facts (positions fixed when next taken over), this one anew.
-  memo_->rules = std::move(old.rules);
+void Analyzer::commitPatchedMemo(Patch& p) {
+  // Every rule keeps its facts (positions fixed when next taken over), this one anew.
+  RuleFacts& facts = p.facts;
+  memo_->rules = std::move(p.old.rules);
   for (auto& kept : memo_->rules) kept.takenOver = false;
   facts.local = true;
-  facts.reusable = !overlapsSyntaxError(0, fresh.range);
-  facts.recordedAt = fresh.range.begin;
-  facts.symbol = rule;
-  const std::uint32_t slot = replaced.factsSlot;
-  facts.rule = &fresh;
-  fresh.factsSlot = slot;
+  facts.reusable = !facts_.overlapsSyntaxError(0, p.fresh->range);
+  facts.recordedAt = p.fresh->range.begin;
+  facts.symbol = p.rule;
+  const std::uint32_t slot = p.replaced->factsSlot;
+  facts.rule = p.fresh;
+  p.fresh->factsSlot = slot;
   memo_->rules[slot] = std::move(facts);
   memo_->rulesTakenOver = memo_->rules.size() - 1;
 
-  if (!keepGraph) {
-    // The graph checks read every rule's edges, renders and snaps in declaration order, as the
-    // full analysis adds them; their findings point at the syntax tree, which is current.
-    edges_.clear();
-    renders_.clear();
-    snaps_.clear();
-    renderCountOfModel_.assign(program_.symbols.size(), 0);
-    unknownVariables_ = 0;
+  // Passes that read the bodies' graph facts read every rule's edges, renders and snaps in
+  // declaration order, as the full analysis adds them; their findings point at the syntax tree,
+  // which is current. (The naming pass, say, reads only the symbols.)
+  if (passesRead(p.rerun, kCallGraph | kRenders | kSnaps | kUsePresence)) {
+    facts_.edges.clear();
+    facts_.renders.clear();
+    facts_.snaps.clear();
+    facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
+    facts_.unknownVariables = 0;
     for (const auto& decl : program_.trees[0].decls) {
       if (decl->kind != ast::DeclKind::Rule) continue;
       const RuleFacts* kept = memo_->factsOf(static_cast<const ast::RuleDecl&>(*decl));
       if (!kept) continue;
-      append(edges_, kept->edges);
-      append(renders_, kept->renders);
+      append(facts_.edges, kept->edges);
+      append(facts_.renders, kept->renders);
       for (const auto& render : kept->renders)
-        if (render.model != kNoSymbol) ++renderCountOfModel_[render.model];
-      append(snaps_, kept->snaps);
-      unknownVariables_ += kept->unknownVariables;
+        if (render.model != kNoSymbol) ++facts_.renderCountOfModel[render.model];
+      append(facts_.snaps, kept->snaps);
+      facts_.unknownVariables += kept->unknownVariables;
     }
-    analyseGraph();
-    checkGaps();
   }
+  if (p.anyRerun) runPasses(p.rerun);
   sortDiagnostics(program_.diagnostics);
   capFindings();
-  memo_->startIsValid = startIsValid_;
-  memo_->allModelsLoaded = allModelsLoaded_;
+  memo_->startIsValid = facts_.startIsValid;
+  memo_->allModelsLoaded = facts_.allModelsLoaded;
   memo_->unknownRange = unknownRange_;
   memo_->models = options_.models;
   memo_->suggestions = suggestionsMade_;
@@ -547,8 +601,6 @@ bool Analyzer::tryPatch() {
   memo_->paths = options_.paths;
   memo_->patchable = patchable();
   memo_->patched = true;
-  memo_->graphChecked = !keepGraph;
-  return true;
 }
 
 }  // namespace mcl::detail

@@ -35,10 +35,6 @@ bool hasErrorNode(const ast::Expr& expr) {
   return error;
 }
 
-const char* kindNoun(SymbolKind kind) {
-  static const char* const nouns[] = {"attribute", "model", "rule"};  // by SymbolKind
-  return nouns[static_cast<std::size_t>(kind)];
-}
 
 // A float attribute the program does not declare (a built-in size, a shape key), with its range.
 Symbol floatAttribute(std::string name, AttrOrigin origin, double min, double max, double defaultValue) {
@@ -55,6 +51,11 @@ Symbol floatAttribute(std::string name, AttrOrigin origin, double min, double ma
 }
 
 }  // namespace
+
+const char* kindNoun(SymbolKind kind) {
+  static const char* const nouns[] = {"attribute", "model", "rule"};  // by SymbolKind
+  return nouns[static_cast<std::size_t>(kind)];
+}
 
 SymbolId Analyzer::addSymbol(Symbol symbol) {
   const SymbolId id = static_cast<SymbolId>(program_.symbols.size());
@@ -125,7 +126,7 @@ void Analyzer::declareAttribute(FileId file, ast::AttrDecl& decl) {
   // A declaration that is an error, or lost text to a syntax error, leaves the range unknown, not
   // unbounded: no interval check concludes from it (analysis_internal.h).
   if (symbol.type != ast::AttrType::Bool &&
-      (program_.diagnostics.size() != findings || overlapsSyntaxError(file, decl.range))) {
+      (program_.diagnostics.size() != findings || facts_.overlapsSyntaxError(file, decl.range))) {
     if (unknownRange_.size() <= id) unknownRange_.resize(id + 1);
     unknownRange_[id] = true;
   }
@@ -272,7 +273,7 @@ void Analyzer::declareShapeKeyAttributes() {
         program_.symbols[id].kind == SymbolKind::Model ? program_.symbols[id].info : nullptr;
     if (!info || info->status != ModelInfo::Status::Ok) continue;
     for (const auto& key : info->shapeKeys) {
-      knownShapeKeys_.insert(key);
+      facts_.knownShapeKeys.insert(key);
       if (program_.lookup(SymbolKind::Attribute, key) != kNoSymbol) continue;  // a declared attr wins
       addSymbol(floatAttribute(key, AttrOrigin::ShapeKey, 0, 1, 0));
     }
@@ -309,7 +310,7 @@ void Analyzer::resolveStart() {
   if (first) {
     program_.startDecl = first;
     program_.start = first->rule;
-    startIsValid_ = first->rule != kNoSymbol;
+    facts_.startIsValid = first->rule != kNoSymbol;
     return;
   }
   // No start: point at the first rule, the likeliest start, and offer to declare it.
@@ -327,27 +328,5 @@ void Analyzer::resolveStart() {
   report(codes::StartProblem, 0, {end, end}, "the program has no start declaration and no rules");
 }
 
-void Analyzer::checkNaming() {
-  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
-    const Symbol& s = program_.symbols[id];
-    if (!s.decl || s.name.empty()) continue;
-    const unsigned char first = static_cast<unsigned char>(s.name[0]);
-    const bool upper = std::isupper(first) != 0;
-    const bool wantUpper = s.kind != SymbolKind::Attribute;
-    if (upper == wantUpper) continue;
-    auto& d = report(codes::WrongNameCase, s.definition.file, s.definition.range,
-                     std::string(kindNoun(s.kind)) + " name '" + s.name + "' must start with " +
-                         (wantUpper ? "an upper-case letter" : "a lower-case letter") +
-                         (wantUpper ? " (names of rules and models are Names)" : " (attributes are variables)"));
-    if (!std::isalpha(first)) continue;  // `_part` as a rule name: no letter whose case could change
-    std::string fixed = s.name;
-    fixed[0] = static_cast<char>(wantUpper ? std::toupper(first) : std::tolower(first));
-    Fix fix{"rename to '" + fixed + "'", Applicability::Safe, {{s.definition, fixed}}};
-    for (const auto& use : s.uses) fix.edits.push_back({use, fixed});
-    // Renaming onto a name that is already taken would change what other references mean.
-    if (program_.lookup(s.kind, fixed) != kNoSymbol || findAlignment(fixed)) fix.applicability = Applicability::Unsafe;
-    d.fixes.push_back(std::move(fix));
-  }
-}
 
 }  // namespace mcl::detail

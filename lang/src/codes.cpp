@@ -62,6 +62,12 @@ const CodeInfo* findCode(std::string_view code) {
   return nullptr;
 }
 
+std::optional<Code> codeNamed(std::string_view code) {
+  const CodeInfo* info = findCode(code);
+  if (!info) return std::nullopt;
+  return Code(static_cast<CodeId>(info - diagnosticCodes().data()));
+}
+
 bool selectorMatches(std::string_view selector, std::string_view code) {
   if (selector.empty() || selector.size() > code.size()) return false;
   for (std::size_t i = 0; i < selector.size(); ++i)

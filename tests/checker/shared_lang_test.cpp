@@ -54,7 +54,8 @@ TEST_CASE("the code table is sorted and unique, and its handles name their rows"
     CHECK(seen.insert(codes[i].code).second);
     if (i) CHECK(std::string(codes[i - 1].code) < codes[i].code);
     CHECK(std::regex_match(codes[i].name, std::regex("[A-Z][A-Za-z]+")));
-    CHECK(findCode(codes[i].code) == &detail::kCodeTable[i]);
+    CHECK(findCode(codes[i].code) == &codes[i]);
+    CHECK(codeNamed(codes[i].code)->index() == i);
   }
   CHECK(std::string(mcl::codes::UnknownRule.code()) == "MCL002");
   CHECK(std::string(mcl::codes::DepthLimit.name()) == "DepthLimit");

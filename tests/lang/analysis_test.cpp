@@ -175,6 +175,35 @@ TEST_CASE("symbolAt and anchorAt find names under the cursor, also just after th
   CHECK_FALSE(p.symbolAt(7, 0));
 }
 
+TEST_CASE("symbolAt finds every definition and use of a program too large to sort by comparison", "[analysis]") {
+  // 3 000 rules give more than 12 000 names: the position index sorts them by counting.
+  std::string text = "attr float power (0, 1, 0.5);\nmodel Body \"parts/Hood\";\nstart R0;\n";
+  for (int i = 0; i < 3000; ++i)
+    text += "R" + std::to_string(i) + " -> power > 0.5 ? render(Body) : container(" +
+            (i + 1 < 3000 ? "R" + std::to_string(i + 1) : std::string("Leaf")) + ");\n";
+  text += "Leaf -> render(Body);\n";
+  auto a = analyseText(text);
+  const auto& p = *a->program;
+  std::size_t names = 0;
+  for (mcl::SymbolId id = 0; id < p.symbols.size(); ++id) {
+    const auto& s = p.symbols[id];
+    if (s.definition.file == 0) {
+      auto hit = p.symbolAt(0, s.definition.range.begin);
+      REQUIRE(hit);
+      CHECK((hit->symbol == id && hit->isDefinition));
+      ++names;
+    }
+    for (const auto& use : s.uses) {
+      auto hit = p.symbolAt(0, use.range.begin + 1);
+      REQUIRE(hit);
+      CHECK((hit->symbol == id && !hit->isDefinition && hit->where == use));
+      ++names;
+    }
+  }
+  CHECK(names > 12000);
+  CHECK_FALSE(p.symbolAt(0, offsetOf(p, " -> power") + 2));
+}
+
 TEST_CASE("includes come through the loader, in the order first reached, each once", "[analysis]") {
   auto a = analyseText("include \"lib/a.mcl\";\ninclude \"b.mcl\";\nstart Car;\nCar -> container(A), container(B);\n",
                        {{"/mem/lib/a.mcl", "include \"../b.mcl\";\nmodel M \"m\";\nA -> render(M);\n"},

@@ -85,20 +85,11 @@ std::string position(const mcl::SourceFile& file, mcl::TextRange range) {
          std::to_string(end.column);
 }
 
-std::vector<fs::path> fixtureRoots() {
-  std::vector<fs::path> roots;
-  const fs::path dir = fs::path(MCL_SOURCE_DIR) / "tests/lang/fixtures";
-  for (const auto& entry : fs::recursive_directory_iterator(dir))
-    if (entry.is_regular_file() && entry.path().extension() == ".mcl" && entry.path().filename().string()[0] != '_')
-      roots.push_back(entry.path());
-  std::sort(roots.begin(), roots.end());
-  return roots;
-}
 
 }  // namespace
 
 TEST_CASE("every fixture reports exactly its annotated findings", "[fixtures]") {
-  const auto roots = fixtureRoots();
+  const auto roots = mcl::test::fixtureRoots();
   REQUIRE(roots.size() >= 20);
   for (const auto& root : roots) {
     DYNAMIC_SECTION(fs::relative(root, MCL_SOURCE_DIR).string()) {
@@ -149,7 +140,7 @@ TEST_CASE("every fixture reports exactly its annotated findings", "[fixtures]") 
 TEST_CASE("the fixtures cover every code the analysis can report, positive and clean", "[fixtures]") {
   std::set<std::string> annotated;
   bool clean = false;
-  for (const auto& root : fixtureRoots()) {
+  for (const auto& root : mcl::test::fixtureRoots()) {
     std::ifstream in(root);
     std::stringstream text;
     text << in.rdbuf();
@@ -174,7 +165,7 @@ TEST_CASE("every annotated code has a section in docs/diagnostics.md", "[fixture
   std::stringstream docs;
   docs << in.rdbuf();
   std::set<std::string> codes;
-  for (const auto& root : fixtureRoots()) {
+  for (const auto& root : mcl::test::fixtureRoots()) {
     std::ifstream fixture(root);
     std::stringstream text;
     text << fixture.rdbuf();
@@ -220,7 +211,7 @@ class OverlayLoader final : public mcl::SourceLoader {
 };
 
 TEST_CASE("applying the safe fixes of a fixture adds no error", "[fixtures][fixes]") {
-  for (const auto& root : fixtureRoots()) {
+  for (const auto& root : mcl::test::fixtureRoots()) {
     DYNAMIC_SECTION(fs::relative(root, MCL_SOURCE_DIR).string()) {
       mcl::FileSystemLoader disk;
       mcl::test::JsonModelProvider models;
@@ -252,7 +243,7 @@ TEST_CASE("applying the safe fixes of a fixture adds no error", "[fixtures][fixe
 
 TEST_CASE("the fix test above has fixtures to work on", "[fixtures][fixes]") {
   std::size_t withSafeFixes = 0;
-  for (const auto& root : fixtureRoots()) {
+  for (const auto& root : mcl::test::fixtureRoots()) {
     mcl::FileSystemLoader disk;
     mcl::test::JsonModelProvider models;
     mcl::AnalysisOptions options;

@@ -1,12 +1,15 @@
 // Test doubles for the front end: part metadata from JSON files instead of COLLADA, and source
 // text from memory instead of the disk.
 #pragma once
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +18,17 @@
 #include "memory_loader.h"
 
 namespace mcl::test {
+
+// Every tests/lang/fixtures/**/*.mcl except `_*.mcl` (only included), sorted.
+inline std::vector<std::filesystem::path> fixtureRoots() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> roots;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(MCL_SOURCE_DIR) / "tests/lang/fixtures"))
+    if (entry.is_regular_file() && entry.path().extension() == ".mcl" && entry.path().filename().string()[0] != '_')
+      roots.push_back(entry.path());
+  std::sort(roots.begin(), roots.end());
+  return roots;
+}
 
 // Describes `dir/Part.dae` from `dir/Part.json`:
 //   {"shapeKeys": ["k"], "anchors": [{"name": "a", "keysMovingRegion": ["k"], "empty": false}],

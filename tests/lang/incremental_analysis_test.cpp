@@ -12,6 +12,8 @@
 
 #include "analysis_internal.h"
 #include "mcl/lang/analysis.h"
+#include "mcl/lang/model_info.h"
+#include "mcl/lang/passes.h"
 #include "memory_loader.h"
 #include "read_file.h"
 
@@ -19,6 +21,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The check passes the last analysis ran, comma-separated in table order.
+std::string passesRun(const mcl::Program& program) {
+  std::string names;
+  for (const char* pass : program.memo->passesRun) names += (names.empty() ? "" : ",") + std::string(pass);
+  return names;
+}
 
 std::string where(const mcl::SourceLocation& at) {
   return std::to_string(at.file) + ":" + std::to_string(at.range.begin) + "-" + std::to_string(at.range.end);
@@ -321,13 +329,21 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   CHECK(edit("power / seats", "power / seats / 0", 12));
   CHECK(edit("power / seats / 0", "power / seats", 12));
   // Other names used, each still used somewhere: the graph checks' findings stay as they were.
+  // Only the passes that read where names are used run again (naming: its fixes list every use).
   CHECK(edit("power > 0.3", "seats > 3", 7));
-  CHECK_FALSE(program->memo->graphChecked);
+  CHECK(passesRun(*program) == "naming");
+  // Typing inside a number changes no fact: no check pass runs again.
+  CHECK(edit("0.3", "0.35", 21));
+  CHECK(passesRun(*program).empty());
+  CHECK(edit("0.35", "0.3", 21));
   // What the graph checks read changes (a call, a render): patched, and those checks run again.
   CHECK(edit("container(R21)", "container(Leaf)", 20));
-  CHECK(program->memo->graphChecked);
+  CHECK(program->memo->ran("graph"));
+  CHECK(program->memo->ran("models"));
+  CHECK_FALSE(program->memo->ran("unused"));
   CHECK(edit("render(Body)", "render(Wheel)", 9));
-  CHECK(program->memo->graphChecked);
+  CHECK(program->memo->ran("graph"));
+  CHECK(program->memo->ran("unused"));
   CHECK(edit("container(Leaf)", "container(R21)", 20));
   // A call of an unknown rule (an error in the body, a subtree that may render anything).
   CHECK(edit("container(R22)", "container(R2x)", 21));
@@ -335,7 +351,8 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   // A syntax error in the body, and its repair (the graph checks run again: a broken rule may
   // render anything, and names in its text count as used).
   CHECK(edit("shape(round, power", "shape(round power", 3));
-  CHECK(program->memo->graphChecked);
+  CHECK(program->memo->ran("graph"));
+  CHECK(program->memo->ran("unused"));
   // While one rule is broken, an edit in another one takes the whole analysis.
   CHECK_FALSE(edit("render(Wheel) * seats", "render(Wheel) * * seats", 4));
   CHECK_FALSE(edit("shape(round power", "shape(round, power", 3));
@@ -354,12 +371,13 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
   CHECK(edit("power > 0.3", "spare > 0.3", 14));
-  CHECK(program->memo->graphChecked);
+  CHECK(program->memo->ran("unused"));
+  CHECK_FALSE(program->memo->ran("graph"));
   CHECK(edit("spare > 0.3", "power > 0.3", 14));
   CHECK(edit("power > 0.3", "seats > 3", 15));
   // An unknown variable may mean any attribute: while it is there, 'spare' is not "never used".
   CHECK(edit("power > 0.3", "powr > 0.3", 16));
-  CHECK(program->memo->graphChecked);
+  CHECK(program->memo->ran("unused"));
   CHECK(findingsWithCode(*program, "MCL103") == 0);
   CHECK(edit("powr > 0.3", "power > 0.3", 16));
   CHECK(findingsWithCode(*program, "MCL103") == 1);
@@ -465,4 +483,95 @@ TEST_CASE("patched reanalyses equal fresh analyses through random edits inside b
     patched += program->memo->patched;
   }
   if (!seedChosen()) CHECK(patched > steps * 3 / 4);  // as above: a property of the fixed seed's edits
+}
+
+namespace {
+
+// Parts in memory: Body has an anchor `top` that the key `bulge` moves; Wheel has no keys, so a
+// Wheel snapped to Body.top opens a gap (MCL106).
+class MemoryParts final : public mcl::ModelProvider {
+ public:
+  std::shared_ptr<const mcl::ModelInfo> describe(const std::string& path) override {
+    auto& slot = parts_[path];
+    if (!slot) {
+      auto info = std::make_shared<mcl::ModelInfo>();
+      info->path = path;
+      if (path.find("body") != std::string::npos) {
+        info->shapeKeys = {"bulge"};
+        mcl::AnchorInfo top;
+        top.name = "top";
+        top.fromColorSet = true;
+        top.keysMovingRegion = {"bulge"};
+        info->anchors.push_back(top);
+      } else if (path.find("wheel") == std::string::npos) {
+        info->status = mcl::ModelInfo::Status::NotFound;
+      }
+      slot = info;
+    }
+    return slot;
+  }
+
+ private:
+  std::map<std::string, std::shared_ptr<const mcl::ModelInfo>> parts_;
+};
+
+// A program in which every check pass has findings to keep, drop or find anew.
+std::string everyPassProgram(int rules) {
+  std::string text = "attr float power (0, 1, 0.5);\nattr float Spare (0, 1, 0.5);\nattr int seats (2, 9, 4);\n"
+                     "model Body \"parts/body\";\nmodel Wheel \"parts/wheel\";\nmodel tyre \"parts/wheel\";\nstart R0;\n";
+  for (int i = 0; i < rules; ++i) {
+    const std::string next = i + 1 < rules ? "R" + std::to_string(i + 1) : "Leaf";
+    text += "R" + std::to_string(i) + " -> power > 0.3 ? render(Body) : container(" + next + "),\n    snap_container(Body.top, " +
+            (i % 3 == 0 ? "Tyres" : next) + "), shape(bulge, power / seats);\n";
+  }
+  text += "Tyres -> render(Wheel) * seats;\nLeaf -> render(Wheel);\n";
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("a patch runs again exactly the passes whose facts changed, and equals a fresh analysis", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  MemoryParts parts;
+  mcl::AnalysisOptions options;
+  options.models = &parts;
+  std::string& text = buffers.files["/p/main.mcl"];
+  text = everyPassProgram(12);
+  auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers, options);
+  for (const char* code : {"MCL018", "MCL102", "MCL106"}) CHECK(findingsWithCode(*program, code) > 0);
+  std::map<std::string, int> reruns;
+  auto edit = [&](const std::string& from, const std::string& to, int near) {
+    const std::size_t at = text.find(from, text.find("R" + std::to_string(near) + " ->"));
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+    program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers, options);
+    INFO("'" << from << "' -> '" << to << "' in R" << near);
+    REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers, options));
+    for (const char* pass : program->memo->passesRun) ++reruns[pass];
+    return program->memo->patched ? passesRun(*program) : std::string("full");
+  };
+  CHECK(edit("0.3", "0.35", 4).empty());
+  CHECK(edit("0.35", "0.3", 4).empty());
+  // A use of the wrongly cased attribute: the naming pass's fix must rename it too.
+  CHECK(edit("power / seats", "Spare / seats", 5) == "unused,naming");
+  CHECK(findingsWithCode(*program, "MCL103") == 0);
+  CHECK(edit("Spare / seats", "power / seats", 5) == "unused,naming");
+  CHECK(findingsWithCode(*program, "MCL103") == 1);
+  // Another snap target: the gap check (models) and the snap order (graph) read snaps, naming
+  // the uses (one rule name more or less).
+  CHECK(edit("snap_container(Body.top, R8)", "snap_container(Body.top, Tyres)", 7) == "graph,models,naming");
+  CHECK(edit("snap_container(Body.top, Tyres)", "snap_container(Body.top, R8)", 7) == "graph,models,naming");
+  // The model that was never rendered is rendered: unused runs again (and graph, renders changed).
+  CHECK(edit("render(Body)", "render(tyre)", 2) == "graph,unused,models,naming");
+  CHECK(findingsWithCode(*program, "MCL102") == 0);
+  CHECK(edit("render(tyre)", "render(Body)", 2) == "graph,unused,models,naming");
+  // A call made unconditional changes what the graph reads (and a use of `power` goes).
+  CHECK(edit("power > 0.3 ? render(Body) : container(R10)", "render(Body), container(R10)", 9) == "graph,models,naming");
+  CHECK(edit("render(Body), container(R10)", "power > 0.3 ? render(Body) : container(R10)", 9) == "graph,models,naming");
+  // A syntax error and its repair: the passes that read syntax facts run again, and the models
+  // pass, whose snaps and calls the broken item changed.
+  CHECK(edit("shape(bulge, power", "shape(bulge power", 6) == "graph,unused,models");
+  CHECK(edit("shape(bulge power", "shape(bulge, power", 6) == "graph,unused,models");
+  for (const auto& pass : mcl::analysisPasses())
+    if (pass.name != "resolve") CHECK(reruns[pass.name] > 0);
 }

@@ -8,6 +8,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -116,6 +117,8 @@ inline bool hasCode(const Diagnostic& d, Code code) { return d.code == code.code
 // Every code, sorted by code.
 const std::vector<CodeInfo>& diagnosticCodes();
 const CodeInfo* findCode(std::string_view code);
+// The handle of `code` ("MCL101", exact), or none.
+std::optional<Code> codeNamed(std::string_view code);
 
 // A code selector is a code ("MCL101") or a prefix of codes ("MCL1", "MCL"), case-insensitive.
 bool selectorMatches(std::string_view selector, std::string_view code);
