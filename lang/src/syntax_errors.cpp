@@ -2,6 +2,7 @@
 // ("expected ',' or ')' after argument 2 of 'container'"), with a fix where one token is
 // missing; and the lexical errors of the hand lexer.
 #include "antlr_support.h"
+#include "mcl/lang/codes.h"
 
 namespace mcl::parser_detail {
 
@@ -9,11 +10,7 @@ using grammar::MCLLexer;
 using grammar::MCLParser;
 
 Diagnostic syntaxError(FileId file, TextRange range, std::string message, std::vector<Fix> fixes) {
-  Diagnostic d;
-  d.code = "MCL001";
-  d.severity = Severity::Error;
-  d.where = {file, range};
-  d.message = std::move(message);
+  Diagnostic d = makeDiagnostic(codes::SyntaxError, {file, range}, std::move(message));
   d.fixes = std::move(fixes);
   return d;
 }

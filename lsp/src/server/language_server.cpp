@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "mcl/lang/codes.h"
 #include "mcl/lsp/protocol/errors.h"
 #include "mcl/lsp/uri.h"
 #include "mcl/project/version.h"
@@ -108,7 +109,7 @@ void LanguageServer::didOpen(DidOpenTextDocumentParams&& params) {
   // for "no problems".
   client_.showMessage({1, "mcl-lsp: " + refusal});
   DiagnosticView limit;
-  limit.code = "MCL020";
+  limit.code = codes::InputLimit.code();
   limit.span.path = path;
   limit.message = refusal;
   if (pushDiagnostics_) client_.publishDiagnostics({uriOf(path), std::nullopt, {diagnosticOf(limit)}});

@@ -1,5 +1,7 @@
 #include "server_enums.h"
 
+#include "mcl/lang/codes.h"
+
 #include <utility>
 
 namespace mcl::lsp {
@@ -39,7 +41,9 @@ int symbolKindNumber(SymbolCategory c) {
   return numberOf(table, c, 12);
 }
 
-bool isUnnecessaryCode(const std::string& code) { return code == "MCL101" || code == "MCL102" || code == "MCL103"; }
+bool isUnnecessaryCode(const std::string& code) {
+  return code == codes::UnreachableRule.code() || code == codes::UnusedModel.code() || code == codes::UnusedAttribute.code();
+}
 
 std::vector<std::string> semanticTokenTypeNames() {
   // Indexed by TokenType: Rule, Model, Attribute, ShapeKey, Anchor, Field, Alignment, Builtin,
