@@ -1,10 +1,13 @@
 cmake_minimum_required(VERSION 3.20)
-project(mcl LANGUAGES CXX VERSION 1.1.0)
+project(mcl LANGUAGES C CXX VERSION 1.1.0)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries are linked into shared ones: the C API's libmcl.so (capi/) and the
+# Python module.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
@@ -17,18 +20,22 @@ option(MCL_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 add_library(mcl_warnings INTERFACE)
 target_compile_options(mcl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
+include(GNUInstallDirs)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 # One library target per top-level folder: mcl_lang, mcl_project (what every tool shares), mcl_engine,
-# mcl_checker, mcl_lsp.
+# mcl_checker, mcl_lsp, and mcl_c (the C API, libmcl.so).
 add_subdirectory(lang)
 add_subdirectory(project)
-foreach(dir engine checker lsp)
+foreach(dir engine checker lsp capi)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# cmake --install: libraries, headers, tools and the CMake package MCL (docs/embedding.md).
+include(cmake/MCLInstall.cmake)
 
 if(MCL_BUILD_TESTS)
   enable_testing()

@@ -13,3 +13,7 @@ foreach(src ${MCL_BENCHES})
   target_compile_definitions(${name} PRIVATE MCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MCL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endforeach()
+# bench_embed compares the C++ library with the C API (libmcl.so) in one process.
+if(TARGET bench_embed AND TARGET mcl_c)
+  target_link_libraries(bench_embed PRIVATE mcl_c)
+endif()

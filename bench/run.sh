@@ -145,6 +145,21 @@ if mem:
 else:
     row("Memory flat: peak after 10 000 vehicles within 10 % of peak after 100", "n/a", "", "", "", "", None)
 
+# --- embedding: the C API against the C++ library, alternating batches of the same vehicles
+_, embed_text = load("bench_embed")
+em = re.search(r"C API / C\+\+ per vehicle: result handle ([\d.]+)x, caller buffer ([\d.]+)x", embed_text)
+et = re.search(r"C\+\+ library: ([\d.]+) us per vehicle; C API result handle: ([\d.]+) us; C API caller buffer: ([\d.]+) us",
+               embed_text)
+if em and et:
+    r_result, r_buffer = map(float, em.groups())
+    cpp_us, result_us, buffer_us = map(float, et.groups())
+    row("Generate through the C API (result handle per vehicle, + .glb): ≤ 1.2× the C++ library", "%.1f µs" % result_us,
+        "one run", "the C++ library, same vehicles", "%.1f µs" % cpp_us, "%.3f×" % r_result, r_result <= 1.2)
+    row("… into a caller-owned buffer (mcl_program_generate_glb)", "%.1f µs" % buffer_us, "one run",
+        "the C++ library, same vehicles", "%.1f µs" % cpp_us, "%.3f×" % r_buffer, r_buffer <= 1.2)
+else:
+    row("Generate through the C API: ≤ 1.2× the C++ library", "n/a", "", "", "", "", None)
+
 # --- COLLADA
 col, col_text = load("bench_collada_load")
 if col:

@@ -6,9 +6,10 @@ pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 
 file(GLOB MCL_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mcl_engine STATIC ${MCL_ENGINE_SOURCES})
-target_include_directories(mcl_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mcl_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mcl_engine PUBLIC mcl_lang glm::glm nlohmann_json::nlohmann_json Threads::Threads
-                                 PRIVATE PkgConfig::TINYXML2 mcl_warnings)
+                                 PRIVATE PkgConfig::TINYXML2 $<BUILD_INTERFACE:mcl_warnings>)
 
 # Command-line tools: engine/tools/<name>.cpp → executable <name> (mcl-gen, mcl-part).
 file(GLOB MCL_ENGINE_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)

@@ -35,7 +35,12 @@ set_target_properties(mcl_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB MCL_LANG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mcl_lang STATIC ${MCL_LANG_SOURCES} $<TARGET_OBJECTS:mcl_grammar>)
-target_include_directories(mcl_lang PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mcl_lang PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(mcl_lang SYSTEM PRIVATE ${MCL_GEN_DIR} ${ANTLR4_INCLUDE_DIR})
-target_link_libraries(mcl_lang PUBLIC ${MCL_ANTLR4_RUNTIME} Threads::Threads PRIVATE mcl_warnings)
+# A shared library built on mcl_lang (libmcl.so, capi/) sets the property MCL_SHARED_ANTLR4 on
+# itself and gets the shared runtime: the thread-locals of Debian's static archive use the
+# local-exec TLS model, which a shared object cannot contain.
+set(MCL_ANTLR4_LINK "$<IF:$<BOOL:$<TARGET_PROPERTY:MCL_SHARED_ANTLR4>>,antlr4_shared,${MCL_ANTLR4_RUNTIME}>")
+target_link_libraries(mcl_lang PUBLIC ${MCL_ANTLR4_LINK} Threads::Threads PRIVATE $<BUILD_INTERFACE:mcl_warnings>)
 add_dependencies(mcl_lang mcl_grammar)

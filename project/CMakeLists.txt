@@ -6,5 +6,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${CMAKE_CURRENT_BINARY_D
 
 file(GLOB MCL_PROJECT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mcl_project STATIC ${MCL_PROJECT_SOURCES})
-target_include_directories(mcl_project PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(mcl_project PUBLIC mcl_lang PRIVATE nlohmann_json::nlohmann_json mcl_warnings)
+target_include_directories(mcl_project PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mcl_project PUBLIC mcl_lang PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:mcl_warnings>)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "generator_internal.h"
 #include "mcl/engine/export.h"
@@ -70,6 +71,36 @@ bool parseHexColor(const std::string& text, glm::vec3& linear) {
   return true;
 }
 
+ValueProblem checkAttributeValue(const AttributeSlot& slot, double value, std::string* message) {
+  const auto fail = [&](ValueProblem problem, const std::string& why) {
+    if (message) *message = "attribute '" + slot.name + "' = " + formatNumber(value) + " " + why;
+    return problem;
+  };
+  if (!std::isfinite(value)) return fail(ValueProblem::NotFinite, "is not a finite number");
+  if (slot.type == ast::AttrType::Bool && value != 0 && value != 1)
+    return fail(ValueProblem::NotBool, "must be true or false");
+  if (slot.type == ast::AttrType::Int && value != std::floor(value))
+    return fail(ValueProblem::NotWhole, "must be a whole number (int)");
+  if (slot.hasRange && (value < slot.min || value > slot.max))
+    return fail(ValueProblem::OutOfRange,
+                "is outside its range [" + formatNumber(slot.min) + ", " + formatNumber(slot.max) + "]");
+  return ValueProblem::None;
+}
+
+bool parseAttributeValue(const std::string& text, double& value, std::string& error) {
+  if (text == "true" || text == "false") {
+    value = text == "true" ? 1 : 0;
+    return true;
+  }
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') {
+    error = "'" + text + "' is not a number, true or false";
+    return false;
+  }
+  return true;
+}
+
 bool CompiledProgram::resolveAttributes(const GenerationRequest& request, std::vector<double>& values,
                                         std::vector<Diagnostic>& errors) const {
   const auto& slots = data_->attributes;
@@ -94,14 +125,8 @@ bool CompiledProgram::resolveAttributes(const GenerationRequest& request, std::v
     const AttributeSlot& s = slots[slot];
     const SourceLocation where = s.definition.file == kNoFile ? data_->startLocation : s.definition;
     std::string problem;
-    if (!std::isfinite(v.value)) problem = "is not a finite number";
-    else if (s.type == ast::AttrType::Bool && v.value != 0 && v.value != 1) problem = "must be true or false";
-    else if (s.type == ast::AttrType::Int && v.value != std::floor(v.value)) problem = "must be a whole number (int)";
-    else if (s.hasRange && (v.value < s.min || v.value > s.max))
-      problem = "is outside its range [" + formatNumber(s.min) + ", " + formatNumber(s.max) + "]";
-    if (!problem.empty()) {
-      errors.push_back(makeError(codes::kAttributeValue, where,
-                                 "attribute '" + s.name + "' = " + formatNumber(v.value) + " " + problem));
+    if (checkAttributeValue(s, v.value, &problem) != ValueProblem::None) {
+      errors.push_back(makeError(codes::kAttributeValue, where, std::move(problem)));
       ok = false;
       continue;
     }

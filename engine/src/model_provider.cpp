@@ -76,6 +76,18 @@ ModelInfo describePart(const Part& part) {
   return info;
 }
 
+ModelInfo describeLoadError(const std::string& path, const LoadError& error) {
+  ModelInfo info;
+  info.path = path;
+  info.status = error.notFound  ? ModelInfo::Status::NotFound
+                : error.refused ? ModelInfo::Status::Refused
+                                : ModelInfo::Status::Unreadable;
+  info.error = error.message;
+  info.errorLine = error.line;
+  info.errorColumn = error.column;
+  return info;
+}
+
 std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path, bool wantPart) {
   const FileStamp stamp = stampOf(path);
   {
@@ -101,16 +113,7 @@ std::shared_ptr<const PartCache::Entry> PartCache::entry(const std::string& path
     // Only the metadata: the same parse and errors, a fraction of the work and memory.
     info = describePartFile(path, fresh->error, limits_);
   }
-  if (!info) {
-    info = std::make_shared<ModelInfo>();
-    info->path = path;
-    info->status = fresh->error.notFound  ? ModelInfo::Status::NotFound
-                   : fresh->error.refused ? ModelInfo::Status::Refused
-                                          : ModelInfo::Status::Unreadable;
-    info->error = fresh->error.message;
-    info->errorLine = fresh->error.line;
-    info->errorColumn = fresh->error.column;
-  }
+  if (!info) info = std::make_shared<ModelInfo>(describeLoadError(path, fresh->error));
   fresh->info = std::move(info);
   std::lock_guard<std::mutex> lock(mutex_);
   ++loads_;

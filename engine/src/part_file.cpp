@@ -33,6 +33,12 @@ std::shared_ptr<Part> loadPartFile(const std::string& path, LoadError& error, co
                                                 : loadColladaFile(path, error, limits);
 }
 
+std::shared_ptr<Part> loadPartBytes(std::string_view bytes, const std::string& path, LoadError& error,
+                                    const LoadLimits& limits) {
+  return partFormatOf(path) == PartFormat::Gltf ? loadGltfBytes(bytes, path, error, limits)
+                                                : loadColladaText(bytes, path, error, limits);
+}
+
 std::shared_ptr<ModelInfo> describePartFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
   return partFormatOf(path) == PartFormat::Gltf ? describeGltfFile(path, error, limits)
                                                 : describeColladaFile(path, error, limits);

@@ -123,15 +123,8 @@ bool parseSetting(const std::string& text, AttributeValue& out, std::string& err
     return false;
   }
   out.name = text.substr(0, eq);
-  const std::string value = text.substr(eq + 1);
-  if (value == "true" || value == "false") {
-    out.value = value == "true" ? 1 : 0;
-    return true;
-  }
-  char* end = nullptr;
-  out.value = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0') {
-    error = "--set " + out.name + ": '" + value + "' is not a number, true or false";
+  if (!parseAttributeValue(text.substr(eq + 1), out.value, error)) {
+    error = "--set " + out.name + ": " + error;
     return false;
   }
   return true;

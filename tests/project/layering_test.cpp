@@ -52,6 +52,7 @@ TEST_CASE("no tool includes another tool's headers; libraries include only the l
   requireOnly("lsp/src", {"lang", "project", "lsp"});
   requireOnly("lsp/include", {"lang", "project", "lsp"});
   requireOnly("lsp/tools", {"lang", "project", "engine", "lsp"});
+  requireOnly("capi", {"lang", "project", "engine"});  // the C API: a layer above the libraries, like a tool
 }
 
 TEST_CASE("no tool's build links another tool's library", "[project][layering]") {
@@ -66,4 +67,11 @@ TEST_CASE("no tool's build links another tool's library", "[project][layering]")
   CHECK(text("project/CMakeLists.txt").find("mcl_engine") == std::string::npos);
   CHECK(text("project/CMakeLists.txt").find("mcl_checker") == std::string::npos);
   CHECK(text("project/CMakeLists.txt").find("mcl_lsp") == std::string::npos);
+  // Nothing below the C API links it (only its tests and benchmarks do).
+  static const std::regex capi(R"(\bmcl_c\b)");
+  for (const char* file : {"lang/CMakeLists.txt", "project/CMakeLists.txt", "engine/CMakeLists.txt",
+                           "checker/CMakeLists.txt", "lsp/CMakeLists.txt"}) {
+    INFO(file);
+    CHECK_FALSE(std::regex_search(text(file), capi));
+  }
 }

@@ -86,6 +86,17 @@ struct AttributeSlot {
   std::string doc;
 };
 
+// Why a value does not fit an attribute: the check resolveAttributes applies to every given
+// value, also used by embedders that set values one at a time (the C API).
+enum class ValueProblem { None, NotFinite, NotBool, NotWhole, OutOfRange };
+// The problem of `value` for `slot`; `message` (when given) then reads "attribute 'wheels' = 2.5
+// must be a whole number (int)".
+ValueProblem checkAttributeValue(const AttributeSlot& slot, double value, std::string* message = nullptr);
+
+// An attribute value as a user writes it (`mcl-gen --set name=VALUE`, the C API's text setter):
+// true, false or a number. False with `error` set ("'abc' is not a number, true or false").
+bool parseAttributeValue(const std::string& text, double& value, std::string& error);
+
 struct CompiledData;  // the compact form; generator.cpp
 
 class CompiledProgram {

@@ -20,6 +20,10 @@ inline constexpr float kRegionMoveThreshold = 1e-6f;
 // What the front end sees of a loaded part (shape keys, anchors at weights 0, counts, bounds).
 ModelInfo describePart(const Part& part);
 
+// What the front end sees of a part that could not be loaded: NotFound, Refused (MCL019) or
+// Unreadable with the error's message, line and column.
+ModelInfo describeLoadError(const std::string& path, const LoadError& error);
+
 class PartCache : public ModelProvider {
  public:
   // What describe() reads: only a part's metadata (checking, editing), or the whole part at once

@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mcl/engine/collada.h"
@@ -22,6 +23,11 @@ const char* partFormatName(PartFormat format);  // "COLLADA", "glTF"
 std::vector<std::string> partFileCandidates(const std::string& extensionless);
 
 std::shared_ptr<Part> loadPartFile(const std::string& path, LoadError& error, const LoadLimits& limits = {});
+// A part file held in memory (an embedder's loader supplied it): the format is chosen by `path`'s
+// extension as for loadPartFile; `path` names the part in messages and, for glTF, is where
+// external buffers are resolved from (they are read from disk beside it).
+std::shared_ptr<Part> loadPartBytes(std::string_view bytes, const std::string& path, LoadError& error,
+                                    const LoadLimits& limits = {});
 // Metadata only where the format's loader has such a path (COLLADA), else describePart of a load.
 std::shared_ptr<ModelInfo> describePartFile(const std::string& path, LoadError& error, const LoadLimits& limits = {});
 

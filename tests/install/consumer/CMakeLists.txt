@@ -1,0 +1,14 @@
+# A project outside the MCL tree that uses an installed MCL: the C++ libraries and the C API.
+cmake_minimum_required(VERSION 3.20)
+project(mcl_consumer LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(MCL 1 CONFIG REQUIRED)
+
+add_executable(consumer_cpp consumer.cpp)
+target_link_libraries(consumer_cpp PRIVATE MCL::engine)
+
+add_executable(consumer_c consumer.c)
+set_target_properties(consumer_c PROPERTIES C_STANDARD 11)
+target_link_libraries(consumer_c PRIVATE MCL::c)
