@@ -6,8 +6,6 @@
 // mcl_result_free: a fresh scene each time) and a caller-owned buffer (mcl_program_generate_glb,
 // the program's scratch scene reused). The summary alternates short batches of the three so that
 // the load of a shared machine falls on all of them alike, and prints the ratios.
-#include <time.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +15,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_support.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
@@ -96,18 +95,12 @@ struct CVehicles {
   }
 };
 
-double threadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + t.tv_nsec * 1e-9;
-}
-
 // CPU seconds of this thread for `vehicles` vehicles starting at `seed`.
 template <class Make>
 double cpuSeconds(Make&& make, std::uint64_t seed, std::size_t vehicles) {
-  const double start = threadCpuSeconds();
+  const double start = bench::threadCpuSeconds();
   for (std::size_t i = 0; i < vehicles; ++i) benchmark::DoNotOptimize(make(seed + i));
-  return threadCpuSeconds() - start;
+  return bench::threadCpuSeconds() - start;
 }
 
 void printSummary() {
@@ -138,27 +131,29 @@ void printSummary() {
   std::fflush(stdout);
 }
 
+// One vehicle per iteration, seeds 0, 1, 2, … through `make`.
+template <class Make>
+void runVehicles(benchmark::State& state, Make&& make) {
+  std::uint64_t seed = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(make(seed++));
+  state.counters["vehicles/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 void BM_CppLibrary(benchmark::State& state) {
   CppVehicles cpp;
-  std::uint64_t seed = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(cpp.make(seed++));
-  state.counters["vehicles/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  runVehicles(state, [&](std::uint64_t seed) { return cpp.make(seed); });
 }
 BENCHMARK(BM_CppLibrary)->Unit(benchmark::kMicrosecond);
 
 void BM_CApiResult(benchmark::State& state) {
   CVehicles c;
-  std::uint64_t seed = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(c.makeResult(seed++));
-  state.counters["vehicles/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  runVehicles(state, [&](std::uint64_t seed) { return c.makeResult(seed); });
 }
 BENCHMARK(BM_CApiResult)->Unit(benchmark::kMicrosecond);
 
 void BM_CApiBuffer(benchmark::State& state) {
   CVehicles c;
-  std::uint64_t seed = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(c.makeIntoBuffer(seed++));
-  state.counters["vehicles/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  runVehicles(state, [&](std::uint64_t seed) { return c.makeIntoBuffer(seed); });
 }
 BENCHMARK(BM_CApiBuffer)->Unit(benchmark::kMicrosecond);
 

@@ -25,7 +25,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/lang/include/mcl ${PROJECT_SOURCE_DIR}/p
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 set(MCL_INSTALLED_TOOLS)
-foreach(tool mcl-check mcl-gen mcl-part mcl-lsp)
+foreach(tool mcl-check mcl-fmt mcl-gen mcl-part mcl-lsp)
   if(TARGET ${tool})
     list(APPEND MCL_INSTALLED_TOOLS ${tool})
   endif()

@@ -26,7 +26,7 @@ namespace mcl::capi {
 class CallbackFiles {
  public:
   enum class Answer { Bytes, NotFound, Disk };
-  CallbackFiles(mcl_read_fn read, void* userData) : read_(read), userData_(userData) {}
+  CallbackFiles(mcl_read_fn callback, void* userData) : read_(callback), userData_(userData) {}
   // Without a callback every file is the disk's.
   Answer read(mcl_file_kind kind, const std::string& path, std::string& bytes);
 

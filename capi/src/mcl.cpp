@@ -82,6 +82,31 @@ mcl_status checkIndex(std::size_t index, std::size_t count, const char* what) no
   return MCL_ERROR_INVALID_ARGUMENT;
 }
 
+// What `read` gives of `*handle`, or a zero value (INVALID_ARGUMENT) when `handle` is NULL.
+template <class Handle, class Read>
+auto fromHandle(const Handle* handle, const char* nullMessage, Read&& read) noexcept {
+  decltype(read(*handle)) value{};
+  guarded([&] {
+    if (!handle) return invalid(nullMessage);
+    value = read(*handle);
+    return MCL_OK;
+  });
+  return value;
+}
+
+// Element `index` of what `items` gives of `*handle`, or NULL (INVALID_ARGUMENT) for a NULL
+// handle or an index past the end.
+template <class Item, class Handle, class Items>
+const Item* elementOf(const Handle* handle, const char* nullMessage, std::size_t index, const char* what,
+                      Items&& items) noexcept {
+  return guardedPointer<const Item>([&]() -> const Item* {
+    if (!handle) return invalidPointer(nullMessage);
+    const auto& all = items(*handle);
+    if (checkIndex(index, all.size(), what) != MCL_OK) return nullptr;
+    return &all[index];
+  });
+}
+
 mcl_status load(mcl::capi::LoadRequest& request, const mcl_load_options* given, mcl_program** program) {
   mcl_load_options options;
   mcl_load_options_init(&options);
@@ -205,49 +230,25 @@ void mcl_program_free(mcl_program* program) {
 }
 
 int mcl_program_may_generate(const mcl_program* program) {
-  int may = 0;
-  guarded([&] {
-    if (!program) return invalid("program is NULL");
-    may = program->mayGenerate() ? 1 : 0;
-    return MCL_OK;
-  });
-  return may;
+  return fromHandle(program, "program is NULL", [](const mcl_program& p) { return p.mayGenerate() ? 1 : 0; });
 }
 
 size_t mcl_program_diagnostic_count(const mcl_program* program) {
-  size_t count = 0;
-  guarded([&] {
-    if (!program) return invalid("program is NULL");
-    count = program->diagnostics().size();
-    return MCL_OK;
-  });
-  return count;
+  return fromHandle(program, "program is NULL", [](const mcl_program& p) { return p.diagnostics().size(); });
 }
 
 const mcl_diagnostic* mcl_program_diagnostic(const mcl_program* program, size_t index) {
-  return guardedPointer<const mcl_diagnostic>([&]() -> const mcl_diagnostic* {
-    if (!program) return invalidPointer("program is NULL");
-    if (checkIndex(index, program->diagnostics().size(), "diagnostic") != MCL_OK) return nullptr;
-    return &program->diagnostics()[index];
-  });
+  return elementOf<mcl_diagnostic>(program, "program is NULL", index, "diagnostic",
+                                   [](const mcl_program& p) -> const auto& { return p.diagnostics(); });
 }
 
 size_t mcl_program_attribute_count(const mcl_program* program) {
-  size_t count = 0;
-  guarded([&] {
-    if (!program) return invalid("program is NULL");
-    count = program->attributes().size();
-    return MCL_OK;
-  });
-  return count;
+  return fromHandle(program, "program is NULL", [](const mcl_program& p) { return p.attributes().size(); });
 }
 
 const mcl_attribute* mcl_program_attribute(const mcl_program* program, size_t index) {
-  return guardedPointer<const mcl_attribute>([&]() -> const mcl_attribute* {
-    if (!program) return invalidPointer("program is NULL");
-    if (checkIndex(index, program->attributes().size(), "attribute") != MCL_OK) return nullptr;
-    return &program->attributes()[index];
-  });
+  return elementOf<mcl_attribute>(program, "program is NULL", index, "attribute",
+                                  [](const mcl_program& p) -> const auto& { return p.attributes(); });
 }
 
 const mcl_attribute* mcl_program_find_attribute(const mcl_program* program, const char* name) {
@@ -372,41 +373,20 @@ mcl_status mcl_result_copy_glb(const mcl_result* result, void* buffer, size_t ca
 }
 
 size_t mcl_result_mesh_count(const mcl_result* result) {
-  size_t count = 0;
-  guarded([&] {
-    if (!result) return invalid("result is NULL");
-    count = result->meshes.size();
-    return MCL_OK;
-  });
-  return count;
+  return fromHandle(result, "result is NULL", [](const mcl_result& r) { return r.meshes.size(); });
 }
 
 const mcl_mesh* mcl_result_mesh(const mcl_result* result, size_t index) {
-  return guardedPointer<const mcl_mesh>([&]() -> const mcl_mesh* {
-    if (!result) return invalidPointer("result is NULL");
-    if (checkIndex(index, result->meshes.size(), "mesh") != MCL_OK) return nullptr;
-    return &result->meshes[index];
-  });
+  return elementOf<mcl_mesh>(result, "result is NULL", index, "mesh",
+                             [](const mcl_result& r) -> const auto& { return r.meshes; });
 }
 
 size_t mcl_result_triangle_count(const mcl_result* result) {
-  size_t count = 0;
-  guarded([&] {
-    if (!result) return invalid("result is NULL");
-    count = result->triangles;
-    return MCL_OK;
-  });
-  return count;
+  return fromHandle(result, "result is NULL", [](const mcl_result& r) { return r.triangles; });
 }
 
 size_t mcl_result_container_count(const mcl_result* result) {
-  size_t count = 0;
-  guarded([&] {
-    if (!result) return invalid("result is NULL");
-    count = result->scene.nodes.size();
-    return MCL_OK;
-  });
-  return count;
+  return fromHandle(result, "result is NULL", [](const mcl_result& r) { return r.scene.nodes.size(); });
 }
 
 }  // extern "C"

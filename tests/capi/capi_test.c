@@ -243,6 +243,23 @@ static void test_syntax_error(void) {
   mcl_program_free(program);
 }
 
+/* A text without a path is taken to be program.mcl in the current folder. */
+static void test_text_without_path(void) {
+  const char* rules = "start Car;\nCar -> render(Nope);\n";
+  mcl_program* program = NULL;
+  CHECK_STATUS(mcl_program_load_text(rules, strlen(rules), NULL, NULL, &program), MCL_OK);
+  if (!program) return;
+  CHECK(mcl_program_may_generate(program) == 0);
+  CHECK(mcl_program_diagnostic_count(program) >= 1);
+  const mcl_diagnostic* first = mcl_program_diagnostic(program, 0);
+  if (first) {
+    const char* file = first->location.file;
+    CHECK(file != NULL && strlen(file) > 12 && strcmp(file + strlen(file) - 12, "/program.mcl") == 0);
+    CHECK(first->severity == MCL_SEVERITY_ERROR && first->location.begin_line == 2);
+  }
+  mcl_program_free(program);
+}
+
 static void test_warnings_do_not_block(void) {
   const char* path = source("tests/capi/fixtures/unused.mcl");
   mcl_program* program = NULL;
@@ -590,6 +607,7 @@ int main(void) {
   test_version();
   test_load_errors();
   test_syntax_error();
+  test_text_without_path();
   test_warnings_do_not_block();
   mcl_program* program = NULL;
   CHECK_STATUS(mcl_program_load_file(source("examples/hatchback/hatchback.mcl"), NULL, &program), MCL_OK);

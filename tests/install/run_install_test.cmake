@@ -15,7 +15,7 @@ run("cmake --install" ${CMAKE_COMMAND} --install ${MCL_BUILD_DIR} --prefix ${pre
 
 foreach(file include/mcl/mcl.h include/mcl/mcl_version.h include/mcl/engine/generator.h
              include/mcl/project/version.h lib/cmake/MCL/MCLConfig.cmake lib/cmake/MCL/MCLConfigVersion.cmake
-             bin/mcl-gen bin/mcl-check bin/mcl-part bin/mcl-lsp)
+             bin/mcl-gen bin/mcl-check bin/mcl-fmt bin/mcl-part bin/mcl-lsp)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "install test: ${file} was not installed")
   endif()

@@ -132,7 +132,8 @@ MCL_API mcl_status mcl_file_contents_set(mcl_file_contents* contents, const void
  * rule file's paths resolve (relative to the including file; a model path without an extension
  * is offered as .glb, .gltf and .dae in that order until one is not MCL_READ_NOT_FOUND). Called
  * only while mcl_program_load_* runs, possibly from threads of the library, but never twice at
- * once for one load. Each file is asked for at most once per load. */
+ * once for one load. A path may be asked for more than once and must get the same answer.
+ * Unknown return values count as MCL_READ_NOT_FOUND. */
 typedef mcl_read_result (*mcl_read_fn)(void* user_data, mcl_file_kind kind, const char* path,
                                        mcl_file_contents* contents);
 
