@@ -4,7 +4,6 @@
 // after 100 and after 10 000 vehicles. Targets: ≥ 1 000 vehicles/s and ≥ 30 M triangles/s per
 // core; peak after 10 000 within 10 % of the peak after 100.
 #include <sys/resource.h>
-#include <time.h>
 
 #include <atomic>
 #include <chrono>
@@ -14,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_support.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
@@ -78,12 +78,6 @@ double peakRssMb() {
   return usage.ru_maxrss / 1024.0;
 }
 
-double threadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + t.tv_nsec * 1e-9;
-}
-
 // Rates per wall-clock second, and per CPU second of the workers (what one core does when it
 // is not shared: the figure that stays meaningful on a busy machine).
 struct Throughput {
@@ -100,12 +94,12 @@ Throughput measure(unsigned threads, std::size_t vehiclesPerThread) {
     pool.emplace_back([&, t] {
       Worker worker;
       std::size_t written = 0;
-      const double cpuStart = threadCpuSeconds();
+      const double cpuStart = bench::threadCpuSeconds();
       for (std::size_t i = 0; i < vehiclesPerThread; ++i) {
         worker.make(t * vehiclesPerThread + i);
         written += worker.bytes.size();
       }
-      cpuNanoseconds += static_cast<long long>((threadCpuSeconds() - cpuStart) * 1e9);
+      cpuNanoseconds += static_cast<long long>((bench::threadCpuSeconds() - cpuStart) * 1e9);
       triangles += worker.triangles;
       bytes += written;
     });
@@ -213,11 +207,4 @@ BENCHMARK(BM_MemcpyOutput)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  printSummary();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return mcl::bench::runWithSummary(argc, argv, printSummary); }

@@ -1,5 +1,5 @@
-// Shared by the benchmark programs that time other programs: a child process with its output
-// discarded, a benchmark of such runs, and this thread's CPU time.
+// Shared by the benchmark programs: a child process with its output discarded, a benchmark of
+// such runs, this thread's CPU time, and main() for programs that print a summary first.
 #pragma once
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
@@ -38,6 +38,16 @@ inline int runQuietly(const std::vector<std::string>& argv, double& cpuSeconds) 
   cpuSeconds = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// main() of a benchmark program that first prints a summary it measures itself.
+inline int runWithSummary(int argc, char** argv, void (*printSummary)()) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  printSummary();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
 }
 
 inline double threadCpuSeconds() {

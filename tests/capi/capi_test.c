@@ -216,13 +216,20 @@ static void test_load_errors(void) {
   CHECK(strcmp(mcl_last_error(), "") == 0);
 }
 
-static void test_syntax_error(void) {
-  const char* path = source("tests/capi/fixtures/syntax_error.mcl");
+/* Loads a fixture and checks its verdict and its findings against its annotations; NULL when it
+ * does not load. */
+static mcl_program* load_fixture(const char* path, int may_generate) {
   mcl_program* program = NULL;
   CHECK_STATUS(mcl_program_load_file(path, NULL, &program), MCL_OK);
-  if (!program) return;
-  CHECK(mcl_program_may_generate(program) == 0);
+  if (!program) return NULL;
+  CHECK(mcl_program_may_generate(program) == may_generate);
   check_diagnostics_match_annotations(program, path);
+  return program;
+}
+
+static void test_syntax_error(void) {
+  mcl_program* program = load_fixture(source("tests/capi/fixtures/syntax_error.mcl"), 0);
+  if (!program) return;
   const mcl_diagnostic* first = mcl_program_diagnostic(program, 0);
   CHECK(first != NULL && strstr(first->text, "syntax_error.mcl:6:") != NULL && strstr(first->text, "error[MCL001]"));
   CHECK(first != NULL && first->location.file != NULL && strstr(first->location.file, "syntax_error.mcl") != NULL);
@@ -261,12 +268,8 @@ static void test_text_without_path(void) {
 }
 
 static void test_warnings_do_not_block(void) {
-  const char* path = source("tests/capi/fixtures/unused.mcl");
-  mcl_program* program = NULL;
-  CHECK_STATUS(mcl_program_load_file(path, NULL, &program), MCL_OK);
+  mcl_program* program = load_fixture(source("tests/capi/fixtures/unused.mcl"), 1);
   if (!program) return;
-  CHECK(mcl_program_may_generate(program) == 1);
-  check_diagnostics_match_annotations(program, path);
   mcl_result* result = NULL;
   CHECK_STATUS(mcl_program_generate(program, 0, 0, &result), MCL_OK);
   CHECK(mcl_result_mesh_count(result) == 1);
