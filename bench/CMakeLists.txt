@@ -9,6 +9,8 @@ foreach(src ${MCL_BENCHES})
   set(libs mcl_engine mcl_checker mcl_lsp)
   if(name STREQUAL "bench_embed")
     set(libs mcl_engine mcl_c)
+    # One ANTLR runtime in a process with libmcl.so (docs/embedding.md, "C and C++ in one program").
+    set_target_properties(${name} PROPERTIES MCL_SHARED_ANTLR4 ON)
   endif()
   foreach(lib ${libs})
     if(TARGET ${lib})

@@ -20,7 +20,8 @@ CallbackFiles::Answer CallbackFiles::read(mcl_file_kind kind, const std::string&
       bytes = std::move(contents.bytes);
       return Answer::Bytes;
     case MCL_READ_FROM_DISK: return Answer::Disk;
-    case MCL_READ_NOT_FOUND: break;
+    case MCL_READ_NOT_FOUND:
+    case MCL_READ_RESULT_FORCE_32BIT: break;
   }
   return Answer::NotFound;  // MCL_READ_NOT_FOUND, and any value mcl.h does not define
 }

@@ -173,6 +173,7 @@ const char* mcl_status_name(mcl_status status) {
     case MCL_ERROR_BUFFER_TOO_SMALL: return "MCL_ERROR_BUFFER_TOO_SMALL";
     case MCL_ERROR_OUT_OF_MEMORY: return "MCL_ERROR_OUT_OF_MEMORY";
     case MCL_ERROR_INTERNAL: return "MCL_ERROR_INTERNAL";
+    case MCL_STATUS_FORCE_32BIT: break;
   }
   return "MCL_ERROR_UNKNOWN";
 }

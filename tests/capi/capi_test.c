@@ -130,6 +130,7 @@ static const char* severity_name(mcl_severity severity) {
     case MCL_SEVERITY_WARNING: return "warning";
     case MCL_SEVERITY_INFO: return "info";
     case MCL_SEVERITY_HINT: return "hint";
+    case MCL_SEVERITY_FORCE_32BIT: break;
   }
   return "?";
 }

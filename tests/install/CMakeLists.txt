@@ -1,6 +1,6 @@
 # cmake --install into a temporary prefix, then a separate consumer project (consumer/) is
 # configured, built and run against the installed tree only: find_package(MCL CONFIG) with
-# MCL::engine from C++ and MCL::c from C. The consumer is built with this build's compilers and
+# MCL::engine from C++, MCL::c from C, and both in one C++ program. The consumer is built with this build's compilers and
 # flags, so in the ASan build it is instrumented too. The test needs the whole build (every
 # installed tool), as after `cmake --build build`.
 add_test(NAME install_consumer

@@ -1,6 +1,7 @@
 // One verdict per program and configuration: mcl-check (exit status), mcl-gen (a file written or
 // not), the language server (an error among the published diagnostics or not) and its preview
-// (a vehicle or an error) must all say "may be generated" or all say "refused".
+// (a vehicle or an error) and the C API (mcl.h) must all say "may be generated" or all say
+// "refused".
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "lsp_client.h"
+#include "mcl/mcl.h"
 #include "mcl/project/version.h"
 
 namespace fs = std::filesystem;
@@ -83,12 +85,23 @@ bool expectedGenerated(const std::string& program, const std::string& configurat
 }
 
 struct Verdicts {
-  bool check = false, gen = false, editor = false, preview = false;
+  bool check = false, gen = false, editor = false, preview = false, capi = false;
 };
+
+// The C API's verdict: the program loads, may be generated and a vehicle comes out.
+bool generatedThroughCApi(const fs::path& rules) {
+  mcl_program* program = nullptr;
+  if (mcl_program_load_file(rules.c_str(), nullptr, &program) != MCL_OK) return false;
+  mcl_result* result = nullptr;
+  const bool generated = mcl_program_may_generate(program) && mcl_program_generate(program, 1, 0, &result) == MCL_OK;
+  mcl_result_free(result);
+  mcl_program_free(program);
+  return generated;
+}
 
 }  // namespace
 
-TEST_CASE("mcl-check, mcl-gen, the language server and the preview agree on every program and configuration",
+TEST_CASE("mcl-check, mcl-gen, the language server, the preview and the C API agree on every program and configuration",
           "[project][agreement]") {
   const fs::path base = fs::temp_directory_path() / ("mcl-agreement-" + std::to_string(::getpid()));
   fs::remove_all(base);
@@ -118,6 +131,7 @@ TEST_CASE("mcl-check, mcl-gen, the language server and the preview agree on ever
       const int genStatus = run("'" MCL_GEN_BINARY "' " + quoted(rules) + " -o " + quoted(output));
       v.gen = genStatus == 0 && fs::exists(output);
       CHECK((genStatus == 0) == fs::exists(output));  // a refusal writes nothing
+      v.capi = generatedThroughCApi(rules);
 
       // The editor's verdict: no error in the rule file or in its include, if any, opened after it
       // (so that it is analysed as part of the program).
@@ -142,11 +156,13 @@ TEST_CASE("mcl-check, mcl-gen, the language server and the preview agree on ever
       auto word = [](bool generated) { return generated ? "generated" : "refused"; };
       INFO("program: " << program.name << "; configuration: " << configuration.name);
       INFO("mcl-check " << word(v.check) << ", mcl-gen " << word(v.gen) << ", editor " << word(v.editor)
-                        << ", preview " << word(v.preview) << "; expected " << word(expected));
+                        << ", preview " << word(v.preview) << ", C API " << word(v.capi) << "; expected "
+                        << word(expected));
       CHECK(v.check == expected);
       CHECK(v.gen == expected);
       CHECK(v.editor == expected);
       CHECK(v.preview == expected);
+      CHECK(v.capi == expected);
     }
   }
   client.call("shutdown", nullptr);

@@ -12,13 +12,14 @@
  *   mcl_program_free(program);
  *
  * Rules that hold for every function (docs/c-api.md):
- *   - Errors: functions return an mcl_status; those that return a pointer return NULL on error.
- *     Either way mcl_last_error() then says why, for the calling thread, until its next call
- *     into this library. No C++ exception ever leaves a function of this header.
+ *   - Errors: functions return an mcl_status; those that return a pointer or a count return
+ *     NULL or 0 on error. Either way mcl_last_error() then says why, for the calling thread,
+ *     until its next call into this library. No C++ exception ever leaves a function of this
+ *     header.
  *   - Ownership: every pointer a function hands out is owned by the handle it came from and
- *     stays valid until that handle is freed (or, for a program's diagnostics and attributes,
- *     until the program is freed). The caller frees only handles, with their own free function.
- *     Strings are UTF-8 and NUL-terminated.
+ *     stays valid until that handle is freed; a result stays valid after its program is freed.
+ *     The caller frees only handles, each with its own free function. Whatever the caller
+ *     passes in is copied. Strings are UTF-8 and NUL-terminated.
  *   - Threads: distinct handles may be used from distinct threads at the same time. One program
  *     handle must not be used by two threads at once (it keeps the generator's scratch memory);
  *     one result handle may be read by any number of threads at once.
@@ -69,7 +70,8 @@ typedef enum mcl_status {
   MCL_ERROR_GENERATION = 8,         /* generation stopped: a limit, a negative quantity, ... (MCL202-MCL208) */
   MCL_ERROR_BUFFER_TOO_SMALL = 9,   /* a caller's buffer is too small; the size needed is returned */
   MCL_ERROR_OUT_OF_MEMORY = 10,
-  MCL_ERROR_INTERNAL = 11           /* a defect of the library; the message says what happened */
+  MCL_ERROR_INTERNAL = 11,          /* a defect of the library; the message says what happened */
+  MCL_STATUS_FORCE_32BIT = 0x7fffffff /* not a status: keeps the enum 32 bits wide with every compiler */
 } mcl_status;
 
 /* "MCL_OK", "MCL_ERROR_NOT_FOUND", ...; static storage; "MCL_ERROR_UNKNOWN" for other values. */
@@ -97,7 +99,8 @@ typedef enum mcl_severity {
   MCL_SEVERITY_ERROR = 0,
   MCL_SEVERITY_WARNING = 1,
   MCL_SEVERITY_INFO = 2,
-  MCL_SEVERITY_HINT = 3
+  MCL_SEVERITY_HINT = 3,
+  MCL_SEVERITY_FORCE_32BIT = 0x7fffffff
 } mcl_severity;
 
 typedef struct mcl_diagnostic {
@@ -114,13 +117,15 @@ typedef struct mcl_program mcl_program;
 
 typedef enum mcl_file_kind {
   MCL_FILE_RULES = 0, /* a rule file: the root of mcl_program_load_file, or an include */
-  MCL_FILE_PART = 1   /* a model part (.glb, .gltf, .dae) */
+  MCL_FILE_PART = 1,  /* a model part (.glb, .gltf, .dae) */
+  MCL_FILE_KIND_FORCE_32BIT = 0x7fffffff
 } mcl_file_kind;
 
 typedef enum mcl_read_result {
   MCL_READ_OK = 0,        /* the contents were given with mcl_file_contents_set */
   MCL_READ_NOT_FOUND = 1, /* no such file (reported as the tools report a missing file) */
-  MCL_READ_FROM_DISK = 2  /* not the loader's: read the file from disk */
+  MCL_READ_FROM_DISK = 2, /* not the loader's: read the file from disk */
+  MCL_READ_RESULT_FORCE_32BIT = 0x7fffffff
 } mcl_read_result;
 
 /* Receives the bytes of one file inside a loader callback; valid only during that call. */
@@ -188,13 +193,15 @@ MCL_API const mcl_diagnostic* mcl_program_diagnostic(const mcl_program* program,
 typedef enum mcl_attribute_type {
   MCL_TYPE_INT = 0,
   MCL_TYPE_FLOAT = 1,
-  MCL_TYPE_BOOL = 2
+  MCL_TYPE_BOOL = 2,
+  MCL_TYPE_FORCE_32BIT = 0x7fffffff
 } mcl_attribute_type;
 
 typedef enum mcl_attribute_origin {
   MCL_ORIGIN_DECLARED = 0, /* `attr` in a rule file */
   MCL_ORIGIN_BUILTIN = 1,  /* supplied by the language (spec) */
-  MCL_ORIGIN_SHAPE_KEY = 2 /* a shape key of a rendered part */
+  MCL_ORIGIN_SHAPE_KEY = 2, /* a shape key of a rendered part */
+  MCL_ORIGIN_FORCE_32BIT = 0x7fffffff
 } mcl_attribute_origin;
 
 typedef struct mcl_attribute {

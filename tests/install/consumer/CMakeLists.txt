@@ -12,3 +12,8 @@ target_link_libraries(consumer_cpp PRIVATE MCL::engine)
 add_executable(consumer_c consumer.c)
 set_target_properties(consumer_c PROPERTIES C_STANDARD 11)
 target_link_libraries(consumer_c PRIVATE MCL::c)
+
+# Both in one program: one ANTLR runtime for the process (docs/embedding.md).
+add_executable(consumer_mixed consumer_mixed.cpp)
+target_link_libraries(consumer_mixed PRIVATE MCL::engine MCL::c)
+set_target_properties(consumer_mixed PROPERTIES MCL_SHARED_ANTLR4 ON)
