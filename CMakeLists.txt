@@ -28,7 +28,12 @@ find_package(nlohmann_json 3 REQUIRED)
 # mcl_checker, mcl_lsp, and mcl_c (the C API, libmcl.so).
 add_subdirectory(lang)
 add_subdirectory(project)
-foreach(dir engine checker lsp capi)
+# The fuzz build (clang, sanitizer runtimes for executables only) has no use for libmcl.so.
+set(MCL_LAYERS engine checker lsp)
+if(NOT MCL_FUZZ)
+  list(APPEND MCL_LAYERS capi)
+endif()
+foreach(dir ${MCL_LAYERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

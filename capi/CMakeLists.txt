@@ -23,4 +23,4 @@ set_target_properties(mcl_c PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libmcl.map)
 target_link_options(mcl_c PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libmcl.map -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libmcl.map -Wl,--exclude-libs,ALL)

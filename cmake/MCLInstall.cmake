@@ -12,17 +12,23 @@ set_target_properties(mcl_lang PROPERTIES EXPORT_NAME lang)
 set_target_properties(mcl_project PROPERTIES EXPORT_NAME project)
 set_target_properties(mcl_engine PROPERTIES EXPORT_NAME engine)
 
-install(TARGETS mcl_lang mcl_project mcl_engine mcl_c
+set(MCL_INSTALLED_LIBRARIES mcl_lang mcl_project mcl_engine)
+if(TARGET mcl_c)
+  list(APPEND MCL_INSTALLED_LIBRARIES mcl_c)
+endif()
+install(TARGETS ${MCL_INSTALLED_LIBRARIES}
   EXPORT MCLTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/lang/include/mcl ${PROJECT_SOURCE_DIR}/project/include/mcl
-                  ${PROJECT_SOURCE_DIR}/engine/include/mcl ${PROJECT_SOURCE_DIR}/capi/include/mcl
-                  ${PROJECT_BINARY_DIR}/project/include/mcl ${PROJECT_BINARY_DIR}/capi/include/mcl
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(MCL_INSTALLED_HEADERS ${PROJECT_SOURCE_DIR}/lang/include/mcl ${PROJECT_SOURCE_DIR}/project/include/mcl
+    ${PROJECT_BINARY_DIR}/project/include/mcl ${PROJECT_SOURCE_DIR}/engine/include/mcl)
+if(TARGET mcl_c)
+  list(APPEND MCL_INSTALLED_HEADERS ${PROJECT_SOURCE_DIR}/capi/include/mcl ${PROJECT_BINARY_DIR}/capi/include/mcl)
+endif()
+install(DIRECTORY ${MCL_INSTALLED_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 set(MCL_INSTALLED_TOOLS)
 foreach(tool mcl-check mcl-fmt mcl-gen mcl-part mcl-lsp)
