@@ -67,7 +67,8 @@ static unsigned char* read_file(const char* path, size_t* size) {
 static char temp_dir[256];
 
 static void make_temp_dir(void) {
-  snprintf(temp_dir, sizeof temp_dir, "/tmp/mcl-capi-test-XXXXXX");
+  const char* base = getenv("TMPDIR");
+  snprintf(temp_dir, sizeof temp_dir, "%s/mcl-capi-test-XXXXXX", base && *base ? base : "/tmp");
   if (!mkdtemp(temp_dir)) {
     perror("mkdtemp");
     exit(2);
