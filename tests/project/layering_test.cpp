@@ -84,6 +84,7 @@ TEST_CASE("no tool includes another tool's headers; libraries include only the l
   requireOnly("lsp/include", {"lang", "project", "lsp"});
   requireOnly("lsp/tools", {"lang", "project", "engine", "lsp"});
   requireOnly("python", {"lang", "project", "engine"});  // the Python module stands where mcl-gen stands
+  requireOnly("capi", {"lang", "project", "engine"});  // the C API: a layer above the libraries, like a tool
 }
 
 TEST_CASE("no tool's build links another tool's library", "[project][layering]") {
@@ -97,6 +98,13 @@ TEST_CASE("no tool's build links another tool's library", "[project][layering]")
   CHECK(text("project/CMakeLists.txt").find("mcl_lsp") == std::string::npos);
   CHECK(text("python/CMakeLists.txt").find("mcl_checker") == std::string::npos);
   CHECK(text("python/CMakeLists.txt").find("mcl_lsp") == std::string::npos);
+  // Nothing below the C API links it (only its tests and benchmarks do).
+  static const std::regex capi(R"(\bmcl_c\b)");
+  for (const char* file : {"lang/CMakeLists.txt", "project/CMakeLists.txt", "engine/CMakeLists.txt",
+                           "checker/CMakeLists.txt", "lsp/CMakeLists.txt"}) {
+    INFO(file);
+    CHECK_FALSE(std::regex_search(text(file), capi));
+  }
 }
 
 TEST_CASE("lang uses no library but the ANTLR runtime; no public header includes a JSON or XML library",
