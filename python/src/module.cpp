@@ -11,6 +11,7 @@
 #include "bindings.h"
 #include "mcl/engine/attribute_values.h"
 #include "mcl/engine/export.h"
+#include "mcl/lang/codes.h"
 #include "mcl/project/version.h"
 
 namespace py = pybind11;
@@ -54,7 +55,7 @@ engine::GenerationRequest buildRequest(const Session& session, std::uint64_t see
     } else if (py::isinstance<py::str>(value)) {
       std::string error;
       if (!engine::parseAttributeValue(attribute.name, value.cast<std::string>(), attribute.value, error))
-        raiseError("AttributeValueError", error, engine::codes::kAttributeValue);
+        raiseError("AttributeValueError", error, codes::InvalidAttributeValue.code());
     } else {
       throw py::type_error("values['" + attribute.name + "']: expected bool, int, float or str, got " +
                            std::string(py::str(value.get_type().attr("__name__"))));
@@ -105,7 +106,7 @@ std::shared_ptr<VehicleResult> generate(const std::shared_ptr<Session>& session,
   }
   if (!ok) {
     const Diagnostic& first = errors.front();
-    raiseDiagnostic(*session, first.code == engine::codes::kAttributeValue ? "AttributeValueError" : "GenerationError",
+    raiseDiagnostic(*session, first.code == codes::InvalidAttributeValue.code() ? "AttributeValueError" : "GenerationError",
                     first, errors);
   }
   return vehicle;
