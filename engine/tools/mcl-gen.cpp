@@ -314,7 +314,9 @@ int generateOne(const Options& o, const Program& program, const std::shared_ptr<
 int generateBatch(const Options& o, const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,
                   const GenerationRequest& request, OutputFormat format, const std::string& stem,
                   const std::string& extension) {
-  const auto [begin, end] = shardBlock(o.count, o.shard);
+  // Plain variables, not a structured binding: C++17 does not let the workers' lambda capture one.
+  const std::pair<std::size_t, std::size_t> block = shardBlock(o.count, o.shard);
+  const std::size_t begin = block.first, end = block.second;
   const bool writeManifest = !o.dryRun && !o.noManifest;
   const std::string manifestPath = !o.manifest.empty() ? o.manifest : o.outDir + "/" + defaultManifestName(o.shard);
   if (!o.dryRun) {
