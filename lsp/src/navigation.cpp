@@ -79,7 +79,9 @@ std::optional<Workspace::SymbolUnderCursor> Workspace::symbolUnder(const std::st
 std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at) {
   auto located = locate(path, at);
   if (!located) return std::nullopt;
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
 
   if (auto anchor = prog.anchorAt(fid, offset)) {
     const Symbol* model = prog.symbol(anchor->model);
@@ -208,7 +210,9 @@ std::string modelFileFor(const std::string& fromFile, const std::string& written
 std::vector<Span> Workspace::definition(const std::string& path, LineColumn at) {
   auto located = locate(path, at);
   if (!located) return {};
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
   const std::string& filePath = prog.file(fid).path;
   for (const auto& decl : prog.trees[fid].decls) {
     if (const auto* inc = ast::as<ast::IncludeDecl>(*decl); inc && inc->pathRange.touches(offset))
@@ -295,7 +299,9 @@ std::vector<Edit> Workspace::rename(const std::string& path, LineColumn at, cons
 std::vector<SymbolView> Workspace::documentSymbols(const std::string& path) {
   auto located = locate(path, {});
   if (!located) return {};
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
   std::vector<SymbolView> out;
   for (const auto& decl : prog.trees[fid].decls) {
     SymbolView view;
@@ -373,7 +379,9 @@ std::vector<SymbolView> Workspace::workspaceSymbols(const std::string& query) {
 std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
   auto located = locate(path, {});
   if (!located) return {};
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
   struct Raw {
     TextRange range;
     TokenType type;
@@ -443,7 +451,9 @@ std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
 std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
   auto located = locate(path, {});
   if (!located) return {};
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
   const LineIndex& lines = prog.file(fid).lines;
   std::vector<FoldView> out;
   for (const auto& decl : prog.trees[fid].decls) {
@@ -475,7 +485,9 @@ std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
 std::vector<Span> Workspace::selectionChain(const std::string& path, LineColumn at) {
   auto located = locate(path, at);
   if (!located) return {};
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
   std::vector<TextRange> ranges;
   auto consider = [&](TextRange r) {
     if (r.touches(offset) && r.size() > 0) ranges.push_back(r);
@@ -534,7 +546,9 @@ std::vector<CodeActionView> Workspace::codeActions(const std::string& path, Line
                                                    bool wantFixAll) {
   auto located = locate(path, {});
   if (!located) return {};
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
   const Document& doc = *find(path);
   std::uint32_t a = offsetOf(doc, start), b = offsetOf(doc, end);
   std::vector<CodeActionView> out;
@@ -585,7 +599,9 @@ std::vector<Edit> Workspace::format(const std::string& path, std::optional<std::
 std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineColumn start, LineColumn end) {
   auto located = locate(path, {});
   if (!located) return {};
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
   const Document& doc = *find(path);
   std::uint32_t a = offsetOf(doc, start), b = offsetOf(doc, end);
   const LineIndex& lines = prog.file(fid).lines;
@@ -617,7 +633,9 @@ std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineCo
 std::vector<LinkView> Workspace::documentLinks(const std::string& path) {
   auto located = locate(path, {});
   if (!located) return {};
-  const auto& [prog, fid, offset] = *located;
+  const Program& prog = located->program;
+  const FileId fid = located->file;
+  const std::uint32_t offset = located->offset;
   const std::string& filePath = prog.file(fid).path;
   std::vector<LinkView> out;
   auto inside = [](TextRange quoted) {
