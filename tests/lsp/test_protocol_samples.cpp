@@ -104,7 +104,8 @@ TEST_CASE("the server binds every method of the shared samples", "[lsp][protocol
   mcl::lsp::LspServer server(workspace, [&](const Json& m) { sent.push_back(m); });
   server.dispatcher().handle({{"jsonrpc", "2.0"}, {"id", 0}, {"method", "initialize"}, {"params", Json::object()}});
   int id = 0;
-  for (const auto& [method, shapes] : samples()["requests"].items()) {
+  const Json requests = samples()["requests"];  // held: a range-for would not keep samples()'s result alive
+  for (const auto& [method, shapes] : requests.items()) {
     INFO(method);
     sent.clear();
     server.dispatcher().handle({{"jsonrpc", "2.0"}, {"id", ++id}, {"method", method}, {"params", shapes["params"][0]}});
