@@ -301,7 +301,6 @@ std::vector<SymbolView> Workspace::documentSymbols(const std::string& path) {
   if (!located) return {};
   const Program& prog = located->program;
   const FileId fid = located->file;
-  const std::uint32_t offset = located->offset;
   std::vector<SymbolView> out;
   for (const auto& decl : prog.trees[fid].decls) {
     SymbolView view;
@@ -381,7 +380,6 @@ std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
   if (!located) return {};
   const Program& prog = located->program;
   const FileId fid = located->file;
-  const std::uint32_t offset = located->offset;
   struct Raw {
     TextRange range;
     TokenType type;
@@ -453,7 +451,6 @@ std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
   if (!located) return {};
   const Program& prog = located->program;
   const FileId fid = located->file;
-  const std::uint32_t offset = located->offset;
   const LineIndex& lines = prog.file(fid).lines;
   std::vector<FoldView> out;
   for (const auto& decl : prog.trees[fid].decls) {
@@ -548,7 +545,6 @@ std::vector<CodeActionView> Workspace::codeActions(const std::string& path, Line
   if (!located) return {};
   const Program& prog = located->program;
   const FileId fid = located->file;
-  const std::uint32_t offset = located->offset;
   const Document& doc = *find(path);
   std::uint32_t a = offsetOf(doc, start), b = offsetOf(doc, end);
   std::vector<CodeActionView> out;
@@ -601,7 +597,6 @@ std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineCo
   if (!located) return {};
   const Program& prog = located->program;
   const FileId fid = located->file;
-  const std::uint32_t offset = located->offset;
   const Document& doc = *find(path);
   std::uint32_t a = offsetOf(doc, start), b = offsetOf(doc, end);
   const LineIndex& lines = prog.file(fid).lines;
@@ -635,7 +630,6 @@ std::vector<LinkView> Workspace::documentLinks(const std::string& path) {
   if (!located) return {};
   const Program& prog = located->program;
   const FileId fid = located->file;
-  const std::uint32_t offset = located->offset;
   const std::string& filePath = prog.file(fid).path;
   std::vector<LinkView> out;
   auto inside = [](TextRange quoted) {
