@@ -1,5 +1,8 @@
 #include "mcl/project/allocator.h"
 
+// Any C library header defines __GLIBC__ (through <features.h>); without one before the test
+// below, the settings compiled to nothing.
+#include <cstdlib>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
