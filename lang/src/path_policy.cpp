@@ -18,7 +18,7 @@ bool entryExists(const std::string& path) {
 
 // `path` with every symbolic link resolved. For a file that does not exist (an unsaved editor
 // buffer, a file about to be created), its nearest existing folder is resolved and the rest kept.
-std::string realPathOf(const std::string& path) {
+std::string resolveSymbolicLinks(const std::string& path) {
   std::string head = path, tail;
   for (;;) {
     char buffer[PATH_MAX];
@@ -90,6 +90,23 @@ std::string PathConfinement::refusal(const std::string& fromFile, const std::str
   if (real != resolved && !insideAny(realRoots_, real) && !isInsideFolder(real, realPathOf(ownFolder)))
     return "a symbolic link on the way leads to '" + real + "', outside the rule file's folder and the workspace";
   return {};
+}
+
+std::string PathConfinement::realPathOf(const std::string& path) const {
+  const std::string folder = directoryOf(path);
+  struct stat info {};
+  // The last component is a link itself, or there is no folder to resolve apart: all at once.
+  if (folder == "." || folder == path || (::lstat(path.c_str(), &info) == 0 && S_ISLNK(info.st_mode)))
+    return resolveSymbolicLinks(path);
+  std::string realFolder;
+  {
+    std::lock_guard<std::mutex> lock(realFoldersMutex_);
+    auto it = realFolders_.find(folder);
+    if (it == realFolders_.end()) it = realFolders_.emplace(folder, resolveSymbolicLinks(folder)).first;
+    realFolder = it->second;
+  }
+  // What resolving the whole path gives: the resolved folder and the name, which is no link.
+  return normalizePath(realFolder + path.substr(folder.size()));
 }
 
 }  // namespace mcl

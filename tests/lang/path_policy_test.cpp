@@ -149,6 +149,32 @@ TEST_CASE("paths: a symbolic link inside the workspace that leads out of it is r
   CHECK(program->files.size() == 2);  // main.mcl and real/ok.mcl, not the linked file
 }
 
+TEST_CASE("paths: links are seen per file and per folder when one folder holds many files", "[paths]") {
+  // The folder of several paths is resolved once; a file that is a link itself is still caught.
+  TempFolder temp;
+  temp.write("outside/secret.mcl", "Secret -> Secret;\n");
+  temp.write("outside/other.mcl", "Other -> Other;\n");
+  temp.write("project/main.mcl",
+             "include \"parts/a.mcl\";\ninclude \"parts/leak.mcl\";\ninclude \"parts/b.mcl\";\n"
+             "include \"link/secret.mcl\";\ninclude \"link/other.mcl\";\nstart A;\n");
+  temp.write("project/parts/a.mcl", "A -> B;\n");
+  temp.write("project/parts/b.mcl", "B -> A;\n");
+  fs::create_symlink(temp.path / "outside/secret.mcl", temp.path / "project/parts/leak.mcl");
+  fs::create_directory_symlink(temp.path / "outside", temp.path / "project/link");
+  mcl::FileSystemLoader loader;
+  auto program = mcl::analyze((temp.path / "project/main.mcl").string(), loader);
+  std::vector<std::string> refused;
+  for (const auto& d : program->diagnostics)
+    if (d.code == "MCL019") refused.push_back(d.message);
+  REQUIRE(refused.size() == 3);
+  const char* const links[] = {"'parts/leak.mcl'", "'link/secret.mcl'", "'link/other.mcl'"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK_THAT(refused[i], Catch::Contains(links[i]));
+    CHECK_THAT(refused[i], Catch::Contains("symbolic link"));
+  }
+  CHECK(program->files.size() == 3);  // main.mcl, parts/a.mcl and parts/b.mcl
+}
+
 TEST_CASE("limits: a rule file over the size limit is reported and not analysed", "[limits]") {
   RecordingLoader loader;
   loader.files["/p/main.mcl"] = "include \"big.mcl\";\nstart Car;\nCar -> Car;\n";

@@ -2,7 +2,9 @@
 // (docs/language.md, "Decisions"; docs/security.md). The check itself is in the analysis
 // (MCL019), so mcl-check, mcl-gen and mcl-lsp refuse the same paths.
 #pragma once
+#include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace mcl {
@@ -39,6 +41,11 @@ class PathConfinement {
   std::vector<std::string> roots_;
   std::vector<std::string> explicitRoots_;  // the allowed roots alone: where absolute paths may go
   std::vector<std::string> realRoots_;      // roots_ with symbolic links resolved (when they exist)
+  // `path` with every symbolic link resolved, each folder resolved once per analysis: resolving
+  // a whole path reads every component's link (31 parts in one folder cost 190 readlink calls).
+  std::string realPathOf(const std::string& path) const;
+  mutable std::mutex realFoldersMutex_;
+  mutable std::unordered_map<std::string, std::string> realFolders_;
 };
 
 // Whether `path` is `folder` or lies below it (both normal and absolute).
