@@ -79,10 +79,11 @@ CachedModelProvider::CachedModelProvider(ModelProvider& inner, std::string direc
     : inner_(inner), directory_(std::move(directory)), stamp_(std::move(toolStamp)) {}
 
 std::shared_ptr<const ModelInfo> CachedModelProvider::describe(const std::string& path) {
-  FileStamp file = stampOf(path);
   // A .gltf depends on its buffer files too, which its own stamp does not show: never cached.
   const bool dependsOnOtherFiles = path.size() > 5 && path.compare(path.size() - 5, 5, ".gltf") == 0;
-  if (!file.exists || directory_.empty() || dependsOnOtherFiles) return inner_.describe(path);  // "not found" is cheap to see
+  if (directory_.empty() || dependsOnOtherFiles) return inner_.describe(path);
+  FileStamp file = stampOf(path);
+  if (!file.exists) return inner_.describe(path);  // "not found" is cheap to see
   const std::string entry = directory_ + "/" + entryName(path);
   if (auto text = project::readFile(entry)) {
     nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);

@@ -3,6 +3,8 @@
 #include "describe_internal.h"
 #include "mcl/engine/part_file.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <system_error>
@@ -18,17 +20,15 @@ struct FileStamp {
   std::uintmax_t size = 0;
 };
 
+// One stat call: the part cache asks for it on every describe.
 FileStamp stampOf(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
+  struct stat info {};
   FileStamp stamp;
-  const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) return stamp;
+  if (::stat(path.c_str(), &info) != 0) return stamp;
   stamp.exists = true;
-  if (fs::is_regular_file(status)) {
-    stamp.size = fs::file_size(path, ec);
-    const auto time = fs::last_write_time(path, ec);
-    if (!ec) stamp.mtime = std::int64_t(time.time_since_epoch().count());
+  if (S_ISREG(info.st_mode)) {
+    stamp.size = std::uintmax_t(info.st_size);
+    stamp.mtime = std::int64_t(info.st_mtim.tv_sec) * 1000000000 + info.st_mtim.tv_nsec;
   }
   return stamp;
 }

@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <filesystem>
-#include <system_error>
 
 #include "part_building.h"
 
@@ -64,27 +62,25 @@ std::vector<float> Part::fileWeights() const {
 bool readPartFile(const std::string& path, LoadError& error, const LoadLimits& limits, std::string& bytes) {
   error = LoadError{};
   error.path = path;
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    error.notFound = true;
-    error.message = "file not found";
-    return false;
-  }
-  if (std::filesystem::is_directory(status)) {
-    error.message = "this is a directory, not a part file";
-    return false;
-  }
-  // POSIX calls rather than a stream: one fstat for the size and reads straight into `bytes`.
+  // Opened first and looked at only when that fails: one system call less per part than asking
+  // for the file's status before opening it, with the same messages.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat info {};
   if (fd < 0) {
-    error.message = "the file exists but cannot be opened for reading";
+    if (::stat(path.c_str(), &info) != 0) {
+      error.notFound = true;
+      error.message = "file not found";
+    } else if (S_ISDIR(info.st_mode)) {
+      error.message = "this is a directory, not a part file";
+    } else {
+      error.message = "the file exists but cannot be opened for reading";
+    }
     return false;
   }
-  struct stat info {};
   if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    const bool directory = S_ISDIR(info.st_mode);
     ::close(fd);
-    error.message = "cannot read the file (is it a directory?)";
+    error.message = directory ? "this is a directory, not a part file" : "cannot read the file (is it a directory?)";
     return false;
   }
   const auto size = std::size_t(info.st_size);
