@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <system_error>
+#include <type_traits>
 
 namespace mcl::engine::gltf_detail {
 namespace {
@@ -548,6 +549,34 @@ std::vector<bool> GltfDocument::flags(std::size_t index, std::initializer_list<c
   const std::size_t element = std::size_t(componentSize(l.componentType) * l.components);
   const std::size_t stride = v.stride ? v.stride : element;
   checkFits(v.bytes.size() - l.offset, stride, element, l.count, l.where);
+  if (l.componentType != kFloat) {
+    // Integers decode without fail, and an anchor layer is long runs of the same two colours: an
+    // element with the bytes of the one before has its result (decoding these layers element by
+    // element was a fifth of a check's instructions). The comparison has a fixed width per case.
+    const char* first = v.bytes.data() + l.offset;
+    auto stream = [&](auto width) {
+      constexpr std::size_t fixed = decltype(width)::value;
+      const std::size_t bytes = fixed ? fixed : element;
+      float value[4];
+      bool last = false;
+      for (std::size_t i = 0; i < l.count; ++i) {
+        const char* p = first + i * stride;
+        if (i == 0 || std::memcmp(p, p - stride, bytes) != 0) {
+          decode(std::string_view(p, element), 0, 1, l.components, l.componentType, l.normalized, l.where, value);
+          last = test(value);
+        }
+        out[i] = last;
+      }
+    };
+    switch (element) {
+      case 3: stream(std::integral_constant<std::size_t, 3>()); break;
+      case 4: stream(std::integral_constant<std::size_t, 4>()); break;
+      case 6: stream(std::integral_constant<std::size_t, 6>()); break;
+      case 8: stream(std::integral_constant<std::size_t, 8>()); break;
+      default: stream(std::integral_constant<std::size_t, 0>());
+    }
+    return out;
+  }
   constexpr std::size_t kChunk = 256;
   float values[kChunk * 4];
   for (std::size_t first = 0; first < l.count; first += kChunk) {
