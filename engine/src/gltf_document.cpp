@@ -75,6 +75,21 @@ void checkFits(std::size_t available, std::size_t stride, std::size_t element, s
          std::to_string(available) + " bytes its buffer view holds from the accessor's offset");
 }
 
+// Fails when one of the `count` × `components` packed floats at `bytes` is NaN or infinite.
+void refuseNonFinite(const char* bytes, std::size_t count, int components, const std::string& where) {
+  const std::size_t values = count * std::size_t(components);
+  auto notFinite = [&](std::size_t i) {
+    std::uint32_t bits;
+    std::memcpy(&bits, bytes + i * 4, 4);
+    return (bits & 0x7f800000u) == 0x7f800000u;  // exponent all ones: an infinity or a NaN
+  };
+  bool any = false;
+  for (std::size_t i = 0; i < values; ++i) any |= notFinite(i);
+  if (any)
+    for (std::size_t i = 0; i < values; ++i)
+      if (notFinite(i)) fail(where + " holds NaN or an infinite value at element " + std::to_string(i / std::size_t(components)));
+}
+
 int base64Value(unsigned char c) {
   if (c >= 'A' && c <= 'Z') return c - 'A';
   if (c >= 'a' && c <= 'z') return c - 'a' + 26;
@@ -470,17 +485,7 @@ void GltfDocument::decode(std::string_view bytes, std::size_t stride, std::size_
     } else {
       for (std::size_t i = 0; i < count; ++i) std::memcpy(out + i * std::size_t(components), bytes.data() + i * stride, element);
     }
-    const std::size_t values = count * std::size_t(components);
-    auto notFinite = [&](std::size_t i) {
-      std::uint32_t bits;
-      std::memcpy(&bits, &out[i], 4);
-      return (bits & 0x7f800000u) == 0x7f800000u;  // exponent all ones: an infinity or a NaN
-    };
-    bool any = false;
-    for (std::size_t i = 0; i < values; ++i) any |= notFinite(i);
-    if (any)
-      for (std::size_t i = 0; i < values; ++i)
-        if (notFinite(i)) fail(where + " holds NaN or an infinite value at element " + std::to_string(i / std::size_t(components)));
+    refuseNonFinite(reinterpret_cast<const char*>(out), count, components, where);
     return;
   }
   // Integers, which are always finite: one loop per type, with the conversion chosen outside it.
@@ -539,7 +544,11 @@ std::vector<bool> GltfDocument::flags(std::size_t index, std::initializer_list<c
   std::vector<bool> out(l.count);
   if (l.sparse || !l.hasView) {  // rare: decoded whole
     const DecodedFloats all = floats(index, allowedTypes, usedBy, maxCount);
-    for (std::size_t i = 0; i < all.count; ++i) out[i] = test(&all.values[i * std::size_t(all.components)]);
+    float value[16];  // MAT4 at most
+    for (std::size_t i = 0; i < all.count; ++i) {
+      all.copy(i * std::size_t(all.components), std::size_t(all.components), value);
+      out[i] = test(value);
+    }
     return out;
   }
   // Anchor layers are most of a part's bytes: streamed in chunks instead of decoded whole.
@@ -606,11 +615,16 @@ DecodedFloats GltfDocument::floats(std::size_t index, std::initializer_list<cons
     // Checked before the allocation, which the view's real size therefore bounds.
     const std::size_t element = std::size_t(componentSize(componentType) * components);
     checkFits(v.bytes.size() - offset, v.stride ? v.stride : element, element, count, where);
-    out.values.resize(count * std::size_t(components));
-    decode(v.bytes.substr(offset), v.stride, count, components, componentType, normalized, where, out.values.data());
+    if (componentType == kFloat && (v.stride == 0 || v.stride == element) && !l.sparse) {
+      out.inPlace_ = v.bytes.data() + offset;
+      refuseNonFinite(out.inPlace_, count, components, where);
+    } else {
+      out.owned_.resize(count * std::size_t(components));
+      decode(v.bytes.substr(offset), v.stride, count, components, componentType, normalized, where, out.owned_.data());
+    }
   } else {
     if (count > maxCount) fail(where + " has count " + std::to_string(count) + ", more than the limit of " + std::to_string(maxCount));
-    out.values.assign(count * std::size_t(components), 0.0f);
+    out.owned_.assign(count * std::size_t(components), 0.0f);
   }
   if (const Json* sparse = objectMember(a, "sparse", where)) {
     const std::string sw = where + ".sparse";
@@ -636,7 +650,7 @@ DecodedFloats GltfDocument::floats(std::size_t index, std::initializer_list<cons
         fail(sw + ".indices[" + std::to_string(i) + "] is " + std::to_string(std::uint64_t(target)) +
              ", past the accessor's " + std::to_string(count) + " elements");
       std::copy_n(values.begin() + std::ptrdiff_t(i * std::size_t(components)), components,
-                  out.values.begin() + std::ptrdiff_t(std::size_t(target) * std::size_t(components)));
+                  out.owned_.begin() + std::ptrdiff_t(std::size_t(target) * std::size_t(components)));
     }
   }
   return out;

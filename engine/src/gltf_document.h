@@ -2,7 +2,9 @@
 // JSON document, buffers (GLB chunk, data: URIs, files beside the part) and accessors decoded to
 // floats or indices with every bound checked. The scene and the Part are built in gltf_reader.cpp.
 #pragma once
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,11 +36,31 @@ const Json* arrayMember(const Json& object, const char* key, const std::string& 
 const Json* objectMember(const Json& object, const char* key, const std::string& where);
 std::string stringMember(const Json& object, const char* key, const std::string& where);
 
-// An accessor decoded: `components` values per element, `count` elements.
-struct DecodedFloats {
-  std::vector<float> values;
+// An accessor decoded: `components` values per element, `count` elements. Tightly packed float
+// data is read where it lies in the part's bytes (positions and morph targets are most of a part,
+// and a copy of them was most of the memory a process touched reading one); anything else is
+// decoded into storage of its own.
+class DecodedFloats {
+ public:
   std::size_t count = 0;
   int components = 0;
+
+  float operator[](std::size_t i) const {
+    if (!inPlace_) return owned_[i];
+    float value;
+    std::memcpy(&value, inPlace_ + i * sizeof(float), sizeof value);
+    return value;
+  }
+  // Values first, ..., first + n - 1 into `out`.
+  void copy(std::size_t first, std::size_t n, float* out) const {
+    if (inPlace_) std::memcpy(out, inPlace_ + first * sizeof(float), n * sizeof(float));
+    else std::copy_n(owned_.begin() + std::ptrdiff_t(first), n, out);
+  }
+
+ private:
+  friend class GltfDocument;
+  std::vector<float> owned_;
+  const char* inPlace_ = nullptr;  // the part's bytes, which outlive the reading; null: owned_
 };
 
 class GltfDocument {

@@ -397,7 +397,7 @@ class GltfReader {
     const auto firstId = std::uint32_t(positions_.size());
     auto finite = [](const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
     auto at3 = [](const DecodedFloats& d, std::size_t v) {
-      return glm::vec3(d.values[v * 3], d.values[v * 3 + 1], d.values[v * 3 + 2]);
+      return glm::vec3(d[v * 3], d[v * 3 + 1], d[v * 3 + 2]);
     };
     // Every key's offsets are sized ahead for the vertices this primitive adds (zero where a key
     // does not move them) and trimmed after; the allocation stays within twice the limit, which
@@ -448,7 +448,8 @@ class GltfReader {
       if (!forDescription_) normals_.push_back(nrm);
       glm::vec4 col(1.0f);
       if (color.count) {
-        const float* src = &color.values[v * std::size_t(color.components)];
+        float src[4];
+        color.copy(v * std::size_t(color.components), std::size_t(color.components), src);
         // Alpha is not a colour: it stays as stored.
         col = glm::vec4(paint_(src), color.components == 4 ? std::clamp(src[3], 0.0f, 1.0f) : 1.0f);
       }
@@ -456,7 +457,7 @@ class GltfReader {
       if (texcoord.count) {
         anyTexcoord_ = true;
         texcoords_.resize(positions_.size() - 1, glm::vec2(0.0f));
-        texcoords_.push_back(glm::vec2(texcoord.values[v * 2], gltf_convention::flippedV(texcoord.values[v * 2 + 1])));
+        texcoords_.push_back(glm::vec2(texcoord[v * 2], gltf_convention::flippedV(texcoord[v * 2 + 1])));
       }
       for (std::size_t t = 0; t < keyOfTarget.size(); ++t)
         if (targetDeltas[t].count) {
