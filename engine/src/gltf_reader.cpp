@@ -97,6 +97,13 @@ struct Welds {
   }
 };
 
+// Room for `more` elements in `v`; at least doubled when it grows, so that many small primitives
+// still cost amortised constant time per element.
+template <class T>
+void growFor(std::vector<T>& v, std::size_t more) {
+  if (v.size() + more > v.capacity()) v.reserve(std::max(v.size() + more, 2 * v.capacity()));
+}
+
 // One shape key of the part while it is built: deltas per render vertex so far.
 struct KeyInProgress {
   std::string name;
@@ -410,6 +417,12 @@ class GltfReader {
     };
     sizeKeysFor(std::min(positions_.size() + (flat ? corners.size() : n), std::max(valueBound, positions_.size())));
     weldOf.reserve(std::min(n, limits_.maxPositions));
+    // Grown at once to what this primitive can add rather than by doubling while it is read:
+    // every copy a vector leaves behind is memory the process touches once more.
+    const std::size_t added = std::min(flat ? corners.size() : n, limits_.maxPositions);
+    growFor(positions_, added);
+    growFor(positionIndex_, added);
+    growFor(indices_, corners.size());
     glm::vec3 faceNormal(0.0f);
     for (std::size_t c = 0; c < corners.size(); ++c) {
       const std::size_t triangle = c / 3 * 3;
