@@ -155,13 +155,15 @@ std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at
   }
   // Built-in functions, maths functions, alignments, parent fields.
   std::optional<HoverView> found;
-  walk::forEachCall(prog.trees[fid], [&](const ast::Call& call, const ast::RuleDecl&) {
-    if (!found && call.calleeRange.touches(offset) && isBuiltinCallee(call.callee))
-      found = HoverView{"**built-in** `" + call.callee + "`\n\n" + overloadList(call.callee),
-                        spanOf(prog, {fid, call.calleeRange})};
-  });
+  const std::vector<const ast::Decl*> underCursor = walk::declarationsAt(prog.trees[fid], offset);
+  for (const ast::Decl* decl : underCursor)
+    walk::forEachCall(*decl, [&](const ast::Call& call, const ast::RuleDecl&) {
+      if (!found && call.calleeRange.touches(offset) && isBuiltinCallee(call.callee))
+        found = HoverView{"**built-in** `" + call.callee + "`\n\n" + overloadList(call.callee),
+                          spanOf(prog, {fid, call.calleeRange})};
+    });
   if (found) return found;
-  walk::forEachExpr(prog.trees[fid], [&](const ast::Expr& e) {
+  auto hoverExpr = [&](const ast::Expr& e) {
     if (found) return;
     if (e.kind == ast::ExprKind::Call && e.nameRange.touches(offset))
       if (const MathFunction* f = findMathFunction(e.name))
@@ -180,9 +182,10 @@ std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at
       found = HoverView{e.role == ast::VariableRole::Index ? "`index`: 0 … count-1 inside a quantified call"
                                                            : "`count`: the quantity of the enclosing quantified call",
                         spanOf(prog, {fid, e.range})};
-  });
+  };
+  for (const ast::Decl* decl : underCursor) walk::forEachExpr(*decl, hoverExpr);
   if (found) return found;
-  for (const auto& decl : prog.trees[fid].decls) {
+  for (const ast::Decl* decl : underCursor) {
     if (const auto* inc = ast::as<ast::IncludeDecl>(*decl); inc && inc->pathRange.touches(offset))
       return HoverView{"`" + resolveRelative(path, inc->path) + "`", spanOf(prog, {fid, inc->pathRange})};
     if (const auto* model = ast::as<ast::ModelDecl>(*decl); model && model->pathRange.touches(offset)) {

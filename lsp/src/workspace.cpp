@@ -13,7 +13,7 @@ namespace mcl::lsp {
 
 namespace walk {
 
-void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn) {
+void forEachExpr(const ast::Decl& decl, const std::function<void(const ast::Expr&)>& fn) {
   auto visit = [&](const std::unique_ptr<ast::Expr>& e) {
     if (e) ast::forEachExpr(*e, fn);
   };
@@ -21,28 +21,47 @@ void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr
     for (const auto& arg : branch.call.args) visit(arg);
     visit(branch.quantity);
   };
-  for (const auto& decl : tree.decls) {
-    if (const auto* attr = ast::as<ast::AttrDecl>(*decl)) {
-      for (const auto& arg : attr->args) visit(arg);
-    } else if (const auto* rule = ast::as<ast::RuleDecl>(*decl)) {
-      for (const auto& item : rule->items) {
-        visit(item.condition);
-        visitBranch(item.then);
-        if (item.otherwise) visitBranch(*item.otherwise);
-      }
+  if (const auto* attr = ast::as<ast::AttrDecl>(decl)) {
+    for (const auto& arg : attr->args) visit(arg);
+  } else if (const auto* rule = ast::as<ast::RuleDecl>(decl)) {
+    for (const auto& item : rule->items) {
+      visit(item.condition);
+      visitBranch(item.then);
+      if (item.otherwise) visitBranch(*item.otherwise);
     }
   }
 }
 
-void forEachCall(const ast::File& tree, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn) {
-  for (const auto& decl : tree.decls) {
-    const auto* rule = ast::as<ast::RuleDecl>(*decl);
-    if (!rule) continue;
-    for (const auto& item : rule->items) {
-      fn(item.then.call, *rule);
-      if (item.otherwise) fn(item.otherwise->call, *rule);
-    }
+void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn) {
+  for (const auto& decl : tree.decls) forEachExpr(*decl, fn);
+}
+
+void forEachCall(const ast::Decl& decl, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn) {
+  const auto* rule = ast::as<ast::RuleDecl>(decl);
+  if (!rule) return;
+  for (const auto& item : rule->items) {
+    fn(item.then.call, *rule);
+    if (item.otherwise) fn(item.otherwise->call, *rule);
   }
+}
+
+void forEachCall(const ast::File& tree, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn) {
+  for (const auto& decl : tree.decls) forEachCall(*decl, fn);
+}
+
+std::vector<const ast::Decl*> declarationsAt(const ast::File& tree, std::uint32_t offset) {
+  // The last declaration that begins at or before `offset`, and those before it that reach it
+  // (a declaration's nodes lie between its start and the next declaration's).
+  const auto& decls = tree.decls;
+  auto after = std::upper_bound(decls.begin(), decls.end(), offset,
+                                [](std::uint32_t at, const std::unique_ptr<ast::Decl>& d) { return at < d->range.begin; });
+  std::vector<const ast::Decl*> out;
+  for (auto it = after; it != decls.begin();) {
+    --it;
+    out.insert(out.begin(), it->get());
+    if ((*it)->range.begin != offset) break;
+  }
+  return out;
 }
 
 }  // namespace walk

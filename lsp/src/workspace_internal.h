@@ -34,10 +34,16 @@ struct Workspace::Document {
 
 namespace walk {
 
-// Every expression of a file, parents first.
+// Every expression of a file or of one declaration, parents first.
 void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn);
-// Every built-in call of every rule body.
+void forEachExpr(const ast::Decl& decl, const std::function<void(const ast::Expr&)>& fn);
+// Every built-in call of every rule body, or of one declaration's.
 void forEachCall(const ast::File& tree, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn);
+void forEachCall(const ast::Decl& decl, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn);
+// The declarations whose nodes may touch `offset`, in order: every node lies between the start
+// of its declaration and the start of the next one (a broken declaration's nodes may reach past
+// its own end, never into the next), so a query at a cursor walks only these, not the file.
+std::vector<const ast::Decl*> declarationsAt(const ast::File& tree, std::uint32_t offset);
 
 }  // namespace walk
 

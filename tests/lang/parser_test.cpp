@@ -25,6 +25,50 @@ const ast::RuleDecl* findRule(const ast::File& file, const std::string& name) {
   return nullptr;
 }
 
+// Declarations in source order, and every range of a node between the start of its declaration
+// and the start of the next one (ranges a node lacks are empty at 0): what a query at a cursor
+// relies on when it looks only at the declarations there.
+void checkNodesInsideTheirDeclarations(const ast::File& file) {
+  auto inside = [](TextRange node, TextRange extent) {
+    return (node.begin == 0 && node.end == 0) || (node.begin >= extent.begin && node.end <= extent.end);
+  };
+  for (std::size_t d = 0; d < file.decls.size(); ++d) {
+    const ast::Decl& decl = *file.decls[d];
+    REQUIRE(decl.range.begin <= decl.range.end);
+    if (d > 0) REQUIRE(file.decls[d - 1]->range.end <= decl.range.begin);
+    const TextRange outer{decl.range.begin, d + 1 < file.decls.size() ? file.decls[d + 1]->range.begin : UINT32_MAX};
+    REQUIRE(inside(decl.nameRange, outer));
+    auto expr = [&](const std::unique_ptr<ast::Expr>& root) {
+      if (!root) return;
+      ast::forEachExpr(*root, [&](const ast::Expr& e) {
+        REQUIRE(inside(e.range, outer));
+        REQUIRE(inside(e.nameRange, outer));
+        REQUIRE(inside(e.memberRange, outer));
+        REQUIRE(inside(e.opRange, outer));
+      });
+    };
+    auto branch = [&](const ast::Branch& b) {
+      INFO("decl " << outer.begin << "-" << outer.end << " branch " << b.range.begin << "-" << b.range.end << " call "
+                   << b.call.range.begin << "-" << b.call.range.end << " callee " << b.call.calleeRange.begin << "-"
+                   << b.call.calleeRange.end << " '" << b.call.callee << "'");
+      REQUIRE(inside(b.range, outer));
+      REQUIRE(inside(b.call.range, outer));
+      REQUIRE(inside(b.call.calleeRange, outer));
+      for (const auto& arg : b.call.args) expr(arg);
+      expr(b.quantity);
+    };
+    if (const auto* attr = ast::as<ast::AttrDecl>(decl))
+      for (const auto& arg : attr->args) expr(arg);
+    if (const auto* rule = ast::as<ast::RuleDecl>(decl))
+      for (const auto& item : rule->items) {
+        REQUIRE(inside(item.range, outer));
+        expr(item.condition);
+        branch(item.then);
+        if (item.otherwise) branch(*item.otherwise);
+      }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("golden syntax trees", "[parser]") {
@@ -211,6 +255,7 @@ TEST_CASE("parsing never fails on arbitrary bytes", "[parser]") {
       CHECK(d.where.range.begin <= d.where.range.end);
       CHECK(d.where.range.end <= text.size());
     }
+    checkNodesInsideTheirDeclarations(result.tree);
   }
 }
 
@@ -311,6 +356,7 @@ TEST_CASE("re-parsing after random edits equals a full parse, chunk for chunk", 
     }
     REQUIRE(ast::dump(again.tree) == ast::dump(full.tree));
     REQUIRE(again.diagnostics.size() == full.diagnostics.size());
+    checkNodesInsideTheirDeclarations(full.tree);
     text = std::move(edited);
     earlier = std::move(again);
   }
