@@ -76,12 +76,14 @@ std::string Analyzer::textOf(FileId file, TextRange range) const {
 
 const std::vector<std::string>& Analyzer::namesOfKind(SymbolKind kind) {
   const int k = static_cast<int>(kind);
-  if (!namesByKindReady_[k]) {
-    for (const auto& entry : program_.symbolsByName[k]) namesByKind_[k].push_back(entry.first);
-    std::sort(namesByKind_[k].begin(), namesByKind_[k].end());
-    namesByKindReady_[k] = true;
+  if (!namesByKind_[k]) {
+    auto names = std::make_shared<std::vector<std::string>>();
+    names->reserve(program_.symbolsByName[k].size());
+    for (const auto& entry : program_.symbolsByName[k]) names->push_back(entry.first);
+    std::sort(names->begin(), names->end());
+    namesByKind_[k] = std::move(names);
   }
-  return namesByKind_[k];
+  return *namesByKind_[k];
 }
 
 FileId Analyzer::loadFile(const std::string& path, std::string text) {
@@ -222,10 +224,7 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
   describeModels();
   declareShapeKeyAttributes();
   // The symbol table is complete now: name lists cached before this point are stale.
-  for (int k = 0; k < 3; ++k) {
-    namesByKind_[k].clear();
-    namesByKindReady_[k] = false;
-  }
+  for (auto& names : namesByKind_) names.reset();
   resolveStart();
   if (memo_) {
     memo_->startIsValid = facts_.startIsValid;
@@ -239,6 +238,7 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
   runPasses(std::vector<bool>(checkPasses().size(), true));
   finish();
   if (memo_) {
+    for (int k = 0; k < 3; ++k) memo_->namesByKind[k] = namesByKind_[k];
     memo_->suggestions = suggestionsMade_;
     memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
     memo_->paths = options_.paths;
@@ -343,8 +343,56 @@ const Program::PositionIndex& Program::positions() const {
       if (ref.file < files.size()) positions_.anchors[ref.file].push_back(&ref);
     for (auto& anchors : positions_.anchors)
       detail::sortByOffset(anchors, [](const AnchorRef* ref) { return ref->range.begin; });
+    positionsReady_ = true;
   });
   return positions_;
+}
+
+void Program::takePositionsOver(Program& earlier, const std::vector<TextRange>& replaced, std::uint32_t movedFrom,
+                                std::int64_t delta, SymbolId declared,
+                                const std::vector<std::pair<SymbolId, SourceLocation>>& uses) {
+  if (!earlier.positionsReady_ || files.size() != 1 || earlier.positions_.names.size() != 1) return;
+  const std::vector<NameRef>& before = earlier.positions_.names[0];
+  // The replaced names, in the order positions() gives them: by offset, then by symbol, the
+  // definition before the uses.
+  std::vector<NameRef> fresh;
+  fresh.reserve(uses.size() + 1);
+  if (declared < symbols.size() && symbols[declared].definition.file == 0)
+    fresh.push_back({symbols[declared].definition.range, declared, true});
+  for (const auto& use : uses)
+    if (use.second.file == 0) fresh.push_back({use.second.range, use.first, false});
+  std::stable_sort(fresh.begin(), fresh.end(), [](const NameRef& a, const NameRef& b) {
+    if (a.range.begin != b.range.begin) return a.range.begin < b.range.begin;
+    if (a.symbol != b.symbol) return a.symbol < b.symbol;
+    return a.isDefinition && !b.isDefinition;
+  });
+  // The earlier names but the replaced ones, moved, merged with the fresh ones: no two begin at
+  // the same offset, since names do not overlap.
+  std::vector<NameRef> names;
+  names.reserve(before.size() + fresh.size());
+  std::size_t next = 0, range = 0;
+  for (NameRef ref : before) {
+    while (range < replaced.size() && replaced[range].end <= ref.range.begin) ++range;
+    const bool replacedName = !ref.isDefinition || ref.symbol == declared;  // other definitions stay
+    if (range < replaced.size() && ref.range.begin >= replaced[range].begin && replacedName) continue;
+    if (ref.range.begin >= movedFrom) {
+      ref.range.begin = static_cast<std::uint32_t>(ref.range.begin + delta);
+      ref.range.end = static_cast<std::uint32_t>(ref.range.end + delta);
+    }
+    while (next < fresh.size() && fresh[next].range.begin < ref.range.begin) names.push_back(fresh[next++]);
+    names.push_back(ref);
+  }
+  names.insert(names.end(), fresh.begin() + static_cast<std::ptrdiff_t>(next), fresh.end());
+
+  std::call_once(positionsBuilt_, [&] {
+    positions_.names.assign(1, std::move(names));
+    // Anchors point into anchorRefs, which the patch rebuilt; there are few of them.
+    positions_.anchors.assign(1, {});
+    for (const auto& ref : anchorRefs)
+      if (ref.file == 0) positions_.anchors[0].push_back(&ref);
+    detail::sortByOffset(positions_.anchors[0], [](const AnchorRef* ref) { return ref->range.begin; });
+    positionsReady_ = true;
+  });
 }
 
 std::optional<Program::Hit> Program::symbolAt(FileId file, std::uint32_t offset) const {

@@ -270,6 +270,8 @@ struct AnalysisMemo {
   std::vector<bool> unknownRange;  // Analyzer::unknownRange_
   const ModelProvider* models = nullptr;
   std::vector<detail::RuleFacts> rules;  // indexed by RuleDecl::factsSlot
+  // Analyzer::namesOfKind's lists for the symbol table, if they were built (null otherwise).
+  std::shared_ptr<const std::vector<std::string>> namesByKind[3];
   // The facts kept for `rule`, or null.
   detail::RuleFacts* factsOf(const ast::RuleDecl& rule) {
     return rule.factsSlot < rules.size() && rules[rule.factsSlot].rule == &rule ? &rules[rule.factsSlot] : nullptr;
@@ -354,11 +356,16 @@ class Analyzer {
   bool replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier);
   // When the edit stayed inside one rule body, takes the earlier program over whole, replaces
   // only that rule's facts and runs the graph checks again if the rule changed what they read.
-  // Returns false, having changed nothing, when the edit needs the whole analysis.
+  // An edit inside an attribute's declaration that keeps its name and type does the same for
+  // every rule that uses the attribute. Returns false, having changed nothing, when the edit
+  // needs the whole analysis.
   bool tryPatch();
   struct Patch;  // what tryPatch() works with (analysis_reuse.cpp)
   bool patchApplies(Patch& p);        // the edit is one a patch can take, no finding stands in the way
-  void resolvePatchedRule(Patch& p);  // the new body against the earlier symbol table; which passes run again
+  bool bodiesUsingAttribute(Patch& p);  // the rules an edited attribute's uses lie in, if a patch can take it
+  bool findingsAllowPatch(Patch& p);    // no earlier finding outside the replaced bodies points into them
+  void resolvePatchedRule(Patch& p);  // the new bodies against the earlier symbol table; which passes run again
+  void redeclarePatchedAttribute(Patch& p);  // the edited attribute's symbol from its new declaration
   void undoPatch(Patch& p);           // the earlier program as it was (the facts were not local)
   void commitPatchedFindings(Patch& p);
   void commitPatchedPositions(Patch& p);  // definitions, uses, anchors moved; the rule's own replaced
@@ -453,9 +460,13 @@ class Analyzer {
   std::vector<bool> unknownRange_;    // by SymbolId: a number attribute whose declaration is an error
   std::size_t checkDepth_ = 0;  // nesting of check() calls
   std::size_t suggestionsMade_ = 0;
-  std::vector<std::string> namesByKind_[3];
-  bool namesByKindReady_[3] = {false, false, false};
+  // Sorted names by kind, built on the first "did you mean"; shared with the memo, since a patch
+  // keeps the symbol table and so the lists (copying and sorting 20 000 names costs milliseconds).
+  std::shared_ptr<const std::vector<std::string>> namesByKind_[3];
 };
+
+// `width`, `height`, `length`: built-in attributes a program may declare again.
+bool isBuiltinSize(const std::string& name);
 
 // Interval arithmetic of the expression checker.
 Interval add(Interval a, Interval b);

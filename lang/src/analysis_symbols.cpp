@@ -6,9 +6,9 @@
 
 namespace mcl::detail {
 
-namespace {
-
 bool isBuiltinSize(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
+
+namespace {
 
 // The first sub-expression that is not a compile-time constant, or null.
 const ast::Expr* firstNonConstant(const ast::Expr& expr) {

@@ -288,6 +288,7 @@ TEST_CASE("a changed attribute declaration resolves again only the rules that us
   std::string& edited = buffers.files["/p/main.mcl"];
   edited.replace(edited.find("(0, 1, 0.5);\nmodel"), 11, "(0, 0.4, 0.2)");
   auto second = mcl::reanalyze(first.get(), "/p/main.mcl", buffers);
+  CHECK(second->memo->patched);
   CHECK(second->memo->rulesTakenOver == 10);  // R0…R9 and Leaf but R3
   CHECK(findingsWithCode(*second, "MCL104") == 1);
   REQUIRE_SAME_AS_FRESH(*second, *mcl::analyze("/p/main.mcl", buffers));
@@ -295,6 +296,7 @@ TEST_CASE("a changed attribute declaration resolves again only the rules that us
   // Its type changes (a bool cannot be compared with a number): again R3 alone.
   edited.replace(edited.find("attr float wear (0, 0.4, 0.2)"), 29, "attr bool wear");
   auto third = mcl::reanalyze(second.get(), "/p/main.mcl", buffers);
+  CHECK_FALSE(third->memo->patched);  // a bool may change which overload a call takes
   CHECK(third->memo->rulesTakenOver == 10);
   CHECK(third->hasErrors());
   REQUIRE_SAME_AS_FRESH(*third, *mcl::analyze("/p/main.mcl", buffers));
@@ -304,6 +306,38 @@ TEST_CASE("a changed attribute declaration resolves again only the rules that us
   auto fourth = mcl::reanalyze(third.get(), "/p/main.mcl", buffers);
   CHECK(fourth->memo->rulesTakenOver == 0);
   REQUIRE_SAME_AS_FRESH(*fourth, *mcl::analyze("/p/main.mcl", buffers));
+}
+
+TEST_CASE("edits of attribute declarations patch the rules that use them and equal fresh analyses", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  std::string& text = buffers.files["/p/main.mcl"];
+  text = generated(20);
+  std::mt19937 random(seedOr(11));
+  auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  std::size_t patched = 0;
+  const int steps = 150;
+  // Typing in the argument lists: digits, signs, commas and parentheses, so that ranges become
+  // empty or invalid, defaults leave their range, and declarations break and heal again.
+  const char* typed[] = {"0", "1", "9", ".", "-", ",", " ", "(", ")", "true", "2"};
+  for (int step = 0; step < steps; ++step) {
+    const char* attrs[] = {"attr float power (", "attr int seats (", "attr bool sporty ("};
+    const std::size_t begin = text.find(attrs[random() % 3]);
+    const std::size_t open = text.find('(', begin), close = text.find(';', begin);
+    const std::size_t at = open + 1 + random() % (close - open);
+    // Typed or deleted, then undone (a user's keystroke and its undo), so that each edit meets
+    // a well-formed program.
+    const std::string before = text;
+    if (random() % 2) text.insert(at, typed[random() % (sizeof typed / sizeof *typed)]);
+    else if (at < close) text.erase(at, 1);
+    for (int half = 0; half < 2; ++half) {
+      program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+      patched += program->memo->patched;
+      INFO("step " << step << (half ? " (undone)" : ""));
+      REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+      text = before;
+    }
+  }
+  CHECK(patched > steps / 2);  // the edits that keep every declaration well-formed
 }
 
 TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis][incremental]") {
@@ -402,13 +436,15 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   text.replace(text.find("attr int seats (0, 9, 4)"), 24, "attr int seats (2, 9, 4)");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
-  // Facts taken over after patches still land where their rules are now.
+  // An attribute's range: the rules using it are patched in place.
   text.replace(text.find("attr float power (0, 1, 0.5)"), 28, "attr float power (0, 2, 0.5)");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
-  CHECK_FALSE(program->memo->patched);
+  CHECK(program->memo->patched);
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  // Facts taken over after patches still land where their rules are now.
   text.insert(text.find("R30 ->"), "R99 -> render(Body);\n");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  CHECK_FALSE(program->memo->patched);
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
   CHECK(edit("0.3", "0.31", 35));
 }

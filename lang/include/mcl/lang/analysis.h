@@ -68,6 +68,9 @@ struct CallSite {
 };
 
 struct AnalysisMemo;  // what reanalyze() takes over from an earlier analysis (internal)
+namespace detail {
+class Analyzer;
+}
 
 class Program {
  public:
@@ -133,7 +136,17 @@ class Program {
     std::vector<std::vector<const AnchorRef*>> anchors;
   };
   const PositionIndex& positions() const;
+  // A patching reanalysis (detail::Analyzer) derives this program's name index from the earlier
+  // program's, if that one was built: the uses inside `replaced` (earlier offsets in file 0, in
+  // order: the edited declaration and the bodies resolved again) and the definition of
+  // `declared` become `uses` and its definition now, and every name from `movedFrom` on moves by
+  // `delta`. Linear in the names but without rebuilding or sorting them; the result equals what
+  // positions() builds.
+  friend class detail::Analyzer;
+  void takePositionsOver(Program& earlier, const std::vector<TextRange>& replaced, std::uint32_t movedFrom,
+                         std::int64_t delta, SymbolId declared, const std::vector<std::pair<SymbolId, SourceLocation>>& uses);
   mutable std::once_flag positionsBuilt_;
+  mutable bool positionsReady_ = false;  // set once positions_ holds the index
   mutable PositionIndex positions_;
 };
 
