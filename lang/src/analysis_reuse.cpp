@@ -651,7 +651,7 @@ void Analyzer::commitPatchedPositions(Patch& p) {
   auto inOrder = [](const SourceLocation& a, const SourceLocation& b) {
     return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
   };
-  std::vector<SourceLocation> merged;
+  std::vector<SourceLocation> kept, added;
   for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
     Symbol& s = program_.symbols[id];
     if (id == p.declared) {
@@ -665,17 +665,19 @@ void Analyzer::commitPatchedPositions(Patch& p) {
       for (auto& use : uses) moveAfter(p, use);
       continue;
     }
-    // The earlier uses outside the replaced bodies, moved, and the bodies' new ones.
-    const std::size_t kept = uses.size() - p.newUses[id];
-    merged.clear();
-    for (std::size_t u = 0; u < kept; ++u)
-      if (!p.inReplaced(uses[u])) {
-        merged.push_back(uses[u]);
-        moveAfter(p, merged.back());
+    // The earlier uses outside the replaced bodies, moved, merged with the bodies' new ones (a
+    // model rendered by every rule has as many uses as there are rules: no sort of them all).
+    const auto firstAdded = uses.end() - static_cast<std::ptrdiff_t>(p.newUses[id]);
+    kept.clear();
+    for (auto use = uses.begin(); use != firstAdded; ++use)
+      if (!p.inReplaced(*use)) {
+        kept.push_back(*use);
+        moveAfter(p, kept.back());
       }
-    merged.insert(merged.end(), uses.begin() + static_cast<std::ptrdiff_t>(kept), uses.end());
-    if (!std::is_sorted(merged.begin(), merged.end(), inOrder)) std::stable_sort(merged.begin(), merged.end(), inOrder);
-    uses.assign(merged.begin(), merged.end());
+    added.assign(firstAdded, uses.end());
+    if (!std::is_sorted(added.begin(), added.end(), inOrder)) std::stable_sort(added.begin(), added.end(), inOrder);
+    uses.resize(kept.size() + added.size());
+    std::merge(kept.begin(), kept.end(), added.begin(), added.end(), uses.begin(), inOrder);
   }
 
   program_.startDecl = p.before.startDecl;
