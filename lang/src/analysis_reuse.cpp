@@ -662,18 +662,22 @@ void Analyzer::commitPatchedPositions(Patch& p) {
     }
     auto& uses = s.uses;
     if (!touched[id]) {
-      for (auto& use : uses) moveAfter(p, use);
+      for (auto& use : uses)
+        if (use.file == 0 && use.range.begin >= p.was.end) shift(use.range, p.delta);
       continue;
     }
     // The earlier uses outside the replaced bodies, moved, merged with the bodies' new ones (a
     // model rendered by every rule has as many uses as there are rules: no sort of them all).
     const auto firstAdded = uses.end() - static_cast<std::ptrdiff_t>(p.newUses[id]);
     kept.clear();
-    for (auto use = uses.begin(); use != firstAdded; ++use)
-      if (!p.inReplaced(*use)) {
-        kept.push_back(*use);
-        moveAfter(p, kept.back());
-      }
+    std::size_t range = 0;  // the replaced ranges are in order, as are the uses
+    for (auto use = uses.begin(); use != firstAdded; ++use) {
+      const auto& ranges = p.replacedRanges;
+      while (range < ranges.size() && ranges[range].end <= use->range.begin) ++range;
+      if (range < ranges.size() && inside(*use, 0, ranges[range])) continue;
+      kept.push_back(*use);
+      moveAfter(p, kept.back());
+    }
     added.assign(firstAdded, uses.end());
     if (!std::is_sorted(added.begin(), added.end(), inOrder)) std::stable_sort(added.begin(), added.end(), inOrder);
     uses.resize(kept.size() + added.size());
