@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <malloc.h>
 #include <random>
@@ -222,17 +223,22 @@ void BM_DidChangeDeclarationToDiagnostics(benchmark::State& state) {
 // where to hover; each iteration is an edit and then its undo, both timed.
 template <class NextEdit>
 void typingLatency(benchmark::State& state, Harness& h, NextEdit&& nextEdit) {
-  std::vector<double> ms;
+  std::vector<double> ms, cpuMs;
   int id = 100;
   for (auto _ : state) {
     for (int half = 0; half < 2; ++half) {
       std::size_t line = 0, column = 0;
       const Json change = nextEdit(half == 1, line, column);
       const Json hover = h.hoverAt(line, column, ++id);
+      // Thread CPU time too: on a shared machine the wall clock also counts other processes.
+      timespec cpu0, cpu1;
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
       timed(state, ms, [&] {
         h.handle(change);
         h.handle(hover);
       });
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
+      cpuMs.push_back(double(cpu1.tv_sec - cpu0.tv_sec) * 1e3 + double(cpu1.tv_nsec - cpu0.tv_nsec) / 1e6);
       if (!h.answered(id)) state.SkipWithError("the hover was not answered");
       h.sent.clear();
       h.server.publishStale();  // the idle loop's publish, after the answer
@@ -242,6 +248,8 @@ void typingLatency(benchmark::State& state, Harness& h, NextEdit&& nextEdit) {
   const std::string* served = h.workspace.text("/bench/generated.mcl");
   if (!served || *served != h.text) state.SkipWithError("the server's text differs from the edited text");
   report(state, ms);
+  state.counters["cpu_p50_ms"] = percentile(cpuMs, 0.50);
+  state.counters["cpu_p99_ms"] = percentile(cpuMs, 0.99);
 }
 
 // The headline: a keystroke (a space or a letter) at a random position of a random line of a
