@@ -9,10 +9,11 @@ set -euo pipefail
 # Configuring needs Catch2 and Google Benchmark even when only the tools are built (CMake finds
 # them once for the whole tree); both are header/small library packages. uuid-dev: Debian's
 # static ANTLR runtime links libuuid, and libantlr4-runtime-dev does not depend on it.
+# libmeshoptimizer-dev: mcl-gen's levels of detail and EXT_meshopt_compression.
 packages=(
   build-essential cmake ninja-build pkg-config python3
   antlr4 libantlr4-runtime-dev uuid-dev
-  nlohmann-json3-dev libglm-dev libcli11-dev
+  nlohmann-json3-dev libglm-dev libcli11-dev libmeshoptimizer-dev
   catch2 libbenchmark-dev
 )
 if [ "${1:-}" != "--tools" ]; then

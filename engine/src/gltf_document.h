@@ -48,6 +48,8 @@ class GltfDocument {
   GltfDocument(std::string_view bytes, std::string path, const LoadLimits& limits);
 
   const Json& json() const { return json_; }
+  // The .glb's BIN chunk (empty for .gltf and a .glb without one).
+  std::string_view binChunk() const { return binChunk_; }
   const std::string& path() const { return path_; }
 
   // The top-level array `name`, empty when absent.

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf_binary.h"
+#include "gltf_lod.h"
 #include "mcl/engine/export.h"
 
 namespace mcl::engine {
@@ -173,6 +174,9 @@ Json buildDocument(const Scene& scene, const ExportOptions& options, BufferBuild
       meshes.push_back(meshJson(mesh, buffer));
     }
   }
+  if (options.levelsOfDetail)
+    gltf_lod::appendLevels(scene, *options.levelsOfDetail, document, nodes, meshes, isWritable,
+                           [&buffer](const SceneMesh& mesh) { return meshJson(mesh, buffer); });
   if (scene.nodes.empty()) document["scenes"][0].erase("nodes");
   document["nodes"] = std::move(nodes);
   if (!meshes.empty()) document["meshes"] = std::move(meshes);

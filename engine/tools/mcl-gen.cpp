@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +19,8 @@
 #include "mcl/engine/attribute_values.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
+#include "mcl/engine/lod_builder.h"
+#include "mcl/engine/meshopt_compression.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lang/source.h"
 #include "mcl/project/allocator.h"
@@ -179,10 +182,22 @@ std::string defaultManifestName(const Shard& shard) {
   return "manifest-" + index + "-of-" + count + ".jsonl";
 }
 
+// Triangles per level, LOD 0 first: what --json and the manifest report.
+nlohmann::ordered_json levelsJson(const Scene& scene, const LevelsOfDetail* levels) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  list.push_back({{"level", 0}, {"ratio", 1.0}, {"triangles", scene.triangleCount()}});
+  if (levels)
+    for (std::size_t k = 0; k < levels->levels.size(); ++k)
+      list.push_back({{"level", k + 1},
+                      {"ratio", levels->levels[k].ratio},
+                      {"triangles", levels->levels[k].triangleCount()}});
+  return list;
+}
+
 // One manifest line: the file, the seed, the attribute values used, triangles and the box of the
 // geometry in the vehicle's frame; a vehicle that failed has "file": null and its first error.
 std::string manifestLine(const CompiledProgram& compiled, const GenerationRequest& request, const Scene* scene,
-                         const std::string& file, const std::vector<Diagnostic>& errors) {
+                         const LevelsOfDetail* levels, const std::string& file, const std::vector<Diagnostic>& errors) {
   nlohmann::ordered_json line;
   line["file"] = scene ? nlohmann::ordered_json(file) : nlohmann::ordered_json();
   line["seed"] = request.seed;
@@ -199,6 +214,7 @@ std::string manifestLine(const CompiledProgram& compiled, const GenerationReques
     return line.dump();
   }
   line["triangles"] = scene->triangleCount();
+  if (levels) line["levels"] = levelsJson(*scene, levels);
   glm::vec3 lo, hi;
   if (scene->bounds(lo, hi))
     line["bounds"] = {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}};
@@ -209,13 +225,14 @@ std::string manifestLine(const CompiledProgram& compiled, const GenerationReques
 
 struct Options {
   std::string input, output, primary, secondary, outDir = ".", shardText, manifest;
+  std::string lodText, lodErrorText, lodFormText;
   std::vector<std::string> settings;
   PathPolicy paths;
   std::uint64_t seed = 0;
   std::size_t count = 0;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool randomize = false, originalColors = false, listAttributes = false, json = false, tree = false,
-       dryRun = false, keepMorphs = false, noManifest = false;
+       dryRun = false, keepMorphs = false, noManifest = false, meshopt = false;
   Limits limits;
   Shard shard;
 };
@@ -230,8 +247,14 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_flag("--original-colors", o.originalColors, "keep the colours as modelled");
   app.add_option("-o,--output", o.output, "output file: .glb, .gltf or .obj (default: FILE's name with .glb)");
   app.add_flag("--keep-morphs", o.keepMorphs, "write shape keys as glTF morph targets with the weights used");
+  app.add_option("--lod", o.lodText,
+                 "levels of detail: N levels counting LOD 0 (each half the triangles of the one before) "
+                 "or triangle ratios R1,R2,... (e.g. 0.5,0.25)");
+  app.add_option("--lod-error", o.lodErrorText, "with --lod: largest deviation relative to each part's size (default 0.05)");
+  app.add_option("--lod-form", o.lodFormText, "with --lod: msft (MSFT_lod, the default) or nodes (sibling NAME_LODn nodes)");
+  app.add_flag("--meshopt", o.meshopt, ".glb only: compress the buffers with EXT_meshopt_compression (required)");
   app.add_flag("--attrs", o.listAttributes, "list the program's attributes and exit");
-  app.add_flag("--json", o.json, "with --attrs: print JSON");
+  app.add_flag("--json", o.json, "print JSON: with --attrs the attributes, else what was generated, per level");
   app.add_flag("--tree", o.tree, "print the container tree with rule names and source lines");
   app.add_option("--count", o.count, "generate N vehicles with seeds S, S+1, ...");
   app.add_option("--shard", o.shardText,
@@ -283,8 +306,49 @@ bool buildRequest(Options& o, GenerationRequest& request, std::string& error) {
   return true;
 }
 
+// --lod, --lod-error, --lod-form and --meshopt for output `format`: the levels' settings (none
+// without --lod); false with `error` set on a bad value or a combination that cannot be written.
+bool parseOutputOptions(const Options& o, OutputFormat format, std::optional<LodSettings>& lod, std::string& error) {
+  if (o.lodText.empty()) {
+    if (!o.lodErrorText.empty() || !o.lodFormText.empty()) {
+      error = std::string(o.lodErrorText.empty() ? "--lod-form" : "--lod-error") + " needs --lod";
+      return false;
+    }
+  } else {
+    LodSettings settings;
+    if (!parseLodLevels(o.lodText, settings.ratios, error) ||
+        (!o.lodErrorText.empty() && !parseLodError(o.lodErrorText, settings.maxError, error)) ||
+        (!o.lodFormText.empty() && !parseLodForm(o.lodFormText, settings.form, error)))
+      return false;
+    if (format == OutputFormat::Obj) {
+      error = "--lod writes glTF (.glb or .gltf); OBJ has no levels of detail";
+      return false;
+    }
+    lod = std::move(settings);
+  }
+  if (o.meshopt && format != OutputFormat::Glb) {
+    error = "--meshopt compresses .glb files only (-o NAME.glb)";
+    return false;
+  }
+  return true;
+}
+
+// One vehicle's file: LOD 0, then the levels of detail (into `levels`) and the compression when
+// asked for.
+bool encodeVehicle(const Scene& scene, OutputFormat format, const LodBuilder* lods, bool meshopt,
+                   LevelsOfDetail& levels, std::string& bytes, std::string& error) {
+  ExportOptions options;
+  if (lods) {
+    lods->build(scene, levels);
+    options.levelsOfDetail = &levels;
+  }
+  writeScene(scene, format, options, bytes);
+  return !meshopt || compressGlbWithMeshopt(bytes, error);
+}
+
 int generateOne(const Options& o, const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,
-                const GenerationRequest& request, OutputFormat format, const std::string& defaultPath) {
+                const GenerationRequest& request, OutputFormat format, const std::string& defaultPath,
+                const LodBuilder* lods) {
   Generator generator(compiled);
   Scene scene;
   std::vector<Diagnostic> errors;
@@ -293,27 +357,37 @@ int generateOne(const Options& o, const Program& program, const std::shared_ptr<
     return 1;
   }
   if (o.tree) printTree(program, scene);
+  const std::string path = o.output.empty() ? defaultPath : o.output;
+  LevelsOfDetail levels;
+  std::string bytes, error;
   if (o.dryRun) {
+    if (lods) lods->build(scene, levels);
     std::fprintf(stderr, "mcl-gen: %zu containers, %zu parts, %zu triangles (dry run, nothing written)\n",
                  scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
-    return 0;
-  }
-  const std::string path = o.output.empty() ? defaultPath : o.output;
-  std::string bytes, error;
-  writeScene(scene, format, ExportOptions{}, bytes);
-  if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
+  } else if (!encodeVehicle(scene, format, lods, o.meshopt, levels, bytes, error) ||
+             !writeFileAtomically(path, bytes, error, /*durable=*/false)) {
     std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
     return 1;
+  } else {
+    std::fprintf(stderr, "mcl-gen: wrote %s: %zu containers, %zu parts, %zu triangles\n", path.c_str(),
+                 scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
   }
-  std::fprintf(stderr, "mcl-gen: wrote %s: %zu containers, %zu parts, %zu triangles\n", path.c_str(),
-               scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
+  if (o.json) {
+    nlohmann::ordered_json report;
+    report["file"] = o.dryRun ? nlohmann::ordered_json() : nlohmann::ordered_json(path);
+    report["containers"] = scene.nodes.size();
+    report["parts"] = scene.meshes.size();
+    report["triangles"] = scene.triangleCount();
+    report["levels"] = levelsJson(scene, lods ? &levels : nullptr);
+    std::cout << report.dump(2) << "\n";
+  }
   return 0;
 }
 
 // Batch: vehicle i (of the shard's block) uses seed S + i; workers take the next number.
 int generateBatch(const Options& o, const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,
                   const GenerationRequest& request, OutputFormat format, const std::string& stem,
-                  const std::string& extension) {
+                  const std::string& extension, const LodBuilder* lods) {
   // Plain variables, not a structured binding: C++17 does not let the workers' lambda capture one.
   const std::pair<std::size_t, std::size_t> block = shardBlock(o.count, o.shard);
   const std::size_t begin = block.first, end = block.second;
@@ -335,6 +409,7 @@ int generateBatch(const Options& o, const Program& program, const std::shared_pt
   const auto work = [&] {
     Generator generator(compiled);
     Scene scene;
+    LevelsOfDetail levels;
     std::string bytes, error;
     std::vector<Diagnostic> errors;
     for (std::size_t i; (i = next++) < end;) {
@@ -348,8 +423,8 @@ int generateBatch(const Options& o, const Program& program, const std::shared_pt
         std::fprintf(stderr, "mcl-gen: seed %llu:\n", static_cast<unsigned long long>(vehicle.seed));
         for (const auto& d : errors) printDiagnostic(&program, d);
       } else if (!o.dryRun) {
-        writeScene(scene, format, ExportOptions{}, bytes);
-        if (!writeFileAtomically(o.outDir + "/" + file, bytes, error, /*durable=*/false)) {
+        if (!encodeVehicle(scene, format, lods, o.meshopt, levels, bytes, error) ||
+            !writeFileAtomically(o.outDir + "/" + file, bytes, error, /*durable=*/false)) {
           ok = false;
           errors.push_back(Diagnostic{"", Severity::Error, {}, error, {}, {}});
           std::lock_guard<std::mutex> lock(printMutex);
@@ -358,7 +433,8 @@ int generateBatch(const Options& o, const Program& program, const std::shared_pt
       }
       if (ok) triangles += scene.triangleCount();
       else ++failed;
-      if (writeManifest) lines[i - begin] = manifestLine(*compiled, vehicle, ok ? &scene : nullptr, file, errors);
+      if (writeManifest)
+        lines[i - begin] = manifestLine(*compiled, vehicle, ok ? &scene : nullptr, lods ? &levels : nullptr, file, errors);
       progress.advance();
     }
   };
@@ -406,6 +482,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mcl-gen: error: -o %s: the file name must end in .glb, .gltf or .obj\n", o.output.c_str());
     return 2;
   }
+  std::optional<LodSettings> lodSettings;
+  if (!parseOutputOptions(o, format, lodSettings, requestError)) {
+    std::fprintf(stderr, "mcl-gen: error: %s\n", requestError.c_str());
+    return 2;
+  }
 
   const std::string rootPath = normalizePath(std::filesystem::absolute(o.input).string());
   FileSystemLoader loader;
@@ -443,6 +524,8 @@ int main(int argc, char** argv) {
 
   const std::string stem = std::filesystem::path(rootPath).stem().string();
   const char* extension = format == OutputFormat::Glb ? ".glb" : format == OutputFormat::Gltf ? ".gltf" : ".obj";
-  if (o.count == 0) return generateOne(o, *program, compiled, request, format, stem + extension);
-  return generateBatch(o, *program, compiled, request, format, stem, extension);
+  // Shared by the batch's workers: each part's levels are planned once.
+  const std::unique_ptr<LodBuilder> lods = lodSettings ? std::make_unique<LodBuilder>(*lodSettings, compiled) : nullptr;
+  if (o.count == 0) return generateOne(o, *program, compiled, request, format, stem + extension, lods.get());
+  return generateBatch(o, *program, compiled, request, format, stem, extension, lods.get());
 }

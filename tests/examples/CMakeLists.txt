@@ -2,4 +2,4 @@
 # connected and varied vehicles across their attribute space.
 mcl_add_test(examples_tests
   SOURCES examples_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../generator/gltf_validator.cpp
-  LIBS mcl_engine)
+  LIBS mcl_engine mcl_engine_meshopt)

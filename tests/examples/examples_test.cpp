@@ -13,6 +13,8 @@
 #include "../generator/gltf_validator.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
+#include "mcl/engine/lod_builder.h"
+#include "mcl/engine/meshopt_compression.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lang/analysis.h"
 
@@ -111,9 +113,39 @@ TEST_CASE("every example rule set analyses with no finding at all", "[examples]"
   }
 }
 
+// The first draw of an example with every output option of the levels of detail: MSFT_lod in a
+// .glb, sibling nodes in a .gltf, MSFT_lod with EXT_meshopt_compression; the paths written.
+std::vector<std::string> writeWithLevels(const engine::Scene& scene, const Loaded& loaded, const std::string& stem) {
+  struct Variant {
+    engine::LodForm form;
+    engine::OutputFormat format;
+    bool meshopt;
+    const char* suffix;
+  };
+  const Variant variants[] = {{engine::LodForm::MsftLod, engine::OutputFormat::Glb, false, "-lod.glb"},
+                              {engine::LodForm::SiblingNodes, engine::OutputFormat::Gltf, false, "-lodnodes.gltf"},
+                              {engine::LodForm::MsftLod, engine::OutputFormat::Glb, true, "-lod-meshopt.glb"}};
+  std::vector<std::string> paths;
+  for (const Variant& variant : variants) {
+    engine::LodSettings settings;
+    settings.ratios = {0.5f, 0.25f};
+    settings.form = variant.form;
+    engine::LevelsOfDetail levels;
+    engine::LodBuilder(settings, loaded.compiled).build(scene, levels);
+    engine::ExportOptions options;
+    options.levelsOfDetail = &levels;
+    std::string bytes, error;
+    engine::writeScene(scene, variant.format, options, bytes);
+    if (variant.meshopt) REQUIRE(engine::compressGlbWithMeshopt(bytes, error));
+    paths.push_back(stem + variant.suffix);
+    REQUIRE(mcl::writeFileAtomically(paths.back(), bytes, error));
+  }
+  return paths;
+}
+
 TEST_CASE("random draws of every example give grounded, attached, varied, valid vehicles", "[examples]") {
   const std::string dir = test::outputDirectory("examples");
-  std::vector<std::string> written;
+  std::vector<std::string> written, withLevels;
   for (const char* name : kExamples) {
     const Loaded loaded = load(examplePath(name));
     REQUIRE(loaded.compiled != nullptr);
@@ -184,15 +216,17 @@ TEST_CASE("random draws of every example give grounded, attached, varied, valid 
       if (draw < 4) {
         std::string bytes, error;
         engine::writeGlb(scene, {}, bytes);
-        const std::string file = dir + "/" + std::filesystem::path(name).stem().string() + "-" +
-                                 std::to_string(draw) + ".glb";
-        REQUIRE(mcl::writeFileAtomically(file, bytes, error));
-        written.push_back(file);
+        const std::string stem = dir + "/" + std::filesystem::path(name).stem().string() + "-" + std::to_string(draw);
+        REQUIRE(mcl::writeFileAtomically(stem + ".glb", bytes, error));
+        written.push_back(stem + ".glb");
+        if (draw == 0)
+          for (const std::string& path : writeWithLevels(scene, loaded, stem)) withLevels.push_back(path);
       }
     }
     INFO(name);
     CHECK(signatures.size() == static_cast<std::size_t>(kDraws));  // no two draws alike
   }
+  written.insert(written.end(), withLevels.begin(), withLevels.end());
   const auto outcome = test::validateGltfFiles(written);
   if (outcome.skipped) {
     WARN("glTF-Validator unavailable: validation skipped");
@@ -200,6 +234,11 @@ TEST_CASE("random draws of every example give grounded, attached, varied, valid 
   }
   INFO(outcome.output);
   CHECK(outcome.passed);
+  // The files with levels of detail have no warning either.
+  for (const std::string& path : withLevels) {
+    INFO(path);
+    CHECK(outcome.output.find(path + ": 0 errors, 0 warnings,") != std::string::npos);
+  }
 }
 
 TEST_CASE("every part of the library loads with its paint layer and a sensible size", "[examples]") {

@@ -21,18 +21,21 @@ inline std::string fixturePath(const std::string& name) {
   return std::string(MCL_SOURCE_DIR) + "/tests/generator/fixtures/" + name;
 }
 
-inline LoadedProgram loadFixture(const std::string& name) {
+// The rule file at `path`, analysed and compiled.
+inline LoadedProgram loadProgram(const std::string& path) {
   LoadedProgram loaded;
   FileSystemLoader loader;
   AnalysisOptions options;
   options.models = loaded.parts.get();
-  loaded.program = analyze(fixturePath(name), loader, options);
+  loaded.program = analyze(path, loader, options);
   for (const auto& d : loaded.program->diagnostics)
     if (d.severity == Severity::Error) loaded.diagnostics.push_back(d);
   loaded.compiled =
       engine::CompiledProgram::compile(*loaded.program, engine::partSource(*loaded.parts), loaded.diagnostics);
   return loaded;
 }
+
+inline LoadedProgram loadFixture(const std::string& name) { return loadProgram(fixturePath(name)); }
 
 inline std::string describe(const std::vector<Diagnostic>& diagnostics) {
   std::string out;

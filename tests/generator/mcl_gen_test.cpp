@@ -4,12 +4,15 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
 #include "generator_support.h"
+#include "glb_reading.h"
 #include "gltf_validator.h"
+#include "read_file.h"
 
 namespace {
 
@@ -18,9 +21,11 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result mclGen(const std::string& arguments) {
+// Runs mcl-gen; `output` holds stdout and, unless `stdoutOnly`, stderr.
+Result mclGen(const std::string& arguments, bool stdoutOnly = false) {
   Result result;
-  const std::string command = std::string("'") + MCL_GEN_EXECUTABLE + "' " + arguments + " 2>&1";
+  const std::string command =
+      std::string("'") + MCL_GEN_EXECUTABLE + "' " + arguments + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
   FILE* pipe = ::popen(command.c_str(), "r");
   REQUIRE(pipe);
   std::array<char, 4096> buffer;
@@ -134,4 +139,100 @@ TEST_CASE("mcl-gen --tree shows rules with their source lines", "[mcl-gen]") {
   CHECK(r.output.find("  Wheel  (rule ") != std::string::npos);
   CHECK(r.output.find("snap.mcl:7, called at") != std::string::npos);
   CHECK(r.output.find("- Tyre  (12 triangles") != std::string::npos);
+}
+
+namespace {
+
+// Triangles per level of an MSFT_lod file, LOD 0 first: LOD 0 is every mesh node outside the
+// levels' subtrees, level k the meshes under the root node's k-th MSFT_lod id.
+std::vector<std::size_t> trianglesPerLevel(const nlohmann::json& gltf) {
+  const auto& nodes = gltf["nodes"];
+  const auto triangles = [&](const nlohmann::json& node) {
+    std::size_t count = 0;
+    if (node.contains("mesh"))
+      for (const auto& primitive : gltf["meshes"][node["mesh"].get<std::size_t>()]["primitives"])
+        count += gltf["accessors"][primitive["indices"].get<std::size_t>()]["count"].get<std::size_t>() / 3;
+    return count;
+  };
+  std::vector<std::size_t> levels{0};
+  std::vector<bool> inLevel(nodes.size(), false);
+  for (const auto& id : nodes[0]["extensions"]["MSFT_lod"]["ids"]) {
+    const auto& root = nodes[id.get<std::size_t>()];
+    inLevel[id.get<std::size_t>()] = true;
+    levels.push_back(0);
+    for (const auto& child : root["children"]) {
+      inLevel[child.get<std::size_t>()] = true;
+      levels.back() += triangles(nodes[child.get<std::size_t>()]);
+    }
+  }
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (!inLevel[n]) levels[0] += triangles(nodes[n]);
+  return levels;
+}
+
+}  // namespace
+
+TEST_CASE("mcl-gen --lod writes the levels; --json and the manifest count them as the file holds them",
+          "[mcl-gen][lod]") {
+  const std::string dir = mcl::test::outputDirectory("mcl-gen-lod");
+  const std::string car = quoted(std::string(MCL_SOURCE_DIR) + "/examples/hatchback/hatchback.mcl");
+  const Result r = mclGen(car + " --randomize --seed 2 --lod 3 --json -o " + quoted(dir + "/car.glb"), true);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const auto report = nlohmann::json::parse(r.output);
+  CHECK(report["file"] == dir + "/car.glb");
+  const auto& levels = report["levels"];
+  REQUIRE(levels.size() == 3);
+  CHECK(levels[0]["ratio"] == 1.0);
+  CHECK(levels[1]["ratio"] == 0.5);
+  CHECK(levels[2]["ratio"] == 0.25);
+  CHECK(levels[0]["triangles"] == report["triangles"]);
+  const std::vector<std::size_t> inFile = trianglesPerLevel(mcl::test::parseGlb(mcl::test::readFile(dir + "/car.glb")).json);
+  REQUIRE(inFile.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    INFO("LOD " << k);
+    CHECK(levels[k]["level"] == k);
+    CHECK(levels[k]["triangles"] == inFile[k]);
+  }
+  CHECK(inFile[1] < inFile[0]);
+  CHECK(inFile[2] < inFile[1]);
+
+  // Without --lod, --json reports LOD 0 alone; a batch's manifest lists every level.
+  const Result plain = mclGen(car + " --randomize --seed 2 --json --dry-run", true);
+  REQUIRE(plain.status == 0);
+  CHECK(nlohmann::json::parse(plain.output)["levels"].size() == 1);
+  REQUIRE(mclGen(car + " --count 2 --jobs 2 --lod 0.4 --lod-form nodes --meshopt --out-dir " + quoted(dir + "/batch")).status == 0);
+  std::istringstream manifest(mcl::test::readFile(dir + "/batch/manifest.jsonl"));
+  std::size_t lines = 0;
+  for (std::string line; std::getline(manifest, line); ++lines) {
+    const auto entry = nlohmann::json::parse(line);
+    REQUIRE(entry["levels"].size() == 2);
+    CHECK(entry["levels"][1]["ratio"] == Approx(0.4));
+    CHECK(entry["levels"][1]["triangles"] < entry["triangles"]);
+  }
+  CHECK(lines == 2);
+}
+
+TEST_CASE("mcl-gen refuses bad --lod, --lod-error, --lod-form and --meshopt uses, saying what it expected",
+          "[mcl-gen][lod]") {
+  const std::string snap = quoted(mcl::test::fixturePath("snap.mcl")) + " --dry-run";
+  const std::pair<const char*, const char*> cases[] = {
+      {"--lod 1", "--lod expects a number of levels (2 to 8, counting LOD 0) or decreasing triangle ratios"},
+      {"--lod 0.5,0.75", "got '0.5,0.75': each ratio must be smaller than the one before it"},
+      {"--lod 1.5", "got '1.5': 1.5 is not between 0 and 1 (both excluded)"},
+      {"--lod fine", "got 'fine': 'fine' is not a number"},
+      {"--lod 3 --lod-error 2", "--lod-error expects a number in (0, 1]"},
+      {"--lod 3 --lod-form unity", "--lod-form expects 'msft' (the MSFT_lod extension) or 'nodes'"},
+      {"--lod-error 0.1", "--lod-error needs --lod"},
+      {"--lod 3 -o car.obj", "--lod writes glTF (.glb or .gltf); OBJ has no levels of detail"},
+      {"--meshopt -o car.gltf", "--meshopt compresses .glb files only"},
+  };
+  for (const auto& [arguments, message] : cases) {
+    INFO(arguments);
+    const Result r = mclGen(snap + " " + arguments);
+    INFO(r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.rfind("mcl-gen: error: --", 0) == 0);
+    CHECK(r.output.find(message) != std::string::npos);
+  }
 }

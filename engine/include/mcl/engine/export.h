@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 
+#include "mcl/engine/lod.h"
 #include "mcl/engine/scene.h"
 
 namespace mcl::engine {
@@ -15,6 +16,8 @@ bool formatFromPath(const std::string& path, OutputFormat& format);
 
 struct ExportOptions {
   std::string generator = "mcl-gen";  // asset.generator
+  // Simplified levels to write beside the scene's meshes (glTF only; lod_builder.h makes them).
+  const LevelsOfDetail* levelsOfDetail = nullptr;
 };
 
 // Appends the .glb bytes of `scene` to `out` (cleared first).
