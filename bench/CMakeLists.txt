@@ -6,7 +6,7 @@ foreach(src ${MCL_BENCHES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE benchmark::benchmark mcl_warnings mcl_lang)
   # bench_embed links what an embedding application links: the engine and the C API.
-  set(libs mcl_engine mcl_checker mcl_lsp)
+  set(libs mcl_engine mcl_engine_meshopt mcl_checker mcl_lsp)
   if(name STREQUAL "bench_embed")
     set(libs mcl_engine mcl_c)
     # One ANTLR runtime in a process with libmcl.so (docs/embedding.md, "C and C++ in one program").

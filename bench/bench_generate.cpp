@@ -2,11 +2,15 @@
 // vehicles/s and output triangles/s on one core and on all cores (generate + write .glb),
 // against a plain memcpy of the same output bytes measured in the same run; then peak memory
 // after 100 and after 10 000 vehicles. Targets: ≥ 1 000 vehicles/s and ≥ 30 M triangles/s per
-// core; peak after 10 000 within 10 % of the peak after 100.
+// core; peak after 10 000 within 10 % of the peak after 100. Then a LOD chain of 3 levels (LOD 0
+// and two simplified levels, --lod 3) against the plain generation, interleaved in the same run:
+// target at most 3× the plain generation's CPU time per vehicle.
 #include <sys/resource.h>
 
 #include <atomic>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <thread>
@@ -16,6 +20,7 @@
 #include "bench_support.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
+#include "mcl/engine/lod_builder.h"
 #include "mcl/engine/model_provider.h"
 
 using namespace mcl;
@@ -49,13 +54,22 @@ Loaded& example() {
   return *loaded;
 }
 
-// One vehicle per seed, each drawing its own attributes, written to .glb in memory.
+// The levels of `mcl-gen --lod 3`, shared by every worker as mcl-gen's batch shares them.
+const LodBuilder& lodChainOf3() {
+  static const LodBuilder builder(LodSettings{{0.5f, 0.25f}}, example().compiled);
+  return builder;
+}
+
+// One vehicle per seed, each drawing its own attributes, written to .glb in memory; with `lods`
+// its levels of detail too.
 struct Worker {
   Generator generator{example().compiled};
   Scene scene;
+  LevelsOfDetail levels;
   std::string bytes;
   std::vector<Diagnostic> errors;
   std::size_t triangles = 0;
+  const LodBuilder* lods = nullptr;
 
   void make(std::uint64_t seed) {
     GenerationRequest request;
@@ -65,7 +79,12 @@ struct Worker {
       std::fprintf(stderr, "bench_generate: generation failed: %s\n", errors.front().message.c_str());
       std::exit(1);
     }
-    writeGlb(scene, {}, bytes);
+    ExportOptions options;
+    if (lods) {
+      lods->build(scene, levels);
+      options.levelsOfDetail = &levels;
+    }
+    writeGlb(scene, options, bytes);
     triangles += scene.triangleCount();
   }
 };
@@ -123,6 +142,52 @@ double memcpyBytesPerSecond(std::size_t fileBytes) {
   return repeats * static_cast<double>(fileBytes) / seconds(std::chrono::steady_clock::now() - start);
 }
 
+// CPU seconds per vehicle of `worker` over `count` vehicles from `seed`.
+double cpuPerVehicle(Worker& worker, std::uint64_t seed, std::size_t count) {
+  const double start = bench::threadCpuSeconds();
+  for (std::size_t i = 0; i < count; ++i) worker.make(seed + i);
+  return (bench::threadCpuSeconds() - start) / static_cast<double>(count);
+}
+
+// The LOD chain's cost as a ratio to the plain generation: rounds that alternate the two on the
+// same seeds, so that both see the same load; the median round's ratio and its spread.
+void printLodChainCost() {
+  const double planStart = bench::threadCpuSeconds();
+  {
+    Worker first;
+    first.lods = &lodChainOf3();
+    first.make(0);  // plans every part the vehicle renders
+  }
+  const double planning = bench::threadCpuSeconds() - planStart;
+  Worker plain, chain;
+  chain.lods = &lodChainOf3();
+  for (std::uint64_t seed = 0; seed < 100; ++seed) chain.make(seed);  // every part planned, buffers grown
+  cpuPerVehicle(plain, 0, 100);
+  constexpr int kRounds = 9;
+  constexpr std::size_t kVehicles = 300;
+  std::vector<double> ratios, plainTimes, chainTimes;
+  for (int round = 0; round < kRounds; ++round) {
+    const std::uint64_t seed = 1000 + round * kVehicles;
+    plainTimes.push_back(cpuPerVehicle(plain, seed, kVehicles));
+    chainTimes.push_back(cpuPerVehicle(chain, seed, kVehicles));
+    ratios.push_back(chainTimes.back() / plainTimes.back());
+  }
+  const auto median = [](std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+  };
+  double mean = 0, variance = 0;
+  for (double r : ratios) mean += r / kRounds;
+  for (double r : ratios) variance += (r - mean) * (r - mean) / (kRounds - 1);
+  chain.make(0);
+  std::printf("LOD chain of 3 levels (--lod 3: %zu/%zu/%zu triangles, %zu bytes): %.1f us per vehicle against %.1f us "
+              "plain, CPU time; ratio %.2fx (median of %d rounds of %zu vehicles, cv %.1f %%; target <= 3x); planning "
+              "the parts' levels once: %.1f ms\n",
+              chain.scene.triangleCount(), chain.levels.levels[0].triangleCount(), chain.levels.levels[1].triangleCount(),
+              chain.bytes.size(), median(chainTimes) * 1e6, median(plainTimes) * 1e6, median(ratios), kRounds, kVehicles,
+              100 * std::sqrt(variance) / mean, planning * 1e3);
+}
+
 void printSummary() {
   Worker probe;
   probe.make(0);
@@ -143,6 +208,8 @@ void printSummary() {
               all.vehiclesPerCpuSecond);
   std::printf("baseline memcpy of the output bytes: %.0f files/s; generation takes %.1fx the time of the copy\n",
               copy / fileBytes, (copy / fileBytes) / one.vehiclesPerSecond);
+
+  printLodChainCost();
 
   // Memory: one worker, the same as mcl-gen --count uses per thread.
   Worker worker;
@@ -166,6 +233,18 @@ void BM_GenerateGlb(benchmark::State& state) {
   state.counters["triangles/s"] = benchmark::Counter(static_cast<double>(worker.triangles), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_GenerateGlb)->Unit(benchmark::kMicrosecond)->UseRealTime()->ThreadRange(1, 2);
+
+void BM_GenerateGlbLodChainOf3(benchmark::State& state) {
+  Worker worker;
+  worker.lods = &lodChainOf3();
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    worker.make(seed++);
+    benchmark::DoNotOptimize(worker.bytes.data());
+  }
+  state.counters["vehicles/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GenerateGlbLodChainOf3)->Unit(benchmark::kMicrosecond);
 
 void BM_GenerateOnly(benchmark::State& state) {
   Worker worker;

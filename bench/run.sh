@@ -148,6 +148,14 @@ v2, v2sp = stat(gen, "BM_GenerateGlb/real_time/threads:2", "vehicles/s")
 if v2:
     row("… two threads (all cores of this machine)", fmt(v2) + " vehicles/s", v2sp, "one thread", fmt(v) + " vehicles/s",
         "%.2f×" % (v2 / v) if v else "n/a", None)
+lod = re.search(r"LOD chain of 3 levels .*?: ([\d.]+) us per vehicle against ([\d.]+) us plain, CPU time; "
+                r"ratio ([\d.]+)x \(median of (\d+) rounds of (\d+) vehicles, cv ([\d.]+) %", gen_text)
+if lod:
+    chain_us, plain_us, ratio, rounds, count, cv = lod.groups()
+    row("A LOD chain of 3 levels (`--lod 3`, generate + simplify + write): ≤ 3× a plain generation",
+        "%s µs/vehicle" % fmt(float(chain_us), 1), "CPU time, median of %s rounds of %s; cv %s %%" % (rounds, count, cv),
+        "plain generation in the same rounds", "%s µs/vehicle" % fmt(float(plain_us), 1), "%s×" % ratio,
+        float(ratio) <= 3.0)
 mem = re.search(r"peak RSS after 100 vehicles: ([\d.]+) MB, after 10000: ([\d.]+) MB \(ratio ([\d.]+)", gen_text)
 if mem:
     a, z, r = map(float, mem.groups())

@@ -2,6 +2,7 @@
 # package MCL, so that another project builds against an installed tree with
 #   find_package(MCL CONFIG REQUIRED)
 #   target_link_libraries(app PRIVATE MCL::engine)   # C++: MCL::lang, MCL::project, MCL::engine
+#   target_link_libraries(app PRIVATE MCL::engine_meshopt)  # levels of detail, meshopt compression
 #   target_link_libraries(app PRIVATE MCL::c)        # C: libmcl.so and mcl.h
 # (docs/embedding.md). The C++ libraries are static; MCLConfig.cmake finds what they link.
 include(CMakePackageConfigHelpers)
@@ -11,8 +12,9 @@ set(MCL_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/MCL CACHE STRING "Where M
 set_target_properties(mcl_lang PROPERTIES EXPORT_NAME lang)
 set_target_properties(mcl_project PROPERTIES EXPORT_NAME project)
 set_target_properties(mcl_engine PROPERTIES EXPORT_NAME engine)
+set_target_properties(mcl_engine_meshopt PROPERTIES EXPORT_NAME engine_meshopt)
 
-set(MCL_INSTALLED_LIBRARIES mcl_lang mcl_project mcl_engine)
+set(MCL_INSTALLED_LIBRARIES mcl_lang mcl_project mcl_engine mcl_engine_meshopt)
 if(TARGET mcl_c)
   list(APPEND MCL_INSTALLED_LIBRARIES mcl_c)
 endif()

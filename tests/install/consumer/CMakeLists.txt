@@ -17,3 +17,7 @@ target_link_libraries(consumer_c PRIVATE MCL::c)
 add_executable(consumer_mixed consumer_mixed.cpp)
 target_link_libraries(consumer_mixed PRIVATE MCL::engine MCL::c)
 set_target_properties(consumer_mixed PROPERTIES MCL_SHARED_ANTLR4 ON)
+
+# The levels of detail and the compression: MCL::engine_meshopt, which brings meshoptimizer.
+add_executable(consumer_lod consumer_lod.cpp)
+target_link_libraries(consumer_lod PRIVATE MCL::engine_meshopt)

@@ -103,6 +103,7 @@ export class Viewer {
       disposeObject(this.vehicle);
     }
     this.vehicle = gltf.scene;
+    removeCoarserLevels(this.vehicle);
     this.containers = containers;
     this.meshNode = this.mapMeshesToNodes(gltf, nodes);
     this.canvas.dataset.parts = String(this.meshNode.size);
@@ -338,4 +339,24 @@ function disposeObject(root: THREE.Object3D): void {
     const materials = mesh.material === undefined ? [] : Array.isArray(mesh.material) ? mesh.material : [mesh.material];
     for (const material of materials) material.dispose();
   });
+}
+
+/**
+ * Levels of detail written as sibling nodes (`mcl-gen --lod-form nodes`: NAME_LOD0, NAME_LOD1, …)
+ * are coarser copies of the vehicle in the same place: the preview shows LOD 0 alone. Only
+ * siblings of a NAME_LOD0 count, so a rule that happens to be called X_LOD1 stays. (MSFT_lod
+ * levels are in no scene, so the loader never adds them.)
+ */
+export function removeCoarserLevels(root: THREE.Object3D): void {
+  const coarser: THREE.Object3D[] = [];
+  root.traverse((object) => {
+    const lod0 = /^(.*)_LOD0$/.exec(object.name);
+    if (lod0 === null || object.parent === null) return;
+    for (const sibling of object.parent.children) {
+      const level = /_LOD(\d+)$/.exec(sibling.name);
+      if (sibling !== object && level !== null && Number(level[1]) > 0 && sibling.name === `${lod0[1]}_LOD${level[1]}`)
+        coarser.push(sibling);
+    }
+  });
+  for (const object of coarser) object.removeFromParent();
 }
