@@ -2,14 +2,19 @@
 
 Run headless (scripts/make-gallery.sh does this):
     blender -b --factory-startup -P examples/render_gallery.py -- <image folder> <a.glb> [<b.glb> ...]
+    blender -b --factory-startup -P examples/render_gallery.py -- --lod-row <image.png> <levels.glb>
 
 Writes one image per file (same base name, .png) and `collage.png` with every vehicle on one
 grid, three-quarter view from the front left, with Blender's Workbench renderer (no GPU needed).
 The vehicles are imported exactly as mcl-gen wrote them; nothing is moved apart from placing
 each one on its own grid cell for the collage.
+
+With --lod-row, <levels.glb> holds levels of detail as sibling nodes (mcl-gen --lod-form nodes:
+ROOT_LOD0, ROOT_LOD1, … under ROOT), and the image shows them side by side, LOD 0 on the left.
 """
 import math
 import os
+import re
 import sys
 
 import bpy
@@ -102,8 +107,12 @@ def aim_camera(scene, lo, hi, lens=50.0, direction=(0.95, -1.0, 0.42)):
     cam.data.clip_end = distance * 4
 
 
-def aim_orthographic(scene, lo, hi, size, direction=(0.6, -1.0, 0.85)):
-    """An orthographic camera that fits the whole box lo..hi into an image of `size`."""
+def box_corners(lo, hi):
+    return [Vector((x, y, z)) for x in (lo.x, hi.x) for y in (lo.y, hi.y) for z in (lo.z, hi.z)]
+
+
+def aim_orthographic(scene, corners, size, direction=(0.6, -1.0, 0.85)):
+    """An orthographic camera that fits every point of `corners` into an image of `size`."""
     cam = bpy.data.objects.new("collage camera", bpy.data.cameras.new("collage camera"))
     scene.collection.objects.link(cam)
     scene.camera = cam
@@ -111,7 +120,7 @@ def aim_orthographic(scene, lo, hi, size, direction=(0.6, -1.0, 0.85)):
     view = -Vector(direction).normalized()
     rotation = view.to_track_quat('-Z', 'Y')
     right, up = rotation @ Vector((1, 0, 0)), rotation @ Vector((0, 1, 0))
-    corners = [Vector((x, y, z)) for x in (lo.x, hi.x) for y in (lo.y, hi.y) for z in (lo.z, hi.z)]
+    lo, hi = Vector(map(min, *corners)), Vector(map(max, *corners))
     xs, ys = [c.dot(right) for c in corners], [c.dot(up) for c in corners]
     aspect = size[0] / size[1]
     cam.data.ortho_scale = max(max(xs) - min(xs), (max(ys) - min(ys)) * aspect) * 1.06
@@ -129,8 +138,43 @@ def render(scene, path, size):
     bpy.ops.render.render(write_still=True)
 
 
+LOD_ROW_SIZE = (1200, 340)
+
+
+def render_lod_row(image, path):
+    """The levels of one vehicle next to each other across the picture, seen from the gallery's angle."""
+    scene = reset_scene()
+    before = set(bpy.data.objects)
+    _, meshes = import_vehicle(path)
+    level_of = {}
+    for obj in set(bpy.data.objects) - before:
+        match = re.search(r"_LOD(\d+)$", obj.name)
+        if match:
+            level_of[obj] = int(match.group(1))
+    levels = sorted(level_of, key=level_of.get)
+    if len(levels) < 2:
+        sys.exit("render_gallery.py: %s has no sibling levels of detail (mcl-gen --lod N --lod-form nodes)" % path)
+    direction = Vector((0.6, -1.0, 0.55))
+    across = Vector((-direction.y, direction.x, 0.0)).normalized()  # the picture's left-to-right on the ground
+    lo, hi = bounds(meshes)
+    step = max(hi.x - lo.x, hi.y - lo.y) * 0.82
+    for k, level in enumerate(levels):
+        level.location += across * (k * step)
+    bpy.context.view_layer.update()
+    lo, hi = bounds(meshes)
+    add_ground(scene, 400.0, (lo + hi) / 2)
+    # Fitted to each part's box, not to the box around all three, which the diagonal row would
+    # leave mostly empty.
+    corners = [obj.matrix_world @ Vector(c) for obj in meshes for c in obj.bound_box]
+    aim_orthographic(scene, corners, LOD_ROW_SIZE, direction)
+    render(scene, image, LOD_ROW_SIZE)
+
+
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    if len(argv) == 3 and argv[0] == "--lod-row":
+        render_lod_row(argv[1], argv[2])
+        return
     if len(argv) < 2:
         sys.exit("usage: render_gallery.py -- <image folder> <vehicle.glb>...")
     folder, files = argv[0], argv[1:]
@@ -158,7 +202,7 @@ def main():
         everything += meshes
     lo, hi = bounds(everything)
     add_ground(scene, 400.0, (lo + hi) / 2)
-    aim_orthographic(scene, lo, hi, (1600, 1000))
+    aim_orthographic(scene, box_corners(lo, hi), (1600, 1000))
     render(scene, os.path.join(folder, "collage.png"), (1600, 1000))
 
 

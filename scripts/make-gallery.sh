@@ -46,8 +46,21 @@ for entry in "${vehicles[@]}"; do
   rows+=("| ![$name](gallery/$name.png) | \`mcl-gen $rel --randomize --seed $seed --primary '$primary' --secondary '$secondary'${extra:+ $extra}\` |")
 done
 
+# The levels of detail of one vehicle side by side (sibling nodes, which Blender imports all of),
+# with the triangles of each level from mcl-gen --json.
+lod_glb=$work/lod.glb
+"$gen" "$root/examples/hatchback/hatchback.mcl" --randomize --seed 1 --primary '#c8102e' --secondary '#1b1b1b' \
+  --lod 3 --lod-form nodes --json -o "$lod_glb" 2>/dev/null > "$work/lod.json"
+lod_caption=$(python3 -c '
+import json, sys
+levels = json.load(open(sys.argv[1]))["levels"]
+print(" · ".join("LOD %d: %s triangles" % (l["level"], format(l["triangles"], ",").replace(",", "\u2009")) for l in levels))
+' "$work/lod.json")
+
 if ! "$blender" -b --factory-startup --python-exit-code 1 -P "$root/examples/render_gallery.py" -- \
-    "$rendered" "${glbs[@]}" > "$work/blender.log" 2>&1; then
+    "$rendered" "${glbs[@]}" > "$work/blender.log" 2>&1 ||
+   ! "$blender" -b --factory-startup --python-exit-code 1 -P "$root/examples/render_gallery.py" -- \
+    --lod-row "$rendered/lod-row.png" "$lod_glb" >> "$work/blender.log" 2>&1; then
   grep -i 'error\|exception' "$work/blender.log" >&2 || tail -20 "$work/blender.log" >&2
   echo "make-gallery: rendering failed, the gallery is unchanged (Blender's glTF importer needs NumPy: apt-get install python3-numpy)" >&2
   exit 1
@@ -70,5 +83,16 @@ cp "$rendered"/*.png "$images"/
   echo "| vehicle | command |"
   echo "|---|---|"
   printf '%s\n' "${rows[@]}"
+  echo
+  echo "## Levels of detail"
+  echo
+  echo "The first hatchback with \`--lod 3\` (docs/generator.md, \"Levels of detail\"): LOD 0, 1 and 2 from"
+  echo "left to right, written as sibling nodes (\`--lod-form nodes\`) so that Blender imports every level."
+  echo "Every part keeps its open boundary and its colour borders, so the levels differ in the curves"
+  echo "(tyres, rims, the bonnet scoop) and not in their outline."
+  echo
+  echo "![LOD 0, 1 and 2](gallery/lod-row.png)"
+  echo
+  echo "$lod_caption. \`mcl-gen examples/hatchback/hatchback.mcl --randomize --seed 1 --primary '#c8102e' --secondary '#1b1b1b' --lod 3 --lod-form nodes\`"
 } > "$root/docs/gallery.md"
 echo "wrote $root/docs/gallery.md and ${#glbs[@]} images in $images"
