@@ -21,6 +21,7 @@ namespace mcl::engine {
 namespace {
 
 constexpr std::uint32_t kMixedColors = ~std::uint32_t{0};  // a triangle whose corners differ in colour
+constexpr std::uint32_t kNotKept = ~std::uint32_t{0};      // a vertex no kept triangle uses
 
 // Which triangles a level keeps, compacted: the mesh's vertices it uses in order of first use,
 // and its triangles as indices into that list.
@@ -31,10 +32,10 @@ struct LevelPlan {
 
 LevelPlan compact(const std::vector<std::uint32_t>& kept, std::size_t vertexCount) {
   LevelPlan plan;
-  std::vector<std::uint32_t> remap(vertexCount, kMixedColors);
+  std::vector<std::uint32_t> remap(vertexCount, kNotKept);
   plan.indices.reserve(kept.size());
   for (std::uint32_t v : kept) {
-    if (remap[v] == kMixedColors) {
+    if (remap[v] == kNotKept) {
       remap[v] = static_cast<std::uint32_t>(plan.vertices.size());
       plan.vertices.push_back(v);
     }
@@ -43,7 +44,7 @@ LevelPlan compact(const std::vector<std::uint32_t>& kept, std::size_t vertexCoun
   return plan;
 }
 
-// Small keys for the distinct values of `colors`, in order of first appearance.
+// Small keys for the distinct values keyOf(0 … count-1) gives, in order of first appearance.
 template <typename Key, typename KeyOf>
 std::vector<std::uint32_t> keysOf(std::size_t count, KeyOf keyOf) {
   std::map<Key, std::uint32_t> ids;
