@@ -211,6 +211,16 @@ TEST_CASE("mcl-gen --lod writes the levels; --json and the manifest count them a
     CHECK(entry["levels"][1]["triangles"] < entry["triangles"]);
   }
   CHECK(lines == 2);
+
+  // With morph targets too; every file without an error or a warning.
+  REQUIRE(mclGen(car + " --randomize --seed 2 --lod 3 --keep-morphs -o " + quoted(dir + "/morphs.gltf")).status == 0);
+  const std::vector<std::string> files = {dir + "/car.glb", dir + "/morphs.gltf", dir + "/batch/hatchback-0.glb"};
+  const auto outcome = mcl::test::validateGltfFiles(files);
+  if (!outcome.skipped) {
+    INFO(outcome.output);
+    CHECK(outcome.passed);
+    CHECK(mcl::test::countCleanFiles(outcome) == files.size());
+  }
 }
 
 TEST_CASE("mcl-gen refuses bad --lod, --lod-error, --lod-form and --meshopt uses, saying what it expected",
