@@ -2,11 +2,11 @@
 
     python3 examples/parts/check_glb_parts.py [folder or PART.glb ...]
 
-For each <name>.glb beside a <name>.dae: COLOR_0 is there and holds the .dae's paint layer
-(COLOR_0 = srgb_to_linear(dae colour), to 1/255); the custom attributes `_NAME` are exactly the
-.dae's other colour sets; mesh.extras.targetNames are the .dae's morph targets in order; the
-anchors (mean of the distinct positions white in the layer, luminance >= 0.5, weights 0) agree;
-no morph normals, no animations. Prints one line per part and exits 1 on any difference.
+For each <name>.glb beside a <name>.dae (one mesh, with one primitive per material): COLOR_0 is
+there and holds the .dae's paint layer (COLOR_0 = srgb_to_linear(dae colour), to 1/255); the
+custom attributes `_NAME` are exactly the .dae's other colour sets; mesh.extras.targetNames are
+the .dae's morph targets in order; the anchors (mean of the distinct positions white in the
+layer, luminance >= 0.5, weights 0) agree; no morph normals, no animations. Prints one line per part and exits 1 on any difference.
 """
 import json
 import os
@@ -133,15 +133,21 @@ def check(glb_path):
     problems = []
     doc, binary = read_glb(glb_path)
     dae_colours, paint, dae_targets = read_dae(dae_path)
-    if len(doc.get("meshes", [])) != 1 or len(doc["meshes"][0]["primitives"]) != 1:
-        problems.append("expected one mesh with one primitive")
+    if len(doc.get("meshes", [])) != 1:
+        problems.append("expected one mesh")
     mesh = doc["meshes"][0]
-    prim = mesh["primitives"][0]
-    attrs = prim["attributes"]
+    # One primitive per material: every primitive carries the same attributes and targets.
+    prims = mesh["primitives"]
+    attrs = prims[0]["attributes"]
+    if any(set(q["attributes"]) != set(attrs) for q in prims):
+        problems.append("the primitives carry different attributes")
+
+    def values_of(attribute):
+        return [v for q in prims for v in accessor(doc, binary, q["attributes"][attribute])]
     names = mesh.get("extras", {}).get("targetNames", [])
     if names != dae_targets:
         problems.append(f"targetNames {names} != .dae morph targets {dae_targets}")
-    if any(set(t) != {"POSITION"} for t in prim.get("targets", [])):
+    if any(set(t) != {"POSITION"} for q in prims for t in q.get("targets", [])):
         problems.append("morph targets hold more than POSITION")
     if doc.get("animations"):
         problems.append("has animations")
@@ -150,7 +156,7 @@ def check(glb_path):
     have = sorted(a for a in attrs if a.startswith("_"))
     if have != want:
         problems.append(f"custom attributes {have} != .dae anchor sets {want}")
-    positions = accessor(doc, binary, attrs["POSITION"])
+    positions = values_of("POSITION")
     # glTF (x, y, z) is Blender (x, -z, y); the .dae holds Blender's coordinates.
     blender = [key((p[0], -p[2], p[1])) for p in positions]
     dae_by_key = {name: {} for name in dae_colours}
@@ -160,7 +166,7 @@ def check(glb_path):
     if "COLOR_0" not in attrs:
         problems.append("no COLOR_0")
     elif paint is not None:
-        colour = accessor(doc, binary, attrs["COLOR_0"])
+        colour = values_of("COLOR_0")
         worst = 0.0
         for b, c in zip(blender, colour):
             options = dae_by_key[paint].get(b) or near(dae_by_key[paint], b)
@@ -172,7 +178,7 @@ def check(glb_path):
         attr = "_" + name.upper()
         if attr not in attrs:
             continue
-        values = accessor(doc, binary, attrs[attr])
+        values = values_of(attr)
         layer = {}
         for b, c in zip(blender, values):
             layer.setdefault(b, set()).add(tuple(linear_to_srgb(x) for x in c[:3]))

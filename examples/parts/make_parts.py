@@ -31,6 +31,7 @@ from mathutils import Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mcl_part_export  # noqa: E402  (the glTF export settings of the MCL convention)
+import make_ship_parts  # noqa: E402  (the spaceship's parts)
 
 # ---------------------------------------------------------------- colours (paint layer)
 PRIMARY = (1.0, 1.0, 1.0)
@@ -81,6 +82,8 @@ class Part:
         self.keys = []         # (name, fn(vehicle-frame Vector) -> Vector)
         self.color_fn = None   # fn(centre, normal) -> rgb, local coordinates
         self.cutters = []      # bmesh of closed solids subtracted from the body
+        self.materials = None  # colour -> material name, for parts that name their materials
+        self.ground_markers = set()  # anchors whose markers lie flat (see anchor())
 
     # -- primitives --------------------------------------------------------
     def add_faces(self, verts, faces, color=None):
@@ -180,8 +183,12 @@ class Part:
                 pass
         other.free()
 
-    def anchor(self, name, pos):
+    def anchor(self, name, pos, on_ground=False):
+        """`on_ground`: the anchor is a contact point on the part's underside; its marker is a
+        flat square facing down, so that nothing of it reaches below the point."""
         self.anchors.append((name, Vector(pos)))
+        if on_ground:
+            self.ground_markers.add(name)
 
     def key(self, name, fn):
         self.keys.append((name, fn))
@@ -208,6 +215,14 @@ def _color_tag(color):
     if color not in _COLOR_TAGS:
         _COLOR_TAGS.append(color)
     return _COLOR_TAGS.index(color) + 1
+
+
+def _material_slot(materials, rgb, slots):
+    """The mesh's material slot for a face of colour rgb (unlisted colours are paint)."""
+    name = materials.get(tuple(rgb), "paint")
+    if name not in slots:
+        slots.append(name)
+    return slots.index(name)
 
 
 # ---------------------------------------------------------------- finishing and export
@@ -276,10 +291,15 @@ def finish_and_export(part, folder, report, formats=("dae", "glb")):
     anchor_faces = []
     for name, pos in part.anchors:
         s = 0.006
-        pts = [pos + Vector(d) * s for d in ((1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1))]
+        if name in part.ground_markers:
+            corners, triangles = ((1, 0, 1), (1, 0, -1), (-1, 0, -1), (-1, 0, 1)), ((0, 2, 1), (0, 3, 2))
+        else:
+            corners = ((1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1))
+            triangles = ((0, 1, 2), (0, 3, 1), (0, 2, 3), (1, 3, 2))
+        pts = [pos + Vector(d) * s for d in corners]
         vs = [bm.verts.new(p) for p in pts]
         fs = []
-        for tri in ((0, 1, 2), (0, 3, 1), (0, 2, 3), (1, 3, 2)):
+        for tri in triangles:
             f = bm.faces.new([vs[i] for i in tri])
             f[tag] = _color_tag(MARKER)
             fs.append(f)
@@ -287,6 +307,7 @@ def finish_and_export(part, folder, report, formats=("dae", "glb")):
 
     # Colours: explicit tags first, then the part's colour rule, else primary paint.
     bm.faces.ensure_lookup_table()
+    material_slots = []
     paint = bm.loops.layers.color.new("paint")
     layers = [(name, bm.loops.layers.color.new(name), verts) for name, verts in anchor_faces]
     for f in bm.faces:
@@ -297,6 +318,8 @@ def finish_and_export(part, folder, report, formats=("dae", "glb")):
             rgb = part.color_fn(f.calc_center_median(), f.normal)
         else:
             rgb = PRIMARY
+        if part.materials is not None:
+            f.material_index = _material_slot(part.materials, rgb, material_slots)
         for loop in f.loops:
             loop[paint] = (*rgb, 1.0)
             for _, layer, verts in layers:
@@ -312,6 +335,8 @@ def finish_and_export(part, folder, report, formats=("dae", "glb")):
     for v in bm.verts:
         v.co = to_blender(v.co)
     bm.to_mesh(mesh)
+    for name in material_slots:
+        mesh.materials.append(bpy.data.materials.get(name) or bpy.data.materials.new(name))
     tris = sum(len(f.verts) - 2 for f in bm.faces)
     bm.free()
     obj.data = mesh
@@ -1260,6 +1285,7 @@ def all_parts():
     yield tow_hitch()
     yield cargo_crate()
     yield trailer()
+    yield from make_ship_parts.ship_parts(sys.modules[__name__])
 
 
 def main():
