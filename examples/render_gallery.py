@@ -24,7 +24,7 @@ except ImportError:
 
 IMAGE_SIZE = (640, 400)
 COLLAGE_COLUMNS = 4
-CELL = (4.2, 11.0)  # metres between vehicles on the collage grid: across, and front to back
+GAP = (2.4, 5.0)  # metres between vehicles on the collage: across, and front to back
 
 
 def reset_scene():
@@ -145,16 +145,23 @@ def main():
         name = os.path.splitext(os.path.basename(path))[0]
         render(scene, os.path.join(folder, name + ".png"), IMAGE_SIZE)
 
-    # The collage: every vehicle on its own grid cell, seen from the same angle.
+    # The collage: the vehicles in rows, seen from the same angle. Each takes as much room as it
+    # needs across (a spaceship with its wings is three cars wide), each row as much as its
+    # longest vehicle front to back.
     scene = reset_scene()
     everything = []
+    across, row_start, row_length = 0.0, 0.0, 0.0
     for i, path in enumerate(files):
+        if i and i % COLLAGE_COLUMNS == 0:
+            across, row_start, row_length = 0.0, row_start + row_length + GAP[1], 0.0
         roots, meshes = import_vehicle(path)
-        col, row = i % COLLAGE_COLUMNS, i // COLLAGE_COLUMNS
-        offset = Vector((col * CELL[0], row * CELL[1], 0.0))
+        lo, hi = bounds(meshes)
+        offset = Vector((across - lo.x, row_start - lo.y, 0.0))
         for obj in roots:
             obj.location += offset
         bpy.context.view_layer.update()
+        across += hi.x - lo.x + GAP[0]
+        row_length = max(row_length, hi.y - lo.y)
         everything += meshes
     lo, hi = bounds(everything)
     add_ground(scene, 400.0, (lo + hi) / 2)

@@ -35,7 +35,8 @@ Examples& examples() {
   static Examples* all = [] {
     auto* e = new Examples;
     const char* roots[] = {"examples/hatchback/hatchback.mcl", "examples/pickup/pickup.mcl", "examples/van/van.mcl",
-                           "examples/sports/sports.mcl", "examples/thesis/fig4_2.mcl"};
+                           "examples/sports/sports.mcl", "examples/thesis/fig4_2.mcl",
+                           "examples/spaceship/spaceship.mcl"};
     FileSystemLoader disk;
     for (const char* root : roots) {
       AnalysisOptions options;
