@@ -1,6 +1,7 @@
 // The example rule sets in examples/ across their whole attribute space: each one analyses
 // with no finding at all, and many random draws (attributes and seeds) give valid glTF,
-// wheels standing on y = 0, every part attached to the rest, and different vehicles.
+// wheels standing on y = 0, every part attached to the rest, and different vehicles. The
+// spaceship, which stands on landing gear instead of wheels, has cases of its own.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "../generator/gltf_validator.h"
+#include "glb_reader.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
@@ -23,6 +25,7 @@ using namespace mcl;
 const char* const kExamples[] = {"hatchback/hatchback.mcl", "sports/sports.mcl", "pickup/pickup.mcl",
                                  "van/van.mcl", "thesis/fig4_2.mcl"};
 constexpr int kDraws = 60;
+const char* const kSpaceship = "spaceship/spaceship.mcl";
 
 std::string examplePath(const std::string& name) { return std::string(MCL_SOURCE_DIR) + "/examples/" + name; }
 
@@ -99,10 +102,32 @@ bool underRule(const engine::Scene& scene, std::uint32_t node, const std::string
 
 bool isTyre(const std::string& model) { return model.find("Tyre") != std::string::npos; }
 
+// Keeps a generated vehicle's .glb (in `dir`, a test::outputDirectory) for the glTF-Validator run
+// at the end of a case.
+void keepForValidation(const std::string& dir, const std::string& stem, const std::string& bytes,
+                       std::vector<std::string>& written) {
+  const std::string file = dir + "/" + stem + ".glb";
+  std::string error;
+  REQUIRE(mcl::writeFileAtomically(file, bytes, error));
+  written.push_back(file);
+}
+
+void checkValidGltf(const std::vector<std::string>& written) {
+  const auto outcome = test::validateGltfFiles(written);
+  if (outcome.skipped) {
+    WARN("glTF-Validator unavailable: validation skipped");
+    return;
+  }
+  INFO(outcome.output);
+  CHECK(outcome.passed);
+}
+
 }  // namespace
 
 TEST_CASE("every example rule set analyses with no finding at all", "[examples]") {
-  for (const char* name : kExamples) {
+  std::vector<const char*> all(std::begin(kExamples), std::end(kExamples));
+  all.push_back(kSpaceship);
+  for (const char* name : all) {
     INFO(name);
     const Loaded loaded = load(examplePath(name));
     INFO(describe(loaded.diagnostics));
@@ -182,24 +207,15 @@ TEST_CASE("random draws of every example give grounded, attached, varied, valid 
       signatures.insert(signature);
 
       if (draw < 4) {
-        std::string bytes, error;
+        std::string bytes;
         engine::writeGlb(scene, {}, bytes);
-        const std::string file = dir + "/" + std::filesystem::path(name).stem().string() + "-" +
-                                 std::to_string(draw) + ".glb";
-        REQUIRE(mcl::writeFileAtomically(file, bytes, error));
-        written.push_back(file);
+        keepForValidation(dir, std::filesystem::path(name).stem().string() + "-" + std::to_string(draw), bytes, written);
       }
     }
     INFO(name);
     CHECK(signatures.size() == static_cast<std::size_t>(kDraws));  // no two draws alike
   }
-  const auto outcome = test::validateGltfFiles(written);
-  if (outcome.skipped) {
-    WARN("glTF-Validator unavailable: validation skipped");
-    return;
-  }
-  INFO(outcome.output);
-  CHECK(outcome.passed);
+  checkValidGltf(written);
 }
 
 TEST_CASE("every part of the library loads with its paint layer and a sensible size", "[examples]") {
@@ -225,4 +241,112 @@ TEST_CASE("every part of the library loads with its paint layer and a sensible s
     }
   }
   CHECK(parts >= 30);
+}
+
+namespace {
+
+struct PlacedBox {
+  std::string model;
+  Box box;
+};
+
+// The spaceship generated and written as .glb, read back: each part's bounds in the world frame,
+// through the node transforms the file holds (rotations included).
+std::vector<PlacedBox> generateShip(engine::Generator& generator, std::uint64_t seed, bool landed,
+                                    std::string* glbBytes = nullptr) {
+  engine::GenerationRequest request;
+  request.randomize = true;
+  request.seed = seed;
+  request.values.push_back({"landed", landed ? 1.0 : 0.0});
+  engine::Scene scene;
+  std::vector<Diagnostic> errors;
+  REQUIRE(generator.generate(request, scene, errors));
+  std::string bytes;
+  engine::writeGlb(scene, {}, bytes);
+  std::vector<PlacedBox> parts;
+  for (const test::WorldMesh& mesh : test::worldMeshes(test::parseGlb(bytes))) {
+    PlacedBox placed{mesh.name, {}};
+    for (const glm::vec3& p : mesh.positions) placed.box.add(p);
+    parts.push_back(placed);
+  }
+  if (glbBytes) *glbBytes = std::move(bytes);
+  return parts;
+}
+
+bool isLeg(const std::string& model) { return model.rfind("Leg", 0) == 0; }
+
+// The spaceship's program, loaded once for all its cases.
+std::shared_ptr<const engine::CompiledProgram> spaceship() {
+  static const Loaded loaded = load(examplePath(kSpaceship));
+  REQUIRE(loaded.compiled != nullptr);
+  return loaded.compiled;
+}
+
+}  // namespace
+
+TEST_CASE("a landed spaceship stands on its landing gear, every foot on the ground", "[examples][spaceship]") {
+  engine::Generator generator(spaceship());
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    INFO("spaceship --randomize --seed " << seed << " --set landed=true");
+    const std::vector<PlacedBox> parts = generateShip(generator, seed, true);
+    Box all;
+    int legs = 0;
+    for (const PlacedBox& part : parts) {
+      all.add(part.box.lo), all.add(part.box.hi);
+      if (!isLeg(part.model)) continue;
+      ++legs;
+      CHECK(std::abs(part.box.lo.y) < 0.001f);  // each foot, not only the lowest
+    }
+    CHECK(legs == 3);
+    CHECK(std::abs(all.lo.y) < 0.001f);  // nothing reaches below the feet
+    std::vector<Box> boxes;
+    for (const PlacedBox& part : parts) boxes.push_back(part.box);
+    CHECK(attachedGroups(boxes, 0.03f) == 1);
+  }
+}
+
+TEST_CASE("a spaceship in flight stows its gear and lights its thrusters", "[examples][spaceship]") {
+  engine::Generator generator(spaceship());
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    INFO("spaceship --randomize --seed " << seed << " --set landed=false");
+    int thrusters = 0, plumes = 0;
+    for (const PlacedBox& part : generateShip(generator, seed, false)) {
+      if (isLeg(part.model)) CHECK(part.box.lo.y > 0.5f);
+      thrusters += part.model == "Thruster";
+      plumes += part.model == "Exhaust";
+    }
+    CHECK(thrusters >= 1);
+    CHECK(plumes == thrusters);
+  }
+}
+
+TEST_CASE("the spaceship's wings, side engines and rear legs mirror each other", "[examples][spaceship]") {
+  engine::Generator generator(spaceship());
+  const std::string dir = test::outputDirectory("spaceship");
+  std::vector<std::string> written;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    INFO("spaceship --randomize --seed " << seed);
+    std::string bytes;
+    const std::vector<PlacedBox> parts = generateShip(generator, seed, seed % 4 != 0, &bytes);
+    // Every part has a partner of the same model whose bounds are its own mirrored across
+    // x = 0 (a part on the centre line is its own partner): fins at the same angles on both
+    // sides, engines toed out alike, legs splayed alike.
+    int offCentre = 0;
+    for (const PlacedBox& part : parts) {
+      INFO(part.model << " at x " << part.box.lo.x << " .. " << part.box.hi.x);
+      const bool centred = std::abs(part.box.lo.x + part.box.hi.x) < 0.002f;
+      offCentre += !centred;
+      const bool partnered = std::any_of(parts.begin(), parts.end(), [&](const PlacedBox& other) {
+        if (other.model != part.model) return false;
+        const glm::vec3 mirroredLo(-part.box.hi.x, part.box.lo.y, part.box.lo.z);
+        const glm::vec3 mirroredHi(-part.box.lo.x, part.box.hi.y, part.box.hi.z);
+        return glm::all(glm::lessThan(glm::abs(other.box.lo - mirroredLo), glm::vec3(0.002f))) &&
+               glm::all(glm::lessThan(glm::abs(other.box.hi - mirroredHi), glm::vec3(0.002f)));
+      });
+      CHECK(partnered);
+    }
+    CHECK(offCentre >= 4);  // at least the wings and the rear legs stand off the centre line
+    if (seed <= 3) keepForValidation(dir, "spaceship-" + std::to_string(seed), bytes, written);
+  }
+  checkValidGltf(written);
 }
