@@ -163,6 +163,8 @@ def ship_hull(kit):
     p.anchor("engine_right", (-(ea - 0.12), ecy, engine_z))
     p.anchor("engine_center", (0, TAIL_Y, -4.04))
     p.anchor("tail", (0, TAIL_Y, -3.25))
+    antenna_z = -1.45
+    p.anchor("antenna", (0, hull_outline(antenna_z)[1] + hull_outline(antenna_z)[3] - 0.02, antenna_z))
     p.anchor("gear_front", (0, GEAR_H, 1.0))
     p.anchor("gear_rear_left", (0.55, GEAR_H, -1.6))
     p.anchor("gear_rear_right", (-0.55, GEAR_H, -1.6))
@@ -271,6 +273,22 @@ def ship_plume(kit):
     return p
 
 
+# ---------------------------------------------------------------- antenna (origin: foot of the mast)
+def ship_antenna(kit):
+    """A mast with a dish and a light at the top, standing up from its foot; the rules rake it
+    back with `rotate`."""
+    p = kit.Part("ship_antenna")
+    p.box((0, 0.04, 0), (0.22, 0.10, 0.30), DARK_METAL, bevel=0.03)
+    beam(kit, p, (0, -0.05, 0), (0, 1.0, 0), 0.05, METAL)
+    p.revolve([(0.0, 0.0), (0.18, 0.07), (0.19, 0.085), (0.03, 0.035), (0.0, 0.035)], segments=20, axis="z",
+              center=(0, 0.82, -0.02), color=kit.PRIMARY)  # the dish, facing forward
+    p.revolve([(0.0, -0.04), (0.035, -0.02), (0.035, 0.02), (0.0, 0.04)], segments=12, axis="y",
+              center=(0, 1.02, 0), color=ENGINE_GLOW)
+    p.key("tall", lambda q: Vector((q.x, q.y + 0.5 * kit.clamp(q.y / 1.0), q.z)))   # a longer mast
+    p.key("long", lambda q: Vector((q.x * (1 + 0.4 * kit.clamp((q.y - 0.6) / 0.1)), q.y, q.z)))  # a wider dish
+    return p
+
+
 # ---------------------------------------------------------------- landing gear (origin: mount)
 FOOT_OUT = 0.35  # the foot stands this far out (+X) from the mount
 
@@ -330,7 +348,8 @@ def ship_parts(kit):
     global _KIT
     _KIT = kit
     parts = [ship_hull(kit), ship_canopy(kit), ship_fin(kit), ship_engine(kit), ship_plume(kit),
-             ship_gear(kit, "ship_gear_strut", 0.11, 0.22), ship_gear(kit, "ship_gear_heavy", 0.19, 0.30)]
+             ship_antenna(kit), ship_gear(kit, "ship_gear_strut", 0.11, 0.22),
+             ship_gear(kit, "ship_gear_heavy", 0.19, 0.30)]
     materials = material_names(kit)
     for part in parts:
         part.materials = materials
