@@ -1,5 +1,6 @@
 #include "embedded_program.h"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -39,6 +40,7 @@ mcl_attribute_type typeOf(ast::AttrType type) {
     case ast::AttrType::Int: return MCL_TYPE_INT;
     case ast::AttrType::Float: return MCL_TYPE_FLOAT;
     case ast::AttrType::Bool: return MCL_TYPE_BOOL;
+    case ast::AttrType::Enum: return MCL_TYPE_ENUM;
   }
   return MCL_TYPE_FLOAT;
 }
@@ -240,13 +242,24 @@ bool mcl_program::setValue(const std::string& name, double value, ValueKind kind
 }
 
 bool mcl_program::setText(const std::string& name, const std::string& text, Failure& failure) {
-  double value = 0;
+  engine::AttributeValue setting;
   std::string error;
-  if (!engine::parseAttributeValue(name, text, value, error)) {
+  if (!engine::parseAttributeText(name, text, setting, error)) {
     if (!findAttribute(name, failure)) return false;  // an unknown name is the first thing to say
     return fail(failure, MCL_ERROR_ATTRIBUTE_TYPE, "attribute " + error);
   }
-  return setValue(name, value, ValueKind::Text, failure);
+  if (!setting.valueName.empty()) {  // an enum's value by name (1.2): set as its index
+    const mcl_attribute* attribute = findAttribute(name, failure);
+    if (!attribute) return false;
+    const engine::AttributeSlot& slot = compiled_->attributes()[static_cast<std::size_t>(attribute - attributeViews_.data())];
+    const auto at = std::find(slot.enumValues.begin(), slot.enumValues.end(), setting.valueName);
+    if (at == slot.enumValues.end())
+      return fail(failure, MCL_ERROR_ATTRIBUTE_TYPE,
+                  "attribute " + name + ": '" + setting.valueName + "' is not " +
+                      (slot.type == ast::AttrType::Enum ? "one of its values" : "a number, true or false"));
+    setting.value = static_cast<double>(at - slot.enumValues.begin());
+  }
+  return setValue(name, setting.value, ValueKind::Text, failure);
 }
 
 bool mcl_program::value(const std::string& name, double& value, Failure& failure) const {

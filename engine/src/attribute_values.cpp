@@ -19,6 +19,14 @@ bool parseAttributeValue(std::string_view name, std::string_view text, double& v
   return true;
 }
 
+bool parseAttributeText(std::string_view name, std::string_view text, AttributeValue& out, std::string& error) {
+  const bool word = !text.empty() && ((text[0] >= 'a' && text[0] <= 'z') || text[0] == '_') && text != "true" &&
+                    text != "false" && text != "inf" && text != "nan" && text != "infinity";
+  if (!word) return parseAttributeValue(name, text, out.value, error);
+  out.valueName = std::string(text);
+  return true;
+}
+
 bool parseAttributeSetting(std::string_view setting, AttributeValue& out, std::string& error) {
   const auto eq = setting.find('=');
   if (eq == std::string_view::npos || eq == 0) {
@@ -26,7 +34,7 @@ bool parseAttributeSetting(std::string_view setting, AttributeValue& out, std::s
     return false;
   }
   out.name = std::string(setting.substr(0, eq));
-  return parseAttributeValue(out.name, setting.substr(eq + 1), out.value, error);
+  return parseAttributeText(out.name, setting.substr(eq + 1), out, error);
 }
 
 }  // namespace mcl::engine

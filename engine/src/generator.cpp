@@ -4,10 +4,16 @@
 // container also carries the reflection its mirror() ancestors impose (x → sign·x + offset).
 // Snapping uses design-space anchors, so a mirrored subtree is exactly the reflection of the
 // same subtree unmirrored, whether the snapped-to part lies inside or outside of it.
+//
+// rotate() (1.2) is real geometry, so it is part of design space: a container below a rotation
+// keeps its origin, box and scale in its own frame ("local"), and carries the rigid map from that
+// frame to design space (design = rotation · local + shift). A container without a rotation above
+// it has the identity map and takes none of these steps, so 1.1 output stays as it was.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "generator_internal.h"
 #include "mcl/engine/export.h"
@@ -24,6 +30,20 @@ constexpr std::uint32_t kDeepestSupported = 250;
 #else
 constexpr std::uint32_t kDeepestSupported = 1000;
 #endif
+
+// The rotation of rotate(pitch, yaw, roll, …) in degrees: Ry(yaw) · Rx(pitch) · Rz(roll), each
+// right-handed (yaw turns +Z towards +X, pitch +Y towards +Z, roll +X towards +Y).
+glm::dmat3 rotationMatrix(double pitch, double yaw, double roll) {
+  const double kRadians = 3.14159265358979323846 / 180.0;
+  const double cp = std::cos(pitch * kRadians), sp = std::sin(pitch * kRadians);
+  const double cy = std::cos(yaw * kRadians), sy = std::sin(yaw * kRadians);
+  const double cr = std::cos(roll * kRadians), sr = std::sin(roll * kRadians);
+  // glm matrices are built column by column.
+  const glm::dmat3 rx(glm::dvec3(1, 0, 0), glm::dvec3(0, cp, sp), glm::dvec3(0, -sp, cp));
+  const glm::dmat3 ry(glm::dvec3(cy, 0, -sy), glm::dvec3(0, 1, 0), glm::dvec3(sy, 0, cy));
+  const glm::dmat3 rz(glm::dvec3(cr, sr, 0), glm::dvec3(-sr, cr, 0), glm::dvec3(0, 0, 1));
+  return ry * rx * rz;
+}
 
 std::string formatNumber(double value) {
   char text[32];
@@ -62,6 +82,31 @@ bool parseHexColor(const std::string& text, glm::vec3& linear) {
   return true;
 }
 
+// "'sedan', 'coupe', 'wagon'"
+static std::string enumValueList(const AttributeSlot& slot) {
+  std::string out;
+  for (const auto& v : slot.enumValues) out += (out.empty() ? "'" : ", '") + v + "'";
+  return out;
+}
+
+// The index of `valueName` among the values of enum `slot`; false with `message` set if none.
+static bool enumIndex(const AttributeSlot& slot, const std::string& valueName, double& index, std::string& message) {
+  if (slot.type != ast::AttrType::Enum) {
+    message = "attribute '" + slot.name + "' is " + ast::attrTypeName(slot.type) + ", so '" + valueName +
+              "' is no value of it (a number" + (slot.type == ast::AttrType::Bool ? ", true or false" : "") + " is)";
+    return false;
+  }
+  for (std::size_t i = 0; i < slot.enumValues.size(); ++i)
+    if (slot.enumValues[i] == valueName) {
+      index = static_cast<double>(i);
+      return true;
+    }
+  message = "enum attribute '" + slot.name + "' has no value '" + valueName + "'; its values are " + enumValueList(slot);
+  const auto near = nearestNames(valueName, slot.enumValues);
+  if (!near.empty()) message += "; did you mean '" + near.front() + "'?";
+  return false;
+}
+
 ValueProblem checkAttributeValue(const AttributeSlot& slot, double value, std::string* message) {
   const auto fail = [&](ValueProblem problem, const std::string& why) {
     if (message) *message = "attribute '" + slot.name + "' = " + formatNumber(value) + " " + why;
@@ -72,6 +117,8 @@ ValueProblem checkAttributeValue(const AttributeSlot& slot, double value, std::s
     return fail(ValueProblem::NotBool, "must be true or false");
   if (slot.type == ast::AttrType::Int && value != std::floor(value))
     return fail(ValueProblem::NotWhole, "must be a whole number (int)");
+  if (slot.type == ast::AttrType::Enum && (value != std::floor(value) || value < 0 || value >= static_cast<double>(slot.enumValues.size())))
+    return fail(ValueProblem::OutOfRange, "is not the index of one of its values (" + enumValueList(slot) + ")");
   if (slot.hasRange && (value < slot.min || value > slot.max))
     return fail(ValueProblem::OutOfRange,
                 "is outside its range [" + formatNumber(slot.min) + ", " + formatNumber(slot.max) + "]");
@@ -103,12 +150,18 @@ bool CompiledProgram::resolveAttributes(const GenerationRequest& request, std::v
     const AttributeSlot& s = slots[slot];
     const SourceLocation where = s.definition.file == kNoFile ? data_->startLocation : s.definition;
     std::string problem;
-    if (checkAttributeValue(s, v.value, &problem) != ValueProblem::None) {
+    double value = v.value;
+    if (!v.valueName.empty() && !enumIndex(s, v.valueName, value, problem)) {
       errors.push_back(makeDiagnostic(codes::InvalidAttributeValue, where, std::move(problem)));
       ok = false;
       continue;
     }
-    values[slot] = v.value;
+    if (checkAttributeValue(s, value, &problem) != ValueProblem::None) {
+      errors.push_back(makeDiagnostic(codes::InvalidAttributeValue, where, std::move(problem)));
+      ok = false;
+      continue;
+    }
+    values[slot] = value;
     given[slot] = true;
   }
   for (std::uint32_t i = 0; i < slots.size(); ++i) {
@@ -121,6 +174,8 @@ bool CompiledProgram::resolveAttributes(const GenerationRequest& request, std::v
     for (char c : s.name) h = mix64(h ^ static_cast<unsigned char>(c));
     const double u = unitInterval(h);
     if (s.type == ast::AttrType::Bool) values[i] = u < 0.5 ? 0 : 1;
+    else if (s.type == ast::AttrType::Enum && !s.enumValues.empty())  // uniform over the values
+      values[i] = std::min(static_cast<double>(s.enumValues.size() - 1), std::floor(u * static_cast<double>(s.enumValues.size())));
     else if (!s.hasRange) continue;
     else if (s.type == ast::AttrType::Int) {
       const double lo = std::ceil(s.min), hi = std::floor(s.max);
@@ -141,8 +196,12 @@ struct Generator::Workspace {
     glm::dvec3 size{0.0};
     glm::dvec3 scale{1.0};
     double mirrorSign = 1, mirrorOffset = 0;  // world.x = sign · design.x + offset
+    bool rotated = false;                      // a rotate() at or above it: the map below is not the identity
+    glm::dmat3 rotation{1.0};                  // design = rotation · local + shift
+    glm::dvec3 shift{0.0};
     std::uint32_t rule = kNone;
     std::uint32_t depth = 0;
+    std::uint32_t paramsBegin = 0;                 // into params: the arguments its rule runs with (1.2)
     std::uint32_t shapeBegin = 0, shapeEnd = 0;    // into shapes
     std::uint32_t renderBegin = 0, renderEnd = 0;  // into renders
   };
@@ -167,6 +226,7 @@ struct Generator::Workspace {
   std::vector<Decision> decisions;
   std::vector<double> stack;
   std::vector<double> attributes;
+  std::vector<double> params;  // per container, its rule's arguments (a model as its index)
   std::vector<std::uint64_t> randDraws;  // per rand() call site: how many values it drew
   std::vector<float> scratchWeights;
   std::vector<SceneMesh> meshPool;  // meshes of the previous generation, buffers kept
@@ -191,6 +251,7 @@ class Run {
     w_.renders.clear();
     w_.weights.clear();
     w_.decisions.clear();
+    w_.params.clear();
     w_.triangles = 0;
     w_.randDraws.assign(data_.randSites, 0);
     w_.stack.resize(data_.maxStack + 4);
@@ -222,6 +283,7 @@ class Run {
         case Op::Index: stack[++top] = index; break;
         case Op::Count: stack[++top] = count; break;
         case Op::Parent: stack[++top] = parent[static_cast<int>(in.arg)]; break;
+        case Op::Parameter: stack[++top] = w_.params[w_.containers[container].paramsBegin + in.arg]; break;
         case Op::Negate: stack[top] = -stack[top]; break;
         case Op::Not: stack[top] = stack[top] != 0 ? 0 : 1; break;
         case Op::Abs: stack[top] = std::fabs(stack[top]); break;
@@ -288,6 +350,34 @@ class Run {
 
   // ---- containers ----
 
+  // The arguments of `call` for a container its rule runs in, evaluated by value in the caller's
+  // container `parent` (1.2); returns where they begin in params.
+  std::uint32_t bindArguments(std::uint32_t parent, const CompiledCall& call, std::uint32_t copy, std::uint32_t copies) {
+    const auto begin = static_cast<std::uint32_t>(w_.params.size());
+    for (std::uint32_t a = 0; a < call.argumentCount; ++a) {
+      const CompiledArgument& argument = data_.arguments[call.firstArgument + a];
+      double value;
+      if (argument.expr != kNone) value = eval(argument.expr, parent, copy, copies);
+      else if (argument.model != kNone) value = argument.model;
+      else value = w_.params[w_.containers[parent].paramsBegin + argument.modelParameter];
+      w_.params.push_back(argument.whole ? std::floor(value) : value);
+    }
+    return begin;
+  }
+
+  // The model a render or snap names: by name, or through a model parameter.
+  std::uint32_t modelOf(std::uint32_t container, const CompiledCall& call) const {
+    if (call.modelParameter == kNone) return call.model;
+    return static_cast<std::uint32_t>(w_.params[w_.containers[container].paramsBegin + call.modelParameter]);
+  }
+
+  std::uint32_t addContainer(std::uint32_t parent, const CompiledCall& call, std::uint32_t copy, std::uint32_t copies) {
+    const std::uint32_t params = bindArguments(parent, call, copy, copies);
+    const std::uint32_t child = addContainer(parent, call.rule, call.location);
+    w_.containers[child].paramsBegin = params;
+    return child;
+  }
+
   std::uint32_t addContainer(std::uint32_t parent, std::uint32_t rule, SourceLocation call) {
     const auto index = static_cast<std::uint32_t>(scene_.nodes.size());
     SceneNode node;
@@ -304,14 +394,26 @@ class Run {
       c.scale = p.scale;
       c.mirrorSign = p.mirrorSign;
       c.mirrorOffset = p.mirrorOffset;
+      c.rotated = p.rotated;
+      c.rotation = p.rotation;
+      c.shift = p.shift;
       scene_.nodes[parent].children.push_back(index);
     }
     w_.containers.push_back(c);
     return index;
   }
 
+  // A container's local point in design space, and back (rotate(), 1.2).
+  static glm::dvec3 design(const W::Container& c, const glm::dvec3& local) {
+    return c.rotated ? c.rotation * local + c.shift : local;
+  }
+  static glm::dvec3 local(const W::Container& c, const glm::dvec3& designed) {
+    return c.rotated ? glm::transpose(c.rotation) * (designed - c.shift) : designed;
+  }
+
   // Fills the node's frame data from its container once origin, size and reflection are set.
   void finishNode(std::uint32_t index) {
+    if (w_.containers[index].rotated) return finishRotatedNode(index);
     const W::Container& c = w_.containers[index];
     SceneNode& node = scene_.nodes[index];
     const auto world = [&](const glm::dvec3& p) {
@@ -323,6 +425,28 @@ class Run {
     const glm::dvec3 hi(c.origin.x + c.size.x / 2, c.origin.y + c.size.y, c.origin.z + c.size.z / 2);
     node.boxMin = glm::min(world(lo), world(hi));
     node.boxMax = glm::max(world(lo), world(hi));
+    node.scale = glm::vec3(c.scale);
+    node.mirrored = c.mirrorSign < 0;
+    node.translation = node.parent == kNone ? node.origin : node.origin - scene_.nodes[node.parent].origin;
+  }
+
+  // finishNode() below a rotation: the box in the vehicle's frame holds the rotated box's corners.
+  void finishRotatedNode(std::uint32_t index) {
+    const W::Container& c = w_.containers[index];
+    SceneNode& node = scene_.nodes[index];
+    const auto world = [&](const glm::dvec3& p) {
+      const glm::dvec3 d = design(c, p);
+      return glm::vec3(static_cast<float>(c.mirrorSign * d.x + c.mirrorOffset), static_cast<float>(d.y), static_cast<float>(d.z));
+    };
+    node.origin = world(c.origin);
+    node.boxMin = glm::vec3(std::numeric_limits<float>::infinity());
+    node.boxMax = -node.boxMin;
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec3 p(c.origin.x + (corner & 1 ? 0.5 : -0.5) * c.size.x, c.origin.y + (corner & 2 ? c.size.y : 0.0),
+                         c.origin.z + (corner & 4 ? 0.5 : -0.5) * c.size.z);
+      node.boxMin = glm::min(node.boxMin, world(p));
+      node.boxMax = glm::max(node.boxMax, world(p));
+    }
     node.scale = glm::vec3(c.scale);
     node.mirrored = c.mirrorSign < 0;
     node.translation = node.parent == kNone ? node.origin : node.origin - scene_.nodes[node.parent].origin;
@@ -404,7 +528,8 @@ class Run {
         switch (decision.call->function) {
           case BuiltinFunction::Container: ok = childContainer(container, *decision.call, copy, decision.copies); break;
           case BuiltinFunction::SnapContainer: ok = snapContainer(container, *decision.call, copy, decision.copies); break;
-          case BuiltinFunction::Mirror: ok = mirrorContainer(container, *decision.call); break;
+          case BuiltinFunction::Mirror: ok = mirrorContainer(container, *decision.call, copy, decision.copies); break;
+          case BuiltinFunction::Rotate: ok = rotateContainer(container, *decision.call, copy, decision.copies); break;
           default: break;
         }
         if (!ok) return false;
@@ -446,7 +571,7 @@ class Run {
       const int side = call.align[axis];
       boxLo[axis] = side > 0 ? hi[axis] - size[axis] : side < 0 ? lo[axis] : (lo[axis] + hi[axis] - size[axis]) / 2;
     }
-    const std::uint32_t child = addContainer(parent, call.rule, call.location);
+    const std::uint32_t child = addContainer(parent, call, copy, copies);
     W::Container& c = w_.containers[child];
     c.size = size;
     c.origin = glm::dvec3(boxLo.x + size.x / 2, boxLo.y, boxLo.z + size.z / 2);
@@ -458,39 +583,69 @@ class Run {
   bool snapContainer(std::uint32_t parent, const CompiledCall& call, std::uint32_t copy, std::uint32_t copies) {
     glm::dvec3 factors;
     if (!scaleFactors(parent, call, copy, copies, factors) || !checkNewContainer(parent, call)) return false;
-    glm::dvec3 anchor;
+    glm::dvec3 anchor(0.0);
     if (!findAnchor(parent, call, anchor)) return false;
     const W::Container p = w_.containers[parent];
-    const std::uint32_t child = addContainer(parent, call.rule, call.location);
+    const std::uint32_t child = addContainer(parent, call, copy, copies);
     W::Container& c = w_.containers[child];
     c.size = p.size * factors;
-    c.origin = anchor;
+    c.origin = local(p, anchor);
     c.scale = p.scale * factors;
     finishNode(child);
     return runRule(child);
   }
 
-  bool mirrorContainer(std::uint32_t parent, const CompiledCall& call) {
+  bool mirrorContainer(std::uint32_t parent, const CompiledCall& call, std::uint32_t copy, std::uint32_t copies) {
     if (!checkNewContainer(parent, call)) return false;
     const W::Container p = w_.containers[parent];
-    const std::uint32_t child = addContainer(parent, call.rule, call.location);
+    const std::uint32_t child = addContainer(parent, call, copy, copies);
     W::Container& c = w_.containers[child];
     c.size = p.size;
     c.origin = p.origin;
     // Reflect about the plane x = origin.x (design space), then apply the parent's reflection.
     c.mirrorSign = -p.mirrorSign;
-    c.mirrorOffset = p.mirrorSign * 2 * p.origin.x + p.mirrorOffset;
+    c.mirrorOffset = p.mirrorSign * 2 * design(p, p.origin).x + p.mirrorOffset;
+    finishNode(child);
+    return runRule(child);
+  }
+
+  // rotate(yaw, Rule) / rotate(pitch, yaw, roll, Rule) (1.2): the parent's box and origin, turned
+  // about that origin. Degrees, right-handed, applied as yaw about +Y, then pitch about the turned
+  // +X, then roll about the turned +Z (intrinsic Y-X-Z; docs/language.md).
+  bool rotateContainer(std::uint32_t parent, const CompiledCall& call, std::uint32_t copy, std::uint32_t copies) {
+    if (!checkNewContainer(parent, call)) return false;
+    double degrees[3] = {0, 0, 0};
+    for (int axis = 0; axis < 3; ++axis) {
+      if (call.angles[axis] == kNone) continue;
+      degrees[axis] = eval(call.angles[axis], parent, copy, copies);
+      if (!std::isfinite(degrees[axis]))
+        return fail(codes::InvalidNumber, data_.exprs[call.angles[axis]].location,
+                    std::string("rotation angle ") + (axis == 0 ? "pitch" : axis == 1 ? "yaw" : "roll") + " is " +
+                        formatNumber(degrees[axis]),
+                    parent);
+    }
+    const W::Container p = w_.containers[parent];
+    const std::uint32_t child = addContainer(parent, call, copy, copies);
+    W::Container& c = w_.containers[child];
+    c.size = p.size;
+    c.origin = p.origin;
+    const glm::dmat3 turn = rotationMatrix(degrees[0], degrees[1], degrees[2]);
+    // design(p) = P·(o + T·(local − o)) + s, with P and s the parent's map and o its origin.
+    c.rotated = true;
+    c.rotation = p.rotation * turn;
+    c.shift = p.rotation * (p.origin - turn * p.origin) + p.shift;
     finishNode(child);
     return runRule(child);
   }
 
   // The design-space anchor of the nearest rendering of call.model in `container` or above.
   bool findAnchor(std::uint32_t container, const CompiledCall& call, glm::dvec3& out) {
-    const CompiledModel& model = data_.models[call.model];
+    const std::uint32_t modelIndex = modelOf(container, call);
+    const CompiledModel& model = data_.models[modelIndex];
     for (std::uint32_t c = container; c != kNone; c = scene_.nodes[c].parent) {
       const W::Container& holder = w_.containers[c];
       for (std::uint32_t r = holder.renderBegin; r < holder.renderEnd; ++r) {
-        if (w_.renders[r].model != call.model) continue;
+        if (w_.renders[r].model != modelIndex) continue;
         const std::size_t keys = model.part->shapeKeys.size();
         w_.scratchWeights.assign(w_.weights.begin() + w_.renders[r].weightsBegin,
                                  w_.weights.begin() + w_.renders[r].weightsBegin + keys);
@@ -498,7 +653,7 @@ class Run {
         if (!model.part->anchorPosition(call.anchor, w_.scratchWeights, local))
           return fail(codes::SnapTargetMissing, call.location, "model " + model.name + " has no anchor '" + call.anchor + "'",
                       container);
-        out = holder.origin + holder.scale * glm::dvec3(local);
+        out = design(holder, holder.origin + holder.scale * glm::dvec3(local));
         return true;
       }
     }
@@ -521,7 +676,8 @@ class Run {
   }
 
   bool render(std::uint32_t container, const CompiledCall& call) {
-    const CompiledModel& model = data_.models[call.model];
+    const std::uint32_t modelIndex = modelOf(container, call);
+    const CompiledModel& model = data_.models[modelIndex];
     const Part& part = *model.part;
     const std::size_t triangles = part.indices.size() / 3;
     if (w_.triangles + triangles > request_.limits.maxTriangles)
@@ -530,7 +686,7 @@ class Run {
     w_.triangles += triangles;
 
     w_.currentNode = container;
-    W::RenderRecord record{call.model, static_cast<std::uint32_t>(w_.weights.size())};
+    W::RenderRecord record{modelIndex, static_cast<std::uint32_t>(w_.weights.size())};
     bool anyWeight = false;
     for (std::uint32_t key : model.keyIds) {
       const float weight = static_cast<float>(shapeWeight(container, key));
@@ -624,7 +780,26 @@ class Run {
         mesh.morphTargets.push_back(std::move(target));
       }
     }
+    if (c.rotated) rotateMesh(c, mesh);
     return true;
+  }
+
+  // Below a rotation the mesh, made as if unrotated (scaled and mirrored), is turned as well: its
+  // linear map M·R·S equals (M·R·M)·(M·S) for the mirror M, and M·R·M is a rotation, so normals
+  // turn with the positions and the winding the mirror chose stays right.
+  static void rotateMesh(const W::Container& c, SceneMesh& mesh) {
+    glm::dmat3 turn = c.rotation;
+    if (c.mirrorSign < 0) {
+      const glm::dmat3 mirror(glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1));
+      turn = mirror * turn * mirror;
+    }
+    const glm::mat3 q(turn);
+    for (glm::vec3& p : mesh.positions) p = q * p;
+    for (glm::vec3& n : mesh.normals) n = q * n;
+    for (MorphTarget& target : mesh.morphTargets) {
+      for (glm::vec3& d : target.positionDeltas) d = q * d;
+      for (glm::vec3& d : target.normalDeltas) d = q * d;
+    }
   }
 
   // A mesh appended to the scene, reusing the buffers of an earlier generation's mesh.

@@ -69,6 +69,7 @@ class Compiler {
         slot.min = s.min;
         slot.max = s.max;
         slot.defaultValue = s.defaultValue;
+        slot.enumValues = s.enumValues;
         slot.definition = s.definition;
         if (s.decl) slot.doc = s.decl->doc;
         slotOfSymbol_[id] = static_cast<std::uint32_t>(data_->attributes.size());
@@ -201,6 +202,8 @@ class Compiler {
       else out.rule = it->second;
     }
     if (call.model != kNoSymbol) out.model = modelIndex(call.model, out.location);
+    if (call.modelParameter != ast::kNoIndex) out.modelParameter = call.modelParameter;
+    compileArguments(call, file, out);
     out.anchor = call.anchor;
     int scaleArg = 0;
     const auto& params = call.overload->params;
@@ -209,6 +212,7 @@ class Compiler {
       switch (params[i].kind) {
         case ValueKind::Number:
           if (out.function == BuiltinFunction::Shape) out.shapeValue = compileExpr(arg, file);
+          else if (out.function == BuiltinFunction::Rotate) out.angles[params.size() == 2 ? 1 : scaleArg++] = compileExpr(arg, file);
           else if (scaleArg < 3) out.scale[scaleArg++] = compileExpr(arg, file);
           break;
         case ValueKind::ShapeKey: out.shapeKey = shapeKeyId(arg.name); break;
@@ -218,6 +222,35 @@ class Compiler {
     if (out.function == BuiltinFunction::Shape && (out.shapeKey == kNone || out.shapeValue == kNone))
       error(codes::ProgramHasErrors, out.location, "shape() needs a key and a value");
     return out;
+  }
+
+  // The arguments of the rule the call names (1.2): by position, as its parameters declare them.
+  void compileArguments(const ast::Call& call, FileId file, CompiledCall& out) {
+    if (call.ruleArg >= call.args.size() || call.rule == kNoSymbol) return;
+    const ast::Expr& named = *call.args[call.ruleArg];
+    const auto* decl = ast::as<ast::RuleDecl>(*program_.symbols[call.rule].decl);
+    if (named.kind != ast::ExprKind::Call || !decl) return;
+    if (named.operands.size() != decl->params.size()) {
+      error(codes::ProgramHasErrors, out.location, "rule " + decl->name + " called with the wrong number of arguments");
+      return;
+    }
+    out.firstArgument = static_cast<std::uint32_t>(data_->arguments.size());
+    out.argumentCount = static_cast<std::uint32_t>(named.operands.size());
+    for (std::size_t i = 0; i < named.operands.size(); ++i) {
+      const ast::Expr& operand = *named.operands[i];
+      CompiledArgument argument;
+      if (decl->params[i].type != ast::ParamType::Model) {
+        argument.expr = compileExpr(operand, file);
+        argument.whole = decl->params[i].type == ast::ParamType::Int;
+      } else if (operand.role == ast::VariableRole::Parameter) {
+        argument.modelParameter = operand.parameter;
+      } else if (operand.symbol != kNoSymbol) {
+        argument.model = modelIndex(operand.symbol, {file, operand.range});
+      } else {
+        error(codes::ProgramHasErrors, {file, operand.range}, "model argument was not resolved");
+      }
+      data_->arguments.push_back(argument);
+    }
   }
 
   // Appends the bytecode of `expr`; returns the expression's index in data_->exprs.
@@ -253,6 +286,8 @@ class Compiler {
             return;
           }
           case ast::VariableRole::Index: push(Op::Index, depth, maxDepth); return;
+          case ast::VariableRole::Parameter: push(Op::Parameter, depth, maxDepth, 0, e.parameter); return;
+          case ast::VariableRole::EnumValue: push(Op::Const, depth, maxDepth, e.enumValue); return;
           case ast::VariableRole::Count: push(Op::Count, depth, maxDepth); return;
           default: break;
         }

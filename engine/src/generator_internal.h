@@ -14,7 +14,7 @@ inline constexpr std::uint32_t kNone = ~std::uint32_t{0};
 // Stack bytecode. Booleans are 0 / 1; conditions test ≠ 0. `and` / `or` evaluate both sides
 // (MCL evaluates strictly, spec §4).
 enum class Op : std::uint8_t {
-  Const, Attribute, Index, Count, Parent,
+  Const, Attribute, Index, Count, Parent, Parameter,
   Negate, Not,
   Or, And, Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual,
   Add, Subtract, Multiply, Divide, Modulo,
@@ -23,7 +23,7 @@ enum class Op : std::uint8_t {
 
 struct Instruction {
   Op op;
-  std::uint32_t arg;  // Attribute: slot; Parent: axis; Rand: call site
+  std::uint32_t arg;  // Attribute: slot; Parent: axis; Rand: call site; Parameter: index in the rule
   double value;       // Const
 };
 
@@ -32,13 +32,25 @@ struct CompiledExpr {
   SourceLocation location;
 };
 
+// One argument of a rule call (1.2), evaluated in the caller's container: an expression, a model
+// by name, or a model parameter of the caller passed on.
+struct CompiledArgument {
+  std::uint32_t expr = kNone;
+  std::uint32_t model = kNone;
+  std::uint32_t modelParameter = kNone;
+  bool whole = false;  // an int parameter: the value is floored, as a quantifier is
+};
+
 struct CompiledCall {
   BuiltinFunction function = BuiltinFunction::Render;
   std::uint32_t quantity = kNone;                  // expression, or kNone for one copy
   std::array<std::uint32_t, 3> scale{kNone, kNone, kNone};  // expressions; kNone = factor 1
+  std::array<std::uint32_t, 3> angles{kNone, kNone, kNone};  // rotate(): pitch, yaw, roll; kNone = 0
   std::int8_t align[3] = {0, 0, 0};
   std::uint32_t rule = kNone;
   std::uint32_t model = kNone;
+  std::uint32_t modelParameter = kNone;            // render/snap of a model parameter (1.2)
+  std::uint32_t firstArgument = 0, argumentCount = 0;  // the rule's arguments, in CompiledData::arguments
   std::string anchor;
   std::uint32_t shapeKey = kNone;                  // shape(): key id
   std::uint32_t shapeValue = kNone;                // shape(): expression
@@ -84,6 +96,7 @@ struct CompiledData {
   std::vector<CompiledRule> rules;
   std::vector<CompiledItem> items;
   std::vector<CompiledExpr> exprs;
+  std::vector<CompiledArgument> arguments;
   std::vector<Instruction> code;
   std::uint32_t maxStack = 1;
   std::uint32_t randSites = 0;

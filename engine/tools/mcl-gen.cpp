@@ -50,6 +50,8 @@ void printDiagnostic(const Program* program, const Diagnostic& d) {
 nlohmann::ordered_json valueJson(const AttributeSlot& slot, double v) {
   if (slot.type == ast::AttrType::Bool) return v != 0;
   if (slot.type == ast::AttrType::Int) return static_cast<long long>(v);
+  if (slot.type == ast::AttrType::Enum && v >= 0 && v < static_cast<double>(slot.enumValues.size()))
+    return slot.enumValues[static_cast<std::size_t>(v)];  // an enum's value by name
   return v;
 }
 
@@ -57,7 +59,9 @@ void printAttributes(const Program& program, const CompiledProgram& compiled, bo
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const AttributeSlot& slot : compiled.attributes()) {
     nlohmann::ordered_json a = {{"name", slot.name}, {"type", ast::attrTypeName(slot.type)}};
-    if (slot.hasRange && slot.type != ast::AttrType::Bool) {
+    if (slot.type == ast::AttrType::Enum) {
+      a["values"] = slot.enumValues;
+    } else if (slot.hasRange && slot.type != ast::AttrType::Bool) {
       a["min"] = valueJson(slot, slot.min);
       a["max"] = valueJson(slot, slot.max);
     }
@@ -79,6 +83,10 @@ void printAttributes(const Program& program, const CompiledProgram& compiled, bo
   }
   for (const auto& a : list) {
     std::string range = a.contains("min") ? "[" + a["min"].dump() + ", " + a["max"].dump() + "]" : "-";
+    if (a.contains("values")) {  // an enum: its values, as written
+      range.clear();
+      for (const auto& v : a["values"]) range += (range.empty() ? "" : " | ") + v.get<std::string>();
+    }
     std::printf("%-20s %-6s %-22s default %-8s %s\n", a["name"].get<std::string>().c_str(),
                 a["type"].get<std::string>().c_str(), range.c_str(), a["default"].dump().c_str(),
                 a["origin"].get<std::string>().c_str());

@@ -1,8 +1,11 @@
-// MCL 1.1 — the Model Composition Language.
-// Shaped for cheap SLL prediction: expressions are layered by precedence instead of one
-// left-recursive rule, and every decision is made on the next one or two tokens. For that the five
+// MCL 1.2 — the Model Composition Language.
+// Shaped for cheap SLL prediction: expressions are flat (precedence is applied by the AST
+// builder), and every decision is made on the next one or two tokens. For that the five 1.1
 // rule-body built-ins are keywords: an item starting with one is a call, any other item starts
-// with a condition.
+// with a condition. 1.2's words are contextual, so that no 1.1 file breaks: `enum` is a
+// VARIABLE in the attribute-type position (the AST builder checks its spelling), and an item
+// `rotate(...)` is read as a condition without '?' whose expression is a call, which the AST
+// builder turns into the rotate call (the direct parser decides it on the two tokens `rotate (`).
 grammar MCL;
 
 file        : declaration* EOF ;
@@ -18,13 +21,17 @@ declaration : attrDecl
             ;
 
 // `attr TYPE name;`  `attr TYPE name (min, max[, default]);`  `attr bool name (true);`
+// `attr enum name (value, value, ...) [= value];` (1.2)
 // The argument count is checked by the analyser so that a wrong count gets a precise message.
-attrDecl    : ATTR attrType ident arguments? SEMI ;
-attrType    : INT | FLOAT | BOOL ;
+attrDecl    : ATTR attrType ident arguments? (ASSIGN assigned=expr)? SEMI ;
+attrType    : INT | FLOAT | BOOL | VARIABLE ;   // VARIABLE: `enum` (any other word is reported)
 modelDecl   : MODEL ident STRING SEMI ;
 includeDecl : INCLUDE STRING SEMI ;
 startDecl   : START ident SEMI ;
-ruleDecl    : ident ARROW (item (COMMA item)*)? SEMI ;
+ruleDecl    : ident parameters? ARROW (item (COMMA item)*)? SEMI ;
+// `Doors(model cabin, int doors) -> ...` (1.2). No list at all: a rule without parameters.
+parameters  : LPAREN (parameter (COMMA parameter)*)? RPAREN ;
+parameter   : paramType=(INT | FLOAT | BOOL | MODEL) ident ;
 
 // `call [* n]` or `cond ? call [* n] [: call [* m]]`. A bare expression item is accepted by the
 // grammar so that the AST builder can say what is missing (a '?', or a known built-in).
@@ -52,9 +59,9 @@ primary     : NUMBER                          # numberLiteral
             | TRUE                            # trueLiteral
             | FALSE                           # falseLiteral
             | PARENT DOT VARIABLE             # parentField
-            | NAME DOT VARIABLE               # anchorRef
-            | NAME                            # nameRef
-            | (VARIABLE | NAME) arguments      # functionCall
+            | (NAME | VARIABLE) DOT VARIABLE  # anchorRef       // VARIABLE: a model parameter (1.2)
+            | (VARIABLE | NAME) arguments      # functionCall    // before nameRef: `Rule(args)` (1.2) is one
+            | NAME                            # nameRef         // operand, not a name and a missing comma
             | VARIABLE                        # variableRef
             | LPAREN expr RPAREN              # parenthesized
             ;
@@ -98,6 +105,7 @@ GE       : '>=' ;
 GT       : '>' ;
 EQ       : '==' ;
 NE       : '!=' ;
+ASSIGN   : '=' ;      // 1.2: an enum attribute's default
 
 NAME     : [A-Z] [A-Za-z0-9_]* ;
 VARIABLE : [a-z_] [A-Za-z0-9_]* ;

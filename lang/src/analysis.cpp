@@ -36,7 +36,7 @@ void sortByOffset(std::vector<T>& items, Key key) {
 }
 
 const char* typeName(Type type) {
-  static const char* const names[] = {"number", "bool", "error"};  // by Type
+  static const char* const names[] = {"number", "bool", "error", "enum value"};  // by Type
   return names[static_cast<std::size_t>(type)];
 }
 

@@ -40,6 +40,8 @@ std::string attributeRanges(const ast::Expr& expr, const Program& program) {
     if (!text.empty()) text += ", ";
     if (s.type == ast::AttrType::Bool)
       text += s.name + " is true or false";
+    else if (s.type == ast::AttrType::Enum)
+      text += s.name + " is one of " + joinQuoted(s.enumValues);
     else if (s.hasRange)
       text += s.name + " is in [" + formatNumber(s.min) + ", " + formatNumber(s.max) + "]";
     else
@@ -114,7 +116,9 @@ Interval Analyzer::attributeInterval(const Symbol& s) const {
 Value Analyzer::attributeValue(SymbolId id) const {
   const Symbol& s = program_.symbols[id];
   if (s.type == ast::AttrType::Bool) return Value::ofBool(true, true);
-  if (id < unknownRange_.size() && unknownRange_[id]) return Value::unknownNumber();
+  const bool unknownRange = id < unknownRange_.size() && unknownRange_[id];
+  if (s.type == ast::AttrType::Enum) return enumAttributeValue(id, s, unknownRange);
+  if (unknownRange) return Value::unknownNumber();
   return Value::ofNumber(attributeInterval(s));
 }
 
@@ -195,6 +199,9 @@ Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
     if (expr.name == "count") return Value::ofNumber(scope.count);
     return Value::ofNumber({0, std::max(0.0, scope.count.hi - 1), true});
   }
+  // Parameters hide attributes inside their rule (MCL114 says so at the parameter).
+  std::uint32_t parameter = 0;
+  if (const ast::Parameter* p = parameterNamed(scope, expr.name, parameter)) return checkParameter(expr, scope, *p, parameter);
   if (const SymbolId id = bindAttribute(expr, scope); id != kNoSymbol) return attributeValue(id);
   ++facts_.unknownVariables;
   if (expr.name == "index" || expr.name == "count") {
@@ -250,23 +257,27 @@ Value Analyzer::checkUnary(ast::Expr& expr, const Scope& scope) {
   ast::Expr& operand = *expr.operands[0];
   const Value v = check(operand, scope);
   if (expr.unaryOp == ast::UnaryOp::Negate) {
-    if (v.type == Type::Bool)
+    if (v.type == Type::Bool || v.type == Type::Enum)
       report(codes::TypeMismatch, scope.file, operand.range,
-             "'-' needs a number, but '" + textOf(scope.file, operand.range) + "' is a bool");
+             "'-' needs a number, but '" + textOf(scope.file, operand.range) + "' is " + withArticle(v.type));
     if (v.type != Type::Number) return v.type == Type::Bool ? Value::unknownNumber() : Value::error();
     Value negated = Value::ofNumber(negate(v.number));
     negated.known = v.known;
     return negated;
   }
-  if (v.type == Type::Number)
+  if (v.type == Type::Number || v.type == Type::Enum)
     report(codes::TypeMismatch, scope.file, operand.range,
-           "'not' needs a bool, but '" + textOf(scope.file, operand.range) + "' is a number");
+           "'not' needs a bool, but '" + textOf(scope.file, operand.range) + "' is " + withArticle(v.type));
   if (v.type != Type::Bool) return v.type == Type::Number ? Value::ofBool(true, true) : Value::error();
   return Value::ofBool(v.canBeFalse, v.canBeTrue);
 }
 
 Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
   if (expr.operands.size() < 2 || !expr.operands[0] || !expr.operands[1]) return Value::error();
+  if (expr.binaryOp >= ast::BinaryOp::Less && expr.binaryOp <= ast::BinaryOp::NotEqual) {
+    Value compared;
+    if (checkEnumComparison(expr, scope, compared)) return compared;
+  }
   ast::Expr& left = *expr.operands[0];
   ast::Expr& right = *expr.operands[1];
   const Value a = check(left, scope);
@@ -275,7 +286,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
   auto need = [&](const Value& v, const ast::Expr& operand, Type wanted, const char* why) {
     if (v.type == Type::Error || v.type == wanted) return v.type == wanted;
     report(codes::TypeMismatch, scope.file, operand.range,
-           "'" + op + "' " + why + ", but '" + textOf(scope.file, operand.range) + "' is a " + typeName(v.type));
+           "'" + op + "' " + why + ", but '" + textOf(scope.file, operand.range) + "' is " + withArticle(v.type));
     return false;
   };
   // Both operands are numbers (each mismatch reported) whose values are known.
@@ -328,7 +339,14 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
       bool canBeEqual, canDiffer;
       if (a.type != b.type) {
         report(codes::TypeMismatch, scope.file, expr.opRange,
-               "'" + op + "' compares a " + typeName(a.type) + " with a " + typeName(b.type));
+               "'" + op + "' compares " + withArticle(a.type) + " with " + withArticle(b.type));
+        return Value::ofBool(true, true);
+      }
+      if (a.type == Type::Enum) {  // two enum attributes: of one enum, each may be any value
+        if (a.enumSymbol != b.enumSymbol)
+          report(codes::TypeMismatch, scope.file, expr.opRange,
+                 "'" + op + "' compares values of two different enum attributes, '" + program_.symbols[a.enumSymbol].name +
+                     "' and '" + program_.symbols[b.enumSymbol].name + "'");
         return Value::ofBool(true, true);
       }
       if (a.type == Type::Number && !(a.known && b.known)) {
@@ -385,10 +403,10 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i].type == Type::Number && args[i].known) continue;
     numeric = false;
-    if (args[i].type == Type::Bool)
+    if (args[i].type == Type::Bool || args[i].type == Type::Enum)
       report(codes::TypeMismatch, scope.file, expr.operands[i]->range,
              "argument " + std::to_string(i + 1) + " of " + signature + " must be a number, but '" +
-                 textOf(scope.file, expr.operands[i]->range) + "' is a bool");
+                 textOf(scope.file, expr.operands[i]->range) + "' is " + withArticle(args[i].type));
   }
   if (!numeric) return Value::unknownNumber();
   auto arg = [&](std::size_t i) { return args[i].number; };
@@ -419,6 +437,12 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
   return Value::ofNumber({});
 }
 
+std::string Analyzer::enumHint(const Value& v, const ast::Expr& expr, const Scope& scope) const {
+  if (v.enumSymbol == kNoSymbol || program_.symbols[v.enumSymbol].enumValues.empty()) return "";
+  return "; compare it with one of its values, e.g. '" + textOf(scope.file, expr.range) + " == " +
+         program_.symbols[v.enumSymbol].enumValues[0] + "'";
+}
+
 std::string Subject::text() const {
   if (phrase) return phrase;
   return "argument " + std::to_string(index + 1) + " (" + std::string(param) + ") of '" + call->callee + "'";
@@ -426,9 +450,10 @@ std::string Subject::text() const {
 
 Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const Subject& what) {
   Value v = check(expr, scope);
-  if (v.type == Type::Bool) {
+  if (v.type == Type::Bool || v.type == Type::Enum) {
     report(codes::TypeMismatch, scope.file, expr.range,
-           what.text() + " must be a number, but '" + textOf(scope.file, expr.range) + "' is a bool");
+           what.text() + " must be a number, but '" + textOf(scope.file, expr.range) + "' is " + withArticle(v.type) +
+               (v.type == Type::Enum ? enumHint(v, expr, scope) : std::string()));
     return Value::error();
   }
   return v;
@@ -436,6 +461,12 @@ Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const Subject& 
 
 Value Analyzer::checkBool(ast::Expr& expr, const Scope& scope, const char* what) {
   Value v = check(expr, scope);
+  if (v.type == Type::Enum) {
+    report(codes::TypeMismatch, scope.file, expr.range,
+           std::string(what) + " must be true or false, but '" + textOf(scope.file, expr.range) + "' is an enum value" +
+               enumHint(v, expr, scope));
+    return Value::error();
+  }
   if (v.type == Type::Number) {
     report(codes::TypeMismatch, scope.file, expr.range,
            std::string(what) + " must be true or false, but '" + textOf(scope.file, expr.range) +

@@ -36,8 +36,10 @@ struct Interval {
   bool containsZero() const { return lo <= 0 && hi >= 0; }
 };
 
-enum class Type : unsigned char { Number, Bool, Error };
+enum class Type : unsigned char { Number, Bool, Error, Enum };
 const char* typeName(Type type);
+// "a number", "an enum value": a type in a message.
+inline std::string withArticle(Type type) { return std::string(type == Type::Enum ? "an " : "a ") + typeName(type); }
 
 // The result of checking an expression: its type and what it can evaluate to.
 struct Value {
@@ -49,6 +51,10 @@ struct Value {
   // mismatch, a possible division by zero): its interval is no evidence, so no interval check
   // (MCL107, MCL109) concludes from it. An unknown bool is simply one that can be either.
   bool known = true;
+  // Enum: the enum attribute, and which of its values can occur (bit i: value i; an enum of more
+  // than 64 values keeps every bit set, which claims nothing).
+  SymbolId enumSymbol = kNoSymbol;
+  std::uint64_t enumValues = ~std::uint64_t{0};
 
   static Value error() { return {Type::Error, {}, true, true, false}; }
   static Value ofNumber(Interval interval) { return {Type::Number, interval, true, true, true}; }
@@ -64,6 +70,8 @@ struct Scope {
   Interval count;                  // possible values of `count` when quantified
   bool countKnown = true;          // false when the quantifier is itself unknown (see Value::known)
   std::string_view ruleName;       // for messages
+  // The rule whose body is checked (its parameters are in scope, 1.2), or null outside rules.
+  const ast::RuleDecl* rule = nullptr;
 };
 
 // Unknown is not absent. A reference that failed to resolve has already been reported as an
@@ -97,11 +105,17 @@ struct CallEdge {
 
 // One render(Model) call, for MCL102 and the subtree checks; `model` is kNoSymbol for a render of
 // an unknown model (see above).
+// 1.2: `render(cabin)` of a model parameter is a render of kNoSymbol with `parameter` set: the
+// rule renders (MCL110) and snaps below may find any model (MCL108), but it is no wildcard for
+// MCL102. A model passed as an argument to a model parameter is a site with `argument` set: it
+// counts as rendered for MCL102 alone (analysis_params.cpp, docs/language.md).
 struct RenderSite {
   SymbolId rule = kNoSymbol;
   SymbolId model = kNoSymbol;
   const ast::Call* call = nullptr;
   FileId file = kNoFile;
+  bool parameter = false;
+  bool argument = false;
 };
 
 // One snap_container(..., Model.anchor, Rule) call, for MCL106 and MCL108.
@@ -171,7 +185,8 @@ struct Facts {
   // Builds outEdges and rendersOfRule from edges and renders, for `symbols` symbols.
   void indexGraph(std::size_t symbols) {
     outEdges.build(symbols, edges.size(), [&](std::size_t e) { return edges[e].from; });
-    rendersOfRule.build(symbols, renders.size(), [&](std::size_t r) { return renders[r].rule; });
+    // A model passed as an argument is no render of the caller's (RenderSite::argument).
+    rendersOfRule.build(symbols, renders.size(), [&](std::size_t r) { return renders[r].argument ? symbols : renders[r].rule; });
   }
   // Whether a syntax error that cost text (one the parser could not repair exactly, i.e. without a
   // fix) lies in `range`: findings there would be follow-on errors.
@@ -236,6 +251,11 @@ void walkExpr(const ast::Expr& root, Fn&& fn) {
       if (*it) push(it->get());
   }
 }
+
+inline bool isBuiltinSize(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
+bool hasErrorNode(const ast::Expr& expr);
+// The value of a use of enum attribute `id`: any of its values (analysis_enums.cpp).
+Value enumAttributeValue(SymbolId id, const Symbol& s, bool unknownRange);
 
 // "attribute", "model", "rule".
 const char* kindNoun(SymbolKind kind);
@@ -377,12 +397,36 @@ class Analyzer {
   void resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSymbol);
   void resolveUnknownFunction(ast::Call& call, const Scope& scope, SymbolId ruleSymbol);  // MCL006
   bool accepts(ValueKind kind, const ast::Expr& arg) const;  // whether `arg` can be of `kind`
+  bool isModelParameter(const std::string& name) const;     // of the rule being resolved
   std::string describeArgument(const ast::Expr& arg, FileId file) const;  // "'x' (a rule)", in messages
   // An alignment argument: MCL015 for an unknown one or a second on one axis (`byAxis`).
   void resolveAlignmentArg(ast::Expr& arg, ast::Call& call, const Scope& scope, const ast::Expr* (&byAxis)[3]);
   // `done`: arguments already checked, which must not be reported twice.
   void resolveLoosely(ast::Call& call, const Scope& scope, const std::vector<bool>* done = nullptr);
   bool resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
+  // --- parameters (analysis_params.cpp, 1.2)
+  void checkParameterDeclarations(FileId file, const ast::RuleDecl& rule);  // MCL023, MCL114
+  void reportUnusedParameters(FileId file, const ast::RuleDecl& rule);      // MCL113
+  // The parameter of the rule in scope that `name` names, or null.
+  const ast::Parameter* parameterNamed(const Scope& scope, const std::string& name, std::uint32_t& index) const;
+  Value checkParameter(ast::Expr& expr, const Scope& scope, const ast::Parameter& param, std::uint32_t index);
+  // A model parameter as the model of render() or the model of an anchor: binds it.
+  bool bindModelParameter(ast::Expr& arg, ast::Call& call, const Scope& scope);
+  // The arguments of a rule named by a call's rule argument (MCL021, MCL022).
+  void checkRuleArguments(ast::Expr& arg, SymbolId rule, const Scope& scope);
+  void checkArgumentFor(ast::Expr& arg, const ast::Parameter& param, std::size_t index, const Symbol& rule,
+                        const Scope& scope);
+  void checkModelArgument(ast::Expr& arg, const ast::Parameter& param, std::size_t index, const Symbol& rule,
+                          const Scope& scope);
+  // --- enums (analysis_enums.cpp, 1.2)
+  void validateEnum(FileId file, const ast::AttrDecl& decl, Symbol& symbol);
+  // `e == value` / `e != value`: the value named in the context of the enum operand. Returns
+  // false when neither operand is an enum attribute beside a bare name (the usual comparison).
+  bool checkEnumComparison(ast::Expr& expr, const Scope& scope, Value& result);
+  // The enum attribute that `operand` names (a variable neither a parameter nor index/count), or kNoSymbol.
+  SymbolId enumAttributeOf(const ast::Expr& operand, const Scope& scope) const;
+  Value enumValueOf(ast::Expr& value, SymbolId enumAttribute, const Scope& scope);
+  std::string enumHint(const Value& v, const ast::Expr& expr, const Scope& scope) const;  // "; compare it with …"
   bool resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
   bool resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
   void resolveShapeKeyArg(ast::Expr& arg, const Scope& scope);
@@ -452,6 +496,9 @@ class Analyzer {
   Facts facts_;
   std::vector<bool> unknownRange_;    // by SymbolId: a number attribute whose declaration is an error
   std::size_t checkDepth_ = 0;  // nesting of check() calls
+  const ast::RuleDecl* currentRule_ = nullptr;   // the rule body being resolved (1.2: its parameters)
+  SymbolId currentRuleSymbol_ = kNoSymbol;
+  std::vector<std::uint32_t> parameterUses_;     // uses of each parameter of currentRule_
   std::size_t suggestionsMade_ = 0;
   std::vector<std::string> namesByKind_[3];
   bool namesByKindReady_[3] = {false, false, false};

@@ -10,12 +10,14 @@ namespace mcl::detail {
 namespace {
 
 // How an argument looks before it is resolved; overloads are chosen by these shapes.
-enum class Shape { Any, Name, Anchor, Variable, Value };
+// RuleCall: `Rule(arguments)` (1.2), a call whose callee is a Name.
+enum class Shape { Any, Name, Anchor, Variable, Value, RuleCall };
 
 Shape shapeOf(const ast::Expr& e) {
   switch (e.kind) {
     case ast::ExprKind::Error: return Shape::Any;
     case ast::ExprKind::Name: return Shape::Name;
+    case ast::ExprKind::Call: return !e.name.empty() && e.name[0] >= 'A' && e.name[0] <= 'Z' ? Shape::RuleCall : Shape::Value;
     case ast::ExprKind::Anchor: return Shape::Anchor;
     case ast::ExprKind::Variable: return Shape::Variable;
     default: return Shape::Value;
@@ -51,6 +53,11 @@ void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSy
   scope.file = file;
   scope.startRule = facts_.startIsValid && ruleSymbol == program_.start;
   scope.ruleName = rule.name;
+  scope.rule = &rule;
+  currentRule_ = &rule;
+  currentRuleSymbol_ = ruleSymbol;
+  parameterUses_.assign(rule.params.size(), 0);
+  checkParameterDeclarations(file, rule);
   for (auto& item : rule.items) {
     bool mayBeFalse = true, mayBeTrue = true;
     if (item.condition) {
@@ -64,6 +71,9 @@ void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSy
     resolveBranch(item.then, item, scope, ruleSymbol, item.condition ? mayBeFalse : false);
     if (item.otherwise) resolveBranch(*item.otherwise, item, scope, ruleSymbol, mayBeTrue);
   }
+  reportUnusedParameters(file, rule);
+  currentRule_ = nullptr;
+  currentRuleSymbol_ = kNoSymbol;
 }
 
 bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope scope, SymbolId ruleSymbol,
@@ -127,9 +137,11 @@ bool Analyzer::accepts(ValueKind kind, const ast::Expr& arg) const {
       return shape == Shape::Value || shape == Shape::Variable ||
              (shape == Shape::Name && program_.lookup(SymbolKind::Attribute, arg.name) != kNoSymbol);
     case ValueKind::Rule:
-      return shape == Shape::Name || (shape == Shape::Variable && program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol);
+      return shape == Shape::Name || shape == Shape::RuleCall ||
+             (shape == Shape::Variable && program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol);
     case ValueKind::Model:
-      return shape == Shape::Name || (shape == Shape::Variable && program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol);
+      return shape == Shape::Name || (shape == Shape::Variable && (program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol ||
+                                                                    isModelParameter(arg.name)));
     case ValueKind::Anchor: return shape == Shape::Anchor;
     case ValueKind::Alignment: return shape == Shape::Name;
     case ValueKind::ShapeKey: return shape == Shape::Variable;
@@ -146,6 +158,7 @@ std::string Analyzer::describeArgument(const ast::Expr& arg, FileId file) const 
                       : program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol ? " (a model)"
                                                                                   : " (a name)");
     case Shape::Anchor: return found + " (an anchor)";
+    case Shape::RuleCall: return found + " (a rule call)";
     case Shape::Variable: return found + " (a variable)";
     default: return found + " (a value)";
   }
@@ -294,7 +307,10 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     done[i] = true;
     switch (param.kind) {
       case ValueKind::Number: checkNumber(arg, scope, argument); break;
-      case ValueKind::Rule: resolveRuleArg(arg, call, scope); break;
+      case ValueKind::Rule:
+        call.ruleArg = static_cast<std::uint32_t>(i);
+        resolveRuleArg(arg, call, scope);
+        break;
       case ValueKind::Model: resolveModelArg(arg, call, scope); break;
       case ValueKind::Anchor: resolveAnchorArg(arg, call, scope); break;
       case ValueKind::ShapeKey: resolveShapeKeyArg(arg, scope); break;
@@ -304,7 +320,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
   }
   if (reported) resolveLoosely(call, scope, &done);
   if (best->function == BuiltinFunction::Render) {
-    facts_.renders.push_back({ruleSymbol, call.model, &call, scope.file});
+    facts_.renders.push_back({ruleSymbol, call.model, &call, scope.file, call.modelParameter != ast::kNoIndex});
     if (call.model != kNoSymbol) ++facts_.renderCountOfModel[call.model];
   }
   if (best->function == BuiltinFunction::SnapContainer && call.model != kNoSymbol && !reported) {
@@ -337,9 +353,25 @@ void Analyzer::resolveLoosely(ast::Call& call, const Scope& scope, const std::ve
         if (program_.lookup(SymbolKind::Attribute, arg.name) != kNoSymbol) check(arg, scope);
         break;
       case ast::ExprKind::Error: break;
+      case ast::ExprKind::Call:
+        if (shapeOf(arg) == Shape::RuleCall) {
+          if (bindName(SymbolKind::Rule, arg, scope) == kNoSymbol) break;
+          for (auto& operand : arg.operands)
+            if (operand && operand->kind != ast::ExprKind::Name) check(*operand, scope);
+          break;
+        }
+        check(arg, scope);
+        break;
       default: check(arg, scope); break;
     }
   }
+}
+
+bool Analyzer::isModelParameter(const std::string& name) const {
+  if (!currentRule_) return false;
+  for (const auto& p : currentRule_->params)
+    if (p.name == name) return p.type == ast::ParamType::Model;
+  return false;
 }
 
 SymbolId Analyzer::bindName(SymbolKind kind, ast::Expr& name, const Scope& scope) {
@@ -360,8 +392,12 @@ void Analyzer::reportUnknownName(Code code, SymbolKind kind, const ast::Expr& na
 bool Analyzer::resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
   if (const SymbolId id = bindName(SymbolKind::Rule, arg, scope); id != kNoSymbol) {
     call.rule = id;
+    checkRuleArguments(arg, id, scope);
     return true;
   }
+  // The arguments of an unknown rule still resolve, so that their names count as used.
+  for (auto& operand : arg.operands)
+    if (operand && operand->kind != ast::ExprKind::Name && operand->kind != ast::ExprKind::Variable) check(*operand, scope);
   std::string message = "unknown rule '" + arg.name + "'";
   if (findAlignment(arg.name))
     message += " ('" + arg.name + "' is an alignment; the last argument of '" + call.callee + "' is the rule to run)";
@@ -372,6 +408,7 @@ bool Analyzer::resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scop
 }
 
 bool Analyzer::resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
+  if (arg.kind == ast::ExprKind::Variable && bindModelParameter(arg, call, scope)) return true;
   if (const SymbolId id = bindName(SymbolKind::Model, arg, scope); id != kNoSymbol) {
     call.model = id;
     return true;
@@ -385,9 +422,14 @@ bool Analyzer::resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& sco
 
 bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
   call.anchor = arg.member;
+  // `cabin.front` on a model parameter: checked where a model is passed (passes/parameters.cpp).
+  if (bindModelParameter(arg, call, scope)) return true;
   const SymbolId id = program_.lookup(SymbolKind::Model, arg.name);
   if (id == kNoSymbol) {
     std::string message = "unknown model '" + arg.name + "'";
+    if (!arg.name.empty() && !(arg.name[0] >= 'A' && arg.name[0] <= 'Z'))
+      message += " (a lower-case name before '.' is a model parameter, and rule '" + std::string(scope.ruleName) +
+                 "' has none of that name)";
     if (program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol)
       message += " ('" + arg.name + "' is a rule; anchors belong to models)";
     auto& d = report(codes::UnknownModel, scope.file, arg.nameRange, message);

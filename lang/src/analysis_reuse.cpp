@@ -21,6 +21,7 @@ void clearResolution(ast::Expr& root) {
     e->role = ast::VariableRole::Unresolved;
     e->symbol = kNoSymbol;
     e->function = nullptr;
+    e->parameter = e->enumValue = ast::kNoIndex;
     for (auto& child : e->operands)
       if (child) pending.push_back(child.get());
   }
@@ -30,6 +31,7 @@ void clearResolution(ast::Branch& branch) {
   ast::Call& call = branch.call;
   call.overload = nullptr;
   call.rule = call.model = kNoSymbol;
+  call.modelParameter = call.ruleArg = ast::kNoIndex;
   call.anchor.clear();
   call.align[0] = call.align[1] = call.align[2] = 0;
   call.firstAlignArg = call.alignCount = 0;
@@ -43,6 +45,7 @@ void clearResolution(ast::Decl& decl) {
     case ast::DeclKind::Attr:
       for (auto& arg : static_cast<ast::AttrDecl&>(decl).args)
         if (arg) clearResolution(*arg);
+      if (auto& assigned = static_cast<ast::AttrDecl&>(decl).assigned) clearResolution(*assigned);
       break;
     case ast::DeclKind::Start: static_cast<ast::StartDecl&>(decl).rule = kNoSymbol; break;
     case ast::DeclKind::Rule:
@@ -99,6 +102,29 @@ bool factsInside(const RuleFacts& facts, FileId file, const TextRange& rule) {
   return true;
 }
 
+// What a call of a rule checks against (1.2): the types of its parameters, in order.
+bool sameParameterTypes(const Symbol& a, const Symbol& b) {
+  if (a.kind != SymbolKind::Rule) return true;
+  const auto* x = a.decl ? ast::as<ast::RuleDecl>(*a.decl) : nullptr;
+  const auto* y = b.decl ? ast::as<ast::RuleDecl>(*b.decl) : nullptr;
+  if (!x || !y) return x == y;
+  return std::equal(x->params.begin(), x->params.end(), y->params.begin(), y->params.end(),
+                    [](const ast::Parameter& p, const ast::Parameter& q) { return p.type == q.type; });
+}
+
+// Whether a rule declares parameters or passes arguments to one (1.2): what the argument checks
+// of other rules (passes/parameters.cpp) read of a body, which a patch does not track.
+bool usesParameters(const ast::RuleDecl& rule) {
+  if (!rule.params.empty()) return true;
+  for (const auto& item : rule.items)
+    for (const ast::Branch* b : {&item.then, item.otherwise ? &*item.otherwise : nullptr})
+      if (b)
+        for (const auto& arg : b->call.args)
+          if (arg && arg->kind == ast::ExprKind::Call && !arg->name.empty() && arg->name[0] >= 'A' && arg->name[0] <= 'Z')
+            return true;
+  return false;
+}
+
 }  // namespace
 
 ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const ParseOptions& options) {
@@ -146,12 +172,13 @@ bool Analyzer::sameDependencies() {
     const Symbol& b = program_.symbols[i];
     // Part metadata by identity: a provider hands out a new description when a part changes.
     if (a.kind != b.kind || a.definition.file != b.definition.file || a.origin != b.origin || a.info != b.info ||
-        a.name != b.name || a.resolvedPath != b.resolvedPath)
+        a.name != b.name || a.resolvedPath != b.resolvedPath || !sameParameterTypes(a, b))
       return false;
     // What a use of an attribute reads (attributeInterval, its type): only its users depend on it.
     auto unknownRange = [](const std::vector<bool>& flags, std::size_t id) { return id < flags.size() && flags[id]; };
     if (a.type != b.type || a.hasRange != b.hasRange || a.min != b.min || a.max != b.max ||
-        a.defaultValue != b.defaultValue || unknownRange(memo.unknownRange, i) != unknownRange(unknownRange_, i)) {
+        a.defaultValue != b.defaultValue || a.enumValues != b.enumValues ||
+        unknownRange(memo.unknownRange, i) != unknownRange(unknownRange_, i)) {
       changedValues_.resize(program_.symbols.size());
       changedValues_[i] = true;
     }
@@ -318,7 +345,7 @@ bool Analyzer::patchApplies(Patch& p) {
   p.oldFacts = old.factsOf(*p.replaced);
   p.rule = before.lookup(SymbolKind::Rule, p.replaced->name);
   if (!p.oldFacts || !p.oldFacts->local || p.fresh->name != p.replaced->name || p.rule == kNoSymbol ||
-      before.symbols[p.rule].decl != p.replaced)
+      before.symbols[p.rule].decl != p.replaced || usesParameters(*p.fresh) || usesParameters(*p.replaced))
     return false;
   // The edit lies inside the rule, or in the space or comments before it in its chunk (the whole
   // rule moved): before it nothing moved, after it everything by `delta`.

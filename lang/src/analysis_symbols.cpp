@@ -8,8 +8,6 @@ namespace mcl::detail {
 
 namespace {
 
-bool isBuiltinSize(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
-
 // The first sub-expression that is not a compile-time constant, or null.
 const ast::Expr* firstNonConstant(const ast::Expr& expr) {
   const ast::Expr* found = nullptr;
@@ -29,11 +27,6 @@ const ast::Expr* firstNonConstant(const ast::Expr& expr) {
   return found;
 }
 
-bool hasErrorNode(const ast::Expr& expr) {
-  bool error = false;
-  walkExpr(expr, [&](const ast::Expr& e) { error = error || e.kind == ast::ExprKind::Error; });
-  return error;
-}
 
 
 // A float attribute the program does not declare (a built-in size, a shape key), with its range.
@@ -133,6 +126,12 @@ void Analyzer::declareAttribute(FileId file, ast::AttrDecl& decl) {
 }
 
 void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol& s) {
+  if (decl.type == ast::AttrType::Enum) return validateEnum(file, decl, s);
+  if (decl.assigned)
+    report(codes::InvalidAttributeDeclaration, file, decl.assignRange,
+           "'=' gives the default of an enum attribute; the default of " + std::string(ast::attrTypeName(decl.type)) +
+               " attribute '" + decl.name + "' is " +
+               (decl.type == ast::AttrType::Bool ? "written (true) or (false)" : "the third number of its range (min, max, default)"));
   const bool size = isBuiltinSize(decl.name);
   s.type = decl.type;
   if (!size) {

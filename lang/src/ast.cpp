@@ -24,7 +24,12 @@ const char* opSpelling(BinaryOp op) {
 const char* opSpelling(UnaryOp op) { return op == UnaryOp::Negate ? "-" : "not"; }
 
 const char* attrTypeName(AttrType type) {
-  static const char* const names[] = {"int", "float", "bool"};  // by AttrType
+  static const char* const names[] = {"int", "float", "bool", "enum"};  // by AttrType
+  return names[static_cast<std::size_t>(type)];
+}
+
+const char* paramTypeName(ParamType type) {
+  static const char* const names[] = {"int", "float", "bool", "model"};  // by ParamType
   return names[static_cast<std::size_t>(type)];
 }
 
@@ -98,9 +103,30 @@ std::string dump(const File& file, bool withRanges) {
     if (auto* i = as<IncludeDecl>(*decl)) out << " path=\"" << i->path << '"';
     if (!decl->doc.empty()) out << " doc=\"" << decl->doc << '"';
     out << '\n';
-    if (auto* a = as<AttrDecl>(*decl))
+    if (auto* a = as<AttrDecl>(*decl)) {
       for (const auto& arg : a->args) dumpExpr(out, *arg, 1);
+      if (a->assigned) {
+        out << "  = ";
+        put(out, a->assignRange);
+        out << '\n';
+        dumpExpr(out, *a->assigned, 2);
+      }
+    }
     if (auto* r = as<RuleDecl>(*decl)) {
+      if (r->paramsRange.size() > 0) {
+        out << "  params ";
+        put(out, r->paramsRange);
+        out << '\n';
+      }
+      for (const auto& p : r->params) {
+        out << "    param " << paramTypeName(p.type) << ' ' << p.name << ' ';
+        put(out, p.range);
+        out << " type=";
+        put(out, p.typeRange);
+        out << " name=";
+        put(out, p.nameRange);
+        out << '\n';
+      }
       for (const auto& item : r->items) {
         out << "  item ";
         put(out, item.range);

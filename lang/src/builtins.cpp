@@ -62,6 +62,13 @@ std::vector<BuiltinOverload> makeOverloads() {
                    "Creates a child container mirrored left to right (x -> -x) and runs `rule` in it."});
   table.push_back({BuiltinFunction::Shape, "shape", {{"key", K::ShapeKey}, {"weight", K::Number}},
                    "Sets shape key `key` to `weight` for every part rendered in this container's subtree."});
+  // 1.2. `rotate` is no keyword: an item `rotate(...)` is this call (docs/language.md).
+  const char* rotateSummary =
+      "Creates a child container rotated about this container's origin (degrees; yaw about +Y turns +Z "
+      "towards +X) and runs `rule` in it.";
+  table.push_back({BuiltinFunction::Rotate, "rotate", {{"yaw", K::Number}, rule}, rotateSummary});
+  table.push_back({BuiltinFunction::Rotate, "rotate", {{"pitch", K::Number}, {"yaw", K::Number}, {"roll", K::Number}, rule},
+                   rotateSummary});
   return table;
 }
 

@@ -66,11 +66,19 @@ class DirectParser {
       case MCLLexer::INT: decl->type = ast::AttrType::Int; break;
       case MCLLexer::BOOL: decl->type = ast::AttrType::Bool; break;
       case MCLLexer::FLOAT: decl->type = ast::AttrType::Float; break;
+      case MCLLexer::VARIABLE:
+        if (textOf(tokens_[next_]) != "enum") throw NotWellFormed{};
+        decl->type = ast::AttrType::Enum;
+        break;
       default: throw NotWellFormed{};
     }
     decl->typeRange = rangeOf(take());
     name(*decl);
     if (peek() == MCLLexer::LPAREN) decl->argsRange = arguments(decl->args);
+    if (peek() == MCLLexer::ASSIGN) {
+      decl->assignRange = rangeOf(take());
+      decl->assigned = expr();
+    }
     expect(MCLLexer::SEMI);
     decl->range = since(first);
     return decl;
@@ -98,6 +106,7 @@ class DirectParser {
     auto decl = std::make_unique<ast::RuleDecl>();
     std::size_t first = next_;
     name(*decl);
+    if (peek() == MCLLexer::LPAREN) parameters(*decl);
     decl->arrowRange = rangeOf(expect(MCLLexer::ARROW));
     if (peek() != MCLLexer::SEMI) {
       decl->items.reserve(4);
@@ -112,6 +121,37 @@ class DirectParser {
     return decl;
   }
 
+  // LPAREN (parameter (COMMA parameter)*)? RPAREN, parameter: (INT | FLOAT | BOOL | MODEL) ident
+  void parameters(ast::RuleDecl& decl) {
+    const std::size_t first = next_;
+    take();
+    while (peek() != MCLLexer::RPAREN) {
+      if (!decl.params.empty()) expect(MCLLexer::COMMA);
+      ast::Parameter param;
+      const std::size_t paramFirst = next_;
+      switch (peek()) {
+        case MCLLexer::INT: param.type = ast::ParamType::Int; break;
+        case MCLLexer::FLOAT: param.type = ast::ParamType::Float; break;
+        case MCLLexer::BOOL: param.type = ast::ParamType::Bool; break;
+        case MCLLexer::MODEL: param.type = ast::ParamType::Model; break;
+        default: throw NotWellFormed{};
+      }
+      param.typeRange = rangeOf(take());
+      const auto& nameToken = ident();
+      param.nameRange = rangeOf(nameToken);
+      param.name = textOf(nameToken);
+      param.range = since(paramFirst);
+      decl.params.push_back(std::move(param));
+    }
+    take();
+    decl.paramsRange = since(first);
+  }
+
+  // 1.2's `rotate(...)` item: a call decided on the two tokens `rotate (` (rotate is no keyword).
+  bool atRotateCall() const {
+    return peek() == MCLLexer::VARIABLE && peek(1) == MCLLexer::LPAREN && textOf(tokens_[next_]) == "rotate";
+  }
+
   static bool isBuiltinCallee(std::uint32_t type) {
     return type == MCLLexer::CONTAINER || type == MCLLexer::SNAP_CONTAINER || type == MCLLexer::RENDER ||
            type == MCLLexer::MIRROR || type == MCLLexer::SHAPE;
@@ -120,7 +160,7 @@ class DirectParser {
   ast::Item item() {
     ast::Item item;
     std::size_t first = next_;
-    if (isBuiltinCallee(peek())) {
+    if (isBuiltinCallee(peek()) || atRotateCall()) {
       // callItem: the branch spans the whole item.
       item.then = branch();
       item.range = item.then.range;
@@ -258,7 +298,7 @@ class DirectParser {
         if (peek() == MCLLexer::LPAREN) {
           e->kind = ast::ExprKind::Call;
           arguments(e->operands);
-        } else if (type == MCLLexer::NAME && peek() == MCLLexer::DOT) {
+        } else if (peek() == MCLLexer::DOT) {
           take();
           const auto& member = expect(MCLLexer::VARIABLE);
           e->kind = ast::ExprKind::Anchor;

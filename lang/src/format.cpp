@@ -3,6 +3,7 @@
 // author wrote, comments included, can be lost.
 #include "mcl/lang/format.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "MCLLexer.h"
@@ -100,7 +101,7 @@ class Formatter {
   }
 
   void declaration(std::size_t begin, std::size_t end) {
-    bool isRule = end - begin >= 2 && isCallee(tokens_[begin].type) && tokens_[begin + 1].type == MCLLexer::ARROW;
+    bool isRule = end - begin >= 2 && isCallee(tokens_[begin].type) && tokens_[afterParameters(begin + 1, end)].type == MCLLexer::ARROW;
     bool isAttr = tokens_[begin].type == MCLLexer::ATTR;
     bool broken = false;
     if (isRule) {
@@ -135,6 +136,14 @@ class Formatter {
       if (t.type == MCLLexer::RPAREN && depth > 0) --depth;
       previous = &t;
     }
+  }
+
+  // The token after a rule's parameter list `(...)` at `k` (1.2), or `k` when there is none there.
+  std::size_t afterParameters(std::size_t k, std::size_t end) const {
+    if (k >= end || tokens_[k].type != MCLLexer::LPAREN) return std::min(k, end - 1);
+    for (std::size_t at = k + 1; at < end; ++at)
+      if (tokens_[at].type == MCLLexer::RPAREN) return at + 1 < end ? at + 1 : end - 1;
+    return end - 1;
   }
 
   void newline(const std::string& indent) {

@@ -170,7 +170,7 @@ std::vector<Token> lex(std::string_view text, bool startsFile) {
         if (i + 1 < n && text[i + 1] == '=') {
           push(c == '<' ? L::LE : c == '>' ? L::GE : c == '=' ? L::EQ : L::NE, start, i += 2);
         } else {
-          push(c == '<' ? L::LT : c == '>' ? L::GT : L::UNKNOWN_CHAR, start, ++i);
+          push(c == '<' ? L::LT : c == '>' ? L::GT : c == '=' ? L::ASSIGN : L::UNKNOWN_CHAR, start, ++i);
         }
         continue;
       case ';': push(L::SEMI, start, ++i); continue;

@@ -77,11 +77,20 @@ class AstBuilder {
       decl->typeRange = range(type);
       if (type->INT()) decl->type = ast::AttrType::Int;
       else if (type->BOOL()) decl->type = ast::AttrType::Bool;
-      else decl->type = ast::AttrType::Float;
+      else if (type->FLOAT()) decl->type = ast::AttrType::Float;
+      else if (type->getText() == "enum") decl->type = ast::AttrType::Enum;
+      else
+        extra.push_back(syntaxError(sink_.file, decl->typeRange,
+                                    "expected an attribute type (int, float, bool or enum) after 'attr', found '" +
+                                        type->getText() + "'"));
     }
     if (auto* args = ctx->arguments()) {
       decl->argsRange = range(args);
-      arguments(args, decl->args, "the attribute's range");
+      arguments(args, decl->args, decl->type == ast::AttrType::Enum ? "the enum's values" : "the attribute's range");
+    }
+    if (auto* assign = ctx->ASSIGN()) {
+      decl->assignRange = range(assign);
+      if (ctx->assigned) decl->assigned = expr(ctx->assigned);
     }
     return decl;
   }
@@ -112,6 +121,27 @@ class AstBuilder {
 
   std::unique_ptr<ast::Decl> rule(MCLParser::RuleDeclContext* ctx) {
     auto decl = node<ast::RuleDecl>(ctx, ctx->ident());
+    if (auto* params = ctx->parameters()) {
+      decl->paramsRange = range(params);
+      for (auto* p : params->parameter()) {
+        ast::Parameter param;
+        param.range = range(p);
+        if (p->paramType && p->paramType->getStartIndex() != INVALID_INDEX) {
+          param.typeRange = sink_.rangeOf(p->paramType);
+          switch (p->paramType->getType()) {
+            case MCLParser::INT: param.type = ast::ParamType::Int; break;
+            case MCLParser::BOOL: param.type = ast::ParamType::Bool; break;
+            case MCLParser::MODEL: param.type = ast::ParamType::Model; break;
+            default: param.type = ast::ParamType::Float; break;
+          }
+        }
+        if (auto* id = p->ident(); id && id->getStart() && !id->children.empty()) {
+          param.nameRange = range(id);
+          param.name = text(param.nameRange);
+        }
+        decl->params.push_back(std::move(param));
+      }
+    }
     decl->arrowRange = range(ctx->ARROW());
     for (auto* item : ctx->item()) {
       if (auto built = this->item(item)) decl->items.push_back(std::move(*built));
@@ -138,18 +168,23 @@ class AstBuilder {
     return item;
   }
 
-  // An item that is an expression without '?': a call of an unknown function (`rendr(X) * 2`,
-  // kept as a call so that analysis can suggest the built-in) or a condition missing its '?'.
+  // An item that is an expression without '?': 1.2's `rotate(...)` item, a call of an unknown
+  // function (`rendr(X) * 2`, kept as a call so that analysis can suggest the built-in) or a
+  // condition missing its '?'. A call followed by '*' takes the rest as its quantity, as a
+  // branch's `otherCall (STAR expr)?` does, so that `rotate(30, Fin) * n + 1` copies n + 1 times.
   std::optional<ast::Item> bareExpressionItem(MCLParser::ConditionalItemContext* ctx) {
     ast::Item item;
     item.range = range(ctx);
-    auto e = expr(ctx->expr());
-    std::unique_ptr<ast::Expr> quantity;
-    if (e->kind == ast::ExprKind::Binary && e->binaryOp == ast::BinaryOp::Multiply &&
-        e->operands[0]->kind == ast::ExprKind::Call) {
-      quantity = std::move(e->operands[1]);
-      e = std::move(e->operands[0]);
+    auto* whole = ctx->expr();
+    std::unique_ptr<ast::Expr> e, quantity;
+    const auto& kids = whole->children;
+    if (kids.size() >= 3 && !isTerminal(kids[0]) && isTerminal(kids[1]) &&
+        static_cast<antlr4::tree::TerminalNode*>(kids[1])->getSymbol()->getType() == MCLParser::STAR) {
+      e = primary(static_cast<MCLParser::PrimaryContext*>(kids[0]));
+      if (e->kind == ast::ExprKind::Call) quantity = expr(whole, 2);
+      else e = nullptr;
     }
+    if (!e) e = expr(whole);
     if (e->kind == ast::ExprKind::Call) {
       item.then.range = item.range;
       item.then.call.callee = e->name;
@@ -233,12 +268,14 @@ class AstBuilder {
   static std::unique_ptr<ast::Expr> error(TextRange r) { return detail::errorExpr(r); }
 
   // The flat parse tree of an expression, as the sequence that precedence climbing reads.
-  std::unique_ptr<ast::Expr> expr(MCLParser::ExprContext* ctx) {
-    if (!ctx || ctx->children.empty()) return error(range(ctx));
+  // From child `firstChild` on (an operand's position): the rest of an expression after a '*'.
+  std::unique_ptr<ast::Expr> expr(MCLParser::ExprContext* ctx, std::size_t firstChild = 0) {
+    if (!ctx || ctx->children.size() <= firstChild) return error(range(ctx));
     std::vector<detail::ExprElement> elements;
     elements.reserve(ctx->children.size());
     bool expectOperand = true;
-    for (auto* child : ctx->children) {
+    for (std::size_t k = firstChild; k < ctx->children.size(); ++k) {
+      auto* child = ctx->children[k];
       if (isTerminal(child)) {
         antlr4::Token* token = static_cast<antlr4::tree::TerminalNode*>(child)->getSymbol();
         if (token->getTokenIndex() == INVALID_INDEX) continue;  // conjured by error recovery
@@ -257,7 +294,9 @@ class AstBuilder {
         expectOperand = false;
       }
     }
-    return detail::climbPrecedence(elements, 0, range(ctx));
+    TextRange whole = range(ctx);
+    if (firstChild > 0 && !elements.empty()) whole.begin = elements.front().range.begin;
+    return detail::climbPrecedence(elements, 0, whole);
   }
 
   std::unique_ptr<ast::Expr> primary(MCLParser::PrimaryContext* ctx) {

@@ -32,6 +32,29 @@ void splitFrom(std::string_view text, std::uint32_t from, OnChunk&& onChunk) {
   auto classOf = [&](std::uint32_t at) { return classes[static_cast<unsigned char>(text[at])]; };
 
   const std::uint32_t n = static_cast<std::uint32_t>(text.size());
+  auto skipSpace = [&](std::uint32_t at) {
+    while (at < n && classOf(at) == kSpace) ++at;
+    return at;
+  };
+  // After the ')' of a parameter list opened at `open`, or `open` when what follows is none:
+  // a parameter list holds only words, commas and spaces (no comments, which keeps it cheap).
+  auto afterParameterList = [&](std::uint32_t open) {
+    for (std::uint32_t at = open + 1; at < n; ++at) {
+      const unsigned char k = classOf(at);
+      if (text[at] == ')') return at + 1;
+      if (k != kSpace && k != kWordStart && k != kDigit && text[at] != ',') return open;
+    }
+    return open;
+  };
+  // `model` ending at `end` is a parameter's type (`(model cabin,` or `model cabin)`), not a
+  // model declaration, which a name and a path follow.
+  auto isParameterType = [&](std::uint32_t end) {
+    std::uint32_t at = skipSpace(end);
+    if (at == end || at >= n || classOf(at) != kWordStart) return false;
+    while (at < n && (classOf(at) == kWordStart || classOf(at) == kDigit)) ++at;
+    at = skipSpace(at);
+    return at < n && (text[at] == ',' || text[at] == ')');
+  };
   std::uint32_t chunkStart = from;
   bool sawContent = false, going = true;
   std::uint32_t i = from;
@@ -71,11 +94,12 @@ void splitFrom(std::string_view text, std::uint32_t from, OnChunk&& onChunk) {
         bool startsDeclaration = false;
         if (length >= 4 && length <= 7) {
           const std::string_view word = text.substr(start, length);
-          startsDeclaration = word == "attr" || word == "model" || word == "include" || word == "start";
+          startsDeclaration = word == "attr" || word == "include" || word == "start" ||
+                              (word == "model" && !isParameterType(i));
         }
         if (!startsDeclaration) {
-          std::uint32_t j = i;
-          while (j < n && classOf(j) == kSpace) ++j;
+          std::uint32_t j = skipSpace(i);
+          if (j < n && text[j] == '(') j = skipSpace(afterParameterList(j));  // 1.2: `Name(int n) ->`
           startsDeclaration = j + 1 < n && text[j] == '-' && text[j + 1] == '>';
         }
         if (startsDeclaration && sawContent) cut(start);

@@ -47,8 +47,10 @@ void shiftDecl(ast::Decl& decl, std::int64_t delta, std::vector<ast::Expr*>& pen
       auto& a = static_cast<ast::AttrDecl&>(decl);
       shiftRange(a.typeRange, delta);
       shiftRange(a.argsRange, delta);
+      shiftRange(a.assignRange, delta);
       for (auto& arg : a.args)
         if (arg) pending.push_back(arg.get());
+      if (a.assigned) pending.push_back(a.assigned.get());
       break;
     }
     case ast::DeclKind::Model: shiftRange(static_cast<ast::ModelDecl&>(decl).pathRange, delta); break;
@@ -57,6 +59,12 @@ void shiftDecl(ast::Decl& decl, std::int64_t delta, std::vector<ast::Expr*>& pen
     case ast::DeclKind::Rule: {
       auto& r = static_cast<ast::RuleDecl&>(decl);
       shiftRange(r.arrowRange, delta);
+      shiftRange(r.paramsRange, delta);
+      for (auto& p : r.params) {
+        shiftRange(p.range, delta);
+        shiftRange(p.typeRange, delta);
+        shiftRange(p.nameRange, delta);
+      }
       for (auto& item : r.items) {
         shiftRange(item.range, delta);
         if (item.condition) pending.push_back(item.condition.get());

@@ -40,6 +40,7 @@ const char* tokenWord(std::size_t type) {
     case MCLParser::VARIABLE: return "a lower-case name";
     case MCLParser::NUMBER: return "a number";
     case MCLParser::INT: case MCLParser::FLOAT: case MCLParser::BOOL: return "a type (int, float or bool)";
+    case MCLParser::ASSIGN: return "'='";
     case MCLParser::ATTR: return "'attr'";
     case MCLParser::MODEL: return "'model'";
     case MCLParser::INCLUDE: return "'include'";
@@ -148,6 +149,12 @@ std::string describePlace(antlr4::Parser* parser) {
              (callee.rfind("the ", 0) == 0 ? callee : "'" + callee + "'");
     }
     if (dynamic_cast<MCLParser::ParenthesizedContext*>(c)) return " in the parenthesised expression";
+    if (dynamic_cast<MCLParser::ParametersContext*>(c) || dynamic_cast<MCLParser::ParameterContext*>(c)) {
+      auto* rule = dynamic_cast<MCLParser::RuleDeclContext*>(c->parent);
+      if (!rule && c->parent) rule = dynamic_cast<MCLParser::RuleDeclContext*>(c->parent->parent);
+      return " in the parameter list of rule '" + (rule && rule->ident() ? rule->ident()->getText() : std::string()) +
+             "' (parameters are written `int n`, `float x`, `bool b` or `model m`)";
+    }
     if (auto* item = dynamic_cast<MCLParser::ConditionalItemContext*>(c)) {
       if (item->QUESTION()) return " in the conditional item";
       return " after the condition";

@@ -82,7 +82,7 @@ class Diagnostic:
 class Attribute:
     """One attribute of a program, as ``mcl-gen --attrs`` lists it."""
     name: str
-    type: str  # "float", "int", "bool"
+    type: str  # "float", "int", "bool", "enum"
     min: Optional[Value]
     max: Optional[Value]
     default: Value
@@ -91,4 +91,4 @@ class Attribute:
     file: Optional[str]
     line: Optional[int]
     column: Optional[int]
-    enum_values: Tuple[str, ...] = ()  # empty: the language has no enumerations yet
+    enum_values: Tuple[str, ...] = ()  # an enum's values (its default is one of them, by name)

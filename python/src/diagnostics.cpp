@@ -73,22 +73,23 @@ void raiseDiagnostic(const Session& session, const char* kind, const Diagnostic&
 py::object attributeValue(const engine::AttributeSlot& slot, double value) {
   if (slot.type == ast::AttrType::Bool) return py::bool_(value != 0);
   if (slot.type == ast::AttrType::Int) return py::int_(static_cast<long long>(value));
+  if (slot.type == ast::AttrType::Enum && value >= 0 && value < static_cast<double>(slot.enumValues.size()))
+    return py::str(slot.enumValues[static_cast<std::size_t>(value)]);  // an enum's value by name
   return py::float_(value);
 }
 
 py::list attributeList(const Session& session, const engine::CompiledProgram& compiled) {
   py::list list;
   for (const engine::AttributeSlot& slot : compiled.attributes()) {
-    const bool ranged = slot.hasRange && slot.type != ast::AttrType::Bool;
+    const bool ranged = slot.hasRange && slot.type != ast::AttrType::Bool && slot.type != ast::AttrType::Enum;
     const Place place = placeOf(session, slot.definition);
     const char* origin = slot.origin == AttrOrigin::BuiltIn    ? "builtin"
                          : slot.origin == AttrOrigin::ShapeKey ? "shapeKey"
                                                                : "declared";
-    // enum_values stays empty until the language has enumerations.
     list.append(errorsModule().attr("Attribute")(
         slot.name, ast::attrTypeName(slot.type), ranged ? attributeValue(slot, slot.min) : py::none(),
         ranged ? attributeValue(slot, slot.max) : py::none(), attributeValue(slot, slot.defaultValue), origin,
-        slot.doc, place.file, place.line, place.column, py::tuple()));
+        slot.doc, place.file, place.line, place.column, py::tuple(py::cast(slot.enumValues))));
   }
   return list;
 }

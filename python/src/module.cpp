@@ -54,7 +54,7 @@ engine::GenerationRequest buildRequest(const Session& session, std::uint64_t see
       attribute.value = value.cast<double>();
     } else if (py::isinstance<py::str>(value)) {
       std::string error;
-      if (!engine::parseAttributeValue(attribute.name, value.cast<std::string>(), attribute.value, error))
+      if (!engine::parseAttributeText(attribute.name, value.cast<std::string>(), attribute, error))
         raiseError("AttributeValueError", error, codes::InvalidAttributeValue.code());
     } else {
       throw py::type_error("values['" + attribute.name + "']: expected bool, int, float or str, got " +

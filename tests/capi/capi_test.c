@@ -279,6 +279,29 @@ static void test_warnings_do_not_block(void) {
   mcl_program_free(program);
 }
 
+/* MCL 1.2: an enum attribute is MCL_TYPE_ENUM, its value the index of one of its values, and
+ * mcl_program_set_text takes a value by name. */
+static void test_enum_attribute(void) {
+  mcl_program* program = NULL;
+  CHECK_STATUS(mcl_program_load_file(source("tests/generator/fixtures/enums.mcl"), NULL, &program), MCL_OK);
+  if (!program) return;
+  CHECK(mcl_program_may_generate(program) == 1);
+  const mcl_attribute* style = mcl_program_find_attribute(program, "style");
+  CHECK(style != NULL && style->type == MCL_TYPE_ENUM && style->has_range);
+  if (style) CHECK(style->min == 0 && style->max == 2 && style->default_value == 1);
+  double value = -1;
+  CHECK_STATUS(mcl_program_set_text(program, "style", "wagon"), MCL_OK);
+  CHECK_STATUS(mcl_program_get_value(program, "style", &value), MCL_OK);
+  CHECK(value == 2);
+  CHECK_STATUS(mcl_program_set_text(program, "style", "wagn"), MCL_ERROR_ATTRIBUTE_TYPE);
+  CHECK_STATUS(mcl_program_set_int(program, "style", 3), MCL_ERROR_OUT_OF_RANGE);
+  mcl_result* result = NULL;
+  CHECK_STATUS(mcl_program_generate(program, 0, 0, &result), MCL_OK);
+  CHECK(mcl_result_mesh_count(result) == 1);  /* a wagon: one tyre, no extra */
+  mcl_result_free(result);
+  mcl_program_free(program);
+}
+
 static const mcl_attribute* attribute_named(const mcl_program* program, const char* name) {
   for (size_t i = 0; i < mcl_program_attribute_count(program); ++i)
     if (strcmp(mcl_program_attribute(program, i)->name, name) == 0) return mcl_program_attribute(program, i);
@@ -614,6 +637,7 @@ int main(void) {
   test_syntax_error();
   test_text_without_path();
   test_warnings_do_not_block();
+  test_enum_attribute();
   mcl_program* program = NULL;
   CHECK_STATUS(mcl_program_load_file(source("examples/hatchback/hatchback.mcl"), NULL, &program), MCL_OK);
   if (program) {

@@ -1,6 +1,7 @@
 // Loads a fixture rule file the way mcl-gen does (analysis with the part cache, then compile)
 // and generates scenes from it.
 #pragma once
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,5 +59,34 @@ inline std::uint32_t nodeOf(const engine::Scene& scene, const std::string& name,
   FAIL("no container of rule " << name);
   return 0;
 }
+
+inline engine::GenerationRequest withValue(const std::string& name, double value) {
+  engine::GenerationRequest request;
+  request.values.push_back({name, value});
+  return request;
+}
+
+inline void requireCompiled(const mcl::test::LoadedProgram& loaded) {
+  INFO(describe(loaded.diagnostics));
+  REQUIRE(loaded.compiled);
+}
+
+inline const engine::SceneMesh& meshNamed(const engine::Scene& scene, const std::string& name, int occurrence = 0) {
+  for (const auto& mesh : scene.meshes)
+    if (mesh.name == name && occurrence-- == 0) return mesh;
+  FAIL("no mesh " << name);
+  return scene.meshes.front();
+}
+
+inline glm::vec3 worldPosition(const engine::Scene& scene, const engine::SceneMesh& mesh, std::size_t vertex) {
+  return scene.nodes[mesh.node].origin + mesh.positions[vertex];
+}
+
+inline float maxZ(const engine::Scene& scene, const engine::SceneMesh& mesh) {
+  float z = -1e9f;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) z = std::max(z, worldPosition(scene, mesh, v).z);
+  return z;
+}
+
 
 }  // namespace mcl::test

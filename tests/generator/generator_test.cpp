@@ -15,37 +15,11 @@ using mcl::test::generateOrFail;
 using mcl::test::loadFixture;
 using mcl::test::nodeOf;
 
-namespace {
-
-GenerationRequest withValue(const std::string& name, double value) {
-  GenerationRequest request;
-  request.values.push_back({name, value});
-  return request;
-}
-
-void requireCompiled(const mcl::test::LoadedProgram& loaded) {
-  INFO(mcl::test::describe(loaded.diagnostics));
-  REQUIRE(loaded.compiled);
-}
-
-const SceneMesh& meshNamed(const Scene& scene, const std::string& name, int occurrence = 0) {
-  for (const auto& mesh : scene.meshes)
-    if (mesh.name == name && occurrence-- == 0) return mesh;
-  FAIL("no mesh " << name);
-  return scene.meshes.front();
-}
-
-glm::vec3 worldPosition(const Scene& scene, const SceneMesh& mesh, std::size_t vertex) {
-  return scene.nodes[mesh.node].origin + mesh.positions[vertex];
-}
-
-float maxZ(const Scene& scene, const SceneMesh& mesh) {
-  float z = -1e9f;
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) z = std::max(z, worldPosition(scene, mesh, v).z);
-  return z;
-}
-
-}  // namespace
+using mcl::test::maxZ;
+using mcl::test::meshNamed;
+using mcl::test::requireCompiled;
+using mcl::test::withValue;
+using mcl::test::worldPosition;
 
 TEST_CASE("a snapped wheel lands on the anchor after the shape key moved it", "[generator]") {
   const auto loaded = loadFixture("snap.mcl");

@@ -109,6 +109,24 @@ TEST_CASE("direct parser: constructs at the edge of the grammar") {
       "start;",
       "R R -> render(A);",
       "-> render(A);",
+      // 1.2: parameters, arguments, enums, rotate, and their broken forms.
+      "R(model m, int n, float x, bool b) -> render(m), snap_container(m.front, S(n, x * 2, not b));",
+      "R() -> container(S()), mirror(S(A)), container(1, 1, 1, Left, S(index)) * 3;",
+      "R -> rotate(30, S(1)), rotate(0, -15, 5, S) * n + 1, a ? rotate(90, S) : rotate(-90, S(2));",
+      "R -> rotate(30, S) + 1 ? render(A);",  // a condition calling an unknown function
+      "R(model m, int) -> render(m);",
+      "R(model, int n) -> render(A);",
+      "R(m, int n) -> render(A);",
+      "R(model m int n) -> render(A);",
+      "R(model m, -> render(A);",
+      "R(enum e) -> render(A);",
+      "R(model M) -> render(M);",
+      "R -> S(1 2) ? render(A);",
+      "attr enum e (a, b, c) = b;\nattr enum f (a);\nattr enum g ();\nattr enum h (a, b) = ;",
+      "attr enums e (a, b);",
+      "attr float x (0, 1) = 1;",
+      "attr enum e (a, b) == a;",
+      "R -> e == a and f != b ? render(A);",
   };
   for (const char* text : cases) requireSameParse(text, text);
 }

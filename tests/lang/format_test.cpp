@@ -43,6 +43,31 @@ TEST_CASE("the formatter gives the canonical layout and keeps comments", "[forma
   CHECK(formatSource(*formatted) == formatted);
 }
 
+TEST_CASE("the formatter lays out the forms of MCL 1.2", "[format]") {
+  std::string messy =
+      "attr enum style(sedan ,coupe,wagon)=coupe ;\n"
+      "Car->style==coupe?container(Doors( Cabin5,5 ,1.5,true )):rotate( 30,Fin(-0.3) ) ,rotate(0,-15,5,Fin(1))*2;\n"
+      "Doors( model cabin,int doors ,float scale,bool left )->render(cabin),snap_container(cabin.front,Fin(scale));\n"
+      "Fin(float size)->container(size,size,size,Bottom,Tip());\n"
+      "Long(model cabin, int doors, float scale) -> container(1, 1, 1, Left, Front, Top, Doors(cabin, doors, scale, true)), "
+      "rotate(90, Doors(cabin, doors, scale, false));\n";
+  auto formatted = formatSource(messy);
+  REQUIRE(formatted);
+  CHECK(*formatted ==
+        "attr enum style (sedan, coupe, wagon) = coupe;\n"
+        "Car ->\n"
+        "    style == coupe ? container(Doors(Cabin5, 5, 1.5, true)) : rotate(30, Fin(-0.3)),\n"
+        "    rotate(0, -15, 5, Fin(1)) * 2;\n"
+        "Doors(model cabin, int doors, float scale, bool left) ->\n"
+        "    render(cabin),\n"
+        "    snap_container(cabin.front, Fin(scale));\n"
+        "Fin(float size) -> container(size, size, size, Bottom, Tip());\n"
+        "Long(model cabin, int doors, float scale) ->\n"
+        "    container(1, 1, 1, Left, Front, Top, Doors(cabin, doors, scale, true)),\n"
+        "    rotate(90, Doors(cabin, doors, scale, false));\n");
+  CHECK(formatSource(*formatted) == formatted);
+}
+
 TEST_CASE("the formatter keeps a byte order mark", "[format]") {
   CHECK(formatSource("\xEF\xBB\xBFstart   A;") == std::optional<std::string>("\xEF\xBB\xBFstart A;\n"));
 }

@@ -34,7 +34,8 @@ std::string where(const mcl::SourceLocation& at) {
 
 void describe(std::ostringstream& out, const mcl::ast::Expr& e) {
   mcl::ast::forEachExpr(e, [&](const mcl::ast::Expr& x) {
-    out << " e" << x.range.begin << ":" << static_cast<int>(x.role) << "/" << x.symbol << "/" << (x.function != nullptr);
+    out << " e" << x.range.begin << ":" << static_cast<int>(x.role) << "/" << x.symbol << "/" << (x.function != nullptr)
+        << "/" << x.parameter << "/" << x.enumValue;
   });
 }
 
@@ -42,7 +43,7 @@ void describe(std::ostringstream& out, const mcl::ast::Branch& b) {
   const auto& c = b.call;
   out << " call " << c.callee << "@" << c.range.begin << " o=" << (c.overload ? c.overload->label() : "-") << " r=" << c.rule
       << " m=" << c.model << " a=" << c.anchor << " al=" << int(c.align[0]) << int(c.align[1]) << int(c.align[2])
-      << " " << int(c.firstAlignArg) << "+" << int(c.alignCount);
+      << " " << int(c.firstAlignArg) << "+" << int(c.alignCount) << " mp=" << c.modelParameter << " ra=" << c.ruleArg;
   for (const auto& arg : c.args)
     if (arg) describe(out, *arg);
   if (b.quantity) describe(out, *b.quantity);
@@ -62,7 +63,9 @@ std::string describe(const mcl::Program& program) {
   }
   for (std::size_t id = 0; id < program.symbols.size(); ++id) {
     const auto& s = program.symbols[id];
-    out << "symbol " << id << " " << s.name << " " << int(s.kind) << " def " << where(s.definition) << " uses";
+    out << "symbol " << id << " " << s.name << " " << int(s.kind) << " def " << where(s.definition) << " values";
+    for (const auto& value : s.enumValues) out << " " << value;
+    out << " uses";
     for (const auto& use : s.uses) out << " " << where(use);
     out << " reachable " << (id < program.reachable.size() && program.reachable[id]) << " calls";
     if (id < program.callsOf.size())
@@ -187,6 +190,46 @@ TEST_CASE("reanalysis equals a fresh analysis after every edit", "[analysis][inc
     std::string& text = buffers.files[path];
     std::size_t cut = path == "/p/main.mcl" ? text.find("Car ->") : text.find("Wheels ->");
     text = text.substr(0, cut) + lastLine;
+    incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
+    INFO(text);
+    REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
+  }
+}
+
+TEST_CASE("reanalysis equals a fresh analysis after edits of parameters, arguments and enum values", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  const std::string original =
+      "attr enum style (sedan, coupe, wagon) = coupe;\nmodel Body \"body\";\nstart Car;\n"
+      "Car -> style == coupe ? container(Part(Body, 2, true)) : rotate(30, Part(Body, 1, false));\n"
+      "Part(model part, int copies, bool snapped) -> render(part), snapped ? snap_container(part.hook, Tip(1)),\n"
+      "    container(Tip(copies)) * copies;\n"
+      "Tip(float size) -> container(size, size, size, Bottom, Show(Body));\nShow(model m) -> render(m);\n";
+  // Each edit replaces the first occurrence of `from` in the text as it is then.
+  const std::vector<std::pair<std::string, std::string>> edits = {
+      {"int copies, bool", "int copies, float snapped, bool"},  // a parameter added: arity changes
+      {"int copies, float snapped, bool", "int copies, bool"},
+      {"bool snapped)", "bool snaped)"},                          // a parameter renamed: its use unknown
+      {"bool snaped)", "bool snapped)"},
+      {"Part(Body, 2, true)", "Part(Body, 2)"},                    // an argument dropped
+      {"Part(Body, 2)", "Part(2, Body, true)"},                    // arguments of the wrong kind
+      {"Part(2, Body, true)", "Part(Body, 2, true)"},
+      {"Tip(copies)", "Tip(copies * 2"},                           // a syntax error in an argument list
+      {"Tip(copies * 2", "Tip(copies * 2)"},
+      {"(sedan, coupe, wagon)", "(sedan, wagon)"},                  // a value removed: the default is unknown
+      {"(sedan, wagon)", "(sedan, wagon, coupe, coupe)"},           // a value twice
+      {"(sedan, wagon, coupe, coupe)", "(sedan, coupe, wagon)"},
+      {"style == coupe", "style == cupe"},                         // a misspelt value
+      {"style == cupe", "style == coupe"},
+      {"rotate(30,", "rotate(0, 30, 0,"},
+  };
+  buffers.files["/p/main.mcl"] = original;
+  auto incremental = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
+  for (const auto& [from, to] : edits) {
+    std::string& text = buffers.files["/p/main.mcl"];
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
     incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
     INFO(text);
     REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
@@ -572,6 +615,12 @@ TEST_CASE("a patch runs again exactly the passes whose facts changed, and equals
   // pass, whose snaps and calls the broken item changed.
   CHECK(edit("shape(bulge, power", "shape(bulge power", 6) == "graph,unused,models");
   CHECK(edit("shape(bulge power", "shape(bulge, power", 6) == "graph,unused,models");
+  // A rule that gets a parameter is not patched (nor are its callers' calls): every pass runs
+  // again, the parameters pass too, and both calls of R11 now lack the argument (MCL021).
+  CHECK(edit("Leaf -> render(Wheel);", "Leaf(model part) -> render(part);", 11) == "full");
+  CHECK(findingsWithCode(*program, "MCL021") == 2);
+  CHECK(edit("Leaf(model part) -> render(part);", "Leaf -> render(Wheel);", 11) == "full");
+  CHECK(findingsWithCode(*program, "MCL021") == 0);
   for (const auto& pass : mcl::analysisPasses())
     if (pass.name != "resolve") CHECK(reruns[pass.name] > 0);
 }

@@ -151,3 +151,12 @@ def test_load_text_without_a_path_stands_for_a_file_in_the_current_folder(tmp_pa
     assert program.path == str(tmp_path / "untitled.mcl")
     assert program.errors[0].file == str(tmp_path / "untitled.mcl") and program.errors[0].line == 3
     assert not (tmp_path / "untitled.mcl").exists()  # nothing is written
+
+
+def test_an_enum_attribute_lists_its_values_as_mcl_gen_does(mcl_gen):
+    path = os.path.join(FIXTURES, "enums.mcl")
+    expected = json.loads(mcl_gen(path, "--attrs", "--json").stdout)["attributes"][0]
+    style = mcl.load(path).attributes[0]
+    assert (style.name, style.type, style.default, style.enum_values) == ("style", "enum", "coupe", ("sedan", "coupe", "wagon"))
+    assert (expected["type"], expected["default"], tuple(expected["values"])) == ("enum", "coupe", style.enum_values)
+    assert style.min is None and style.max is None and "min" not in expected

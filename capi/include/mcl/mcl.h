@@ -194,6 +194,7 @@ typedef enum mcl_attribute_type {
   MCL_TYPE_INT = 0,
   MCL_TYPE_FLOAT = 1,
   MCL_TYPE_BOOL = 2,
+  MCL_TYPE_ENUM = 3,   /* MCL 1.2: the value is the index of one of the enum's values (min 0, max count - 1) */
   MCL_TYPE_FORCE_32BIT = 0x7fffffff
 } mcl_attribute_type;
 
@@ -235,7 +236,8 @@ MCL_API const mcl_attribute* mcl_program_find_attribute(const mcl_program* progr
 MCL_API mcl_status mcl_program_set_float(mcl_program* program, const char* name, double value);
 MCL_API mcl_status mcl_program_set_int(mcl_program* program, const char* name, int64_t value);
 MCL_API mcl_status mcl_program_set_bool(mcl_program* program, const char* name, int value);
-/* `value` as mcl-gen --set name=value reads it: "true", "false" or a number, for any type. */
+/* `value` as mcl-gen --set name=value reads it: "true", "false" or a number, for any type, or
+ * (MCL 1.2) the name of one of an enum attribute's values. */
 MCL_API mcl_status mcl_program_set_text(mcl_program* program, const char* name, const char* value);
 /* The value the next generation uses: the one set, else the default. */
 MCL_API mcl_status mcl_program_get_value(const mcl_program* program, const char* name, double* value);

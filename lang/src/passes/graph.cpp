@@ -152,7 +152,8 @@ void checkEmptySubtrees(PassContext& cx) {
       queue.push_back(rule);
     }
   };
-  for (const auto& render : facts.renders) mark(render.rule);
+  for (const auto& render : facts.renders)
+    if (!render.argument) mark(render.rule);
   // A rule with a syntax error may have lost its render call.
   for (SymbolId id = 0; id < n; ++id)
     if (program.symbols[id].kind == SymbolKind::Rule && program.symbols[id].decl &&
@@ -191,7 +192,7 @@ void checkSnapOrder(PassContext& cx) {
   auto bits = [&](std::vector<std::uint64_t>& set, SymbolId rule) { return set.data() + rule * words; };
   std::vector<std::uint64_t> renderedIn(n * words, 0), available(n * words, ~std::uint64_t{0});
   for (const auto& render : facts.renders) {
-    if (render.rule == kNoSymbol) continue;
+    if (render.rule == kNoSymbol || render.argument) continue;
     if (render.model == kNoSymbol)  // an unknown model may be any of them
       std::fill_n(bits(renderedIn, render.rule), words, ~std::uint64_t{0});
     else
@@ -239,7 +240,7 @@ void checkSnapOrder(PassContext& cx) {
                             "' is not rendered in this container or an ancestor on every path from start; render(" + name +
                             ") in rule '" + program.symbols[snap.rule].name + "' or in every rule that leads to it");
     for (const auto& render : facts.renders)
-      if (render.model == model && render.rule != kNoSymbol) {
+      if (render.model == model && render.rule != kNoSymbol && !render.argument) {
         cx.note(d, render.file, render.call->range,
                 "'" + name + "' is rendered here, in rule '" + program.symbols[render.rule].name + "'");
         break;

@@ -83,6 +83,7 @@ void runGraphPass(PassContext& cx);    // reachability, cycles, empty subtrees, 
 void runUnusedPass(PassContext& cx);   // models never rendered, attributes never used
 void runModelsPass(PassContext& cx);   // shape-key gaps at snaps (part metadata)
 void runNamingPass(PassContext& cx);   // the initial case of names
+void runParametersPass(PassContext& cx);  // anchors of models passed to model parameters (1.2)
 
 // The range of the argument of `call` that names `rule`, or the call's callee.
 TextRange ruleArgRange(const ast::Call& call, SymbolId rule);

@@ -25,7 +25,9 @@ const Pass& resolverPass() {
       {UnknownRule, UnknownModel, UnknownVariable, NoMatchingOverload, UnknownFunction, ParentWithoutContainer,
        DuplicateDefinition, StartProblem, ModelFileNotFound, ModelFileUnreadable, UnknownAnchor,
        InvalidAttributeDeclaration, TypeMismatch, InvalidAlignment, IncludeProblem, PathOutsideWorkspace, InputLimit,
-       ConstantCondition, UnknownShapeKey, SuspiciousQuantifier, PossibleDivisionByZero},
+       ConstantCondition, UnknownShapeKey, SuspiciousQuantifier, PossibleDivisionByZero, WrongArgumentCount,
+       ArgumentTypeMismatch, DuplicateParameter, InvalidEnumDeclaration, UnknownEnumValue, UnusedParameter,
+       ParameterShadowsAttribute},
       0,
       nullptr};
   return resolver;
@@ -38,6 +40,8 @@ const std::vector<Pass>& checkPasses() {
        kCallGraph | kRenders | kSnaps | kSyntax | kSymbols, runGraphPass},
       {"unused", {UnusedModel, UnusedAttribute}, kRenders | kUsePresence | kSyntax | kSymbols | kModels, runUnusedPass},
       {"models", {ShapeKeyGap}, kCallGraph | kRenders | kSnaps | kModels, runModelsPass},
+      // Reads the bodies of rules with parameters, which a patch never edits (analysis_reuse.cpp).
+      {"parameters", {UnknownAnchorOfArgument}, kSymbols | kModels, runParametersPass},
       {"naming", {WrongNameCase}, kSymbols | kUses, runNamingPass},
   };
   return passes;

@@ -12,7 +12,7 @@ void runUnusedPass(PassContext& cx) {
   const Facts& facts = cx.facts;
   // A render of an unknown model may render any model, an unknown variable use any attribute.
   const bool unknownRender =
-      std::any_of(facts.renders.begin(), facts.renders.end(), [](const RenderSite& r) { return r.model == kNoSymbol; });
+      std::any_of(facts.renders.begin(), facts.renders.end(), [](const RenderSite& r) { return r.model == kNoSymbol && !r.parameter; });
   for (SymbolId id = 0; id < program.symbols.size(); ++id) {
     const Symbol& s = program.symbols[id];
     if ((s.kind == SymbolKind::Model || s.kind == SymbolKind::Attribute) && facts.mentionedInBrokenText(s.name)) continue;

@@ -14,8 +14,12 @@ namespace mcl::engine {
 // "0.25", "1e3"). False with `error` set ("NAME: 'x' is not a number, true or false").
 bool parseAttributeValue(std::string_view name, std::string_view text, double& value, std::string& error);
 
+// `text` as parseAttributeValue reads it, or (1.2) a lower-case name other than true and false:
+// the value of an enum attribute, kept by name in `out.valueName` for resolveAttributes().
+bool parseAttributeText(std::string_view name, std::string_view text, AttributeValue& out, std::string& error);
+
 // "name=value" as mcl-gen --set takes it. False with `error` set on a missing name or '=', or a
-// value parseAttributeValue refuses.
+// value parseAttributeText refuses.
 bool parseAttributeSetting(std::string_view setting, AttributeValue& out, std::string& error);
 
 }  // namespace mcl::engine

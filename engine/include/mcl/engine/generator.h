@@ -53,6 +53,9 @@ bool parseHexColor(const std::string& text, glm::vec3& linear);
 struct AttributeValue {
   std::string name;
   double value = 0;
+  // 1.2: a value given by name (`--set body_style=coupe`), for an enum attribute; then `value` is
+  // ignored and resolveAttributes() takes the value's index.
+  std::string valueName;
 };
 
 struct GenerationRequest {
@@ -72,6 +75,7 @@ struct AttributeSlot {
   AttrOrigin origin = AttrOrigin::Declared;
   bool hasRange = false;
   double min = 0, max = 0, defaultValue = 0;
+  std::vector<std::string> enumValues;  // an enum's values; its value is the index of one (1.2)
   SourceLocation definition;  // kNoFile for built-ins and shape keys
   std::string doc;
 };

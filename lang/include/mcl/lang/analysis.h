@@ -39,6 +39,9 @@ struct Symbol {
   ast::AttrType type = ast::AttrType::Float;
   bool hasRange = false;
   double min = 0, max = 0, defaultValue = 0;
+  // Enum attributes (1.2): the values in declaration order. The attribute's value is the index
+  // of one of them (min 0, max values − 1, defaultValue the default's index).
+  std::vector<std::string> enumValues;
   // Models
   std::string resolvedPath;                // absolute path of the part file
   std::shared_ptr<const ModelInfo> info;   // null without a ModelProvider

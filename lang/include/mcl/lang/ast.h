@@ -23,11 +23,11 @@ enum class ExprKind : std::uint8_t {
   Bool,         // true, false
   Variable,     // attribute, shape key, index, count (lower-case name)
   Name,         // Rule, Model, alignment (upper-case name)
-  Anchor,       // Model.anchor        name = model, member = anchor
+  Anchor,       // Model.anchor        name = model (or a model parameter), member = anchor
   ParentField,  // parent.width        member = field
   Unary,        // -x, not x           operands[0]
   Binary,       // a + b               operands[0], operands[1]
-  Call,         // min(a, b)           name = function, operands = arguments
+  Call,         // min(a, b)           name = function, operands = arguments; Rule(args) (1.2) as a rule argument
   Error,        // what a syntax error left behind; never reported twice
 };
 
@@ -40,7 +40,10 @@ const char* opSpelling(BinaryOp op);
 const char* opSpelling(UnaryOp op);
 
 // What a Variable expression names, once resolved.
-enum class VariableRole : std::uint8_t { Unresolved, Attribute, Index, Count, ShapeKeyName };
+// 1.2: Parameter (a parameter of the enclosing rule, `parameter` says which) and EnumValue (a
+// value of the enum attribute `symbol`, compared with it; `enumValue` says which).
+enum class VariableRole : std::uint8_t { Unresolved, Attribute, Index, Count, ShapeKeyName, Parameter, EnumValue };
+inline constexpr std::uint32_t kNoIndex = ~std::uint32_t{0};
 
 struct Expr {
   ExprKind kind = ExprKind::Error;
@@ -58,8 +61,10 @@ struct Expr {
 
   // Resolved by analysis.
   VariableRole role = VariableRole::Unresolved;
-  SymbolId symbol = kNoSymbol;               // attribute (Variable), rule or model (Name, Anchor)
+  SymbolId symbol = kNoSymbol;               // attribute (Variable), rule or model (Name, Anchor, rule Call)
   const MathFunction* function = nullptr;    // Call
+  std::uint32_t parameter = kNoIndex;        // role Parameter, or an Anchor on a model parameter
+  std::uint32_t enumValue = kNoIndex;        // role EnumValue
 };
 
 // A built-in call in a rule body: container, snap_container, render, mirror, shape.
@@ -74,6 +79,10 @@ struct Call {
   const BuiltinOverload* overload = nullptr;
   SymbolId rule = kNoSymbol;   // the rule the call invokes, if any
   SymbolId model = kNoSymbol;  // render(Model) / snap_container(Model.anchor, ...)
+  // 1.2: render(cabin) / snap_container(cabin.anchor, ...) with a model parameter of the rule
+  // whose body holds the call (then `model` is kNoSymbol): the parameter's index.
+  std::uint32_t modelParameter = kNoIndex;
+  std::uint32_t ruleArg = kNoIndex;  // the argument that names the rule (a Name or a Call), if any
   std::string anchor;          // snap_container: anchor name
   // Alignment per axis (x, y, z) in MCL's frame (+X left, +Y up, +Z front): -1 towards the
   // negative end, 0 centred, +1 towards the positive end. Left = +1 on x, Right = -1,
@@ -97,8 +106,10 @@ struct Item {
 };
 
 enum class DeclKind : std::uint8_t { Attr, Model, Include, Start, Rule };
-enum class AttrType : std::uint8_t { Int, Float, Bool };
+enum class AttrType : std::uint8_t { Int, Float, Bool, Enum };
 const char* attrTypeName(AttrType type);
+enum class ParamType : std::uint8_t { Int, Float, Bool, Model };
+const char* paramTypeName(ParamType type);
 
 struct Decl {
   DeclKind kind;
@@ -114,7 +125,9 @@ struct AttrDecl : Decl {
   AttrType type = AttrType::Float;
   TextRange typeRange;
   TextRange argsRange;  // '(' through ')', empty when there is no argument list
-  std::vector<std::unique_ptr<Expr>> args;  // min, max[, default] or the bool default
+  std::vector<std::unique_ptr<Expr>> args;  // min, max[, default], the bool default, or the enum's values
+  TextRange assignRange;                    // 1.2: the '=' of `attr enum e (a, b) = b;`, empty without
+  std::unique_ptr<Expr> assigned;           // what follows the '=' (may be null)
   AttrDecl() : Decl(DeclKind::Attr) {}
 };
 
@@ -135,7 +148,18 @@ struct StartDecl : Decl {  // name = the rule named
   StartDecl() : Decl(DeclKind::Start) {}
 };
 
+// 1.2: `int doors` in `Doors(model cabin, int doors) -> ...`.
+struct Parameter {
+  ParamType type = ParamType::Float;
+  TextRange typeRange;
+  std::string name;
+  TextRange nameRange;
+  TextRange range;  // type through name
+};
+
 struct RuleDecl : Decl {
+  TextRange paramsRange;  // '(' through ')' of the parameter list, empty without one
+  std::vector<Parameter> params;
   TextRange arrowRange;
   std::vector<Item> items;
   // Where a reanalysis keeps what resolving this body added (an index into its program's memo),

@@ -20,7 +20,7 @@ enum class ValueKind : unsigned char {
 };
 const char* valueKindName(ValueKind kind);  // "number", "bool", "rule name", ...
 
-enum class BuiltinFunction : unsigned char { Container, SnapContainer, Render, Mirror, Shape };
+enum class BuiltinFunction : unsigned char { Container, SnapContainer, Render, Mirror, Shape, Rotate };
 
 struct BuiltinParam {
   const char* name;  // shown in signature help and inlay hints: "sx", "rule", "model.anchor"

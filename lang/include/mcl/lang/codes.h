@@ -40,6 +40,12 @@ namespace mcl {
   X(018, Error, WrongNameCase, "name with the wrong initial case for its kind") \
   X(019, Error, PathOutsideWorkspace, "include or model path (or a file a glTF part names) that is absolute or leads outside the workspace") \
   X(020, Error, InputLimit, "rule file or program larger than a limit") \
+  X(021, Error, WrongArgumentCount, "rule called with the wrong number of arguments") \
+  X(022, Error, ArgumentTypeMismatch, "argument of the wrong kind for a rule's parameter") \
+  X(023, Error, DuplicateParameter, "parameter declared twice in one rule") \
+  X(024, Error, UnknownAnchorOfArgument, "unknown anchor on a model passed to a model parameter") \
+  X(025, Error, InvalidEnumDeclaration, "enum attribute without values, with a value twice or a default not among them") \
+  X(026, Error, UnknownEnumValue, "value that the enum attribute does not have") \
   X(101, Warning, UnreachableRule, "rule not reachable from start") \
   X(102, Warning, UnusedModel, "model never rendered") \
   X(103, Warning, UnusedAttribute, "attribute never used") \
@@ -52,6 +58,8 @@ namespace mcl {
   X(110, Warning, EmptyContainerSubtree, "container subtree that renders nothing") \
   X(111, Warning, UnusedSuppression, "suppression comment that suppresses nothing") \
   X(112, Warning, InvalidSuppression, "suppression comment without a valid code") \
+  X(113, Warning, UnusedParameter, "parameter never used in its rule") \
+  X(114, Warning, ParameterShadowsAttribute, "parameter named like an attribute, which it hides in its rule") \
   X(201, Error, InvalidAttributeValue, "attribute value unknown, of the wrong type or outside its range") \
   X(202, Error, DepthLimit, "containers nested deeper than the depth limit") \
   X(203, Error, ContainerLimit, "more containers than the limit") \
