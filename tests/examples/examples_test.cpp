@@ -257,7 +257,10 @@ std::vector<PlacedBox> generateShip(engine::Generator& generator, std::uint64_t 
   engine::GenerationRequest request;
   request.randomize = true;
   request.seed = seed;
-  request.values.push_back({"landed", landed ? 1.0 : 0.0});
+  engine::AttributeValue landedValue;
+  landedValue.name = "landed";
+  landedValue.value = landed ? 1.0 : 0.0;
+  request.values.push_back(landedValue);
   engine::Scene scene;
   std::vector<Diagnostic> errors;
   REQUIRE(generator.generate(request, scene, errors));
