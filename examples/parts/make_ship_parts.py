@@ -1,7 +1,7 @@
 """The spaceship parts of the example library (examples/spaceship/spaceship.mcl).
 
 make_parts.py imports this file and passes itself in as `kit` (the Part class, the colours and
-the geometry helpers): make_parts.py is the script Blender runs, so importing it from here would
+the geometry functions): make_parts.py is the script Blender runs, so importing it from here would
 run it a second time.
 
 The ship is authored like the vehicles (generator frame: +X left, +Y up, +Z front, metres) with
@@ -217,11 +217,11 @@ def ship_fin(kit):
     rings = []
     for i in range(13):
         y = kit.lerp(-0.15, FIN_SPAN, i / 12)
-        lead, chord = fin_leading_edge(y), fin_chord(y)
+        leading, chord = fin_leading_edge(y), fin_chord(y)
         thick = kit.lerp(0.13, 0.04, max(0.0, y / FIN_SPAN))
-        rings.append([(0.0, y, lead), (thick * 0.5, y, lead - 0.2 * chord), (thick * 0.35, y, lead - 0.6 * chord),
-                      (0.004, y, lead - chord), (-thick * 0.35, y, lead - 0.6 * chord),
-                      (-thick * 0.5, y, lead - 0.2 * chord)])
+        rings.append([(0.0, y, leading), (thick * 0.5, y, leading - 0.2 * chord),
+                      (thick * 0.35, y, leading - 0.6 * chord), (0.004, y, leading - chord),
+                      (-thick * 0.35, y, leading - 0.6 * chord), (-thick * 0.5, y, leading - 0.2 * chord)])
     p.loft(rings)
 
     def colour(c, n):
