@@ -104,6 +104,9 @@ struct CompiledData {
   SourceLocation startLocation;
 };
 
+// "%g": a number in the generator's messages.
+std::string formatNumber(double value);
+
 // Deterministic 64-bit mixing (splitmix64 finaliser) for rand() and randomized attributes.
 inline std::uint64_t mix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;

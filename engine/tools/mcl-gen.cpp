@@ -448,6 +448,16 @@ int main(int argc, char** argv) {
     printAttributes(*program, *compiled, o.json);
     return 0;
   }
+  // A word given to an attribute that is no enum is the bad command line it was before 1.2.
+  for (const AttributeValue& value : request.values) {
+    if (value.valueName.empty()) continue;
+    for (const AttributeSlot& slot : compiled->attributes())
+      if (slot.name == value.name && slot.type != ast::AttrType::Enum) {
+        std::fprintf(stderr, "mcl-gen: error: --set %s: '%s' is not a number, true or false\n", value.name.c_str(),
+                     value.valueName.c_str());
+        return 2;
+      }
+  }
 
   const std::string stem = std::filesystem::path(rootPath).stem().string();
   const char* extension = format == OutputFormat::Glb ? ".glb" : format == OutputFormat::Gltf ? ".gltf" : ".obj";

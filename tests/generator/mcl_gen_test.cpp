@@ -135,3 +135,19 @@ TEST_CASE("mcl-gen --tree shows rules with their source lines", "[mcl-gen]") {
   CHECK(r.output.find("snap.mcl:7, called at") != std::string::npos);
   CHECK(r.output.find("- Tyre  (12 triangles") != std::string::npos);
 }
+
+TEST_CASE("mcl-gen sets an enum attribute by name and lists its values", "[mcl-gen][enum]") {
+  const std::string dir = mcl::test::outputDirectory("mcl-gen-enum");
+  const std::string enums = quoted(mcl::test::fixturePath("enums.mcl"));
+  const Result wagon = mclGen(enums + " --set style=wagon -o " + quoted(dir + "/wagon.glb"));
+  INFO(wagon.output);
+  CHECK(wagon.status == 0);
+  CHECK(wagon.output.find("1 parts") != std::string::npos);  // a wagon: one tyre, no extra
+  const Result misspelt = mclGen(enums + " --set style=wagn -o " + quoted(dir + "/wagn.glb"));
+  CHECK(misspelt.status == 1);
+  CHECK(misspelt.output.find("enum attribute 'style' has no value 'wagn'; its values are 'sedan', 'coupe', 'wagon'; "
+                             "did you mean 'wagon'?") != std::string::npos);
+  const Result listed = mclGen(enums + " --attrs");
+  CHECK(listed.output.find("sedan | coupe | wagon") != std::string::npos);
+  CHECK(listed.output.find("default \"coupe\"") != std::string::npos);
+}

@@ -7,6 +7,35 @@
 
 namespace mcl::detail {
 
+namespace {
+
+void reportUpperCaseParameters(PassContext& cx, FileId file, const ast::RuleDecl& rule) {
+  for (const auto& p : rule.params) {
+    if (p.name.empty() || !std::isupper(static_cast<unsigned char>(p.name[0]))) continue;
+    std::string fixed = p.name;
+    fixed[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(fixed[0])));
+    auto& d = cx.report(codes::WrongNameCase, file, p.nameRange,
+                        "parameter name '" + p.name + "' must start with a lower-case letter (parameters are variables)");
+    Fix fix{"rename to '" + fixed + "'", Applicability::Safe, {{{file, p.nameRange}, fixed}}};
+    for (const auto& item : rule.items)
+      for (const ast::Branch* b : {&item.then, item.otherwise ? &*item.otherwise : nullptr}) {
+        if (!b) continue;
+        for (const auto& arg : b->call.args)
+          if (arg)
+            ast::forEachExpr(*arg, [&](const ast::Expr& e) {
+              if (e.name == p.name && (e.kind == ast::ExprKind::Name || e.kind == ast::ExprKind::Anchor))
+                fix.edits.push_back({{file, e.nameRange}, fixed});
+            });
+      }
+    // The body may mean a model or rule of that name: renaming its uses is then a guess.
+    if (cx.program.lookup(SymbolKind::Model, p.name) != kNoSymbol || cx.program.lookup(SymbolKind::Rule, p.name) != kNoSymbol)
+      fix.applicability = Applicability::Unsafe;
+    d.fixes.push_back(std::move(fix));
+  }
+}
+
+}  // namespace
+
 void runNamingPass(PassContext& cx) {
   const Program& program = cx.program;
   for (SymbolId id = 0; id < program.symbols.size(); ++id) {
@@ -29,6 +58,11 @@ void runNamingPass(PassContext& cx) {
     if (program.lookup(s.kind, fixed) != kNoSymbol || findAlignment(fixed)) fix.applicability = Applicability::Unsafe;
     d.fixes.push_back(std::move(fix));
   }
+  // 1.2: parameters are variables. An upper-case one would be read as a model or rule name in
+  // its body, so the rename changes its declaration and the body's names that spell it.
+  for (const auto& tree : program.trees)
+    for (const auto& decl : tree.decls)
+      if (const auto* rule = ast::as<ast::RuleDecl>(*decl)) reportUpperCaseParameters(cx, tree.file, *rule);
 }
 
 }  // namespace mcl::detail

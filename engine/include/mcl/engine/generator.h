@@ -51,6 +51,9 @@ bool parseHexColor(const std::string& text, glm::vec3& linear);
 
 // One attribute's value as given by a user: the name and the number (bools as 0 / 1).
 struct AttributeValue {
+  AttributeValue() = default;
+  AttributeValue(std::string attribute, double number, std::string byName = {})
+      : name(std::move(attribute)), value(number), valueName(std::move(byName)) {}
   std::string name;
   double value = 0;
   // 1.2: a value given by name (`--set body_style=coupe`), for an enum attribute; then `value` is
