@@ -53,6 +53,8 @@ void printDiagnostic(const Program* program, const Diagnostic& d) {
 nlohmann::ordered_json valueJson(const AttributeSlot& slot, double v) {
   if (slot.type == ast::AttrType::Bool) return v != 0;
   if (slot.type == ast::AttrType::Int) return static_cast<long long>(v);
+  if (slot.type == ast::AttrType::Enum && v >= 0 && v < static_cast<double>(slot.enumValues.size()))
+    return slot.enumValues[static_cast<std::size_t>(v)];  // an enum's value by name
   return v;
 }
 
@@ -60,7 +62,9 @@ void printAttributes(const Program& program, const CompiledProgram& compiled, bo
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const AttributeSlot& slot : compiled.attributes()) {
     nlohmann::ordered_json a = {{"name", slot.name}, {"type", ast::attrTypeName(slot.type)}};
-    if (slot.hasRange && slot.type != ast::AttrType::Bool) {
+    if (slot.type == ast::AttrType::Enum) {
+      a["values"] = slot.enumValues;
+    } else if (slot.hasRange && slot.type != ast::AttrType::Bool) {
       a["min"] = valueJson(slot, slot.min);
       a["max"] = valueJson(slot, slot.max);
     }
@@ -82,6 +86,10 @@ void printAttributes(const Program& program, const CompiledProgram& compiled, bo
   }
   for (const auto& a : list) {
     std::string range = a.contains("min") ? "[" + a["min"].dump() + ", " + a["max"].dump() + "]" : "-";
+    if (a.contains("values")) {  // an enum: its values, as written
+      range.clear();
+      for (const auto& v : a["values"]) range += (range.empty() ? "" : " | ") + v.get<std::string>();
+    }
     std::printf("%-20s %-6s %-22s default %-8s %s\n", a["name"].get<std::string>().c_str(),
                 a["type"].get<std::string>().c_str(), range.c_str(), a["default"].dump().c_str(),
                 a["origin"].get<std::string>().c_str());
@@ -520,6 +528,16 @@ int main(int argc, char** argv) {
   if (o.listAttributes) {
     printAttributes(*program, *compiled, o.json);
     return 0;
+  }
+  // A word given to an attribute that is no enum is the bad command line it was before 1.2.
+  for (const AttributeValue& value : request.values) {
+    if (value.valueName.empty()) continue;
+    for (const AttributeSlot& slot : compiled->attributes())
+      if (slot.name == value.name && slot.type != ast::AttrType::Enum) {
+        std::fprintf(stderr, "mcl-gen: error: --set %s: '%s' is not a number, true or false\n", value.name.c_str(),
+                     value.valueName.c_str());
+        return 2;
+      }
   }
 
   const std::string stem = std::filesystem::path(rootPath).stem().string();

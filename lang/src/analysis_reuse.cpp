@@ -21,6 +21,7 @@ void clearResolution(ast::Expr& root) {
     e->role = ast::VariableRole::Unresolved;
     e->symbol = kNoSymbol;
     e->function = nullptr;
+    e->parameter = e->enumValue = ast::kNoIndex;
     for (auto& child : e->operands)
       if (child) pending.push_back(child.get());
   }
@@ -30,6 +31,7 @@ void clearResolution(ast::Branch& branch) {
   ast::Call& call = branch.call;
   call.overload = nullptr;
   call.rule = call.model = kNoSymbol;
+  call.modelParameter = call.ruleArg = ast::kNoIndex;
   call.anchor.clear();
   call.align[0] = call.align[1] = call.align[2] = 0;
   call.firstAlignArg = call.alignCount = 0;
@@ -43,6 +45,7 @@ void clearResolution(ast::Decl& decl) {
     case ast::DeclKind::Attr:
       for (auto& arg : static_cast<ast::AttrDecl&>(decl).args)
         if (arg) clearResolution(*arg);
+      if (auto& assigned = static_cast<ast::AttrDecl&>(decl).assigned) clearResolution(*assigned);
       break;
     case ast::DeclKind::Start: static_cast<ast::StartDecl&>(decl).rule = kNoSymbol; break;
     case ast::DeclKind::Rule:
@@ -99,6 +102,29 @@ bool factsInside(const RuleFacts& facts, FileId file, const TextRange& rule) {
   return true;
 }
 
+// What a call of a rule checks against (1.2): the types of its parameters, in order.
+bool sameParameterTypes(const Symbol& a, const Symbol& b) {
+  if (a.kind != SymbolKind::Rule) return true;
+  const auto* x = a.decl ? ast::as<ast::RuleDecl>(*a.decl) : nullptr;
+  const auto* y = b.decl ? ast::as<ast::RuleDecl>(*b.decl) : nullptr;
+  if (!x || !y) return x == y;
+  return std::equal(x->params.begin(), x->params.end(), y->params.begin(), y->params.end(),
+                    [](const ast::Parameter& p, const ast::Parameter& q) { return p.type == q.type; });
+}
+
+// Whether a rule declares parameters or passes arguments to one (1.2): what the argument checks
+// of other rules (passes/parameters.cpp) read of a body, which a patch does not track.
+bool usesParameters(const ast::RuleDecl& rule) {
+  if (!rule.params.empty()) return true;
+  for (const auto& item : rule.items)
+    for (const ast::Branch* b : {&item.then, item.otherwise ? &*item.otherwise : nullptr})
+      if (b)
+        for (const auto& arg : b->call.args)
+          if (arg && arg->kind == ast::ExprKind::Call && !arg->name.empty() && arg->name[0] >= 'A' && arg->name[0] <= 'Z')
+            return true;
+  return false;
+}
+
 }  // namespace
 
 ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const ParseOptions& options) {
@@ -146,12 +172,13 @@ bool Analyzer::sameDependencies() {
     const Symbol& b = program_.symbols[i];
     // Part metadata by identity: a provider hands out a new description when a part changes.
     if (a.kind != b.kind || a.definition.file != b.definition.file || a.origin != b.origin || a.info != b.info ||
-        a.name != b.name || a.resolvedPath != b.resolvedPath)
+        a.name != b.name || a.resolvedPath != b.resolvedPath || !sameParameterTypes(a, b))
       return false;
     // What a use of an attribute reads (attributeInterval, its type): only its users depend on it.
     auto unknownRange = [](const std::vector<bool>& flags, std::size_t id) { return id < flags.size() && flags[id]; };
     if (a.type != b.type || a.hasRange != b.hasRange || a.min != b.min || a.max != b.max ||
-        a.defaultValue != b.defaultValue || unknownRange(memo.unknownRange, i) != unknownRange(unknownRange_, i)) {
+        a.defaultValue != b.defaultValue || a.enumValues != b.enumValues ||
+        unknownRange(memo.unknownRange, i) != unknownRange(unknownRange_, i)) {
       changedValues_.resize(program_.symbols.size());
       changedValues_[i] = true;
     }
@@ -370,7 +397,9 @@ bool Analyzer::patchApplies(Patch& p) {
   if (rule) {
     auto* fresh = static_cast<ast::RuleDecl*>(p.fresh);
     RuleFacts* facts = old.factsOf(static_cast<const ast::RuleDecl&>(*p.replaced));
-    if (!facts || !facts->local) return false;
+    if (!facts || !facts->local || usesParameters(*fresh) ||
+        usesParameters(static_cast<const ast::RuleDecl&>(*p.replaced)))
+      return false;
     p.bodies.push_back({fresh, facts, p.declared, was, 0, {}, {}});
   } else if (!bodiesUsingAttribute(p)) {
     return false;
@@ -389,8 +418,9 @@ bool Analyzer::bodiesUsingAttribute(Patch& p) {
   const Symbol& symbol = p.before.symbols[p.declared];
   // A changed type may change which overload a call takes, which the facts compared below do
   // not show for a body resolved again in place: that too takes the whole analysis.
+  // An enum's values are what its comparisons resolve against: a changed list re-resolves them all.
   if (isBuiltinSize(attr.name) || symbol.origin != AttrOrigin::Declared || symbol.type != attr.type ||
-      !program_.diagnostics.empty())
+      attr.type == ast::AttrType::Enum || !program_.diagnostics.empty())
     return false;
   for (const Diagnostic& d : p.before.diagnostics)
     if (hasCode(d, codes::SyntaxError)) return false;
@@ -405,7 +435,7 @@ bool Analyzer::bodiesUsingAttribute(Patch& p) {
     auto* rule = static_cast<ast::RuleDecl*>(std::prev(it)->get());
     if (!p.bodies.empty() && p.bodies.back().rule == rule) continue;  // uses are in source order
     RuleFacts* facts = p.old.factsOf(*rule);
-    if (!facts || !facts->local || !rule->range.touches(at)) return false;
+    if (!facts || !facts->local || !rule->range.touches(at) || usesParameters(*rule)) return false;
     TextRange wasAt = rule->range;
     if (wasAt.begin >= p.now.end) shift(wasAt, -p.delta);
     p.bodies.push_back({rule, facts, facts->symbol, wasAt, 0, {}, {}});

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glb_reading.h"
+#include "glb_reader.h"
 #include "gltf_validator.h"
 #include "mcl/engine/export.h"
 
@@ -63,16 +63,9 @@ Scene sampleScene() {
   return scene;
 }
 
-std::vector<float> readFloats(const Glb& glb, std::size_t accessorIndex) {
-  const auto& accessor = glb.json["accessors"][accessorIndex];
-  const auto& view = glb.json["bufferViews"][accessor["bufferView"].get<std::size_t>()];
-  const std::size_t components = accessor["type"] == "VEC3" ? 3 : 4;
-  std::vector<float> values(accessor["count"].get<std::size_t>() * components);
-  std::memcpy(values.data(),
-              glb.bin.data() + view["byteOffset"].get<std::size_t>() + accessor["byteOffset"].get<std::size_t>(),
-              values.size() * sizeof(float));
-  return values;
-}
+using mcl::test::Glb;
+using mcl::test::parseGlb;
+using mcl::test::readFloats;
 
 }  // namespace
 

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "generator_support.h"
-#include "glb_reading.h"
+#include "glb_reader.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/lod_builder.h"
 

@@ -8,7 +8,7 @@
 #include <meshoptimizer.h>
 
 #include "generator_support.h"
-#include "glb_reading.h"
+#include "glb_reader.h"
 #include "mcl/engine/export.h"
 #include "mcl/engine/lod_builder.h"
 #include "mcl/engine/meshopt_compression.h"
