@@ -28,6 +28,10 @@ ruleDecl    : ident ARROW (item (COMMA item)*)? SEMI ;
 
 // `call [* n]` or `cond ? call [* n] [: call [* m]]`. A bare expression item is accepted by the
 // grammar so that the AST builder can say what is missing (a '?', or a known built-in).
+// Contextual built-ins (1.2: `finish`) are no keywords, so that 1.1 files may keep them as names:
+// an item that starts with `finish (` is the built-in call. Here it is the bare-call form of
+// conditionalItem, which the AST builder turns into a call item; the direct parser decides on
+// the two tokens.
 item        : builtinCall (STAR quantity=expr)?          # callItem
             | expr (QUESTION branch (COLON branch)?)?    # conditionalItem
             ;

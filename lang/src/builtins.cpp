@@ -13,6 +13,7 @@ const char* valueKindName(ValueKind kind) {
     case ValueKind::Anchor: return "Model.anchor";
     case ValueKind::Alignment: return "alignment";
     case ValueKind::ShapeKey: return "shape key name";
+    case ValueKind::Finish: return "finish name";
     case ValueKind::Error: return "error";
   }
   return "?";
@@ -62,6 +63,13 @@ std::vector<BuiltinOverload> makeOverloads() {
                    "Creates a child container mirrored left to right (x -> -x) and runs `rule` in it."});
   table.push_back({BuiltinFunction::Shape, "shape", {{"key", K::ShapeKey}, {"weight", K::Number}},
                    "Sets shape key `key` to `weight` for every part rendered in this container's subtree."});
+  const char* finishSummary =
+      "Sets the paint's finish for every part rendered in this container's subtree: a name (Matte, Gloss, "
+      "Metallic, Satin) or roughness, metalness and clearcoat in [0, 1].";
+  const BuiltinParam roughness{"roughness", K::Number}, metalness{"metalness", K::Number};
+  table.push_back({BuiltinFunction::Finish, "finish", {{"finish", K::Finish}}, finishSummary});
+  table.push_back({BuiltinFunction::Finish, "finish", {roughness, metalness}, finishSummary});
+  table.push_back({BuiltinFunction::Finish, "finish", {roughness, metalness, {"clearcoat", K::Number}}, finishSummary});
   return table;
 }
 
@@ -132,6 +140,26 @@ const AlignmentName* findAlignment(std::string_view name) {
     if (name == alignment.name) return &alignment;
   return nullptr;
 }
+
+const std::vector<FinishName>& finishNames() {
+  // Car paint is a dielectric base under a clear lacquer; metallic paint's flakes are
+  // approximated by a metalness of about a half under the full clearcoat.
+  static const std::vector<FinishName> table = {
+      {"Gloss", 0.35, 0.0, 1.0},
+      {"Satin", 0.5, 0.0, 0.3},
+      {"Matte", 0.85, 0.0, 0.0},
+      {"Metallic", 0.4, 0.6, 1.0},
+  };
+  return table;
+}
+
+const FinishName* findFinishName(std::string_view name) {
+  for (const auto& finish : finishNames())
+    if (name == finish.name) return &finish;
+  return nullptr;
+}
+
+bool isContextualCallee(std::string_view callee) { return callee == "finish"; }
 
 const std::vector<const char*>& parentFields() {
   static const std::vector<const char*> fields = {"width", "height", "length"};

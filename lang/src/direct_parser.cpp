@@ -1,5 +1,7 @@
 #include "direct_parser.h"
 
+#include "mcl/lang/builtins.h"
+
 #include <type_traits>
 
 #include "MCLLexer.h"
@@ -117,10 +119,17 @@ class DirectParser {
            type == MCLLexer::MIRROR || type == MCLLexer::SHAPE;
   }
 
+  // `finish (`: a built-in only at the start of an item, so that 1.1 files keep `finish` as a name.
+  bool startsContextualCall() const {
+    if (peek() != MCLLexer::VARIABLE || peek(1) != MCLLexer::LPAREN) return false;
+    const lexer::Token& t = tokens_[next_];
+    return isContextualCallee(text_.substr(t.begin, t.end - t.begin));
+  }
+
   ast::Item item() {
     ast::Item item;
     std::size_t first = next_;
-    if (isBuiltinCallee(peek())) {
+    if (isBuiltinCallee(peek()) || startsContextualCall()) {
       // callItem: the branch spans the whole item.
       item.then = branch();
       item.range = item.then.range;

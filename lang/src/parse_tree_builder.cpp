@@ -155,7 +155,7 @@ class AstBuilder {
       item.then.call.callee = e->name;
       item.then.call.calleeRange = e->nameRange;
       item.then.call.range = e->range;
-      item.then.call.argsRange = {e->nameRange.end, e->range.end};
+      item.then.call.argsRange = {openParenAfter(e->nameRange.end), e->range.end};
       item.then.call.args = std::move(e->operands);
       item.then.quantity = std::move(quantity);
       return item;
@@ -164,6 +164,18 @@ class AstBuilder {
       extra.push_back(syntaxError(sink_.file, item.range,
                                   "expected '?' and a call after this condition, or a call such as render(Model)"));
     return std::nullopt;
+  }
+
+  // The '(' after a callee: only white space and comments lie between them.
+  std::uint32_t openParenAfter(std::uint32_t offset) const {
+    std::size_t at = offset;
+    while (at < text_.size() && text_[at] != '(') {
+      std::size_t end = at + 1;
+      if (text_.compare(at, 2, "//") == 0) end = text_.find('\n', at);
+      else if (text_.compare(at, 2, "/*") == 0) end = text_.find("*/", at + 2) + 2;
+      at = end < at ? text_.size() : end;  // npos (+ 2): the text ends in the comment
+    }
+    return static_cast<std::uint32_t>(at);
   }
 
   ast::Branch branch(MCLParser::BranchContext* ctx) {

@@ -16,11 +16,12 @@ enum class ValueKind : unsigned char {
   Anchor,     // Model.anchor
   Alignment,  // Left Right Bottom Top Back Front Center
   ShapeKey,   // lower-case shape key name, not evaluated
+  Finish,     // Matte Gloss Metallic Satin
   Error,      // already diagnosed; accepted anywhere to avoid follow-on errors
 };
 const char* valueKindName(ValueKind kind);  // "number", "bool", "rule name", ...
 
-enum class BuiltinFunction : unsigned char { Container, SnapContainer, Render, Mirror, Shape };
+enum class BuiltinFunction : unsigned char { Container, SnapContainer, Render, Mirror, Shape, Finish };
 
 struct BuiltinParam {
   const char* name;  // shown in signature help and inlay hints: "sx", "rule", "model.anchor"
@@ -57,6 +58,18 @@ struct AlignmentName {
 };
 const std::vector<AlignmentName>& alignmentNames();
 const AlignmentName* findAlignment(std::string_view name);
+
+// The named finishes of `finish(Name)` and what each stands for: the paint's roughness,
+// metalness and clearcoat, each in [0, 1] (docs/language.md, "finish").
+struct FinishName {
+  const char* name;
+  double roughness, metalness, clearcoat;
+};
+const std::vector<FinishName>& finishNames();
+const FinishName* findFinishName(std::string_view name);
+// The callees that are built-ins only where an item starts with them followed by '(' (elsewhere
+// they are ordinary names, as in MCL 1.1): `finish`.
+bool isContextualCallee(std::string_view callee);
 
 // Fields after `parent.`
 const std::vector<const char*>& parentFields();  // width height length
