@@ -486,4 +486,18 @@ void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& val
   }
 }
 
+void Analyzer::checkFinishValue(ast::Expr& arg, const Scope& scope, const Subject& what) {
+  const Value v = checkNumber(arg, scope, what);
+  if (v.type != Type::Number || !v.known) return;
+  const Interval& x = v.number;
+  if (x.lo >= 0 && x.hi <= 1) return;
+  const bool always = x.hi < 0 || x.lo > 1;
+  std::string message = what.text() + (always ? " is always outside [0, 1]: '" : " may lie outside [0, 1]: '") +
+                        textOf(scope.file, arg.range) + "' is " + describeInterval(x) +
+                        "; the paint uses it clamped to [0, 1]";
+  const std::string ranges = attributeRanges(arg, program_);
+  if (!ranges.empty()) message += "; " + ranges;
+  report(codes::FinishOutOfRange, scope.file, arg.range, message);
+}
+
 }  // namespace mcl::detail

@@ -386,6 +386,10 @@ class Analyzer {
   bool resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
   bool resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
   void resolveShapeKeyArg(ast::Expr& arg, const Scope& scope);
+  // finish(Name): MCL021 for a name that is no finish; finish(r, m[, c]): MCL113 for a value
+  // whose interval leaves [0, 1].
+  void resolveFinishArg(const ast::Expr& arg, const Scope& scope);
+  void checkFinishValue(ast::Expr& arg, const Scope& scope, const Subject& what);
   void addUse(SymbolId symbol, FileId file, TextRange range);
   // Resolves the name `name` as a symbol of `kind`: sets its symbol and records the use. Returns
   // kNoSymbol, having changed nothing, when there is none.

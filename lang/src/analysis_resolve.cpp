@@ -131,7 +131,8 @@ bool Analyzer::accepts(ValueKind kind, const ast::Expr& arg) const {
     case ValueKind::Model:
       return shape == Shape::Name || (shape == Shape::Variable && program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol);
     case ValueKind::Anchor: return shape == Shape::Anchor;
-    case ValueKind::Alignment: return shape == Shape::Name;
+    case ValueKind::Alignment:
+    case ValueKind::Finish: return shape == Shape::Name;
     case ValueKind::ShapeKey: return shape == Shape::Variable;
     default: return false;
   }
@@ -293,7 +294,11 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     if (arg.kind == ast::ExprKind::Error) continue;
     done[i] = true;
     switch (param.kind) {
-      case ValueKind::Number: checkNumber(arg, scope, argument); break;
+      case ValueKind::Number:
+        if (best->function == BuiltinFunction::Finish) checkFinishValue(arg, scope, argument);
+        else checkNumber(arg, scope, argument);
+        break;
+      case ValueKind::Finish: resolveFinishArg(arg, scope); break;
       case ValueKind::Rule: resolveRuleArg(arg, call, scope); break;
       case ValueKind::Model: resolveModelArg(arg, call, scope); break;
       case ValueKind::Anchor: resolveAnchorArg(arg, call, scope); break;
@@ -406,6 +411,20 @@ bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& sc
   facts_.anchorUses.push_back({scope.file, arg.memberRange, id, arg.member});
   checkAnchor(arg, scope, id);
   return true;
+}
+
+void Analyzer::resolveFinishArg(const ast::Expr& arg, const Scope& scope) {
+  if (findFinishName(arg.name)) return;
+  std::string names;
+  std::vector<std::string> candidates;
+  for (const auto& f : finishNames()) {
+    names += (names.empty() ? "" : ", ") + std::string(f.name);
+    candidates.push_back(f.name);
+  }
+  auto& d = report(codes::UnknownFinish, scope.file, arg.range,
+                   "unknown finish '" + arg.name + "' (finishes are " + names +
+                       ", or give roughness, metalness and clearcoat as numbers)");
+  suggest(d, arg.name, candidates, scope.file, arg.range);
 }
 
 void Analyzer::resolveShapeKeyArg(ast::Expr& arg, const Scope& scope) {

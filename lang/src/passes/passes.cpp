@@ -25,7 +25,8 @@ const Pass& resolverPass() {
       {UnknownRule, UnknownModel, UnknownVariable, NoMatchingOverload, UnknownFunction, ParentWithoutContainer,
        DuplicateDefinition, StartProblem, ModelFileNotFound, ModelFileUnreadable, UnknownAnchor,
        InvalidAttributeDeclaration, TypeMismatch, InvalidAlignment, IncludeProblem, PathOutsideWorkspace, InputLimit,
-       ConstantCondition, UnknownShapeKey, SuspiciousQuantifier, PossibleDivisionByZero},
+       ConstantCondition, UnknownShapeKey, SuspiciousQuantifier, PossibleDivisionByZero, UnknownFinish,
+       FinishOutOfRange},
       0,
       nullptr};
   return resolver;

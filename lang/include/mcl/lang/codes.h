@@ -40,6 +40,7 @@ namespace mcl {
   X(018, Error, WrongNameCase, "name with the wrong initial case for its kind") \
   X(019, Error, PathOutsideWorkspace, "include or model path (or a file a glTF part names) that is absolute or leads outside the workspace") \
   X(020, Error, InputLimit, "rule file or program larger than a limit") \
+  X(021, Error, UnknownFinish, "unknown paint finish") \
   X(101, Warning, UnreachableRule, "rule not reachable from start") \
   X(102, Warning, UnusedModel, "model never rendered") \
   X(103, Warning, UnusedAttribute, "attribute never used") \
@@ -52,6 +53,7 @@ namespace mcl {
   X(110, Warning, EmptyContainerSubtree, "container subtree that renders nothing") \
   X(111, Warning, UnusedSuppression, "suppression comment that suppresses nothing") \
   X(112, Warning, InvalidSuppression, "suppression comment without a valid code") \
+  X(113, Warning, FinishOutOfRange, "paint finish value that may lie outside [0, 1]") \
   X(201, Error, InvalidAttributeValue, "attribute value unknown, of the wrong type or outside its range") \
   X(202, Error, DepthLimit, "containers nested deeper than the depth limit") \
   X(203, Error, ContainerLimit, "more containers than the limit") \
