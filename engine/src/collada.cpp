@@ -165,7 +165,7 @@ void Loader::run() {
         Deformed d;
         d.mesh = &mesh(g);
         d.positions = d.mesh->positions;
-        addInstance(d, glm::mat4(1.0f));
+        addInstance(d, glm::mat4(1.0f), nullptr);
       }
     for (const Element* lib = root->firstChildElement("library_controllers"); lib;
          lib = lib->nextSiblingElement("library_controllers"))
@@ -173,7 +173,7 @@ void Loader::run() {
         const char* id = attr(c, "id");
         if (!c->firstChildElement("morph") || (id && notStandalone.count(id))) continue;
         const std::string url = std::string("#") + (id ? id : "");
-        addInstance(deformed(c, url.c_str(), 0), glm::mat4(1.0f));
+        addInstance(deformed(c, url.c_str(), 0), glm::mat4(1.0f), nullptr);
       }
   }
 }

@@ -64,6 +64,10 @@ struct Mesh {
   std::vector<glm::vec3> cornerNormal;  // always filled (computed where the file has none)
   std::vector<glm::vec2> cornerTexcoord;  // empty when no primitive has TEXCOORD
   std::vector<ColorSet> colorSets;
+  // The material symbol of each triangle (an index into materialSymbols): the `material`
+  // attribute of the primitive it came from, bound per instance by <instance_material>.
+  std::vector<std::string> materialSymbols;
+  std::vector<std::uint32_t> triangleSymbol;
 };
 
 struct DeformedKey {
@@ -170,7 +174,17 @@ class Loader {
   void countNodeVisit(const Element* node);
   std::size_t nodeVisits_ = 0;
   std::size_t shapeKeyValues_ = 0;
-  void addInstance(const Deformed& d, const glm::mat4& nodeWorld);
+  void addInstance(const Deformed& d, const glm::mat4& nodeWorld, const Element* instance);
+
+  // --- materials (collada_materials.cpp) ------------------------------------------------------
+  // The part material of each of the mesh's symbols for this instance: what its
+  // <bind_material> binds the symbol to, UINT32_MAX where it binds nothing.
+  std::vector<std::uint32_t> boundMaterials(const Mesh& mesh, const Element* instance);
+  std::uint32_t partMaterial(const Element* material);
+  PartMaterial readMaterial(const Element* material);
+  std::vector<PartMaterial> materials_;
+  std::unordered_map<const Element*, std::uint32_t> materialOfElement_;
+  std::vector<std::uint32_t> triangleMaterial_;  // per triangle of indices_
   std::vector<float> floats(const Element* e, std::size_t expected);
   void finish(Part& part);
 
@@ -196,8 +210,10 @@ class Loader {
     glm::vec3 normal;
     glm::vec4 color;
     glm::vec2 texcoord;
+    std::uint32_t material;  // corners of different materials stay apart (their colours may differ)
     bool operator==(const VertexKey& o) const {
-      return position == o.position && normal == o.normal && color == o.color && texcoord == o.texcoord;
+      return position == o.position && normal == o.normal && color == o.color && texcoord == o.texcoord &&
+             material == o.material;
     }
   };
   struct KeySegment {

@@ -76,6 +76,7 @@ class Loader::PrimitiveReader {
     }
     if (!m_.cornerTexcoord.empty() && m_.cornerTexcoord.size() < m_.cornerPosition.size())
       m_.cornerTexcoord.resize(m_.cornerPosition.size(), glm::vec2(0.0f));
+    recordMaterialSymbol();
   }
 
  private:
@@ -118,6 +119,15 @@ class Loader::PrimitiveReader {
       }
       colors_.push_back({{&s, offset, perPosition}, index, set.firstItem[std::size_t(known - set.sources.begin())]});
     }
+  }
+
+  // The primitive's `material` symbol for each triangle it added (an empty symbol binds nothing).
+  void recordMaterialSymbol() {
+    const char* symbol = attr(prim_, "material");
+    const std::string name = symbol ? symbol : "";
+    auto known = std::find(m_.materialSymbols.begin(), m_.materialSymbols.end(), name);
+    if (known == m_.materialSymbols.end()) known = m_.materialSymbols.insert(known, name);
+    m_.triangleSymbol.resize(m_.cornerPosition.size() / 3, std::uint32_t(known - m_.materialSymbols.begin()));
   }
 
   void readChannels() {

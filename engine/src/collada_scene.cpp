@@ -101,9 +101,9 @@ void Loader::walkNode(const Element* node, const glm::mat4& parent, int depth) {
           const char* source = attr(morph, "source");
           if (source && std::string_view(source) == attr(child, "url")) applyMorph(morph, d);
         }
-      addInstance(d, world);
+      addInstance(d, world, child);
     } else if (name == "instance_controller") {
-      addInstance(deformed(child, attr(child, "url"), 0), world);
+      addInstance(deformed(child, attr(child, "url"), 0), world, child);
     } else if (name == "instance_node") {
       walkNode(resolve(child, "url", "node"), world, depth + 1);
     } else if (name == "node") {
@@ -116,7 +116,7 @@ void Loader::walkNode(const Element* node, const glm::mat4& parent, int depth) {
     staticAnchors_.push_back({nodeName, glm::vec3(toYUpMetres_ * world * glm::vec4(0, 0, 0, 1))});
 }
 
-void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
+void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld, const Element* instance) {
   const Mesh& m = *d.mesh;
   const glm::mat4 world = toYUpMetres_ * nodeWorld;
   const glm::mat3 linear(world);
@@ -158,6 +158,8 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
       if (set.perCorner[c] != kNoColor && whiteItem[set.perCorner[c]]) it->second.insert(first + m.cornerPosition[c]);
   }
 
+  // Resolved when describing too, so that both report a broken binding alike.
+  const std::vector<std::uint32_t> materialOfSymbol = boundMaterials(m, instance);
   if (describeOnly_) {
     // A description counts positions and triangles; welding corners into render vertices (by
     // normal, colour and texture coordinate) only matters for the part itself.
@@ -175,6 +177,8 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
   vertices_.reserve(vertices_.size() + d.positions.size());
   for (std::size_t t = 0; t + 2 < m.cornerPosition.size(); t += 3) {
     const std::size_t order[3] = {t, mirrored ? t + 2 : t + 1, mirrored ? t + 1 : t + 2};
+    const std::uint32_t material = t / 3 < m.triangleSymbol.size() ? materialOfSymbol[m.triangleSymbol[t / 3]] : kNoPartMaterial;
+    triangleMaterial_.push_back(material);
     for (std::size_t c : order) {
       const std::uint32_t position = m.cornerPosition[c];
       glm::vec3 n = m.cornerNormal[c];
@@ -182,7 +186,7 @@ void Loader::addInstance(const Deformed& d, const glm::mat4& nodeWorld) {
       n = normalMatrix * n;
       const float length = glm::length(n);
       n = length > 1e-20f ? n / length : glm::vec3(0, 1, 0);
-      VertexKey key{first + position, n, glm::vec4(1.0f), glm::vec2(0.0f)};
+      VertexKey key{first + position, n, glm::vec4(1.0f), glm::vec2(0.0f), material};
       if (paint < m.colorSets.size() && m.colorSets[paint].perCorner[c] != kNoColor) {
         const glm::vec4 color = m.colorSets[paint].colorOf(m.colorSets[paint].perCorner[c]);
         if (color.x != kAbsent) key.color = glm::clamp(color, 0.0f, 1.0f);
@@ -222,6 +226,7 @@ void Loader::finish(Part& part) {
     if (firstVertexOfPosition[k.position] == UINT32_MAX) firstVertexOfPosition[k.position] = std::uint32_t(v);
   }
   part.indices = std::move(indices_);
+  assignMaterials(part, std::move(materials_), triangleMaterial_);
   part.morphMethod = morphMethod_.value_or(MorphMethod::Normalized);
   std::vector<glm::vec3> perPosition;
   for (const PartKey& key : keys_) {

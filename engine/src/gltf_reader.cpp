@@ -16,6 +16,7 @@
 
 #include "gltf_convention.h"
 #include "gltf_document.h"
+#include "gltf_materials.h"
 #include "mcl/engine/model_provider.h"
 #include "part_building.h"
 
@@ -390,6 +391,7 @@ class GltfReader {
     if (triangles_ + corners.size() / 3 > limits_.maxTriangles)
       fail("the part has more than " + std::to_string(limits_.maxTriangles) + " triangles");
     triangles_ += corners.size() / 3;
+    triangleMaterial_.insert(triangleMaterial_.end(), corners.size() / 3, materialOf(prim, pw));
     const bool flat = normal.count == 0 && !forDescription_;  // glTF: no normals means flat shading
     // The render vertices made of each glTF vertex: with computed (flat) normals one per
     // distinct face normal, chained through `earlierOf` (indexed from `firstId`).
@@ -506,6 +508,21 @@ class GltfReader {
     return welds.count++;
   }
 
+  // The part material of a primitive's `material`, read the first time a primitive names it;
+  // kNoPartMaterial without one.
+  std::uint32_t materialOf(const Json& prim, const std::string& pw) {
+    const std::size_t index = indexMember(prim, "material", pw, SIZE_MAX);
+    if (index == SIZE_MAX) return kNoPartMaterial;
+    const std::string where = at("materials", index);
+    const Json& json = doc_.element("materials", index, pw);
+    const auto known = partMaterialOf_.find(index);
+    if (known != partMaterialOf_.end()) return known->second;
+    const auto id = std::uint32_t(materials_.size());
+    materials_.push_back(gltf_materials::readMaterial(json, where));
+    partMaterialOf_.emplace(index, id);
+    return id;
+  }
+
   std::size_t anchorSlot(const std::string& name) {
     for (std::size_t a = 0; a < anchorNames_.size(); ++a)
       if (anchorNames_[a] == name) return a;
@@ -526,6 +543,7 @@ class GltfReader {
     }
     part->indices = std::move(indices_);
     part->positionIndex = std::move(positionIndex_);
+    assignMaterials(*part, std::move(materials_), triangleMaterial_);
     part->morphMethod = MorphMethod::Relative;  // glTF targets hold offsets
     for (auto& key : keys_) {
       ShapeKey shapeKey;
@@ -578,6 +596,9 @@ class GltfReader {
   std::vector<StaticAnchor> staticAnchors_;
   std::unordered_set<std::string> staticNames_;
   PaintDecoder paint_;
+  std::vector<PartMaterial> materials_;
+  std::unordered_map<std::size_t, std::uint32_t> partMaterialOf_;  // glTF material index → materials_
+  std::vector<std::uint32_t> triangleMaterial_;                     // per triangle of indices_
 };
 
 }  // namespace

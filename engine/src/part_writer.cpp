@@ -10,6 +10,7 @@
 
 #include "gltf_binary.h"
 #include "gltf_convention.h"
+#include "gltf_materials.h"
 
 namespace mcl::engine {
 namespace {
@@ -63,7 +64,7 @@ class BinaryBuffer {
   std::size_t addIndices(const std::vector<std::uint32_t>& indices, std::size_t vertexCount) {
     Json& accessor = accessors.emplace_back(Json::value_t::object);
     if (vertexCount <= kMaxShortIndexedVertices) {
-      std::vector<std::uint16_t> shortIndices(indices.begin(), indices.end());
+      const std::vector<std::uint16_t> shortIndices(indices.begin(), indices.end());
       accessor["bufferView"] = addView(shortIndices.data(), shortIndices.size() * 2, kElementArrayBuffer);
       accessor["componentType"] = kUnsignedShort;
     } else {
@@ -127,7 +128,9 @@ std::vector<glm::vec3> anchorLayer(const Part& part, const ColorAnchor& anchor) 
   return layer;
 }
 
-Json primitiveJson(const Part& part, BinaryBuffer& buffer) {
+// The mesh's primitives: one per material range (one for a part without materials), sharing
+// the vertex accessors and the morph targets.
+Json primitivesJson(const Part& part, BinaryBuffer& buffer) {
   const std::size_t n = part.positions.size();
   Json attributes(Json::value_t::object);
   attributes["POSITION"] = buffer.addVectors(part.positions, true);
@@ -146,25 +149,33 @@ Json primitiveJson(const Part& part, BinaryBuffer& buffer) {
     attributes[attribute] = buffer.addVectors(anchorLayer(part, anchor), false);
   }
 
-  Json primitive(Json::value_t::object);
-  primitive["attributes"] = std::move(attributes);
-  primitive["indices"] = buffer.addIndices(part.indices, n);
-  primitive["mode"] = kTriangles;
+  Json targets;
   if (!part.shapeKeys.empty()) {
     // All targets carry the same attributes: NORMAL for every key once one key turns normals.
     bool withNormals = part.normals.size() == n;
     bool anyNormalDeltas = false;
     for (const ShapeKey& key : part.shapeKeys) anyNormalDeltas |= !key.normalDeltas.empty();
     withNormals &= anyNormalDeltas;
-    Json targets = Json::array();
+    targets = Json::array();
     for (const ShapeKey& key : part.shapeKeys) {
       Json& target = targets.emplace_back(Json::value_t::object);
       target["POSITION"] = buffer.addVectors(toVertexCount(key.positionDeltas, n), true);
       if (withNormals) target["NORMAL"] = buffer.addVectors(toVertexCount(key.normalDeltas, n), false);
     }
-    primitive["targets"] = std::move(targets);
   }
-  return primitive;
+  std::vector<MaterialRange> ranges = part.materialRanges;
+  if (ranges.empty()) ranges.push_back({0, 0, static_cast<std::uint32_t>(part.triangleCount())});
+  Json primitives = Json::array();
+  for (const MaterialRange& range : ranges) {
+    Json& primitive = primitives.emplace_back(Json::value_t::object);
+    primitive["attributes"] = attributes;
+    const auto first = part.indices.begin() + 3 * std::ptrdiff_t(range.firstTriangle);
+    primitive["indices"] = buffer.addIndices({first, first + 3 * std::ptrdiff_t(range.triangleCount)}, n);
+    if (!part.materialRanges.empty()) primitive["material"] = range.material;
+    primitive["mode"] = kTriangles;
+    if (!targets.is_null()) primitive["targets"] = targets;
+  }
+  return primitives;
 }
 
 std::string meshNameOf(const Part& part) {
@@ -182,8 +193,7 @@ Json buildDocument(const Part& part, BinaryBuffer& buffer) {
   if (!part.positions.empty() && part.indices.size() >= 3) {
     Json mesh(Json::value_t::object);
     mesh["name"] = meshNameOf(part);
-    mesh["primitives"] = Json::array();
-    mesh["primitives"].push_back(primitiveJson(part, buffer));
+    mesh["primitives"] = primitivesJson(part, buffer);
     if (!part.shapeKeys.empty()) {
       Json weights = Json::array(), names = Json::array();
       for (const ShapeKey& key : part.shapeKeys) {
@@ -195,6 +205,9 @@ Json buildDocument(const Part& part, BinaryBuffer& buffer) {
     }
     document["meshes"] = Json::array();
     document["meshes"].push_back(std::move(mesh));
+    std::vector<Material> materials;
+    for (const PartMaterial& m : part.materials) materials.push_back(m.material);
+    gltf_materials::addMaterials(materials, document);
     sceneNodes.push_back(nodes.size());
     nodes.push_back({{"name", meshNameOf(part)}, {"mesh", 0}});
   }

@@ -23,6 +23,29 @@ using Json = nlohmann::ordered_json;
 
 Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
 
+// The part's materials as the generator reads them (docs/parts.md, "Materials"), with the
+// triangles of each; an empty list for a part without materials (all paint).
+Json materialsJson(const mcl::engine::Part& part) {
+  std::vector<std::size_t> triangles(part.materials.size(), 0);
+  for (const auto& range : part.materialRanges) triangles[range.material] += range.triangleCount;
+  Json list = Json::array();
+  for (std::size_t i = 0; i < part.materials.size(); ++i) {
+    const auto& m = part.materials[i].material;
+    Json entry;
+    entry["name"] = m.name;
+    entry["class"] = mcl::engine::materialClassName(m.materialClass);
+    entry["base_color"] = {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a};
+    entry["metallic"] = m.metallic;
+    entry["roughness"] = m.roughness;
+    entry["emissive"] = vec(m.emissive);
+    entry["alpha_mode"] = mcl::engine::alphaModeName(m.alphaMode);
+    entry["triangles"] = triangles[i];
+    if (part.materials[i].ignoredTextures) entry["note"] = "textures are ignored: parts carry no images";
+    list.push_back(std::move(entry));
+  }
+  return list;
+}
+
 // "path:line:col: error[MCLxxx]: message", as the checker reports a part it cannot use.
 int reportLoadError(const mcl::engine::LoadError& error) {
   const mcl::Code code = error.notFound  ? mcl::codes::ModelFileNotFound
@@ -145,6 +168,7 @@ int main(int argc, char** argv) {
   out["bbox"] = {{"min", vec(lo)}, {"max", vec(hi)}};
   out["vertices"] = part->positions.size();
   out["triangles"] = part->triangleCount();
+  out["materials"] = materialsJson(*part);
 
   if (json) {
     std::cout << out.dump(2) << '\n';
@@ -160,5 +184,8 @@ int main(int argc, char** argv) {
   for (const auto& [name, at] : out["static_anchors"].items())
     std::cout << "static anchor " << name << ' ' << text(at) << '\n';
   std::cout << "bbox " << text(out["bbox"]["min"]) << " .. " << text(out["bbox"]["max"]) << '\n';
+  for (const auto& m : out["materials"])
+    std::cout << "material " << m["name"].get<std::string>() << " (" << m["class"].get<std::string>() << "): "
+              << m["triangles"] << " triangles" << (m.contains("note") ? "; " + m["note"].get<std::string>() : "") << '\n';
   return 0;
 }

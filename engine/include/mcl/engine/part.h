@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "mcl/engine/material.h"
+
 namespace mcl::engine {
 
 enum class MorphMethod { Normalized, Relative };
@@ -49,6 +51,11 @@ struct Part {
   std::vector<ColorAnchor> colorAnchors;
   std::vector<StaticAnchor> staticAnchors;
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // at weights 0
+  // The part's materials in the order the file first uses them, and the triangles grouped by
+  // material (`indices` sorted so that each range is contiguous). Both empty for a part without
+  // materials, which is all paint.
+  std::vector<PartMaterial> materials;
+  std::vector<MaterialRange> materialRanges;
 
   const ShapeKey* findShapeKey(const std::string& name) const;
   // Positions after applying `weights` (parallel to shapeKeys; missing entries are 0).
