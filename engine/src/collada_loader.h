@@ -180,6 +180,7 @@ class Loader {
   // The part material of each of the mesh's symbols for this instance: what its
   // <bind_material> binds the symbol to, UINT32_MAX where it binds nothing.
   std::vector<std::uint32_t> boundMaterials(const Mesh& mesh, const Element* instance);
+  const Element* materialWithId(std::string_view id) const;
   std::uint32_t partMaterial(const Element* material);
   PartMaterial readMaterial(const Element* material);
   std::vector<PartMaterial> materials_;

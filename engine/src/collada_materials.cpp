@@ -26,6 +26,13 @@ float luminance(const glm::vec4& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0
 
 }  // namespace
 
+// A binding to nothing leaves its triangles paint instead of refusing the part: materials only
+// dress the geometry, and exporters do write such bindings (an id that no element has).
+const Element* Loader::materialWithId(std::string_view id) const {
+  auto it = ids_.find(id);
+  return it != ids_.end() && std::strcmp(it->second->name(), "material") == 0 ? it->second : nullptr;
+}
+
 std::vector<std::uint32_t> Loader::boundMaterials(const Mesh& mesh, const Element* instance) {
   std::vector<std::uint32_t> out(mesh.materialSymbols.size(), kNoPartMaterial);
   const Element* bind = instance ? instance->firstChildElement("bind_material") : nullptr;
@@ -37,14 +44,12 @@ std::vector<std::uint32_t> Loader::boundMaterials(const Mesh& mesh, const Elemen
     for (const Element* im = common ? common->firstChildElement("instance_material") : nullptr; im && !bound;
          im = im->nextSiblingElement("instance_material")) {
       const char* name = attr(im, "symbol");
-      if (name && symbol == name) bound = resolve(im, "target", "material");
+      const char* target = attr(im, "target");
+      if (name && symbol == name && target && target[0] == '#') bound = materialWithId(target + 1);
     }
     // Without a binding (a file without a visual scene, or an exporter that leaves it out) a
     // symbol that is a material's id names that material.
-    if (!bound) {
-      auto it = ids_.find(symbol);
-      if (it != ids_.end() && std::strcmp(it->second->name(), "material") == 0) bound = it->second;
-    }
+    if (!bound) bound = materialWithId(symbol);
     if (bound) out[s] = partMaterial(bound);
   }
   return out;
@@ -68,7 +73,10 @@ PartMaterial Loader::readMaterial(const Element* element) {
   m.materialClass = classOfMaterialName(m.name);
   const Element* instanceEffect = element->firstChildElement("instance_effect");
   if (!instanceEffect) return out;  // a material without an effect: default factors
-  const Element* shader = commonShader(resolve(instanceEffect, "url", "effect"));
+  const char* url = attr(instanceEffect, "url");
+  const auto effect = url && url[0] == '#' ? ids_.find(std::string_view(url + 1)) : ids_.end();
+  if (effect == ids_.end() || std::strcmp(effect->second->name(), "effect") != 0) return out;  // as unbound
+  const Element* shader = commonShader(effect->second);
   if (!shader) return out;
   // A colour parameter: its <color>, or a <texture>, which parts do not carry.
   auto color = [&](const char* parameter, glm::vec4& value) {
