@@ -2,7 +2,8 @@
 // vehicles/s and output triangles/s on one core and on all cores (generate + write .glb),
 // against a plain memcpy of the same output bytes measured in the same run; then peak memory
 // after 100 and after 10 000 vehicles. Targets: ≥ 1 000 vehicles/s and ≥ 30 M triangles/s per
-// core; peak after 10 000 within 10 % of the peak after 100.
+// core; peak after 10 000 within 10 % of the peak after 100. And the cost of procedural wear:
+// the same vehicles with wear = 1 against wear = 0 (target: at most 2×).
 #include <sys/resource.h>
 
 #include <atomic>
@@ -56,11 +57,13 @@ struct Worker {
   std::string bytes;
   std::vector<Diagnostic> errors;
   std::size_t triangles = 0;
+  double wear = -1;  // below 0: drawn with the other attributes
 
   void make(std::uint64_t seed) {
     GenerationRequest request;
     request.seed = seed;
     request.randomize = true;
+    if (wear >= 0) request.values.push_back({"wear", wear});
     if (!generator.generate(request, scene, errors)) {
       std::fprintf(stderr, "bench_generate: generation failed: %s\n", errors.front().message.c_str());
       std::exit(1);
@@ -85,7 +88,7 @@ struct Throughput {
   double vehiclesPerCpuSecond = 0, trianglesPerCpuSecond = 0;
 };
 
-Throughput measure(unsigned threads, std::size_t vehiclesPerThread) {
+Throughput measure(unsigned threads, std::size_t vehiclesPerThread, double wear = -1) {
   std::atomic<std::size_t> triangles{0}, bytes{0};
   std::atomic<long long> cpuNanoseconds{0};
   const auto start = std::chrono::steady_clock::now();
@@ -93,6 +96,7 @@ Throughput measure(unsigned threads, std::size_t vehiclesPerThread) {
   for (unsigned t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
       Worker worker;
+      worker.wear = wear;
       std::size_t written = 0;
       const double cpuStart = bench::threadCpuSeconds();
       for (std::size_t i = 0; i < vehiclesPerThread; ++i) {
@@ -132,6 +136,8 @@ void printSummary() {
   const Throughput one = measure(1, 3000);
   const Throughput all = measure(cores, 3000);
   const double copy = memcpyBytesPerSecond(fileBytes);
+  const Throughput plain = measure(1, 3000, 0.0);
+  const Throughput worn = measure(1, 3000, 1.0);
   std::printf("== generate: examples/hatchback/hatchback.mcl, randomized attributes, generate + write .glb ==\n");
   std::printf("output per vehicle: %zu bytes, %zu triangles\n", fileBytes, probe.scene.triangleCount());
   std::printf("one core:   %8.0f vehicles/s  %6.2f M triangles/s wall clock; %8.0f vehicles/s  %6.2f M triangles/s "
@@ -143,6 +149,9 @@ void printSummary() {
               all.vehiclesPerCpuSecond);
   std::printf("baseline memcpy of the output bytes: %.0f files/s; generation takes %.1fx the time of the copy\n",
               copy / fileBytes, (copy / fileBytes) / one.vehiclesPerSecond);
+  std::printf("wear: %8.0f vehicles/s per CPU second at wear 0, %8.0f at wear 1: wear costs %.2fx a plain "
+              "generation (target <= 2x)\n",
+              plain.vehiclesPerCpuSecond, worn.vehiclesPerCpuSecond, plain.vehiclesPerCpuSecond / worn.vehiclesPerCpuSecond);
 
   // Memory: one worker, the same as mcl-gen --count uses per thread.
   Worker worker;

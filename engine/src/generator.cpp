@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "generator_internal.h"
+#include "generator_materials.h"
 #include "mcl/engine/export.h"
 
 namespace mcl::engine {
@@ -145,6 +146,7 @@ struct Generator::Workspace {
     std::uint32_t depth = 0;
     std::uint32_t shapeBegin = 0, shapeEnd = 0;    // into shapes
     std::uint32_t renderBegin = 0, renderEnd = 0;  // into renders
+    std::uint32_t finish = kNone;                  // into finishes: the finish() set here, if any
   };
   struct ShapeSetting {
     std::uint32_t key;
@@ -170,6 +172,9 @@ struct Generator::Workspace {
   std::vector<std::uint64_t> randDraws;  // per rand() call site: how many values it drew
   std::vector<float> scratchWeights;
   std::vector<SceneMesh> meshPool;  // meshes of the previous generation, buffers kept
+  std::vector<PaintFinish> finishes;
+  SceneMaterials materials;
+  std::vector<std::uint32_t> meshModels;  // the model of each scene mesh
   std::uint32_t currentNode = 0;
   std::uint64_t triangles = 0;
 };
@@ -191,10 +196,18 @@ class Run {
     w_.renders.clear();
     w_.weights.clear();
     w_.decisions.clear();
+    w_.finishes.clear();
+    w_.materials.clear();
+    w_.meshModels.clear();
     w_.triangles = 0;
     w_.randDraws.assign(data_.randSites, 0);
     w_.stack.resize(data_.maxStack + 4);
     seedHash_ = mix64(request_.seed);
+    // Wear in [0, 1] (a redeclared `wear` may range wider: docs/generator.md, "Wear").
+    const double wear = data_.wearSlot == kNone ? 0.0 : w_.attributes[data_.wearSlot];
+    wear_ = static_cast<float>(std::isfinite(wear) ? std::clamp(wear, 0.0, 1.0) : 0.0);
+    primary_ = request_.colors.original ? request_.colors.primary : fadedPaint(request_.colors.primary, wear_);
+    secondary_ = request_.colors.original ? request_.colors.secondary : fadedPaint(request_.colors.secondary, wear_);
 
     const auto& a = w_.attributes;
     const glm::dvec3 size(a[data_.sizeSlots[0]], a[data_.sizeSlots[1]], a[data_.sizeSlots[2]]);
@@ -203,7 +216,9 @@ class Run {
     W::Container& c = w_.containers[root];
     c.size = size;
     finishNode(root);
-    return runRule(root);
+    if (!runRule(root)) return false;
+    applyWear(data_, w_.meshModels, wear_, seedHash_, size.y, scene_);
+    return true;
   }
 
  private:
@@ -386,6 +401,8 @@ class Run {
       }
     }
     w_.containers[container].shapeEnd = static_cast<std::uint32_t>(w_.shapes.size());
+    for (std::uint32_t d = decisionsBegin; d < decisionsEnd; ++d)
+      if (decision(d).function == BuiltinFunction::Finish && !setFinish(container, w_.decisions[d])) return false;
 
     w_.containers[container].renderBegin = static_cast<std::uint32_t>(w_.renders.size());
     for (std::uint32_t d = decisionsBegin; d < decisionsEnd; ++d) {
@@ -506,6 +523,39 @@ class Run {
                 "snap_container: model " + model.name + " is not rendered in this container or an ancestor", container);
   }
 
+  const CompiledCall& decision(std::uint32_t d) const { return *w_.decisions[d].call; }
+
+  // finish(): the last copy's values hold (every copy is evaluated, for its errors).
+  bool setFinish(std::uint32_t container, const W::Decision& d) {
+    const CompiledCall& call = *d.call;
+    PaintFinish finish;
+    if (call.namedFinish != kNone) {
+      const FinishName& named = finishNames()[call.namedFinish];
+      finish = paintFinish(named.roughness, named.metalness, named.clearcoat, named.name);
+    }
+    for (std::uint32_t copy = 0; copy < d.copies && call.namedFinish == kNone; ++copy) {
+      double values[3] = {0, 0, 0};
+      for (int k = 0; k < 3; ++k) {
+        if (call.finishValues[k] == kNone) continue;
+        values[k] = eval(call.finishValues[k], container, copy, d.copies);
+        if (!std::isfinite(values[k]))
+          return fail(codes::InvalidNumber, data_.exprs[call.finishValues[k]].location,
+                      "finish value is " + formatNumber(values[k]), container);
+      }
+      finish = paintFinish(values[0], values[1], values[2], "");
+    }
+    w_.containers[container].finish = static_cast<std::uint32_t>(w_.finishes.size());
+    w_.finishes.push_back(finish);
+    return true;
+  }
+
+  // The innermost finish() in force for a part rendered in `container`, else Gloss.
+  PaintFinish finishFor(std::uint32_t container) const {
+    for (std::uint32_t c = container; c != kNone; c = scene_.nodes[c].parent)
+      if (w_.containers[c].finish != kNone) return w_.finishes[w_.containers[c].finish];
+    return defaultFinish();
+  }
+
   // ---- parts ----
 
   // The weight of `key` for a part rendered in `container`: the innermost shape() in force,
@@ -592,8 +642,8 @@ class Run {
 
     mesh.colors.resize(n);
     const bool hasColors = part.colors.size() == n;
-    const glm::vec3& primary = request_.colors.primary;
-    const glm::vec3& secondary = request_.colors.secondary;
+    const glm::vec3& primary = primary_;
+    const glm::vec3& secondary = secondary_;
     for (std::size_t v = 0; v < n; ++v) {
       const glm::vec4 color = hasColors ? glm::clamp(part.colors[v], 0.0f, 1.0f) : glm::vec4(1.0f);
       const Paint paint = request_.colors.original ? Paint::Other : model.paint[v];
@@ -606,6 +656,8 @@ class Run {
     mesh.indices.assign(part.indices.begin(), part.indices.end());
     if (linear.x * linear.y * linear.z < 0)
       for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
+    addSurfaces(model, finishFor(container), wear_, scene_, w_.materials, mesh);
+    w_.meshModels.push_back(call.model);
 
     if (request_.keepMorphs) {
       for (std::size_t k = 0; k < part.shapeKeys.size(); ++k) {
@@ -647,6 +699,8 @@ class Run {
   W& w_;
   std::vector<Diagnostic>& errors_;
   std::uint64_t seedHash_ = 0;
+  float wear_ = 0;
+  glm::vec3 primary_{0.0f}, secondary_{0.0f};  // the request's paint colours, faded by wear
 };
 
 }  // namespace

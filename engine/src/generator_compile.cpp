@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "generator_internal.h"
+#include "generator_materials.h"
 
 namespace mcl::engine {
 namespace {
@@ -87,6 +88,8 @@ class Compiler {
       }
       data_->sizeSlots[name[0] == 'w' ? 0 : name[0] == 'h' ? 1 : 2] = slot;
     }
+    const SymbolId wear = program_.lookup(SymbolKind::Attribute, "wear");
+    data_->wearSlot = wear == kNoSymbol ? kNone : slotOfSymbol_[wear];
   }
 
   std::uint32_t shapeKeyId(const std::string& name) {
@@ -134,6 +137,10 @@ class Compiler {
       }
     else
       model.paint.assign(n, Paint::White);  // an unpainted part counts as painted white
+    model.surface = describeSurfaces(part);
+    // Only paint surfaces take the paint layer's colours; the others keep theirs.
+    for (std::size_t v = 0; v < n; ++v)
+      if (model.surface.vertexClass[v] != MaterialClass::Paint) model.paint[v] = Paint::Other;
     model.unitNormals = part.normals.size() == n;
     for (const glm::vec3& normal : part.normals)
       model.unitNormals = model.unitNormals && std::fabs(glm::dot(normal, normal) - 1.0f) < 1e-5f;
@@ -202,19 +209,26 @@ class Compiler {
     }
     if (call.model != kNoSymbol) out.model = modelIndex(call.model, out.location);
     out.anchor = call.anchor;
-    int scaleArg = 0;
+    int scaleArg = 0, finishArg = 0;
     const auto& params = call.overload->params;
     for (std::size_t i = 0; i < params.size() && i < call.args.size(); ++i) {
       const ast::Expr& arg = *call.args[i];
       switch (params[i].kind) {
         case ValueKind::Number:
           if (out.function == BuiltinFunction::Shape) out.shapeValue = compileExpr(arg, file);
+          else if (out.function == BuiltinFunction::Finish) out.finishValues[finishArg++] = compileExpr(arg, file);
           else if (scaleArg < 3) out.scale[scaleArg++] = compileExpr(arg, file);
+          break;
+        case ValueKind::Finish:
+          if (const FinishName* named = findFinishName(arg.name))
+            out.namedFinish = static_cast<std::uint32_t>(named - finishNames().data());
           break;
         case ValueKind::ShapeKey: out.shapeKey = shapeKeyId(arg.name); break;
         default: break;  // rule, model, anchor and alignment names were resolved by the analysis
       }
     }
+    if (out.function == BuiltinFunction::Finish && out.namedFinish == kNone && finishArg < 2)
+      error(codes::ProgramHasErrors, out.location, "finish() needs a finish name or its values");
     if (out.function == BuiltinFunction::Shape && (out.shapeKey == kNone || out.shapeValue == kNone))
       error(codes::ProgramHasErrors, out.location, "shape() needs a key and a value");
     return out;

@@ -42,6 +42,10 @@ struct CompiledCall {
   std::string anchor;
   std::uint32_t shapeKey = kNone;                  // shape(): key id
   std::uint32_t shapeValue = kNone;                // shape(): expression
+  // finish(): the named finish (an index into finishNames()), or the expressions of roughness,
+  // metalness and clearcoat (kNone: the clearcoat left off, 0).
+  std::uint32_t namedFinish = kNone;
+  std::array<std::uint32_t, 3> finishValues{kNone, kNone, kNone};
   SourceLocation location;                         // callee through ')'
 };
 
@@ -64,6 +68,14 @@ struct CompiledShapeKey {
   std::uint32_t attributeSlot = kNone;  // the attribute of the same name, if any
 };
 
+// What a compiled model knows per vertex for materials and wear, computed once per part.
+struct SurfaceInfo {
+  // The class of the material of the triangles that use the vertex (paint without materials).
+  std::vector<MaterialClass> vertexClass;
+  // Whether the vertex lies on an edge whose faces meet at a dihedral angle of at least
+  // kSharpEdgeDegrees (on the welded mesh: corners of one position count as one vertex).
+  std::vector<std::uint8_t> sharp;
+};
 // Paint-layer role of a vertex colour, decided once per part.
 enum class Paint : std::uint8_t { Other, White, Black };
 
@@ -74,11 +86,13 @@ struct CompiledModel {
   std::vector<Paint> paint;           // parallel to part->positions
   glm::vec4 baseColor{1.0f};          // for parts without colours
   bool unitNormals = false;           // every normal has length 1 (then uniform scales skip normalising)
+  SurfaceInfo surface;                // materials and sharp edges per vertex, for wear
 };
 
 struct CompiledData {
   std::vector<AttributeSlot> attributes;
   std::array<std::uint32_t, 3> sizeSlots{kNone, kNone, kNone};  // width, height, length
+  std::uint32_t wearSlot = kNone;                                // the attribute `wear`
   std::vector<CompiledShapeKey> shapeKeys;
   std::vector<CompiledModel> models;
   std::vector<CompiledRule> rules;

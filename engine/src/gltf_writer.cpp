@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf_binary.h"
+#include "gltf_materials.h"
 #include "mcl/engine/export.h"
 
 namespace mcl::engine {
@@ -18,8 +19,11 @@ using Json = nlohmann::ordered_json;
 using namespace gltf_binary;
 
 bool isWritable(const SceneMesh& mesh) {
+  bool surfacesFit = true;
+  for (const SceneSurface& surface : mesh.surfaces)
+    surfacesFit = surfacesFit && std::size_t(surface.firstIndex) + surface.indexCount <= mesh.indices.size();
   return !mesh.positions.empty() && mesh.indices.size() >= 3 && mesh.normals.size() == mesh.positions.size() &&
-         mesh.colors.size() == mesh.positions.size();
+         mesh.colors.size() == mesh.positions.size() && surfacesFit;
 }
 
 // Accessors of one element size share a buffer view with that byteStride (glTF requires a
@@ -65,13 +69,13 @@ class BufferBuilder {
     return accessors.size() - 1;
   }
 
-  std::size_t addIndices(const std::vector<std::uint32_t>& indices) {
-    const std::size_t offset = views_[2].add(indices.data(), indices.size() * sizeof(std::uint32_t));
+  std::size_t addIndices(const std::uint32_t* indices, std::size_t count) {
+    const std::size_t offset = views_[2].add(indices, count * sizeof(std::uint32_t));
     Json& accessor = accessors.emplace_back(Json::value_t::object);
     accessor["bufferView"] = 2;
     accessor["byteOffset"] = offset;
     accessor["componentType"] = kUnsignedInt;
-    accessor["count"] = indices.size();
+    accessor["count"] = count;
     accessor["type"] = "SCALAR";
     return accessors.size() - 1;
   }
@@ -116,12 +120,10 @@ Json meshJson(const SceneMesh& mesh, BufferBuilder& buffer) {
   attributes["POSITION"] = buffer.addFloats(&mesh.positions[0].x, mesh.positions.size(), 3, true);
   attributes["NORMAL"] = buffer.addFloats(&mesh.normals[0].x, mesh.normals.size(), 3, false);
   attributes["COLOR_0"] = buffer.addFloats(&mesh.colors[0].x, mesh.colors.size(), 4, false);
-  Json primitive(Json::value_t::object);
-  primitive["attributes"] = std::move(attributes);
-  primitive["indices"] = buffer.addIndices(mesh.indices);
-  primitive["mode"] = kTriangles;
+  Json targets;
   if (!mesh.morphTargets.empty()) {
-    Json targets = Json::array(), weights = Json::array(), names = Json::array();
+    targets = Json::array();
+    Json weights = Json::array(), names = Json::array();
     for (const MorphTarget& target : mesh.morphTargets) {
       Json& t = targets.emplace_back(Json::value_t::object);
       t["POSITION"] = buffer.addFloats(&target.positionDeltas[0].x, target.positionDeltas.size(), 3, true);
@@ -130,12 +132,23 @@ Json meshJson(const SceneMesh& mesh, BufferBuilder& buffer) {
       weights.push_back(target.weight);
       names.push_back(target.name);
     }
-    primitive["targets"] = std::move(targets);
     out["weights"] = std::move(weights);
     out["extras"]["targetNames"] = std::move(names);
   }
-  out["primitives"] = Json::array();
-  out["primitives"].push_back(std::move(primitive));
+  // One primitive per surface (material); they share the vertex accessors.
+  Json primitives = Json::array();
+  const SceneSurface whole{0, 0, static_cast<std::uint32_t>(mesh.indices.size())};
+  const bool withMaterials = !mesh.surfaces.empty();
+  for (const SceneSurface& surface : withMaterials ? mesh.surfaces : std::vector<SceneSurface>{whole}) {
+    if (surface.indexCount == 0) continue;
+    Json& primitive = primitives.emplace_back(Json::value_t::object);
+    primitive["attributes"] = attributes;
+    primitive["indices"] = buffer.addIndices(mesh.indices.data() + surface.firstIndex, surface.indexCount);
+    if (withMaterials) primitive["material"] = surface.material;
+    primitive["mode"] = kTriangles;
+    if (!targets.is_null()) primitive["targets"] = targets;
+  }
+  out["primitives"] = std::move(primitives);
   return out;
 }
 
@@ -176,6 +189,7 @@ Json buildDocument(const Scene& scene, const ExportOptions& options, BufferBuild
   if (scene.nodes.empty()) document["scenes"][0].erase("nodes");
   document["nodes"] = std::move(nodes);
   if (!meshes.empty()) document["meshes"] = std::move(meshes);
+  gltf_materials::addMaterials(scene.materials, document);
   if (!buffer.empty()) {
     document["accessors"] = std::move(buffer.accessors);
     document["bufferViews"] = buffer.views();

@@ -1,6 +1,8 @@
 // Wavefront OBJ fallback: no hierarchy, so every mesh is placed in the vehicle's frame.
 // Numbers go through std::to_chars, which ignores the locale, so output is the same everywhere.
+#include <algorithm>
 #include <charconv>
+#include <vector>
 
 #include "mcl/engine/export.h"
 
@@ -37,9 +39,15 @@ std::string objName(const std::string& name) {
 
 }  // namespace
 
-void writeObj(const Scene& scene, std::string& out) {
+void writeObj(const Scene& scene, std::string& out, const std::string& materialLibrary) {
   out.clear();
   out += "# MCL vehicle: positions in metres, +Y up, +Z front; vertex colours are linear RGB\n";
+  if (!materialLibrary.empty() && !scene.materials.empty()) {
+    const auto slash = materialLibrary.find_last_of('/');
+    out += "mtllib ";
+    out += slash == std::string::npos ? materialLibrary : materialLibrary.substr(slash + 1);
+    out += '\n';
+  }
   std::size_t firstVertex = 1;  // OBJ indices are 1-based and global
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const SceneMesh& mesh = scene.meshes[m];
@@ -69,21 +77,73 @@ void writeObj(const Scene& scene, std::string& out) {
         appendNumbers(out, n);
         out += '\n';
       }
-    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-      out += 'f';
-      for (int corner = 0; corner < 3; ++corner) {
-        const std::size_t index = firstVertex + mesh.indices[i + corner];
-        out += ' ';
-        appendNumber(out, index);
-        if (hasNormals) {
-          out += "//";
-          appendNumber(out, index);
-        }
+    const SceneSurface whole{0, 0, static_cast<std::uint32_t>(mesh.indices.size())};
+    for (const SceneSurface& surface : mesh.surfaces.empty() ? std::vector<SceneSurface>{whole} : mesh.surfaces) {
+      if (!mesh.surfaces.empty() && surface.material < scene.materials.size()) {
+        out += "usemtl ";
+        out += objName(scene.materials[surface.material].name);
+        out += '\n';
       }
-      out += '\n';
+      const std::size_t end = std::min<std::size_t>(std::size_t(surface.firstIndex) + surface.indexCount, mesh.indices.size());
+      for (std::size_t i = surface.firstIndex; i + 2 < end; i += 3) {
+        out += 'f';
+        for (int corner = 0; corner < 3; ++corner) {
+          const std::size_t index = firstVertex + mesh.indices[i + corner];
+          out += ' ';
+          appendNumber(out, index);
+          if (hasNormals) {
+            out += "//";
+            appendNumber(out, index);
+          }
+        }
+        out += '\n';
+      }
     }
     firstVertex += mesh.positions.size();
   }
+}
+
+void writeMtl(const Scene& scene, std::string& out) {
+  out.clear();
+  out += "# MCL vehicle materials: colours are linear RGB; Pr, Pm and Ke as in the PBR extension of MTL\n";
+  auto line = [&](const char* key, const glm::vec3& v) {
+    out += key;
+    appendNumbers(out, v);
+    out += '\n';
+  };
+  auto scalar = [&](const char* key, float v) {
+    out += key;
+    out += ' ';
+    appendNumber(out, v);
+    out += '\n';
+  };
+  for (const Material& m : scene.materials) {
+    out += "\nnewmtl ";
+    out += objName(m.name);
+    out += '\n';
+    line("Kd", glm::vec3(m.baseColor));
+    // Specular colour: a dielectric reflects about 4 %, a metal its own colour.
+    line("Ks", glm::mix(glm::vec3(0.04f), glm::vec3(m.baseColor), m.metallic));
+    // The inverse of the Blinn-Phong mapping the COLLADA reader uses (docs/parts.md).
+    const float alpha = std::max(m.roughness * m.roughness, 1e-3f);
+    scalar("Ns", std::min(1000.0f, 2.0f / (alpha * alpha) - 2.0f));
+    scalar("d", m.baseColor.a);
+    if (m.emissive != glm::vec3(0.0f)) line("Ke", m.emissive * m.emissiveStrength);
+    scalar("Pr", m.roughness);
+    scalar("Pm", m.metallic);
+    if (m.clearcoat > 0) {
+      scalar("Pc", m.clearcoat);
+      scalar("Pcr", m.clearcoatRoughness);
+    }
+    scalar("illum", m.alphaMode == AlphaMode::Blend ? 4.0f : 2.0f);
+  }
+}
+
+std::string materialLibraryPath(const std::string& objPath) {
+  const auto dot = objPath.find_last_of('.');
+  const auto slash = objPath.find_last_of('/');
+  const bool hasExtension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return (hasExtension ? objPath.substr(0, dot) : objPath) + ".mtl";
 }
 
 }  // namespace mcl::engine

@@ -38,6 +38,7 @@ bool Scene::bounds(glm::vec3& min, glm::vec3& max) const {
 void Scene::clear() {
   nodes.clear();
   meshes.clear();
+  materials.clear();
 }
 
 

@@ -179,6 +179,34 @@ std::string defaultManifestName(const Shard& shard) {
   return "manifest-" + index + "-of-" + count + ".jsonl";
 }
 
+// The vehicle's materials: name, class and triangles drawn with each.
+nlohmann::ordered_json materialsJson(const Scene& scene) {
+  std::vector<std::size_t> triangles(scene.materials.size(), 0);
+  for (const SceneMesh& mesh : scene.meshes)
+    for (const SceneSurface& surface : mesh.surfaces)
+      if (surface.material < triangles.size()) triangles[surface.material] += surface.indexCount / 3;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t m = 0; m < scene.materials.size(); ++m)
+    list.push_back({{"name", scene.materials[m].name},
+                    {"class", materialClassName(scene.materials[m].materialClass)},
+                    {"triangles", triangles[m]}});
+  return list;
+}
+
+// The vehicle's file and, for OBJ, its .mtl beside it.
+bool writeVehicle(const Scene& scene, OutputFormat format, const std::string& path, std::string& bytes,
+                  std::string& error) {
+  if (format == OutputFormat::Obj) {
+    const std::string library = materialLibraryPath(path);
+    writeMtl(scene, bytes);
+    if (!writeFileAtomically(library, bytes, error, /*durable=*/false)) return false;
+    writeObj(scene, bytes, library);
+  } else {
+    writeScene(scene, format, ExportOptions{}, bytes);
+  }
+  return writeFileAtomically(path, bytes, error, /*durable=*/false);
+}
+
 // One manifest line: the file, the seed, the attribute values used, triangles and the box of the
 // geometry in the vehicle's frame; a vehicle that failed has "file": null and its first error.
 std::string manifestLine(const CompiledProgram& compiled, const GenerationRequest& request, const Scene* scene,
@@ -199,6 +227,7 @@ std::string manifestLine(const CompiledProgram& compiled, const GenerationReques
     return line.dump();
   }
   line["triangles"] = scene->triangleCount();
+  line["materials"] = materialsJson(*scene);
   glm::vec3 lo, hi;
   if (scene->bounds(lo, hi))
     line["bounds"] = {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}};
@@ -231,7 +260,9 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_option("-o,--output", o.output, "output file: .glb, .gltf or .obj (default: FILE's name with .glb)");
   app.add_flag("--keep-morphs", o.keepMorphs, "write shape keys as glTF morph targets with the weights used");
   app.add_flag("--attrs", o.listAttributes, "list the program's attributes and exit");
-  app.add_flag("--json", o.json, "with --attrs: print JSON");
+  app.add_flag("--json", o.json,
+               "with --attrs: print JSON; with one vehicle: print what was written (file, values, triangles, "
+               "materials) as one JSON line");
   app.add_flag("--tree", o.tree, "print the container tree with rule names and source lines");
   app.add_option("--count", o.count, "generate N vehicles with seeds S, S+1, ...");
   app.add_option("--shard", o.shardText,
@@ -300,13 +331,13 @@ int generateOne(const Options& o, const Program& program, const std::shared_ptr<
   }
   const std::string path = o.output.empty() ? defaultPath : o.output;
   std::string bytes, error;
-  writeScene(scene, format, ExportOptions{}, bytes);
-  if (!writeFileAtomically(path, bytes, error, /*durable=*/false)) {
+  if (!writeVehicle(scene, format, path, bytes, error)) {
     std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
     return 1;
   }
   std::fprintf(stderr, "mcl-gen: wrote %s: %zu containers, %zu parts, %zu triangles\n", path.c_str(),
                scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
+  if (o.json) std::cout << manifestLine(*compiled, request, &scene, path, errors) << "\n";
   return 0;
 }
 
@@ -348,8 +379,7 @@ int generateBatch(const Options& o, const Program& program, const std::shared_pt
         std::fprintf(stderr, "mcl-gen: seed %llu:\n", static_cast<unsigned long long>(vehicle.seed));
         for (const auto& d : errors) printDiagnostic(&program, d);
       } else if (!o.dryRun) {
-        writeScene(scene, format, ExportOptions{}, bytes);
-        if (!writeFileAtomically(o.outDir + "/" + file, bytes, error, /*durable=*/false)) {
+        if (!writeVehicle(scene, format, o.outDir + "/" + file, bytes, error)) {
           ok = false;
           errors.push_back(Diagnostic{"", Severity::Error, {}, error, {}, {}});
           std::lock_guard<std::mutex> lock(printMutex);

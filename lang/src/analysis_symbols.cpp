@@ -71,6 +71,8 @@ void Analyzer::declareBuiltins() {
     // the interval checks rely on (docs/language.md).
     addSymbol(floatAttribute(name, AttrOrigin::BuiltIn, 0.1, 100, defaultValue));
   }
+  // How worn the vehicle looks, 0 = new (docs/language.md, "wear"); a file may redeclare it.
+  addSymbol(floatAttribute("wear", AttrOrigin::BuiltIn, 0, 1, 0));
 }
 
 bool Analyzer::reportDuplicate(SymbolKind kind, const std::string& name, FileId file, TextRange range) {
@@ -135,10 +137,12 @@ void Analyzer::declareAttribute(FileId file, ast::AttrDecl& decl) {
 void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol& s) {
   const bool size = isBuiltinSize(decl.name);
   s.type = decl.type;
-  if (!size) {
+  // A redeclared built-in (a size, `wear`) keeps its range and default unless the declaration
+  // gives new ones; `wear` may be any type, since 1.1 files may declare it for their own use.
+  if (!size && !(decl.name == "wear" && decl.type != ast::AttrType::Bool)) {
     s.hasRange = false;
     s.min = s.max = s.defaultValue = 0;
-  }  // a redeclared size keeps its built-in range and default unless the declaration gives new ones
+  }
   if (size && decl.type == ast::AttrType::Bool) {
     report(codes::InvalidAttributeDeclaration, file, decl.typeRange,
            "'" + decl.name + "' is the vehicle's size in metres; it cannot be a bool");

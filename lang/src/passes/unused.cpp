@@ -22,7 +22,7 @@ void runUnusedPass(PassContext& cx) {
                 "model '" + s.name + "' is never rendered" +
                     (s.uses.empty() ? std::string() : std::string(" (no render(") + s.name + ") anywhere)"));
     } else if (s.kind == SymbolKind::Attribute && s.origin == AttrOrigin::Declared && s.uses.empty() &&
-               facts.unknownVariables == 0 && s.name != "width" && s.name != "height" && s.name != "length" && !facts.knownShapeKeys.count(s.name)) {
+               facts.unknownVariables == 0 && s.name != "width" && s.name != "height" && s.name != "length" && s.name != "wear" && !facts.knownShapeKeys.count(s.name)) {
       // The sizes are read by the root container, and an attribute named like a shape key weights
       // that key in every part, even when no rule names them.
       cx.report(codes::UnusedAttribute, s.definition.file, s.definition.range,

@@ -21,8 +21,14 @@ struct ExportOptions {
 void writeGlb(const Scene& scene, const ExportOptions& options, std::string& out);
 // A self-contained .gltf: the binary buffer is embedded as a base64 data URI.
 void writeGltf(const Scene& scene, const ExportOptions& options, std::string& out);
-// OBJ with one `o` per mesh, positions in the vehicle's frame, vertex colours after x y z.
-void writeObj(const Scene& scene, std::string& out);
+// OBJ with one `o` per mesh, positions in the vehicle's frame, vertex colours after x y z, and
+// a `usemtl` group per surface; `materialLibrary` (a file name beside the .obj, e.g.
+// "car.mtl") is named by `mtllib` when not empty.
+void writeObj(const Scene& scene, std::string& out, const std::string& materialLibrary = "");
+// The .mtl of the scene's materials: Kd, Ks, Ns, d, Ke and the PBR extension's Pr, Pm.
+void writeMtl(const Scene& scene, std::string& out);
+// "car.mtl" for "out/car.obj": the material library written beside an .obj.
+std::string materialLibraryPath(const std::string& objPath);
 
 void writeScene(const Scene& scene, OutputFormat format, const ExportOptions& options, std::string& out);
 

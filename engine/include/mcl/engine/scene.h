@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "mcl/engine/material.h"
 #include "mcl/lang/source.h"
 
 namespace mcl::engine {
@@ -19,6 +20,13 @@ struct MorphTarget {
   std::vector<glm::vec3> positionDeltas;  // parallel to SceneMesh::positions
   std::vector<glm::vec3> normalDeltas;    // parallel to SceneMesh::normals; may be empty
   float weight = 0;                        // the weight the generation used
+};
+
+// Indices [firstIndex, firstIndex + indexCount) of a mesh drawn with one of the scene's
+// materials: a glTF primitive, an OBJ `usemtl` group.
+struct SceneSurface {
+  std::uint32_t material = 0;  // index into Scene::materials
+  std::uint32_t firstIndex = 0, indexCount = 0;
 };
 
 // One rendered part. Scale and mirror are baked into the vertices, so the mesh sits in its
@@ -35,6 +43,9 @@ struct SceneMesh {
   // Non-empty only with keep-morphs: `positions` then hold the base shape, and the
   // generated shape is base + Σ weight·delta.
   std::vector<MorphTarget> morphTargets;
+  // The mesh's indices by material, in order and covering them all; empty: one surface without
+  // a material (a scene not made by the generator).
+  std::vector<SceneSurface> surfaces;
 
   std::size_t triangleCount() const { return indices.size() / 3; }
 };
@@ -59,6 +70,7 @@ struct SceneNode {
 struct Scene {
   std::vector<SceneNode> nodes;  // [0] is the root (the start rule), parents before children
   std::vector<SceneMesh> meshes;
+  std::vector<Material> materials;  // every surface's material, each once
 
   std::size_t triangleCount() const;
   std::size_t vertexCount() const;
