@@ -5,6 +5,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { GLTFLoader, GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
 import type { PreviewContainer, PreviewNode } from '../protocol';
 
 export interface PickedPart {
@@ -58,8 +59,13 @@ export class Viewer {
     }).observe(document.body, { attributes: true, attributeFilter: ['class'] });
 
     // Sky and ground light plus one shadow-casting sun from front-left above: enough contrast
-    // between faces that the shape reads, without an environment map.
+    // between faces that the shape reads. A dim room environment gives chrome, metal and the
+    // paint's clearcoat something to reflect (the loader makes MeshPhysicalMaterials of them).
     this.scene.add(new THREE.HemisphereLight(0xdfe8ff, 0x3a3328, 1.1));
+    const environment = new THREE.PMREMGenerator(this.renderer);
+    this.scene.environment = environment.fromScene(new RoomEnvironment(), 0.04).texture;
+    this.scene.environmentIntensity = 0.5;
+    environment.dispose();
     this.sun.castShadow = true;
     this.sun.shadow.mapSize.set(1024, 1024);
     this.sun.shadow.bias = -0.0005;
@@ -289,7 +295,7 @@ export class Viewer {
   }
 
   private highlight(node: PreviewNode | undefined): void {
-    for (const mesh of this.highlighted) setEmissive(mesh, 0x000000);
+    for (const mesh of this.highlighted) setEmissive(mesh, undefined);
     this.highlighted = [];
     if (node === undefined) return;
     for (const [mesh, entry] of this.meshNode) {
@@ -324,10 +330,13 @@ export class Viewer {
   }
 }
 
-function setEmissive(mesh: THREE.Mesh, color: number): void {
+/** Highlights a part by its emission; `undefined` gives each material back the emission it had (lights glow). */
+function setEmissive(mesh: THREE.Mesh, color: number | undefined): void {
   for (const material of Array.isArray(mesh.material) ? mesh.material : [mesh.material]) {
     const standard = material as THREE.MeshStandardMaterial;
-    if (standard.emissive !== undefined) standard.emissive.setHex(color);
+    if (standard.emissive === undefined) continue;
+    if (standard.userData.mclEmissive === undefined) standard.userData.mclEmissive = standard.emissive.getHex();
+    standard.emissive.setHex(color ?? (standard.userData.mclEmissive as number));
   }
 }
 
