@@ -87,6 +87,7 @@ Material classMaterial(MaterialClass materialClass, const Material& modelled, co
       m.roughness = towards(0.05f, 0.4f, wear);
       m.alphaMode = AlphaMode::Blend;
       m.doubleSided = true;
+      m.ior = modelled.ior;
       break;
     case MaterialClass::Chrome:
       m.baseColor = glm::vec4(glm::vec3(tint), 1.0f);

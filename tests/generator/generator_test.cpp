@@ -397,12 +397,14 @@ TEST_CASE("the preview returns the .glb and where each node came from", "[genera
 TEST_CASE("every generated fixture passes glTF-Validator", "[generator][validator]") {
   const std::string dir = mcl::test::outputDirectory("fixtures");
   std::vector<std::string> files;
-  for (const char* name : {"snap.mcl", "mirror.mcl", "slots.mcl", "shape_scope.mcl", "random.mcl", "limits.mcl", "colors.mcl"}) {
+  for (const char* name : {"snap.mcl", "mirror.mcl", "slots.mcl", "shape_scope.mcl", "random.mcl", "limits.mcl", "colors.mcl",
+                           "materials.mcl"}) {
     const auto loaded = loadFixture(name);
     requireCompiled(loaded);
     for (bool keepMorphs : {false, true}) {
       GenerationRequest request;
       request.keepMorphs = keepMorphs;
+      request.values.push_back({"wear", keepMorphs ? 1.0 : 0.0});  // materials new and fully worn
       const Scene scene = generateOrFail(loaded, request);
       for (OutputFormat format : {OutputFormat::Glb, OutputFormat::Gltf}) {
         std::string bytes, error;
@@ -442,6 +444,7 @@ TEST_CASE("every generated fixture passes glTF-Validator", "[generator][validato
   }
   INFO(outcome.output);
   CHECK(outcome.passed);
+  CHECK(mcl::test::countCleanFiles(outcome) == files.size());  // no warnings either
 }
 
 TEST_CASE("a huge depth limit is capped instead of overflowing the stack", "[generator][limits]") {

@@ -40,7 +40,7 @@ TEST_CASE("mcl-gen --attrs --json lists every attribute with its origin", "[mcl-
   REQUIRE(r.status == 0);
   const auto json = nlohmann::json::parse(r.output);
   const auto& attributes = json["attributes"];
-  REQUIRE(attributes.size() == 6);  // n, copies, gap, then width, height, length
+  REQUIRE(attributes.size() == 7);  // n, copies, gap, then width, height, length, wear
   CHECK(attributes[0]["name"] == "n");
   CHECK(attributes[0]["type"] == "int");
   CHECK(attributes[0]["min"] == 0);
@@ -51,6 +51,10 @@ TEST_CASE("mcl-gen --attrs --json lists every attribute with its origin", "[mcl-
   CHECK(attributes[2]["default"] == 1.0);
   CHECK(attributes[3]["name"] == "width");
   CHECK(attributes[3]["origin"] == "builtin");
+  CHECK(attributes[6]["name"] == "wear");
+  CHECK(attributes[6]["min"] == 0);
+  CHECK(attributes[6]["max"] == 1);
+  CHECK(attributes[6]["default"] == 0);
 
   // Shape keys of the loaded parts are attributes too.
   const Result shapes = mclGen(quoted(mcl::test::fixturePath("colors.mcl")) + " --attrs --json");
