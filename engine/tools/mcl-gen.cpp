@@ -202,6 +202,20 @@ nlohmann::ordered_json levelsJson(const Scene& scene, const LevelsOfDetail* leve
   return list;
 }
 
+// The vehicle's materials: name, class and triangles drawn with each.
+nlohmann::ordered_json materialsJson(const Scene& scene) {
+  std::vector<std::size_t> triangles(scene.materials.size(), 0);
+  for (const SceneMesh& mesh : scene.meshes)
+    for (const SceneSurface& surface : mesh.surfaces)
+      if (surface.material < triangles.size()) triangles[surface.material] += surface.indexCount / 3;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t m = 0; m < scene.materials.size(); ++m)
+    list.push_back({{"name", scene.materials[m].name},
+                    {"class", materialClassName(scene.materials[m].materialClass)},
+                    {"triangles", triangles[m]}});
+  return list;
+}
+
 // One manifest line: the file, the seed, the attribute values used, triangles and the box of the
 // geometry in the vehicle's frame; a vehicle that failed has "file": null and its first error.
 std::string manifestLine(const CompiledProgram& compiled, const GenerationRequest& request, const Scene* scene,
@@ -223,6 +237,7 @@ std::string manifestLine(const CompiledProgram& compiled, const GenerationReques
   }
   line["triangles"] = scene->triangleCount();
   if (levels) line["levels"] = levelsJson(*scene, levels);
+  line["materials"] = materialsJson(*scene);
   glm::vec3 lo, hi;
   if (scene->bounds(lo, hi))
     line["bounds"] = {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}};
@@ -262,7 +277,9 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_option("--lod-form", o.lodFormText, "with --lod: msft (MSFT_lod, the default) or nodes (sibling NAME_LODn nodes)");
   app.add_flag("--meshopt", o.meshopt, ".glb only: compress the buffers with EXT_meshopt_compression (required)");
   app.add_flag("--attrs", o.listAttributes, "list the program's attributes and exit");
-  app.add_flag("--json", o.json, "print JSON: with --attrs the attributes, else what was generated, per level");
+  app.add_flag("--json", o.json,
+               "print JSON: with --attrs the attributes, else what was generated (file, triangles, materials, "
+               "levels)");
   app.add_flag("--tree", o.tree, "print the container tree with rule names and source lines");
   app.add_option("--count", o.count, "generate N vehicles with seeds S, S+1, ...");
   app.add_option("--shard", o.shardText,
@@ -354,6 +371,20 @@ bool encodeVehicle(const Scene& scene, OutputFormat format, const LodBuilder* lo
   return !meshopt || compressGlbWithMeshopt(bytes, error);
 }
 
+// The vehicle's file and, for OBJ, its .mtl beside it (levels of detail are glTF only).
+bool writeVehicle(const Scene& scene, OutputFormat format, const LodBuilder* lods, bool meshopt, LevelsOfDetail& levels,
+                  const std::string& path, std::string& bytes, std::string& error) {
+  if (format == OutputFormat::Obj) {
+    const std::string library = materialLibraryPath(path);
+    writeMtl(scene, bytes);
+    if (!writeFileAtomically(library, bytes, error, /*durable=*/false)) return false;
+    writeObj(scene, bytes, library);
+  } else if (!encodeVehicle(scene, format, lods, meshopt, levels, bytes, error)) {
+    return false;
+  }
+  return writeFileAtomically(path, bytes, error, /*durable=*/false);
+}
+
 int generateOne(const Options& o, const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,
                 const GenerationRequest& request, OutputFormat format, const std::string& defaultPath,
                 const LodBuilder* lods) {
@@ -372,8 +403,7 @@ int generateOne(const Options& o, const Program& program, const std::shared_ptr<
     if (lods) lods->build(scene, levels);
     std::fprintf(stderr, "mcl-gen: %zu containers, %zu parts, %zu triangles (dry run, nothing written)\n",
                  scene.nodes.size(), scene.meshes.size(), scene.triangleCount());
-  } else if (!encodeVehicle(scene, format, lods, o.meshopt, levels, bytes, error) ||
-             !writeFileAtomically(path, bytes, error, /*durable=*/false)) {
+  } else if (!writeVehicle(scene, format, lods, o.meshopt, levels, path, bytes, error)) {
     std::fprintf(stderr, "mcl-gen: error: %s\n", error.c_str());
     return 1;
   } else {
@@ -386,6 +416,7 @@ int generateOne(const Options& o, const Program& program, const std::shared_ptr<
     report["containers"] = scene.nodes.size();
     report["parts"] = scene.meshes.size();
     report["triangles"] = scene.triangleCount();
+    report["materials"] = materialsJson(scene);
     report["levels"] = levelsJson(scene, lods ? &levels : nullptr);
     std::cout << report.dump(2) << "\n";
   }
@@ -431,8 +462,7 @@ int generateBatch(const Options& o, const Program& program, const std::shared_pt
         std::fprintf(stderr, "mcl-gen: seed %llu:\n", static_cast<unsigned long long>(vehicle.seed));
         for (const auto& d : errors) printDiagnostic(&program, d);
       } else if (!o.dryRun) {
-        if (!encodeVehicle(scene, format, lods, o.meshopt, levels, bytes, error) ||
-            !writeFileAtomically(o.outDir + "/" + file, bytes, error, /*durable=*/false)) {
+        if (!writeVehicle(scene, format, lods, o.meshopt, levels, o.outDir + "/" + file, bytes, error)) {
           ok = false;
           errors.push_back(Diagnostic{"", Severity::Error, {}, error, {}, {}});
           std::lock_guard<std::mutex> lock(printMutex);

@@ -1,5 +1,7 @@
 #include "direct_parser.h"
 
+#include "mcl/lang/builtins.h"
+
 #include <type_traits>
 
 #include "MCLLexer.h"
@@ -147,20 +149,23 @@ class DirectParser {
     decl.paramsRange = since(first);
   }
 
-  // 1.2's `rotate(...)` item: a call decided on the two tokens `rotate (` (rotate is no keyword).
-  bool atRotateCall() const {
-    return peek() == MCLLexer::VARIABLE && peek(1) == MCLLexer::LPAREN && textOf(tokens_[next_]) == "rotate";
-  }
-
   static bool isBuiltinCallee(std::uint32_t type) {
     return type == MCLLexer::CONTAINER || type == MCLLexer::SNAP_CONTAINER || type == MCLLexer::RENDER ||
            type == MCLLexer::MIRROR || type == MCLLexer::SHAPE;
   }
 
+  // `rotate (`, `finish (`: built-ins only at the start of an item, so that 1.1 files keep those
+  // words as names.
+  bool startsContextualCall() const {
+    if (peek() != MCLLexer::VARIABLE || peek(1) != MCLLexer::LPAREN) return false;
+    const lexer::Token& t = tokens_[next_];
+    return isContextualCallee(text_.substr(t.begin, t.end - t.begin));
+  }
+
   ast::Item item() {
     ast::Item item;
     std::size_t first = next_;
-    if (isBuiltinCallee(peek()) || atRotateCall()) {
+    if (isBuiltinCallee(peek()) || startsContextualCall()) {
       // callItem: the branch spans the whole item.
       item.then = branch();
       item.range = item.then.range;

@@ -27,7 +27,8 @@ const Pass& resolverPass() {
        InvalidAttributeDeclaration, TypeMismatch, InvalidAlignment, IncludeProblem, PathOutsideWorkspace, InputLimit,
        ConstantCondition, UnknownShapeKey, SuspiciousQuantifier, PossibleDivisionByZero, WrongArgumentCount,
        ArgumentTypeMismatch, DuplicateParameter, InvalidEnumDeclaration, UnknownEnumValue, UnusedParameter,
-       ParameterShadowsAttribute},
+       ParameterShadowsAttribute,
+       UnknownFinish, FinishOutOfRange},
       0,
       nullptr};
   return resolver;

@@ -46,6 +46,7 @@ namespace mcl {
   X(024, Error, UnknownAnchorOfArgument, "unknown anchor on a model passed to a model parameter") \
   X(025, Error, InvalidEnumDeclaration, "enum attribute without values, with a value twice or a default not among them") \
   X(026, Error, UnknownEnumValue, "value that the enum attribute does not have") \
+  X(027, Error, UnknownFinish, "unknown paint finish") \
   X(101, Warning, UnreachableRule, "rule not reachable from start") \
   X(102, Warning, UnusedModel, "model never rendered") \
   X(103, Warning, UnusedAttribute, "attribute never used") \
@@ -60,6 +61,7 @@ namespace mcl {
   X(112, Warning, InvalidSuppression, "suppression comment without a valid code") \
   X(113, Warning, UnusedParameter, "parameter never used in its rule") \
   X(114, Warning, ParameterShadowsAttribute, "parameter named like an attribute, which it hides in its rule") \
+  X(115, Warning, FinishOutOfRange, "paint finish value that may lie outside [0, 1]") \
   X(201, Error, InvalidAttributeValue, "attribute value unknown, of the wrong type or outside its range") \
   X(202, Error, DepthLimit, "containers nested deeper than the depth limit") \
   X(203, Error, ContainerLimit, "more containers than the limit") \
