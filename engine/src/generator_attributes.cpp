@@ -95,7 +95,9 @@ bool CompiledProgram::resolveAttributes(const GenerationRequest& request, std::v
     if (given[i]) continue;
     const AttributeSlot& s = slots[i];
     values[i] = s.defaultValue;
-    if (!request.randomize) continue;
+    // The built-in `wear` stays new unless the file declares it: randomizing a 1.1 file gives the
+    // vehicles it always gave (docs/generator.md, "Wear").
+    if (!request.randomize || (s.origin == AttrOrigin::BuiltIn && s.name == "wear")) continue;
     // Each attribute draws from its own stream of the seed, so adding one leaves the others be.
     std::uint64_t h = mix64(request.seed ^ 0xA77E1B07E5ull);
     for (char c : s.name) h = mix64(h ^ static_cast<unsigned char>(c));
