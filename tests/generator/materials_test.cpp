@@ -249,6 +249,36 @@ TEST_CASE("wear is deterministic for a seed and 0 changes nothing", "[materials]
   CHECK(sceneMaterial(worn, "paint.custom")->clearcoat < 0.5f);
 }
 
+TEST_CASE("--randomize leaves the built-in wear new; a declared wear is drawn", "[materials][wear]") {
+  GenerationRequest randomized;
+  randomized.randomize = true;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    randomized.seed = seed;
+    std::string drawn, plain;
+    const auto builtIn = loadFixture("materials.mcl");
+    REQUIRE(builtIn.compiled);
+    writeGlb(generateOrFail(builtIn, randomized), {}, drawn);
+    GenerationRequest unworn = randomized;
+    unworn.values.push_back({"wear", 0});
+    writeGlb(generateOrFail(builtIn, unworn), {}, plain);
+    CHECK(drawn == plain);  // a randomized 1.1 file gives the vehicle it always gave
+  }
+  // Declared, it is drawn like any other attribute: some seed gives a worn box.
+  const auto declared = loadFixture("declared_wear.mcl");
+  REQUIRE(declared.compiled);
+  bool worn = false;
+  for (std::uint64_t seed = 1; seed <= 4 && !worn; ++seed) {
+    randomized.seed = seed;
+    GenerationRequest unworn = randomized;
+    unworn.values.push_back({"wear", 0});
+    std::string drawn, plain;
+    writeGlb(generateOrFail(declared, randomized), {}, drawn);
+    writeGlb(generateOrFail(declared, unworn), {}, plain);
+    worn = drawn != plain;
+  }
+  CHECK(worn);
+}
+
 TEST_CASE("rust only at edges of 45 degrees or more, and only on paint, metal and chrome", "[materials][wear]") {
   const auto loaded = loadFixture("materials.mcl");  // both parts above the dirt line
   REQUIRE(loaded.compiled);
