@@ -6,6 +6,7 @@
 #include "mcl/lang/builtins.h"
 #include "mcl/lang/tokens.h"
 #include "mcl/lsp/workspace.h"
+#include "local_names.h"
 #include "workspace_internal.h"
 
 namespace mcl::lsp {
@@ -120,6 +121,22 @@ OpenCall openCall(const std::vector<Token>& tokens, std::size_t end) {
   return call;
 }
 
+// `Doors(model cabin, int doors) ->`: the parameters of the rule being written, read from its
+// head as typed (the last analysis may not have it yet). Empty without a parameter list.
+struct TypedParameter {
+  std::string type, name;
+};
+std::vector<TypedParameter> headParameters(const std::vector<Token>& tokens, std::size_t arrow) {
+  std::vector<TypedParameter> out;
+  if (arrow < 2 || tokens[1].text != "(") return out;
+  for (std::size_t i = 2; i + 1 < arrow; i += 3) {
+    if (tokens[i].kind != Token::Word || tokens[i + 1].kind != Token::Word) break;
+    out.push_back({tokens[i].text, tokens[i + 1].text});
+    if (i + 2 >= arrow || tokens[i + 2].text != ",") break;
+  }
+  return out;
+}
+
 std::vector<const BuiltinOverload*> viableOverloads(const OpenCall& call) {
   std::vector<const BuiltinOverload*> out;
   for (const auto* o : overloadsOf(call.callee)) {
@@ -141,6 +158,13 @@ std::string snippetFor(const BuiltinOverload& o) {
   return text + ")";
 }
 
+std::string snippetFor(const Symbol& rule, const ast::RuleDecl& decl) {
+  std::string text = rule.name + "(";
+  for (std::size_t i = 0; i < decl.params.size(); ++i)
+    text += (i ? ", " : "") + ("${" + std::to_string(i + 1) + ":" + decl.params[i].name + "}");
+  return text + ")";
+}
+
 std::string snippetFor(const MathFunction& f) {
   std::string text = std::string(f.name) + "(";
   for (std::size_t i = 0; i < f.params.size(); ++i) {
@@ -154,6 +178,7 @@ std::string snippetFor(const MathFunction& f) {
 struct Candidates {
   CompletionList& list;
   const Program* prog;
+  std::vector<TypedParameter> parameters;  // of the rule whose body is being typed
 
   void add(std::string label, CompletionKind kind, std::string detail = {}, std::string documentation = {},
            std::string insert = {}, bool snippet = false) {
@@ -167,6 +192,10 @@ struct Candidates {
   }
   void rules() {
     symbolsOf(SymbolKind::Rule, [&](const Symbol& s) {
+      const ast::RuleDecl* decl = local::ruleDeclOf(&s);
+      if (decl && !decl->params.empty())  // a snippet with a place for each argument
+        return add(s.name, CompletionKind::Rule, "rule " + s.name + local::parameterList(*decl), decl->doc,
+                   snippetFor(s, *decl), true);
       add(s.name, CompletionKind::Rule, "rule", s.decl ? s.decl->doc : std::string());
     });
   }
@@ -175,6 +204,21 @@ struct Candidates {
       add(s.name, CompletionKind::Model, "model " + (s.resolvedPath.empty() ? std::string() : s.resolvedPath),
           s.decl ? s.decl->doc : std::string(), withDot ? s.name + "." : std::string());
     });
+    for (const auto& p : parameters)
+      if (p.type == "model") add(p.name, CompletionKind::Parameter, "model parameter", {}, withDot ? p.name + "." : std::string());
+  }
+  void parameterTypes() {
+    for (const char* type : {"int", "float", "bool", "model"}) add(type, CompletionKind::Type, "parameter type");
+  }
+  // After `style ==` or `style !=`: the values of that enum, and nothing else.
+  bool enumValuesOf(const std::string& attribute) {
+    if (!prog) return false;
+    const Symbol* s = prog->symbol(prog->lookup(SymbolKind::Attribute, attribute));
+    if (!s || s->type != ast::AttrType::Enum) return false;
+    for (const auto& p : parameters)
+      if (p.name == attribute) return false;  // the parameter hides the attribute
+    for (const auto& value : s->enumValues) add(value, CompletionKind::EnumValue, "value of " + s->name);
+    return true;
   }
   void alignments() {
     for (const auto& a : alignmentNames()) add(a.name, CompletionKind::Alignment, "alignment");
@@ -191,6 +235,8 @@ struct Candidates {
     for (const auto& k : keys) add(k, CompletionKind::ShapeKey, "shape key");
   }
   void expression() {
+    for (const auto& p : parameters)
+      if (p.type != "model") add(p.name, CompletionKind::Parameter, p.type + " parameter");
     symbolsOf(SymbolKind::Attribute, [&](const Symbol& s) {
       const char* what = s.origin == AttrOrigin::ShapeKey ? "shape key" : ast::attrTypeName(s.type);
       add(s.name, s.origin == AttrOrigin::ShapeKey ? CompletionKind::ShapeKey : CompletionKind::Attribute, what,
@@ -309,7 +355,7 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
   auto tokenAt = [&](std::size_t back) -> const Token* { return end >= back ? &tokens[end - back] : nullptr; };
 
   list.items.reserve(prog ? prog->symbols.size() + 64 : 64);
-  Candidates candidates{list, prog};
+  Candidates candidates{list, prog, {}};
 
   // After `X.`: anchors of model X, or the fields of parent.
   if (const Token* dot = tokenAt(1); dot && dot->text == ".") {
@@ -331,6 +377,7 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
 
   if (end == 0) {  // the start of a declaration
     candidates.add("attr", CompletionKind::Snippet, "attribute", {}, "attr ${1|float,int,bool|} ${2:name} (${3:0}, ${4:1}, ${5:0});", true);
+    candidates.add("attr enum", CompletionKind::Snippet, "enum attribute", {}, "attr enum ${1:name} (${2:first}, ${3:second});", true);
     candidates.add("model", CompletionKind::Snippet, "model part", {}, "model ${1:Name} \"${2:path}\";", true);
     candidates.add("include", CompletionKind::Snippet, "include a file", {}, "include \"${1:file.mcl}\";", true);
     candidates.add("start", CompletionKind::Snippet, "start rule", {}, "start ${1:Rule};", true);
@@ -340,7 +387,7 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
   const std::string& first = tokens[0].text;
   if (first == "attr") {
     if (end == 1) {
-      for (const char* type : {"int", "float", "bool"}) candidates.add(type, CompletionKind::Type, "attribute type");
+      for (const char* type : {"int", "float", "bool", "enum"}) candidates.add(type, CompletionKind::Type, "attribute type");
       return list;
     }
     if (openCall(tokens, end).found || std::any_of(tokens.begin(), tokens.begin() + end, [](const Token& t) { return t.text == "("; }))
@@ -358,9 +405,17 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
       arrow = i;
       break;
     }
-  if (arrow == end) return list;  // typing a rule's name: nothing to offer
-
   OpenCall call = openCall(tokens, end);
+  if (arrow == end) {  // the rule's head: a parameter's type where one starts, else nothing to offer
+    const Token* before = tokenAt(1);
+    if (call.found && before && (before->text == "(" || before->text == ","))
+      candidates.parameterTypes();
+    return list;
+  }
+  candidates.parameters = headParameters(tokens, arrow);
+  if (const Token* op = tokenAt(1); op && (op->text == "==" || op->text == "!="))
+    if (const Token* operand = tokenAt(2); operand && operand->kind == Token::Word && candidates.enumValuesOf(operand->text))
+      return list;
   if (call.found && isBuiltinCallee(call.callee)) {
     std::set<ValueKind> expected;
     for (const auto* o : viableOverloads(call)) expected.insert(o->params[call.argIndex].kind);
@@ -375,7 +430,14 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
     if (expected.count(ValueKind::Number)) candidates.expression();
     return list;
   }
-  if (call.found) {  // inside a maths function or parentheses of an expression
+  if (call.found && prog) {  // `Doors(`: the parameter's kind says what fits
+    const ast::RuleDecl* rule = local::ruleDeclOf(prog->symbol(prog->lookup(SymbolKind::Rule, call.callee)));
+    if (rule && call.argIndex < rule->params.size() && rule->params[call.argIndex].type == ast::ParamType::Model) {
+      candidates.models(false);
+      return list;
+    }
+  }
+  if (call.found) {  // inside a maths function, a rule's arguments or parentheses of an expression
     candidates.expression();
     return list;
   }
@@ -415,6 +477,18 @@ std::optional<SignatureHelpView> Workspace::signatureHelp(const std::string& pat
       help.signatures.push_back(std::move(sig));
       if (!viable.empty() && all[i] == viable.front()) help.activeSignature = static_cast<std::uint32_t>(i);
     }
+    return help;
+  }
+  const Program* prog = doc->program ? doc->program.get() : covering(*doc);
+  if (const ast::RuleDecl* rule = local::ruleDeclOf(prog ? prog->symbol(prog->lookup(SymbolKind::Rule, call.callee)) : nullptr)) {
+    SignatureView sig{call.callee + "(", rule->doc, {}};
+    for (std::size_t i = 0; i < rule->params.size(); ++i) {
+      std::string param = std::string(ast::paramTypeName(rule->params[i].type)) + " " + rule->params[i].name;
+      sig.label += (i ? ", " : "") + param;
+      sig.parameters.push_back(std::move(param));
+    }
+    sig.label += ")";
+    help.signatures.push_back(std::move(sig));
     return help;
   }
   if (const MathFunction* f = findMathFunction(call.callee)) {

@@ -9,6 +9,7 @@
 #include "mcl/lang/format.h"
 #include "mcl/lang/tokens.h"
 #include "mcl/lsp/workspace.h"
+#include "local_names.h"
 #include "workspace_internal.h"
 
 namespace mcl::lsp {
@@ -22,6 +23,12 @@ std::string number(double value) {
 
 std::string attributeSummary(const Symbol& s) {
   std::string text = std::string(ast::attrTypeName(s.type));
+  if (s.type == ast::AttrType::Enum) {
+    if (s.enumValues.empty()) return text + " without values";
+    const auto at = static_cast<std::size_t>(s.defaultValue);
+    return text + " `" + local::enumValueList(s) + "`, default `" +
+           (at < s.enumValues.size() ? s.enumValues[at] : s.enumValues.front()) + "`";
+  }
   if (s.hasRange) text += " in [" + number(s.min) + ", " + number(s.max) + "]";
   if (s.type == ast::AttrType::Bool)
     text += ", default " + std::string(s.defaultValue != 0 ? "true" : "false");
@@ -95,6 +102,8 @@ std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at
     }
     return HoverView{text, spanOf(prog, anchor->where)};
   }
+  if (auto name = local::localNameAt(prog, fid, offset))
+    return HoverView{local::hoverText(prog, *name), spanOf(prog, {name->where.file, name->where.range})};
   if (auto hit = prog.symbolAt(fid, offset)) {
     const Symbol* s = prog.symbol(hit->symbol);
     if (!s) return std::nullopt;
@@ -132,6 +141,8 @@ std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at
       }
       case SymbolKind::Rule: {
         text = "**rule** `" + s->name + "`";
+        if (const ast::RuleDecl* rule = local::ruleDeclOf(s); rule && !rule->params.empty())
+          text = "**rule** `" + s->name + local::parameterList(*rule) + "`";
         if (hit->symbol == prog.start) text += " (start)";
         std::set<std::string> callers;
         std::size_t calls = 0;
@@ -228,6 +239,11 @@ std::vector<Span> Workspace::definition(const std::string& path, LineColumn at) 
     if (const Symbol* s = prog.symbol(anchor->model))
       if (s->definition.file != kNoFile) return {spanOf(prog, s->definition)};
   }
+  if (auto name = local::localNameAt(prog, fid, offset)) {
+    auto all = local::occurrencesOf(prog, *name);
+    if (!all.empty() && all.front().isDefinition) return {spanOf(prog, {all.front().file, all.front().range})};
+    return {};
+  }
   if (auto hit = prog.symbolAt(fid, offset)) {
     const Symbol* s = prog.symbol(hit->symbol);
     if (s && s->definition.file != kNoFile) return {spanOf(prog, s->definition)};
@@ -236,6 +252,13 @@ std::vector<Span> Workspace::definition(const std::string& path, LineColumn at) 
 }
 
 std::vector<Span> Workspace::references(const std::string& path, LineColumn at, bool includeDeclaration) {
+  if (auto located = locate(path, at))
+    if (auto name = local::localNameAt(located->program, located->file, located->offset)) {
+      std::vector<Span> out;
+      for (const auto& o : local::occurrencesOf(located->program, *name))
+        if (includeDeclaration || !o.isDefinition) out.push_back(spanOf(located->program, {o.file, o.range}));
+      return out;
+    }
   auto under = symbolUnder(path, at);
   if (!under) return {};
   const Program& prog = under->at.program;
@@ -247,6 +270,13 @@ std::vector<Span> Workspace::references(const std::string& path, LineColumn at, 
 }
 
 std::vector<HighlightView> Workspace::highlights(const std::string& path, LineColumn at) {
+  if (auto located = locate(path, at))
+    if (auto name = local::localNameAt(located->program, located->file, located->offset)) {
+      std::vector<HighlightView> out;
+      for (const auto& o : local::occurrencesOf(located->program, *name))
+        if (o.file == located->file) out.push_back({spanOf(located->program, {o.file, o.range}), o.isDefinition});
+      return out;
+    }
   auto under = symbolUnder(path, at);
   if (!under) return {};
   const Program& prog = under->at.program;
@@ -259,6 +289,9 @@ std::vector<HighlightView> Workspace::highlights(const std::string& path, LineCo
 }
 
 std::optional<RenameTarget> Workspace::prepareRename(const std::string& path, LineColumn at) {
+  if (auto located = locate(path, at))
+    if (auto name = local::localNameAt(located->program, located->file, located->offset))
+      return RenameTarget{spanOf(located->program, {name->where.file, name->where.range}), name->name};
   auto under = symbolUnder(path, at);
   if (!under) return std::nullopt;
   const Symbol* s = under->symbol;
@@ -270,8 +303,17 @@ std::optional<RenameTarget> Workspace::prepareRename(const std::string& path, Li
 
 std::vector<Edit> Workspace::rename(const std::string& path, LineColumn at, const std::string& newName) {
   if (!find(path)) throw std::invalid_argument("the document is not open");
+  if (auto located = locate(path, at))
+    if (auto name = local::localNameAt(located->program, located->file, located->offset)) {
+      const std::string refusal = local::renameRefusal(located->program, *name, newName);
+      if (!refusal.empty()) throw std::invalid_argument(refusal);
+      std::vector<Edit> edits;
+      for (const auto& o : local::occurrencesOf(located->program, *name))
+        edits.push_back({spanOf(located->program, {o.file, o.range}), newName});
+      return edits;
+    }
   auto under = symbolUnder(path, at);
-  if (!under) throw std::invalid_argument("there is no rule, model or attribute here to rename");
+  if (!under) throw std::invalid_argument("there is no rule, model, attribute, parameter or enum value here to rename");
   const Program& prog = under->at.program;
   const Symbol* s = under->symbol;
   if (s->definition.file == kNoFile) throw std::invalid_argument("'" + s->name + "' is built in and cannot be renamed");
@@ -375,77 +417,6 @@ std::vector<SymbolView> Workspace::workspaceSymbols(const std::string& query) {
   return out;
 }
 
-std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
-  auto located = locate(path, {});
-  if (!located) return {};
-  const Program& prog = located->program;
-  const FileId fid = located->file;
-  struct Raw {
-    TextRange range;
-    TokenType type;
-    std::uint32_t modifiers;
-  };
-  std::vector<Raw> raw;
-  auto add = [&](TextRange range, TokenType type, std::uint32_t modifiers = 0) {
-    if (range.size() > 0) raw.push_back({range, type, modifiers});
-  };
-  const ast::File& tree = prog.trees[fid];
-  for (const auto& decl : tree.decls) {
-    switch (decl->kind) {
-      case ast::DeclKind::Attr: add(decl->nameRange, TokenType::Attribute, kDeclaration); break;
-      case ast::DeclKind::Model: add(decl->nameRange, TokenType::Model, kDeclaration); break;
-      case ast::DeclKind::Rule: add(decl->nameRange, TokenType::Rule, kDeclaration); break;
-      case ast::DeclKind::Start: add(decl->nameRange, TokenType::Rule); break;
-      case ast::DeclKind::Include: break;
-    }
-  }
-  walk::forEachCall(tree, [&](const ast::Call& call, const ast::RuleDecl&) {
-    add(call.calleeRange, TokenType::Builtin, kDefaultLibrary);
-  });
-  walk::forEachExpr(tree, [&](const ast::Expr& e) {
-    switch (e.kind) {
-      case ast::ExprKind::Number: add(e.range, TokenType::Number); break;
-      case ast::ExprKind::Variable: {
-        const Symbol* s = prog.symbol(e.symbol);
-        if (e.role == ast::VariableRole::Index || e.role == ast::VariableRole::Count)
-          add(e.range, TokenType::Variable, kDefaultLibrary);
-        else if (e.role == ast::VariableRole::ShapeKeyName || (s && s->origin == AttrOrigin::ShapeKey))
-          add(e.range, TokenType::ShapeKey);
-        else if (s)
-          add(e.range, TokenType::Attribute, s->origin == AttrOrigin::BuiltIn ? std::uint32_t{kDefaultLibrary} : 0u);
-        break;
-      }
-      case ast::ExprKind::Name: {
-        const Symbol* s = prog.symbol(e.symbol);
-        if (s && s->kind == SymbolKind::Rule) add(e.range, TokenType::Rule);
-        else if (s && s->kind == SymbolKind::Model) add(e.range, TokenType::Model);
-        else if (findAlignment(e.name)) add(e.range, TokenType::Alignment, kDefaultLibrary);
-        break;
-      }
-      case ast::ExprKind::Anchor:
-        add(e.nameRange, TokenType::Model);
-        add(e.memberRange, TokenType::Anchor);
-        break;
-      case ast::ExprKind::ParentField: add(e.memberRange, TokenType::Field, kDefaultLibrary); break;
-      case ast::ExprKind::Call: add(e.nameRange, TokenType::Function, kDefaultLibrary); break;
-      default: break;
-    }
-  });
-  std::sort(raw.begin(), raw.end(), [](const Raw& a, const Raw& b) { return a.range.begin < b.range.begin; });
-  std::vector<SemanticToken> out;
-  std::uint32_t lastEnd = 0;
-  const LineIndex& lines = prog.file(fid).lines;
-  for (const auto& r : raw) {
-    if (!out.empty() && r.range.begin < lastEnd) continue;  // overlapping tokens are not allowed
-    LineColumn start = lines.toLineColumn(r.range.begin, unit_);
-    LineColumn end = lines.toLineColumn(r.range.end, unit_);
-    if (end.line != start.line) continue;  // names never span lines; a broken range is dropped
-    out.push_back({start.line, start.column, end.column - start.column, r.type, r.modifiers});
-    lastEnd = r.range.end;
-  }
-  return out;
-}
-
 std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
   auto located = locate(path, {});
   if (!located) return {};
@@ -457,7 +428,23 @@ std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
     std::uint32_t a = lines.toLineColumn(decl->range.begin, unit_).line;
     std::uint32_t b = lines.toLineColumn(decl->range.end, unit_).line;
     if (b > a) out.push_back({a, b, false});
+    // 1.2: a parameter list over several lines folds by itself.
+    if (const auto* rule = ast::as<ast::RuleDecl>(*decl); rule && rule->paramsRange.size() > 0) {
+      std::uint32_t p = lines.toLineColumn(rule->paramsRange.begin, unit_).line;
+      std::uint32_t q = lines.toLineColumn(rule->paramsRange.end, unit_).line;
+      if (q > p) out.push_back({p, q, false});
+    }
   }
+  // Calls whose arguments span lines: built-ins and, in 1.2, rules with arguments.
+  auto foldArguments = [&](TextRange args) {
+    std::uint32_t p = lines.toLineColumn(args.begin, unit_).line;
+    std::uint32_t q = lines.toLineColumn(args.end, unit_).line;
+    if (q > p) out.push_back({p, q, false});
+  };
+  walk::forEachCall(prog.trees[fid], [&](const ast::Call& call, const ast::RuleDecl&) { foldArguments(call.argsRange); });
+  walk::forEachExpr(prog.trees[fid], [&](const ast::Expr& e) {
+    if (e.kind == ast::ExprKind::Call && !e.function && e.symbol != kNoSymbol) foldArguments(e.range);
+  });
   // Block comments, and runs of line comments on consecutive lines.
   std::optional<FoldView> run;
   for (const auto& c : prog.trees[fid].comments) {
@@ -475,7 +462,13 @@ std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
     run = FoldView{a, a, true};
   }
   if (run && run->endLine > run->startLine) out.push_back(*run);
-  std::sort(out.begin(), out.end(), [](const FoldView& x, const FoldView& y) { return x.startLine < y.startLine; });
+  // One fold per start line, the widest: an editor folds from a line, and a call that starts on
+  // its declaration's line adds nothing.
+  std::sort(out.begin(), out.end(), [](const FoldView& x, const FoldView& y) {
+    return x.startLine != y.startLine ? x.startLine < y.startLine : x.endLine > y.endLine;
+  });
+  out.erase(std::unique(out.begin(), out.end(), [](const FoldView& x, const FoldView& y) { return x.startLine == y.startLine; }),
+            out.end());
   return out;
 }
 
@@ -603,7 +596,7 @@ std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineCo
   std::vector<std::pair<std::uint32_t, std::string>> raw;
   auto hint = [&](const ast::Expr& arg, const char* name) {
     if (arg.range.begin < a || arg.range.begin > b) return;
-    if (arg.kind == ast::ExprKind::Variable && arg.name == name) return;  // `sx` passed as sx says it already
+    if ((arg.kind == ast::ExprKind::Variable || arg.kind == ast::ExprKind::Name) && arg.name == name) return;  // says it already
     raw.push_back({arg.range.begin, std::string(name) + ":"});
   };
   walk::forEachCall(prog.trees[fid], [&](const ast::Call& call, const ast::RuleDecl&) {
@@ -615,6 +608,12 @@ std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineCo
     }
   });
   walk::forEachExpr(prog.trees[fid], [&](const ast::Expr& e) {
+    // 1.2: `Doors(Cabin5, 5)` shows `cabin:` and `doors:`, every kind of argument alike: a rule's
+    // parameters are the user's own, and their names say what each argument is for.
+    if (e.kind == ast::ExprKind::Call && !e.function)
+      if (const ast::RuleDecl* rule = local::ruleDeclOf(prog.symbol(e.symbol)))
+        for (std::size_t i = 0; i < e.operands.size() && i < rule->params.size(); ++i)
+          if (e.operands[i]) hint(*e.operands[i], rule->params[i].name.c_str());
     if (e.kind != ast::ExprKind::Call || !e.function || e.function->params.size() < 2) return;
     for (std::size_t i = 0; i < e.operands.size() && i < e.function->params.size(); ++i)
       if (e.operands[i]) hint(*e.operands[i], e.function->params[i]);
@@ -666,6 +665,7 @@ std::vector<AttributeView> Workspace::attributes(const std::string& path) {
     view.min = s->min;
     view.max = s->max;
     view.defaultValue = s->defaultValue;
+    view.enumValues = s->enumValues;
     view.origin = s->origin;
     view.group = isDimension(s->name) ? "Dimensions" : s->origin == AttrOrigin::ShapeKey ? "Shape keys" : "Attributes";
     if (s->decl) view.doc = s->decl->doc;

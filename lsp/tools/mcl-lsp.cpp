@@ -108,8 +108,9 @@ mcl::lsp::PreviewOutcome preview(mcl::engine::PartCache& parts, const mcl::Progr
   engine::GenerationRequest generation;
   generation.seed = request.seed;
   generation.ignoreUnknownAttributes = true;  // the panel may be one edit behind the file
-  for (const auto& [name, value] : request.values)
-    generation.values.push_back({name, value});
+  for (const auto& [name, value] : request.values) generation.values.push_back({name, value, {}});
+  // An enum's value by name: the generator checks it and names the allowed values (MCL201).
+  for (const auto& [name, valueName] : request.valueNames) generation.values.push_back({name, 0, valueName});
   generation.colors.original = request.originalColors;
   if (!request.primaryColor.empty() && !engine::parseHexColor(request.primaryColor, generation.colors.primary)) {
     outcome.error = "primaryColor must be #rrggbb, not \"" + request.primaryColor + "\"";

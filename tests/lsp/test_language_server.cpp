@@ -34,7 +34,7 @@ TEST_CASE("the typed server pushes diagnostics under the client's spelling of th
   init.watchedFilesDynamicRegistration = true;
   protocol::InitializeResult result = server.initialize(init);
   CHECK(result.positionEncoding == "utf-8");
-  CHECK(result.semanticTokenTypes.size() == 12);
+  CHECK(result.semanticTokenTypes.size() == 16);
   server.initialized({});
   REQUIRE(client.registrations.size() == 1);
   CHECK(client.registrations[0].globPatterns.size() == 5);

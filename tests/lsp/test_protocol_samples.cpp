@@ -75,6 +75,7 @@ TEST_CASE("every field the server writes appears in the shared samples", "[lsp][
   attribute.min = 0;
   attribute.max = 1;
   attribute.doc = "doc";
+  attribute.values = std::vector<std::string>{"a"};
   CHECK(keysOf(Json(attribute)) == attributeKeys);
   CHECK(keysOf(Json(protocol::AttributesResult{})) == attributesResultKeys);
   protocol::PreviewNode node;
@@ -142,8 +143,9 @@ TEST_CASE("malformed params are answered with InvalidParams naming the field", "
       {"textDocument/selectionRange", Json{{"textDocument", document}, {"positions", Json::array({Json{{"line", 1}}})}},
        "params.positions[0].character must be a number"},
       {"mcl/preview", Json{{"textDocument", document}, {"seed", -1}}, "params.seed must be a whole number in [0, 2^32)"},
-      {"mcl/preview", Json{{"textDocument", document}, {"values", {{"doors", "two"}}}, {"seed", 1}},
-       "params.values.doors must be a number or a boolean"},
+      // A string is an enum value's name (1.2), so a list is the wrong type.
+      {"mcl/preview", Json{{"textDocument", document}, {"values", {{"doors", Json::array({2})}}}, {"seed", 1}},
+       "params.values.doors must be a number, a boolean or an enum value's name"},
   };
   int id = 0;
   for (const auto& c : cases) {

@@ -46,7 +46,7 @@ export interface AttributesParams {
   textDocument: TextDocumentIdentifier;
 }
 
-export type AttributeType = 'int' | 'float' | 'bool';
+export type AttributeType = 'int' | 'float' | 'bool' | 'enum';
 
 /**
  * Where an attribute comes from:
@@ -61,12 +61,17 @@ export type AttributeOrigin = 'declared' | 'builtin' | 'shapeKey';
 export interface AttributeInfo {
   name: string;
   type: AttributeType;
-  /** Lower bound, present exactly when the attribute has a range. Absent for bools. */
+  /** Lower bound, present exactly when the attribute has a range. Absent for bools and enums. */
   min?: number;
   /** Upper bound, present exactly when `min` is. */
   max?: number;
-  /** The value the generator uses when none is given: a number for int/float, a boolean for bool. */
-  default: number | boolean;
+  /** An enum's values in declaration order (MCL 1.2 `attr enum style (a, b, c)`); only for enums. */
+  values?: string[];
+  /**
+   * The value the generator uses when none is given: a number for int/float, a boolean for bool,
+   * for an enum the name of one of its `values`.
+   */
+  default: number | boolean | string;
   origin: AttributeOrigin;
   /**
    * Display group. The server sends "Dimensions" for width/height/length (built-in or
@@ -99,10 +104,11 @@ export interface PreviewParams {
   /**
    * Attribute values by name. Attributes left out take their default. Names that are not
    * attributes of the program are ignored (the panel may be one edit behind the file). An int
-   * attribute receives a whole number, a bool a boolean. A value outside the attribute's range is
-   * an error reported in `error` (not clamped), as for `mcl-gen`.
+   * attribute receives a whole number, a bool a boolean, an enum the name of one of its values.
+   * A value outside the attribute's range, or a name the enum does not have, is an error
+   * reported in `error` (not clamped), as for `mcl-gen --set`.
    */
-  values: { [name: string]: number | boolean };
+  values: { [name: string]: number | boolean | string };
   /** Generation seed: a whole number in [0, 2^32). */
   seed: number;
   /** Replaces paint-layer white; "#rrggbb". Absent: the generator's default. */

@@ -198,7 +198,8 @@ void from_json(const Field& in, PreviewParams& out) {
     for (const auto& [name, value] : values.object().items()) {
       if (value.is_boolean()) out.values.emplace_back(name, value.get<bool>());
       else if (value.is_number()) out.values.emplace_back(name, value.get<double>());
-      else values[name.c_str()].fail("must be a number or a boolean");
+      else if (value.is_string()) out.values.emplace_back(name, value.get<std::string>());
+      else values[name.c_str()].fail("must be a number, a boolean or an enum value's name");
     }
   Field seed = in["seed"];
   double s = seed.number();
@@ -248,8 +249,13 @@ void from_json(const Field& in, AttributeInfo& out) {
   out.type = in["type"].string();
   if (Field min = in["min"]; min.present()) out.min = min.number();
   if (Field max = in["max"]; max.present()) out.max = max.number();
+  if (Field values = in["values"]; values.present()) {
+    out.values.emplace();
+    for (std::size_t i = 0; i < values.size(); ++i) out.values->push_back(values.at(i).string());
+  }
   Field def = in["default"];
   if (def.json().is_boolean()) out.defaultValue = def.boolean();
+  else if (def.json().is_string()) out.defaultValue = def.string();
   else out.defaultValue = def.number();
   out.origin = in["origin"].string();
   out.group = in["group"].string();

@@ -177,6 +177,7 @@ void to_json(Json& out, const AttributeInfo& in) {
   out = Json{{"name", in.name}, {"type", in.type}, {"origin", in.origin}, {"group", in.group}};
   if (in.min) out["min"] = *in.min;
   if (in.max) out["max"] = *in.max;
+  if (in.values) out["values"] = *in.values;
   std::visit([&](auto value) { out["default"] = value; }, in.defaultValue);
   if (in.doc) out["doc"] = *in.doc;
 }

@@ -156,8 +156,17 @@ AttributesResult LanguageServer::attributes(const AttributesParams& params) {
       info.min = a.min;
       info.max = a.max;
     }
-    if (a.type == ast::AttrType::Bool) info.defaultValue = a.defaultValue != 0;
-    else info.defaultValue = a.defaultValue;
+    if (a.type == ast::AttrType::Enum) {
+      // The panel offers the values by name and sends the chosen name back (docs/vscode.md).
+      info.values = a.enumValues;
+      info.min = info.max = std::nullopt;
+      const auto at = static_cast<std::size_t>(a.defaultValue);
+      info.defaultValue = at < a.enumValues.size() ? a.enumValues[at] : std::string();
+    } else if (a.type == ast::AttrType::Bool) {
+      info.defaultValue = a.defaultValue != 0;
+    } else {
+      info.defaultValue = a.defaultValue;
+    }
     if (!a.doc.empty()) info.doc = a.doc;
   }
   out.diagnostics = diagnosticsOf(workspace_.programDiagnostics(path));

@@ -32,8 +32,10 @@ std::string base64(const std::string& bytes) {
 
 PreviewRequest previewRequestOf(const PreviewParams& params) {
   PreviewRequest request;
-  for (const auto& [name, value] : params.values)
-    request.values[name] = std::holds_alternative<bool>(value) ? (std::get<bool>(value) ? 1.0 : 0.0) : std::get<double>(value);
+  for (const auto& [name, value] : params.values) {
+    if (const auto* valueName = std::get_if<std::string>(&value)) request.valueNames[name] = *valueName;
+    else request.values[name] = std::holds_alternative<bool>(value) ? (std::get<bool>(value) ? 1.0 : 0.0) : std::get<double>(value);
+  }
   request.seed = params.seed;
   request.primaryColor = params.primaryColor.value_or(std::string());
   request.secondaryColor = params.secondaryColor.value_or(std::string());

@@ -29,7 +29,8 @@ int completionKindNumber(CompletionKind k) {
   // 20 EnumMember, 25 TypeParameter.
   static constexpr std::pair<K, int> table[] = {
       {K::Rule, 3},       {K::Model, 7},    {K::Attribute, 6}, {K::ShapeKey, 6}, {K::Anchor, 10}, {K::Field, 5},
-      {K::Alignment, 20}, {K::Function, 3}, {K::Keyword, 14},  {K::Snippet, 15}, {K::Type, 25}};
+      {K::Alignment, 20}, {K::Function, 3}, {K::Keyword, 14},  {K::Snippet, 15}, {K::Type, 25},
+      {K::Parameter, 6},  {K::EnumValue, 20}};
   return numberOf(table, k, 1);
 }
 
@@ -47,9 +48,9 @@ bool isUnnecessaryCode(const std::string& code) {
 
 std::vector<std::string> semanticTokenTypeNames() {
   // Indexed by TokenType: Rule, Model, Attribute, ShapeKey, Anchor, Field, Alignment, Builtin,
-  // Function, Number, Variable, Comment.
-  return {"function", "class", "variable", "property", "enumMember", "property",
-          "enumMember", "macro", "function", "number", "variable", "comment"};
+  // Function, Number, Variable, Comment, Parameter, EnumValue, EnumAttribute, Keyword.
+  return {"function", "class",  "variable", "property",  "enumMember", "property", "enumMember", "macro",
+          "function", "number", "variable", "comment",   "parameter",  "enumMember", "enum",     "keyword"};
 }
 
 std::vector<std::string> semanticTokenModifierNames() { return {"declaration", "defaultLibrary"}; }

@@ -26,7 +26,9 @@ import {
 type AllKeys<T> = { [K in keyof Required<T>]: true };
 const fields = <T>(keys: AllKeys<T>): string[] => Object.keys(keys).sort();
 
-const attributeInfo = fields<AttributeInfo>({ name: true, type: true, min: true, max: true, default: true, origin: true, group: true, doc: true });
+const attributeInfo = fields<AttributeInfo>({
+  name: true, type: true, min: true, max: true, values: true, default: true, origin: true, group: true, doc: true,
+});
 const attributesParams = fields<AttributesParams>({ textDocument: true });
 const attributesResult = fields<AttributesResult>({ attributes: true, diagnostics: true });
 const previewParams = fields<PreviewParams>({
@@ -59,10 +61,17 @@ test('mcl/attributes samples use exactly the fields of protocol.ts', () => {
   const attributes = results.flatMap((r) => r.attributes as Sample[]);
   assert.deepEqual(keysOf(attributes), attributeInfo);
   for (const a of attributes) {
-    assert.ok(['int', 'float', 'bool'].includes(a.type as string), `type of ${a.name}`);
+    assert.ok(['int', 'float', 'bool', 'enum'].includes(a.type as string), `type of ${a.name}`);
     assert.ok(['declared', 'builtin', 'shapeKey'].includes(a.origin as string), `origin of ${a.name}`);
-    assert.equal(typeof a.default, a.type === 'bool' ? 'boolean' : 'number', `default of ${a.name}`);
+    const defaultType = a.type === 'bool' ? 'boolean' : a.type === 'enum' ? 'string' : 'number';
+    assert.equal(typeof a.default, defaultType, `default of ${a.name}`);
     assert.equal('min' in a, 'max' in a, `min and max of ${a.name} come together`);
+    // An enum has its values and no range; its default is one of them.
+    assert.equal('values' in a, a.type === 'enum', `values of ${a.name} exactly for an enum`);
+    if (a.type === 'enum') {
+      assert.ok(!('min' in a), `no range on enum ${a.name}`);
+      assert.ok((a.values as string[]).includes(a.default as string), `default of ${a.name} among its values`);
+    }
   }
   // The server sends full LSP diagnostics; protocol.ts names the part the preview reads.
   const diagnostics = results.flatMap((r) => (r.diagnostics ?? []) as Sample[]);
@@ -78,6 +87,8 @@ test('mcl/preview samples use exactly the fields of protocol.ts', () => {
   assert.deepEqual(keysOf(results.flatMap((r) => (r.containers ?? []) as Sample[])), previewContainer);
   assert.deepEqual(keysOf(results.filter((r) => r.error).map((r) => r.error as Sample)), previewError);
   for (const r of results) assert.equal('glb' in r, !('error' in r), 'glb is absent exactly when error is set');
+  const valueTypes = new Set(params.flatMap((p) => Object.values(p.values as Sample).map((v) => typeof v)));
+  assert.deepEqual([...valueTypes].sort(), ['boolean', 'number', 'string'], 'values of every kind, an enum by name');
   for (const p of params) {
     const seed = p.seed as number;
     assert.ok(Number.isInteger(seed) && seed >= 0 && seed < 2 ** 32, 'seed is a whole number in [0, 2^32)');

@@ -16,6 +16,7 @@ namespace mcl::lsp {
 
 struct PreviewRequest {
   std::map<std::string, double> values;  // attribute name → value (a boolean as 1 or 0)
+  std::map<std::string, std::string> valueNames;  // enum attribute name → the name of its value
   std::uint64_t seed = 0;
   std::string primaryColor, secondaryColor;  // "#rrggbb" or empty
   bool originalColors = false;

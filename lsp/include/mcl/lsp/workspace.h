@@ -72,7 +72,10 @@ struct RenameTarget {
   std::string placeholder;
 };
 
-enum class CompletionKind { Rule, Model, Attribute, ShapeKey, Anchor, Field, Alignment, Function, Keyword, Snippet, Type };
+enum class CompletionKind {
+  Rule, Model, Attribute, ShapeKey, Anchor, Field, Alignment, Function, Keyword, Snippet, Type,
+  Parameter, EnumValue,  // 1.2
+};
 
 struct CompletionView {
   std::string label;
@@ -117,6 +120,7 @@ struct SymbolView {
 // Semantic token types; the protocol layer announces their LSP names in this order.
 enum class TokenType : std::uint32_t {
   Rule, Model, Attribute, ShapeKey, Anchor, Field, Alignment, Builtin, Function, Number, Variable, Comment,
+  Parameter, EnumValue, EnumAttribute, Keyword,  // 1.2
 };
 enum TokenModifier : std::uint32_t { kDeclaration = 1, kDefaultLibrary = 2 };
 
@@ -153,7 +157,8 @@ struct AttributeView {
   std::string name;
   ast::AttrType type = ast::AttrType::Float;
   bool hasRange = false;
-  double min = 0, max = 0, defaultValue = 0;
+  double min = 0, max = 0, defaultValue = 0;  // an enum's default: the index of its value
+  std::vector<std::string> enumValues;        // an enum's values, in declaration order
   AttrOrigin origin = AttrOrigin::Declared;
   std::string group;
   std::string doc;

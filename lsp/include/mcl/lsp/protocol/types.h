@@ -242,9 +242,10 @@ struct AttributesParams {
 };
 struct AttributeInfo {
   std::string name;
-  std::string type;  // "int" | "float" | "bool"
+  std::string type;  // "int" | "float" | "bool" | "enum"
   std::optional<double> min, max;
-  std::variant<double, bool> defaultValue;  // "default"
+  std::optional<std::vector<std::string>> values;  // an enum's values, in declaration order
+  std::variant<double, bool, std::string> defaultValue;  // "default"; an enum's by name
   std::string origin;  // "declared" | "builtin" | "shapeKey"
   std::string group;
   std::optional<std::string> doc;
@@ -258,8 +259,9 @@ struct AttributesResult {
 
 struct PreviewParams {
   TextDocumentIdentifier textDocument;
-  // Attribute values by name, in name order; a bool as itself, so that the typed server decides.
-  std::vector<std::pair<std::string, std::variant<double, bool>>> values;
+  // Attribute values by name, in name order; a bool as itself and an enum's value by its name, so
+  // that the typed server decides.
+  std::vector<std::pair<std::string, std::variant<double, bool, std::string>>> values;
   std::uint32_t seed = 0;
   std::optional<std::string> primaryColor, secondaryColor;
   std::optional<bool> originalColors;
