@@ -1,14 +1,24 @@
 /** Pure rules for the control values: defaults, carrying values across edits, randomizing. */
 import type { AttributeInfo } from '../protocol';
 
-export type AttributeValue = number | boolean;
+/** A number for int/float, a boolean for bool, the name of one of its values for an enum. */
+export type AttributeValue = number | boolean | string;
 export type AttributeValues = { [name: string]: AttributeValue };
 
 export function hasRange(attribute: AttributeInfo): attribute is AttributeInfo & { min: number; max: number } {
   return typeof attribute.min === 'number' && typeof attribute.max === 'number';
 }
 
+/** An enum's values; empty for the other types. */
+export function enumValues(attribute: AttributeInfo): string[] {
+  return attribute.type === 'enum' && Array.isArray(attribute.values) ? attribute.values : [];
+}
+
 export function defaultValue(attribute: AttributeInfo): AttributeValue {
+  if (attribute.type === 'enum') {
+    const values = enumValues(attribute);
+    return typeof attribute.default === 'string' && values.includes(attribute.default) ? attribute.default : values[0] ?? '';
+  }
   if (attribute.type === 'bool') return typeof attribute.default === 'boolean' ? attribute.default : false;
   const value = typeof attribute.default === 'number' ? attribute.default : hasRange(attribute) ? attribute.min : 0;
   return attribute.type === 'int' ? Math.round(value) : value;
@@ -16,6 +26,7 @@ export function defaultValue(attribute: AttributeInfo): AttributeValue {
 
 /** Whether `value` is one the generator accepts for `attribute` (right type, inside the range). */
 export function isValidValue(attribute: AttributeInfo, value: AttributeValue | undefined): boolean {
+  if (attribute.type === 'enum') return typeof value === 'string' && enumValues(attribute).includes(value);
   if (attribute.type === 'bool') return typeof value === 'boolean';
   if (typeof value !== 'number' || !Number.isFinite(value)) return false;
   if (attribute.type === 'int' && !Number.isInteger(value)) return false;
@@ -54,7 +65,10 @@ export function randomValues(
 ): AttributeValues {
   const values: AttributeValues = { ...current };
   for (const attribute of attributes) {
-    if (attribute.type === 'bool') {
+    if (attribute.type === 'enum') {
+      const choices = enumValues(attribute);
+      if (choices.length > 0) values[attribute.name] = choices[Math.min(choices.length - 1, Math.floor(random() * choices.length))];
+    } else if (attribute.type === 'bool') {
       values[attribute.name] = random() < 0.5;
     } else if (hasRange(attribute)) {
       const { min, max } = attribute;

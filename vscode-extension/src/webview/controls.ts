@@ -1,10 +1,10 @@
 /**
  * The control panel generated from `mcl/attributes` (thesis 5.1.1): a slider for a number with a
- * range, a checkbox for a bool, a number field otherwise; one section per group, the shape-key
- * section collapsed.
+ * range, a checkbox for a bool, a drop-down of its values for an enum, a number field otherwise;
+ * one section per group, the shape-key section collapsed.
  */
 import type { AttributeInfo } from '../protocol';
-import { AttributeValue, AttributeValues, groupAttributes, hasRange, stepFor } from './attributeValues';
+import { AttributeValue, AttributeValues, enumValues, groupAttributes, hasRange, stepFor } from './attributeValues';
 
 export const SHAPE_KEY_GROUP = 'Shape keys';
 
@@ -74,6 +74,19 @@ export class ControlPanel {
       checkbox.addEventListener('change', () => this.onValue(attribute.name, checkbox.checked));
       head.append(checkbox);
       this.inputs.set(attribute.name, (v) => (checkbox.checked = v === true));
+      return row;
+    }
+
+    if (attribute.type === 'enum') {
+      // The values by name, in declaration order; the chosen name goes to mcl/preview as it is.
+      const select = element('select', 'value');
+      select.name = attribute.name;
+      select.setAttribute('aria-label', attribute.name);
+      for (const choice of enumValues(attribute)) select.append(new Option(choice, choice));
+      select.value = String(value);
+      select.addEventListener('change', () => this.onValue(attribute.name, select.value));
+      head.append(select);
+      this.inputs.set(attribute.name, (v) => (select.value = String(v)));
       return row;
     }
 

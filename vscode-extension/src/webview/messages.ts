@@ -2,11 +2,11 @@
  * Messages between the extension (the host) and the preview page. The page owns the control
  * values; the host owns the document and the connection to mcl-lsp.
  */
-import type { AttributeInfo, Diagnostic, PreviewResult, Range } from '../protocol';
+import type { AttributeInfo, Diagnostic, PreviewParams, PreviewResult, Range } from '../protocol';
 
 /** What the page asks the generator for; the host adds the document. */
 export interface GenerateParams {
-  values: { [name: string]: number | boolean };
+  values: PreviewParams['values'];
   seed: number;
   primaryColor: string;
   secondaryColor: string;

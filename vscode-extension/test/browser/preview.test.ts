@@ -25,6 +25,7 @@ const attributes: AttributeInfo[] = [
   { name: 'wheel_size', type: 'float', min: 0.3, max: 0.8, default: 0.5, origin: 'declared', group: 'Attributes', doc: 'Wheel diameter.' },
   { name: 'doors', type: 'int', min: 2, max: 5, default: 4, origin: 'declared', group: 'Attributes' },
   { name: 'spoiler', type: 'bool', default: false, origin: 'declared', group: 'Attributes' },
+  { name: 'body_style', type: 'enum', values: ['sedan', 'coupe', 'wagon'], default: 'coupe', origin: 'declared', group: 'Attributes' },
   { name: 'tuning', type: 'float', default: 1.5, origin: 'declared', group: 'Attributes' },
   { name: 'width', type: 'float', min: 1.2, max: 2.5, default: 1.8, origin: 'builtin', group: 'Dimensions' },
   { name: 'height', type: 'float', min: 1.0, max: 2.0, default: 1.5, origin: 'builtin', group: 'Dimensions' },
@@ -77,13 +78,16 @@ test('the preview page builds controls, renders the vehicle and asks again when 
 
   const first = await nextOutgoing('generate', seen);
   assert.deepEqual(first.params.values, {
-    wheel_size: 0.5, doors: 4, spoiler: false, tuning: 1.5, width: 1.8, height: 1.5, length: 4.2, bulge: 0,
+    wheel_size: 0.5, doors: 4, spoiler: false, body_style: 'coupe', tuning: 1.5, width: 1.8, height: 1.5, length: 4.2, bulge: 0,
   });
 
   await t.test('controls follow the attribute kinds', async () => {
     assert.equal(await page.locator('[data-attribute="wheel_size"] input[type=range]').count(), 1);
     assert.equal(await page.locator('[data-attribute="doors"] input[type=range]').getAttribute('step'), '1');
     assert.equal(await page.locator('[data-attribute="spoiler"] input[type=checkbox]').count(), 1);
+    const choices = page.locator('[data-attribute="body_style"] select option');
+    assert.deepEqual(await choices.allTextContents(), ['sedan', 'coupe', 'wagon']);
+    assert.equal(await page.locator('[data-attribute="body_style"] select').inputValue(), 'coupe');
     assert.equal(await page.locator('[data-attribute="tuning"] input[type=range]').count(), 0);
     assert.equal(await page.locator('[data-attribute="tuning"] input[type=number]').count(), 1);
     assert.equal(await page.locator('details[data-group="Dimensions"] [data-attribute="length"]').count(), 1);
@@ -112,6 +116,15 @@ test('the preview page builds controls, renders the vehicle and asks again when 
     await page.screenshot({ path: path.join(artifacts, '02-big-wheels.png') });
   });
 
+  await t.test('choosing an enum value in the drop-down requests a preview with its name', async () => {
+    const before = await outboxLength();
+    await page.locator('[data-attribute="body_style"] select').selectOption('wagon');
+    const request = await nextOutgoing('generate', before);
+    assert.equal(request.params.values.body_style, 'wagon');
+    assert.equal(request.params.values.wheel_size, 0.75, 'other values stay');
+    await answer(request);
+  });
+
   await t.test('Randomize draws every attribute in its range and a new seed', async () => {
     const before = await outboxLength();
     const outbox = await page.evaluate(() => (window as unknown as { mclPreviewOutbox: PageToHost[] }).mclPreviewOutbox);
@@ -123,6 +136,11 @@ test('the preview page builds controls, renders the vehicle and asks again when 
       const value = values[attribute.name];
       if (attribute.type === 'bool') {
         assert.equal(typeof value, 'boolean', attribute.name);
+        continue;
+      }
+      if (attribute.type === 'enum') {
+        assert.ok(attribute.values!.includes(String(value)), `${attribute.name} = ${value} is none of its values`);
+        assert.equal(await page.locator('[data-attribute="body_style"] select').inputValue(), value, 'the drop-down shows it');
         continue;
       }
       assert.equal(typeof value, 'number', attribute.name);

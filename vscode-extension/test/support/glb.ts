@@ -86,7 +86,7 @@ export function buildBoxesGlb(boxes: TestBox[]): Buffer {
 }
 
 /** A toy car: a red body on four dark wheels, sized by the attributes like a real program would. */
-export function testVehicle(values: { [name: string]: number | boolean }): TestBox[] {
+export function testVehicle(values: { [name: string]: number | boolean | string }): TestBox[] {
   const width = typeof values.width === 'number' ? values.width : 1.8;
   const length = typeof values.length === 'number' ? values.length : 4.2;
   const height = typeof values.height === 'number' ? values.height : 1.5;

@@ -29,6 +29,21 @@ test('defaults: the given default, ints whole, bools boolean', () => {
   assert.equal(defaultValue({ name: 'b', type: 'bool', default: true, origin: 'declared', group: 'A' }), true);
 });
 
+test('enums: the default by name, a value kept while the enum still has it, draws among the values', () => {
+  const style = (values: string[], def: string): AttributeInfo => ({
+    name: 'style', type: 'enum', values, default: def, origin: 'declared', group: 'A',
+  });
+  assert.equal(defaultValue(style(['sedan', 'coupe'], 'coupe')), 'coupe');
+  assert.equal(defaultValue(style(['sedan', 'coupe'], 'gone')), 'sedan', 'a default it does not have: the first value');
+  assert.deepEqual(reconcileValues([style(['sedan', 'coupe', 'wagon'], 'sedan')], { style: 'wagon' }), { style: 'wagon' });
+  assert.deepEqual(reconcileValues([style(['sedan', 'coupe'], 'sedan')], { style: 'wagon' }), { style: 'sedan' });
+  assert.deepEqual(reconcileValues([style(['sedan', 'coupe'], 'coupe')], { style: 1 }), { style: 'coupe' }, 'a number is no value');
+  const random = sequence(7);
+  const drawn = new Set<string>();
+  for (let i = 0; i < 60; ++i) drawn.add(randomValues([style(['a', 'b', 'c'], 'a')], {}, random).style as string);
+  assert.deepEqual([...drawn].sort(), ['a', 'b', 'c']);
+});
+
 test('reconcile keeps values that still fit and resets the others', () => {
   const attributes: AttributeInfo[] = [
     float('kept', 0, 1, 0.5),
