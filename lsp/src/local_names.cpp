@@ -5,28 +5,12 @@
 
 #include "mcl/lang/builtins.h"
 #include "mcl/lang/tokens.h"
+#include "workspace_internal.h"
 
 namespace mcl::lsp::local {
 namespace {
 
 TextRange nameOf(const ast::Expr& e) { return e.nameRange.size() > 0 ? e.nameRange : e.range; }
-
-// Every expression of one rule body: conditions, call arguments (rule calls' arguments too) and
-// quantities.
-void forEachExprIn(const ast::RuleDecl& rule, const std::function<void(const ast::Expr&)>& fn) {
-  auto visit = [&](const std::unique_ptr<ast::Expr>& e) {
-    if (e) ast::forEachExpr(*e, fn);
-  };
-  auto visitBranch = [&](const ast::Branch& branch) {
-    for (const auto& arg : branch.call.args) visit(arg);
-    visit(branch.quantity);
-  };
-  for (const auto& item : rule.items) {
-    visit(item.condition);
-    visitBranch(item.then);
-    if (item.otherwise) visitBranch(*item.otherwise);
-  }
-}
 
 bool namesParameter(const ast::Expr& e, std::uint32_t index) {
   if (e.parameter != index) return false;
@@ -57,7 +41,7 @@ std::optional<LocalName> parameterAt(FileId file, const ast::RuleDecl& rule, std
       found.where = {file, rule.params[i].nameRange, true};
     }
   if (found.parameter == ast::kNoIndex)
-    forEachExprIn(rule, [&](const ast::Expr& e) {
+    walk::forEachExprIn(rule, [&](const ast::Expr& e) {
       if (found.parameter != ast::kNoIndex || e.parameter >= rule.params.size()) return;
       if (namesParameter(e, e.parameter) && nameOf(e).touches(offset)) {
         found.parameter = e.parameter;
@@ -99,7 +83,7 @@ std::optional<LocalName> enumValueAt(const Program& program, FileId file, std::u
         take(id, attr->assigned->name, nameOf(*attr->assigned), false);
     }
     if (const auto* rule = ast::as<ast::RuleDecl>(*decl))
-      forEachExprIn(*rule, [&](const ast::Expr& e) {
+      walk::forEachExprIn(*rule, [&](const ast::Expr& e) {
         if (!found && e.role == ast::VariableRole::EnumValue && nameOf(e).touches(offset))
           take(e.symbol, e.name, nameOf(e), false);
       });
@@ -136,7 +120,7 @@ std::vector<Occurrence> occurrencesOf(const Program& program, const LocalName& n
   if (name.kind == LocalName::Kind::Parameter) {
     if (!name.rule || name.parameter >= name.rule->params.size()) return out;
     out.push_back({name.ruleFile, name.rule->params[name.parameter].nameRange, true});
-    forEachExprIn(*name.rule, [&](const ast::Expr& e) {
+    walk::forEachExprIn(*name.rule, [&](const ast::Expr& e) {
       if (namesParameter(e, name.parameter)) out.push_back({name.ruleFile, nameOf(e), false});
     });
   } else {
@@ -150,7 +134,7 @@ std::vector<Occurrence> occurrencesOf(const Program& program, const LocalName& n
     for (FileId file = 0; file < program.trees.size(); ++file)
       for (const auto& d : program.trees[file].decls)
         if (const auto* rule = ast::as<ast::RuleDecl>(*d))
-          forEachExprIn(*rule, [&](const ast::Expr& e) {
+          walk::forEachExprIn(*rule, [&](const ast::Expr& e) {
             if (e.role == ast::VariableRole::EnumValue && e.symbol == name.attribute && e.enumValue == name.value)
               out.push_back({file, nameOf(e), false});
           });

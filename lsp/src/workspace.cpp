@@ -13,7 +13,7 @@ namespace mcl::lsp {
 
 namespace walk {
 
-void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn) {
+void forEachExprIn(const ast::RuleDecl& rule, const std::function<void(const ast::Expr&)>& fn) {
   auto visit = [&](const std::unique_ptr<ast::Expr>& e) {
     if (e) ast::forEachExpr(*e, fn);
   };
@@ -21,15 +21,20 @@ void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr
     for (const auto& arg : branch.call.args) visit(arg);
     visit(branch.quantity);
   };
+  for (const auto& item : rule.items) {
+    visit(item.condition);
+    visitBranch(item.then);
+    if (item.otherwise) visitBranch(*item.otherwise);
+  }
+}
+
+void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn) {
   for (const auto& decl : tree.decls) {
     if (const auto* attr = ast::as<ast::AttrDecl>(*decl)) {
-      for (const auto& arg : attr->args) visit(arg);
+      for (const auto& arg : attr->args)
+        if (arg) ast::forEachExpr(*arg, fn);
     } else if (const auto* rule = ast::as<ast::RuleDecl>(*decl)) {
-      for (const auto& item : rule->items) {
-        visit(item.condition);
-        visitBranch(item.then);
-        if (item.otherwise) visitBranch(*item.otherwise);
-      }
+      forEachExprIn(*rule, fn);
     }
   }
 }

@@ -36,6 +36,8 @@ namespace walk {
 
 // Every expression of a file, parents first.
 void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn);
+// Every expression of one rule body: conditions, call arguments (rule calls' too), quantities.
+void forEachExprIn(const ast::RuleDecl& rule, const std::function<void(const ast::Expr&)>& fn);
 // Every built-in call of every rule body.
 void forEachCall(const ast::File& tree, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn);
 

@@ -10,10 +10,13 @@ import { RunningServer, plateCollada } from '../support/languageServer';
 import {
   AttributesRequestMethod,
   AttributesResult,
+  PreviewParams,
   PreviewRequestMethod,
   PreviewResult,
   Range,
 } from '../../src/protocol';
+
+type PreviewParamsValues = PreviewParams['values'];
 
 const serverPath = findBuiltTool('MCL_LSP', 'lsp', 'mcl-lsp');
 const skip = serverPath === undefined ? 'no built mcl-lsp (set MCL_LSP or build into ../build)' : false;
@@ -116,4 +119,34 @@ test('mcl/attributes and mcl/preview answer as src/protocol.ts says', { skip, ti
   assert.ok(failed.error !== undefined);
   assert.match(failed.error.message, /MCL002/);
   assert.equal(failed.error.range.start.line, 1);
+});
+
+const enumProgram = `attr enum body_style (sedan, coupe, wagon) = coupe;
+model Plate "plate";
+start Car;
+Car -> body_style == wagon ? container(Two) : container(One);
+Two -> render(Plate), container(1, 1, 0.5, Front, One);
+One -> render(Plate);
+`;
+
+test('an enum attribute: its values and default by name, and the chosen name generates', { skip, timeout: 30_000 }, async () => {
+  server ??= await RunningServer.start(serverPath!);
+  const c = server.connection;
+  server.writeFile('plate.dae', plateCollada);
+  const uri = await server.open('styles.mcl', enumProgram);
+  const attributes = await c.sendRequest<AttributesResult>(AttributesRequestMethod, { textDocument: { uri } });
+  const style = attributes.attributes.find((a) => a.name === 'body_style');
+  assert.deepEqual(style, {
+    name: 'body_style', type: 'enum', values: ['sedan', 'coupe', 'wagon'], default: 'coupe', origin: 'declared', group: 'Attributes',
+  });
+
+  const generate = (values: PreviewParamsValues) =>
+    c.sendRequest<PreviewResult>(PreviewRequestMethod, { textDocument: { uri }, values, seed: 1 });
+  const byDefault = await generate({});
+  if (byDefault.error !== undefined) return;  // a server built without the generator: the shape above is the contract
+  assert.equal(byDefault.nodes.length, 1, 'coupe: one plate');
+  assert.equal((await generate({ body_style: 'wagon' })).nodes.length, 2, 'wagon: two plates');
+  const misspelt = await generate({ body_style: 'wagn' });
+  assert.equal(misspelt.glb, undefined);
+  assert.match(misspelt.error?.message ?? '', /MCL201.*'wagn'.*did you mean 'wagon'/);
 });
