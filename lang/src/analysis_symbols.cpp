@@ -310,6 +310,13 @@ void Analyzer::resolveStart() {
     program_.startDecl = first;
     program_.start = first->rule;
     facts_.startIsValid = first->rule != kNoSymbol;
+    // 1.2: generation calls the start rule with no arguments.
+    const auto* startRule = facts_.startIsValid ? ast::as<ast::RuleDecl>(*program_.symbols[first->rule].decl) : nullptr;
+    if (startRule && !startRule->params.empty()) {
+      auto& d = report(codes::StartProblem, firstFile, first->nameRange,
+                       "start rule '" + first->name + "' declares parameters, but generation begins with no arguments");
+      note(d, program_.symbols[first->rule].definition.file, startRule->paramsRange, "its parameters");
+    }
     return;
   }
   // No start: point at the first rule, the likeliest start, and offer to declare it.
