@@ -17,8 +17,8 @@ std::string enumValueList(const AttributeSlot& slot) {
 // The index of `valueName` among the values of enum `slot`; false with `message` set if none.
 bool enumIndex(const AttributeSlot& slot, const std::string& valueName, double& index, std::string& message) {
   if (slot.type != ast::AttrType::Enum) {
-    message = "attribute '" + slot.name + "' is " + ast::attrTypeName(slot.type) + ", so '" + valueName +
-              "' is no value of it (a number" + (slot.type == ast::AttrType::Bool ? ", true or false" : "") + " is)";
+    // As parseAttributeValue says it: a word is a value only for an enum.
+    message = slot.name + ": '" + valueName + "' is not a number, true or false";
     return false;
   }
   for (std::size_t i = 0; i < slot.enumValues.size(); ++i)
