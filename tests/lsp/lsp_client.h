@@ -220,4 +220,21 @@ class LspClient {
   std::string buffer_;
 };
 
+// `mcl-lsp --check FILE` as a process: what it printed (stdout and stderr) and its exit status.
+struct CheckRun {
+  std::string output;
+  int status = -1;
+};
+inline CheckRun runCheck(const std::string& file) {
+  const std::string command = "'" MCL_LSP_BINARY "' --check '" + file + "' 2>&1";
+  CheckRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return run;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) run.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
 }  // namespace mcl::test

@@ -10,6 +10,8 @@
 
 #include <unistd.h>
 
+#include "lsp_client.h"
+
 namespace fs = std::filesystem;
 
 TEST_CASE("headless Neovim receives mcl-lsp's diagnostics", "[lsp][editors]") {
@@ -41,15 +43,10 @@ TEST_CASE("mcl-lsp --check runs the pipeline once and prints the findings", "[ls
   fs::create_directories(dir);
   fs::path file = dir / "car.mcl";
   std::ofstream(file) << "start Car;\nCar -> container(Whel);\nWheel -> ;\n";
-  std::string command = "'" MCL_LSP_BINARY "' --check '" + file.string() + "' 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::string output;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  int status = ::pclose(pipe);
+  const mcl::test::CheckRun run = mcl::test::runCheck(file.string());
+  const std::string& output = run.output;
   INFO(output);
-  CHECK(WEXITSTATUS(status) == 1);  // errors found
+  CHECK(run.status == 1);  // errors found
   // The gcc form every tool prints (project/render.h).
   CHECK(output.find(file.string() + ":2:18: error[MCL002]: unknown rule 'Whel'") != std::string::npos);
   CHECK(output.find("symbols") != std::string::npos);

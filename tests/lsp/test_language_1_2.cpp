@@ -10,6 +10,7 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "lsp_client.h"
 #include "mcl/checker/check.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lsp/workspace.h"
@@ -359,15 +360,10 @@ TEST_CASE("mcl-lsp --check gives mcl-check's findings on a 1.2 file", "[lsp][che
   text += "Unused(float never) -> render(Cabin3);\n";             // MCL113, MCL101
   std::ofstream(file) << text;
 
-  const std::string command = "'" MCL_LSP_BINARY "' --check '" + file.string() + "' 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::string output;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = ::pclose(pipe);
+  const mcl::test::CheckRun run = mcl::test::runCheck(file.string());
+  const std::string& output = run.output;
   INFO(output);
-  CHECK(WEXITSTATUS(status) == 1);
+  CHECK(run.status == 1);
 
   // The checker with the same part loader and configuration as the server.
   mcl::engine::PartCache parts;
