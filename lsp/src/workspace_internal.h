@@ -37,6 +37,8 @@ namespace walk {
 // Every expression of a file or of one declaration, parents first.
 void forEachExpr(const ast::File& tree, const std::function<void(const ast::Expr&)>& fn);
 void forEachExpr(const ast::Decl& decl, const std::function<void(const ast::Expr&)>& fn);
+// Every expression of one rule body: conditions, call arguments (rule calls' too), quantities.
+void forEachExprIn(const ast::RuleDecl& rule, const std::function<void(const ast::Expr&)>& fn);
 // Every built-in call of every rule body, or of one declaration's.
 void forEachCall(const ast::File& tree, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn);
 void forEachCall(const ast::Decl& decl, const std::function<void(const ast::Call&, const ast::RuleDecl&)>& fn);
