@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "generator_support.h"
-#include "glb_reading.h"
+#include "glb_reader.h"
 #include "gltf_validator.h"
 #include "read_file.h"
 
