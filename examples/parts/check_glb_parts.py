@@ -6,7 +6,7 @@ For each <name>.glb beside a <name>.dae: COLOR_0 is there and holds the .dae's p
 (COLOR_0 = srgb_to_linear(dae colour), to 1/255); the custom attributes `_NAME` are exactly the
 .dae's other colour sets; mesh.extras.targetNames are the .dae's morph targets in order; the
 anchors (mean of the distinct positions white in the layer, luminance >= 0.5, weights 0) agree;
-no morph normals, no animations. Prints one line per part and exits 1 on any difference.
+the materials (one primitive each) are the .dae's; no morph normals, no animations. Prints one line per part and exits 1 on any difference.
 """
 import json
 import os
@@ -64,7 +64,8 @@ def accessor(doc, binary, index):
 
 
 def read_dae(path):
-    """Colour sets {name: {position: set of colours}} in set order, the paint set, the morph names."""
+    """Colour sets {name: {position: set of colours}} in set order, the paint set, the morph names,
+    the material names."""
     root = ET.parse(path).getroot()
     geometries = {g.get("id"): g for g in root.iter(NS + "geometry")}
     morph = next(root.iter(NS + "morph"), None)
@@ -105,7 +106,8 @@ def read_dae(path):
                 pos = positions[p[k + vertex_offset]]
                 layer.setdefault(pos, set()).add(table[p[k + off]][:3])
     paint = "paint" if "paint" in order else "Col" if "Col" in order else (order[0] if order else None)
-    return {name: colours[name] for name in order}, paint, targets
+    materials = sorted(m.get("name") for m in root.iter(NS + "material"))
+    return {name: colours[name] for name in order}, paint, targets, materials
 
 
 def key(p):
@@ -132,17 +134,22 @@ def check(glb_path):
     dae_path = glb_path[:-4] + ".dae"
     problems = []
     doc, binary = read_glb(glb_path)
-    dae_colours, paint, dae_targets = read_dae(dae_path)
-    if len(doc.get("meshes", [])) != 1 or len(doc["meshes"][0]["primitives"]) != 1:
-        problems.append("expected one mesh with one primitive")
+    dae_colours, paint, dae_targets, dae_materials = read_dae(dae_path)
+    if len(doc.get("meshes", [])) != 1 or not doc["meshes"][0]["primitives"]:
+        problems.append("expected one mesh")
     mesh = doc["meshes"][0]
-    prim = mesh["primitives"][0]
-    attrs = prim["attributes"]
+    prims = mesh["primitives"]  # one per material
+    attrs = prims[0]["attributes"]
+    if any(set(p["attributes"]) != set(attrs) for p in prims):
+        problems.append("primitives with different attributes")
     names = mesh.get("extras", {}).get("targetNames", [])
     if names != dae_targets:
         problems.append(f"targetNames {names} != .dae morph targets {dae_targets}")
-    if any(set(t) != {"POSITION"} for t in prim.get("targets", [])):
+    if any(set(t) != {"POSITION"} for p in prims for t in p.get("targets", [])):
         problems.append("morph targets hold more than POSITION")
+    glb_materials = sorted({doc["materials"][p["material"]]["name"] for p in prims if "material" in p})
+    if glb_materials != dae_materials:
+        problems.append(f"materials {glb_materials} != .dae materials {dae_materials}")
     if doc.get("animations"):
         problems.append("has animations")
     anchors = [n for n in dae_colours if n != paint]
@@ -150,7 +157,11 @@ def check(glb_path):
     have = sorted(a for a in attrs if a.startswith("_"))
     if have != want:
         problems.append(f"custom attributes {have} != .dae anchor sets {want}")
-    positions = accessor(doc, binary, attrs["POSITION"])
+
+    def attribute(name):
+        return [v for p in prims for v in accessor(doc, binary, p["attributes"][name])]
+
+    positions = attribute("POSITION")
     # glTF (x, y, z) is Blender (x, -z, y); the .dae holds Blender's coordinates.
     blender = [key((p[0], -p[2], p[1])) for p in positions]
     dae_by_key = {name: {} for name in dae_colours}
@@ -160,7 +171,7 @@ def check(glb_path):
     if "COLOR_0" not in attrs:
         problems.append("no COLOR_0")
     elif paint is not None:
-        colour = accessor(doc, binary, attrs["COLOR_0"])
+        colour = attribute("COLOR_0")
         worst = 0.0
         for b, c in zip(blender, colour):
             options = dae_by_key[paint].get(b) or near(dae_by_key[paint], b)
@@ -172,7 +183,7 @@ def check(glb_path):
         attr = "_" + name.upper()
         if attr not in attrs:
             continue
-        values = accessor(doc, binary, attrs[attr])
+        values = attribute(attr)
         layer = {}
         for b, c in zip(blender, values):
             layer.setdefault(b, set()).add(tuple(linear_to_srgb(x) for x in c[:3]))

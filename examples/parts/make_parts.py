@@ -20,6 +20,9 @@ Conventions (see docs/examples.md):
   the rest of the mesh.
 - The `paint` layer uses white for the primary colour and black for the secondary colour; glass,
   lights, tyres (0.05, not pure black) and chrome keep their colours.
+- Materials follow the faces' colours (ROAD_MATERIALS, with a part's own `materials` on top): the
+  name's first dot-separated word is the class the generator renders (paint, glass, chrome,
+  rubber, light, plastic, metal; see docs/parts.md). Anchor markers stay paint.
 """
 import math
 import os
@@ -45,6 +48,26 @@ HEADLAMP = (0.95, 0.93, 0.78)
 TAILLAMP = (0.80, 0.06, 0.05)
 INDICATOR = (0.95, 0.55, 0.05)
 MARKER = (0.05, 0.05, 0.05)
+REVERSING = (0.92, 0.92, 0.90)
+PLATE = (0.92, 0.92, 0.88)
+
+# ---------------------------------------------------------------- materials (by colour)
+# The material of a face follows its colour; a part's `materials` adds to or overrides these.
+# Colours not listed (primary and secondary paint among them) are paint.
+ROAD_MATERIALS = {
+    SECONDARY: "paint.trim",
+    GLASS: "glass.window",
+    TYRE: "rubber.tyre",
+    RUBBER: "rubber.liner",
+    PLASTIC: "plastic.trim",
+    CHROME: "chrome.trim",
+    RIM: "chrome.rim",
+    HEADLAMP: "light.head",
+    TAILLAMP: "light.tail",
+    INDICATOR: "light.indicator",
+    REVERSING: "light.reversing",
+    PLATE: "plastic.plate",
+}
 
 
 def clamp(v, lo=0.0, hi=1.0):
@@ -81,6 +104,7 @@ class Part:
         self.keys = []         # (name, fn(vehicle-frame Vector) -> Vector)
         self.color_fn = None   # fn(centre, normal) -> rgb, local coordinates
         self.cutters = []      # bmesh of closed solids subtracted from the body
+        self.materials = None  # colour -> material name, for parts that name their materials
 
     # -- primitives --------------------------------------------------------
     def add_faces(self, verts, faces, color=None):
@@ -210,6 +234,26 @@ def _color_tag(color):
     return _COLOR_TAGS.index(color) + 1
 
 
+def _material_slot(materials, rgb, slots):
+    """The mesh's material slot for a face of colour rgb (unlisted colours are paint)."""
+    name = materials.get(tuple(rgb), "paint")
+    if name not in slots:
+        slots.append(name)
+    return slots.index(name)
+
+
+def _make_material(name):
+    """A node material with a white base colour, so the faces' colours come through unchanged."""
+    mat = bpy.data.materials.get(name)
+    if mat is None:
+        mat = bpy.data.materials.new(name)
+        mat.use_nodes = True
+        mat.diffuse_color = (1.0, 1.0, 1.0, 1.0)
+        bsdf = mat.node_tree.nodes.get("Principled BSDF")
+        bsdf.inputs["Base Color"].default_value = (1.0, 1.0, 1.0, 1.0)
+    return mat
+
+
 # ---------------------------------------------------------------- finishing and export
 def to_blender(v):
     return Vector((v[0], -v[2], v[1]))
@@ -274,6 +318,7 @@ def finish_and_export(part, folder, report, formats=("dae", "glb")):
 
     # Anchor markers: tetrahedra small enough to hide inside the body or hub.
     anchor_faces = []
+    marker_faces = set()
     for name, pos in part.anchors:
         s = 0.006
         pts = [pos + Vector(d) * s for d in ((1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1))]
@@ -284,9 +329,11 @@ def finish_and_export(part, folder, report, formats=("dae", "glb")):
             f[tag] = _color_tag(MARKER)
             fs.append(f)
         anchor_faces.append((name, set(vs)))
+        marker_faces.update(fs)
 
     # Colours: explicit tags first, then the part's colour rule, else primary paint.
     bm.faces.ensure_lookup_table()
+    material_slots = []
     paint = bm.loops.layers.color.new("paint")
     layers = [(name, bm.loops.layers.color.new(name), verts) for name, verts in anchor_faces]
     for f in bm.faces:
@@ -297,6 +344,8 @@ def finish_and_export(part, folder, report, formats=("dae", "glb")):
             rgb = part.color_fn(f.calc_center_median(), f.normal)
         else:
             rgb = PRIMARY
+        if part.materials is not None:
+            f.material_index = _material_slot(part.materials, PRIMARY if f in marker_faces else rgb, material_slots)
         for loop in f.loops:
             loop[paint] = (*rgb, 1.0)
             for _, layer, verts in layers:
@@ -312,6 +361,8 @@ def finish_and_export(part, folder, report, formats=("dae", "glb")):
     for v in bm.verts:
         v.co = to_blender(v.co)
     bm.to_mesh(mesh)
+    for name in material_slots:
+        mesh.materials.append(_make_material(name))
     tris = sum(len(f.verts) - 2 for f in bm.faces)
     bm.free()
     obj.data = mesh
@@ -1004,7 +1055,7 @@ def taillight(name, shape):
     if shape == "bar":  # vertical lamp on the corner of a pickup or van
         p.box((0, 0, 0), (0.08, 0.34, 0.08), TAILLAMP, bevel=0.02, segments=3)
         p.box((0, -0.11, -0.037), (0.07, 0.08, 0.012), INDICATOR, bevel=0.004)
-        p.box((0, 0.13, -0.037), (0.07, 0.05, 0.012), (0.92, 0.92, 0.90), bevel=0.004)  # reversing lamp
+        p.box((0, 0.13, -0.037), (0.07, 0.05, 0.012), REVERSING, bevel=0.004)  # reversing lamp
         lamp_keys(p, 0.08, 0.34)
     else:
         p.box((0, 0, 0), (0.30, 0.09, 0.08), TAILLAMP, bevel=0.025, segments=3)
@@ -1037,10 +1088,10 @@ def bumper(name, plat, half_width, host_round, facing, height, depth, mount_at, 
     p.details()
     if style == "car":
         p.box((0, -height * 0.30, facing * (depth * 0.85)), (1.2 * half_width, height * 0.35, 0.03), PLASTIC, bevel=0.01)
-        p.box((0, height * 0.12, facing * (depth * 0.86)), (0.50, 0.11, 0.012), (0.92, 0.92, 0.88), bevel=0.004)
+        p.box((0, height * 0.12, facing * (depth * 0.86)), (0.50, 0.11, 0.012), PLATE, bevel=0.004)
     else:  # truck: steel bar with a step plate
         p.box((0, height * 0.52, facing * depth * 0.3), (1.4 * half_width, 0.02, depth * 0.9), CHROME, bevel=0.006)
-        p.box((0, height * 0.0, facing * (depth * 0.86)), (0.52, 0.11, 0.012), (0.92, 0.92, 0.88), bevel=0.004)
+        p.box((0, height * 0.0, facing * (depth * 0.86)), (0.52, 0.11, 0.012), PLATE, bevel=0.004)
 
     def colours(c, n):
         return PRIMARY if style == "car" else CHROME
@@ -1218,7 +1269,38 @@ def trailer():
 
 
 # ---------------------------------------------------------------- main
+# What some parts call the colours they share with others (see ROAD_MATERIALS for the rest).
+PART_MATERIALS = {
+    "car_front": {PLASTIC: "plastic.grille", CHROME: "chrome.grille"},
+    "truck_front": {PLASTIC: "plastic.grille", CHROME: "chrome.grille"},
+    "pickup_bed": {PLASTIC: "plastic.bedliner"},
+    "rim_spoke5": {CHROME: "chrome.hubcap", TYRE: "plastic.dish"},
+    "rim_sport": {CHROME: "chrome.hubcap", TYRE: "plastic.dish"},
+    "rim_steel": {CHROME: "chrome.hubcap", TYRE: "plastic.dish"},
+    "fender_flare": {RUBBER: "plastic.flare"},
+    "bumper_front": {PLASTIC: "plastic.bumper", CHROME: "chrome.bumper"},
+    "bumper_rear": {PLASTIC: "plastic.bumper", CHROME: "chrome.bumper"},
+    "bumper_truck_front": {PLASTIC: "plastic.bumper", CHROME: "chrome.bumper"},
+    "bumper_truck_rear": {PLASTIC: "plastic.bumper", CHROME: "chrome.bumper"},
+    "headlight": {CHROME: "chrome.reflector"},
+    "headlight_round": {CHROME: "chrome.bezel"},
+    "side_mirror": {CHROME: "glass.mirror"},
+    "door_handle": {CHROME: "chrome.handle"},
+    "hood_scoop": {TYRE: "plastic.intake"},
+    "roof_rack": {CHROME: "chrome.rail"},
+    "exhaust": {CHROME: "chrome.exhaust"},
+    "tow_hitch": {CHROME: "chrome.ball"},
+    "cargo_crate": {(0.62, 0.45, 0.25): "wood.crate", (0.42, 0.30, 0.16): "wood.batten"},
+}
+
+
 def all_parts():
+    for part in road_parts():
+        part.materials = {**ROAD_MATERIALS, **PART_MATERIALS.get(part.name, {})}
+        yield part
+
+
+def road_parts():
     c, t = CAR, TRUCK
     yield car_front()
     yield car_cabin(4)
