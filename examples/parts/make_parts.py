@@ -242,8 +242,14 @@ def _material_slot(materials, rgb, slots):
     return slots.index(name)
 
 
+def _srgb_to_linear(c):
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
 def _make_material(name):
-    """A node material with a white base colour, so the faces' colours come through unchanged."""
+    """A node material with a white base colour, so the faces' colours come through unchanged.
+    A lamp's material emits its lamp's colour (material colours are linear, the paint layer's
+    are sRGB), so a vehicle's tail lamps glow red and its headlamps white."""
     mat = bpy.data.materials.get(name)
     if mat is None:
         mat = bpy.data.materials.new(name)
@@ -251,6 +257,9 @@ def _make_material(name):
         mat.diffuse_color = (1.0, 1.0, 1.0, 1.0)
         bsdf = mat.node_tree.nodes.get("Principled BSDF")
         bsdf.inputs["Base Color"].default_value = (1.0, 1.0, 1.0, 1.0)
+        glow = next((rgb for rgb, n in ROAD_MATERIALS.items() if n == name and name.startswith("light.")), None)
+        if glow is not None:
+            bsdf.inputs["Emission"].default_value = (*(_srgb_to_linear(c) for c in glow), 1.0)
     return mat
 
 
