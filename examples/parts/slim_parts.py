@@ -64,26 +64,34 @@ def float_tokens(source_block):
 
 
 def slim_colors(mesh):
-    """The colour layers of a mesh with one <triangles> keep only the distinct colour combinations
-    its corners use: every layer lists them in the same order, and the corners index them."""
+    """The colour layers of a mesh made of <triangles> (one per material) keep only the distinct
+    colour combinations its corners use: every layer lists them in the same order, and the
+    corners of every <triangles> index them."""
     primitives = list(PRIMITIVE.finditer(mesh))
-    if len(primitives) != 1 or primitives[0].group(1) != "triangles":
+    if not primitives or any(m.group(1) != "triangles" for m in primitives):
         return mesh
-    tri = primitives[0].group(0)
-    inputs = [attrs(i) for i in INPUT.findall(tri)]
-    colors = [i for i in inputs if i.get("semantic") == "COLOR"]
-    if not colors or len(re.findall(r'<p>', tri)) != 1:
-        return mesh
-    color_offset = colors[0].get("offset")
-    if any(c.get("offset") != color_offset for c in colors) or any(
-            i.get("offset") == color_offset for i in inputs if i.get("semantic") != "COLOR"):
-        return mesh
-    color_offset = int(color_offset)
-    stride = max(int(i.get("offset", "0")) for i in inputs) + 1
-    p = re.search(r'<p>([^<]*)</p>', tri).group(1).split()
-    if len(p) % stride:
-        return mesh
-    items = [int(p[k + color_offset]) for k in range(0, len(p), stride)]
+    tris = []  # (primitive text, p tokens, stride, colour offset)
+    colors = None
+    for m in primitives:
+        tri = m.group(0)
+        inputs = [attrs(i) for i in INPUT.findall(tri)]
+        these = [i for i in inputs if i.get("semantic") == "COLOR"]
+        if not these or len(re.findall(r'<p>', tri)) != 1:
+            return mesh
+        if colors is None:
+            colors = these
+        elif these != colors:  # every primitive must index the same layers the same way
+            return mesh
+        color_offset = these[0].get("offset")
+        if any(c.get("offset") != color_offset for c in these) or any(
+                i.get("offset") == color_offset for i in inputs if i.get("semantic") != "COLOR"):
+            return mesh
+        stride = max(int(i.get("offset", "0")) for i in inputs) + 1
+        p = re.search(r'<p>([^<]*)</p>', tri).group(1).split()
+        if len(p) % stride:
+            return mesh
+        tris.append((tri, p, stride, int(color_offset)))
+    items = [int(p[k + off]) for _, p, stride, off in tris for k in range(0, len(p), stride)]
     sources = dict((m.group(1), m.group(0)) for m in SOURCE.finditer(mesh))
     layers = []  # (source block, its colours)
     for c in colors:
@@ -95,22 +103,29 @@ def slim_colors(mesh):
         if any(item >= len(colours) or len(colours[item]) != 4 for item in items) or block in [b for b, _ in layers]:
             return mesh
         layers.append((block, colours))
-    combination_index, combinations, column = {}, [], []
-    for item in items:
-        combination = tuple(tuple(colours[item]) for _, colours in layers)
-        if combination not in combination_index:
-            combination_index[combination] = len(combinations)
-            combinations.append(combination)
-        column.append(str(combination_index[combination]))
+    combination_index, combinations = {}, []
+    columns = []
+    for _, p, stride, off in tris:
+        column = []
+        for k in range(0, len(p), stride):
+            item = int(p[k + off])
+            combination = tuple(tuple(colours[item]) for _, colours in layers)
+            if combination not in combination_index:
+                combination_index[combination] = len(combinations)
+                combinations.append(combination)
+            column.append(str(combination_index[combination]))
+        columns.append(column)
     for n, (block, _) in enumerate(layers):
         flat = " ".join(" ".join(c[n]) for c in combinations)
         new = re.sub(r'(<float_array\b[^>]*\bcount=")\d+("[^>]*>)[^<]*(</float_array>)',
                      lambda m: m.group(1) + str(4 * len(combinations)) + m.group(2) + flat + m.group(3), block)
         new = re.sub(r'(<accessor\b[^>]*\bcount=")\d+"', lambda m: m.group(1) + str(len(combinations)) + '"', new)
         mesh = mesh.replace(block, new)
-    kept = [column[k // stride] if k % stride == color_offset else v for k, v in enumerate(p)]
-    new_tri = re.sub(r'<p>[^<]*</p>', lambda m: "<p>" + " ".join(kept) + "</p>", tri)
-    return mesh.replace(tri, new_tri)
+    for (tri, p, stride, off), column in zip(tris, columns):
+        kept = [column[k // stride] if k % stride == off else v for k, v in enumerate(p)]
+        new_tri = re.sub(r'<p>[^<]*</p>', lambda m: "<p>" + " ".join(kept) + "</p>", tri)
+        mesh = mesh.replace(tri, new_tri)
+    return mesh
 
 
 def slim(text):
