@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glb_file.h"
 #include "gltf_validator.h"
 #include "mcl/engine/export.h"
 
@@ -60,35 +61,14 @@ Scene sampleScene() {
   return scene;
 }
 
-std::uint32_t readU32(const std::string& bytes, std::size_t at) {
-  std::uint32_t v;
-  std::memcpy(&v, bytes.data() + at, 4);
-  return v;
-}
-
 struct Glb {
   nlohmann::json json;
   std::string bin;
 };
 
 Glb parseGlb(const std::string& bytes) {
-  REQUIRE(bytes.size() >= 20);
-  REQUIRE(bytes.compare(0, 4, "glTF") == 0);
-  REQUIRE(readU32(bytes, 4) == 2);
-  REQUIRE(readU32(bytes, 8) == bytes.size());
-  const std::uint32_t jsonLength = readU32(bytes, 12);
-  REQUIRE(bytes.compare(16, 4, "JSON") == 0);
-  REQUIRE(jsonLength % 4 == 0);
-  Glb glb;
-  glb.json = nlohmann::json::parse(bytes.substr(20, jsonLength));
-  const std::size_t binHeader = 20 + jsonLength;
-  if (binHeader < bytes.size()) {
-    const std::uint32_t binLength = readU32(bytes, binHeader);
-    REQUIRE(bytes.compare(binHeader + 4, 4, std::string("BIN\0", 4)) == 0);
-    REQUIRE(binHeader + 8 + binLength == bytes.size());
-    glb.bin = bytes.substr(binHeader + 8, binLength);
-  }
-  return glb;
+  mcl::test::GlbChunks chunks = mcl::test::splitGlb(bytes);
+  return {nlohmann::json::parse(chunks.json), std::move(chunks.bin)};
 }
 
 std::vector<float> readFloats(const Glb& glb, std::size_t accessorIndex) {
