@@ -182,8 +182,9 @@ void mcl_program::buildViews() {
     view.default_value = slots[i].defaultValue;
     view.location = strings.location.c;
     view.doc = strings.doc.c_str();
-    view.enum_values = nullptr;  // the language has no enum attributes yet (issue 15)
-    view.enum_value_count = 0;
+    for (const std::string& value : slots[i].enumValues) strings.enumValues.push_back(value.c_str());
+    view.enum_values = strings.enumValues.empty() ? nullptr : strings.enumValues.data();
+    view.enum_value_count = strings.enumValues.size();
     attributeViews_.push_back(view);
   }
 }

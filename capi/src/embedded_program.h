@@ -99,6 +99,7 @@ struct mcl_program {
   struct AttributeStrings {
     std::string name, doc;
     mcl::capi::LocationView location;
+    std::vector<const char*> enumValues;  // into the compiled program's slot, which outlives it
   };
   std::vector<DiagnosticStrings> diagnosticStrings_;
   std::vector<mcl_diagnostic> diagnosticViews_;

@@ -316,15 +316,19 @@ static void test_attributes(mcl_program* program) {
     CHECK(length->type == MCL_TYPE_FLOAT && length->origin == MCL_ORIGIN_DECLARED && length->has_range);
     CHECK(length->min == 3.95 && length->max == 4.75 && length->default_value == 4.0);
     CHECK(length->location.file != NULL && strstr(length->location.file, "hatchback.mcl") != NULL);
-    CHECK(length->location.begin_line == 15);
-    CHECK(length->enum_values == NULL && length->enum_value_count == 0); /* no enum attributes yet */
+    CHECK(length->location.begin_line == 10);
+    CHECK(length->enum_values == NULL && length->enum_value_count == 0);
   }
   const mcl_attribute* seats = mcl_program_find_attribute(program, "seats");
   CHECK(seats != NULL && seats->type == MCL_TYPE_INT && seats->default_value == 5);
   const mcl_attribute* spoiler = mcl_program_find_attribute(program, "has_spoiler");
   CHECK(spoiler != NULL && spoiler->type == MCL_TYPE_BOOL && spoiler->default_value == 0);
   const mcl_attribute* rims = mcl_program_find_attribute(program, "rim_style");
-  CHECK(rims != NULL && rims->location.file != NULL && strstr(rims->location.file, "rims.mcl") != NULL);
+  CHECK(rims != NULL && rims->location.file != NULL && strstr(rims->location.file, "fittings.mcl") != NULL);
+  if (rims) { /* an enum: its values by name, the value an index */
+    CHECK(rims->type == MCL_TYPE_ENUM && rims->enum_value_count == 3 && rims->min == 0 && rims->max == 2);
+    CHECK(rims->enum_value_count == 3 && strcmp(rims->enum_values[2], "sport") == 0 && rims->default_value == 1);
+  }
   CHECK(mcl_program_attribute(program, mcl_program_attribute_count(program)) == NULL);
   CHECK(mcl_program_find_attribute(program, "lenght") == NULL);
   CHECK(mcl_last_status() == MCL_ERROR_UNKNOWN_ATTRIBUTE);
@@ -340,7 +344,7 @@ static void test_attributes(mcl_program* program) {
   CHECK(value == 4.5);
   CHECK_STATUS(mcl_program_set_float(program, "length", 9), MCL_ERROR_OUT_OF_RANGE);
   CHECK_ERROR_MENTIONS("error[MCL201]: attribute 'length' = 9 is outside its range [3.95, 4.75]");
-  CHECK_ERROR_MENTIONS("hatchback.mcl:15:");
+  CHECK_ERROR_MENTIONS("hatchback.mcl:10:");
   CHECK_STATUS(mcl_program_get_value(program, "length", &value), MCL_OK);
   CHECK(value == 4.5); /* the earlier value is kept */
   CHECK_STATUS(mcl_program_set_float(program, "lenght", 4.5), MCL_ERROR_UNKNOWN_ATTRIBUTE);

@@ -135,6 +135,19 @@ std::string generateGlb(const Compiled& program, const engine::GenerationRequest
   return bytes;
 }
 
+// Empty when `a` and `b` are equal, else where they first differ, with some of the text
+// around it when they are text (a whole .glb's JSON is too long to read in a report).
+std::string firstDifference(const std::string& a, const std::string& b, bool showText) {
+  if (a == b) return "";
+  std::size_t at = 0;
+  while (at < a.size() && at < b.size() && a[at] == b[at]) ++at;
+  std::string where = std::to_string(a.size()) + " and " + std::to_string(b.size()) + " bytes, first difference at " +
+                      std::to_string(at);
+  const std::size_t from = at < 60 ? 0 : at - 60;
+  if (showText) where += ":\n  1.2: " + a.substr(from, 120) + "\n  1.1: " + b.substr(from, 120);
+  return where;
+}
+
 std::string withoutNodeNames(const std::string& jsonChunk) {
   nlohmann::json document = nlohmann::json::parse(jsonChunk);
   for (auto& node : document["nodes"]) node["name"] = "";
@@ -190,10 +203,9 @@ TEST_CASE("every 1.2 example writes the .glb of its 1.1 version, for random draw
       CHECK(resolved(*v12.compiled, setting.request) == resolved(*v11.compiled, request11));
       const std::string glb12 = generateGlb(v12, setting.request), glb11 = generateGlb(v11, request11);
       const test::GlbChunks chunks12 = test::splitGlb(glb12), chunks11 = test::splitGlb(glb11);
-      REQUIRE(chunks12.bin.size() == chunks11.bin.size());
-      CHECK(chunks12.bin == chunks11.bin);
-      CHECK(withoutNodeNames(chunks12.json) == withoutNodeNames(chunks11.json));
-      if (rewrite.keepsRuleNames) CHECK(glb12 == glb11);
+      CHECK(firstDifference(chunks12.bin, chunks11.bin, false) == "");
+      CHECK(firstDifference(withoutNodeNames(chunks12.json), withoutNodeNames(chunks11.json), true) == "");
+      if (rewrite.keepsRuleNames) CHECK(firstDifference(glb12, glb11, false) == "");
       namesDiffer = namesDiffer || glb12 != glb11;
     }
     // An example marked as renaming nodes must rename some, or it belongs with the identical ones.

@@ -214,8 +214,7 @@ typedef struct mcl_attribute {
   double default_value; /* bools: 0 or 1 */
   mcl_location location; /* the declaration; file NULL for built-ins and shape keys */
   const char* doc;      /* the doc comment, "" when none */
-  /* The values of an enum attribute. The language has no enum attributes yet: always NULL and 0
-   * until it does; then `type` tells how a value is passed. */
+  /* The values of an enum attribute (MCL_TYPE_ENUM), by index; NULL and 0 for other types. */
   const char* const* enum_values;
   size_t enum_value_count;
 } mcl_attribute;
