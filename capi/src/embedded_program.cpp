@@ -168,7 +168,7 @@ void mcl_program::buildViews() {
   if (!compiled_) return;
   const auto& slots = compiled_->attributes();
   for (const engine::AttributeSlot& slot : slots)
-    attributeStrings_.push_back({slot.name, slot.doc, locationOf(slot.definition)});
+    attributeStrings_.push_back({slot.name, slot.doc, locationOf(slot.definition), {}});
   for (std::size_t i = 0; i < slots.size(); ++i) {
     AttributeStrings& strings = attributeStrings_[i];
     strings.location.bind();
