@@ -15,7 +15,9 @@ trap 'rm -rf "$work"' EXIT
 images=$root/docs/gallery
 rendered=$work/images
 
-# example | seed | primary | secondary | extra mcl-gen options (attributes not --set are drawn at random)
+# example | seed | primary | secondary | extra mcl-gen options (attributes not --set are drawn at random;
+# an enum by its value's name: --set rim_style=sport). tests/examples/rewrite_equivalence_test.cpp
+# reads this list: keep one entry a line, and only --set options.
 vehicles=(
   "hatchback|1|#c8102e|#1b1b1b|"
   "hatchback|2|#f2f2f2|#202020|--set seats=3"
