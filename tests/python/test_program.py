@@ -139,7 +139,9 @@ def test_attributes_are_what_mcl_gen_lists(mcl_gen):
         assert a.default == e["default"] and type(a.default) is type(e["default"])
         assert a.line == e.get("line") and a.column == e.get("column")
         assert a.doc == e.get("doc", "")
-        assert a.enum_values == ()
+        assert a.enum_values == tuple(e.get("values", ()))
+    rims = next(a for a in found if a.name == "rim_style")
+    assert (rims.type, rims.enum_values, rims.default) == ("enum", ("steel", "spoke5", "sport"), "spoke5")
     seats = next(a for a in found if a.name == "seats")
     assert (seats.type, seats.min, seats.max, seats.default) == ("int", 2, 5, 5)
     assert next(a for a in found if a.name == "has_spoiler").default is False
