@@ -2,6 +2,8 @@
 // model that can reach the parameter, through every chain of calls that forward it. Each model
 // passed by name is checked at the call that passes it (MCL024), with a note at the use.
 #include <map>
+#include <tuple>
+#include <vector>
 
 #include "analysis_internal.h"
 #include "passes/pass.h"
@@ -76,12 +78,29 @@ std::map<ParameterKey, Needs> neededAnchors(const Program& program) {
   return needs;
 }
 
+// One finding per anchor use (docs/diagnostics.md, "Unknown is not absent"): a misspelt
+// `part.hood_centre` fails for every model that reaches it, and is one mistake. The first call
+// that passes an offending model carries the error; the others are notes.
+struct Offence {
+  FileId file;
+  TextRange range;
+  std::string model;
+};
+struct UseSite {
+  std::string message;  // for the first offence
+  NeededAnchor need;
+  std::vector<Offence> offences;
+};
+using UseKey = std::tuple<FileId, std::uint32_t, std::uint32_t, std::string>;
+
 }  // namespace
 
 void runParametersPass(PassContext& cx) {
   const Program& program = cx.program;
   const std::map<ParameterKey, Needs> needs = neededAnchors(program);
   if (needs.empty()) return;
+  std::map<UseKey, UseSite> sites;
+  std::vector<UseKey> order;  // in the order of the first offence
   for (SymbolId rule = 0; rule < program.callsOf.size(); ++rule) {
     for (const CallSite& site : program.callsOf[rule]) {
       const ast::Expr* args = ruleArgument(*site.call);
@@ -97,16 +116,34 @@ void runParametersPass(PassContext& cx) {
         if (!model->info || model->info->status != ModelInfo::Status::Ok) continue;  // MCL010/MCL011 say why
         for (const auto& [anchor, need] : needed->second) {
           if (model->info->findAnchor(anchor)) continue;
-          std::vector<std::string> names;
-          for (const auto& a : model->info->anchors) names.push_back(a.name);
-          std::string message = "model '" + model->name + "' has no anchor '" + anchor + "', which parameter '" +
-                                callee->params[i].name + "' of rule '" + callee->name + "' needs";
-          message += names.empty() ? " (it has no anchors)" : " (its anchors: " + joinQuoted(names) + ")";
-          auto& d = cx.report(codes::UnknownAnchorOfArgument, file, operand->range, message);
-          cx.note(d, need.use.file, need.use.range, "the anchor is used here, as " + need.asWritten);
+          const UseKey key{need.use.file, need.use.range.begin, need.use.range.end, anchor};
+          auto [it, first] = sites.try_emplace(key);
+          if (first) {
+            order.push_back(key);
+            std::vector<std::string> names;
+            for (const auto& a : model->info->anchors) names.push_back(a.name);
+            it->second.message = "model '" + model->name + "' has no anchor '" + anchor + "', which parameter '" +
+                                 callee->params[i].name + "' of rule '" + callee->name + "' needs";
+            it->second.message += names.empty() ? " (it has no anchors)" : " (its anchors: " + joinQuoted(names) + ")";
+            it->second.need = need;
+          }
+          it->second.offences.push_back({file, operand->range, model->name});
         }
       }
     }
+  }
+  for (const UseKey& key : order) {
+    const UseSite& use = sites.at(key);
+    const Offence& first = use.offences.front();
+    std::string message = use.message;
+    if (use.offences.size() > 1)
+      message += "; " + std::to_string(use.offences.size() - 1) + " more " +
+                 (use.offences.size() == 2 ? "call passes a model" : "calls pass models") + " without it";
+    auto& d = cx.report(codes::UnknownAnchorOfArgument, first.file, first.range, message);
+    cx.note(d, use.need.use.file, use.need.use.range, "the anchor is used here, as " + use.need.asWritten);
+    for (std::size_t k = 1; k < use.offences.size(); ++k)
+      cx.note(d, use.offences[k].file, use.offences[k].range,
+              "model '" + use.offences[k].model + "', passed here, has no anchor '" + std::get<3>(key) + "' either");
   }
 }
 
