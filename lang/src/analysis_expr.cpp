@@ -204,6 +204,7 @@ Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
   if (const ast::Parameter* p = parameterNamed(scope, expr.name, parameter)) return checkParameter(expr, scope, *p, parameter);
   if (const SymbolId id = bindAttribute(expr, scope); id != kNoSymbol) return attributeValue(id);
   ++facts_.unknownVariables;
+  ++unknownNamesInBody_;
   if (expr.name == "index" || expr.name == "count") {
     report(codes::UnknownVariable, scope.file, expr.nameRange,
            "'" + expr.name + "' is only defined in the arguments of a quantified call, such as "
@@ -246,6 +247,7 @@ Value Analyzer::checkName(ast::Expr& expr, const Scope& scope) {
     return Value::error();
   }
   ++facts_.unknownVariables;
+  ++unknownNamesInBody_;
   auto& d = report(codes::UnknownVariable, scope.file, expr.nameRange,
                    "unknown variable '" + expr.name + "' (variables start with a lower-case letter)");
   suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange);

@@ -404,9 +404,13 @@ class Analyzer {
   // `done`: arguments already checked, which must not be reported twice.
   void resolveLoosely(ast::Call& call, const Scope& scope, const std::vector<bool>* done = nullptr);
   bool resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
+  void resolveOperandLoosely(ast::Expr& arg, const Scope& scope);  // unknown stands for anything
   // --- parameters (analysis_params.cpp, 1.2)
   void checkParameterDeclarations(FileId file, const ast::RuleDecl& rule);  // MCL023, MCL114
   void reportUnusedParameters(FileId file, const ast::RuleDecl& rule);      // MCL113
+  // Unknown lower-case names reported in the rule body being resolved: any may have meant a
+  // parameter, so no parameter is reported unused then (docs/diagnostics.md).
+  std::size_t unknownNamesInBody_ = 0;
   // The parameter of the rule in scope that `name` names, or null.
   const ast::Parameter* parameterNamed(const Scope& scope, const std::string& name, std::uint32_t& index) const;
   Value checkParameter(ast::Expr& expr, const Scope& scope, const ast::Parameter& param, std::uint32_t index);

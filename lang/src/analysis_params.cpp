@@ -48,6 +48,7 @@ void Analyzer::checkParameterDeclarations(FileId file, const ast::RuleDecl& rule
 }
 
 void Analyzer::reportUnusedParameters(FileId file, const ast::RuleDecl& rule) {
+  if (unknownNamesInBody_ > 0) return;  // unknown is not absent: the unknown name may be a parameter
   for (std::size_t i = 0; i < rule.params.size() && i < parameterUses_.size(); ++i) {
     const ast::Parameter& p = rule.params[i];
     // `_name` says "unused on purpose", as in many languages.
@@ -128,7 +129,7 @@ void Analyzer::checkRuleArguments(ast::Expr& arg, SymbolId rule, const Scope& sc
                      : "'" + callee.name + "' is declared here with (" + parameterList(*decl) + ")");
     // Still resolve the names in the arguments, so that they count as used and can be navigated.
     for (auto& operand : arg.operands)
-      if (operand && operand->kind != ast::ExprKind::Name) check(*operand, scope);
+      if (operand) resolveOperandLoosely(*operand, scope);
     return;
   }
   for (std::size_t i = 0; i < given; ++i)
@@ -176,8 +177,11 @@ void Analyzer::checkModelArgument(ast::Expr& arg, const ast::Parameter& param, s
       ++facts_.renderCountOfModel[model];
       return;
     }
-    if (program_.lookup(SymbolKind::Rule, arg.name) == kNoSymbol && !findAlignment(arg.name))
+    if (program_.lookup(SymbolKind::Rule, arg.name) == kNoSymbol && !findAlignment(arg.name)) {
+      // The unknown model may be any model, which the rule may render (MCL102 stays quiet).
+      facts_.renders.push_back({currentRuleSymbol_, kNoSymbol, nullptr, scope.file, false, true});
       return reportUnknownName(codes::UnknownModel, SymbolKind::Model, arg, scope, "unknown model '" + arg.name + "'");
+    }
   }
   if (arg.kind == ast::ExprKind::Name) {
     report(codes::ArgumentTypeMismatch, scope.file, arg.range,

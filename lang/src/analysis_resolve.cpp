@@ -57,6 +57,7 @@ void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSy
   currentRule_ = &rule;
   currentRuleSymbol_ = ruleSymbol;
   parameterUses_.assign(rule.params.size(), 0);
+  unknownNamesInBody_ = 0;
   checkParameterDeclarations(file, rule);
   for (auto& item : rule.items) {
     bool mayBeFalse = true, mayBeTrue = true;
@@ -291,6 +292,8 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     const Subject argument(call, i, param.name);
     if (!accepts(param.kind, arg)) {
       if (!reported) {
+        // A lower-case name that is no parameter may have meant one (MCL113 stays quiet).
+        if (arg.kind == ast::ExprKind::Variable || arg.kind == ast::ExprKind::Anchor) ++unknownNamesInBody_;
         const std::string found = describeArgument(arg, scope.file);
         auto& d = report(codes::NoMatchingOverload, scope.file, arg.range,
                          "no overload of '" + call.callee + "' takes these arguments: " + argument.text() + " must be " +
@@ -338,32 +341,55 @@ void Analyzer::resolveLoosely(ast::Call& call, const Scope& scope, const std::ve
     if (!call.args[i] || (done && (*done)[i])) continue;
     ast::Expr& arg = *call.args[i];
     if (arg.symbol != kNoSymbol || arg.role != ast::VariableRole::Unresolved) continue;  // resolved already
-    switch (arg.kind) {
-      case ast::ExprKind::Name:
-      case ast::ExprKind::Anchor: {
-        SymbolId id = arg.kind == ast::ExprKind::Name ? program_.lookup(SymbolKind::Rule, arg.name) : kNoSymbol;
-        if (id == kNoSymbol) id = program_.lookup(SymbolKind::Model, arg.name);
-        if (id != kNoSymbol) {
-          arg.symbol = id;
-          addUse(id, scope.file, arg.nameRange);
-        }
+    resolveOperandLoosely(arg, scope);
+  }
+}
+
+// An argument that nothing says the kind of (of an unknown rule or function, or of a call with
+// the wrong number of arguments). Unknown stands for anything: a model passed may be rendered, a
+// parameter passed on is used, and nothing is reported about names that could be meant here.
+void Analyzer::resolveOperandLoosely(ast::Expr& arg, const Scope& scope) {
+  std::uint32_t parameter = 0;
+  switch (arg.kind) {
+    case ast::ExprKind::Name:
+    case ast::ExprKind::Anchor: {
+      if (parameterNamed(scope, arg.name, parameter)) {
+        arg.parameter = parameter;
+        if (parameter < parameterUses_.size()) ++parameterUses_[parameter];
         break;
       }
-      case ast::ExprKind::Variable:
-        if (program_.lookup(SymbolKind::Attribute, arg.name) != kNoSymbol) check(arg, scope);
-        break;
-      case ast::ExprKind::Error: break;
-      case ast::ExprKind::Call:
-        if (shapeOf(arg) == Shape::RuleCall) {
-          if (bindName(SymbolKind::Rule, arg, scope) == kNoSymbol) break;
-          for (auto& operand : arg.operands)
-            if (operand && operand->kind != ast::ExprKind::Name) check(*operand, scope);
-          break;
+      SymbolId id = arg.kind == ast::ExprKind::Name ? program_.lookup(SymbolKind::Rule, arg.name) : kNoSymbol;
+      if (id == kNoSymbol) id = program_.lookup(SymbolKind::Model, arg.name);
+      if (id != kNoSymbol) {
+        arg.symbol = id;
+        addUse(id, scope.file, arg.nameRange);
+        if (arg.kind == ast::ExprKind::Name && program_.symbols[id].kind == SymbolKind::Model) {
+          facts_.renders.push_back({currentRuleSymbol_, id, nullptr, scope.file, false, true});
+          ++facts_.renderCountOfModel[id];
         }
-        check(arg, scope);
-        break;
-      default: check(arg, scope); break;
+      }
+      break;
     }
+    case ast::ExprKind::Variable:
+      if (parameterNamed(scope, arg.name, parameter)) {
+        arg.role = ast::VariableRole::Parameter;
+        arg.parameter = parameter;
+        if (parameter < parameterUses_.size()) ++parameterUses_[parameter];
+      } else if (program_.lookup(SymbolKind::Attribute, arg.name) != kNoSymbol) {
+        check(arg, scope);
+      }
+      break;
+    case ast::ExprKind::Error: break;
+    case ast::ExprKind::Call:
+      if (shapeOf(arg) == Shape::RuleCall) {
+        bindName(SymbolKind::Rule, arg, scope);
+        for (auto& operand : arg.operands)
+          if (operand) resolveOperandLoosely(*operand, scope);
+        break;
+      }
+      check(arg, scope);
+      break;
+    default: check(arg, scope); break;
   }
 }
 
@@ -385,6 +411,7 @@ SymbolId Analyzer::bindName(SymbolKind kind, ast::Expr& name, const Scope& scope
 
 void Analyzer::reportUnknownName(Code code, SymbolKind kind, const ast::Expr& name, const Scope& scope,
                                  std::string message) {
+  if (kind != SymbolKind::Rule) ++unknownNamesInBody_;
   auto& d = report(code, scope.file, name.nameRange, std::move(message));
   suggest(d, name.name, namesOfKind(kind), scope.file, name.nameRange);
 }
@@ -397,7 +424,7 @@ bool Analyzer::resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scop
   }
   // The arguments of an unknown rule still resolve, so that their names count as used.
   for (auto& operand : arg.operands)
-    if (operand && operand->kind != ast::ExprKind::Name && operand->kind != ast::ExprKind::Variable) check(*operand, scope);
+    if (operand) resolveOperandLoosely(*operand, scope);
   std::string message = "unknown rule '" + arg.name + "'";
   if (findAlignment(arg.name))
     message += " ('" + arg.name + "' is an alignment; the last argument of '" + call.callee + "' is the rule to run)";
@@ -432,6 +459,7 @@ bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& sc
                  "' has none of that name)";
     if (program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol)
       message += " ('" + arg.name + "' is a rule; anchors belong to models)";
+    ++unknownNamesInBody_;
     auto& d = report(codes::UnknownModel, scope.file, arg.nameRange, message);
     suggest(d, arg.name, namesOfKind(SymbolKind::Model), scope.file, arg.nameRange);
     // Renaming to a model that lacks the anchor would only trade this error for MCL012.
