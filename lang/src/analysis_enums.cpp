@@ -113,7 +113,7 @@ bool Analyzer::checkEnumComparison(ast::Expr& expr, const Scope& scope, Value& r
     enumSide = &right;
     valueSide = &left;
   } else {
-    return false;
+    return checkUnknownEnumComparison(left, right, scope, result);
   }
   const SymbolId e = enumSide == &left ? leftEnum : rightEnum;
   const Value operand = check(*enumSide, scope);
@@ -130,6 +130,43 @@ bool Analyzer::checkEnumComparison(ast::Expr& expr, const Scope& scope, Value& r
   const bool canBeEqual = (operand.enumValues & bit) != 0;
   const bool canDiffer = (operand.enumValues & ~bit) != 0;
   result = expr.binaryOp == ast::BinaryOp::Equal ? Value::ofBool(canBeEqual, canDiffer) : Value::ofBool(canDiffer, canBeEqual);
+  return true;
+}
+
+// `rim_styl == steel`: the unknown name is the one mistake (MCL004). The other side, a value of
+// some enum attribute and nothing else, is taken as that value rather than a second unknown name.
+bool Analyzer::checkUnknownEnumComparison(ast::Expr& left, ast::Expr& right, const Scope& scope, Value& result) {
+  auto unknownName = [&](const ast::Expr& x) {
+    std::uint32_t parameter = 0;
+    return x.kind == ast::ExprKind::Variable && !parameterNamed(scope, x.name, parameter) &&
+           program_.lookup(SymbolKind::Attribute, x.name) == kNoSymbol &&
+           !(scope.quantified && (x.name == "index" || x.name == "count"));
+  };
+  auto owningEnum = [&](const ast::Expr& x) {
+    if (!unknownName(x)) return kNoSymbol;
+    for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+      const Symbol& s = program_.symbols[id];
+      if (s.kind == SymbolKind::Attribute && s.type == ast::AttrType::Enum &&
+          std::find(s.enumValues.begin(), s.enumValues.end(), x.name) != s.enumValues.end())
+        return id;
+    }
+    return kNoSymbol;
+  };
+  ast::Expr* unknown = nullptr;
+  ast::Expr* value = nullptr;
+  SymbolId e = kNoSymbol;
+  if (unknownName(left) && (e = owningEnum(right)) != kNoSymbol) {
+    unknown = &left;
+    value = &right;
+  } else if (unknownName(right) && (e = owningEnum(left)) != kNoSymbol) {
+    unknown = &right;
+    value = &left;
+  } else {
+    return false;
+  }
+  check(*unknown, scope);  // MCL004
+  enumValueOf(*value, e, scope);
+  result = Value::ofBool(true, true);
   return true;
 }
 

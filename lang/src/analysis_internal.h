@@ -430,6 +430,7 @@ class Analyzer {
   // The enum attribute that `operand` names (a variable neither a parameter nor index/count), or kNoSymbol.
   SymbolId enumAttributeOf(const ast::Expr& operand, const Scope& scope) const;
   Value enumValueOf(ast::Expr& value, SymbolId enumAttribute, const Scope& scope);
+  bool checkUnknownEnumComparison(ast::Expr& left, ast::Expr& right, const Scope& scope, Value& result);
   std::string enumHint(const Value& v, const ast::Expr& expr, const Scope& scope) const;  // "; compare it with …"
   bool resolveModelArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
   bool resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& scope);
