@@ -121,9 +121,11 @@ void addMaterials(const std::vector<Material>& materials, Json& document) {
   for (const Material& m : materials) array.push_back(materialJson(m, extensions));
   document["materials"] = std::move(array);
   if (extensions.empty()) return;
-  Json used = Json::array();
-  for (const std::string& e : extensions) used.push_back(e);
-  document["extensionsUsed"] = std::move(used);
+  // Appended: levels of detail (MSFT_lod) may already have named theirs.
+  Json& used = document["extensionsUsed"];
+  if (!used.is_array()) used = Json::array();
+  for (const std::string& e : extensions)
+    if (std::find(used.begin(), used.end(), e) == used.end()) used.push_back(e);
 }
 
 }  // namespace mcl::engine::gltf_materials

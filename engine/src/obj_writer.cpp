@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mcl/engine/export.h"
+#include "mcl/lang/source.h"
 
 namespace mcl::engine {
 namespace {
@@ -144,6 +145,14 @@ std::string materialLibraryPath(const std::string& objPath) {
   const auto slash = objPath.find_last_of('/');
   const bool hasExtension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
   return (hasExtension ? objPath.substr(0, dot) : objPath) + ".mtl";
+}
+
+bool writeObjFiles(const Scene& scene, const std::string& objPath, std::string& bytes, std::string& error) {
+  const std::string library = materialLibraryPath(objPath);
+  writeMtl(scene, bytes);
+  if (!writeFileAtomically(library, bytes, error, /*durable=*/false)) return false;
+  writeObj(scene, bytes, library);
+  return writeFileAtomically(objPath, bytes, error, /*durable=*/false);
 }
 
 }  // namespace mcl::engine

@@ -374,15 +374,9 @@ bool encodeVehicle(const Scene& scene, OutputFormat format, const LodBuilder* lo
 // The vehicle's file and, for OBJ, its .mtl beside it (levels of detail are glTF only).
 bool writeVehicle(const Scene& scene, OutputFormat format, const LodBuilder* lods, bool meshopt, LevelsOfDetail& levels,
                   const std::string& path, std::string& bytes, std::string& error) {
-  if (format == OutputFormat::Obj) {
-    const std::string library = materialLibraryPath(path);
-    writeMtl(scene, bytes);
-    if (!writeFileAtomically(library, bytes, error, /*durable=*/false)) return false;
-    writeObj(scene, bytes, library);
-  } else if (!encodeVehicle(scene, format, lods, meshopt, levels, bytes, error)) {
-    return false;
-  }
-  return writeFileAtomically(path, bytes, error, /*durable=*/false);
+  if (format == OutputFormat::Obj) return writeObjFiles(scene, path, bytes, error);
+  return encodeVehicle(scene, format, lods, meshopt, levels, bytes, error) &&
+         writeFileAtomically(path, bytes, error, /*durable=*/false);
 }
 
 int generateOne(const Options& o, const Program& program, const std::shared_ptr<const CompiledProgram>& compiled,

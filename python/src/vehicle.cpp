@@ -72,8 +72,12 @@ void writeVehicle(const VehicleResult& v, const std::string& path) {
   {
     py::gil_scoped_release release;
     std::string other;
-    if (format != engine::OutputFormat::Glb) engine::writeScene(v.scene, format, engine::ExportOptions{}, other);
-    ok = writeFileAtomically(path, format == engine::OutputFormat::Glb ? v.glb : other, error, /*durable=*/false);
+    if (format == engine::OutputFormat::Obj) {
+      ok = engine::writeObjFiles(v.scene, path, other, error);  // with its .mtl, as mcl-gen writes it
+    } else {
+      if (format != engine::OutputFormat::Glb) engine::writeScene(v.scene, format, engine::ExportOptions{}, other);
+      ok = writeFileAtomically(path, format == engine::OutputFormat::Glb ? v.glb : other, error, /*durable=*/false);
+    }
   }
   if (!ok) raiseError("WriteError", error, "");
 }

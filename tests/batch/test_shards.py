@@ -82,7 +82,7 @@ def test_manifest_lines_describe_each_vehicle(tmp_path):
     lines = [json.loads(line) for line in open(folder / "manifest.jsonl")]
     assert [line["seed"] for line in lines] == [100, 101, 102]
     for line in lines:
-        assert list(line) == ["file", "seed", "values", "triangles", "bounds"]
+        assert list(line) == ["file", "seed", "values", "triangles", "materials", "bounds"]
         assert os.path.getsize(folder / line["file"]) > 0
         assert list(line["values"]) == [a["name"] for a in attributes]
         for a in attributes:

@@ -104,7 +104,7 @@ TEST_CASE("an enum attribute is set by name, checked against its values and rand
     request.seed = seed;
     std::vector<double> values;
     REQUIRE(loaded.compiled->resolveAttributes(request, values, errors));
-    REQUIRE(values.size() == 5);  // style, the built-in sizes, the body's shape key
+    REQUIRE(values.size() == 6);  // style, the built-in sizes and wear, the body's shape key
     REQUIRE((values[0] == 0 || values[0] == 1 || values[0] == 2));
     ++seen[static_cast<std::size_t>(values[0])];
   }

@@ -1,4 +1,5 @@
 // Levels of detail (lod_builder.h, lod.h): ratios, locked seams, determinism, the glTF forms.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -284,7 +285,8 @@ TEST_CASE("MSFT_lod: the root lists the levels, which no scene holds; sibling no
       CHECK(nodes[0]["extensions"]["MSFT_lod"]["ids"] == nlohmann::json(levelRoots));
       CHECK(nodes[0]["extras"]["MSFT_screencoverage"].size() == 3);
       CHECK(nodes[0]["name"] == root);
-      CHECK(glb.json["extensionsUsed"] == nlohmann::json::array({"MSFT_lod"}));
+      // MSFT_lod first; the materials' extensions follow.
+      CHECK(glb.json["extensionsUsed"][0] == "MSFT_lod");
       CHECK_FALSE(glb.json.contains("extensionsRequired"));
     } else {
       const std::size_t group = nodes.size() - 1;
@@ -292,7 +294,8 @@ TEST_CASE("MSFT_lod: the root lists the levels, which no scene holds; sibling no
       CHECK(nodes[group]["name"] == root);
       CHECK(nodes[group]["children"] == nlohmann::json::array({0, levelRoots[0], levelRoots[1]}));
       CHECK(nodes[0]["name"] == root + "_LOD0");
-      CHECK_FALSE(glb.json.contains("extensionsUsed"));
+      const auto used = glb.json.value("extensionsUsed", nlohmann::json::array());
+      CHECK(std::find(used.begin(), used.end(), "MSFT_lod") == used.end());
     }
   }
 }

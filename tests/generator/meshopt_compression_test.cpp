@@ -48,7 +48,10 @@ TEST_CASE("meshopt-compressed views decode to the uncompressed file's data", "[m
 
   const mcl::test::Glb before = mcl::test::parseGlb(plain), after = mcl::test::parseGlb(compressed);
   CHECK(after.json["extensionsRequired"] == nlohmann::json::array({"EXT_meshopt_compression"}));
-  CHECK(after.json["extensionsUsed"] == nlohmann::json::array({"MSFT_lod", "EXT_meshopt_compression"}));
+  // The compression is named after what the file used before.
+  nlohmann::json used = before.json["extensionsUsed"];
+  used.push_back("EXT_meshopt_compression");
+  CHECK(after.json["extensionsUsed"] == used);
   // Everything but the buffers and views is unchanged.
   for (const char* member : {"accessors", "meshes", "nodes", "scenes"}) CHECK(after.json[member] == before.json[member]);
   REQUIRE(after.json["buffers"].size() == 2);

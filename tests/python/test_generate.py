@@ -120,7 +120,11 @@ def test_write_writes_what_mcl_gen_writes(tmp_path, mcl_gen, hatchback):
         mine, theirs = tmp_path / ("mine." + extension), tmp_path / ("theirs." + extension)
         vehicle.write(str(mine))
         assert mcl_gen(HATCHBACK, "--seed", 6, "--randomize", "-o", theirs).returncode == 0
-        assert mine.read_bytes() == theirs.read_bytes(), extension
+        if extension == "obj":  # each names its own material library, which is the same
+            assert mine.read_bytes().replace(b"mtllib mine.mtl", b"mtllib theirs.mtl") == theirs.read_bytes()
+            assert (tmp_path / "mine.mtl").read_bytes() == (tmp_path / "theirs.mtl").read_bytes()
+        else:
+            assert mine.read_bytes() == theirs.read_bytes(), extension
     assert (tmp_path / "mine.glb").read_bytes() == vehicle.glb
 
 

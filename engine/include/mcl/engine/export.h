@@ -32,6 +32,8 @@ void writeObj(const Scene& scene, std::string& out, const std::string& materialL
 void writeMtl(const Scene& scene, std::string& out);
 // "car.mtl" for "out/car.obj": the material library written beside an .obj.
 std::string materialLibraryPath(const std::string& objPath);
+// The .obj at `objPath` and its .mtl beside it, each written atomically; `bytes` is scratch.
+bool writeObjFiles(const Scene& scene, const std::string& objPath, std::string& bytes, std::string& error);
 
 void writeScene(const Scene& scene, OutputFormat format, const ExportOptions& options, std::string& out);
 
