@@ -22,6 +22,17 @@ inline void padTo4(std::string& bytes, char fill) {
   while (bytes.size() % 4 != 0) bytes.push_back(fill);
 }
 
+// Adds `name` to the document's list `list` ("extensionsUsed", "extensionsRequired") once: the
+// materials, the levels of detail and the compression each name what they use.
+template <typename Json>
+void addExtensionName(Json& document, const char* list, const std::string& name) {
+  Json& names = document[list];
+  if (!names.is_array()) names = Json::array();
+  for (const auto& existing : names)
+    if (existing == name) return;
+  names.push_back(name);
+}
+
 inline void appendU32(std::string& out, std::uint32_t value) {
   const char bytes[4] = {static_cast<char>(value & 0xff), static_cast<char>((value >> 8) & 0xff),
                          static_cast<char>((value >> 16) & 0xff), static_cast<char>((value >> 24) & 0xff)};

@@ -2,18 +2,12 @@
 // part at its container's origin (the levels are flat: a level is shown or hidden as a whole).
 #include "gltf_lod.h"
 
+#include "gltf_binary.h"
+
 #include <string>
 
 namespace mcl::engine::gltf_lod {
 namespace {
-
-void appendExtensionUsed(Json& document, const char* name) {
-  Json& used = document["extensionsUsed"];
-  if (!used.is_array()) used = Json::array();
-  for (const Json& existing : used)
-    if (existing == name) return;
-  used.push_back(name);
-}
 
 Json translationOf(const glm::vec3& origin) {
   Json translation = Json::array();
@@ -57,7 +51,7 @@ void appendLevels(const Scene& scene, const LevelsOfDetail& levels, Json& docume
     Json coverage = Json::array();
     for (float c : levels.screenCoverage) coverage.push_back(c);
     nodes[0]["extras"]["MSFT_screencoverage"] = std::move(coverage);
-    appendExtensionUsed(document, "MSFT_lod");
+    gltf_binary::addExtensionName(document, "extensionsUsed", "MSFT_lod");
     return;
   }
   // Sibling nodes: NAME holds NAME_LOD0 (the container tree), NAME_LOD1, …, the naming that

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "gltf_binary.h"
 #include "gltf_document.h"
 
 namespace mcl::engine::gltf_materials {
@@ -122,10 +123,7 @@ void addMaterials(const std::vector<Material>& materials, Json& document) {
   document["materials"] = std::move(array);
   if (extensions.empty()) return;
   // Appended: levels of detail (MSFT_lod) may already have named theirs.
-  Json& used = document["extensionsUsed"];
-  if (!used.is_array()) used = Json::array();
-  for (const std::string& e : extensions)
-    if (std::find(used.begin(), used.end(), e) == used.end()) used.push_back(e);
+  for (const std::string& e : extensions) gltf_binary::addExtensionName(document, "extensionsUsed", e);
 }
 
 }  // namespace mcl::engine::gltf_materials

@@ -67,12 +67,6 @@ bool encodeView(const Json& view, std::string_view bin, std::string& compressed,
   return true;
 }
 
-void addExtensionName(Json& document, const char* list) {
-  Json& names = document[list];
-  if (!names.is_array()) names = Json::array();
-  names.push_back(kExtension);
-}
-
 }  // namespace
 
 bool compressGlbWithMeshopt(std::string& glb, std::string& error) {
@@ -110,8 +104,8 @@ bool compressGlbWithMeshopt(std::string& glb, std::string& error) {
   fallback["byteLength"] = uncompressedLength;
   fallback["extensions"][kExtension]["fallback"] = true;
   document["buffers"] = Json::array({Json{{"byteLength", compressed.size()}}, std::move(fallback)});
-  addExtensionName(document, "extensionsUsed");
-  addExtensionName(document, "extensionsRequired");
+  gltf_binary::addExtensionName(document, "extensionsUsed", kExtension);
+  gltf_binary::addExtensionName(document, "extensionsRequired", kExtension);
   writeGlbContainer(document.dump(), compressed.size(), [&](std::string& out) { out += compressed; }, glb);
   return true;
 }
