@@ -708,7 +708,7 @@ class Run {
     if (linear.x * linear.y * linear.z < 0)
       for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
     addSurfaces(model, finishFor(container), wear_, scene_, w_.materials, mesh);
-    w_.meshModels.push_back(call.model);
+    w_.meshModels.push_back(modelIndex);  // as rendered: by name or through a model parameter
 
     if (request_.keepMorphs) {
       for (std::size_t k = 0; k < part.shapeKeys.size(); ++k) {

@@ -259,6 +259,35 @@ TEST_CASE("random draws of every example give grounded, attached, varied, valid 
   checkValidGltf(written, withLevels);  // the files with levels of detail have no warning either
 }
 
+// The examples render most parts through model parameters (1.2): wear must reach those too.
+TEST_CASE("every example ages: worn, it keeps its geometry and changes its colours", "[examples][wear]") {
+  std::vector<const char*> all(std::begin(kExamples), std::end(kExamples));
+  all.push_back(kSpaceship);
+  for (const char* name : all) {
+    INFO(name);
+    const Loaded loaded = load(examplePath(name));
+    REQUIRE(loaded.compiled != nullptr);
+    engine::Generator generator(loaded.compiled);
+    engine::Scene scenes[2];
+    for (int worn = 0; worn < 2; ++worn) {
+      engine::GenerationRequest request;
+      request.seed = 1;
+      request.values.push_back({"wear", worn ? 1.0 : 0.0});
+      std::vector<Diagnostic> errors;
+      REQUIRE(generator.generate(request, scenes[worn], errors));
+    }
+    REQUIRE(scenes[1].meshes.size() == scenes[0].meshes.size());
+    std::size_t changed = 0;
+    for (std::size_t m = 0; m < scenes[0].meshes.size(); ++m) {
+      const auto &fresh = scenes[0].meshes[m], &aged = scenes[1].meshes[m];
+      REQUIRE(aged.positions == fresh.positions);
+      REQUIRE(aged.colors.size() == fresh.colors.size());
+      for (std::size_t v = 0; v < fresh.colors.size(); ++v) changed += aged.colors[v] != fresh.colors[v];
+    }
+    CHECK(changed > 0);
+  }
+}
+
 TEST_CASE("every part of the library loads with its paint layer and a sensible size", "[examples]") {
   engine::PartCache cache;
   int parts = 0;
