@@ -2,12 +2,22 @@
 // keeps it there, so the next part read into a buffer of that size faults in no fresh pages.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <cstdlib>
 #include <unistd.h>
 
 #include "mcl/project/allocator.h"
 
-#if defined(__GLIBC__)
+// Under AddressSanitizer malloc is the sanitizer's own allocator, which mallopt does not steer.
+#if defined(__SANITIZE_ADDRESS__)
+#define MCL_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MCL_UNDER_ASAN 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && !defined(MCL_UNDER_ASAN)
 TEST_CASE("keepFreedMemoryForReuse serves large blocks from the heap and keeps them when freed", "[allocator]") {
   mcl::project::keepFreedMemoryForReuse();
   // Above glibc's default mmap threshold (128 KiB, raised dynamically by the blocks freed so
@@ -16,9 +26,11 @@ TEST_CASE("keepFreedMemoryForReuse serves large blocks from the heap and keeps t
   char* block = static_cast<char*>(std::malloc(size));
   REQUIRE(block != nullptr);
   block[0] = block[size - 1] = 1;
-  const char* heapEnd = static_cast<const char*>(sbrk(0));
-  CHECK(block + size <= heapEnd);  // not a mapping of its own
+  // Compared as integers: Catch would print a char* as a C string.
+  const auto blockEnd = reinterpret_cast<std::uintptr_t>(block + size);
+  const auto heapEnd = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  CHECK(blockEnd <= heapEnd);  // not a mapping of its own
   std::free(block);
-  CHECK(static_cast<const char*>(sbrk(0)) == heapEnd);  // not handed back by trimming the heap
+  CHECK(reinterpret_cast<std::uintptr_t>(sbrk(0)) == heapEnd);  // not handed back by trimming the heap
 }
 #endif
