@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates docs/gallery.md and its images: generates vehicles from the example rule sets
-# with mcl-gen, then renders them with Blender (headless, Workbench renderer).
+# with mcl-gen, then renders them with Blender (headless, Cycles on the CPU, with the materials).
 # Needs a build (scripts/build.sh, or MCL_BUILD_DIR) and Blender 3.x (or BLENDER=/path/to/blender).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -62,10 +62,21 @@ levels = json.load(open(sys.argv[1]))["levels"]
 print(" · ".join("LOD %d: %s triangles" % (l["level"], format(l["triangles"], ",").replace(",", "\u2009")) for l in levels))
 ' "$work/lod.json")
 
+# The first hatchback new, half worn and fully worn: same seed, so the same rust patches grow.
+wear_glbs=()
+for wear in 0 0.5 1; do
+  "$gen" "$root/examples/hatchback/hatchback.mcl" --randomize --seed 1 --primary '#c8102e' --secondary '#1b1b1b' \
+    --set wear=$wear -o "$work/wear-$wear.glb" 2>/dev/null
+  wear_glbs+=("$work/wear-$wear.glb")
+done
+
+echo "make-gallery: rendering ${#glbs[@]} vehicles, the wear row and the LOD row (Cycles, about a minute each)" >&2
 if ! "$blender" -b --factory-startup --python-exit-code 1 -P "$root/examples/render_gallery.py" -- \
     "$rendered" "${glbs[@]}" > "$work/blender.log" 2>&1 ||
    ! "$blender" -b --factory-startup --python-exit-code 1 -P "$root/examples/render_gallery.py" -- \
-    --lod-row "$rendered/lod-row.png" "$lod_glb" >> "$work/blender.log" 2>&1; then
+    --lod-row "$rendered/lod-row.png" "$lod_glb" >> "$work/blender.log" 2>&1 ||
+   ! "$blender" -b --factory-startup --python-exit-code 1 -P "$root/examples/render_gallery.py" -- \
+    --row "$rendered/wear-row.png" "${wear_glbs[@]}" >> "$work/blender.log" 2>&1; then
   grep -i 'error\|exception' "$work/blender.log" >&2 || tail -20 "$work/blender.log" >&2
   echo "make-gallery: rendering failed, the gallery is unchanged (Blender's glTF importer needs NumPy: apt-get install python3-numpy)" >&2
   exit 1
@@ -78,16 +89,30 @@ cp "$rendered"/*.png "$images"/
 {
   echo "# Gallery"
   echo
-  echo "Vehicles generated from the example rule sets in \`examples/\` by \`mcl-gen\` and rendered by"
-  echo "Blender's Workbench renderer. Regenerate everything with \`scripts/make-gallery.sh\`"
-  echo "(see docs/examples.md). Attributes that a command does not \`--set\` are drawn at random"
-  echo "from their ranges with the given seed."
+  echo "Vehicles generated from the example rule sets in \`examples/\` by \`mcl-gen\` and rendered with"
+  echo "their materials by Blender's Cycles renderer (headless, on the CPU; \`examples/render_gallery.py\`):"
+  echo "the paint with its clearcoat, see-through glass, mirroring chrome rims and trim, matt rubber"
+  echo "and glowing lamps, on a grey floor under a soft key light and a weaker fill. Regenerate"
+  echo "everything with \`scripts/make-gallery.sh\` (see docs/examples.md; about a minute a vehicle on"
+  echo "two cores). Attributes that a command does not \`--set\` are drawn at random from their"
+  echo "ranges with the given seed."
   echo
   echo "![All vehicles](gallery/collage.png)"
   echo
   echo "| vehicle | command |"
   echo "|---|---|"
   printf '%s\n' "${rows[@]}"
+  echo
+  echo "## Wear"
+  echo
+  echo "The first hatchback at \`--set wear=0\`, \`0.5\` and \`1\` from left to right (docs/generator.md,"
+  echo "\"Wear\"): the paint fades and loses its clearcoat's gloss, dirt darkens the low surfaces"
+  echo "towards the ground, and rust spreads along the sharp edges in patches that the seed fixes;"
+  echo "glass, lamps and rubber stay clean."
+  echo
+  echo "![wear 0, 0.5 and 1](gallery/wear-row.png)"
+  echo
+  echo "\`mcl-gen examples/hatchback/hatchback.mcl --randomize --seed 1 --primary '#c8102e' --secondary '#1b1b1b' --set wear=W\` for W = 0, 0.5, 1"
   echo
   echo "## Levels of detail"
   echo
