@@ -4,9 +4,10 @@
  */
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { GLTFLoader, GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
+import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import type { PreviewContainer, PreviewNode } from '../protocol';
+import { parseVehicle, prepareVehicle } from './vehicleScene';
 
 export interface PickedPart {
   node: PreviewNode;
@@ -101,28 +102,18 @@ export class Viewer {
    */
   async showGlb(glb: ArrayBuffer, nodes: PreviewNode[], containers?: PreviewContainer[]): Promise<boolean> {
     const load = ++this.loadCount;
-    const loader = new GLTFLoader();
-    const gltf = await new Promise<GLTF>((resolve, reject) => loader.parse(glb, '', resolve, reject));
+    const gltf = await parseVehicle(glb);
     if (load !== this.loadCount) return false;
     if (this.vehicle !== undefined) {
       this.scene.remove(this.vehicle);
       disposeObject(this.vehicle);
     }
     this.vehicle = gltf.scene;
-    removeCoarserLevels(this.vehicle);
+    prepareVehicle(this.vehicle);
     this.containers = containers;
     this.meshNode = this.mapMeshesToNodes(gltf, nodes);
     this.canvas.dataset.parts = String(this.meshNode.size);
     this.highlighted = [];
-    this.vehicle.traverse((object) => {
-      const mesh = object as THREE.Mesh;
-      if (mesh.isMesh) {
-        mesh.castShadow = true;
-        mesh.receiveShadow = true;
-        // The loader shares materials between parts; own copies let one part be highlighted.
-        mesh.material = Array.isArray(mesh.material) ? mesh.material.map((m) => m.clone()) : mesh.material.clone();
-      }
-    });
     this.scene.add(this.vehicle);
     this.applyWireframe();
     this.rebuildContainerBoxes();
@@ -348,24 +339,4 @@ function disposeObject(root: THREE.Object3D): void {
     const materials = mesh.material === undefined ? [] : Array.isArray(mesh.material) ? mesh.material : [mesh.material];
     for (const material of materials) material.dispose();
   });
-}
-
-/**
- * Levels of detail written as sibling nodes (`mcl-gen --lod-form nodes`: NAME_LOD0, NAME_LOD1, …)
- * are coarser copies of the vehicle in the same place: the preview shows LOD 0 alone. Only
- * siblings of a NAME_LOD0 count, so a rule that happens to be called X_LOD1 stays. (MSFT_lod
- * levels are in no scene, so the loader never adds them.)
- */
-export function removeCoarserLevels(root: THREE.Object3D): void {
-  const coarser: THREE.Object3D[] = [];
-  root.traverse((object) => {
-    const lod0 = /^(.*)_LOD0$/.exec(object.name);
-    if (lod0 === null || object.parent === null) return;
-    for (const sibling of object.parent.children) {
-      const level = /_LOD(\d+)$/.exec(sibling.name);
-      if (sibling !== object && level !== null && Number(level[1]) > 0 && sibling.name === `${lod0[1]}_LOD${level[1]}`)
-        coarser.push(sibling);
-    }
-  });
-  for (const object of coarser) object.removeFromParent();
 }
