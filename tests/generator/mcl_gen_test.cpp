@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -265,4 +266,72 @@ TEST_CASE("mcl-gen sets an enum attribute by name and lists its values", "[mcl-g
   const Result listed = mclGen(enums + " --attrs");
   CHECK(listed.output.find("sedan | coupe | wagon") != std::string::npos);
   CHECK(listed.output.find("default \"coupe\"") != std::string::npos);
+}
+
+// docs/generator.md promises files without a glTF-Validator error or warning for every option:
+// every example, as mcl-gen writes it, new and worn, with its colours as modelled, with levels of
+// detail in both forms, compressed, and with each paint finish (the examples have none of their
+// own, so a copy of each gets one on its start rule).
+TEST_CASE("every example with every output option passes the glTF-Validator without a warning",
+          "[mcl-gen][validator][examples]") {
+  namespace fs = std::filesystem;
+  const std::string dir = mcl::test::outputDirectory("mcl-gen-examples");
+  // The copy keeps the examples' relative include and part paths.
+  fs::copy(std::string(MCL_SOURCE_DIR) + "/examples", dir + "/examples",
+           fs::copy_options::recursive | fs::copy_options::skip_symlinks);
+  struct Example {
+    const char *file, *start, *finish;
+  };
+  const Example examples[] = {{"hatchback/hatchback.mcl", "Hatchback", "Satin"},
+                              {"sports/sports.mcl", "SportsCar", "Metallic"},
+                              {"pickup/pickup.mcl", "Pickup", "Matte"},
+                              {"van/van.mcl", "Vehicle", "0.3, 0.2, 0.7"},
+                              {"thesis/fig4_2.mcl", "Car", "Metallic"},
+                              {"spaceship/spaceship.mcl", "Ship", "Satin"}};
+  const std::pair<const char*, const char*> variants[] = {
+      {"plain", ".glb"},
+      {"worn", ".glb"},
+      {"original-colors", ".glb"},
+      {"lod-msft", ".glb"},
+      {"lod-nodes", ".gltf"},
+      {"meshopt", ".glb"},
+      {"lod-meshopt-worn", ".glb"},
+      {"finish", ".glb"}};
+  std::vector<std::string> files;
+  for (const Example& example : examples) {
+    const std::string source = dir + "/examples/" + example.file;
+    // The finish variant: finish(...) as the first item of the start rule, for the whole vehicle.
+    std::string text = mcl::test::readFile(source);
+    const std::string rule = "\n" + std::string(example.start) + " ->";
+    const std::size_t at = text.find(rule);
+    REQUIRE(at != std::string::npos);
+    text.insert(at + rule.size(), std::string(" finish(") + example.finish + "),");
+    const std::string finished = source.substr(0, source.size() - 4) + "-finish.mcl";
+    std::ofstream(finished) << text;
+
+    const std::string stem = fs::path(example.file).stem().string();
+    for (const auto& [variant, extension] : variants) {
+      const std::string variantName = variant;
+      const std::string options = variantName == "worn"               ? " --set wear=1"
+                                  : variantName == "original-colors"  ? " --original-colors"
+                                  : variantName == "lod-msft"         ? " --lod 3 --lod-form msft"
+                                  : variantName == "lod-nodes"        ? " --lod 3 --lod-form nodes"
+                                  : variantName == "meshopt"          ? " --meshopt"
+                                  : variantName == "lod-meshopt-worn" ? " --lod 3 --meshopt --set wear=1"
+                                                                      : "";
+      files.push_back(dir + "/" + stem + "-" + variantName + extension);
+      const Result r = mclGen(quoted(variantName == "finish" ? finished : source) + " --randomize --seed 1" + options +
+                              " -o " + ::quoted(files.back()));
+      INFO(example.file << " " << variantName << ": " << r.output);
+      REQUIRE(r.status == 0);
+    }
+  }
+  const auto outcome = mcl::test::validateGltfFiles(files);
+  if (outcome.skipped) {
+    WARN("glTF-Validator unavailable: validation skipped");
+    return;
+  }
+  INFO(outcome.output);
+  CHECK(outcome.passed);
+  CHECK(mcl::test::countCleanFiles(outcome) == files.size());
 }
