@@ -324,6 +324,18 @@ TEST_CASE("every example with every output option passes the glTF-Validator with
                               " -o " + ::quoted(files.back()));
       INFO(example.file << " " << variantName << ": " << r.output);
       REQUIRE(r.status == 0);
+      if (variantName == "lod-nodes") {
+        // Every level keeps LOD 0's materials (the levels once came out as one material-less
+        // primitive each, which viewers draw plain white).
+        const auto gltf = nlohmann::json::parse(mcl::test::readFile(files.back()));
+        std::size_t primitives = 0;
+        for (const auto& mesh : gltf["meshes"])
+          for (const auto& primitive : mesh["primitives"]) {
+            ++primitives;
+            CHECK(primitive.contains("material"));
+          }
+        CHECK(primitives > 3 * gltf["materials"].size());
+      }
     }
   }
   const auto outcome = mcl::test::validateGltfFiles(files);

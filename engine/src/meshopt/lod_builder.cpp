@@ -28,6 +28,7 @@ constexpr std::uint32_t kNotKept = ~std::uint32_t{0};      // a vertex no kept t
 struct LevelPlan {
   std::vector<std::uint32_t> vertices;
   std::vector<std::uint32_t> indices;
+  std::vector<std::uint32_t> keptPerSurface;  // triangles kept of each surface, in surface order
 };
 
 LevelPlan compact(const std::vector<std::uint32_t>& kept, std::size_t vertexCount) {
@@ -78,12 +79,28 @@ std::vector<std::uint32_t> partColorKeys(const CompiledModel& model) {
   });
 }
 
+// The surface (material run) of each triangle, from runs of (first triangle, triangle count).
+template <typename Runs, typename FirstAndCount>
+std::vector<std::uint32_t> surfacesOfTriangles(std::size_t triangles, const Runs& runs, FirstAndCount firstAndCount) {
+  std::vector<std::uint32_t> surfaces(triangles, 0);
+  for (std::size_t s = 0; s < runs.size(); ++s) {
+    const auto [first, count] = firstAndCount(runs[s]);
+    for (std::size_t t = first; t < first + count && t < triangles; ++t) surfaces[t] = static_cast<std::uint32_t>(s);
+  }
+  return surfaces;
+}
+
 std::vector<LevelPlan> planLevels(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& colorKeys,
-                                  const std::vector<std::uint32_t>& indices, const LodSettings& settings) {
+                                  const std::vector<std::uint32_t>& indices,
+                                  const std::vector<std::uint32_t>& triangleSurfaces, const LodSettings& settings) {
   std::vector<LevelPlan> plans;
-  for (float ratio : settings.ratios)
-    plans.push_back(compact(simplifyLockingBorders(positions, colorKeys, indices, ratio, settings.maxError),
+  for (float ratio : settings.ratios) {
+    std::vector<std::uint32_t> keptPerSurface;
+    plans.push_back(compact(simplifyLockingBorders(positions, colorKeys, indices, ratio, settings.maxError,
+                                                   &triangleSurfaces, &keptPerSurface),
                             positions.size()));
+    plans.back().keptPerSurface = std::move(keptPerSurface);
+  }
   return plans;
 }
 
@@ -114,6 +131,13 @@ void applyPlan(const SceneMesh& mesh, const LevelPlan& plan, bool flipWinding, S
   if (mesh.colors.size() == mesh.positions.size()) gather(mesh.colors, plan.vertices, out.colors);
   else out.colors.clear();
   out.indices = plan.indices;
+  // The level keeps LOD 0's materials: the plan's triangles come ordered by surface.
+  out.surfaces.clear();
+  std::uint32_t first = 0;
+  for (std::size_t s = 0; s < mesh.surfaces.size() && s < plan.keptPerSurface.size(); ++s) {
+    if (plan.keptPerSurface[s] > 0) out.surfaces.push_back({mesh.surfaces[s].material, 3 * first, 3 * plan.keptPerSurface[s]});
+    first += plan.keptPerSurface[s];
+  }
   if (flipWinding)
     for (std::size_t i = 0; i + 2 < out.indices.size(); i += 3) std::swap(out.indices[i + 1], out.indices[i + 2]);
   out.morphTargets.resize(mesh.morphTargets.size());
@@ -143,31 +167,46 @@ std::vector<glm::vec3> shownPositions(const SceneMesh& mesh) {
 std::vector<std::uint32_t> simplifyLockingBorders(const std::vector<glm::vec3>& positions,
                                                   const std::vector<std::uint32_t>& colorKeys,
                                                   const std::vector<std::uint32_t>& indices, float ratio,
-                                                  float maxError) {
+                                                  float maxError, const std::vector<std::uint32_t>* triangleSurfaces,
+                                                  std::vector<std::uint32_t>* keptPerSurface) {
   std::vector<std::uint32_t> kept;
+  if (keptPerSurface) keptPerSurface->clear();
   if (positions.empty() || indices.size() < 3) return kept;
   const auto keyOf = [&](std::uint32_t v) { return v < colorKeys.size() ? colorKeys[v] : 0u; };
-  // Triangles by colour region, each region's triangles in their original order.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> regions;  // (key, first index of the triangle)
+  const auto surfaceOf = [&](std::size_t triangle) {
+    return triangleSurfaces && triangle < triangleSurfaces->size() ? (*triangleSurfaces)[triangle] : 0u;
+  };
+  // Triangles by surface and colour region, each region's triangles in their original order.
+  struct Triangle {
+    std::uint32_t surface, key, firstIndex;
+  };
+  std::vector<Triangle> regions;
   regions.reserve(indices.size() / 3);
   for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
     const std::uint32_t a = keyOf(indices[i]), b = keyOf(indices[i + 1]), c = keyOf(indices[i + 2]);
-    regions.emplace_back(a == b && b == c ? a : kMixedColors, static_cast<std::uint32_t>(i));
+    regions.push_back({surfaceOf(i / 3), a == b && b == c ? a : kMixedColors, static_cast<std::uint32_t>(i)});
   }
-  std::stable_sort(regions.begin(), regions.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::stable_sort(regions.begin(), regions.end(), [](const Triangle& x, const Triangle& y) {
+    return x.surface != y.surface ? x.surface < y.surface : x.key < y.key;
+  });
   std::vector<std::uint32_t> region, simplified;
   for (std::size_t begin = 0; begin < regions.size();) {
     std::size_t end = begin;
     region.clear();
-    for (; end < regions.size() && regions[end].first == regions[begin].first; ++end)
-      region.insert(region.end(), indices.begin() + regions[end].second, indices.begin() + regions[end].second + 3);
+    for (; end < regions.size() && regions[end].surface == regions[begin].surface && regions[end].key == regions[begin].key;
+         ++end)
+      region.insert(region.end(), indices.begin() + regions[end].firstIndex, indices.begin() + regions[end].firstIndex + 3);
     const std::size_t target = static_cast<std::size_t>(static_cast<double>(region.size() / 3) * ratio) * 3;
     simplified.resize(region.size());
     const std::size_t count =
         meshopt_simplify(simplified.data(), region.data(), region.size(), &positions[0].x, positions.size(),
                          sizeof(glm::vec3), target, maxError, meshopt_SimplifyLockBorder, nullptr);
     kept.insert(kept.end(), simplified.begin(), simplified.begin() + static_cast<std::ptrdiff_t>(count));
+    if (keptPerSurface) {
+      const std::uint32_t surface = regions[begin].surface;
+      if (keptPerSurface->size() <= surface) keptPerSurface->resize(surface + 1, 0);
+      (*keptPerSurface)[surface] += static_cast<std::uint32_t>(count / 3);
+    }
     begin = end;
   }
   return kept;
@@ -180,7 +219,13 @@ struct LodBuilder::Plans {
 
   const std::vector<LevelPlan>& of(const CompiledModel& model, std::size_t index, const LodSettings& settings) {
     std::call_once(planned[index], [&] {
-      models[index] = planLevels(model.part->positions, partColorKeys(model), model.part->indices, settings);
+      // The surfaces of every mesh of a model are the part's material ranges, in order
+      // (generator_materials.cpp, addSurfaces).
+      const Part& part = *model.part;
+      const auto surfaces = surfacesOfTriangles(part.indices.size() / 3, part.materialRanges, [](const MaterialRange& r) {
+        return std::pair<std::size_t, std::size_t>(r.firstTriangle, r.triangleCount);
+      });
+      models[index] = planLevels(part.positions, partColorKeys(model), part.indices, surfaces, settings);
     });
     return models[index];
   }
@@ -220,7 +265,10 @@ void LodBuilder::build(const Scene& scene, LevelsOfDetail& levels) const {
       if (winding >= 0) plans = &plans_->of(model, found->second, settings_);
     }
     if (!plans) {
-      ownPlans = planLevels(shownPositions(mesh), meshColorKeys(mesh.colors), mesh.indices, settings_);
+      const auto surfaces = surfacesOfTriangles(mesh.indices.size() / 3, mesh.surfaces, [](const SceneSurface& s) {
+        return std::pair<std::size_t, std::size_t>(s.firstIndex / 3, s.indexCount / 3);
+      });
+      ownPlans = planLevels(shownPositions(mesh), meshColorKeys(mesh.colors), mesh.indices, surfaces, settings_);
       plans = &ownPlans;
       winding = 0;
     }

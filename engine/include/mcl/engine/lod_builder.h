@@ -44,9 +44,16 @@ class LodBuilder {
 // colour region of `indices` (triangles whose corners share one colour key) simplified on its
 // own towards `ratio` of its triangles within `maxError`, its border vertices locked. Exposed
 // for tests; LodBuilder uses it for every part.
+//
+// With `triangleSurfaces` (one entry per triangle of `indices`: the surface, i.e. the material
+// run, it belongs to) a region is also one surface, so no kept triangle straddles two materials
+// and the kept triangles come ordered by surface; `keptPerSurface` (when given) then receives
+// how many triangles each surface keeps (index = surface).
 std::vector<std::uint32_t> simplifyLockingBorders(const std::vector<glm::vec3>& positions,
                                                   const std::vector<std::uint32_t>& colorKeys,
                                                   const std::vector<std::uint32_t>& indices, float ratio,
-                                                  float maxError);
+                                                  float maxError,
+                                                  const std::vector<std::uint32_t>* triangleSurfaces = nullptr,
+                                                  std::vector<std::uint32_t>* keptPerSurface = nullptr);
 
 }  // namespace mcl::engine
