@@ -4,16 +4,16 @@ Run headless (scripts/make-gallery.sh does this):
     blender -b --factory-startup -P examples/render_gallery.py -- <image folder> <a.glb> [<b.glb> ...]
     blender -b --factory-startup -P examples/render_gallery.py -- --lod-row <image.png> <levels.glb>
     blender -b --factory-startup -P examples/render_gallery.py -- --row <image.png> <a.glb> <b.glb> ...
+    blender -b --factory-startup -P examples/render_gallery.py -- --collage <image folder> <a.png> ...
 
-Writes one image per file (same base name, .png) and `collage.png` with every vehicle on one
-grid, three-quarter view from the front left. The renderer is Cycles on the CPU, so that the
+Writes one image per file (same base name, .png) and `collage.png`, those images tiled on one
+grid; three-quarter view from the front left. The renderer is Cycles on the CPU, so that the
 materials mcl-gen writes show as they would in any PBR viewer: the paint's clearcoat, see-through
 glass, mirroring chrome, matt rubber and glowing lights. The studio is a grey ground plane that
 catches the shadows, a sky that is light above and darker below the horizon (what chrome and the
 clearcoat reflect), a soft key sun from the front left and a weaker fill from the right; suns
 light a car and a spaceship alike, whatever their size. The vehicles are imported exactly as
-mcl-gen wrote them; nothing is moved apart from placing each one on its own grid cell for the
-collage or its place in a row.
+mcl-gen wrote them; nothing is moved apart from placing each one at its place in a row.
 
 With --lod-row, <levels.glb> holds levels of detail as sibling nodes (mcl-gen --lod-form nodes:
 ROOT_LOD0, ROOT_LOD1, … under ROOT), and the image shows them side by side, LOD 0 on the left.
@@ -177,7 +177,7 @@ def aim_camera(scene, lo, hi, lens=50.0, direction=(0.95, -1.0, 0.42)):
 
 def aim_orthographic(scene, corners, size, direction=(0.6, -1.0, 0.85)):
     """An orthographic camera that fits every point of `corners` into an image of `size`."""
-    cam = bpy.data.objects.new("collage camera", bpy.data.cameras.new("collage camera"))
+    cam = bpy.data.objects.new("row camera", bpy.data.cameras.new("row camera"))
     scene.collection.objects.link(cam)
     scene.camera = cam
     cam.data.type = 'ORTHO'
@@ -265,6 +265,9 @@ def main():
     if len(argv) == 3 and argv[0] == "--lod-row":
         render_lod_row(argv[1], argv[2])
         return
+    if len(argv) >= 3 and argv[0] == "--collage":  # only the collage, from images already rendered
+        write_collage(argv[1], argv[2:])
+        return
     if len(argv) >= 3 and argv[0] == "--row":
         render_file_row(argv[1], argv[2:])
         return
@@ -285,7 +288,7 @@ def main():
     write_collage(folder, [os.path.join(folder, os.path.splitext(os.path.basename(p))[0] + ".png") for p in files])
 
 
-COLLAGE_TILE = (400, 250)
+COLLAGE_TILE = (320, 200)
 
 
 def write_collage(folder, images):

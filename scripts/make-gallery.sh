@@ -93,7 +93,7 @@ cp "$rendered"/*.png "$images"/
   echo "their materials by Blender's Cycles renderer (headless, on the CPU; \`examples/render_gallery.py\`):"
   echo "the paint with its clearcoat, see-through glass, mirroring chrome rims and trim, matt rubber"
   echo "and glowing lamps, on a grey floor under a soft key light and a weaker fill. Regenerate"
-  echo "everything with \`scripts/make-gallery.sh\` (see docs/examples.md; about a minute a vehicle on"
+  echo "everything with \`scripts/make-gallery.sh\` (see docs/examples.md; a minute or two a vehicle on"
   echo "two cores). Attributes that a command does not \`--set\` are drawn at random from their"
   echo "ranges with the given seed."
   echo
@@ -118,7 +118,7 @@ cp "$rendered"/*.png "$images"/
   echo
   echo "The first hatchback with \`--lod 3\` (docs/generator.md, \"Levels of detail\"): LOD 0, 1 and 2 from"
   echo "left to right, written as sibling nodes (\`--lod-form nodes\`) so that Blender imports every level."
-  echo "Every part keeps its open boundary and its colour borders, so the levels differ in the curves"
+  echo "Every part keeps its open boundary, its colour borders and its materials, so the levels differ in the curves"
   echo "(tyres, rims, the bonnet scoop) and not in their outline."
   echo
   echo "![LOD 0, 1 and 2](gallery/lod-row.png)"
