@@ -33,9 +33,9 @@ vehicles=(
   "van|2|#f5c518|#222222|--set seats=14"
   "van|3|#4a6fa5|#e6e6e6|--set seats=12 --set load_capacity=0.8"
   "thesis|1|#9b59b6|#1e1e1e|--set power=0.8 --set load_capacity=0.3"
-  "spaceship|1|#2b4c7e|#d9d9d9|--set hull_style=dart --set wing_angle=20"
-  "spaceship|2|#b5452b|#2a2a2a|--set hull_style=hauler --set engine_count=3"
-  "spaceship|3|#e9e9e9|#1f6f8b|--set hull_style=explorer --set landed=false"
+  "spaceship|1|#2b4c7e|#d9d9d9|--set hull_style=dart --set wing_angle=20 --set paint_finish=gloss"
+  "spaceship|2|#b5452b|#2a2a2a|--set hull_style=hauler --set engine_count=3 --set paint_finish=metallic"
+  "spaceship|3|#e9e9e9|#1f6f8b|--set hull_style=explorer --set landed=false --set paint_finish=gloss"
 )
 
 glbs=()

@@ -393,6 +393,38 @@ TEST_CASE("a spaceship in flight stows its gear and lights its thrusters", "[exa
   }
 }
 
+TEST_CASE("the spaceship's paint_finish attribute sets the finish of all its paint", "[examples][spaceship]") {
+  engine::Generator generator(spaceship());
+  struct Expected {
+    const char* value;
+    float roughness, metallic, clearcoat;
+  };
+  // The named finishes of docs/language.md; gloss is the paint without a finish() call.
+  for (const Expected& expected : {Expected{"gloss", 0.35f, 0.0f, 1.0f}, Expected{"satin", 0.5f, 0.0f, 0.3f},
+                                   Expected{"matte", 0.85f, 0.0f, 0.0f}, Expected{"metallic", 0.4f, 0.6f, 1.0f}}) {
+    INFO("spaceship --seed 1 --set paint_finish=" << expected.value);
+    engine::GenerationRequest request;
+    request.seed = 1;
+    engine::AttributeValue finish;
+    finish.name = "paint_finish";
+    finish.valueName = expected.value;
+    request.values.push_back(finish);
+    engine::Scene scene;
+    std::vector<Diagnostic> errors;
+    REQUIRE(generator.generate(request, scene, errors));
+    int paints = 0;
+    for (const engine::Material& material : scene.materials) {
+      if (material.materialClass != engine::MaterialClass::Paint) continue;
+      ++paints;
+      INFO(material.name);
+      CHECK(material.roughness == Approx(expected.roughness));
+      CHECK(material.metallic == Approx(expected.metallic));
+      CHECK(material.clearcoat == Approx(expected.clearcoat));
+    }
+    CHECK(paints > 0);
+  }
+}
+
 TEST_CASE("the spaceship's wings, side engines and rear legs mirror each other", "[examples][spaceship]") {
   engine::Generator generator(spaceship());
   const std::string dir = test::outputDirectory("spaceship");
