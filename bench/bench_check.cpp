@@ -2,7 +2,7 @@
 //   ColdCheck/Medium    a fresh `mcl-check` process checking a 43-rule program with 31 parts (the
 //                       thesis's medium case), every part file parsed (--no-cache), run as a user
 //                       runs it (default --jobs: the parts are read on every core). Targets: < 20 ms,
-//                       < 30 MB peak (getrusage of the child).
+//                       < 30 MB peak (the child's VmHWM as it exits).
 //   ColdCheck/OneJob    the same with --jobs 1: everything on one core.
 //   ColdCheck/Cached    the same, with the part metadata cache filled by an earlier run (what a
 //                       pre-commit hook or a second CI step pays).
@@ -18,6 +18,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/ptrace.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <sys/wait.h>
@@ -59,13 +60,18 @@ std::vector<std::string> copyParts(const std::vector<std::string>& parts, const 
   return names;
 }
 
+// The vehicle parts only: the spaceship's parts (ship_*, 5.5 MB with the 1.4 MB hull among them)
+// sort in among the first 31 and made the measured program a third larger than the one the
+// targets were set for, with no change of code. A new example must not move the figures.
+bool isVehiclePart(const fs::path& path) { return path.filename().string().rfind("ship_", 0) != 0; }
+
 std::vector<std::string> partFiles(std::size_t wanted) {
   std::vector<std::string> parts;
   for (const fs::path& dir : {fs::path(MCL_SOURCE_DIR) / "examples/parts", fs::path(MCL_SOURCE_DIR) / "../shared/corpus"}) {
     if (!fs::is_directory(dir)) continue;
     std::vector<std::string> found;
     for (const auto& e : fs::recursive_directory_iterator(dir))
-      if (e.path().extension() == ".dae") found.push_back(fs::canonical(e.path()).string());
+      if (e.path().extension() == ".dae" && isVehiclePart(e.path())) found.push_back(fs::canonical(e.path()).string());
     std::sort(found.begin(), found.end());
     for (const auto& f : found)
       if (parts.size() < wanted) parts.push_back(f);
@@ -157,7 +163,6 @@ const Fixture& fixture() {
 struct ChildRun {
   double seconds = 0;
   double cpuSeconds = 0;  // user + system time of the child: less moved by other load than the wall clock
-  long peakKilobytes = 0;
   int status = -1;
 };
 
@@ -179,11 +184,49 @@ ChildRun runChild(const std::vector<std::string>& argv) {
   struct rusage usage {};
   wait4(pid, &status, 0, &usage);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.peakKilobytes = usage.ru_maxrss;
   run.cpuSeconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                    static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
   run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
+}
+
+// The child's own peak resident memory, in KiB, from one run of `argv` (-1 when it failed).
+// Not wait4's ru_maxrss: posix_spawn's child shares this process's memory until it execs, and
+// ru_maxrss keeps the largest of every memory the process had, so it reported this benchmark's
+// own size (10.7 MB for a check that peaks at 4.1 MB). The child stops as it exits (ptrace),
+// where its VmHWM is still readable.
+long childPeakKilobytes(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    ptrace(PTRACE_TRACEME, 0, nullptr, nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  long peak = -1;
+  int status = 0;
+  bool optionsSet = false;
+  while (waitpid(pid, &status, 0) == pid && WIFSTOPPED(status)) {
+    int deliver = 0;
+    if (!optionsSet && WSTOPSIG(status) == SIGTRAP) {  // stopped at the exec
+      ptrace(PTRACE_SETOPTIONS, pid, nullptr, reinterpret_cast<void*>(PTRACE_O_TRACEEXIT));
+      optionsSet = true;
+    } else if (status >> 8 == (SIGTRAP | (PTRACE_EVENT_EXIT << 8))) {
+      std::ifstream statusFile("/proc/" + std::to_string(pid) + "/status");
+      for (std::string line; std::getline(statusFile, line);)
+        if (line.rfind("VmHWM:", 0) == 0) peak = std::stol(line.substr(6));
+    } else {
+      deliver = WSTOPSIG(status);
+    }
+    ptrace(PTRACE_CONT, pid, nullptr, reinterpret_cast<void*>(static_cast<long>(deliver)));
+  }
+  return peak;
 }
 
 void coldProcess(benchmark::State& state, std::vector<std::string> argv, bool needsFixture) {
@@ -196,11 +239,12 @@ void coldProcess(benchmark::State& state, std::vector<std::string> argv, bool ne
     ChildRun run = runChild(argv);
     if (run.status < 0 || run.status > 1) return state.SkipWithError("the child process failed");
     state.SetIterationTime(run.seconds);
-    peak = std::max(peak, run.peakKilobytes);
     seconds.push_back(run.seconds);
     cpuSeconds.push_back(run.cpuSeconds);
     status = run.status;
   }
+  // Measured apart, after the timed runs: tracing slows the child down.
+  for (int i = 0; i < 3; ++i) peak = std::max(peak, childPeakKilobytes(argv));
   std::sort(seconds.begin(), seconds.end());
   std::sort(cpuSeconds.begin(), cpuSeconds.end());
   state.counters["peak_MB"] = static_cast<double>(peak) / 1024.0;
