@@ -2,6 +2,7 @@
 // from the file is checked against the bytes that really exist before anything is allocated for
 // it, so a hostile file costs at most what its own size allows (LoadLimits::maxFileBytes).
 #include "gltf_document.h"
+#include "gltf_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -282,6 +283,7 @@ void GltfDocument::parseContainer(std::string_view bytes) {
       --depth;
     }
   }
+  if (parseJsonQuickly(text, json_)) return;
   try {
     json_ = Json::parse(text.begin(), text.end());
   } catch (const Json::exception& e) {
