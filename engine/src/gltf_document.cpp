@@ -266,6 +266,8 @@ void GltfDocument::parseContainer(std::string_view bytes) {
     if (first) fail("the .glb file has no JSON chunk");
   }
   if (text.size() >= 3 && std::memcmp(text.data(), "\xEF\xBB\xBF", 3) == 0) text.remove_prefix(3);
+  // Most part documents: read at once, nesting bounded as the parser goes.
+  if (parseJsonQuickly(text, json_, kMaxJsonDepth)) return;
   // Nesting is bounded before anything is built: parts are shallow, hostile files are not. (A
   // scan of our own: nlohmann's parser with a callback costs time quadratic in the elements.)
   int depth = 0;
@@ -283,7 +285,6 @@ void GltfDocument::parseContainer(std::string_view bytes) {
       --depth;
     }
   }
-  if (parseJsonQuickly(text, json_)) return;
   try {
     json_ = Json::parse(text.begin(), text.end());
   } catch (const Json::exception& e) {

@@ -12,7 +12,8 @@ using Json = nlohmann::ordered_json;
 
 class QuickParser {
  public:
-  explicit QuickParser(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
+  QuickParser(std::string_view text, int maxDepth)
+      : p_(text.data()), end_(text.data() + text.size()), depthLeft_(maxDepth) {}
 
   bool document(Json& out) {
     skipSpace();
@@ -24,6 +25,7 @@ class QuickParser {
  private:
   const char* p_;
   const char* end_;
+  int depthLeft_;  // arrays and objects that may still open inside the current one
 
   void skipSpace() {
     while (p_ != end_ && (*p_ == ' ' || *p_ == '\n' || *p_ == '\r' || *p_ == '\t')) ++p_;
@@ -55,12 +57,13 @@ class QuickParser {
 
   bool object(Json& out) {
     ++p_;  // '{'
+    if (depthLeft_-- == 0) return false;
     out = Json::object();
     auto& members = *out.get_ptr<Json::object_t*>();
     // Room for the members of most glTF objects: growing copies every key (the key is const).
     members.reserve(8);
     skipSpace();
-    if (p_ != end_ && *p_ == '}') return ++p_, true;
+    if (p_ != end_ && *p_ == '}') return ++p_, ++depthLeft_, true;
     for (;;) {
       skipSpace();
       std::string key;
@@ -74,24 +77,25 @@ class QuickParser {
       if (!value(member)) return false;
       skipSpace();
       if (p_ == end_) return false;
-      if (*p_ == '}') return ++p_, true;
+      if (*p_ == '}') return ++p_, ++depthLeft_, true;
       if (*p_++ != ',') return false;
     }
   }
 
   bool array(Json& out) {
     ++p_;  // '['
+    if (depthLeft_-- == 0) return false;
     out = Json::array();
     auto& elements = *out.get_ptr<Json::array_t*>();
     skipSpace();
-    if (p_ != end_ && *p_ == ']') return ++p_, true;
+    if (p_ != end_ && *p_ == ']') return ++p_, ++depthLeft_, true;
     for (;;) {
       skipSpace();
       elements.emplace_back();
       if (!value(elements.back())) return false;
       skipSpace();
       if (p_ == end_) return false;
-      if (*p_ == ']') return ++p_, true;
+      if (*p_ == ']') return ++p_, ++depthLeft_, true;
       if (*p_++ != ',') return false;
     }
   }
@@ -174,6 +178,6 @@ class QuickParser {
 
 }  // namespace
 
-bool parseJsonQuickly(std::string_view text, Json& out) { return QuickParser(text).document(out); }
+bool parseJsonQuickly(std::string_view text, Json& out, int maxDepth) { return QuickParser(text, maxDepth).document(out); }
 
 }  // namespace mcl::engine::gltf_detail

@@ -11,7 +11,7 @@
 namespace mcl::engine::gltf_detail {
 
 // `text` parsed into `out` as nlohmann::ordered_json::parse would; false (and `out` unspecified)
-// when the text is not in the subset read here. Nesting must have been bounded by the caller.
-bool parseJsonQuickly(std::string_view text, nlohmann::ordered_json& out);
+// when the text is not in the subset read here or nests deeper than `maxDepth` arrays and objects.
+bool parseJsonQuickly(std::string_view text, nlohmann::ordered_json& out, int maxDepth = 64);
 
 }  // namespace mcl::engine::gltf_detail

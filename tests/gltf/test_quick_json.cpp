@@ -115,3 +115,14 @@ TEST_CASE("glTF quick JSON: what nlohmann refuses is declined", "[gltf][json]") 
   Json out;
   CHECK_FALSE(mcl::engine::gltf_detail::parseJsonQuickly("[1,]", out));
 }
+
+TEST_CASE("glTF quick JSON: nesting past the reader's limit is declined, so that the reader refuses it", "[gltf][json]") {
+  const auto nested = [](int depth) { return std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']'); };
+  Json out;
+  CHECK(mcl::engine::gltf_detail::parseJsonQuickly(nested(64), out, 64));
+  CHECK(sameDocument(out, Json::parse(nested(64))));
+  CHECK_FALSE(mcl::engine::gltf_detail::parseJsonQuickly(nested(65), out, 64));
+  CHECK_FALSE(mcl::engine::gltf_detail::parseJsonQuickly("{\"a\":" + nested(64) + "}", out, 64));
+  CHECK(mcl::engine::gltf_detail::parseJsonQuickly("[{}, [], {\"a\": []}]", out, 3));
+  CHECK_FALSE(mcl::engine::gltf_detail::parseJsonQuickly("[{}, [], {\"a\": []}]", out, 2));
+}
