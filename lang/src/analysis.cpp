@@ -233,6 +233,7 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
     memo_->models = options_.models;
     reuseFacts_ = earlier_ && sameDependencies();
   }
+  computeParameterValues();  // read by the interval checks of the bodies resolved next
   resolveRules();
   reportModelLoadErrors();
   runPasses(std::vector<bool>(checkPasses().size(), true));

@@ -102,7 +102,7 @@ std::size_t exprDepth(const ast::Expr& root) {
 }
 
 void Analyzer::addUse(SymbolId symbol, FileId file, TextRange range) {
-  if (symbol >= program_.symbols.size()) return;
+  if (symbol >= program_.symbols.size() || probing_) return;
   program_.symbols[symbol].uses.push_back({file, range});
   if (recordingUses_) recordingUses_->push_back({symbol, {file, range}});
 }
@@ -314,7 +314,7 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
                                   ? "division by zero: '" + divisor + "' is 0"
                                   : "division by zero possible: '" + divisor + "' can be 0 (it is " +
                                         describeInterval(b.number) + ")";
-        const std::string ranges = attributeRanges(right, program_);
+        const std::string ranges = rangesOf(right, scope);
         if (!ranges.empty() && !b.number.isConstant()) message += "; " + ranges;
         report(codes::PossibleDivisionByZero, scope.file, right.range, message);
         return Value::unknownNumber();
@@ -445,6 +445,13 @@ std::string Analyzer::enumHint(const Value& v, const ast::Expr& expr, const Scop
          program_.symbols[v.enumSymbol].enumValues[0] + "'";
 }
 
+std::string Analyzer::rangesOf(const ast::Expr& expr, const Scope& scope) const {
+  std::string text = attributeRanges(expr, program_);
+  const std::string parameters = parameterRanges(expr, scope);
+  if (!text.empty() && !parameters.empty()) text += ", ";
+  return text + parameters;
+}
+
 std::string Subject::text() const {
   if (phrase) return phrase;
   return "argument " + std::to_string(index + 1) + " (" + std::string(param) + ") of '" + call->callee + "'";
@@ -482,9 +489,13 @@ void Analyzer::checkCondition(ast::Expr& condition, const Scope& scope, Value& v
   value = checkBool(condition, scope, "a condition");
   if (value.type != Type::Bool || (value.canBeTrue && value.canBeFalse)) return;
   if (!value.canBeTrue && !value.canBeFalse) return;  // nothing can be said
+  const std::string ranges = rangesOf(condition, scope);
+  // A parameter's value comes from the calls, not from a range: say so where one is involved.
+  const bool fromCalls = !parameterRanges(condition, scope).empty();
   std::string message = "condition '" + textOf(scope.file, condition.range) + "' is always " +
-                        (value.canBeTrue ? "true" : "false") + " over the attributes' ranges";
-  const std::string ranges = attributeRanges(condition, program_);
+                        (value.canBeTrue ? "true" : "false") +
+                        (fromCalls ? " over the attributes' ranges and the arguments of every call"
+                                   : " over the attributes' ranges");
   if (!ranges.empty()) message += " (" + ranges + ")";
   report(codes::ConstantCondition, scope.file, condition.range, message);
 }
@@ -495,7 +506,7 @@ void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& val
   const Interval& n = value.number;
   if (n.lo >= 0 && n.whole) return;  // the usual case: nothing to say, so no text is made
   const std::string text = textOf(scope.file, quantity.range);
-  std::string ranges = attributeRanges(quantity, program_);
+  std::string ranges = rangesOf(quantity, scope);
   ranges = ranges.empty() ? "" : "; " + ranges;
   if (n.hi < 0) {
     report(codes::SuspiciousQuantifier, scope.file, quantity.range,
@@ -528,7 +539,7 @@ void Analyzer::checkFinishValue(ast::Expr& arg, const Scope& scope, const Subjec
   std::string message = what.text() + (always ? " is always outside [0, 1]: '" : " may lie outside [0, 1]: '") +
                         textOf(scope.file, arg.range) + "' is " + describeInterval(x) +
                         "; the paint uses it clamped to [0, 1]";
-  const std::string ranges = attributeRanges(arg, program_);
+  const std::string ranges = rangesOf(arg, scope);
   if (!ranges.empty()) message += "; " + ranges;
   report(codes::FinishOutOfRange, scope.file, arg.range, message);
 }

@@ -62,6 +62,27 @@ struct Value {
   static Value ofBool(bool canBeTrue, bool canBeFalse) { return {Type::Bool, {}, canBeTrue, canBeFalse, true}; }
 };
 
+// What the calls of a rule pass to one of its number or bool parameters (1.2): the hull of the
+// argument values over every call site (analysis_param_values.cpp, docs/language.md).
+struct ParameterValue {
+  enum class State : unsigned char {
+    NoCall,   // no call that runs reaches it (yet): the rule is not known to run
+    Known,    // `value` holds every argument passed
+    Unknown,  // some call passes a value that is not known, or the rule runs without arguments
+  };
+  State state = State::NoCall;
+  Value value;
+  bool operator==(const ParameterValue& o) const {
+    if (state != o.state) return false;
+    if (state != State::Known) return true;
+    const Value& a = value;
+    const Value& b = o.value;
+    return a.type == b.type && a.number.lo == b.number.lo && a.number.hi == b.number.hi &&
+           a.number.whole == b.number.whole && a.canBeTrue == b.canBeTrue && a.canBeFalse == b.canBeFalse;
+  }
+  bool operator!=(const ParameterValue& o) const { return !(*this == o); }
+};
+
 // What is in scope while an expression is checked.
 struct Scope {
   FileId file = kNoFile;
@@ -218,6 +239,8 @@ struct RuleFacts {
   std::vector<AnchorUse> anchors;                          // for Program::anchorRefs
   std::size_t suggestions = 0;
   std::size_t unknownVariables = 0;  // MCL004s that may have meant an attribute
+  // What the rule's parameters were taken to be: the facts hold only while its callers pass the same.
+  std::vector<ParameterValue> parameterValues;
 };
 
 // Expressions nest at most this deep; a deeper one gets one MCL001 (an error, so nothing generates
@@ -399,6 +422,10 @@ class Analyzer {
   // --- resolve (analysis_resolve.cpp)
   void resolveRules();
   void resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol);
+  Scope scopeOfRule(FileId file, const ast::RuleDecl& rule, SymbolId ruleSymbol) const;
+  // The scope of the arguments of a call quantified by `quantity` (index and count visible);
+  // sets `mayBeSkipped` when the quantifier can be below 1.
+  static Scope quantifiedScope(const Scope& scope, const Value& quantity, bool& mayBeSkipped);
   // Returns whether the branch can be skipped at run time (quantifier possibly < 1).
   bool resolveBranch(ast::Branch& branch, const ast::Item& item, Scope scope, SymbolId ruleSymbol, bool conditionMaySkip);
   void resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSymbol);
@@ -429,6 +456,28 @@ class Analyzer {
                         const Scope& scope);
   void checkModelArgument(ast::Expr& arg, const ast::Parameter& param, std::size_t index, const Symbol& rule,
                           const Scope& scope);
+  // --- parameter values (analysis_param_values.cpp, 1.2): before the bodies are resolved, what
+  // every call passes to each number and bool parameter, to a fixpoint over the calls.
+  void computeParameterValues();
+  // One round over every body: joins what its calls pass into `next`; false when a call may run
+  // any rule with any arguments (an unknown rule or function).
+  bool collectArguments(FileId file, const ast::RuleDecl& rule, SymbolId ruleSymbol,
+                        std::vector<std::vector<ParameterValue>>& next);
+  void collectRuleCall(const ast::Expr& arg, const Scope& scope, std::vector<std::vector<ParameterValue>>& next);
+  // The value of `expr` as check() finds it, without a trace: no finding, use, count or
+  // resolution is left behind.
+  Value probe(const ast::Expr& expr, const Scope& scope);
+  // What the calls pass to parameter `index` of the rule in scope, or null when nothing is known.
+  const ParameterValue* parameterValueOf(const Scope& scope, std::uint32_t index) const;
+  // "size is in [1, 2] (what the calls of 'Wheel' pass)" for the parameters `expr` reads, or "".
+  std::string parameterRanges(const ast::Expr& expr, const Scope& scope) const;
+  // The attributes' and parameters' ranges that explain a finding about `expr`, or "".
+  std::string rangesOf(const ast::Expr& expr, const Scope& scope) const;
+  std::vector<std::vector<ParameterValue>> parameterValues_;  // by rule SymbolId, per parameter
+  std::vector<ParameterValue> parameterValuesOf(SymbolId rule) const {
+    return rule < parameterValues_.size() ? parameterValues_[rule] : std::vector<ParameterValue>{};
+  }
+  bool probing_ = false;                                      // inside probe(): leave no trace
   // --- enums (analysis_enums.cpp, 1.2)
   void validateEnum(FileId file, const ast::AttrDecl& decl, Symbol& symbol);
   // `e == value` / `e != value`: the value named in the context of the enum operand. Returns

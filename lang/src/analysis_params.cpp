@@ -77,16 +77,20 @@ Value Analyzer::checkParameter(ast::Expr& expr, const Scope& scope, const ast::P
   expr.role = ast::VariableRole::Parameter;
   expr.parameter = index;
   if (index < parameterUses_.size()) ++parameterUses_[index];
+  // A parameter's value is what its callers pass: the hull over every call site when each is
+  // known, else unknown, so that no interval check concludes from it (docs/language.md,
+  // "Parameters and the checker").
+  const ParameterValue* passed = parameterValueOf(scope, index);
+  const bool known = passed && passed->state == ParameterValue::State::Known;
   switch (param.type) {
-    case ast::ParamType::Bool: return Value::ofBool(true, true);
+    case ast::ParamType::Bool: return known ? passed->value : Value::ofBool(true, true);
     case ast::ParamType::Model:
       report(codes::TypeMismatch, scope.file, expr.range,
              "'" + expr.name + "' is a model parameter, not a value; use it in render(" + expr.name + ") or as " +
                  expr.name + ".anchor in snap_container");
       return Value::error();
     default: {
-      // A parameter's value is what its callers pass, and is not known here: no interval check
-      // concludes from it (docs/language.md, "Parameters and the checker").
+      if (known) return passed->value;
       Value v = Value::unknownNumber();
       v.number.whole = param.type == ast::ParamType::Int;
       return v;

@@ -48,12 +48,33 @@ void Analyzer::resolveRules() {
   }
 }
 
-void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol) {
+Scope Analyzer::scopeOfRule(FileId file, const ast::RuleDecl& rule, SymbolId ruleSymbol) const {
   Scope scope;
   scope.file = file;
   scope.startRule = facts_.startIsValid && ruleSymbol == program_.start;
   scope.ruleName = rule.name;
   scope.rule = &rule;
+  return scope;
+}
+
+Scope Analyzer::quantifiedScope(const Scope& scope, const Value& quantity, bool& mayBeSkipped) {
+  Scope callScope = scope;
+  callScope.quantified = true;
+  callScope.countKnown = quantity.type == Type::Number && quantity.known;
+  if (callScope.countKnown) {
+    const double lo = std::floor(quantity.number.lo), hi = std::floor(quantity.number.hi);
+    // Inside the call at least one copy exists, so count >= 1 there.
+    callScope.count = {std::max(1.0, lo), std::max(1.0, hi), true};
+    mayBeSkipped = mayBeSkipped || !(lo >= 1);
+  } else {
+    callScope.count = {1, std::numeric_limits<double>::infinity(), true};
+    mayBeSkipped = true;
+  }
+  return callScope;
+}
+
+void Analyzer::resolveRuleBody(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol) {
+  const Scope scope = scopeOfRule(file, rule, ruleSymbol);
   currentRule_ = &rule;
   currentRuleSymbol_ = ruleSymbol;
   parameterUses_.assign(rule.params.size(), 0);
@@ -85,17 +106,7 @@ bool Analyzer::resolveBranch(ast::Branch& branch, const ast::Item& item, Scope s
   if (branch.quantity) {
     Value quantity;
     checkQuantity(*branch.quantity, scope, quantity);
-    callScope.quantified = true;
-    callScope.countKnown = quantity.type == Type::Number && quantity.known;
-    if (callScope.countKnown) {
-      const double lo = std::floor(quantity.number.lo), hi = std::floor(quantity.number.hi);
-      // Inside the call at least one copy exists, so count >= 1 there.
-      callScope.count = {std::max(1.0, lo), std::max(1.0, hi), true};
-      mayBeSkipped = mayBeSkipped || !(lo >= 1);
-    } else {
-      callScope.count = {1, std::numeric_limits<double>::infinity(), true};
-      mayBeSkipped = true;
-    }
+    callScope = quantifiedScope(scope, quantity, mayBeSkipped);
   }
   resolveCall(branch.call, callScope, ruleSymbol);
   if (ruleSymbol != kNoSymbol) {

@@ -125,6 +125,17 @@ bool usesParameters(const ast::RuleDecl& rule) {
   return false;
 }
 
+// Whether a rule of `program` declares a number or bool parameter (analysis_param_values.cpp).
+bool hasValueParameters(const Program& program) {
+  for (const Symbol& s : program.symbols) {
+    const auto* decl = s.kind == SymbolKind::Rule && s.decl ? ast::as<ast::RuleDecl>(*s.decl) : nullptr;
+    if (decl && std::any_of(decl->params.begin(), decl->params.end(),
+                            [](const ast::Parameter& p) { return p.type != ast::ParamType::Model; }))
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const ParseOptions& options) {
@@ -190,6 +201,8 @@ bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol,
   if (!reuseFacts_ || !earlier || !earlier->reusable || earlier->symbol != ruleSymbol) return false;
   RuleFacts& facts = *earlier;
   if (facts_.overlapsSyntaxError(file, rule.range) || suggestionsMade_ + facts.suggestions >= suggestionLimit()) return false;
+  // The body's interval checks read what its callers pass, which an edit elsewhere may change.
+  if (facts.parameterValues != parameterValuesOf(ruleSymbol)) return false;
   if (!changedValues_.empty())
     for (const auto& use : facts.uses)
       if (changedValues_[use.first]) return false;
@@ -252,6 +265,7 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   facts.reusable = facts.local && !facts_.overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
   facts.recordedAt = rule.range.begin;
   facts.symbol = ruleSymbol;
+  facts.parameterValues = parameterValuesOf(ruleSymbol);
   memo_->keep(rule, std::move(facts));
 }
 
@@ -368,6 +382,9 @@ bool Analyzer::patchApplies(Patch& p) {
     return false;
   const bool rule = onlyFreshDecl_->kind == ast::DeclKind::Rule;
   if (!rule && onlyFreshDecl_->kind != ast::DeclKind::Attr) return false;
+  // What calls pass to number and bool parameters is computed over the whole program (an edit
+  // that adds an unknown call anywhere makes it unknown): such a program is analysed in full.
+  if (hasValueParameters(before)) return false;
   p.fresh = onlyFreshDecl_;
   p.replaced = before.trees[0].decls[0].get();
   p.declared = before.lookup(rule ? SymbolKind::Rule : SymbolKind::Attribute, p.replaced->name);
