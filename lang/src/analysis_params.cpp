@@ -56,9 +56,20 @@ void Analyzer::reportUnusedParameters(FileId file, const ast::RuleDecl& rule) {
     bool duplicate = false;
     for (std::size_t j = 0; j < i; ++j) duplicate = duplicate || rule.params[j].name == p.name;
     if (duplicate) continue;  // MCL023 says enough
-    report(codes::UnusedParameter, file, p.nameRange,
-           "parameter '" + p.name + "' of rule '" + rule.name + "' is never used in its body (name it '_" + p.name +
-               "' if that is intended)");
+    auto& d = report(codes::UnusedParameter, file, p.nameRange,
+                     "parameter '" + p.name + "' of rule '" + rule.name + "' is never used in its body (name it '_" +
+                         p.name + "' if that is intended)");
+    // Renaming changes nothing any program means or generates: arguments are passed by
+    // position, and the name is visible in this body alone, which does not use it. Not when the
+    // new name is taken (MCL023 or MCL114 would follow). Removing the parameter is no fix we
+    // offer: other programs that include this file may call the rule (docs/diagnostics.md).
+    const std::string unused = "_" + p.name;
+    const bool taken = program_.lookup(SymbolKind::Attribute, unused) != kNoSymbol ||
+                       std::any_of(rule.params.begin(), rule.params.end(),
+                                   [&](const ast::Parameter& q) { return q.name == unused; });
+    if (!taken)
+      d.fixes.push_back({"rename to '" + unused + "' (unused on purpose)", Applicability::Safe,
+                         {{{file, p.nameRange}, unused}}});
   }
 }
 

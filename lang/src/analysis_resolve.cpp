@@ -342,7 +342,9 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     facts_.renders.push_back({ruleSymbol, call.model, &call, scope.file, call.modelParameter != ast::kNoIndex});
     if (call.model != kNoSymbol) ++facts_.renderCountOfModel[call.model];
   }
-  if (best->function == BuiltinFunction::SnapContainer && call.model != kNoSymbol && !reported) {
+  // A snap to an anchor of a model parameter is checked for every model that can reach it.
+  if (best->function == BuiltinFunction::SnapContainer && !reported &&
+      (call.model != kNoSymbol || call.modelParameter != ast::kNoIndex)) {
     const ast::Expr* anchorArg = nullptr;
     for (std::size_t i = 0; i < call.args.size(); ++i)
       if (best->params[i].kind == ValueKind::Anchor) anchorArg = call.args[i].get();

@@ -220,6 +220,39 @@ struct Candidates {
     for (const auto& value : s->enumValues) add(value, CompletionKind::EnumValue, "value of " + s->name);
     return true;
   }
+  // After `coupe ==` or `coupe !=`, a value written first: the enum attributes it is a value of
+  // (the comparison works both ways round, docs/language.md). False, offering nothing, when the
+  // word is no value of any enum, or is an attribute or parameter itself (then it compares as one).
+  bool enumsWithValue(const std::string& value) {
+    if (!prog || prog->lookup(SymbolKind::Attribute, value) != kNoSymbol) return false;
+    for (const auto& p : parameters)
+      if (p.name == value) return false;
+    bool any = false;
+    symbolsOf(SymbolKind::Attribute, [&](const Symbol& s) {
+      if (s.type != ast::AttrType::Enum ||
+          std::find(s.enumValues.begin(), s.enumValues.end(), value) == s.enumValues.end())
+        return;
+      for (const auto& p : parameters)
+        if (p.name == s.name) return;  // hidden by a parameter of the rule: not the attribute here
+      std::string values;
+      for (const auto& v : s.enumValues) values += (values.empty() ? "" : " | ") + v;
+      add(s.name, CompletionKind::Attribute, "enum " + values, s.decl ? s.decl->doc : std::string());
+      any = true;
+    });
+    return any;
+  }
+  // Inside `finish(`: the named finishes (a number starts the other overload).
+  void finishes() {
+    for (const auto& f : finishNames())
+      add(f.name, CompletionKind::EnumValue, "finish: roughness " + trimmed(f.roughness) + ", metalness " +
+                                                 trimmed(f.metalness) + ", clearcoat " + trimmed(f.clearcoat));
+  }
+  static std::string trimmed(double value) {
+    std::string text = std::to_string(value);
+    while (text.size() > 1 && text.back() == '0') text.pop_back();
+    if (!text.empty() && text.back() == '.') text.pop_back();
+    return text;
+  }
   void alignments() {
     for (const auto& a : alignmentNames()) add(a.name, CompletionKind::Alignment, "alignment");
   }
@@ -414,7 +447,9 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
   }
   candidates.parameters = headParameters(tokens, arrow);
   if (const Token* op = tokenAt(1); op && (op->text == "==" || op->text == "!="))
-    if (const Token* operand = tokenAt(2); operand && operand->kind == Token::Word && candidates.enumValuesOf(operand->text))
+    if (const Token* operand = tokenAt(2);
+        operand && operand->kind == Token::Word &&
+        (candidates.enumValuesOf(operand->text) || candidates.enumsWithValue(operand->text)))
       return list;
   if (call.found && isBuiltinCallee(call.callee)) {
     std::set<ValueKind> expected;
@@ -425,6 +460,7 @@ CompletionList Workspace::completeAll(const std::string& path, LineColumn at) {
     if (expected.count(ValueKind::Rule)) candidates.rules();
     if (expected.count(ValueKind::Model)) candidates.models(false);
     if (expected.count(ValueKind::Anchor)) candidates.models(true);
+    if (expected.count(ValueKind::Finish)) candidates.finishes();
     if (expected.count(ValueKind::Alignment)) candidates.alignments();
     if (expected.count(ValueKind::ShapeKey)) candidates.shapeKeys();
     if (expected.count(ValueKind::Number)) candidates.expression();

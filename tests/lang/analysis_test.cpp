@@ -278,6 +278,34 @@ TEST_CASE("unknown names get a safe fix when one candidate is close, and the fix
   CHECK(codes(*again->program).empty());
 }
 
+TEST_CASE("a parameter never used gets the safe fix that names it unused on purpose", "[analysis][fixes]") {
+  const std::string text =
+      "model Hood \"h\";\nstart Car;\nCar -> container(Part(Hood, 1, 2));\n"
+      "Part(model part, float size, float _other) -> render(part);\n";
+  auto a = analyseText(text);
+  const auto& p = *a->program;
+  REQUIRE(codes(p) == std::vector<std::string>{"MCL113"});
+  const auto& d = p.diagnostics[0];
+  REQUIRE(d.fixes.size() == 1);
+  CHECK(d.fixes[0].applicability == mcl::Applicability::Safe);
+  REQUIRE(d.fixes[0].edits.size() == 1);
+  std::string fixed = text;
+  const auto& edit = d.fixes[0].edits[0];
+  fixed.replace(edit.where.range.begin, edit.where.range.size(), edit.newText);
+  CHECK(fixed.find("Part(model part, float _size, float _other)") != std::string::npos);
+  CHECK(codes(*analyseText(fixed)->program).empty());
+
+  // `_size` taken by another parameter: renaming would clash (MCL023), so no fix.
+  auto clash = analyseText("start Car;\nCar -> container(Part(1, 2));\nPart(float size, float _size) -> ;\n");
+  bool found = false;
+  for (const auto& f : clash->program->diagnostics)
+    if (f.code == "MCL113") {
+      found = true;
+      CHECK(f.fixes.empty());
+    }
+  CHECK(found);
+}
+
 TEST_CASE("findings are capped per file and sorted", "[analysis]") {
   std::string text = "start Car;\nCar -> ";
   for (int i = 0; i < 40; ++i) text += std::string(i ? ", " : "") + "container(Missing" + std::to_string(i) + ")";

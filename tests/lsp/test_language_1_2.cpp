@@ -321,6 +321,33 @@ TEST_CASE("completion offers parameters, enum values, rules with their arguments
   CHECK(completeAt("Extra(float |").items.empty());  // the parameter's name is the user's
 }
 
+TEST_CASE("completion after a value written first offers its enums, and finish( offers the finishes",
+          "[lsp][language12]") {
+  // `coupe == |`: the enum attributes that have the value, here body_style alone.
+  CHECK(labels(completeAt("Extra -> coupe == |")) == std::vector<std::string>{"body_style"});
+  auto sport = completeAt("Extra -> sport != |");
+  CHECK(labels(sport) == std::vector<std::string>{"trim"});
+  CHECK(sport.items[0].kind == CompletionKind::Attribute);
+  CHECK(sport.items[0].detail == "enum basic | sport");
+  // A parameter of that name is no value: it compares as a number, with every expression.
+  CHECK(item(completeAt("Extra(float coupe) -> coupe == |"), "sportiness"));
+  // A word that is no value of any enum compares as usual.
+  CHECK(item(completeAt("Extra -> nothing == |"), "sportiness"));
+  // Values after `!=` too, with the enum attribute first.
+  CHECK(labels(completeAt("Extra -> body_style != |")) == std::vector<std::string>{"sedan", "coupe", "wagon"});
+
+  auto finish = completeAt("Extra -> finish(|");
+  for (const char* name : {"Gloss", "Satin", "Matte", "Metallic"}) CHECK(item(finish, name));
+  REQUIRE(item(finish, "Matte"));
+  CHECK(item(finish, "Matte")->detail == "finish: roughness 0.85, metalness 0, clearcoat 0");
+  CHECK(item(finish, "sportiness"));  // finish(roughness, metalness) takes numbers
+  CHECK(item(completeAt("Extra -> finish(Ma|"), "Matte"));
+  CHECK_FALSE(item(completeAt("Extra -> container(|"), "Matte"));
+  // The parameters of the rule being written, inside its body.
+  CHECK(item(completeAt("Extra(float scale) -> finish(sc|"), "scale"));
+  CHECK(item(completeAt("Extra(bool on) -> on ? render(Cabin5), not |"), "on"));
+}
+
 TEST_CASE("folding covers argument and parameter lists over several lines", "[lsp][language12]") {
   Editor e;
   auto folds = e.workspace.foldingRanges(kPath);

@@ -3,6 +3,7 @@
 // not rendered above (MCL108). Each check is linear in rules + calls.
 #include <algorithm>
 #include <deque>
+#include <map>
 
 #include "analysis_internal.h"
 #include "passes/pass.h"
@@ -228,9 +229,39 @@ void checkSnapOrder(PassContext& cx) {
     if (work.size() > 64 * n + 64) break;  // cannot happen (sets shrink); a guard against a bug hanging a tool
   }
 
+  auto hasModel = [&](std::vector<std::uint64_t>& set, SymbolId rule, SymbolId model) {
+    const std::uint32_t bit = bitOfModel[model];
+    return (bits(set, rule)[bit / 64] >> (bit % 64)) & 1u;
+  };
+  std::map<std::pair<SymbolId, std::uint32_t>, std::vector<ModelArrival>> arrivals;
+  bool arrivalsMade = false;
   for (const auto& snap : facts.snaps) {
     if (snap.rule == kNoSymbol || !program.reachable[snap.rule] || !snap.anchorArg) continue;
     const SymbolId model = snap.call->model;
+    if (model == kNoSymbol) {  // `cabin.front`: every model that can reach the parameter
+      if (!arrivalsMade) arrivals = modelsReachingParameters(program);
+      arrivalsMade = true;
+      const auto reaching = arrivals.find({snap.rule, snap.call->modelParameter});
+      if (reaching == arrivals.end()) continue;
+      for (const ModelArrival& a : reaching->second) {
+        if (!program.reachable[a.caller]) continue;
+        // Rendered above the snap: in its rule or above it, in the caller's container or above
+        // it, or in a rule between that passes the model on.
+        bool above = hasModel(renderedIn, snap.rule, a.model) || hasModel(available, snap.rule, a.model) ||
+                     hasModel(renderedIn, a.caller, a.model) || hasModel(available, a.caller, a.model);
+        for (SymbolId via : a.via) above = above || hasModel(renderedIn, via, a.model);
+        if (above) continue;
+        const std::string& name = program.symbols[a.model].name;
+        const std::string& caller = program.symbols[a.caller].name;
+        auto& d = cx.report(codes::SnapToUnrenderedModel, a.argument.file, a.argument.range,
+                            "model '" + name + "', passed here, is snapped to as '" + snap.anchorArg->name + "." +
+                                snap.anchorArg->member + "' in rule '" + program.symbols[snap.rule].name +
+                                "', but is not rendered in that container or an ancestor; render(" + name +
+                                ") in rule '" + caller + "' or in the rule that snaps");
+        cx.note(d, snap.file, snap.anchorArg->range, "the snap is here, as " + snap.anchorArg->name + "." + snap.anchorArg->member);
+      }
+      continue;
+    }
     const std::uint32_t bit = bitOfModel[model];
     const std::uint64_t mask = std::uint64_t{1} << (bit % 64);
     if ((bits(renderedIn, snap.rule)[bit / 64] | bits(available, snap.rule)[bit / 64]) & mask) continue;

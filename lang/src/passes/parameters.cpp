@@ -1,6 +1,7 @@
 // The parameters pass (1.2): `cabin.front` in a rule with `model cabin` names an anchor of every
 // model that can reach the parameter, through every chain of calls that forward it. Each model
 // passed by name is checked at the call that passes it (MCL024), with a note at the use.
+#include <algorithm>
 #include <map>
 #include <tuple>
 #include <vector>
@@ -94,6 +95,50 @@ struct UseSite {
 using UseKey = std::tuple<FileId, std::uint32_t, std::uint32_t, std::string>;
 
 }  // namespace
+
+std::map<std::pair<SymbolId, std::uint32_t>, std::vector<ModelArrival>> modelsReachingParameters(const Program& program) {
+  using Key = std::pair<SymbolId, std::uint32_t>;
+  std::map<Key, std::vector<ModelArrival>> arrivals;
+  std::vector<std::pair<Key, Key>> forwards;  // what the first receives, the second receives too
+  for (SymbolId rule = 0; rule < program.callsOf.size(); ++rule) {
+    const FileId file = program.symbols[rule].definition.file;
+    for (const CallSite& site : program.callsOf[rule]) {
+      const ast::Expr* args = ruleArgument(*site.call);
+      const ast::RuleDecl* callee = args ? ruleDecl(program, site.call->rule) : nullptr;
+      if (!callee || callee->params.size() != args->operands.size()) continue;
+      for (std::size_t i = 0; i < args->operands.size(); ++i) {
+        const ast::Expr* operand = args->operands[i].get();
+        if (!operand || callee->params[i].type != ast::ParamType::Model) continue;
+        const Key to{site.call->rule, static_cast<std::uint32_t>(i)};
+        const Symbol* model = program.symbol(operand->symbol);
+        if (operand->kind == ast::ExprKind::Name && model && model->kind == SymbolKind::Model)
+          arrivals[to].push_back({operand->symbol, rule, {file, operand->range}, {}});
+        else if (operand->role == ast::VariableRole::Parameter)
+          forwards.push_back({{rule, operand->parameter}, to});
+      }
+    }
+  }
+  // Each passing argument arrives once per parameter, so the sets are bounded and this ends.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& [from, to] : forwards) {
+      const auto found = arrivals.find(from);
+      if (found == arrivals.end()) continue;
+      const std::vector<ModelArrival> copy = found->second;  // `to` may be `from` (recursion)
+      std::vector<ModelArrival>& into = arrivals[to];
+      for (ModelArrival a : copy) {
+        const bool known = std::any_of(into.begin(), into.end(), [&](const ModelArrival& b) {
+          return b.model == a.model && b.argument.file == a.argument.file && b.argument.range == a.argument.range;
+        });
+        if (known) continue;
+        a.via.push_back(from.first);
+        into.push_back(std::move(a));
+        grew = true;
+      }
+    }
+  }
+  return arrivals;
+}
 
 void runParametersPass(PassContext& cx) {
   const Program& program = cx.program;

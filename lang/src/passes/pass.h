@@ -4,6 +4,9 @@
 // kinds of fact it reads, so that a reanalysis runs again only the passes whose facts an edit
 // changed (analysis_reuse.cpp). docs/architecture.md, "Adding a check", says how to add one.
 #pragma once
+#include <map>
+#include <utility>
+#include <vector>
 #include <cstdint>
 #include <initializer_list>
 #include <string>
@@ -84,6 +87,18 @@ void runUnusedPass(PassContext& cx);   // models never rendered, attributes neve
 void runModelsPass(PassContext& cx);   // shape-key gaps at snaps (part metadata)
 void runNamingPass(PassContext& cx);   // the initial case of names
 void runParametersPass(PassContext& cx);  // anchors of models passed to model parameters (1.2)
+
+// A model passed by name that can reach a model parameter (1.2): at the call `argument` in rule
+// `caller`, directly or through the rules `via` that pass the parameter on (passes/parameters.cpp).
+struct ModelArrival {
+  SymbolId model = kNoSymbol;
+  SymbolId caller = kNoSymbol;
+  SourceLocation argument;
+  std::vector<SymbolId> via;
+};
+// Every model that can reach each model parameter, by (rule, parameter index), through every
+// chain of calls (recursion included); each passing argument once.
+std::map<std::pair<SymbolId, std::uint32_t>, std::vector<ModelArrival>> modelsReachingParameters(const Program& program);
 
 // The range of the argument of `call` that names `rule`, or the call's callee.
 TextRange ruleArgRange(const ast::Call& call, SymbolId rule);
