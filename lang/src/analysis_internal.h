@@ -275,6 +275,12 @@ void walkExpr(const ast::Expr& root, Fn&& fn) {
   }
 }
 
+// Whether a rule declares parameters or passes arguments to one (1.2): what the argument checks
+// of other rules (passes/parameters.cpp) read of a body, which a patch does not track.
+bool usesParameters(const ast::RuleDecl& rule);
+// Whether a rule of `program` declares a number or bool parameter (analysis_param_values.cpp).
+bool hasValueParameters(const Program& program);
+
 inline bool isBuiltinSize(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
 bool hasErrorNode(const ast::Expr& expr);
 // The value of a use of enum attribute `id`: any of its values (analysis_enums.cpp).

@@ -58,7 +58,7 @@ void join(ParameterValue& into, ast::ParamType type, Value v) {
   merge(into, {State::Known, v});
 }
 
-// `next`, with every bound that moved since `before` widened to infinity. with every bound that moved since `before` widened to infinity.
+// `next`, with every bound that moved since `before` widened to infinity.
 void widen(const ParameterValue& before, ParameterValue& next) {
   if (before.state != ParameterValue::State::Known || next.state != ParameterValue::State::Known) return;
   Interval& n = next.value.number;
@@ -69,6 +69,30 @@ void widen(const ParameterValue& before, ParameterValue& next) {
 }
 
 }  // namespace
+
+// Whether a rule declares parameters or passes arguments to one (1.2): what the argument checks
+// of other rules (passes/parameters.cpp) read of a body, which a patch does not track.
+bool usesParameters(const ast::RuleDecl& rule) {
+  if (!rule.params.empty()) return true;
+  for (const auto& item : rule.items)
+    for (const ast::Branch* b : {&item.then, item.otherwise ? &*item.otherwise : nullptr})
+      if (b)
+        for (const auto& arg : b->call.args)
+          if (arg && arg->kind == ast::ExprKind::Call && !arg->name.empty() && arg->name[0] >= 'A' && arg->name[0] <= 'Z')
+            return true;
+  return false;
+}
+
+// Whether a rule of `program` declares a number or bool parameter.
+bool hasValueParameters(const Program& program) {
+  for (const Symbol& s : program.symbols) {
+    const auto* decl = s.kind == SymbolKind::Rule && s.decl ? ast::as<ast::RuleDecl>(*s.decl) : nullptr;
+    if (decl && std::any_of(decl->params.begin(), decl->params.end(),
+                            [](const ast::Parameter& p) { return p.type != ast::ParamType::Model; }))
+      return true;
+  }
+  return false;
+}
 
 void Analyzer::computeParameterValues() {
   parameterValues_.assign(program_.symbols.size(), {});
@@ -91,21 +115,21 @@ void Analyzer::computeParameterValues() {
     // other values, so what this program passes proves nothing about its body.
     for (SymbolId id = 0; id < next.size(); ++id)
       if (!next[id].empty() && program_.symbols[id].definition.file != 0) setUnknown(next[id]);
-    bool anyRule = true;
+    bool callsKnown = true;  // false once a call may run any rule with any arguments
     std::size_t nthRule = 0;  // rule declarations come in declareAll()'s order
-    for (FileId file = 0; file < program_.trees.size() && anyRule; ++file)
+    for (FileId file = 0; file < program_.trees.size() && callsKnown; ++file)
       for (const auto& decl : program_.trees[file].decls) {
         if (decl->kind != ast::DeclKind::Rule) continue;
         const SymbolId symbol = ruleSymbols_[nthRule++];
         // A duplicate definition (MCL008) takes no part in the call graph, nor do its calls.
         if (symbol != kNoSymbol && !collectArguments(file, static_cast<const ast::RuleDecl&>(*decl), symbol, next)) {
-          anyRule = false;
+          callsKnown = false;
           break;
         }
       }
     currentRule_ = nullptr;
     currentRuleSymbol_ = kNoSymbol;
-    if (!anyRule || round >= roundLimit) {  // unknown is not absent; or, never, no fixpoint
+    if (!callsKnown || round >= roundLimit) {  // unknown is not absent; or, never, no fixpoint
       for (auto& params : parameterValues_) setUnknown(params);
       return;
     }

@@ -112,30 +112,6 @@ bool sameParameterTypes(const Symbol& a, const Symbol& b) {
                     [](const ast::Parameter& p, const ast::Parameter& q) { return p.type == q.type; });
 }
 
-// Whether a rule declares parameters or passes arguments to one (1.2): what the argument checks
-// of other rules (passes/parameters.cpp) read of a body, which a patch does not track.
-bool usesParameters(const ast::RuleDecl& rule) {
-  if (!rule.params.empty()) return true;
-  for (const auto& item : rule.items)
-    for (const ast::Branch* b : {&item.then, item.otherwise ? &*item.otherwise : nullptr})
-      if (b)
-        for (const auto& arg : b->call.args)
-          if (arg && arg->kind == ast::ExprKind::Call && !arg->name.empty() && arg->name[0] >= 'A' && arg->name[0] <= 'Z')
-            return true;
-  return false;
-}
-
-// Whether a rule of `program` declares a number or bool parameter (analysis_param_values.cpp).
-bool hasValueParameters(const Program& program) {
-  for (const Symbol& s : program.symbols) {
-    const auto* decl = s.kind == SymbolKind::Rule && s.decl ? ast::as<ast::RuleDecl>(*s.decl) : nullptr;
-    if (decl && std::any_of(decl->params.begin(), decl->params.end(),
-                            [](const ast::Parameter& p) { return p.type != ast::ParamType::Model; }))
-      return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const ParseOptions& options) {

@@ -236,6 +236,41 @@ TEST_CASE("reanalysis equals a fresh analysis after edits of parameters, argumen
   }
 }
 
+TEST_CASE("reanalysis follows what callers pass to parameters into the bodies taken over", "[analysis][incremental]") {
+  // Tip's body never changes, but its findings do: they read the hull of what Car passes.
+  mcl::test::MemoryLoader buffers;
+  buffers.files["/p/main.mcl"] =
+      "attr float power (0, 1);\nmodel Body \"body\";\nstart Car;\n"
+      "Car -> container(Tip(2)), container(Tip(3)), container(Other);\n"
+      "Other -> render(Body);\n"
+      "Tip(float size) -> size > 1 ? render(Body), container(1 / size, 1, 1, Other);\n";
+  const std::vector<std::pair<std::string, std::string>> edits = {
+      {"Tip(3)", "Tip(power)"},      // size in [0, 2]: no longer always > 1, 1 / size may divide by 0
+      {"Tip(power)", "Tip(powr)"},   // an unknown value: nothing concluded
+      {"Tip(powr)", "Tip(3)"},
+      {"render(Body);\nTip", "render(Body), container(Tip(0.5));\nTip"},  // a call in another rule
+      {"container(Other);", "container(Oth);"},  // an unknown rule: any call may pass anything
+      {"container(Oth);", "container(Other);"},
+  };
+  auto incremental = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
+  auto has = [](const mcl::Program& p, const std::string& code) {
+    return std::any_of(p.diagnostics.begin(), p.diagnostics.end(), [&](const mcl::Diagnostic& d) { return d.code == code; });
+  };
+  CHECK(has(*incremental, "MCL104"));  // size in [2, 3]: always > 1
+  for (const auto& [from, to] : edits) {
+    std::string& text = buffers.files["/p/main.mcl"];
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+    incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
+    INFO(text);
+    REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
+    if (to == "Tip(power)") CHECK(has(*incremental, "MCL109"));
+    if (to == "Tip(powr)") CHECK_FALSE(has(*incremental, "MCL104"));
+  }
+}
+
 TEST_CASE("reanalysis equals a fresh analysis through random edits", "[analysis][incremental]") {
   mcl::test::MemoryLoader buffers;
   buffers.files["/p/main.mcl"] = generated(12);

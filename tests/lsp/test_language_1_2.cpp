@@ -377,6 +377,19 @@ TEST_CASE("a misspelt enum value has its quick fix", "[lsp][language12]") {
   CHECK(actions[0].edits[0].newText == "coupe");
 }
 
+TEST_CASE("a parameter never used has the quick fix that names it unused on purpose", "[lsp][language12]") {
+  std::string text = kCar;
+  text.replace(text.find("Spoke(float size) -> container(size, 1, 1, Wheel);"), 50,
+               "Spoke(float size) -> container(1, 1, 1, Wheel);");
+  Editor e(text);
+  const std::string decl = "Spoke(float size)";
+  auto actions = e.workspace.codeActions(kPath, at(text, decl, 1, 12), at(text, decl, 1, 16), false);
+  REQUIRE(actions.size() >= 1);
+  CHECK(actions[0].diagnostics.at(0).code == "MCL113");
+  REQUIRE(actions[0].edits.size() == 1);
+  CHECK(actions[0].edits[0].newText == "_size");
+}
+
 TEST_CASE("mcl-lsp --check gives mcl-check's findings on a 1.2 file", "[lsp][check][language12]") {
   const fs::path dir = fs::temp_directory_path() / ("mcl-lsp-check12-" + std::to_string(::getpid()));
   fs::create_directories(dir);
