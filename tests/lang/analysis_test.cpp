@@ -278,6 +278,23 @@ TEST_CASE("unknown names get a safe fix when one candidate is close, and the fix
   CHECK(codes(*again->program).empty());
 }
 
+TEST_CASE("a snap through a model parameter is reported at the argument, with a note at the snap", "[analysis]") {
+  const std::string dir = MCL_SOURCE_DIR "/tests/lang/fixtures/models/";
+  const std::string text = "model Tire \"" + dir + "Tire\";\nmodel Hood \"" + dir + "Hood\";\nstart Car;\n"
+                           "Car -> render(Hood), container(Other);\nOther -> container(Snap(Tire));\n"
+                           "Snap(model part) -> snap_container(part.hub, Plain);\nPlain -> render(Hood);\n";
+  auto a = analyseText(text, {}, true, {MCL_SOURCE_DIR "/tests/lang/fixtures"});
+  const auto& p = *a->program;
+  REQUIRE(codes(p) == std::vector<std::string>{"MCL108"});
+  const auto& d = p.diagnostics[0];
+  const std::uint32_t passed = offsetOf(p, "Snap(Tire)") + 5;
+  CHECK(d.where.range == mcl::TextRange{passed, passed + 4});
+  REQUIRE(d.notes.size() == 1);
+  const std::uint32_t use = offsetOf(p, "part.hub");
+  CHECK(d.notes[0].where.range == mcl::TextRange{use, use + 8});
+  CHECK(d.notes[0].message == "the snap is here, as part.hub");
+}
+
 TEST_CASE("a parameter never used gets the safe fix that names it unused on purpose", "[analysis][fixes]") {
   const std::string text =
       "model Hood \"h\";\nstart Car;\nCar -> container(Part(Hood, 1, 2));\n"

@@ -69,8 +69,7 @@ void checkGap(PassContext& cx, const SnapSite& snap, SymbolId anchored, SourceLo
                             "', snapped there, has no key of that name: a gap opens when " +
                             (one ? "it changes" : "they change"));
     if (at.range != snap.anchorArg->range || at.file != snap.file)
-      cx.note(d, snap.file, snap.anchorArg->range,
-              "'" + model.name + "' is passed here to the snap at " + snap.anchorArg->name + "." + snap.anchorArg->member);
+      cx.note(d, snap.file, snap.anchorArg->range, "the snap is here, as " + snap.anchorArg->name + "." + snap.anchorArg->member);
     cx.note(d, render.file, render.call->range, "'" + part.name + "' is rendered here");
   }
 }
