@@ -112,19 +112,6 @@ bool sameParameterTypes(const Symbol& a, const Symbol& b) {
                     [](const ast::Parameter& p, const ast::Parameter& q) { return p.type == q.type; });
 }
 
-// Whether a rule declares parameters or passes arguments to one (1.2): what the argument checks
-// of other rules (passes/parameters.cpp) read of a body, which a patch does not track.
-bool usesParameters(const ast::RuleDecl& rule) {
-  if (!rule.params.empty()) return true;
-  for (const auto& item : rule.items)
-    for (const ast::Branch* b : {&item.then, item.otherwise ? &*item.otherwise : nullptr})
-      if (b)
-        for (const auto& arg : b->call.args)
-          if (arg && arg->kind == ast::ExprKind::Call && !arg->name.empty() && arg->name[0] >= 'A' && arg->name[0] <= 'Z')
-            return true;
-  return false;
-}
-
 }  // namespace
 
 ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const ParseOptions& options) {
@@ -190,6 +177,8 @@ bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol,
   if (!reuseFacts_ || !earlier || !earlier->reusable || earlier->symbol != ruleSymbol) return false;
   RuleFacts& facts = *earlier;
   if (facts_.overlapsSyntaxError(file, rule.range) || suggestionsMade_ + facts.suggestions >= suggestionLimit()) return false;
+  // The body's interval checks read what its callers pass, which an edit elsewhere may change.
+  if (facts.parameterValues != parameterValuesOf(ruleSymbol)) return false;
   if (!changedValues_.empty())
     for (const auto& use : facts.uses)
       if (changedValues_[use.first]) return false;
@@ -252,6 +241,7 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
   facts.reusable = facts.local && !facts_.overlapsSyntaxError(file, rule.range) && suggestionsMade_ < suggestionLimit();
   facts.recordedAt = rule.range.begin;
   facts.symbol = ruleSymbol;
+  facts.parameterValues = parameterValuesOf(ruleSymbol);
   memo_->keep(rule, std::move(facts));
 }
 
@@ -368,6 +358,9 @@ bool Analyzer::patchApplies(Patch& p) {
     return false;
   const bool rule = onlyFreshDecl_->kind == ast::DeclKind::Rule;
   if (!rule && onlyFreshDecl_->kind != ast::DeclKind::Attr) return false;
+  // What calls pass to number and bool parameters is computed over the whole program (an edit
+  // that adds an unknown call anywhere makes it unknown): such a program is analysed in full.
+  if (hasValueParameters(before)) return false;
   p.fresh = onlyFreshDecl_;
   p.replaced = before.trees[0].decls[0].get();
   p.declared = before.lookup(rule ? SymbolKind::Rule : SymbolKind::Attribute, p.replaced->name);
