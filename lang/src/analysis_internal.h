@@ -386,6 +386,7 @@ class Analyzer {
   bool findingsAllowPatch(Patch& p);    // no earlier finding outside the replaced bodies points into them
   void resolvePatchedRule(Patch& p);  // the new bodies against the earlier symbol table; which passes run again
   void redeclarePatchedAttribute(Patch& p);  // the edited attribute's symbol from its new declaration
+  bool usersReadTheSame(const Patch& p) const;  // the redeclared attribute reads as before in every use
   void undoPatch(Patch& p);           // the earlier program as it was (the facts were not local)
   void commitPatchedFindings(Patch& p);
   void commitPatchedPositions(Patch& p);  // definitions, uses, anchors moved; the rule's own replaced

@@ -484,6 +484,23 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
   CHECK(program->memo->patched);
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  // Its default alone: a body reads an attribute's type and interval, not its default, so no
+  // body is resolved again.
+  text.replace(text.find("attr float power (0, 2, 0.5)"), 28, "attr float power (0, 2, 0.75)");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  CHECK(program->memo->patched);
+  CHECK(program->memo->rulesTakenOver == program->memo->rules.size());
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  // A default outside the range is a finding of the declaration, which leaves the range unknown
+  // to its uses: those are resolved again.
+  text.replace(text.find("attr float power (0, 2, 0.75)"), 29, "attr float power (0, 2, 7)");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  CHECK(program->memo->rulesTakenOver < program->memo->rules.size());
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+  text.replace(text.find("attr float power (0, 2, 7)"), 26, "attr float power (0, 2, 0.5)");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+  CHECK(program->memo->rulesTakenOver < program->memo->rules.size());
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
   // Facts taken over after patches still land where their rules are now.
   text.insert(text.find("R30 ->"), "R99 -> render(Body);\n");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);

@@ -1,0 +1,555 @@
+// tryPatch(): an edit inside one declaration (a rule body, or an attribute's declaration that
+// keeps its name and type) patches the earlier program instead of analysing it again; see
+// docs/architecture.md, "Patch".
+#include <algorithm>
+
+#include "analysis_internal.h"
+#include "analysis_reuse_support.h"
+#include "passes/pass.h"
+
+namespace mcl::detail {
+
+using namespace reuse;
+
+namespace {
+
+// The kinds of fact (passes/pass.h) in which two resolutions of a rule body differ, as far as the
+// body's edges, renders, snaps, calls and unknown variables tell. (Uses: tryPatch.)
+unsigned changedFacts(const RuleFacts& before, const RuleFacts& after) {
+  auto sameEdges = [](const CallEdge& a, const CallEdge& b) { return a.to == b.to && a.mayBeSkipped == b.mayBeSkipped; };
+  auto sameRenders = [](const RenderSite& a, const RenderSite& b) { return a.model == b.model; };
+  auto sameSnaps = [](const SnapSite& a, const SnapSite& b) {
+    return a.call->model == b.call->model && a.call->rule == b.call->rule && (a.anchorArg == nullptr) == (b.anchorArg == nullptr) &&
+           (!a.anchorArg || a.anchorArg->member == b.anchorArg->member);
+  };
+  auto sameCalls = [](const CallSite& a, const CallSite& b) {
+    return a.call->rule == b.call->rule && a.call->model == b.call->model && a.call->overload == b.call->overload;
+  };
+  auto same = [](const auto& a, const auto& b, auto equal) { return std::equal(a.begin(), a.end(), b.begin(), b.end(), equal); };
+  unsigned changed = 0;
+  // An unknown variable keeps every attribute from being "never used" (MCL103).
+  if ((before.unknownVariables > 0) != (after.unknownVariables > 0)) changed |= kUsePresence;
+  if (!same(before.edges, after.edges, sameEdges) || !same(before.calls, after.calls, sameCalls)) changed |= kCallGraph;
+  if (!same(before.renders, after.renders, sameRenders)) changed |= kRenders;
+  if (!same(before.snaps, after.snaps, sameSnaps)) changed |= kSnaps;
+  return changed;
+}
+
+}  // namespace
+
+// What tryPatch() works with, from the checks to the commit. The edited declaration is a rule or
+// an attribute; the bodies resolved again are that rule, or the rules that use that attribute
+// (what resolution reads of an attribute is read through a use).
+struct Analyzer::Patch {
+  Patch(Program& earlier, AnalysisMemo& memo) : before(earlier), old(memo) {}
+  Program& before;
+  AnalysisMemo& old;
+  ast::Decl* fresh = nullptr;     // the edited declaration as parsed now
+  ast::Decl* replaced = nullptr;  // the declaration it replaces, in the earlier program
+  SymbolId declared = kNoSymbol;  // their symbol
+  TextRange was, now;       // the edited declaration's range before and after the edit
+  std::int64_t delta = 0;   // how far everything after it moves
+  bool syntaxErrors = false;  // before or after, in the edited rule
+  struct Body {
+    ast::RuleDecl* rule = nullptr;  // as it is now (the fresh rule, or a rule taken over)
+    RuleFacts* oldFacts = nullptr;
+    SymbolId symbol = kNoSymbol;
+    TextRange was;                  // where it was in the earlier text
+    std::size_t findingsInside = 0;  // its earlier findings (replaced)
+    std::vector<CallSite> oldCalls;
+    RuleFacts facts;                 // of its new resolution
+  };
+  std::vector<Body> bodies;  // in source order
+  std::vector<TextRange> replacedRanges;  // the edited declaration's and every body's, earlier text, in order
+  // An edited attribute: what it was, and the findings of its declaration now.
+  Symbol attributeBefore;
+  bool unknownRangeBefore = false;
+  std::vector<Diagnostic> declarationFindings;
+  std::vector<bool> rerun;         // by check pass: runs again after the patch
+  bool anyRerun = false;
+  std::vector<Diagnostic> parseFindings;
+  std::vector<std::uint32_t> newUses;   // by symbol: uses the new bodies added
+  // Whether `at` (earlier text) lies in the edited declaration or in a body resolved again.
+  bool inReplaced(const SourceLocation& at) const {
+    auto it = std::upper_bound(replacedRanges.begin(), replacedRanges.end(), at.range.begin,
+                               [](std::uint32_t offset, const TextRange& r) { return offset < r.begin; });
+    return it != replacedRanges.begin() && inside(at, 0, *std::prev(it));
+  }
+  Body* bodyHolding(const SourceLocation& at) {
+    auto it = std::upper_bound(bodies.begin(), bodies.end(), at.range.begin,
+                               [](std::uint32_t offset, const Body& b) { return offset < b.was.begin; });
+    return it != bodies.begin() && inside(at, 0, std::prev(it)->was) ? &*std::prev(it) : nullptr;
+  }
+};
+
+bool Analyzer::tryPatch() {
+  Patch p(*earlier_, *earlier_->memo);
+  if (!patchApplies(p)) return false;
+  resolvePatchedRule(p);
+  bool local = suggestionsMade_ < suggestionLimit();
+  for (const auto& body : p.bodies) local = local && factsInside(body.facts, 0, body.rule->range);
+  if (!local) {
+    undoPatch(p);
+    return false;
+  }
+  commitPatchedFindings(p);
+  commitPatchedPositions(p);
+  commitPatchedMemo(p);
+  return true;
+}
+
+bool Analyzer::patchApplies(Patch& p) {
+  Program& before = p.before;
+  AnalysisMemo& old = p.old;
+  if (!old.patchable || !onlyFreshDecl_ || before.files.size() != 1 || before.trees.size() != 1 ||
+      before.trees[0].decls.size() != 1 || before.trees[0].decls[0]->kind != onlyFreshDecl_->kind ||
+      old.models != options_.models || old.maxDiagnosticsPerFile != options_.maxDiagnosticsPerFile ||
+      old.paths.confine != options_.paths.confine || old.paths.allowedRoots != options_.paths.allowedRoots ||
+      before.files[0]->path != program_.files[0]->path)
+    return false;
+  const bool rule = onlyFreshDecl_->kind == ast::DeclKind::Rule;
+  if (!rule && onlyFreshDecl_->kind != ast::DeclKind::Attr) return false;
+  p.fresh = onlyFreshDecl_;
+  p.replaced = before.trees[0].decls[0].get();
+  p.declared = before.lookup(rule ? SymbolKind::Rule : SymbolKind::Attribute, p.replaced->name);
+  if (p.fresh->name != p.replaced->name || p.declared == kNoSymbol || before.symbols[p.declared].decl != p.replaced)
+    return false;
+  // The edit lies inside the declaration, or in the space or comments before it in its chunk (it
+  // moved whole): before it nothing moved, after it everything by `delta`.
+  const TextRange was = p.was = p.replaced->range, now = p.now = p.fresh->range;
+  p.delta = std::int64_t(program_.files[0]->text.size()) - std::int64_t(before.files[0]->text.size());
+  const std::int64_t moved = std::int64_t(now.begin) - std::int64_t(was.begin);
+  TextRange nameNow = p.replaced->nameRange;
+  if (moved != 0) shift(nameNow, p.delta);
+  if ((moved != 0 && moved != p.delta) || std::int64_t(now.end) != std::int64_t(was.end) + p.delta ||
+      p.fresh->nameRange != nameNow)
+    return false;
+  // Part metadata must be the very descriptions the earlier analysis used, of the same files: a
+  // path without an extension names another file once a part of another format appears.
+  for (const Symbol& s : before.symbols) {
+    if (s.kind != SymbolKind::Model || s.resolvedPath.empty() || !options_.models) continue;
+    if (options_.models->describe(s.resolvedPath) != s.info) return false;
+    const auto* decl = static_cast<const ast::ModelDecl*>(s.decl);
+    const std::string& written = decl->path;
+    if (written.substr(written.rfind('/') + 1).find('.') == std::string::npos &&
+        options_.models->locate(s.resolvedPath.substr(0, s.resolvedPath.rfind('.'))) != s.resolvedPath)
+      return false;
+  }
+  if (rule) {
+    auto* fresh = static_cast<ast::RuleDecl*>(p.fresh);
+    RuleFacts* facts = old.factsOf(static_cast<const ast::RuleDecl&>(*p.replaced));
+    if (!facts || !facts->local || usesParameters(*fresh) ||
+        usesParameters(static_cast<const ast::RuleDecl&>(*p.replaced)))
+      return false;
+    p.bodies.push_back({fresh, facts, p.declared, was, 0, {}, {}});
+  } else if (!bodiesUsingAttribute(p)) {
+    return false;
+  }
+  p.replacedRanges.push_back(was);
+  for (const auto& body : p.bodies)
+    if (body.was != was) p.replacedRanges.push_back(body.was);
+  std::sort(p.replacedRanges.begin(), p.replacedRanges.end(), [](const TextRange& a, const TextRange& b) { return a.begin < b.begin; });
+  return findingsAllowPatch(p);
+}
+
+bool Analyzer::bodiesUsingAttribute(Patch& p) {
+  // A redeclared size keeps its built-in range where the declaration gives none, and a syntax
+  // error anywhere makes names in broken text count as used: those take the whole analysis.
+  const auto& attr = static_cast<const ast::AttrDecl&>(*p.fresh);
+  const Symbol& symbol = p.before.symbols[p.declared];
+  // A changed type may change which overload a call takes, which the facts compared below do
+  // not show for a body resolved again in place: that too takes the whole analysis.
+  // An enum's values are what its comparisons resolve against: a changed list re-resolves them all.
+  if (isBuiltinSize(attr.name) || symbol.origin != AttrOrigin::Declared || symbol.type != attr.type ||
+      attr.type == ast::AttrType::Enum || !program_.diagnostics.empty())
+    return false;
+  for (const Diagnostic& d : p.before.diagnostics)
+    if (hasCode(d, codes::SyntaxError)) return false;
+  const auto& decls = program_.trees[0].decls;
+  for (const SourceLocation& use : symbol.uses) {
+    if (use.file != 0) return false;
+    std::uint32_t at = use.range.begin;
+    if (at >= p.was.end) at = static_cast<std::uint32_t>(at + p.delta);
+    auto it = std::upper_bound(decls.begin(), decls.end(), at,
+                               [](std::uint32_t offset, const std::unique_ptr<ast::Decl>& d) { return offset < d->range.begin; });
+    if (it == decls.begin() || (*std::prev(it))->kind != ast::DeclKind::Rule) return false;
+    auto* rule = static_cast<ast::RuleDecl*>(std::prev(it)->get());
+    if (!p.bodies.empty() && p.bodies.back().rule == rule) continue;  // uses are in source order
+    RuleFacts* facts = p.old.factsOf(*rule);
+    if (!facts || !facts->local || !rule->range.touches(at) || usesParameters(*rule)) return false;
+    TextRange wasAt = rule->range;
+    if (wasAt.begin >= p.now.end) shift(wasAt, -p.delta);
+    p.bodies.push_back({rule, facts, facts->symbol, wasAt, 0, {}, {}});
+  }
+  return true;
+}
+
+bool Analyzer::findingsAllowPatch(Patch& p) {
+  // Findings in a replaced body must be its own (they are replaced); no other may point into one.
+  // Syntax errors (MCL001, with their notes) may lie only in the edited rule, before and after:
+  // they change what the passes read (a broken rule may render anything, names in its text
+  // count as used), so those run again.
+  const TextRange was = p.was, now = p.now;
+  const bool rule = p.fresh->kind == ast::DeclKind::Rule;
+  p.syntaxErrors = !program_.diagnostics.empty();
+  auto insideWith = [](const Diagnostic& d, const TextRange& range) {
+    if (!inside(d.where, 0, range)) return false;
+    for (const auto& n : d.notes)
+      if (n.where.file != kNoFile && !inside(n.where, 0, range)) return false;
+    return true;
+  };
+  for (const Diagnostic& d : program_.diagnostics)
+    if (!insideWith(d, now)) return false;
+  for (const Diagnostic& d : p.before.diagnostics)
+    if (hasCode(d, codes::SyntaxError)) {
+      if (!insideWith(d, was)) return false;
+      p.syntaxErrors = true;
+    }
+  auto pointsInto = [&](const Diagnostic& d, const TextRange& range) {
+    if (overlaps(d.where, 0, range) || inside(d.where, 0, range)) return true;
+    for (const auto& n : d.notes)
+      if (overlaps(n.where, 0, range)) return true;
+    for (const auto& f : d.fixes)
+      for (const auto& e : f.edits)
+        if (overlaps(e.where, 0, range)) return true;
+    return false;
+  };
+  auto pointsIntoReplaced = [&](const Diagnostic& d) {
+    for (const TextRange& range : p.replacedRanges)
+      if (pointsInto(d, range)) return true;
+    return false;
+  };
+  // A check pass whose finding points into the edited declaration runs again (the finding may
+  // have moved with the edit); so does one that reads a kind of fact a new body changed
+  // (resolvePatchedRule). Bodies resolved again without an edit keep their text: their pass
+  // findings move with it.
+  const std::vector<Pass>& passes = checkPasses();
+  p.rerun.assign(passes.size(), false);
+  for (const Diagnostic& d : p.before.diagnostics) {
+    if (const Pass* pass = checkPassOf(d.code)) {
+      if (pointsInto(d, was)) p.rerun[static_cast<std::size_t>(pass - passes.data())] = true;
+      continue;
+    }
+    if (hasCode(d, codes::SyntaxError) && inside(d.where, 0, was)) continue;  // the parser's, not the body's
+    if (!rule && inside(d.where, 0, was)) continue;  // the attribute declaration's own: checked again
+    Patch::Body* body = p.bodyHolding(d.where);
+    if (body) ++body->findingsInside;
+    else if (pointsIntoReplaced(d)) return false;
+  }
+  for (const auto& body : p.bodies)
+    if (body.findingsInside != body.oldFacts->diagnostics.size()) return false;
+  return true;
+}
+
+void Analyzer::resolvePatchedRule(Patch& p) {
+  // Resolve the new bodies against the earlier symbol table, recording what they add.
+  Program& before = p.before;
+  AnalysisMemo& old = p.old;
+  program_.symbols = std::move(before.symbols);
+  for (int k = 0; k < 3; ++k) {
+    program_.symbolsByName[k] = std::move(before.symbolsByName[k]);
+    namesByKind_[k] = old.namesByKind[k];  // the same symbol table
+  }
+  program_.callsOf = std::move(before.callsOf);
+  program_.start = before.start;
+  facts_.startIsValid = old.startIsValid;
+  facts_.allModelsLoaded = old.allModelsLoaded;
+  unknownRange_ = old.unknownRange;
+  suggestionsMade_ = old.suggestions;
+  for (const auto& body : p.bodies) suggestionsMade_ -= body.oldFacts->suggestions;
+  facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
+  for (const Symbol& s : program_.symbols)
+    if (s.kind == SymbolKind::Model && s.info && s.info->status == ModelInfo::Status::Ok)
+      facts_.knownShapeKeys.insert(s.info->shapeKeys.begin(), s.info->shapeKeys.end());
+  p.parseFindings = std::move(program_.diagnostics);
+  program_.diagnostics.clear();
+  collectBrokenDeclarations();
+  if (p.fresh->kind == ast::DeclKind::Attr) {
+    redeclarePatchedAttribute(p);
+    // A body reads of an attribute its type and interval (attributeValue), not its default: a
+    // default typed leaves every body using it as it was, and none is resolved again.
+    if (usersReadTheSame(p)) {
+      for (const auto& body : p.bodies) suggestionsMade_ += body.oldFacts->suggestions;
+      p.bodies.clear();
+      p.replacedRanges.assign(1, p.was);
+    }
+  }
+  for (auto& body : p.bodies)
+    if (body.symbol != kNoSymbol) {
+      body.oldCalls = std::move(program_.callsOf[body.symbol]);
+      program_.callsOf[body.symbol].clear();
+    }
+  unsigned changed = p.syntaxErrors ? kSyntax : 0u;  // a broken rule may render anything, names in its text count as used
+  for (auto& body : p.bodies) {
+    if (body.rule != p.fresh) clearResolution(*body.rule);  // taken over with its earlier resolution
+    RuleFacts& facts = body.facts;
+    const std::size_t suggestions = suggestionsMade_, unknownVariables = facts_.unknownVariables;
+    recordingUses_ = &facts.uses;
+    resolveRuleBody(0, *body.rule, body.symbol);
+    recordingUses_ = nullptr;
+    facts.diagnostics = std::move(program_.diagnostics);
+    program_.diagnostics.clear();
+    if (body.symbol != kNoSymbol) facts.calls = program_.callsOf[body.symbol];
+    facts.edges = std::move(facts_.edges);
+    facts.renders = std::move(facts_.renders);
+    facts.snaps = std::move(facts_.snaps);
+    facts.anchors = std::move(facts_.anchorUses);
+    facts_.edges.clear();
+    facts_.renders.clear();
+    facts_.snaps.clear();
+    facts_.anchorUses.clear();
+    facts.suggestions = suggestionsMade_ - suggestions;
+    facts.unknownVariables = facts_.unknownVariables - unknownVariables;
+    changed |= changedFacts(*body.oldFacts, facts);
+  }
+
+  // What changed, by kind of fact; each pass that reads one of them runs again after the patch,
+  // the others keep their findings (moved with the text).
+  std::vector<std::int32_t> useChange(program_.symbols.size(), 0);
+  p.newUses.assign(program_.symbols.size(), 0);
+  for (const auto& body : p.bodies) {
+    for (const auto& use : body.oldFacts->uses) --useChange[use.first];
+    for (const auto& use : body.facts.uses) {
+      ++useChange[use.first];
+      ++p.newUses[use.first];
+    }
+  }
+  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    if (useChange[id] == 0) continue;
+    changed |= kUses;
+    const std::int64_t usesBefore = std::int64_t(program_.symbols[id].uses.size()) - p.newUses[id];
+    if ((usesBefore > 0) != (usesBefore + useChange[id] > 0)) changed |= kUsePresence;
+  }
+  const std::vector<Pass>& passes = checkPasses();
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    p.rerun[i] = p.rerun[i] || (passes[i].reads & changed) != 0;
+    p.anyRerun = p.anyRerun || p.rerun[i];
+  }
+}
+
+void Analyzer::redeclarePatchedAttribute(Patch& p) {
+  // What declareAttribute() sets for a declared attribute, read from the new declaration; the
+  // rules using it are resolved again after this.
+  auto& decl = static_cast<ast::AttrDecl&>(*p.fresh);
+  Symbol& symbol = program_.symbols[p.declared];
+  p.attributeBefore.type = symbol.type;
+  p.attributeBefore.hasRange = symbol.hasRange;
+  p.attributeBefore.min = symbol.min;
+  p.attributeBefore.max = symbol.max;
+  p.attributeBefore.defaultValue = symbol.defaultValue;
+  p.attributeBefore.decl = symbol.decl;
+  p.attributeBefore.definition = symbol.definition;
+  p.unknownRangeBefore = p.declared < unknownRange_.size() && unknownRange_[p.declared];
+  symbol.definition = {0, decl.nameRange};
+  symbol.decl = &decl;
+  validateAttribute(0, decl, symbol);
+  const bool unknown = symbol.type != ast::AttrType::Bool && !program_.diagnostics.empty();
+  if (unknown || p.unknownRangeBefore) {
+    if (unknownRange_.size() <= p.declared) unknownRange_.resize(p.declared + 1);
+    unknownRange_[p.declared] = unknown;
+  }
+  p.declarationFindings = std::move(program_.diagnostics);
+  program_.diagnostics.clear();
+}
+
+bool Analyzer::usersReadTheSame(const Patch& p) const {
+  const Symbol& now = program_.symbols[p.declared];
+  const Symbol& was = p.attributeBefore;
+  const bool unknownNow = p.declared < unknownRange_.size() && unknownRange_[p.declared];
+  return now.type == was.type && now.hasRange == was.hasRange && now.min == was.min && now.max == was.max &&
+         unknownNow == p.unknownRangeBefore;
+}
+
+void Analyzer::undoPatch(Patch& p) {
+  // The earlier program gets its tables back as they were; the full analysis follows.
+  Program& before = p.before;
+  program_.diagnostics = std::move(p.parseFindings);
+  facts_.brokenDeclarations.clear();
+  for (auto body = p.bodies.rbegin(); body != p.bodies.rend(); ++body) {
+    for (auto it = body->facts.uses.rbegin(); it != body->facts.uses.rend(); ++it) program_.symbols[it->first].uses.pop_back();
+    if (body->symbol != kNoSymbol) program_.callsOf[body->symbol] = std::move(body->oldCalls);
+    // Its tree now holds the new resolution, not the one its earlier facts describe.
+    if (body->rule != p.fresh) {
+      clearResolution(*body->rule);
+      body->oldFacts->reusable = false;
+    }
+  }
+  if (p.fresh->kind == ast::DeclKind::Attr) {
+    Symbol& symbol = program_.symbols[p.declared];
+    symbol.type = p.attributeBefore.type;
+    symbol.hasRange = p.attributeBefore.hasRange;
+    symbol.min = p.attributeBefore.min;
+    symbol.max = p.attributeBefore.max;
+    symbol.defaultValue = p.attributeBefore.defaultValue;
+    symbol.decl = p.attributeBefore.decl;
+    symbol.definition = p.attributeBefore.definition;
+  }
+  before.symbols = std::move(program_.symbols);
+  for (int k = 0; k < 3; ++k) before.symbolsByName[k] = std::move(program_.symbolsByName[k]);
+  before.callsOf = std::move(program_.callsOf);
+  program_.symbols.clear();
+  program_.callsOf.clear();
+  for (int k = 0; k < 3; ++k) {
+    program_.symbolsByName[k].clear();
+    namesByKind_[k].reset();
+  }
+  program_.start = kNoSymbol;
+  unknownRange_.clear();
+  suggestionsMade_ = 0;
+  std::vector<std::vector<TextRange>> syntaxErrors = std::move(facts_.syntaxErrors);  // the parse's, kept
+  facts_ = Facts();
+  facts_.syntaxErrors = std::move(syntaxErrors);
+  clearResolution(*p.fresh);
+}
+
+void Analyzer::commitPatchedFindings(Patch& p) {
+  // Everything after the edited declaration moves by `delta`; the replaced bodies' and
+  // declaration's own findings and those of the passes that run again are dropped.
+  const std::vector<Pass>& passes = checkPasses();
+  std::vector<Diagnostic> diagnostics;
+  diagnostics.reserve(p.before.diagnostics.size() + p.declarationFindings.size() + p.parseFindings.size());
+  for (Diagnostic& d : p.before.diagnostics) {
+    const Pass* pass = checkPassOf(d.code);
+    if (pass ? p.rerun[static_cast<std::size_t>(pass - passes.data())] : p.inReplaced(d.where)) continue;
+    moveAfter(p, d.where);
+    for (auto& n : d.notes) moveAfter(p, n.where);
+    for (auto& f : d.fixes)
+      for (auto& e : f.edits) moveAfter(p, e.where);
+    diagnostics.push_back(std::move(d));
+  }
+  for (Diagnostic& d : p.parseFindings) diagnostics.push_back(std::move(d));
+  for (Diagnostic& d : p.declarationFindings) diagnostics.push_back(std::move(d));
+  for (const auto& body : p.bodies)
+    for (const Diagnostic& d : body.facts.diagnostics) diagnostics.push_back(d);
+  program_.diagnostics = std::move(diagnostics);
+}
+
+void Analyzer::moveAfter(const Patch& p, SourceLocation& at) {
+  if (at.file == 0 && at.range.begin >= p.was.end) shift(at.range, p.delta);
+}
+
+void Analyzer::commitPatchedPositions(Patch& p) {
+  // The symbols whose uses the replaced bodies held, earlier or now; every other symbol's uses
+  // only move.
+  std::vector<bool> touched(program_.symbols.size(), false);
+  for (const auto& body : p.bodies) {
+    for (const auto& use : body.oldFacts->uses) touched[use.first] = true;
+    for (const auto& use : body.facts.uses) touched[use.first] = true;
+  }
+  auto inOrder = [](const SourceLocation& a, const SourceLocation& b) {
+    return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
+  };
+  std::vector<SourceLocation> kept, added;
+  for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    Symbol& s = program_.symbols[id];
+    if (id == p.declared) {
+      s.decl = p.fresh;
+      s.definition.range = p.fresh->nameRange;
+    } else {
+      moveAfter(p, s.definition);
+    }
+    auto& uses = s.uses;
+    if (!touched[id]) {
+      for (auto& use : uses)
+        if (use.file == 0 && use.range.begin >= p.was.end) shift(use.range, p.delta);
+      continue;
+    }
+    // The earlier uses outside the replaced bodies, moved, merged with the bodies' new ones (a
+    // model rendered by every rule has as many uses as there are rules: no sort of them all).
+    const auto firstAdded = uses.end() - static_cast<std::ptrdiff_t>(p.newUses[id]);
+    kept.clear();
+    std::size_t range = 0;  // the replaced ranges are in order, as are the uses
+    for (auto use = uses.begin(); use != firstAdded; ++use) {
+      const auto& ranges = p.replacedRanges;
+      while (range < ranges.size() && ranges[range].end <= use->range.begin) ++range;
+      if (range < ranges.size() && inside(*use, 0, ranges[range])) continue;
+      kept.push_back(*use);
+      moveAfter(p, kept.back());
+    }
+    added.assign(firstAdded, uses.end());
+    if (!std::is_sorted(added.begin(), added.end(), inOrder)) std::stable_sort(added.begin(), added.end(), inOrder);
+    uses.resize(kept.size() + added.size());
+    std::merge(kept.begin(), kept.end(), added.begin(), added.end(), uses.begin(), inOrder);
+  }
+
+  program_.startDecl = p.before.startDecl;
+  // Program::reachable is the graph pass's; it stays when that pass does not run again.
+  const std::vector<Pass>& passes = checkPasses();
+  for (std::size_t i = 0; i < passes.size(); ++i)
+    if (passes[i].run == runGraphPass && !p.rerun[i]) program_.reachable = std::move(p.before.reachable);
+  // Anchors in source order: the earlier ones outside the replaced bodies, moved, and theirs now.
+  std::vector<Program::AnchorRef> anchors;
+  anchors.reserve(p.before.anchorRefs.size());
+  for (auto& ref : p.before.anchorRefs) {
+    SourceLocation at{ref.file, ref.range};
+    if (p.inReplaced(at)) continue;
+    moveAfter(p, at);
+    ref.range = at.range;
+    anchors.push_back(std::move(ref));
+  }
+  for (const auto& body : p.bodies)
+    for (const auto& use : body.facts.anchors) anchors.push_back({use.range, use.model, use.anchor, use.file});
+  auto anchorOrder = [](const Program::AnchorRef& a, const Program::AnchorRef& b) {
+    return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
+  };
+  if (!std::is_sorted(anchors.begin(), anchors.end(), anchorOrder)) std::stable_sort(anchors.begin(), anchors.end(), anchorOrder);
+  program_.anchorRefs = std::move(anchors);
+  std::vector<std::pair<SymbolId, SourceLocation>> newNames;
+  for (const auto& body : p.bodies) newNames.insert(newNames.end(), body.facts.uses.begin(), body.facts.uses.end());
+  program_.takePositionsOver(p.before, p.replacedRanges, p.was.end, p.delta, p.declared, newNames);
+}
+
+void Analyzer::commitPatchedMemo(Patch& p) {
+  // Every rule keeps its facts (positions fixed when next taken over), the replaced bodies anew.
+  memo_->rules = std::move(p.old.rules);
+  for (auto& kept : memo_->rules) kept.takenOver = false;
+  for (auto& body : p.bodies) {
+    RuleFacts& facts = body.facts;
+    facts.local = true;
+    facts.reusable = !facts_.overlapsSyntaxError(0, body.rule->range);
+    facts.recordedAt = body.rule->range.begin;
+    facts.symbol = body.symbol;
+    const std::uint32_t slot = body.rule == p.fresh ? static_cast<ast::RuleDecl*>(p.replaced)->factsSlot : body.rule->factsSlot;
+    facts.rule = body.rule;
+    body.rule->factsSlot = slot;
+    memo_->rules[slot] = std::move(facts);
+  }
+  memo_->rulesTakenOver = memo_->rules.size() - p.bodies.size();
+
+  // Passes that read the bodies' graph facts read every rule's edges, renders and snaps in
+  // declaration order, as the full analysis adds them; their findings point at the syntax tree,
+  // which is current. (The naming pass, say, reads only the symbols.)
+  if (passesRead(p.rerun, kCallGraph | kRenders | kSnaps | kUsePresence)) {
+    facts_.edges.clear();
+    facts_.renders.clear();
+    facts_.snaps.clear();
+    facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
+    facts_.unknownVariables = 0;
+    for (const auto& decl : program_.trees[0].decls) {
+      if (decl->kind != ast::DeclKind::Rule) continue;
+      const RuleFacts* kept = memo_->factsOf(static_cast<const ast::RuleDecl&>(*decl));
+      if (!kept) continue;
+      append(facts_.edges, kept->edges);
+      append(facts_.renders, kept->renders);
+      for (const auto& render : kept->renders)
+        if (render.model != kNoSymbol) ++facts_.renderCountOfModel[render.model];
+      append(facts_.snaps, kept->snaps);
+      facts_.unknownVariables += kept->unknownVariables;
+    }
+  }
+  if (p.anyRerun) runPasses(p.rerun);
+  sortDiagnostics(program_.diagnostics);
+  capFindings();
+  memo_->startIsValid = facts_.startIsValid;
+  memo_->allModelsLoaded = facts_.allModelsLoaded;
+  memo_->unknownRange = unknownRange_;
+  memo_->models = options_.models;
+  for (int k = 0; k < 3; ++k) memo_->namesByKind[k] = namesByKind_[k];
+  memo_->suggestions = suggestionsMade_;
+  memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
+  memo_->paths = options_.paths;
+  memo_->patchable = patchable();
+  memo_->patched = true;
+}
+
+}  // namespace mcl::detail
