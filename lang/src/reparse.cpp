@@ -10,36 +10,49 @@ namespace {
 
 using parser_detail::ChunkResult;
 
-// Moves every range of a declaration by `delta` (a reused declaration in its new place).
-// Iterative: a chain `a + b + c …` nests as deep as it is long.
-void shiftRange(TextRange& r, std::int64_t delta) {
-  if (r.begin == 0 && r.end == 0) return;  // a range the node does not have (no name, no arguments)
-  r.begin = static_cast<std::uint32_t>(r.begin + delta);
-  r.end = static_cast<std::uint32_t>(r.end + delta);
+// Moves every range of a declaration by `delta` (a reused declaration in its new place). Every
+// declaration after an edit moves, so this runs over most of the file on every keystroke: the
+// delta is added modulo 2^32 (a negative one as its two's complement), without branches.
+void shiftRange(TextRange& r, std::uint32_t delta) {
+  const std::uint32_t by = (r.begin | r.end) != 0 ? delta : 0u;  // {0, 0}: a range the node does not have
+  r.begin += by;
+  r.end += by;
 }
-void shiftExprs(std::vector<ast::Expr*>& pending, std::int64_t delta) {
-  while (!pending.empty()) {
-    ast::Expr* e = pending.back();
-    pending.pop_back();
-    shiftRange(e->range, delta);
-    shiftRange(e->nameRange, delta);
-    shiftRange(e->memberRange, delta);
-    shiftRange(e->opRange, delta);
-    for (auto& child : e->operands)
-      if (child) pending.push_back(child.get());
+
+// Recursive to a bounded depth; deeper operands wait in `deeper` (a chain `a + b + c …` nests as
+// deep as it is long).
+constexpr unsigned kShiftRecursion = 32;
+void shiftExpr(ast::Expr& e, std::uint32_t delta, unsigned depth, std::vector<ast::Expr*>& deeper) {
+  shiftRange(e.range, delta);
+  shiftRange(e.nameRange, delta);
+  shiftRange(e.memberRange, delta);
+  shiftRange(e.opRange, delta);
+  for (auto& child : e.operands) {
+    if (!child) continue;
+    if (depth < kShiftRecursion) shiftExpr(*child, delta, depth + 1, deeper);
+    else deeper.push_back(child.get());
   }
 }
-void shiftBranch(ast::Branch& b, std::int64_t delta, std::vector<ast::Expr*>& pending) {
+void shiftExpr(ast::Expr& root, std::uint32_t delta, std::vector<ast::Expr*>& deeper) {
+  shiftExpr(root, delta, 0, deeper);
+  while (!deeper.empty()) {
+    ast::Expr* e = deeper.back();
+    deeper.pop_back();
+    shiftExpr(*e, delta, 0, deeper);
+  }
+}
+void shiftBranch(ast::Branch& b, std::uint32_t delta, std::vector<ast::Expr*>& deeper) {
   shiftRange(b.range, delta);
   shiftRange(b.call.range, delta);
   shiftRange(b.call.calleeRange, delta);
   shiftRange(b.call.argsRange, delta);
   for (auto& a : b.call.args)
-    if (a) pending.push_back(a.get());
-  if (b.quantity) pending.push_back(b.quantity.get());
+    if (a) shiftExpr(*a, delta, deeper);
+  if (b.quantity) shiftExpr(*b.quantity, delta, deeper);
 }
-void shiftDecl(ast::Decl& decl, std::int64_t delta, std::vector<ast::Expr*>& pending) {
-  if (delta == 0) return;
+void shiftDecl(ast::Decl& decl, std::int64_t signedDelta, std::vector<ast::Expr*>& deeper) {
+  if (signedDelta == 0) return;
+  const auto delta = static_cast<std::uint32_t>(signedDelta);
   shiftRange(decl.range, delta);
   shiftRange(decl.nameRange, delta);
   switch (decl.kind) {
@@ -49,8 +62,8 @@ void shiftDecl(ast::Decl& decl, std::int64_t delta, std::vector<ast::Expr*>& pen
       shiftRange(a.argsRange, delta);
       shiftRange(a.assignRange, delta);
       for (auto& arg : a.args)
-        if (arg) pending.push_back(arg.get());
-      if (a.assigned) pending.push_back(a.assigned.get());
+        if (arg) shiftExpr(*arg, delta, deeper);
+      if (a.assigned) shiftExpr(*a.assigned, delta, deeper);
       break;
     }
     case ast::DeclKind::Model: shiftRange(static_cast<ast::ModelDecl&>(decl).pathRange, delta); break;
@@ -67,14 +80,13 @@ void shiftDecl(ast::Decl& decl, std::int64_t delta, std::vector<ast::Expr*>& pen
       }
       for (auto& item : r.items) {
         shiftRange(item.range, delta);
-        if (item.condition) pending.push_back(item.condition.get());
-        shiftBranch(item.then, delta, pending);
-        if (item.otherwise) shiftBranch(*item.otherwise, delta, pending);
+        if (item.condition) shiftExpr(*item.condition, delta, deeper);
+        shiftBranch(item.then, delta, deeper);
+        if (item.otherwise) shiftBranch(*item.otherwise, delta, deeper);
       }
       break;
     }
   }
-  shiftExprs(pending, delta);
 }
 
 }  // namespace
@@ -114,20 +126,20 @@ ParseResult reparse(FileId file, std::string_view text, EarlierParse earlier, co
   result.chunks.reserve(m);
   result.tree.decls.reserve(earlier.tree->decls.size() + 1);
   result.tree.comments.reserve(earlier.tree->comments.size() + 1);
-  std::vector<ast::Expr*> pending;  // shiftDecl's work list, reused
+  std::vector<ast::Expr*> deeper;  // shiftDecl's work list, reused
   auto take = [&](std::size_t old, TextRange now) {
     const std::int64_t delta = static_cast<std::int64_t>(now.begin) - before[old].range.begin;
     for (std::size_t d = firstDecl[old]; d < firstDecl[old + 1]; ++d) {
       auto& decl = earlier.tree->decls[d];
       if (!decl || decl->range.begin >= before[old].range.end) continue;
-      shiftDecl(*decl, delta, pending);
+      shiftDecl(*decl, delta, deeper);
       result.reused.push_back({decl.get(), delta});
       result.tree.decls.push_back(std::move(decl));
     }
     for (std::size_t c = firstComment[old]; c < firstComment[old + 1]; ++c) {
       ast::Comment comment = earlier.tree->comments[c];
       if (comment.range.begin >= before[old].range.end) continue;
-      shiftRange(comment.range, delta);
+      shiftRange(comment.range, static_cast<std::uint32_t>(delta));
       result.tree.comments.push_back(comment);
     }
     result.chunks.push_back({now, true});

@@ -46,18 +46,20 @@ enum class VariableRole : std::uint8_t { Unresolved, Attribute, Index, Count, Sh
 inline constexpr std::uint32_t kNoIndex = ~std::uint32_t{0};
 
 struct Expr {
+  // The ranges and the operands first, together: reparse moves every node after an edit, and
+  // then touches one cache line of each instead of three.
   ExprKind kind = ExprKind::Error;
+  UnaryOp unaryOp = UnaryOp::Negate;
+  BinaryOp binaryOp = BinaryOp::Add;
   TextRange range;
+  TextRange nameRange;
+  TextRange memberRange;
+  TextRange opRange;     // the operator token of Unary and Binary
+  std::vector<std::unique_ptr<Expr>> operands;
   double number = 0;     // Number
   bool boolean = false;  // Bool
   std::string name;      // Variable, Name, Anchor (model), Call (function)
-  TextRange nameRange;
   std::string member;    // Anchor (anchor name), ParentField (width|height|length)
-  TextRange memberRange;
-  UnaryOp unaryOp = UnaryOp::Negate;
-  BinaryOp binaryOp = BinaryOp::Add;
-  TextRange opRange;     // the operator token of Unary and Binary
-  std::vector<std::unique_ptr<Expr>> operands;
 
   // Resolved by analysis.
   VariableRole role = VariableRole::Unresolved;
