@@ -156,6 +156,12 @@ if lod:
         "%s µs/vehicle" % fmt(float(chain_us), 1), "CPU time, median of %s rounds of %s; cv %s %%" % (rounds, count, cv),
         "plain generation in the same rounds", "%s µs/vehicle" % fmt(float(plain_us), 1), "%s×" % ratio,
         float(ratio) <= 3.0)
+wear = re.search(r"wear: +([\d.]+) vehicles/s per CPU second at wear 0, +([\d.]+) at wear 1: wear costs ([\d.]+)x", gen_text)
+if wear:
+    plain_rate, worn_rate, ratio = wear.groups()
+    row("Procedural wear (`--set wear=1`, generate + write): ≤ 2× a plain generation",
+        "%s vehicles/s" % fmt(float(worn_rate)), "per CPU second", "the same vehicles at wear 0",
+        "%s vehicles/s" % fmt(float(plain_rate)), "%s×" % ratio, float(ratio) <= 2.0)
 mem = re.search(r"peak RSS after 100 vehicles: ([\d.]+) MB, after 10000: ([\d.]+) MB \(ratio ([\d.]+)", gen_text)
 if mem:
     a, z, r = map(float, mem.groups())
