@@ -11,7 +11,7 @@ ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
 if [ -f "$root/vscode-extension/package.json" ]; then
   (cd "$root/vscode-extension" && { [ -d node_modules ] || npm ci --no-audit --no-fund; } && npm test)
 fi
-# Both halves: the sanitized suite, then the fuzz build (clang, ~6 min from scratch on 2 cores)
-# and the fuzz runs (4 targets, one per core: 2 × MCL_FUZZ_SECONDS). docs/hacking.md has the
+# Both halves: the sanitized suite, then the fuzz build (clang, ~4 min from scratch on 2 cores)
+# and the fuzz runs (5 targets, two at a time: 3 × MCL_FUZZ_SECONDS). docs/hacking.md has the
 # measured times and the long run.
 MCL_FUZZ_SECONDS=${MCL_FUZZ_SECONDS:-60} "$root/scripts/sanitize.sh"
