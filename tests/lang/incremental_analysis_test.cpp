@@ -21,6 +21,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// An edit as a user makes it: the first `from` in the text becomes `to`.
+void replaceFirst(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+}
+
 // The check passes the last analysis ran, comma-separated in table order.
 std::string passesRun(const mcl::Program& program) {
   std::string names;
@@ -227,9 +234,7 @@ TEST_CASE("reanalysis equals a fresh analysis after edits of parameters, argumen
   REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
   for (const auto& [from, to] : edits) {
     std::string& text = buffers.files["/p/main.mcl"];
-    const std::size_t at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
+    replaceFirst(text, from, to);
     incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
     INFO(text);
     REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));
@@ -260,9 +265,7 @@ TEST_CASE("reanalysis follows what callers pass to parameters into the bodies ta
   CHECK(has(*incremental, "MCL104"));  // size in [2, 3]: always > 1
   for (const auto& [from, to] : edits) {
     std::string& text = buffers.files["/p/main.mcl"];
-    const std::size_t at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
+    replaceFirst(text, from, to);
     incremental = mcl::reanalyze(incremental.get(), "/p/main.mcl", buffers);
     INFO(text);
     REQUIRE_SAME_AS_FRESH(*incremental, *mcl::analyze("/p/main.mcl", buffers));

@@ -8,6 +8,7 @@
 #include "lsp_client.h"
 #include "mcl/checker/check.h"
 #include "mcl/engine/model_provider.h"
+#include "sanitizers.h"
 #include "mcl/lang/format.h"
 
 using Json = nlohmann::json;
@@ -724,7 +725,7 @@ TEST_CASE("10 000 random edits keep memory flat", "[lsp][server][robustness]") {
   Json fresh = s.client.result("textDocument/documentSymbol", Json{{"textDocument", {{"uri", copyUri}}}});
   CHECK(edited == fresh);
   INFO("resident KiB after 1000 edits: " << baseline << ", after 10000: " << final);
-#if defined(__SANITIZE_ADDRESS__)
+#if MCL_UNDER_ASAN
   // AddressSanitizer keeps freed memory in quarantine, so resident size grows without a leak;
   // LeakSanitizer checks leaks in this build instead.
   WARN("resident KiB after 1000 edits: " << baseline << ", after 10000: " << final << " (not compared under ASan)");

@@ -7,17 +7,9 @@
 #include <unistd.h>
 
 #include "mcl/project/allocator.h"
+#include "sanitizers.h"
 
-// Under AddressSanitizer malloc is the sanitizer's own allocator, which mallopt does not steer.
-#if defined(__SANITIZE_ADDRESS__)
-#define MCL_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MCL_UNDER_ASAN 1
-#endif
-#endif
-
-#if defined(__GLIBC__) && !defined(MCL_UNDER_ASAN)
+#if defined(__GLIBC__) && !MCL_UNDER_ASAN
 TEST_CASE("keepFreedMemoryForReuse serves large blocks from the heap and keeps them when freed", "[allocator]") {
   mcl::project::keepFreedMemoryForReuse();
   // Above glibc's default mmap threshold (128 KiB, raised dynamically by the blocks freed so

@@ -16,17 +16,7 @@
 #include "mcl/engine/generator.h"
 #include "mcl/engine/model_provider.h"
 #include "mcl/lsp/workspace.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define MCL_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define MCL_UNDER_ASAN 1
-#endif
-#endif
-#ifndef MCL_UNDER_ASAN
-#define MCL_UNDER_ASAN 0
-#endif
+#include "sanitizers.h"
 
 using namespace mcl;
 
