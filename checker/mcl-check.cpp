@@ -247,6 +247,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   mcl::project::keepFreedMemoryForReuse();
+  mcl::project::startHeapOnHugePages();
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {

@@ -209,14 +209,14 @@ std::string stringMember(const Json& object, const char* key, const std::string&
 GltfDocument::GltfDocument(std::string_view bytes, std::string path, const LoadLimits& limits)
     : path_(std::move(path)), limits_(limits) {
   parseContainer(bytes);
-  if (!json_.is_object()) fail("the glTF JSON must be an object, not a " + std::string(json_.type_name()));
-  const Json* asset = objectMember(json_, "asset", "the document");
+  if (!json().is_object()) fail("the glTF JSON must be an object, not a " + std::string(json().type_name()));
+  const Json* asset = objectMember(json(), "asset", "the document");
   if (!asset) fail("the document has no 'asset' (is this a glTF file?)");
   const std::string version = stringMember(*asset, "version", "asset");
   if (version.empty()) fail("asset.version is missing");
   if (version.rfind("2.", 0) != 0) fail("asset.version is '" + version + "': only glTF 2.0 is read");
   for (const char* top : {"scenes", "nodes", "meshes", "accessors", "bufferViews", "buffers"})
-    arrayMember(json_, top, "the document");
+    arrayMember(json(), top, "the document");
   checkExtensions();
   checkCommonMembers();
   const std::size_t buffers = array("buffers").size();
@@ -267,7 +267,7 @@ void GltfDocument::parseContainer(std::string_view bytes) {
   }
   if (text.size() >= 3 && std::memcmp(text.data(), "\xEF\xBB\xBF", 3) == 0) text.remove_prefix(3);
   // Most part documents: read at once, nesting bounded as the parser goes.
-  if (parseJsonQuickly(text, json_, kMaxJsonDepth)) return;
+  if (json_.parseQuickly(text, kMaxJsonDepth)) return;
   // Nesting is bounded before anything is built: parts are shallow, hostile files are not. (A
   // scan of our own: nlohmann's parser with a callback costs time quadratic in the elements.)
   int depth = 0;
@@ -286,8 +286,8 @@ void GltfDocument::parseContainer(std::string_view bytes) {
     }
   }
   try {
-    json_ = Json::parse(text.begin(), text.end());
-  } catch (const Json::exception& e) {
+    json_.adopt(nlohmann::ordered_json::parse(text.begin(), text.end()));
+  } catch (const nlohmann::ordered_json::exception& e) {
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." → from "line".
     const std::size_t line = what.find("line ");
@@ -331,7 +331,7 @@ void checkNumbers(const Json& object, const char* key, std::size_t count, const 
 void GltfDocument::checkCommonMembers() const {
   for (const char* top : {"scenes", "nodes", "meshes", "materials", "textures", "images", "samplers", "accessors",
                           "bufferViews", "buffers", "cameras", "skins", "animations"}) {
-    const Json* elements = arrayMember(json_, top, "the document");
+    const Json* elements = arrayMember(json(), top, "the document");
     if (!elements) continue;
     for (std::size_t i = 0; i < elements->size(); ++i) {
       const Json& e = (*elements)[i];
@@ -364,7 +364,7 @@ void GltfDocument::checkCommonMembers() const {
 }
 
 void GltfDocument::checkExtensions() const {
-  if (const Json* required = arrayMember(json_, "extensionsRequired", "the document")) {
+  if (const Json* required = arrayMember(json(), "extensionsRequired", "the document")) {
     for (const Json& e : *required) {
       if (!e.is_string()) fail("extensionsRequired holds a " + std::string(e.type_name()) + ", not a name");
       const std::string name = e.get<std::string>();
@@ -376,9 +376,8 @@ void GltfDocument::checkExtensions() const {
 }
 
 const Json& GltfDocument::array(const char* name) const {
-  static const Json kEmpty = Json::array();
-  auto it = json_.find(name);
-  return it == json_.end() ? kEmpty : *it;
+  auto it = json().find(name);
+  return it == json().end() ? Json::emptyArray() : *it;
 }
 
 const Json& GltfDocument::element(const char* name, std::size_t index, const std::string& where) const {

@@ -9,14 +9,13 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "gltf_json.h"
 #include "mcl/engine/collada.h"  // LoadLimits
 
 namespace mcl::engine::gltf_detail {
 
 // Members keep the file's order: anchors are listed in the order of their colour layers.
-using Json = nlohmann::ordered_json;
+using Json = JsonValue;
 
 // Thrown inside the reader and turned into a LoadError at its entry points; nothing else escapes.
 struct GltfFailure {
@@ -69,7 +68,7 @@ class GltfDocument {
   // the part file (messages, and the folder external buffers are read from).
   GltfDocument(std::string_view bytes, std::string path, const LoadLimits& limits);
 
-  const Json& json() const { return json_; }
+  const Json& json() const { return json_.root(); }
   // The .glb's BIN chunk (empty for .gltf and a .glb without one).
   std::string_view binChunk() const { return binChunk_; }
   const std::string& path() const { return path_; }
@@ -119,7 +118,7 @@ class GltfDocument {
 
   std::string path_;
   LoadLimits limits_;
-  Json json_;
+  JsonDocument json_;  // views of `bytes`, which outlive the document
   std::string_view binChunk_;
   bool hasBinChunk_ = false;
   std::vector<std::string> loaded_;      // decoded data: URIs and external files, by buffer index

@@ -10,16 +10,17 @@ namespace mcl::engine::gltf_materials {
 namespace {
 
 using gltf_detail::fail;
+using gltf_detail::JsonValue;
 using gltf_detail::numberMember;
 using gltf_detail::objectMember;
 
-float unitMember(const Json& object, const char* key, const std::string& where, float fallback) {
+float unitMember(const JsonValue& object, const char* key, const std::string& where, float fallback) {
   return std::clamp(static_cast<float>(numberMember(object, key, where, fallback)), 0.0f, 1.0f);
 }
 
 // `n` numbers of the array `key`, each clamped to [0, 1]; false when the member is absent.
-bool factors(const Json& object, const char* key, const std::string& where, std::size_t n, float* out) {
-  const Json* a = gltf_detail::arrayMember(object, key, where);
+bool factors(const JsonValue& object, const char* key, const std::string& where, std::size_t n, float* out) {
+  const JsonValue* a = gltf_detail::arrayMember(object, key, where);
   if (!a) return false;
   if (a->size() != n) fail(where + "." + key + " has " + std::to_string(a->size()) + " numbers, not " + std::to_string(n));
   for (std::size_t i = 0; i < n; ++i) {
@@ -31,7 +32,7 @@ bool factors(const Json& object, const char* key, const std::string& where, std:
 
 }  // namespace
 
-PartMaterial readMaterial(const Json& json, const std::string& where) {
+PartMaterial readMaterial(const JsonValue& json, const std::string& where) {
   if (!json.is_object()) fail(where + " must be an object");
   PartMaterial out;
   Material& m = out.material;
@@ -39,7 +40,7 @@ PartMaterial readMaterial(const Json& json, const std::string& where) {
   if (m.name.empty()) m.name = "material";
   m.materialClass = classOfMaterialName(m.name);
   bool texture = false;
-  if (const Json* pbr = objectMember(json, "pbrMetallicRoughness", where)) {
+  if (const JsonValue* pbr = objectMember(json, "pbrMetallicRoughness", where)) {
     const std::string pw = where + ".pbrMetallicRoughness";
     float base[4];
     if (factors(*pbr, "baseColorFactor", pw, 4, base)) m.baseColor = {base[0], base[1], base[2], base[3]};
@@ -64,15 +65,15 @@ PartMaterial readMaterial(const Json& json, const std::string& where) {
     if (!it->is_boolean()) fail(where + ".doubleSided must be true or false");
     m.doubleSided = it->get<bool>();
   }
-  if (const Json* extensions = objectMember(json, "extensions", where)) {
+  if (const JsonValue* extensions = objectMember(json, "extensions", where)) {
     const std::string ew = where + ".extensions";
-    if (const Json* e = objectMember(*extensions, "KHR_materials_emissive_strength", ew))
+    if (const JsonValue* e = objectMember(*extensions, "KHR_materials_emissive_strength", ew))
       m.emissiveStrength = std::max(0.0f, float(numberMember(*e, "emissiveStrength", ew + ".KHR_materials_emissive_strength", 1.0)));
-    if (const Json* e = objectMember(*extensions, "KHR_materials_transmission", ew))
+    if (const JsonValue* e = objectMember(*extensions, "KHR_materials_transmission", ew))
       m.transmission = unitMember(*e, "transmissionFactor", ew + ".KHR_materials_transmission", 0.0f);
-    if (const Json* e = objectMember(*extensions, "KHR_materials_ior", ew))
+    if (const JsonValue* e = objectMember(*extensions, "KHR_materials_ior", ew))
       m.ior = std::max(1.0f, float(numberMember(*e, "ior", ew + ".KHR_materials_ior", 1.5)));
-    if (const Json* e = objectMember(*extensions, "KHR_materials_clearcoat", ew)) {
+    if (const JsonValue* e = objectMember(*extensions, "KHR_materials_clearcoat", ew)) {
       m.clearcoat = unitMember(*e, "clearcoatFactor", ew + ".KHR_materials_clearcoat", 0.0f);
       m.clearcoatRoughness = unitMember(*e, "clearcoatRoughnessFactor", ew + ".KHR_materials_clearcoat", 0.0f);
     }

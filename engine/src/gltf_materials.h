@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf_json.h"
 #include "mcl/engine/material.h"
 
 namespace mcl::engine::gltf_materials {
@@ -16,7 +17,7 @@ using Json = nlohmann::ordered_json;
 // One element of a document's `materials`: metallic-roughness factors, emission, alpha,
 // KHR_materials_emissive_strength, _transmission, _ior and _clearcoat. Textures are noted, not
 // read. Fails (gltf_detail::fail) on a member of the wrong type, naming `where`.
-PartMaterial readMaterial(const Json& material, const std::string& where);
+PartMaterial readMaterial(const gltf_detail::JsonValue& material, const std::string& where);
 
 // The element of `materials` for `material`; the extensions it uses are added to `extensions`.
 Json materialJson(const Material& material, std::set<std::string>& extensions);

@@ -145,6 +145,16 @@ std::shared_ptr<const ModelInfo> PartCache::describe(const std::string& path) {
   }
 }
 
+std::uint64_t PartCache::bytesToRead(const std::string& path) {
+  const FileStamp stamp = stampOf(path);
+  if (!stamp.exists) return 0;
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = entries_.find(path);
+  const bool cached = it != entries_.end() && it->second->exists && it->second->mtime == stamp.mtime &&
+                      it->second->size == stamp.size && (describing_ != Describe::WholePart || it->second->part);
+  return cached ? 0 : std::uint64_t(stamp.size);
+}
+
 std::shared_ptr<const Part> PartCache::part(const std::string& path, LoadError* error) {
   auto e = entry(path, true);
   if (!e->part && error) *error = e->error;

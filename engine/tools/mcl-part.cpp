@@ -93,6 +93,7 @@ int convert(const std::string& input, const std::string& output) {
 
 int main(int argc, char** argv) {
   mcl::project::keepFreedMemoryForReuse();
+  mcl::project::startHeapOnHugePages();
   CLI::App app{"Shows a part's shape keys, anchors and bounds (Y-up metres) at given shape-key weights, or converts "
                 "the part to glTF.\n"
                 "  mcl-part PART [--weight key=value]... [--file-weights] [--json]\n"

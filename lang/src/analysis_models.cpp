@@ -69,8 +69,15 @@ void Analyzer::describeModels() {
     for (std::size_t i; (i = next.fetch_add(1)) < models.size();)
       models[i]->info = options_.models->describe(models[i]->resolvedPath);
   };
-  // The calling thread is one of them; 0 threads asked for means it alone.
-  const std::size_t helpers = std::max<std::size_t>(1, std::min<std::size_t>(options_.modelThreads, models.size())) - 1;
+  // The calling thread is one of them; 0 threads asked for means it alone. A thread of its own
+  // costs a heap of its own, whose every new page is a page fault; on a virtual machine the
+  // checks of the 31 bundled vehicle parts (3.5 MB) took less time on one thread than on two.
+  std::size_t helpers = std::max<std::size_t>(1, std::min<std::size_t>(options_.modelThreads, models.size())) - 1;
+  if (helpers) {
+    std::uint64_t bytes = 0;
+    for (const Symbol* s : models) bytes += std::min(options_.models->bytesToRead(s->resolvedPath), kBytesWorthAThread);
+    if (bytes < kBytesWorthAThread) helpers = 0;
+  }
   std::vector<std::thread> threads;
   try {
     for (std::size_t t = 0; t < helpers; ++t) threads.emplace_back(describeNext);

@@ -119,6 +119,19 @@ TEST_CASE("describe reads only the metadata; part loads the whole file once", "[
   requireSameInfo(*info, *cache.describe(path));
 }
 
+TEST_CASE("a cache says how much a description would read: the file until it is described", "[collada][metadata][cache]") {
+  mcl::engine::PartCache cache;
+  const std::string path = fixture("blender_morph.dae");
+  const auto size = std::filesystem::file_size(path);
+  CHECK(cache.bytesToRead(path) == size);
+  cache.describe(path);
+  CHECK(cache.bytesToRead(path) == 0);
+  CHECK(cache.bytesToRead(fixture("no_such_part.dae")) == 0);  // "not found" reads nothing
+  mcl::engine::PartCache whole(mcl::engine::LoadLimits{}, mcl::engine::PartCache::Describe::WholePart);
+  whole.describe(path);
+  CHECK(whole.bytesToRead(path) == 0);
+}
+
 TEST_CASE("a cache for a generator reads each part once, whole", "[collada][metadata][cache]") {
   mcl::engine::PartCache cache(mcl::engine::LoadLimits{}, mcl::engine::PartCache::Describe::WholePart);
   const std::string path = fixture("blender_morph.dae");

@@ -1,7 +1,8 @@
-// The quick JSON parser of the glTF reader (engine/src/gltf_json.h) builds exactly the document
-// nlohmann's parser builds, member order, repeated keys and number kinds included, or declines
-// and leaves the text to nlohmann; it never accepts what nlohmann refuses, so every refusal keeps
-// nlohmann's message.
+// The glTF reader's JSON document (engine/src/gltf_json.h): its quick parser builds exactly the
+// document nlohmann's parser builds, member order and number kinds included, or declines and
+// leaves the text to nlohmann (repeated keys among what it declines); it never accepts what
+// nlohmann refuses, so every refusal keeps nlohmann's message. A document adopted from nlohmann
+// reads the same as nlohmann's.
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -38,8 +39,19 @@ bool sameDocument(const Json& a, const Json& b) {
   return a == b;
 }
 
+using mcl::engine::gltf_detail::JsonDocument;
+using mcl::engine::gltf_detail::toNlohmann;
+
+bool parsedQuickly(const std::string& text, Json& out, int maxDepth = 64) {
+  JsonDocument document;
+  if (!document.parseQuickly(text, maxDepth)) return false;
+  out = toNlohmann(document.root());
+  return true;
+}
+
 // Parsed quickly, the text gives nlohmann's document; refused by nlohmann, it is declined.
-void agreesWithNlohmann(const std::string& text) {
+// Adopted from nlohmann, the document is nlohmann's too. Returns whether it was parsed quickly.
+bool agreesWithNlohmann(const std::string& text) {
   INFO(text.substr(0, 200));
   Json reference;
   bool valid = true;
@@ -49,12 +61,16 @@ void agreesWithNlohmann(const std::string& text) {
     valid = false;
   }
   Json quick;
-  const bool accepted = mcl::engine::gltf_detail::parseJsonQuickly(text, quick);
+  const bool accepted = parsedQuickly(text, quick);
   if (!valid) {
     CHECK_FALSE(accepted);
-  } else if (accepted) {
-    CHECK(sameDocument(quick, reference));
+    return false;
   }
+  if (accepted) CHECK(sameDocument(quick, reference));
+  JsonDocument adopted;
+  adopted.adopt(reference);
+  CHECK(sameDocument(toNlohmann(adopted.root()), reference));
+  return accepted;
 }
 
 std::string jsonOf(const fs::path& file) {
@@ -78,10 +94,7 @@ TEST_CASE("glTF quick JSON: the documents of every bundled and test part are nlo
     for (const auto& entry : fs::directory_iterator(fs::path(MCL_SOURCE_DIR) / folder)) {
       const auto extension = entry.path().extension();
       if (extension != ".glb" && extension != ".gltf") continue;
-      const std::string text = jsonOf(entry.path());
-      agreesWithNlohmann(text);
-      Json quick;
-      accepted += mcl::engine::gltf_detail::parseJsonQuickly(text, quick) ? 1 : 0;
+      accepted += agreesWithNlohmann(jsonOf(entry.path())) ? 1 : 0;
       ++files;
     }
   }
@@ -99,6 +112,23 @@ TEST_CASE("glTF quick JSON: numbers keep nlohmann's kinds and values", "[gltf][j
 }
 
 TEST_CASE("glTF quick JSON: repeated keys, escapes, space and nesting as nlohmann reads them", "[gltf][json]") {
+  // Repeated keys keep their first place with their last value (nlohmann's rule): declined.
+  Json out;
+  CHECK_FALSE(parsedQuickly(R"({"a": 1, "b": 2, "a": 3})", out));
+  std::string manyKeys = "{";
+  for (int i = 0; i < 40; ++i) manyKeys += "\"k" + std::to_string(i) + "\": " + std::to_string(i) + ",";
+  CHECK(parsedQuickly(manyKeys + "\"last\": 0}", out));
+  CHECK_FALSE(parsedQuickly(manyKeys + "\"k7\": 0}", out));
+  // Looked up by name, escapes decoded.
+  JsonDocument document;
+  REQUIRE(document.parseQuickly(R"({"name": "a\"b", "n": 3, "list": [1, 2.5, -4]})", 64));
+  const auto& root = document.root();
+  CHECK(root.find("name")->get<std::string>() == "a\"b");
+  CHECK(root.find("n")->is_number_unsigned());
+  CHECK(root.find("list")->size() == 3);
+  CHECK((*root.find("list"))[2].get<int>() == -4);
+  CHECK(root.find("missing") == root.end());
+  CHECK_FALSE(root.contains("nam"));
   for (const char* text :
        {R"({"a": 1, "b": 2, "a": 3})", R"({"a": {"x": 1}, "a": [2]})", R"(["a\"b", "c\\d", "e\/f", "\b\f\n\r\t"])",
         R"("\u00e9")", "\"caf\xC3\xA9\"", " \t\r\n{ \"k\" : [ ] , \"l\" : { } } \n", "[true, false, null]",
@@ -113,16 +143,16 @@ TEST_CASE("glTF quick JSON: what nlohmann refuses is declined", "[gltf][json]") 
         "\"\xC3\"", "NaN", "Infinity", "[1] x", "{\"a\":1 \"b\":2}"})
     agreesWithNlohmann(text);
   Json out;
-  CHECK_FALSE(mcl::engine::gltf_detail::parseJsonQuickly("[1,]", out));
+  CHECK_FALSE(parsedQuickly("[1,]", out));
 }
 
 TEST_CASE("glTF quick JSON: nesting past the reader's limit is declined, so that the reader refuses it", "[gltf][json]") {
   const auto nested = [](int depth) { return std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']'); };
   Json out;
-  CHECK(mcl::engine::gltf_detail::parseJsonQuickly(nested(64), out, 64));
+  CHECK(parsedQuickly(nested(64), out, 64));
   CHECK(sameDocument(out, Json::parse(nested(64))));
-  CHECK_FALSE(mcl::engine::gltf_detail::parseJsonQuickly(nested(65), out, 64));
-  CHECK_FALSE(mcl::engine::gltf_detail::parseJsonQuickly("{\"a\":" + nested(64) + "}", out, 64));
-  CHECK(mcl::engine::gltf_detail::parseJsonQuickly("[{}, [], {\"a\": []}]", out, 3));
-  CHECK_FALSE(mcl::engine::gltf_detail::parseJsonQuickly("[{}, [], {\"a\": []}]", out, 2));
+  CHECK_FALSE(parsedQuickly(nested(65), out, 64));
+  CHECK_FALSE(parsedQuickly("{\"a\":" + nested(64) + "}", out, 64));
+  CHECK(parsedQuickly("[{}, [], {\"a\": []}]", out, 3));
+  CHECK_FALSE(parsedQuickly("[{}, [], {\"a\": []}]", out, 2));
 }

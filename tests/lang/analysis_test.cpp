@@ -418,10 +418,12 @@ TEST_CASE("a very deeply nested expression is one error, not a stack overflow", 
   CHECK(deep->program->hasErrors());
 }
 
-TEST_CASE("parts are described on several threads with the findings of one", "[analysis][models]") {
+TEST_CASE("parts are described on several threads, when there is enough to read, with the findings of one", "[analysis][models]") {
   // Records which threads asked, and takes a moment per part, as reading a file does.
   class SlowProvider final : public mcl::ModelProvider {
    public:
+    explicit SlowProvider(std::uint64_t bytesPerPart = kUnknownBytes) : bytesPerPart_(bytesPerPart) {}
+    std::uint64_t bytesToRead(const std::string&) override { return bytesPerPart_; }
     std::shared_ptr<const mcl::ModelInfo> describe(const std::string& path) override {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       auto info = std::make_shared<mcl::ModelInfo>();
@@ -436,6 +438,9 @@ TEST_CASE("parts are described on several threads with the findings of one", "[a
     std::mutex mutex;
     std::set<std::thread::id> threads;
     std::map<std::string, int> calls;
+
+   private:
+    std::uint64_t bytesPerPart_;
   };
   std::string text = "start Car;\nCar -> ";
   std::string models;
@@ -460,6 +465,14 @@ TEST_CASE("parts are described on several threads with the findings of one", "[a
   CHECK(four.threads.size() > 1);
   CHECK(four.calls.size() == 12);
   for (const auto& [path, calls] : four.calls) CHECK(calls == 1);
+  // Parts that add up to less than a thread is worth are read on the calling thread alone;
+  // enough bytes to read start the threads again.
+  SlowProvider small(100 << 10), large(mcl::kBytesWorthAThread / 8);
+  run(4, small);
+  run(4, large);
+  CHECK(small.threads.size() == 1);
+  CHECK(small.calls.size() == 12);
+  CHECK(large.threads.size() > 1);
   // One missing part (MCL010) and one unknown anchor (MCL012), found the same way by both.
   const std::vector<std::string> found = codes(*parallel);
   CHECK(found == codes(*sequential));

@@ -82,7 +82,7 @@ bool compressGlbWithMeshopt(std::string& glb, std::string& error) {
   std::string bin;
   try {
     const gltf_detail::GltfDocument parsed(glb, "the generated .glb", LoadLimits{});
-    document = parsed.json();
+    document = gltf_detail::toNlohmann(parsed.json());
     bin = std::string(parsed.binChunk());
   } catch (const gltf_detail::GltfFailure& failure) {
     error = failure.message;

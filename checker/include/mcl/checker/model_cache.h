@@ -19,6 +19,7 @@ class CachedModelProvider final : public ModelProvider {
   // identifies the loader that wrote an entry (entries of another build are ignored).
   CachedModelProvider(ModelProvider& inner, std::string directory, std::string toolStamp);
   std::shared_ptr<const ModelInfo> describe(const std::string& path) override;
+  std::uint64_t bytesToRead(const std::string& path) override { return inner_.bytesToRead(path); }
   std::vector<std::string> candidates(const std::string& extensionless) const override {
     return inner_.candidates(extensionless);
   }

@@ -36,6 +36,8 @@ class PartCache : public ModelProvider {
   // Reads only the part's metadata (describeColladaFile) unless the part is already loaded or
   // the cache was made with Describe::WholePart. Any format part_file.h reads.
   std::shared_ptr<const ModelInfo> describe(const std::string& path) override;
+  // The file's size, or 0 when describe() would answer from the cache.
+  std::uint64_t bytesToRead(const std::string& path) override;
   // An extensionless model path names the first of .glb, .gltf and .dae that exists (part_file.h).
   std::vector<std::string> candidates(const std::string& extensionless) const override;
   std::string locate(const std::string& extensionless) override;

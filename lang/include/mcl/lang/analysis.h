@@ -2,6 +2,7 @@
 // every built-in call matched to an overload, and every check of spec §8 run once.
 // checker/, engine/ and lsp/ read MCL only through this API.
 #pragma once
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -60,9 +61,13 @@ struct AnalysisOptions {
   std::size_t maxProgramBytes = 64u << 20;
   // Threads that read part files at once (the provider is thread-safe). A cold one-shot check
   // spends most of its time parsing parts; an editor's provider answers from its cache, where
-  // starting threads would only cost time: 1 keeps it on the calling thread.
+  // starting threads would only cost time: 1 keeps it on the calling thread. More than one
+  // thread is started only when the parts not yet read add up to kBytesWorthAThread
+  // (ModelProvider::bytesToRead): below that a thread costs more than it saves.
   unsigned modelThreads = 1;
 };
+
+inline constexpr std::uint64_t kBytesWorthAThread = std::uint64_t{8} << 20;
 
 struct CallSite {
   const ast::Call* call = nullptr;

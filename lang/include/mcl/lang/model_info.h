@@ -2,6 +2,7 @@
 // engine/ implements ModelProvider with its part loader; tests can supply a fake.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,12 @@ class ModelProvider {
   // left the extension off). Must not throw; a missing or broken file is reported through Status.
   // Implementations cache, and must be safe to call from several threads.
   virtual std::shared_ptr<const ModelInfo> describe(const std::string& path) = 0;
+
+  // About how many bytes describe(path) would read now: 0 when it answers from memory,
+  // kUnknownBytes when the provider cannot tell. The analysis reads parts on several threads only
+  // when there is enough to read (see AnalysisOptions::modelThreads).
+  static constexpr std::uint64_t kUnknownBytes = UINT64_MAX;
+  virtual std::uint64_t bytesToRead(const std::string& path) { return (void)path, kUnknownBytes; }
 
   // The files a model path without an extension may name, in the order they are tried.
   virtual std::vector<std::string> candidates(const std::string& extensionless) const {

@@ -15,4 +15,11 @@ namespace mcl::project {
 // The resident size then stays at its peak, which the process reaches anyway.
 void keepFreedMemoryForReuse();
 
+// For a short-lived tool, after keepFreedMemoryForReuse(): the next 4 MiB of the heap are backed
+// by transparent huge pages where the system allows them (madvise mode). A fresh process pays a
+// page fault for every 4 KiB it touches, on a virtual machine several microseconds each; a check
+// that reads 31 parts touched ~350 pages. A huge page costs one fault and up to 2 MiB resident.
+// False when the system has no such pages to offer (or the C library is not glibc).
+bool startHeapOnHugePages();
+
 }  // namespace mcl::project
