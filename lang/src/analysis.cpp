@@ -293,6 +293,7 @@ void Analyzer::capFindings() {
     const FileId file = d.where.file < program_.files.size() ? d.where.file : 0;
     if (perFile[file] >= options_.maxDiagnosticsPerFile) {
       ++dropped[file];
+      if (memo_) memo_->droppedFindings.push_back(std::move(d));
       continue;
     }
     ++perFile[file];
@@ -300,10 +301,21 @@ void Analyzer::capFindings() {
     kept.push_back(std::move(d));
   }
   for (FileId file = 0; file < program_.files.size(); ++file)
-    if (dropped[file] && lastKept[file] != SIZE_MAX)
+    if (dropped[file] && lastKept[file] != SIZE_MAX) {
       note(kept[lastKept[file]], file, kept[lastKept[file]].where.range,
            std::to_string(dropped[file]) + " more findings in this file were not reported");
+      if (memo_) memo_->cappedAt.push_back(lastKept[file]);
+    }
   program_.diagnostics = std::move(kept);
+}
+
+void Analyzer::restoreDroppedFindings(Program& earlier) {
+  AnalysisMemo& memo = *earlier.memo;
+  for (std::size_t at : memo.cappedAt)
+    if (at < earlier.diagnostics.size() && !earlier.diagnostics[at].notes.empty()) earlier.diagnostics[at].notes.pop_back();
+  for (auto& d : memo.droppedFindings) earlier.diagnostics.push_back(std::move(d));
+  memo.droppedFindings.clear();
+  memo.cappedAt.clear();
 }
 
 }  // namespace detail

@@ -334,8 +334,12 @@ struct AnalysisMemo {
   std::size_t suggestions = 0;     // "did you mean" searches made, against suggestionLimit()
   std::size_t maxDiagnosticsPerFile = 0;
   PathPolicy paths;  // what model paths were confined by
-  // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes, no
-  // findings dropped by the per-file cap (syntax errors are checked there: all in the edited rule).
+  // The findings the per-file cap dropped, and which kept findings got the note that says so: a
+  // patch starts from every finding of the earlier program (Analyzer::restoreDroppedFindings).
+  std::vector<Diagnostic> droppedFindings;
+  std::vector<std::size_t> cappedAt;  // indexes into Program::diagnostics
+  // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes
+  // (syntax errors are checked there: all in the edited rule).
   bool patchable = false;
   bool patched = false;  // this analysis patched the earlier program instead of rebuilding it
   // The check passes this analysis ran (by name; all of them unless it patched the program).
@@ -378,6 +382,8 @@ class Analyzer {
   // Keeps the first maxDiagnosticsPerFile findings of each file (they must be sorted), with a
   // note on the last one kept saying how many were dropped.
   void capFindings();
+  // Gives the earlier program's findings back what the cap dropped from them (tryPatch).
+  void restoreDroppedFindings(Program& earlier);
 
   // --- declare (analysis_symbols.cpp)
   void declareBuiltins();
@@ -412,6 +418,9 @@ class Analyzer {
   struct Patch;  // what tryPatch() works with (analysis_reuse.cpp)
   bool patchApplies(Patch& p);        // the edit is one a patch can take, no finding stands in the way
   bool bodiesUsingAttribute(Patch& p);  // the rules an edited attribute's uses lie in, if a patch can take it
+  bool renameApplies(const Patch& p) const;  // the edited rule's new name is free, nothing else names it
+  bool bodiesNamingRenamed(Patch& p);  // the rules that name a renamed rule's old or new name, if a patch can take it
+  void renameSymbol(Patch& p, const std::string& from, const std::string& to);  // the renamed rule's symbol
   bool findingsAllowPatch(Patch& p);    // no earlier finding outside the replaced bodies points into them
   void resolvePatchedRule(Patch& p);  // the new bodies against the earlier symbol table; which passes run again
   void redeclarePatchedAttribute(Patch& p);  // the edited attribute's symbol from its new declaration

@@ -2,6 +2,7 @@
 // keeps its name and type) patches the earlier program instead of analysing it again; see
 // docs/architecture.md, "Patch".
 #include <algorithm>
+#include <cctype>
 
 #include "analysis_internal.h"
 #include "analysis_reuse_support.h"
@@ -47,6 +48,7 @@ struct Analyzer::Patch {
   ast::Decl* fresh = nullptr;     // the edited declaration as parsed now
   ast::Decl* replaced = nullptr;  // the declaration it replaces, in the earlier program
   SymbolId declared = kNoSymbol;  // their symbol
+  bool renamed = false;           // a rule under a new name: its symbol keeps its slot
   TextRange was, now;       // the edited declaration's range before and after the edit
   std::int64_t delta = 0;   // how far everything after it moves
   bool syntaxErrors = false;  // before or after, in the edited rule
@@ -112,11 +114,13 @@ bool Analyzer::patchApplies(Patch& p) {
   // What calls pass to number and bool parameters is computed over the whole program (an edit
   // that adds an unknown call anywhere makes it unknown): such a program is analysed in full.
   if (hasValueParameters(before)) return false;
+  restoreDroppedFindings(before);
   p.fresh = onlyFreshDecl_;
   p.replaced = before.trees[0].decls[0].get();
   p.declared = before.lookup(rule ? SymbolKind::Rule : SymbolKind::Attribute, p.replaced->name);
-  if (p.fresh->name != p.replaced->name || p.declared == kNoSymbol || before.symbols[p.declared].decl != p.replaced)
-    return false;
+  if (p.declared == kNoSymbol || before.symbols[p.declared].decl != p.replaced) return false;
+  p.renamed = p.fresh->name != p.replaced->name;
+  if (p.renamed && !(rule && renameApplies(p))) return false;
   // The edit lies inside the declaration, or in the space or comments before it in its chunk (it
   // moved whole): before it nothing moved, after it everything by `delta`.
   const TextRange was = p.was = p.replaced->range, now = p.now = p.fresh->range;
@@ -125,7 +129,7 @@ bool Analyzer::patchApplies(Patch& p) {
   TextRange nameNow = p.replaced->nameRange;
   if (moved != 0) shift(nameNow, p.delta);
   if ((moved != 0 && moved != p.delta) || std::int64_t(now.end) != std::int64_t(was.end) + p.delta ||
-      p.fresh->nameRange != nameNow)
+      (!p.renamed && p.fresh->nameRange != nameNow))
     return false;
   // Part metadata must be the very descriptions the earlier analysis used, of the same files: a
   // path without an extension names another file once a part of another format appears.
@@ -145,6 +149,7 @@ bool Analyzer::patchApplies(Patch& p) {
         usesParameters(static_cast<const ast::RuleDecl&>(*p.replaced)))
       return false;
     p.bodies.push_back({fresh, facts, p.declared, was, 0, {}, {}});
+    if (p.renamed && !bodiesNamingRenamed(p)) return false;
   } else if (!bodiesUsingAttribute(p)) {
     return false;
   }
@@ -185,6 +190,82 @@ bool Analyzer::bodiesUsingAttribute(Patch& p) {
     p.bodies.push_back({rule, facts, facts->symbol, wasAt, 0, {}, {}});
   }
   return true;
+}
+
+bool Analyzer::renameApplies(const Patch& p) const {
+  // A name taken (by any kind) makes a duplicate or a name that may resolve to the other symbol;
+  // a duplicate definition of the old name would take the symbol over; the start rule is
+  // resolved by name outside every body. Those take the whole analysis.
+  const std::string& name = p.fresh->name;
+  if (name.empty() || !p.old.startIsValid || p.before.start == p.declared) return false;
+  for (const auto& byName : p.before.symbolsByName)
+    if (byName.count(name) || (&byName != &p.before.symbolsByName[static_cast<int>(SymbolKind::Rule)] &&
+                               byName.count(p.replaced->name)))
+      return false;
+  for (const Diagnostic& d : p.before.diagnostics)
+    if (hasCode(d, codes::DuplicateDefinition)) return false;
+  return true;
+}
+
+bool Analyzer::bodiesNamingRenamed(Patch& p) {
+  // A body resolves a name differently after a rename only if it writes the old name (a use of
+  // the rule, unknown now) or the new one (a call that was unknown, resolved now), or if it
+  // searched the names for a "did you mean", whose candidates changed. Names are found in the
+  // text: a word in a comment only resolves a body again for nothing.
+  const std::string& text = program_.files[0]->text;
+  const auto& decls = program_.trees[0].decls;
+  std::vector<ast::RuleDecl*> rules;
+  auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const std::string* name : {&p.replaced->name, &p.fresh->name}) {
+    for (std::size_t at = text.find(*name); at != std::string::npos; at = text.find(*name, at + 1)) {
+      const std::size_t end = at + name->size();
+      if ((at > 0 && isWordChar(text[at - 1])) || (end < text.size() && isWordChar(text[end]))) continue;
+      if (at >= p.now.begin && at < p.now.end) continue;  // the renamed rule itself
+      auto it = std::upper_bound(decls.begin(), decls.end(), at,
+                                 [](std::size_t offset, const std::unique_ptr<ast::Decl>& d) { return offset < d->range.begin; });
+      if (it == decls.begin() || at >= (*std::prev(it))->range.end) continue;  // between declarations: a comment
+      if ((*std::prev(it))->kind != ast::DeclKind::Rule) return false;
+      rules.push_back(static_cast<ast::RuleDecl*>(std::prev(it)->get()));
+    }
+  }
+  // Every search made must be a body's (none outside them, whose findings would not be redone).
+  std::size_t searches = p.bodies.front().oldFacts->suggestions;
+  if (p.old.suggestions > searches)
+    for (const auto& decl : decls)
+      if (decl->kind == ast::DeclKind::Rule && decl.get() != p.fresh)
+        if (const RuleFacts* facts = p.old.factsOf(static_cast<const ast::RuleDecl&>(*decl)); facts && facts->suggestions > 0) {
+          rules.push_back(static_cast<ast::RuleDecl*>(decl.get()));
+          searches += facts->suggestions;
+        }
+  if (searches != p.old.suggestions) return false;
+  auto inOrder = [](const ast::RuleDecl* a, const ast::RuleDecl* b) { return a->range.begin < b->range.begin; };
+  std::sort(rules.begin(), rules.end(), inOrder);
+  rules.erase(std::unique(rules.begin(), rules.end()), rules.end());
+  for (ast::RuleDecl* rule : rules) {
+    RuleFacts* facts = p.old.factsOf(*rule);
+    if (!facts || !facts->local || usesParameters(*rule)) return false;
+    TextRange wasAt = rule->range;
+    if (wasAt.begin >= p.now.end) shift(wasAt, -p.delta);
+    p.bodies.push_back({rule, facts, facts->symbol, wasAt, 0, {}, {}});
+  }
+  std::sort(p.bodies.begin(), p.bodies.end(), [](const Patch::Body& a, const Patch::Body& b) { return a.was.begin < b.was.begin; });
+  return true;
+}
+
+void Analyzer::renameSymbol(Patch& p, const std::string& from, const std::string& to) {
+  // The symbol keeps its slot (a fresh analysis declares it at the same place); its name moves
+  // in the table by name and in the sorted list "did you mean" searches (a copy: the earlier
+  // program shares it).
+  constexpr int kRules = static_cast<int>(SymbolKind::Rule);
+  auto& byName = program_.symbolsByName[kRules];
+  byName.erase(from);
+  byName.emplace(to, p.declared);
+  program_.symbols[p.declared].name = to;
+  if (!namesByKind_[kRules]) return;
+  auto names = std::make_shared<std::vector<std::string>>(*namesByKind_[kRules]);
+  if (auto was = std::lower_bound(names->begin(), names->end(), from); was != names->end() && *was == from) names->erase(was);
+  names->insert(std::lower_bound(names->begin(), names->end(), to), to);
+  namesByKind_[kRules] = std::move(names);
 }
 
 bool Analyzer::findingsAllowPatch(Patch& p) {
@@ -277,12 +358,15 @@ void Analyzer::resolvePatchedRule(Patch& p) {
       p.replacedRanges.assign(1, p.was);
     }
   }
+  if (p.renamed) renameSymbol(p, p.replaced->name, p.fresh->name);
   for (auto& body : p.bodies)
     if (body.symbol != kNoSymbol) {
       body.oldCalls = std::move(program_.callsOf[body.symbol]);
       program_.callsOf[body.symbol].clear();
     }
-  unsigned changed = p.syntaxErrors ? kSyntax : 0u;  // a broken rule may render anything, names in its text count as used
+  // A broken rule may render anything, names in its text count as used; a renamed rule changes
+  // the symbol table every pass reads names from.
+  unsigned changed = (p.syntaxErrors ? kSyntax : 0u) | (p.renamed ? kSymbols : 0u);
   for (auto& body : p.bodies) {
     if (body.rule != p.fresh) clearResolution(*body.rule);  // taken over with its earlier resolution
     RuleFacts& facts = body.facts;
@@ -387,6 +471,7 @@ void Analyzer::undoPatch(Patch& p) {
     symbol.decl = p.attributeBefore.decl;
     symbol.definition = p.attributeBefore.definition;
   }
+  if (p.renamed) renameSymbol(p, p.fresh->name, p.replaced->name);
   before.symbols = std::move(program_.symbols);
   for (int k = 0; k < 3; ++k) before.symbolsByName[k] = std::move(program_.symbolsByName[k]);
   before.callsOf = std::move(program_.callsOf);

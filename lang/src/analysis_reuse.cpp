@@ -239,8 +239,7 @@ void Analyzer::forgetStaleResolutions() {
 }
 
 bool Analyzer::patchable() const {
-  if (program_.files.size() != 1 || program_.diagnostics.size() >= options_.maxDiagnosticsPerFile ||
-      suggestionsMade_ >= suggestionLimit())
+  if (program_.files.size() != 1 || suggestionsMade_ >= suggestionLimit())
     return false;
   // An include that could not be read would be tried again by a full analysis.
   for (const auto& decl : program_.trees[0].decls)

@@ -176,6 +176,24 @@ std::string firstDifference(const std::string& a, const std::string& b) {
     REQUIRE(reanalysed == expected);                                 \
   } while (false)
 
+// A one-file program reanalysed after each edit of its text, as the language server does.
+struct EditedProgram {
+  explicit EditedProgram(std::string source) {
+    text = std::move(source);
+    program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+  }
+  // Reanalyses the text as it is now, requires a fresh analysis' result, says whether it patched.
+  bool reanalyse(const std::string& what) {
+    program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+    INFO(what);
+    REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+    return program->memo->patched;
+  }
+  mcl::test::MemoryLoader buffers;
+  std::string& text = buffers.files["/p/main.mcl"];
+  std::unique_ptr<mcl::Program> program;
+};
+
 }  // namespace
 
 TEST_CASE("reanalysis equals a fresh analysis after every edit", "[analysis][incremental]") {
@@ -545,6 +563,107 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   CHECK_FALSE(program->memo->patched);
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
   CHECK(edit("0.3", "0.31", 35));
+}
+
+TEST_CASE("a renamed rule patches the earlier program, the rules naming it resolved again", "[analysis][incremental]") {
+  EditedProgram edited(generated(40));
+  std::string& text = edited.text;
+  const std::unique_ptr<mcl::Program>& program = edited.program;
+  auto reanalyse = [&](const std::string& what) { return edited.reanalyse(what); };
+  // The declaration's name (or the text just after it) at `from` becomes `to`.
+  auto rename = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find("\n" + from + " ->");
+    REQUIRE(at != std::string::npos);
+    text.replace(at + 1, from.size(), to);
+    return reanalyse("rule " + from + " renamed " + to);
+  };
+  auto edit = [&](const std::string& from, const std::string& to, std::size_t near) {
+    const std::size_t at = text.find(from, text.find("R" + std::to_string(near) + " ->"));
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+    return reanalyse("'" + from + "' -> '" + to + "' in R" + std::to_string(near));
+  };
+  // To a free name: its caller's calls become unknown (so no rule is known to be unreachable),
+  // and back: they resolve again.
+  CHECK(rename("R20", "R2x0"));
+  CHECK(program->memo->ran("graph"));
+  CHECK(findingsWithCode(*program, "MCL002") == 2);
+  CHECK(rename("R2x0", "R20"));
+  CHECK(findingsWithCode(*program, "MCL002") == 0);
+  // A rule that calls itself, under its old name and its new one.
+  CHECK(edit("container(R9)", "container(R8)", 8));
+  CHECK(rename("R8", "Again"));
+  replaceFirst(text, "Again -> power > 0.3 ? container(1, parent.height / 2, 1, Left, R9)",
+               "Again -> power > 0.3 ? container(1, parent.height / 2, 1, Left, Again)");
+  CHECK(reanalyse("a call of the new name in Again"));
+  CHECK(rename("Again", "R8"));
+  CHECK(edit("container(R8)", "container(R9)", 8));
+  CHECK(edit("Left, Again)", "Left, R9)", 8));
+  // Calls of a name no rule has yet resolve when a rule takes it; renames that change
+  // reachability (R31 and what it calls is reached through the new name only).
+  CHECK(edit("container(R31)", "container(Spare)", 30));
+  CHECK(edit("container(1, parent.height / 2, 1, Left, R31)", "container(1, parent.height / 2, 1, Left, Spare)", 30));
+  CHECK(findingsWithCode(*program, "MCL002") == 2);
+  CHECK(rename("R31", "Spare"));
+  CHECK(findingsWithCode(*program, "MCL002") == 0);
+  CHECK(findingsWithCode(*program, "MCL101") == 0);
+  CHECK(rename("Spare", "R31"));
+  CHECK(findingsWithCode(*program, "MCL002") == 2);
+  CHECK(rename("R31", "Spare"));
+  // A rule nothing calls is unreachable under its old name and its new one.
+  replaceFirst(text, "Leaf ->", "Orphan -> render(Body);\nLeaf ->");
+  CHECK_FALSE(reanalyse("a rule added"));
+  CHECK(findingsWithCode(*program, "MCL101") == 1);
+  CHECK(rename("Orphan", "Lonely"));
+  CHECK(findingsWithCode(*program, "MCL101") == 1);
+  CHECK(rename("Lonely", "Orphan"));
+  // A name the naming check refuses (lower case), and back.
+  CHECK(rename("R33", "r33"));
+  CHECK(findingsWithCode(*program, "MCL018") == 1);
+  CHECK(rename("r33", "R33"));
+  // While another rule searches the names for a "did you mean", a rename changes its candidates:
+  // that rule is resolved again too.
+  CHECK(edit("container(R26)", "container(R26q)", 25));
+  CHECK(rename("R36", "R26qq"));
+  CHECK(rename("R26qq", "R36"));
+  CHECK(edit("container(R26q)", "container(R26)", 25));
+  // To a taken name: a second definition, analysed in full, and back.
+  CHECK_FALSE(rename("R12", "R13"));
+  CHECK(findingsWithCode(*program, "MCL008") == 1);
+  CHECK_FALSE(rename("R13", "R12"));
+  CHECK(rename("R12", "R1x2"));
+  CHECK(rename("R1x2", "R12"));
+  // The start rule is named outside every body: analysed in full.
+  CHECK_FALSE(rename("R0", "First"));
+  CHECK_FALSE(rename("First", "R0"));
+  // Headers broken while typing: a space that leaves a taken name and a stray number, a word
+  // between the name and the arrow (two declarations), text after a rule's ';' (a rule header
+  // of its own); each equals a fresh analysis, and so does its undo.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"\nR15 ->", "\nR1 5 ->"}, {"\nR17 ->", "\nR17 x->"}, {"\nR18 ->", "\nR18 - >"},
+           {"container(R23),\n    shape(round, power / seats);", "container(R23),\n    shape(round, power / seats);x"}}) {
+    replaceFirst(text, from, to);
+    reanalyse("'" + from + "' -> '" + to + "'");
+    replaceFirst(text, to, from);
+    reanalyse("'" + to + "' -> '" + from + "'");
+  }
+  CHECK(edit("0.3", "0.35", 35));
+}
+
+// More findings than the per-file cap (500): an error that cuts a long chain of calls makes every
+// later rule unreachable. The findings the cap dropped are kept for the next patch.
+TEST_CASE("a patch takes over the findings the per-file cap dropped", "[analysis][incremental]") {
+  EditedProgram edited(generated(600));
+  bool capped = false;
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"Left, R41)", "Left, Leaf)"}, {"container(R41)", "container(Leaf)"}, {"R70 -> power > 0.3", "R70 -> power > 0.31"},
+           {"R40 -> power", "R40 - > power"}, {"R40 - > power", "R40 -> power"}, {"container(Leaf)", "container(R41)"},
+           {"R40 -> power > 0.3", "R40 -> power > 0x.3"}, {"R40 -> power > 0x.3", "R40 -> power > 0.3"}}) {
+    replaceFirst(edited.text, from, to);
+    CHECK(edited.reanalyse("'" + from + "' -> '" + to + "'"));
+    capped = capped || !edited.program->memo->droppedFindings.empty();
+  }
+  CHECK(capped);
 }
 
 TEST_CASE("patched reanalyses equal fresh analyses through random edits inside bodies", "[analysis][incremental]") {
