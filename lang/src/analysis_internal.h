@@ -405,6 +405,9 @@ class Analyzer {
   // default alone changed is marked in changedValues_ instead: only the rules using it are
   // resolved again (an edit of an attribute declaration is common, and cheap that way).
   bool sameDependencies();
+  bool sameSymbol(SymbolId was, SymbolId is);  // the earlier symbol `was` reads as `is` does now
+  bool renumberSymbols();  // matches the earlier symbols to the new ones by kind and name (renumbered_)
+  bool renumberFacts(ast::RuleDecl& rule, RuleFacts& facts);  // a replayed body's facts and tree, renumbered
   // Resolves a rule body, or adds the earlier facts of an unchanged one; keeps the facts.
   void resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol);
   // Adds the facts of a rule body taken over unchanged, if they still hold.
@@ -564,6 +567,10 @@ class Analyzer {
   AnalysisMemo* memo_ = nullptr;   // reanalyze(): the memo being built for the next time
   bool reuseFacts_ = false;        // the earlier rule facts hold (same dependencies) …
   std::vector<bool> changedValues_;  // … except for rules that use an attribute marked here
+  // … with these symbol ids (by earlier id) if a rule came or went, except for the rules that
+  // name one that came (sorted).
+  std::vector<SymbolId> renumbered_;
+  std::vector<const ast::RuleDecl*> namingNewRules_;
   std::vector<std::pair<SymbolId, SourceLocation>>* recordingUses_ = nullptr;  // while recording facts
   // The last reparse of the root: the one declaration it parsed afresh when it took every other
   // over (null otherwise).

@@ -32,7 +32,7 @@ void Analyzer::resolveRules() {
   program_.callsOf.assign(program_.symbols.size(), {});
   facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
   if (memo_) memo_->rules.reserve(ruleSymbols_.size());
-  if (reuseFacts_)  // the same symbols as before: expect as many uses of each
+  if (reuseFacts_ && renumbered_.empty())  // the same symbols as before: expect as many uses of each
     for (SymbolId id = 0; id < program_.symbols.size(); ++id)
       program_.symbols[id].uses.reserve(earlier_->symbols[id].uses.size());
   std::size_t nthRule = 0;  // rule declarations come in declareAll()'s order

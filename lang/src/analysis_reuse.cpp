@@ -1,9 +1,11 @@
 // reanalyze(): what an analysis takes over from the earlier analysis of the same root. Unchanged
 // declarations are moved rather than parsed (reparse); an unchanged rule body is not resolved
 // again while nothing it depends on changed: the facts its resolution added (findings, uses,
-// calls, graph edges, renders, snaps, anchors) are added again, moved to its new place. An edit
-// inside one rule body patches the earlier program instead (tryPatch, analysis_patch.cpp).
+// calls, graph edges, renders, snaps, anchors) are added again, moved to its new place, and
+// renumbered if a rule came or went. An edit inside one rule body patches the earlier program
+// instead (tryPatch, analysis_patch.cpp).
 #include <algorithm>
+#include <cctype>
 
 #include "analysis_internal.h"
 #include "analysis_reuse_support.h"
@@ -136,37 +138,132 @@ bool Analyzer::sameDependencies() {
   const Program& before = *earlier_;
   const AnalysisMemo& memo = *before.memo;
   if (memo.startIsValid != facts_.startIsValid || memo.allModelsLoaded != facts_.allModelsLoaded ||
-      memo.models != options_.models || before.start != program_.start ||
-      before.files.size() != program_.files.size() || before.symbols.size() != program_.symbols.size())
+      memo.models != options_.models || before.files.size() != program_.files.size())
     return false;
   for (std::size_t f = 0; f < program_.files.size(); ++f)
     if (before.files[f]->path != program_.files[f]->path) return false;
   changedValues_.clear();
-  for (std::size_t i = 0; i < program_.symbols.size(); ++i) {
-    const Symbol& a = before.symbols[i];
-    const Symbol& b = program_.symbols[i];
-    // Part metadata by identity: a provider hands out a new description when a part changes.
-    if (a.kind != b.kind || a.definition.file != b.definition.file || a.origin != b.origin || a.info != b.info ||
-        a.name != b.name || a.resolvedPath != b.resolvedPath || !sameParameterTypes(a, b))
-      return false;
-    // What a use of an attribute reads (attributeInterval, its type; not its default): only its
-    // users depend on it.
-    auto unknownRange = [](const std::vector<bool>& flags, std::size_t id) { return id < flags.size() && flags[id]; };
-    if (a.type != b.type || a.hasRange != b.hasRange || a.min != b.min || a.max != b.max || a.enumValues != b.enumValues ||
-        unknownRange(memo.unknownRange, i) != unknownRange(unknownRange_, i)) {
-      changedValues_.resize(program_.symbols.size());
-      changedValues_[i] = true;
-    }
+  renumbered_.clear();
+  bool inPlace = before.symbols.size() == program_.symbols.size();
+  for (SymbolId i = 0; inPlace && i < program_.symbols.size(); ++i) inPlace = sameSymbol(i, i);
+  if (!inPlace && !renumberSymbols()) return false;
+  const SymbolId start = renumbered_.empty() || before.start == kNoSymbol ? before.start : renumbered_[before.start];
+  return start == program_.start;
+}
+
+bool Analyzer::sameSymbol(SymbolId was, SymbolId is) {
+  const Symbol& a = earlier_->symbols[was];
+  const Symbol& b = program_.symbols[is];
+  // Part metadata by identity: a provider hands out a new description when a part changes.
+  if (a.kind != b.kind || a.definition.file != b.definition.file || a.origin != b.origin || a.info != b.info ||
+      a.name != b.name || a.resolvedPath != b.resolvedPath || !sameParameterTypes(a, b))
+    return false;
+  // What a use of an attribute reads (attributeInterval, its type; not its default): only its
+  // users depend on it.
+  auto unknownRange = [](const std::vector<bool>& flags, std::size_t id) { return id < flags.size() && flags[id]; };
+  if (a.type != b.type || a.hasRange != b.hasRange || a.min != b.min || a.max != b.max || a.enumValues != b.enumValues ||
+      unknownRange(earlier_->memo->unknownRange, was) != unknownRange(unknownRange_, is)) {
+    changedValues_.resize(program_.symbols.size());
+    changedValues_[is] = true;
   }
   return true;
 }
 
+bool Analyzer::renumberSymbols() {
+  // A rule declared or gone (a word typed between a rule's name and its arrow makes two rules, a
+  // rename to a taken name one less) numbers every later symbol anew: the earlier symbols are
+  // matched by kind and name. Only rules may come and go; the bodies that name one that came
+  // (a call that was unknown) are resolved again, those that used one that went fail to renumber.
+  const Program& before = *earlier_;
+  changedValues_.clear();
+  renumbered_.assign(before.symbols.size(), kNoSymbol);
+  std::vector<bool> matched(program_.symbols.size(), false);
+  for (SymbolId i = 0; i < before.symbols.size(); ++i) {
+    const Symbol& a = before.symbols[i];
+    const SymbolId j = program_.lookup(a.kind, a.name);
+    if (j == kNoSymbol) {
+      if (a.kind != SymbolKind::Rule) return false;
+      continue;
+    }
+    if (!sameSymbol(i, j)) return false;
+    renumbered_[i] = j;
+    matched[j] = true;
+  }
+  namingNewRules_.clear();
+  auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (SymbolId j = 0; j < program_.symbols.size(); ++j) {
+    if (matched[j]) continue;
+    if (program_.symbols[j].kind != SymbolKind::Rule) return false;
+    const std::string& name = program_.symbols[j].name;
+    for (FileId f = 0; f < program_.trees.size(); ++f) {
+      const std::string& text = program_.file(f).text;
+      const auto& decls = program_.trees[f].decls;
+      for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
+        const std::size_t end = at + name.size();
+        if ((at > 0 && isWordChar(text[at - 1])) || (end < text.size() && isWordChar(text[end]))) continue;
+        auto it = std::upper_bound(decls.begin(), decls.end(), at,
+                                   [](std::size_t offset, const std::unique_ptr<ast::Decl>& d) { return offset < d->range.begin; });
+        if (it != decls.begin() && (*std::prev(it))->kind == ast::DeclKind::Rule)
+          namingNewRules_.push_back(static_cast<const ast::RuleDecl*>(std::prev(it)->get()));
+      }
+    }
+  }
+  std::sort(namingNewRules_.begin(), namingNewRules_.end());
+  return true;
+}
+
+bool Analyzer::renumberFacts(ast::RuleDecl& rule, RuleFacts& facts) {
+  // A body that searched the names for a "did you mean" may find others now.
+  if (facts.suggestions > 0 || usesParameters(rule) || std::binary_search(namingNewRules_.begin(), namingNewRules_.end(), &rule))
+    return false;
+  auto renumber = [&](SymbolId& id) {
+    if (id == kNoSymbol) return true;
+    id = renumbered_[id];
+    return id != kNoSymbol;
+  };
+  bool kept = true;
+  for (auto& use : facts.uses) kept = kept && renumber(use.first);
+  for (auto& call : facts.calls) kept = kept && renumber(call.caller);
+  for (auto& edge : facts.edges) kept = kept && renumber(edge.from) && renumber(edge.to);
+  for (auto& render : facts.renders) kept = kept && renumber(render.rule) && renumber(render.model);
+  for (auto& snap : facts.snaps) kept = kept && renumber(snap.rule);
+  for (auto& anchor : facts.anchors) kept = kept && renumber(anchor.model);
+  if (!kept || !renumber(facts.symbol)) return false;
+  // The body's syntax tree keeps its resolution: its symbols are renumbered too.
+  std::vector<ast::Expr*> pending;
+  auto renumberCall = [&](ast::Call& call) {
+    kept = kept && renumber(call.rule) && renumber(call.model);
+    for (auto& arg : call.args)
+      if (arg) pending.push_back(arg.get());
+  };
+  for (auto& item : rule.items) {
+    if (item.condition) pending.push_back(item.condition.get());
+    renumberCall(item.then.call);
+    if (item.then.quantity) pending.push_back(item.then.quantity.get());
+    if (item.otherwise) {
+      renumberCall(item.otherwise->call);
+      if (item.otherwise->quantity) pending.push_back(item.otherwise->quantity.get());
+    }
+  }
+  while (!pending.empty() && kept) {
+    ast::Expr* e = pending.back();
+    pending.pop_back();
+    kept = renumber(e->symbol);
+    for (auto& child : e->operands)
+      if (child) pending.push_back(child.get());
+  }
+  return kept;
+}
+
 bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier) {
-  if (!reuseFacts_ || !earlier || !earlier->reusable || earlier->symbol != ruleSymbol) return false;
+  if (!reuseFacts_ || !earlier || !earlier->reusable) return false;
   RuleFacts& facts = *earlier;
+  const SymbolId recorded = renumbered_.empty() || facts.symbol == kNoSymbol ? facts.symbol : renumbered_[facts.symbol];
+  if (recorded != ruleSymbol) return false;
   if (facts_.overlapsSyntaxError(file, rule.range) || suggestionsMade_ + facts.suggestions >= suggestionLimit()) return false;
   // The body's interval checks read what its callers pass, which an edit elsewhere may change.
   if (facts.parameterValues != parameterValuesOf(ruleSymbol)) return false;
+  if (!renumbered_.empty() && !renumberFacts(rule, facts)) return false;
   if (!changedValues_.empty())
     for (const auto& use : facts.uses)
       if (changedValues_[use.first]) return false;

@@ -638,14 +638,17 @@ TEST_CASE("a renamed rule patches the earlier program, the rules naming it resol
   CHECK_FALSE(rename("First", "R0"));
   // Headers broken while typing: a space that leaves a taken name and a stray number, a word
   // between the name and the arrow (two declarations), text after a rule's ';' (a rule header
-  // of its own); each equals a fresh analysis, and so does its undo.
+  // of its own); each equals a fresh analysis, and so does its undo. A rule more or less
+  // renumbers the later symbols: the bodies are taken over all the same, renumbered.
   for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
            {"\nR15 ->", "\nR1 5 ->"}, {"\nR17 ->", "\nR17 x->"}, {"\nR18 ->", "\nR18 - >"},
            {"container(R23),\n    shape(round, power / seats);", "container(R23),\n    shape(round, power / seats);x"}}) {
     replaceFirst(text, from, to);
     reanalyse("'" + from + "' -> '" + to + "'");
+    CHECK(program->memo->rulesTakenOver + 4 >= program->memo->rules.size());
     replaceFirst(text, to, from);
     reanalyse("'" + to + "' -> '" + from + "'");
+    CHECK(program->memo->rulesTakenOver + 4 >= program->memo->rules.size());
   }
   CHECK(edit("0.3", "0.35", 35));
 }
