@@ -213,9 +213,9 @@ bool Analyzer::renumberSymbols() {
 }
 
 bool Analyzer::renumberFacts(ast::RuleDecl& rule, RuleFacts& facts) {
-  // A body that searched the names for a "did you mean" may find others now.
-  if (facts.suggestions > 0 || usesParameters(rule) || std::binary_search(namingNewRules_.begin(), namingNewRules_.end(), &rule))
-    return false;
+  // A body that searched the names for a "did you mean" may find others now. (What its
+  // parameters were taken to be is compared by replayRule, as without renumbering.)
+  if (facts.suggestions > 0 || std::binary_search(namingNewRules_.begin(), namingNewRules_.end(), &rule)) return false;
   auto renumber = [&](SymbolId& id) {
     if (id == kNoSymbol) return true;
     id = renumbered_[id];

@@ -246,6 +246,14 @@ TEST_CASE("reanalysis equals a fresh analysis after edits of parameters, argumen
       {"style == coupe", "style == cupe"},                         // a misspelt value
       {"style == cupe", "style == coupe"},
       {"rotate(30,", "rotate(0, 30, 0,"},
+      // A rule header of its own after a ';', and a word before an arrow: one rule more, every
+      // later symbol renumbered in the bodies with parameters taken over.
+      {"Part(Body, 1, false));\n", "Part(Body, 1, false));\nx\n"},
+      {"Part(Body, 1, false));\nx\n", "Part(Body, 1, false));\n"},
+      {"Show(model m) ->", "Show(model m) x ->"},
+      {"Show(model m) x ->", "Show(model m) ->"},
+      {"Car ->", "Car x ->"},
+      {"Car x ->", "Car ->"},
   };
   buffers.files["/p/main.mcl"] = original;
   auto incremental = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
