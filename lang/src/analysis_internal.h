@@ -334,8 +334,12 @@ struct AnalysisMemo {
   std::size_t suggestions = 0;     // "did you mean" searches made, against suggestionLimit()
   std::size_t maxDiagnosticsPerFile = 0;
   PathPolicy paths;  // what model paths were confined by
-  // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes, no
-  // findings dropped by the per-file cap (syntax errors are checked there: all in the edited rule).
+  // The findings the per-file cap dropped, and which kept findings got the note that says so: a
+  // patch starts from every finding of the earlier program (Analyzer::restoreDroppedFindings).
+  std::vector<Diagnostic> droppedFindings;
+  std::vector<std::size_t> cappedAt;  // indexes into Program::diagnostics
+  // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes
+  // (syntax errors are checked there: all in the edited rule).
   bool patchable = false;
   bool patched = false;  // this analysis patched the earlier program instead of rebuilding it
   // The check passes this analysis ran (by name; all of them unless it patched the program).
@@ -378,6 +382,8 @@ class Analyzer {
   // Keeps the first maxDiagnosticsPerFile findings of each file (they must be sorted), with a
   // note on the last one kept saying how many were dropped.
   void capFindings();
+  // Gives the earlier program's findings back what the cap dropped from them (tryPatch).
+  void restoreDroppedFindings(Program& earlier);
 
   // --- declare (analysis_symbols.cpp)
   void declareBuiltins();
@@ -399,6 +405,9 @@ class Analyzer {
   // default alone changed is marked in changedValues_ instead: only the rules using it are
   // resolved again (an edit of an attribute declaration is common, and cheap that way).
   bool sameDependencies();
+  bool sameSymbol(SymbolId was, SymbolId is);  // the earlier symbol `was` reads as `is` does now
+  bool renumberSymbols();  // matches the earlier symbols to the new ones by kind and name (renumbered_)
+  bool renumberFacts(ast::RuleDecl& rule, RuleFacts& facts);  // a replayed body's facts and tree, renumbered
   // Resolves a rule body, or adds the earlier facts of an unchanged one; keeps the facts.
   void resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol);
   // Adds the facts of a rule body taken over unchanged, if they still hold.
@@ -412,6 +421,9 @@ class Analyzer {
   struct Patch;  // what tryPatch() works with (analysis_reuse.cpp)
   bool patchApplies(Patch& p);        // the edit is one a patch can take, no finding stands in the way
   bool bodiesUsingAttribute(Patch& p);  // the rules an edited attribute's uses lie in, if a patch can take it
+  bool renameApplies(const Patch& p) const;  // the edited rule's new name is free, nothing else names it
+  bool bodiesNamingRenamed(Patch& p);  // the rules that name a renamed rule's old or new name, if a patch can take it
+  void renameSymbol(Patch& p, const std::string& from, const std::string& to);  // the renamed rule's symbol
   bool findingsAllowPatch(Patch& p);    // no earlier finding outside the replaced bodies points into them
   void resolvePatchedRule(Patch& p);  // the new bodies against the earlier symbol table; which passes run again
   void redeclarePatchedAttribute(Patch& p);  // the edited attribute's symbol from its new declaration
@@ -555,6 +567,10 @@ class Analyzer {
   AnalysisMemo* memo_ = nullptr;   // reanalyze(): the memo being built for the next time
   bool reuseFacts_ = false;        // the earlier rule facts hold (same dependencies) …
   std::vector<bool> changedValues_;  // … except for rules that use an attribute marked here
+  // … with these symbol ids (by earlier id) if a rule came or went, except for the rules that
+  // name one that came (sorted).
+  std::vector<SymbolId> renumbered_;
+  std::vector<const ast::RuleDecl*> namingNewRules_;
   std::vector<std::pair<SymbolId, SourceLocation>>* recordingUses_ = nullptr;  // while recording facts
   // The last reparse of the root: the one declaration it parsed afresh when it took every other
   // over (null otherwise).
