@@ -246,6 +246,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcl::project::prefaultProgramImage();
   mcl::project::keepFreedMemoryForReuse();
   mcl::project::startHeapOnHugePages();
   try {
