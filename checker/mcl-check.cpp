@@ -246,7 +246,6 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  mcl::project::prefaultProgramImage();
   mcl::project::keepFreedMemoryForReuse();
   mcl::project::startHeapOnHugePages();
   try {

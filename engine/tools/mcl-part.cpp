@@ -92,7 +92,6 @@ int convert(const std::string& input, const std::string& output) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  mcl::project::prefaultProgramImage();
   mcl::project::keepFreedMemoryForReuse();
   mcl::project::startHeapOnHugePages();
   CLI::App app{"Shows a part's shape keys, anchors and bounds (Y-up metres) at given shape-key weights, or converts "

@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <cstdlib>
 #if defined(__GLIBC__)
-#include <link.h>
 #include <malloc.h>
 #include <sys/mman.h>
 #endif
@@ -44,50 +43,6 @@ bool startHeapOnHugePages() {
   return marked;
 #else
   return false;
-#endif
-}
-
-#if defined(__GLIBC__) && defined(MADV_POPULATE_READ)
-namespace {
-
-std::uintptr_t pageDown(std::uintptr_t a) { return a & ~std::uintptr_t(4095); }
-std::uintptr_t pageUp(std::uintptr_t a) { return pageDown(a + 4095); }
-
-void populate(std::uintptr_t begin, std::uintptr_t end, int advice) {
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, advice);
-}
-
-// The program's own segments (the first object listed): code and constants read, data written.
-// The part of the writable segment that becomes read-only after relocation (RELRO) is only read.
-int populateSegments(dl_phdr_info* info, std::size_t, void*) {
-  std::uintptr_t relroBegin = 0, relroEnd = 0;
-  for (int i = 0; i < info->dlpi_phnum; ++i)
-    if (info->dlpi_phdr[i].p_type == PT_GNU_RELRO) {
-      relroBegin = info->dlpi_addr + info->dlpi_phdr[i].p_vaddr;
-      relroEnd = relroBegin + info->dlpi_phdr[i].p_memsz;
-    }
-  for (int i = 0; i < info->dlpi_phnum; ++i) {
-    const auto& segment = info->dlpi_phdr[i];
-    if (segment.p_type != PT_LOAD) continue;
-    const std::uintptr_t begin = info->dlpi_addr + segment.p_vaddr, end = begin + segment.p_memsz;
-    if (!(segment.p_flags & PF_W)) {
-      populate(pageDown(begin), pageUp(end), MADV_POPULATE_READ);
-      continue;
-    }
-    // Only whole pages of the data are written: a page shared with RELRO would refuse the write.
-    const std::uintptr_t data = std::max(begin, relroEnd);
-    if (relroEnd > begin && relroBegin < end) populate(pageDown(std::max(begin, relroBegin)), pageUp(relroEnd), MADV_POPULATE_READ);
-    populate(pageUp(data), pageUp(end), MADV_POPULATE_WRITE);
-  }
-  return 1;  // the program only, not the libraries a dynamic one loads
-}
-
-}  // namespace
-#endif
-
-void prefaultProgramImage() {
-#if defined(__GLIBC__) && defined(MADV_POPULATE_READ)
-  dl_iterate_phdr(populateSegments, nullptr);
 #endif
 }
 

@@ -22,10 +22,4 @@ void keepFreedMemoryForReuse();
 // False when the system has no such pages to offer (or the C library is not glibc).
 bool startHeapOnHugePages();
 
-// For a short-lived tool, first thing in main(): maps the program's code, constants and data in
-// one system call each (MADV_POPULATE_READ/_WRITE, Linux 5.14) instead of a page fault at a time
-// as the run reaches them. A cold mcl-check took about 25 such faults fewer, and 0.6-1.1 ms less
-// CPU time with no parts to read. Older kernels refuse the advice, which changes nothing.
-void prefaultProgramImage();
-
 }  // namespace mcl::project
