@@ -259,9 +259,9 @@ class Compiler {
       } else if (operand.role == ast::VariableRole::Parameter) {
         argument.modelParameter = operand.parameter;
       } else if (operand.symbol != kNoSymbol) {
-        argument.model = modelIndex(operand.symbol, {file, operand.range});
+        argument.model = modelIndex(operand.symbol, {file, operand.range()});
       } else {
-        error(codes::ProgramHasErrors, {file, operand.range}, "model argument was not resolved");
+        error(codes::ProgramHasErrors, {file, operand.range()}, "model argument was not resolved");
       }
       data_->arguments.push_back(argument);
     }
@@ -271,7 +271,7 @@ class Compiler {
   std::uint32_t compileExpr(const ast::Expr& expr, FileId file) {
     CompiledExpr compiled;
     compiled.begin = static_cast<std::uint32_t>(data_->code.size());
-    compiled.location = {file, expr.range};
+    compiled.location = {file, expr.range()};
     int depth = 0, maxDepth = 0;
     emit(expr, file, depth, maxDepth);
     compiled.end = static_cast<std::uint32_t>(data_->code.size());
@@ -338,7 +338,7 @@ class Compiler {
       }
       default: break;
     }
-    error(codes::ProgramHasErrors, {file, e.range}, "expression cannot be evaluated");
+    error(codes::ProgramHasErrors, {file, e.range()}, "expression cannot be evaluated");
     push(Op::Const, depth, maxDepth, 0);
   }
 

@@ -353,7 +353,6 @@ void Program::takePositionsOver(Program& earlier, const std::vector<TextRange>& 
                                 std::int64_t delta, SymbolId declared,
                                 const std::vector<std::pair<SymbolId, SourceLocation>>& uses) {
   if (!earlier.positionsReady_ || files.size() != 1 || earlier.positions_.names.size() != 1) return;
-  const std::vector<NameRef>& before = earlier.positions_.names[0];
   // The replaced names, in the order positions() gives them: by offset, then by symbol, the
   // definition before the uses.
   std::vector<NameRef> fresh;
@@ -368,11 +367,14 @@ void Program::takePositionsOver(Program& earlier, const std::vector<TextRange>& 
     return a.isDefinition && !b.isDefinition;
   });
   // The earlier names but the replaced ones, moved, merged with the fresh ones: no two begin at
-  // the same offset, since names do not overlap.
-  std::vector<NameRef> names;
-  names.reserve(before.size() + fresh.size());
-  std::size_t next = 0, range = 0;
-  for (NameRef ref : before) {
+  // the same offset, since names do not overlap. In the earlier index's own buffer, which that
+  // program gives up: a fresh one would touch new memory on every edit.
+  std::vector<NameRef> names = std::move(earlier.positions_.names[0]);
+  earlier.positions_.names.clear();
+  earlier.positionsReady_ = false;
+  std::size_t kept = 0, range = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    NameRef ref = names[i];
     while (range < replaced.size() && replaced[range].end <= ref.range.begin) ++range;
     const bool replacedName = !ref.isDefinition || ref.symbol == declared;  // other definitions stay
     if (range < replaced.size() && ref.range.begin >= replaced[range].begin && replacedName) continue;
@@ -380,13 +382,17 @@ void Program::takePositionsOver(Program& earlier, const std::vector<TextRange>& 
       ref.range.begin = static_cast<std::uint32_t>(ref.range.begin + delta);
       ref.range.end = static_cast<std::uint32_t>(ref.range.end + delta);
     }
-    while (next < fresh.size() && fresh[next].range.begin < ref.range.begin) names.push_back(fresh[next++]);
-    names.push_back(ref);
+    names[kept++] = ref;
   }
-  names.insert(names.end(), fresh.begin() + static_cast<std::ptrdiff_t>(next), fresh.end());
+  names.resize(kept);
+  names.insert(names.end(), fresh.begin(), fresh.end());
+  // Stable: of two names at one offset (there are none) the earlier one would come first.
+  std::inplace_merge(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(kept), names.end(),
+                     [](const NameRef& a, const NameRef& b) { return a.range.begin < b.range.begin; });
 
   std::call_once(positionsBuilt_, [&] {
-    positions_.names.assign(1, std::move(names));
+    positions_.names.clear();
+    positions_.names.push_back(std::move(names));  // assign(1, …) would copy it
     // Anchors point into anchorRefs, which the patch rebuilt; there are few of them.
     positions_.anchors.assign(1, {});
     for (const auto& ref : anchorRefs)

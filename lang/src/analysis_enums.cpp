@@ -44,20 +44,20 @@ void Analyzer::validateEnum(FileId file, const ast::AttrDecl& decl, Symbol& s) {
   for (const auto& arg : decl.args) {
     if (!arg || hasErrorNode(*arg)) return;  // the syntax error says enough
     if (arg->kind != ast::ExprKind::Variable) {
-      report(codes::InvalidEnumDeclaration, file, arg->range,
-             "the values of enum attribute '" + decl.name + "' are lower-case names; '" + textOf(file, arg->range) +
+      report(codes::InvalidEnumDeclaration, file, arg->range(),
+             "the values of enum attribute '" + decl.name + "' are lower-case names; '" + textOf(file, arg->range()) +
                  "' is not one");
       continue;
     }
     const auto earlier = std::find(s.enumValues.begin(), s.enumValues.end(), arg->name);
     if (earlier != s.enumValues.end()) {
-      auto& d = report(codes::InvalidEnumDeclaration, file, arg->range,
+      auto& d = report(codes::InvalidEnumDeclaration, file, arg->range(),
                        "value '" + arg->name + "' is listed twice in enum attribute '" + decl.name + "'");
       note(d, file, valueRanges[static_cast<std::size_t>(earlier - s.enumValues.begin())], "first listed here");
       continue;
     }
     s.enumValues.push_back(arg->name);
-    valueRanges.push_back(arg->range);
+    valueRanges.push_back(arg->range());
   }
   if (s.enumValues.empty()) return;
   s.hasRange = true;
@@ -66,7 +66,7 @@ void Analyzer::validateEnum(FileId file, const ast::AttrDecl& decl, Symbol& s) {
   const ast::Expr& given = *decl.assigned;
   if (hasErrorNode(given)) return;
   if (given.kind != ast::ExprKind::Variable) {
-    report(codes::InvalidEnumDeclaration, file, given.range,
+    report(codes::InvalidEnumDeclaration, file, given.range(),
            "the default of enum attribute '" + decl.name + "' must be one of its values (" + valueList(s) + ")");
     return;
   }
@@ -75,10 +75,10 @@ void Analyzer::validateEnum(FileId file, const ast::AttrDecl& decl, Symbol& s) {
     s.defaultValue = static_cast<double>(at - s.enumValues.begin());
     return;
   }
-  auto& d = report(codes::UnknownEnumValue, file, given.nameRange,
+  auto& d = report(codes::UnknownEnumValue, file, given.nameRange(),
                    "'" + given.name + "' is not a value of enum attribute '" + decl.name + "' (its values: " +
                        valueList(s) + ")");
-  suggest(d, given.name, s.enumValues, file, given.nameRange);
+  suggest(d, given.name, s.enumValues, file, given.nameRange());
 }
 
 SymbolId Analyzer::enumAttributeOf(const ast::Expr& operand, const Scope& scope) const {
@@ -120,7 +120,7 @@ bool Analyzer::checkEnumComparison(ast::Expr& expr, const Scope& scope, Value& r
   const Value value = enumValueOf(*valueSide, e, scope);
   result = Value::ofBool(true, true);
   if (expr.binaryOp != ast::BinaryOp::Equal && expr.binaryOp != ast::BinaryOp::NotEqual) {
-    report(codes::TypeMismatch, scope.file, expr.opRange,
+    report(codes::TypeMismatch, scope.file, expr.opRange(),
            "'" + std::string(ast::opSpelling(expr.binaryOp)) + "' does not order the values of enum attribute '" +
                program_.symbols[e].name + "'; compare it with == or !=");
     return true;
@@ -175,10 +175,10 @@ Value Analyzer::enumValueOf(ast::Expr& value, SymbolId enumAttribute, const Scop
   if (e.enumValues.empty()) return Value::error();  // an enum without values: MCL025 says enough
   const auto at = std::find(e.enumValues.begin(), e.enumValues.end(), value.name);
   if (at == e.enumValues.end()) {
-    auto& d = report(codes::UnknownEnumValue, scope.file, value.nameRange,
+    auto& d = report(codes::UnknownEnumValue, scope.file, value.nameRange(),
                      "'" + value.name + "' is not a value of enum attribute '" + e.name + "' (its values: " +
                          valueList(e) + ")");
-    suggest(d, value.name, e.enumValues, scope.file, value.nameRange);
+    suggest(d, value.name, e.enumValues, scope.file, value.nameRange());
     return Value::error();
   }
   value.role = ast::VariableRole::EnumValue;

@@ -127,7 +127,7 @@ Value Analyzer::check(ast::Expr& expr, const Scope& scope) {
   if (checkDepth_ == 0 && exprDepth(expr) > kMaxExpressionDepth) {
     // The parser's code (a tree too deep for the analysis is a limit of the syntax), not one the
     // resolver reports of its own: hence not through report().
-    program_.diagnostics.push_back(makeDiagnostic(codes::SyntaxError, {scope.file, expr.range},
+    program_.diagnostics.push_back(makeDiagnostic(codes::SyntaxError, {scope.file, expr.range()},
                                                   "expression nested more than " + std::to_string(kMaxExpressionDepth) +
                                                       " levels deep; split it into smaller parts"));
     return Value::error();
@@ -149,9 +149,9 @@ Value Analyzer::checkNode(ast::Expr& expr, const Scope& scope) {
       const SymbolId model = program_.lookup(SymbolKind::Model, expr.name);
       if (model != kNoSymbol) {
         expr.symbol = model;
-        addUse(model, scope.file, expr.nameRange);
+        addUse(model, scope.file, expr.nameRange());
       }
-      report(codes::TypeMismatch, scope.file, expr.range,
+      report(codes::TypeMismatch, scope.file, expr.range(),
              "'" + expr.name + "." + expr.member +
                  "' is an anchor (a point on a model), not a value; anchors are arguments of snap_container");
       return Value::error();
@@ -162,17 +162,17 @@ Value Analyzer::checkNode(ast::Expr& expr, const Scope& scope) {
       const auto& fields = parentFields();
       const bool known = std::any_of(fields.begin(), fields.end(), [&](const char* f) { return expr.member == f; });
       if (!known) {
-        auto& d = report(codes::UnknownVariable, scope.file, expr.memberRange,
+        auto& d = report(codes::UnknownVariable, scope.file, expr.memberRange(),
                          "'parent' has no field '" + expr.member + "' (it has width, height and length)");
-        suggest(d, expr.member, {fields.begin(), fields.end()}, scope.file, expr.memberRange);
+        suggest(d, expr.member, {fields.begin(), fields.end()}, scope.file, expr.memberRange());
         return Value::error();
       }
       if (scope.startRule) {
-        auto& d = report(codes::ParentWithoutContainer, scope.file, expr.range,
+        auto& d = report(codes::ParentWithoutContainer, scope.file, expr.range(),
                          "'parent." + expr.member + "' in start rule '" + std::string(scope.ruleName) +
                              "': the start rule runs in no container; use '" + expr.member +
                              "', the vehicle's size");
-        d.fixes.push_back({"use '" + expr.member + "'", Applicability::Unsafe, {{{scope.file, expr.range}, expr.member}}});
+        d.fixes.push_back({"use '" + expr.member + "'", Applicability::Unsafe, {{{scope.file, expr.range()}, expr.member}}});
         return Value::error();
       }
       // Container sizes are taken as positive: a zero factor makes an empty container, which
@@ -206,21 +206,21 @@ Value Analyzer::checkVariable(ast::Expr& expr, const Scope& scope) {
   ++facts_.unknownVariables;
   ++unknownNamesInBody_;
   if (expr.name == "index" || expr.name == "count") {
-    report(codes::UnknownVariable, scope.file, expr.nameRange,
+    report(codes::UnknownVariable, scope.file, expr.nameRange(),
            "'" + expr.name + "' is only defined in the arguments of a quantified call, such as "
            "`container(Slot) * 3`");
     return Value::error();
   }
-  auto& d = report(codes::UnknownVariable, scope.file, expr.nameRange, "unknown variable '" + expr.name + "'");
+  auto& d = report(codes::UnknownVariable, scope.file, expr.nameRange(), "unknown variable '" + expr.name + "'");
   if (scope.quantified) {
     auto candidates = namesOfKind(SymbolKind::Attribute);
     candidates.insert(candidates.end(), {"index", "count"});
-    suggest(d, expr.name, candidates, scope.file, expr.nameRange);
+    suggest(d, expr.name, candidates, scope.file, expr.nameRange());
   } else {
-    suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange);
+    suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange());
   }
   if (!allModelsLoaded())
-    note(d, scope.file, expr.nameRange,
+    note(d, scope.file, expr.nameRange(),
          "shape keys of models that could not be read are not known; if this is one, load the model");
   return Value::error();
 }
@@ -234,23 +234,23 @@ Value Analyzer::checkName(ast::Expr& expr, const Scope& scope) {
     what = "an alignment name";
   } else if (SymbolId rule = program_.lookup(SymbolKind::Rule, expr.name); rule != kNoSymbol) {
     expr.symbol = rule;
-    addUse(rule, scope.file, expr.nameRange);
+    addUse(rule, scope.file, expr.nameRange());
     what = "a rule name";
   } else if (SymbolId model = program_.lookup(SymbolKind::Model, expr.name); model != kNoSymbol) {
     expr.symbol = model;
-    addUse(model, scope.file, expr.nameRange);
+    addUse(model, scope.file, expr.nameRange());
     what = "a model name";
   }
   if (what) {
-    report(codes::TypeMismatch, scope.file, expr.range,
+    report(codes::TypeMismatch, scope.file, expr.range(),
            "'" + expr.name + "' is " + what + ", not a value; a number or bool is needed here");
     return Value::error();
   }
   ++facts_.unknownVariables;
   ++unknownNamesInBody_;
-  auto& d = report(codes::UnknownVariable, scope.file, expr.nameRange,
+  auto& d = report(codes::UnknownVariable, scope.file, expr.nameRange(),
                    "unknown variable '" + expr.name + "' (variables start with a lower-case letter)");
-  suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange);
+  suggest(d, expr.name, namesOfKind(SymbolKind::Attribute), scope.file, expr.nameRange());
   return Value::error();
 }
 
@@ -260,16 +260,16 @@ Value Analyzer::checkUnary(ast::Expr& expr, const Scope& scope) {
   const Value v = check(operand, scope);
   if (expr.unaryOp == ast::UnaryOp::Negate) {
     if (v.type == Type::Bool || v.type == Type::Enum)
-      report(codes::TypeMismatch, scope.file, operand.range,
-             "'-' needs a number, but '" + textOf(scope.file, operand.range) + "' is " + withArticle(v.type));
+      report(codes::TypeMismatch, scope.file, operand.range(),
+             "'-' needs a number, but '" + textOf(scope.file, operand.range()) + "' is " + withArticle(v.type));
     if (v.type != Type::Number) return v.type == Type::Bool ? Value::unknownNumber() : Value::error();
     Value negated = Value::ofNumber(negate(v.number));
     negated.known = v.known;
     return negated;
   }
   if (v.type == Type::Number || v.type == Type::Enum)
-    report(codes::TypeMismatch, scope.file, operand.range,
-           "'not' needs a bool, but '" + textOf(scope.file, operand.range) + "' is " + withArticle(v.type));
+    report(codes::TypeMismatch, scope.file, operand.range(),
+           "'not' needs a bool, but '" + textOf(scope.file, operand.range()) + "' is " + withArticle(v.type));
   if (v.type != Type::Bool) return v.type == Type::Number ? Value::ofBool(true, true) : Value::error();
   return Value::ofBool(v.canBeFalse, v.canBeTrue);
 }
@@ -287,8 +287,8 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
   const std::string op = ast::opSpelling(expr.binaryOp);
   auto need = [&](const Value& v, const ast::Expr& operand, Type wanted, const char* why) {
     if (v.type == Type::Error || v.type == wanted) return v.type == wanted;
-    report(codes::TypeMismatch, scope.file, operand.range,
-           "'" + op + "' " + why + ", but '" + textOf(scope.file, operand.range) + "' is " + withArticle(v.type));
+    report(codes::TypeMismatch, scope.file, operand.range(),
+           "'" + op + "' " + why + ", but '" + textOf(scope.file, operand.range()) + "' is " + withArticle(v.type));
     return false;
   };
   // Both operands are numbers (each mismatch reported) whose values are known.
@@ -309,14 +309,14 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
       if (expr.binaryOp == Op::Subtract) return Value::ofNumber(subtract(a.number, b.number));
       if (expr.binaryOp == Op::Multiply) return Value::ofNumber(multiply(a.number, b.number));
       if (b.number.containsZero()) {
-        const std::string divisor = textOf(scope.file, right.range);
+        const std::string divisor = textOf(scope.file, right.range());
         std::string message = b.number.isConstant()
                                   ? "division by zero: '" + divisor + "' is 0"
                                   : "division by zero possible: '" + divisor + "' can be 0 (it is " +
                                         describeInterval(b.number) + ")";
         const std::string ranges = rangesOf(right, scope);
         if (!ranges.empty() && !b.number.isConstant()) message += "; " + ranges;
-        report(codes::PossibleDivisionByZero, scope.file, right.range, message);
+        report(codes::PossibleDivisionByZero, scope.file, right.range(), message);
         return Value::unknownNumber();
       }
       return Value::ofNumber(expr.binaryOp == Op::Divide ? divide(a.number, b.number) : modulo(a.number, b.number));
@@ -340,13 +340,13 @@ Value Analyzer::checkBinary(ast::Expr& expr, const Scope& scope) {
       if (a.type == Type::Error || b.type == Type::Error) return Value::ofBool(true, true);
       bool canBeEqual, canDiffer;
       if (a.type != b.type) {
-        report(codes::TypeMismatch, scope.file, expr.opRange,
+        report(codes::TypeMismatch, scope.file, expr.opRange(),
                "'" + op + "' compares " + withArticle(a.type) + " with " + withArticle(b.type));
         return Value::ofBool(true, true);
       }
       if (a.type == Type::Enum) {  // two enum attributes: of one enum, each may be any value
         if (a.enumSymbol != b.enumSymbol)
-          report(codes::TypeMismatch, scope.file, expr.opRange,
+          report(codes::TypeMismatch, scope.file, expr.opRange(),
                  "'" + op + "' compares values of two different enum attributes, '" + program_.symbols[a.enumSymbol].name +
                      "' and '" + program_.symbols[b.enumSymbol].name + "'");
         return Value::ofBool(true, true);
@@ -382,11 +382,11 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
     std::string message = "unknown function '" + expr.name + "'";
     if (isBuiltinCallee(expr.name))
       message = "'" + expr.name + "' is called in a rule body, not inside an expression";
-    auto& d = report(codes::UnknownFunction, scope.file, expr.nameRange, message);
+    auto& d = report(codes::UnknownFunction, scope.file, expr.nameRange(), message);
     if (!isBuiltinCallee(expr.name)) {
       std::vector<std::string> names;
       for (const auto& f : mathFunctions()) names.push_back(f.name);
-      suggest(d, expr.name, names, scope.file, expr.nameRange);
+      suggest(d, expr.name, names, scope.file, expr.nameRange());
     }
     return Value::error();
   }
@@ -395,7 +395,7 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
   for (std::size_t i = 0; i < function->params.size(); ++i) signature += (i ? ", " : "") + std::string(function->params[i]);
   signature += ")";
   if (args.size() != function->params.size()) {
-    report(codes::NoMatchingOverload, scope.file, expr.nameRange,
+    report(codes::NoMatchingOverload, scope.file, expr.nameRange(),
            "'" + expr.name + "' takes " + std::to_string(function->params.size()) +
                (function->params.size() == 1 ? " argument" : " arguments") + ", not " + std::to_string(args.size()) +
                ": " + signature);
@@ -406,9 +406,9 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
     if (args[i].type == Type::Number && args[i].known) continue;
     numeric = false;
     if (args[i].type == Type::Bool || args[i].type == Type::Enum)
-      report(codes::TypeMismatch, scope.file, expr.operands[i]->range,
+      report(codes::TypeMismatch, scope.file, expr.operands[i]->range(),
              "argument " + std::to_string(i + 1) + " of " + signature + " must be a number, but '" +
-                 textOf(scope.file, expr.operands[i]->range) + "' is " + withArticle(args[i].type));
+                 textOf(scope.file, expr.operands[i]->range()) + "' is " + withArticle(args[i].type));
   }
   if (!numeric) return Value::unknownNumber();
   auto arg = [&](std::size_t i) { return args[i].number; };
@@ -441,7 +441,7 @@ Value Analyzer::checkMathCall(ast::Expr& expr, const Scope& scope) {
 
 std::string Analyzer::enumHint(const Value& v, const ast::Expr& expr, const Scope& scope) const {
   if (v.enumSymbol == kNoSymbol || program_.symbols[v.enumSymbol].enumValues.empty()) return "";
-  return "; compare it with one of its values, e.g. '" + textOf(scope.file, expr.range) + " == " +
+  return "; compare it with one of its values, e.g. '" + textOf(scope.file, expr.range()) + " == " +
          program_.symbols[v.enumSymbol].enumValues[0] + "'";
 }
 
@@ -460,8 +460,8 @@ std::string Subject::text() const {
 Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const Subject& what) {
   Value v = check(expr, scope);
   if (v.type == Type::Bool || v.type == Type::Enum) {
-    report(codes::TypeMismatch, scope.file, expr.range,
-           what.text() + " must be a number, but '" + textOf(scope.file, expr.range) + "' is " + withArticle(v.type) +
+    report(codes::TypeMismatch, scope.file, expr.range(),
+           what.text() + " must be a number, but '" + textOf(scope.file, expr.range()) + "' is " + withArticle(v.type) +
                (v.type == Type::Enum ? enumHint(v, expr, scope) : std::string()));
     return Value::error();
   }
@@ -471,15 +471,15 @@ Value Analyzer::checkNumber(ast::Expr& expr, const Scope& scope, const Subject& 
 Value Analyzer::checkBool(ast::Expr& expr, const Scope& scope, const char* what) {
   Value v = check(expr, scope);
   if (v.type == Type::Enum) {
-    report(codes::TypeMismatch, scope.file, expr.range,
-           std::string(what) + " must be true or false, but '" + textOf(scope.file, expr.range) + "' is an enum value" +
+    report(codes::TypeMismatch, scope.file, expr.range(),
+           std::string(what) + " must be true or false, but '" + textOf(scope.file, expr.range()) + "' is an enum value" +
                enumHint(v, expr, scope));
     return Value::error();
   }
   if (v.type == Type::Number) {
-    report(codes::TypeMismatch, scope.file, expr.range,
-           std::string(what) + " must be true or false, but '" + textOf(scope.file, expr.range) +
-               "' is a number; compare it, e.g. '" + textOf(scope.file, expr.range) + " > 0'");
+    report(codes::TypeMismatch, scope.file, expr.range(),
+           std::string(what) + " must be true or false, but '" + textOf(scope.file, expr.range()) +
+               "' is a number; compare it, e.g. '" + textOf(scope.file, expr.range()) + " > 0'");
     return Value::error();
   }
   return v;
@@ -492,12 +492,12 @@ void Analyzer::checkCondition(ast::Expr& condition, const Scope& scope, Value& v
   const std::string ranges = rangesOf(condition, scope);
   // A parameter's value comes from the calls, not from a range: say so where one is involved.
   const bool fromCalls = !parameterRanges(condition, scope).empty();
-  std::string message = "condition '" + textOf(scope.file, condition.range) + "' is always " +
+  std::string message = "condition '" + textOf(scope.file, condition.range()) + "' is always " +
                         (value.canBeTrue ? "true" : "false") +
                         (fromCalls ? " over the attributes' ranges and the arguments of every call"
                                    : " over the attributes' ranges");
   if (!ranges.empty()) message += " (" + ranges + ")";
-  report(codes::ConstantCondition, scope.file, condition.range, message);
+  report(codes::ConstantCondition, scope.file, condition.range(), message);
 }
 
 void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& value) {
@@ -505,28 +505,28 @@ void Analyzer::checkQuantity(ast::Expr& quantity, const Scope& scope, Value& val
   if (value.type != Type::Number || !value.known) return;
   const Interval& n = value.number;
   if (n.lo >= 0 && n.whole) return;  // the usual case: nothing to say, so no text is made
-  const std::string text = textOf(scope.file, quantity.range);
+  const std::string text = textOf(scope.file, quantity.range());
   std::string ranges = rangesOf(quantity, scope);
   ranges = ranges.empty() ? "" : "; " + ranges;
   if (n.hi < 0) {
-    report(codes::SuspiciousQuantifier, scope.file, quantity.range,
+    report(codes::SuspiciousQuantifier, scope.file, quantity.range(),
            "quantifier '" + text + "' is always negative (" + describeInterval(n) + "), which is a runtime error" + ranges);
     return;
   }
   if (n.lo < 0) {
-    report(codes::SuspiciousQuantifier, scope.file, quantity.range,
+    report(codes::SuspiciousQuantifier, scope.file, quantity.range(),
            "quantifier '" + text + "' may be negative (it is " + describeInterval(n) + "), which is a runtime error" +
                ranges);
     return;
   }
   if (!n.whole) {
-    auto& d = report(codes::SuspiciousQuantifier, scope.file, quantity.range,
+    auto& d = report(codes::SuspiciousQuantifier, scope.file, quantity.range(),
                      "quantifier '" + text + "' is not always a whole number (it is " + describeInterval(n) +
                          "); the call runs floor(n) times" + ranges);
     // floor() is what the generator applies anyway: writing it out changes nothing but clarity.
     d.fixes.push_back({"write floor(" + text + ")", Applicability::Safe,
-                       {{{scope.file, {quantity.range.begin, quantity.range.begin}}, "floor("},
-                        {{scope.file, {quantity.range.end, quantity.range.end}}, ")"}}});
+                       {{{scope.file, {quantity.range().begin, quantity.range().begin}}, "floor("},
+                        {{scope.file, {quantity.range().end, quantity.range().end}}, ")"}}});
   }
 }
 
@@ -537,11 +537,11 @@ void Analyzer::checkFinishValue(ast::Expr& arg, const Scope& scope, const Subjec
   if (x.lo >= 0 && x.hi <= 1) return;
   const bool always = x.hi < 0 || x.lo > 1;
   std::string message = what.text() + (always ? " is always outside [0, 1]: '" : " may lie outside [0, 1]: '") +
-                        textOf(scope.file, arg.range) + "' is " + describeInterval(x) +
+                        textOf(scope.file, arg.range()) + "' is " + describeInterval(x) +
                         "; the paint uses it clamped to [0, 1]";
   const std::string ranges = rangesOf(arg, scope);
   if (!ranges.empty()) message += "; " + ranges;
-  report(codes::FinishOutOfRange, scope.file, arg.range, message);
+  report(codes::FinishOutOfRange, scope.file, arg.range(), message);
 }
 
 }  // namespace mcl::detail

@@ -280,6 +280,7 @@ void walkExpr(const ast::Expr& root, Fn&& fn) {
 bool usesParameters(const ast::RuleDecl& rule);
 // Whether a rule of `program` declares a number or bool parameter (analysis_param_values.cpp).
 bool hasValueParameters(const Program& program);
+bool declaresValueParameters(const ast::Decl& decl);  // a rule with a number or bool parameter
 
 inline bool isBuiltinSize(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
 bool hasErrorNode(const ast::Expr& expr);
@@ -335,7 +336,8 @@ struct AnalysisMemo {
   std::size_t maxDiagnosticsPerFile = 0;
   PathPolicy paths;  // what model paths were confined by
   // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes, no
-  // findings dropped by the per-file cap (syntax errors are checked there: all in the edited rule).
+  // number or bool parameters, no findings dropped by the per-file cap (syntax errors are checked
+  // there: all in the edited rule).
   bool patchable = false;
   bool patched = false;  // this analysis patched the earlier program instead of rebuilding it
   // The check passes this analysis ran (by name; all of them unless it patched the program).
@@ -421,7 +423,10 @@ class Analyzer {
   void commitPatchedPositions(Patch& p);  // definitions, uses, anchors moved; the rule's own replaced
   void commitPatchedMemo(Patch& p);       // the memo, the passes that run again, the cap
   static void moveAfter(const Patch& p, SourceLocation& at);  // by the edit's length, if after the rule
+  // Whether the next reanalysis may patch this program: patchableFindings(), no include and no
+  // number or bool parameter (what calls pass to those is computed over the whole program).
   bool patchable() const;
+  bool patchableFindings() const;
   // Clears what analysis filled into the root's declarations taken over without their facts:
   // deferred past tryPatch(), which keeps the earlier resolution of every declaration.
   void forgetStaleResolutions();

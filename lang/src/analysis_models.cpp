@@ -142,8 +142,8 @@ void Analyzer::checkAnchor(ast::Expr& arg, const Scope& scope, SymbolId model) {
   for (const auto& a : s.info->anchors) names.push_back(a.name);
   std::string message = "model '" + s.name + "' has no anchor '" + arg.member + "'";
   if (names.empty()) message += " (it has no anchors)";
-  auto& d = report(codes::UnknownAnchor, scope.file, arg.memberRange, message);
-  suggest(d, arg.member, names, scope.file, arg.memberRange);
+  auto& d = report(codes::UnknownAnchor, scope.file, arg.memberRange(), message);
+  suggest(d, arg.member, names, scope.file, arg.memberRange());
   if (!names.empty()) d.message += " (its anchors: " + joinQuoted(names) + ")";
 }
 
@@ -151,11 +151,11 @@ void Analyzer::checkShapeKeyKnown(const ast::Expr& arg, const Scope& scope) {
   // Only when every part is known: a key of a part that failed to load is not "found in no model".
   if (!options_.models || !facts_.allModelsLoaded) return;
   if (facts_.knownShapeKeys.count(arg.name)) return;
-  auto& d = report(codes::UnknownShapeKey, scope.file, arg.nameRange,
+  auto& d = report(codes::UnknownShapeKey, scope.file, arg.nameRange(),
                    "shape key '" + arg.name + "' is found in no model");
   std::vector<std::string> keys(facts_.knownShapeKeys.begin(), facts_.knownShapeKeys.end());
   std::sort(keys.begin(), keys.end());
-  suggest(d, arg.name, keys, scope.file, arg.nameRange);
+  suggest(d, arg.name, keys, scope.file, arg.nameRange());
 }
 
 

@@ -83,14 +83,16 @@ bool usesParameters(const ast::RuleDecl& rule) {
   return false;
 }
 
+bool declaresValueParameters(const ast::Decl& decl) {
+  const auto* rule = ast::as<ast::RuleDecl>(decl);
+  return rule && std::any_of(rule->params.begin(), rule->params.end(),
+                             [](const ast::Parameter& p) { return p.type != ast::ParamType::Model; });
+}
+
 // Whether a rule of `program` declares a number or bool parameter.
 bool hasValueParameters(const Program& program) {
-  for (const Symbol& s : program.symbols) {
-    const auto* decl = s.kind == SymbolKind::Rule && s.decl ? ast::as<ast::RuleDecl>(*s.decl) : nullptr;
-    if (decl && std::any_of(decl->params.begin(), decl->params.end(),
-                            [](const ast::Parameter& p) { return p.type != ast::ParamType::Model; }))
-      return true;
-  }
+  for (const Symbol& s : program.symbols)
+    if (s.kind == SymbolKind::Rule && s.decl && declaresValueParameters(*s.decl)) return true;
   return false;
 }
 

@@ -96,7 +96,7 @@ Value Analyzer::checkParameter(ast::Expr& expr, const Scope& scope, const ast::P
   switch (param.type) {
     case ast::ParamType::Bool: return known ? passed->value : Value::ofBool(true, true);
     case ast::ParamType::Model:
-      report(codes::TypeMismatch, scope.file, expr.range,
+      report(codes::TypeMismatch, scope.file, expr.range(),
              "'" + expr.name + "' is a model parameter, not a value; use it in render(" + expr.name + ") or as " +
                  expr.name + ".anchor in snap_container");
       return Value::error();
@@ -117,7 +117,7 @@ bool Analyzer::bindModelParameter(ast::Expr& arg, ast::Call& call, const Scope& 
   if (arg.kind == ast::ExprKind::Variable) arg.role = ast::VariableRole::Parameter;
   if (index < parameterUses_.size()) ++parameterUses_[index];
   if (param->type != ast::ParamType::Model) {
-    report(codes::TypeMismatch, scope.file, arg.nameRange,
+    report(codes::TypeMismatch, scope.file, arg.nameRange(),
            "'" + arg.name + "' is " + kindOfParameter(param->type) + " parameter of rule '" + std::string(scope.ruleName) +
                "', not a model");
     return true;
@@ -136,7 +136,7 @@ void Analyzer::checkRuleArguments(ast::Expr& arg, SymbolId rule, const Scope& sc
     std::string message = "rule '" + callee.name + "' takes " + std::to_string(wanted) +
                           (wanted == 1 ? " argument" : " arguments") + ", not " + std::to_string(given);
     if (arg.kind == ast::ExprKind::Name) message += "; write " + callee.name + "(" + parameterList(*decl) + ")";
-    auto& d = report(codes::WrongArgumentCount, scope.file, arg.kind == ast::ExprKind::Call ? arg.range : arg.nameRange,
+    auto& d = report(codes::WrongArgumentCount, scope.file, arg.kind == ast::ExprKind::Call ? arg.range() : arg.nameRange(),
                      message);
     const FileId declFile = callee.definition.file;
     note(d, declFile, decl->paramsRange.size() > 0 ? decl->paramsRange : callee.definition.range,
@@ -160,15 +160,15 @@ void Analyzer::checkArgumentFor(ast::Expr& arg, const ast::Parameter& param, std
   if (arg.kind == ast::ExprKind::Name && program_.lookup(SymbolKind::Attribute, arg.name) == kNoSymbol &&
       program_.lookup(SymbolKind::Model, arg.name) != kNoSymbol) {
     bindName(SymbolKind::Model, arg, scope);
-    report(codes::ArgumentTypeMismatch, scope.file, arg.range,
+    report(codes::ArgumentTypeMismatch, scope.file, arg.range(),
            which + " must be " + kindOfParameter(param.type) + ", found '" + arg.name + "' (a model)");
     return;
   }
   const Value v = check(arg, scope);
   const bool wantBool = param.type == ast::ParamType::Bool;
   if (v.type == Type::Error || v.type == (wantBool ? Type::Bool : Type::Number)) return;
-  report(codes::ArgumentTypeMismatch, scope.file, arg.range,
-         which + " must be " + kindOfParameter(param.type) + ", but '" + textOf(scope.file, arg.range) + "' is " +
+  report(codes::ArgumentTypeMismatch, scope.file, arg.range(),
+         which + " must be " + kindOfParameter(param.type) + ", but '" + textOf(scope.file, arg.range()) + "' is " +
              withArticle(v.type));
 }
 
@@ -199,14 +199,14 @@ void Analyzer::checkModelArgument(ast::Expr& arg, const ast::Parameter& param, s
     }
   }
   if (arg.kind == ast::ExprKind::Name) {
-    report(codes::ArgumentTypeMismatch, scope.file, arg.range,
+    report(codes::ArgumentTypeMismatch, scope.file, arg.range(),
            which + " must be a model, found " + describeArgument(arg, scope.file));
     return;
   }
   const Value v = check(arg, scope);
   if (v.type == Type::Error) return;  // reported already
-  report(codes::ArgumentTypeMismatch, scope.file, arg.range,
-         which + " must be a model, but '" + textOf(scope.file, arg.range) + "' is " + withArticle(v.type));
+  report(codes::ArgumentTypeMismatch, scope.file, arg.range(),
+         which + " must be a model, but '" + textOf(scope.file, arg.range()) + "' is " + withArticle(v.type));
 }
 
 }  // namespace mcl::detail

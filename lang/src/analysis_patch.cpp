@@ -109,9 +109,9 @@ bool Analyzer::patchApplies(Patch& p) {
     return false;
   const bool rule = onlyFreshDecl_->kind == ast::DeclKind::Rule;
   if (!rule && onlyFreshDecl_->kind != ast::DeclKind::Attr) return false;
-  // What calls pass to number and bool parameters is computed over the whole program (an edit
-  // that adds an unknown call anywhere makes it unknown): such a program is analysed in full.
-  if (hasValueParameters(before)) return false;
+  // old.patchable says too that no rule has a number or bool parameter: what calls pass to those
+  // is computed over the whole program (an edit that adds an unknown call anywhere makes it
+  // unknown), so such a program is analysed in full.
   p.fresh = onlyFreshDecl_;
   p.replaced = before.trees[0].decls[0].get();
   p.declared = before.lookup(rule ? SymbolKind::Rule : SymbolKind::Attribute, p.replaced->name);
@@ -169,12 +169,18 @@ bool Analyzer::bodiesUsingAttribute(Patch& p) {
   for (const Diagnostic& d : p.before.diagnostics)
     if (hasCode(d, codes::SyntaxError)) return false;
   const auto& decls = program_.trees[0].decls;
+  auto startsAfter = [](std::uint32_t offset, const std::unique_ptr<ast::Decl>& d) { return offset < d->range.begin; };
+  auto searchFrom = decls.begin();  // uses are in source order: each search gallops on from the last
   for (const SourceLocation& use : symbol.uses) {
     if (use.file != 0) return false;
     std::uint32_t at = use.range.begin;
     if (at >= p.was.end) at = static_cast<std::uint32_t>(at + p.delta);
-    auto it = std::upper_bound(decls.begin(), decls.end(), at,
-                               [](std::uint32_t offset, const std::unique_ptr<ast::Decl>& d) { return offset < d->range.begin; });
+    if (searchFrom != decls.begin() && startsAfter(at, *searchFrom)) searchFrom = decls.begin();
+    auto low = searchFrom;
+    std::ptrdiff_t step = 1;
+    for (; decls.end() - low > step && !startsAfter(at, low[step]); step *= 2) low += step;
+    auto it = std::upper_bound(low, decls.end() - low > step ? low + step : decls.end(), at, startsAfter);
+    searchFrom = it == decls.begin() ? it : std::prev(it);
     if (it == decls.begin() || (*std::prev(it))->kind != ast::DeclKind::Rule) return false;
     auto* rule = static_cast<ast::RuleDecl*>(std::prev(it)->get());
     if (!p.bodies.empty() && p.bodies.back().rule == rule) continue;  // uses are in source order
@@ -551,7 +557,9 @@ void Analyzer::commitPatchedMemo(Patch& p) {
   memo_->suggestions = suggestionsMade_;
   memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
   memo_->paths = options_.paths;
-  memo_->patchable = patchable();
+  // Of what patchable() scans the file for, only the edited declaration is new: it replaced one
+  // of its own kind (a rule or an attribute, not an include) in a program without parameter values.
+  memo_->patchable = patchableFindings() && !declaresValueParameters(*p.fresh);
   memo_->patched = true;
 }
 

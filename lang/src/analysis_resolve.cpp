@@ -163,7 +163,7 @@ bool Analyzer::accepts(ValueKind kind, const ast::Expr& arg) const {
 }
 
 std::string Analyzer::describeArgument(const ast::Expr& arg, FileId file) const {
-  const std::string found = "'" + textOf(file, arg.range) + "'";
+  const std::string found = "'" + textOf(file, arg.range()) + "'";
   switch (shapeOf(arg)) {
     case Shape::Name:
       return found + (findAlignment(arg.name)                                         ? " (an alignment)"
@@ -180,12 +180,12 @@ std::string Analyzer::describeArgument(const ast::Expr& arg, FileId file) const 
 void Analyzer::resolveAlignmentArg(ast::Expr& arg, ast::Call& call, const Scope& scope, const ast::Expr* (&byAxis)[3]) {
   const AlignmentName* alignment = findAlignment(arg.name);
   if (!alignment) {
-    auto& d = report(codes::InvalidAlignment, scope.file, arg.range,
+    auto& d = report(codes::InvalidAlignment, scope.file, arg.range(),
                      "unknown alignment '" + arg.name + "' (alignments are Left, Right, Bottom, Top, Back, "
                      "Front and Center)");
     std::vector<std::string> names;
     for (const auto& a : alignmentNames()) names.push_back(a.name);
-    suggest(d, arg.name, names, scope.file, arg.range);
+    suggest(d, arg.name, names, scope.file, arg.range());
     return;
   }
   if (alignment->axis < 0) return;  // Center occupies no axis
@@ -196,8 +196,8 @@ void Analyzer::resolveAlignmentArg(ast::Expr& arg, ast::Call& call, const Scope&
                               ? "alignment '" + arg.name + "' is given twice"
                               : "'" + first->name + "' and '" + arg.name + "' contradict each other: both align the " +
                                     axisName + " axis, and at most one alignment per axis is allowed";
-    auto& d = report(codes::InvalidAlignment, scope.file, arg.range, message);
-    note(d, scope.file, first->range, "'" + first->name + "' aligns the " + axisName + " axis here");
+    auto& d = report(codes::InvalidAlignment, scope.file, arg.range(), message);
+    note(d, scope.file, first->range(), "'" + first->name + "' aligns the " + axisName + " axis here");
     return;
   }
   byAxis[axis] = &arg;
@@ -247,7 +247,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
     std::size_t sizes = 0;
     while (sizes < call.args.size() && call.args[sizes] && isSize(*call.args[sizes])) ++sizes;
     if (sizes != 0 && sizes != 3) {
-      const TextRange span{call.args[0]->range.begin, call.args[sizes - 1]->range.end};
+      const TextRange span{call.args[0]->range().begin, call.args[sizes - 1]->range().end};
       auto& d = report(codes::NoMatchingOverload, scope.file, span,
                        "no overload of '" + call.callee + "' takes these arguments: the sizes come as three numbers " +
                            "(sx, sy, sz), found " + std::to_string(sizes));
@@ -307,7 +307,7 @@ void Analyzer::resolveCall(ast::Call& call, const Scope& scope, SymbolId ruleSym
         // A lower-case name that is no parameter may have meant one (MCL113 stays quiet).
         if (arg.kind == ast::ExprKind::Variable || arg.kind == ast::ExprKind::Anchor) ++unknownNamesInBody_;
         const std::string found = describeArgument(arg, scope.file);
-        auto& d = report(codes::NoMatchingOverload, scope.file, arg.range,
+        auto& d = report(codes::NoMatchingOverload, scope.file, arg.range(),
                          "no overload of '" + call.callee + "' takes these arguments: " + argument.text() + " must be " +
                              article(param.kind) + " " + valueKindName(param.kind) + ", found " + found +
                              (param.kind == ValueKind::Alignment && shapeOf(arg) != Shape::Name
@@ -380,7 +380,7 @@ void Analyzer::resolveOperandLoosely(ast::Expr& arg, const Scope& scope) {
       if (id == kNoSymbol) id = program_.lookup(SymbolKind::Model, arg.name);
       if (id != kNoSymbol) {
         arg.symbol = id;
-        addUse(id, scope.file, arg.nameRange);
+        addUse(id, scope.file, arg.nameRange());
         if (arg.kind == ast::ExprKind::Name && program_.symbols[id].kind == SymbolKind::Model) {
           facts_.renders.push_back({currentRuleSymbol_, id, nullptr, scope.file, false, true});
           ++facts_.renderCountOfModel[id];
@@ -422,7 +422,7 @@ SymbolId Analyzer::bindName(SymbolKind kind, ast::Expr& name, const Scope& scope
   const SymbolId id = program_.lookup(kind, name.name);
   if (id != kNoSymbol) {
     name.symbol = id;
-    addUse(id, scope.file, name.nameRange);
+    addUse(id, scope.file, name.nameRange());
   }
   return id;
 }
@@ -430,8 +430,8 @@ SymbolId Analyzer::bindName(SymbolKind kind, ast::Expr& name, const Scope& scope
 void Analyzer::reportUnknownName(Code code, SymbolKind kind, const ast::Expr& name, const Scope& scope,
                                  std::string message) {
   if (kind != SymbolKind::Rule) ++unknownNamesInBody_;
-  auto& d = report(code, scope.file, name.nameRange, std::move(message));
-  suggest(d, name.name, namesOfKind(kind), scope.file, name.nameRange);
+  auto& d = report(code, scope.file, name.nameRange(), std::move(message));
+  suggest(d, name.name, namesOfKind(kind), scope.file, name.nameRange());
 }
 
 bool Analyzer::resolveRuleArg(ast::Expr& arg, ast::Call& call, const Scope& scope) {
@@ -478,8 +478,8 @@ bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& sc
     if (program_.lookup(SymbolKind::Rule, arg.name) != kNoSymbol)
       message += " ('" + arg.name + "' is a rule; anchors belong to models)";
     ++unknownNamesInBody_;
-    auto& d = report(codes::UnknownModel, scope.file, arg.nameRange, message);
-    suggest(d, arg.name, namesOfKind(SymbolKind::Model), scope.file, arg.nameRange);
+    auto& d = report(codes::UnknownModel, scope.file, arg.nameRange(), message);
+    suggest(d, arg.name, namesOfKind(SymbolKind::Model), scope.file, arg.nameRange());
     // Renaming to a model that lacks the anchor would only trade this error for MCL012.
     for (auto& fix : d.fixes) {
       const Symbol& candidate = program_.symbols[program_.lookup(SymbolKind::Model, fix.edits.at(0).newText)];
@@ -490,8 +490,8 @@ bool Analyzer::resolveAnchorArg(ast::Expr& arg, ast::Call& call, const Scope& sc
   }
   arg.symbol = id;
   call.model = id;
-  addUse(id, scope.file, arg.nameRange);
-  facts_.anchorUses.push_back({scope.file, arg.memberRange, id, arg.member});
+  addUse(id, scope.file, arg.nameRange());
+  facts_.anchorUses.push_back({scope.file, arg.memberRange(), id, arg.member});
   checkAnchor(arg, scope, id);
   return true;
 }
@@ -504,10 +504,10 @@ void Analyzer::resolveFinishArg(const ast::Expr& arg, const Scope& scope) {
     names += (names.empty() ? "" : ", ") + std::string(f.name);
     candidates.push_back(f.name);
   }
-  auto& d = report(codes::UnknownFinish, scope.file, arg.range,
+  auto& d = report(codes::UnknownFinish, scope.file, arg.range(),
                    "unknown finish '" + arg.name + "' (finishes are " + names +
                        ", or give roughness, metalness and clearcoat as numbers)");
-  suggest(d, arg.name, candidates, scope.file, arg.range);
+  suggest(d, arg.name, candidates, scope.file, arg.range());
 }
 
 void Analyzer::resolveShapeKeyArg(ast::Expr& arg, const Scope& scope) {
@@ -515,7 +515,7 @@ void Analyzer::resolveShapeKeyArg(ast::Expr& arg, const Scope& scope) {
   const SymbolId id = program_.lookup(SymbolKind::Attribute, arg.name);
   if (id != kNoSymbol && program_.symbols[id].origin == AttrOrigin::ShapeKey) {
     arg.symbol = id;
-    addUse(id, scope.file, arg.nameRange);
+    addUse(id, scope.file, arg.nameRange());
   }
   checkShapeKeyKnown(arg, scope);
 }

@@ -238,10 +238,13 @@ void Analyzer::forgetStaleResolutions() {
   staleResolutions_.clear();
 }
 
+bool Analyzer::patchableFindings() const {
+  return program_.files.size() == 1 && program_.diagnostics.size() < options_.maxDiagnosticsPerFile &&
+         suggestionsMade_ < suggestionLimit();
+}
+
 bool Analyzer::patchable() const {
-  if (program_.files.size() != 1 || program_.diagnostics.size() >= options_.maxDiagnosticsPerFile ||
-      suggestionsMade_ >= suggestionLimit())
-    return false;
+  if (!patchableFindings() || hasValueParameters(program_)) return false;
   // An include that could not be read would be tried again by a full analysis.
   for (const auto& decl : program_.trees[0].decls)
     if (decl->kind == ast::DeclKind::Include) return false;

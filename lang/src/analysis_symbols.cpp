@@ -161,9 +161,9 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
   bool constant = true;
   for (const auto& arg : args) {
     if (const ast::Expr* bad = firstNonConstant(*arg)) {
-      report(codes::InvalidAttributeDeclaration, file, bad->range,
+      report(codes::InvalidAttributeDeclaration, file, bad->range(),
              "the range and default of attribute '" + decl.name + "' must be constants; '" +
-                 textOf(file, bad->range) + "' is not");
+                 textOf(file, bad->range()) + "' is not");
       constant = false;
     }
   }
@@ -181,7 +181,7 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
       if (values[0].type == Type::Bool) {
         s.defaultValue = values[0].canBeTrue && !values[0].canBeFalse ? 1 : 0;
       } else if (values[0].type == Type::Number) {
-        report(codes::InvalidAttributeDeclaration, file, args[0]->range,
+        report(codes::InvalidAttributeDeclaration, file, args[0]->range(),
                "the default of bool attribute '" + decl.name + "' must be true or false");
       }
     }
@@ -198,14 +198,14 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
   bool numeric = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (values[i].type == Type::Bool) {
-      report(codes::InvalidAttributeDeclaration, file, args[i]->range,
+      report(codes::InvalidAttributeDeclaration, file, args[i]->range(),
              std::string(i == 2 ? "the default" : i == 0 ? "the minimum" : "the maximum") + " of " +
                  ast::attrTypeName(decl.type) + " attribute '" + decl.name + "' must be a number");
       numeric = false;
     } else if (values[i].type != Type::Number) {
       numeric = false;
     } else if (decl.type == ast::AttrType::Int && !values[i].number.whole) {
-      report(codes::InvalidAttributeDeclaration, file, args[i]->range,
+      report(codes::InvalidAttributeDeclaration, file, args[i]->range(),
              "int attribute '" + decl.name + "' needs whole numbers; " + formatNumber(values[i].number.lo) +
                  " is not");
       numeric = false;
@@ -221,7 +221,7 @@ void Analyzer::validateAttribute(FileId file, const ast::AttrDecl& decl, Symbol&
   }
   const double defaultValue = args.size() == 3 ? values[2].number.lo : min;
   if (defaultValue < min || defaultValue > max) {
-    report(codes::InvalidAttributeDeclaration, file, args[2]->range,
+    report(codes::InvalidAttributeDeclaration, file, args[2]->range(),
            "the default of attribute '" + decl.name + "' (" + formatNumber(defaultValue) + ") is outside its range [" +
                formatNumber(min) + ", " + formatNumber(max) + "]");
     return;

@@ -33,6 +33,43 @@ const char* paramTypeName(ParamType type) {
   return names[static_cast<std::size_t>(type)];
 }
 
+namespace {
+void anchorTree(Expr& root, const std::uint32_t* base) {
+  // Iterative: a chain `a + b + c …` nests as deep as it is long.
+  std::vector<Expr*> pending{&root};
+  while (!pending.empty()) {
+    Expr* e = pending.back();
+    pending.pop_back();
+    e->anchorTo(base);
+    for (auto& child : e->operands)
+      if (child) pending.push_back(child.get());
+  }
+}
+}  // namespace
+
+void anchorNodes(Decl& decl) {
+  if (decl.nodesAnchored) return;
+  decl.nodesAnchored = true;
+  const std::uint32_t* base = &decl.nodeBase;
+  auto anchor = [&](std::unique_ptr<Expr>& e) {
+    if (e) anchorTree(*e, base);
+  };
+  if (decl.kind == DeclKind::Attr) {
+    auto& attr = static_cast<AttrDecl&>(decl);
+    for (auto& arg : attr.args) anchor(arg);
+    anchor(attr.assigned);
+  } else if (decl.kind == DeclKind::Rule) {
+    for (auto& item : static_cast<RuleDecl&>(decl).items) {
+      anchor(item.condition);
+      for (Branch* branch : {&item.then, item.otherwise ? &*item.otherwise : nullptr}) {
+        if (!branch) continue;
+        for (auto& arg : branch->call.args) anchor(arg);
+        anchor(branch->quantity);
+      }
+    }
+  }
+}
+
 }  // namespace mcl::ast
 
 #include <sstream>
@@ -60,7 +97,7 @@ void dumpExpr(std::ostringstream& out, const Expr& e, int depth) {
     case ExprKind::Error: out << "error"; break;
   }
   out << ' ';
-  put(out, e.range);
+  put(out, e.range());
   out << '\n';
   for (const auto& child : e.operands)
     if (child) dumpExpr(out, *child, depth + 1);

@@ -37,9 +37,9 @@ std::unique_ptr<ast::Expr> climb(std::vector<ExprElement>& elements, std::size_t
     auto e = std::make_unique<ast::Expr>();
     e->kind = ast::ExprKind::Unary;
     e->unaryOp = prefix.unaryOp;
-    e->opRange = prefix.range;
+    e->setOpRange(prefix.range);
     auto operand = climb(elements, first, i, prefix.unaryOp == ast::UnaryOp::Not ? kNotOperand : kNegateOperand);
-    e->range = {prefix.range.begin, std::max(prefix.range.end, operand->range.end)};
+    e->setRange({prefix.range.begin, std::max(prefix.range.end, operand->range().end)});
     e->operands.push_back(std::move(operand));
     left = std::move(e);
   } else {
@@ -53,8 +53,8 @@ std::unique_ptr<ast::Expr> climb(std::vector<ExprElement>& elements, std::size_t
     auto e = std::make_unique<ast::Expr>();
     e->kind = ast::ExprKind::Binary;
     e->binaryOp = op.binaryOp;
-    e->opRange = op.range;
-    e->range = {left->range.begin, std::max(op.range.end, right->range.end)};
+    e->setOpRange(op.range);
+    e->setRange({left->range().begin, std::max(op.range.end, right->range().end)});
     e->operands.reserve(2);
     e->operands.push_back(std::move(left));
     e->operands.push_back(std::move(right));
@@ -68,7 +68,7 @@ std::unique_ptr<ast::Expr> climb(std::vector<ExprElement>& elements, std::size_t
 std::unique_ptr<ast::Expr> errorExpr(TextRange range) {
   auto e = std::make_unique<ast::Expr>();
   e->kind = ast::ExprKind::Error;
-  e->range = range;
+  e->setRange(range);
   return e;
 }
 

@@ -287,18 +287,18 @@ class DirectParser {
         break;
       case MCLLexer::PARENT: {
         e->kind = ast::ExprKind::ParentField;
-        e->nameRange = rangeOf(take());
+        e->setNameRange(rangeOf(take()));
         e->name = "parent";
         expect(MCLLexer::DOT);
         const auto& member = expect(MCLLexer::VARIABLE);
-        e->memberRange = rangeOf(member);
+        e->setMemberRange(rangeOf(member));
         e->member = textOf(member);
         break;
       }
       case MCLLexer::NAME:
       case MCLLexer::VARIABLE: {
         const auto& t = take();
-        e->nameRange = rangeOf(t);
+        e->setNameRange(rangeOf(t));
         e->name = textOf(t);
         if (peek() == MCLLexer::LPAREN) {
           e->kind = ast::ExprKind::Call;
@@ -307,7 +307,7 @@ class DirectParser {
           take();
           const auto& member = expect(MCLLexer::VARIABLE);
           e->kind = ast::ExprKind::Anchor;
-          e->memberRange = rangeOf(member);
+          e->setMemberRange(rangeOf(member));
           e->member = textOf(member);
         } else {
           e->kind = type == MCLLexer::NAME ? ast::ExprKind::Name : ast::ExprKind::Variable;
@@ -317,7 +317,7 @@ class DirectParser {
       default:
         throw NotWellFormed{};
     }
-    e->range = since(first);
+    e->setRange(since(first));
     return e;
   }
 

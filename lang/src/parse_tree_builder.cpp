@@ -188,9 +188,9 @@ class AstBuilder {
     if (e->kind == ast::ExprKind::Call) {
       item.then.range = item.range;
       item.then.call.callee = e->name;
-      item.then.call.calleeRange = e->nameRange;
-      item.then.call.range = e->range;
-      item.then.call.argsRange = {openParenAfter(e->nameRange.end), e->range.end};
+      item.then.call.calleeRange = e->nameRange();
+      item.then.call.range = e->range();
+      item.then.call.argsRange = {openParenAfter(e->nameRange().end), e->range().end};
       item.then.call.args = std::move(e->operands);
       item.then.quantity = std::move(quantity);
       return item;
@@ -270,7 +270,7 @@ class AstBuilder {
     else if (callee.rfind("the ", 0) == 0) place = "after argument " + std::to_string(count) + " of " + callee;
     else place = "after argument " + std::to_string(count) + " of '" + callee + "'";
     TextRange at = range(next);
-    std::uint32_t insertAt = before.back()->range.end;
+    std::uint32_t insertAt = before.back()->range().end;
     extra.push_back(syntaxError(sink_.file,
                                 {at.begin, at.begin + static_cast<std::uint32_t>(sink_.rangeOf(next->getStart()).size())},
                                 "expected ',' or ')' " + place + ", found " + tokenDisplay(next->getStart()),
@@ -313,7 +313,7 @@ class AstBuilder {
 
   std::unique_ptr<ast::Expr> primary(MCLParser::PrimaryContext* ctx) {
     auto e = std::make_unique<ast::Expr>();
-    e->range = range(ctx);
+    e->setRange(range(ctx));
     if (ctx->exception) {
       e->kind = ast::ExprKind::Error;
       return e;
@@ -336,11 +336,11 @@ class AstBuilder {
         break;
       case MCLParser::PARENT:
         e->kind = ast::ExprKind::ParentField;
-        e->nameRange = sink_.rangeOf(first);
+        e->setNameRange(sink_.rangeOf(first));
         e->name = "parent";
         if (kids.size() == 3 && isTerminal(kids[2])) {
-          e->memberRange = tokenAfter(tokenAt(2), tokenAt(1));
-          e->member = text(e->memberRange);
+          e->setMemberRange(tokenAfter(tokenAt(2), tokenAt(1)));
+          e->member = text(e->memberRange());
         }
         break;
       case MCLParser::LPAREN:
@@ -350,14 +350,14 @@ class AstBuilder {
         break;
       case MCLParser::NAME:
       case MCLParser::VARIABLE:
-        e->nameRange = sink_.rangeOf(first);
+        e->setNameRange(sink_.rangeOf(first));
         e->name = first->getText();
         if (kids.size() == 1) {
           e->kind = first->getType() == MCLParser::NAME ? ast::ExprKind::Name : ast::ExprKind::Variable;
         } else if (kids.size() == 3 && isTerminal(kids[1])) {
           e->kind = ast::ExprKind::Anchor;
-          e->memberRange = tokenAfter(tokenAt(2), tokenAt(1));
-          e->member = text(e->memberRange);
+          e->setMemberRange(tokenAfter(tokenAt(2), tokenAt(1)));
+          e->member = text(e->memberRange());
         } else if (kids.size() == 2 && !isTerminal(kids[1])) {
           e->kind = ast::ExprKind::Call;
           arguments(static_cast<MCLParser::ArgumentsContext*>(kids[1]), e->operands, e->name);

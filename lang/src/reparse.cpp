@@ -19,40 +19,18 @@ void shiftRange(TextRange& r, std::uint32_t delta) {
   r.end += by;
 }
 
-// Recursive to a bounded depth; deeper operands wait in `deeper` (a chain `a + b + c …` nests as
-// deep as it is long).
-constexpr unsigned kShiftRecursion = 32;
-void shiftExpr(ast::Expr& e, std::uint32_t delta, unsigned depth, std::vector<ast::Expr*>& deeper) {
-  shiftRange(e.range, delta);
-  shiftRange(e.nameRange, delta);
-  shiftRange(e.memberRange, delta);
-  shiftRange(e.opRange, delta);
-  for (auto& child : e.operands) {
-    if (!child) continue;
-    if (depth < kShiftRecursion) shiftExpr(*child, delta, depth + 1, deeper);
-    else deeper.push_back(child.get());
-  }
-}
-void shiftExpr(ast::Expr& root, std::uint32_t delta, std::vector<ast::Expr*>& deeper) {
-  shiftExpr(root, delta, 0, deeper);
-  while (!deeper.empty()) {
-    ast::Expr* e = deeper.back();
-    deeper.pop_back();
-    shiftExpr(*e, delta, 0, deeper);
-  }
-}
-void shiftBranch(ast::Branch& b, std::uint32_t delta, std::vector<ast::Expr*>& deeper) {
+void shiftBranch(ast::Branch& b, std::uint32_t delta) {
   shiftRange(b.range, delta);
   shiftRange(b.call.range, delta);
   shiftRange(b.call.calleeRange, delta);
   shiftRange(b.call.argsRange, delta);
-  for (auto& a : b.call.args)
-    if (a) shiftExpr(*a, delta, deeper);
-  if (b.quantity) shiftExpr(*b.quantity, delta, deeper);
 }
-void shiftDecl(ast::Decl& decl, std::int64_t signedDelta, std::vector<ast::Expr*>& deeper) {
+void shiftDecl(ast::Decl& decl, std::int64_t signedDelta) {
   if (signedDelta == 0) return;
   const auto delta = static_cast<std::uint32_t>(signedDelta);
+  // Its expressions move with nodeBase, not one by one (see ast::Expr).
+  ast::anchorNodes(decl);
+  decl.nodeBase += delta;
   shiftRange(decl.range, delta);
   shiftRange(decl.nameRange, delta);
   switch (decl.kind) {
@@ -61,9 +39,6 @@ void shiftDecl(ast::Decl& decl, std::int64_t signedDelta, std::vector<ast::Expr*
       shiftRange(a.typeRange, delta);
       shiftRange(a.argsRange, delta);
       shiftRange(a.assignRange, delta);
-      for (auto& arg : a.args)
-        if (arg) shiftExpr(*arg, delta, deeper);
-      if (a.assigned) shiftExpr(*a.assigned, delta, deeper);
       break;
     }
     case ast::DeclKind::Model: shiftRange(static_cast<ast::ModelDecl&>(decl).pathRange, delta); break;
@@ -80,9 +55,8 @@ void shiftDecl(ast::Decl& decl, std::int64_t signedDelta, std::vector<ast::Expr*
       }
       for (auto& item : r.items) {
         shiftRange(item.range, delta);
-        if (item.condition) shiftExpr(*item.condition, delta, deeper);
-        shiftBranch(item.then, delta, deeper);
-        if (item.otherwise) shiftBranch(*item.otherwise, delta, deeper);
+        shiftBranch(item.then, delta);
+        if (item.otherwise) shiftBranch(*item.otherwise, delta);
       }
       break;
     }
@@ -105,40 +79,30 @@ ParseResult reparse(FileId file, std::string_view text, EarlierParse earlier, co
   while (prefix < n && prefix < m && same(before[prefix], chunks[prefix])) ++prefix;
   while (suffix < n - prefix && suffix < m - prefix && same(before[n - 1 - suffix], chunks[m - 1 - suffix])) ++suffix;
 
-  // Which earlier declarations and comments lie in each earlier chunk (both lists are in order).
-  std::vector<std::size_t> firstDecl(n + 1), firstComment(n + 1);
-  {
-    auto& decls = earlier.tree->decls;
-    auto& comments = earlier.tree->comments;
-    std::size_t d = 0, c = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      while (d < decls.size() && decls[d]->range.begin < before[k].range.begin) ++d;
-      firstDecl[k] = d;
-      while (c < comments.size() && comments[c].range.begin < before[k].range.begin) ++c;
-      firstComment[k] = c;
-    }
-    firstDecl[n] = decls.size();
-    firstComment[n] = comments.size();
-  }
-
   ParseResult result;
   result.tree.file = file;
   result.chunks.reserve(m);
   result.tree.decls.reserve(earlier.tree->decls.size() + 1);
+  result.reused.reserve(earlier.tree->decls.size());
   result.tree.comments.reserve(earlier.tree->comments.size() + 1);
-  std::vector<ast::Expr*> deeper;  // shiftDecl's work list, reused
+  // The earlier declarations and comments of each earlier chunk taken over, found by cursors
+  // that pass once over both lists (they are in order, as the chunks are).
+  std::size_t nextDecl = 0, nextComment = 0;
   auto take = [&](std::size_t old, TextRange now) {
-    const std::int64_t delta = static_cast<std::int64_t>(now.begin) - before[old].range.begin;
-    for (std::size_t d = firstDecl[old]; d < firstDecl[old + 1]; ++d) {
-      auto& decl = earlier.tree->decls[d];
-      if (!decl || decl->range.begin >= before[old].range.end) continue;
-      shiftDecl(*decl, delta, deeper);
+    const TextRange was = before[old].range;
+    const std::int64_t delta = static_cast<std::int64_t>(now.begin) - was.begin;
+    auto& decls = earlier.tree->decls;
+    while (nextDecl < decls.size() && decls[nextDecl]->range.begin < was.begin) ++nextDecl;
+    for (; nextDecl < decls.size() && decls[nextDecl]->range.begin < was.end; ++nextDecl) {
+      auto& decl = decls[nextDecl];
+      shiftDecl(*decl, delta);
       result.reused.push_back({decl.get(), delta});
       result.tree.decls.push_back(std::move(decl));
     }
-    for (std::size_t c = firstComment[old]; c < firstComment[old + 1]; ++c) {
-      ast::Comment comment = earlier.tree->comments[c];
-      if (comment.range.begin >= before[old].range.end) continue;
+    const auto& comments = earlier.tree->comments;
+    while (nextComment < comments.size() && comments[nextComment].range.begin < was.begin) ++nextComment;
+    for (; nextComment < comments.size() && comments[nextComment].range.begin < was.end; ++nextComment) {
+      ast::Comment comment = comments[nextComment];
       shiftRange(comment.range, static_cast<std::uint32_t>(delta));
       result.tree.comments.push_back(comment);
     }

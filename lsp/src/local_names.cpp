@@ -10,7 +10,7 @@
 namespace mcl::lsp::local {
 namespace {
 
-TextRange nameOf(const ast::Expr& e) { return e.nameRange.size() > 0 ? e.nameRange : e.range; }
+TextRange nameOf(const ast::Expr& e) { return e.nameRange().size() > 0 ? e.nameRange() : e.range(); }
 
 bool namesParameter(const ast::Expr& e, std::uint32_t index) {
   if (e.parameter != index) return false;
@@ -68,7 +68,8 @@ std::optional<LocalName> enumValueAt(const Program& program, FileId file, std::u
     name.where = {file, where, isDefinition};
     found = std::move(name);
   };
-  for (const auto& decl : program.trees[file].decls) {
+  // Only a declaration whose range touches the cursor is searched: the few that may, not the file.
+  for (const ast::Decl* decl : walk::declarationsAt(program.trees[file], offset)) {
     if (found) break;
     if (!decl->range.touches(offset)) continue;
     if (const auto* attr = ast::as<ast::AttrDecl>(*decl); attr && attr->type == ast::AttrType::Enum) {

@@ -176,23 +176,23 @@ std::optional<HoverView> Workspace::hover(const std::string& path, LineColumn at
   if (found) return found;
   auto hoverExpr = [&](const ast::Expr& e) {
     if (found) return;
-    if (e.kind == ast::ExprKind::Call && e.nameRange.touches(offset))
+    if (e.kind == ast::ExprKind::Call && e.nameRange().touches(offset))
       if (const MathFunction* f = findMathFunction(e.name))
-        found = HoverView{"**function** `" + mathSignature(*f) + "`\n\n" + f->summary, spanOf(prog, {fid, e.nameRange})};
-    if (e.kind == ast::ExprKind::Name && e.range.touches(offset))
+        found = HoverView{"**function** `" + mathSignature(*f) + "`\n\n" + f->summary, spanOf(prog, {fid, e.nameRange()})};
+    if (e.kind == ast::ExprKind::Name && e.range().touches(offset))
       if (const AlignmentName* a = findAlignment(e.name)) {
         static const char* axes[] = {"x", "y", "z"};
         std::string where = a->axis < 0 ? "centred on every axis" : std::string("aligns on ") + axes[a->axis];
-        found = HoverView{"**alignment** `" + e.name + "`: " + where, spanOf(prog, {fid, e.range})};
+        found = HoverView{"**alignment** `" + e.name + "`: " + where, spanOf(prog, {fid, e.range()})};
       }
-    if (e.kind == ast::ExprKind::ParentField && e.memberRange.touches(offset))
+    if (e.kind == ast::ExprKind::ParentField && e.memberRange().touches(offset))
       found = HoverView{"`parent." + e.member + "`: the " + e.member + " in metres of the container this rule runs in",
-                        spanOf(prog, {fid, e.range})};
-    if (e.kind == ast::ExprKind::Variable && e.range.touches(offset) &&
+                        spanOf(prog, {fid, e.range()})};
+    if (e.kind == ast::ExprKind::Variable && e.range().touches(offset) &&
         (e.role == ast::VariableRole::Index || e.role == ast::VariableRole::Count))
       found = HoverView{e.role == ast::VariableRole::Index ? "`index`: 0 … count-1 inside a quantified call"
                                                            : "`count`: the quantity of the enclosing quantified call",
-                        spanOf(prog, {fid, e.range})};
+                        spanOf(prog, {fid, e.range()})};
   };
   for (const ast::Decl* decl : underCursor) walk::forEachExpr(*decl, hoverExpr);
   if (found) return found;
@@ -446,7 +446,7 @@ std::vector<FoldView> Workspace::foldingRanges(const std::string& path) {
   };
   walk::forEachCall(prog.trees[fid], [&](const ast::Call& call, const ast::RuleDecl&) { foldArguments(call.argsRange); });
   walk::forEachExpr(prog.trees[fid], [&](const ast::Expr& e) {
-    if (e.kind == ast::ExprKind::Call && !e.function && e.symbol != kNoSymbol) foldArguments(e.range);
+    if (e.kind == ast::ExprKind::Call && !e.function && e.symbol != kNoSymbol) foldArguments(e.range());
   });
   // Block comments, and runs of line comments on consecutive lines.
   std::optional<FoldView> run;
@@ -487,9 +487,9 @@ std::vector<Span> Workspace::selectionChain(const std::string& path, LineColumn 
   };
   auto considerExpr = [&](const std::unique_ptr<ast::Expr>& e) {
     if (e) ast::forEachExpr(*e, [&](const ast::Expr& x) {
-      consider(x.range);
-      consider(x.nameRange);
-      consider(x.memberRange);
+      consider(x.range());
+      consider(x.nameRange());
+      consider(x.memberRange());
     });
   };
   auto considerBranch = [&](const ast::Branch& b) {
@@ -598,9 +598,9 @@ std::vector<InlayHintView> Workspace::inlayHints(const std::string& path, LineCo
   const LineIndex& lines = prog.file(fid).lines;
   std::vector<std::pair<std::uint32_t, std::string>> raw;
   auto hint = [&](const ast::Expr& arg, const char* name) {
-    if (arg.range.begin < a || arg.range.begin > b) return;
+    if (arg.range().begin < a || arg.range().begin > b) return;
     if ((arg.kind == ast::ExprKind::Variable || arg.kind == ast::ExprKind::Name) && arg.name == name) return;  // says it already
-    raw.push_back({arg.range.begin, std::string(name) + ":"});
+    raw.push_back({arg.range().begin, std::string(name) + ":"});
   };
   walk::forEachCall(prog.trees[fid], [&](const ast::Call& call, const ast::RuleDecl&) {
     if (!call.overload) return;

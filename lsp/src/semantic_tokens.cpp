@@ -27,8 +27,8 @@ std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
     add(attr.typeRange, TokenType::Keyword);
     add(attr.nameRange, TokenType::EnumAttribute, kDeclaration);
     for (const auto& value : attr.args)
-      if (value && value->kind == ast::ExprKind::Variable) add(value->range, TokenType::EnumValue, kDeclaration);
-    if (attr.assigned && attr.assigned->kind == ast::ExprKind::Variable) add(attr.assigned->range, TokenType::EnumValue);
+      if (value && value->kind == ast::ExprKind::Variable) add(value->range(), TokenType::EnumValue, kDeclaration);
+    if (attr.assigned && attr.assigned->kind == ast::ExprKind::Variable) add(attr.assigned->range(), TokenType::EnumValue);
   };
   const ast::File& tree = prog.trees[fid];
   for (const auto& decl : tree.decls) {
@@ -51,38 +51,38 @@ std::vector<SemanticToken> Workspace::semanticTokens(const std::string& path) {
   });
   walk::forEachExpr(tree, [&](const ast::Expr& e) {
     switch (e.kind) {
-      case ast::ExprKind::Number: add(e.range, TokenType::Number); break;
+      case ast::ExprKind::Number: add(e.range(), TokenType::Number); break;
       case ast::ExprKind::Variable: {
         const Symbol* s = prog.symbol(e.symbol);
         if (e.role == ast::VariableRole::Parameter)
-          add(e.range, TokenType::Parameter);
+          add(e.range(), TokenType::Parameter);
         else if (e.role == ast::VariableRole::EnumValue)
-          add(e.range, TokenType::EnumValue);
+          add(e.range(), TokenType::EnumValue);
         else if (s && s->type == ast::AttrType::Enum)
-          add(e.range, TokenType::EnumAttribute);
+          add(e.range(), TokenType::EnumAttribute);
         else if (e.role == ast::VariableRole::Index || e.role == ast::VariableRole::Count)
-          add(e.range, TokenType::Variable, kDefaultLibrary);
+          add(e.range(), TokenType::Variable, kDefaultLibrary);
         else if (e.role == ast::VariableRole::ShapeKeyName || (s && s->origin == AttrOrigin::ShapeKey))
-          add(e.range, TokenType::ShapeKey);
+          add(e.range(), TokenType::ShapeKey);
         else if (s)
-          add(e.range, TokenType::Attribute, s->origin == AttrOrigin::BuiltIn ? std::uint32_t{kDefaultLibrary} : 0u);
+          add(e.range(), TokenType::Attribute, s->origin == AttrOrigin::BuiltIn ? std::uint32_t{kDefaultLibrary} : 0u);
         break;
       }
       case ast::ExprKind::Name: {
         const Symbol* s = prog.symbol(e.symbol);
-        if (s && s->kind == SymbolKind::Rule) add(e.range, TokenType::Rule);
-        else if (s && s->kind == SymbolKind::Model) add(e.range, TokenType::Model);
-        else if (findAlignment(e.name)) add(e.range, TokenType::Alignment, kDefaultLibrary);
+        if (s && s->kind == SymbolKind::Rule) add(e.range(), TokenType::Rule);
+        else if (s && s->kind == SymbolKind::Model) add(e.range(), TokenType::Model);
+        else if (findAlignment(e.name)) add(e.range(), TokenType::Alignment, kDefaultLibrary);
         break;
       }
       case ast::ExprKind::Anchor:
-        add(e.nameRange, e.parameter != ast::kNoIndex ? TokenType::Parameter : TokenType::Model);
-        add(e.memberRange, TokenType::Anchor);
+        add(e.nameRange(), e.parameter != ast::kNoIndex ? TokenType::Parameter : TokenType::Model);
+        add(e.memberRange(), TokenType::Anchor);
         break;
-      case ast::ExprKind::ParentField: add(e.memberRange, TokenType::Field, kDefaultLibrary); break;
+      case ast::ExprKind::ParentField: add(e.memberRange(), TokenType::Field, kDefaultLibrary); break;
       case ast::ExprKind::Call:
-        if (e.function) add(e.nameRange, TokenType::Function, kDefaultLibrary);
-        else if (const Symbol* s = prog.symbol(e.symbol); s && s->kind == SymbolKind::Rule) add(e.nameRange, TokenType::Rule);
+        if (e.function) add(e.nameRange(), TokenType::Function, kDefaultLibrary);
+        else if (const Symbol* s = prog.symbol(e.symbol); s && s->kind == SymbolKind::Rule) add(e.nameRange(), TokenType::Rule);
         break;
       default: break;
     }

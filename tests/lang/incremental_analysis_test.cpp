@@ -41,7 +41,7 @@ std::string where(const mcl::SourceLocation& at) {
 
 void describe(std::ostringstream& out, const mcl::ast::Expr& e) {
   mcl::ast::forEachExpr(e, [&](const mcl::ast::Expr& x) {
-    out << " e" << x.range.begin << ":" << static_cast<int>(x.role) << "/" << x.symbol << "/" << (x.function != nullptr)
+    out << " e" << x.range().begin << ":" << static_cast<int>(x.role) << "/" << x.symbol << "/" << (x.function != nullptr)
         << "/" << x.parameter << "/" << x.enumValue;
   });
 }

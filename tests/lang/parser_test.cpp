@@ -41,10 +41,10 @@ void checkNodesInsideTheirDeclarations(const ast::File& file) {
     auto expr = [&](const std::unique_ptr<ast::Expr>& root) {
       if (!root) return;
       ast::forEachExpr(*root, [&](const ast::Expr& e) {
-        REQUIRE(inside(e.range, outer));
-        REQUIRE(inside(e.nameRange, outer));
-        REQUIRE(inside(e.memberRange, outer));
-        REQUIRE(inside(e.opRange, outer));
+        REQUIRE(inside(e.range(), outer));
+        REQUIRE(inside(e.nameRange(), outer));
+        REQUIRE(inside(e.memberRange(), outer));
+        REQUIRE(inside(e.opRange(), outer));
       });
     };
     auto branch = [&](const ast::Branch& b) {
@@ -158,12 +158,12 @@ TEST_CASE("every construct is in the tree with exact ranges", "[parser]") {
   REQUIRE(rule->items.size() == 1);
   const ast::Item& item = rule->items[0];
   REQUIRE(item.condition);
-  CHECK(textAt(text, item.condition->range) == "power > 0.7");
-  CHECK(textAt(text, item.condition->opRange) == ">");
+  CHECK(textAt(text, item.condition->range()) == "power > 0.7");
+  CHECK(textAt(text, item.condition->opRange()) == ">");
   CHECK(textAt(text, item.then.call.calleeRange) == "snap_container");
   REQUIRE(item.then.call.args.size() == 2);
   CHECK(item.then.call.args[0]->kind == ast::ExprKind::Anchor);
-  CHECK(textAt(text, item.then.call.args[0]->memberRange) == "hood_center");
+  CHECK(textAt(text, item.then.call.args[0]->memberRange()) == "hood_center");
   REQUIRE(item.otherwise);
   CHECK(textAt(text, item.otherwise->range) == "render(Hood) * 2");
   REQUIRE(item.otherwise->quantity);

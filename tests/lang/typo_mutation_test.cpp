@@ -75,13 +75,13 @@ void collectSites(const mcl::Program& program, const std::string& root, std::vec
         using mcl::ast::ExprKind;
         switch (x->kind) {
           case ExprKind::Variable:
-          case ExprKind::Name: add(x->nameRange, x->name, siteKind(program, *x)); break;
+          case ExprKind::Name: add(x->nameRange(), x->name, siteKind(program, *x)); break;
           case ExprKind::Anchor:
-            add(x->nameRange, x->name, "model");
-            add(x->memberRange, x->member, "anchor");
+            add(x->nameRange(), x->name, "model");
+            add(x->memberRange(), x->member, "anchor");
             break;
-          case ExprKind::ParentField: add(x->memberRange, x->member, "parent field"); break;
-          case ExprKind::Call: add(x->nameRange, x->name, "maths function"); break;
+          case ExprKind::ParentField: add(x->memberRange(), x->member, "parent field"); break;
+          case ExprKind::Call: add(x->nameRange(), x->name, "maths function"); break;
           default: break;
         }
         for (const auto& operand : x->operands) pending.push_back(operand.get());

@@ -258,7 +258,7 @@ void checkSnapOrder(PassContext& cx) {
                                 snap.anchorArg->member + "' in rule '" + program.symbols[snap.rule].name +
                                 "', but is not rendered in that container or an ancestor; render(" + name +
                                 ") in rule '" + caller + "' or in the rule that snaps");
-        cx.note(d, snap.file, snap.anchorArg->range, "the snap is here, as " + snap.anchorArg->name + "." + snap.anchorArg->member);
+        cx.note(d, snap.file, snap.anchorArg->range(), "the snap is here, as " + snap.anchorArg->name + "." + snap.anchorArg->member);
       }
       continue;
     }
@@ -266,7 +266,7 @@ void checkSnapOrder(PassContext& cx) {
     const std::uint64_t mask = std::uint64_t{1} << (bit % 64);
     if ((bits(renderedIn, snap.rule)[bit / 64] | bits(available, snap.rule)[bit / 64]) & mask) continue;
     const std::string& name = program.symbols[model].name;
-    auto& d = cx.report(codes::SnapToUnrenderedModel, snap.file, snap.anchorArg->range,
+    auto& d = cx.report(codes::SnapToUnrenderedModel, snap.file, snap.anchorArg->range(),
                         "snap to '" + name + "." + snap.anchorArg->member + "', but model '" + name +
                             "' is not rendered in this container or an ancestor on every path from start; render(" + name +
                             ") in rule '" + program.symbols[snap.rule].name + "' or in every rule that leads to it");

@@ -68,8 +68,8 @@ void checkGap(PassContext& cx, const SnapSite& snap, SymbolId anchored, SourceLo
                             " anchor '" + call.anchor + "' of model '" + model.name + "', but model '" + part.name +
                             "', snapped there, has no key of that name: a gap opens when " +
                             (one ? "it changes" : "they change"));
-    if (at.range != snap.anchorArg->range || at.file != snap.file)
-      cx.note(d, snap.file, snap.anchorArg->range, "the snap is here, as " + snap.anchorArg->name + "." + snap.anchorArg->member);
+    if (at.range != snap.anchorArg->range() || at.file != snap.file)
+      cx.note(d, snap.file, snap.anchorArg->range(), "the snap is here, as " + snap.anchorArg->name + "." + snap.anchorArg->member);
     cx.note(d, render.file, render.call->range, "'" + part.name + "' is rendered here");
   }
 }
@@ -87,7 +87,7 @@ void runModelsPass(PassContext& cx) {
   for (const auto& snap : cx.facts.snaps) {
     if (snap.call->rule == kNoSymbol || !snap.anchorArg) continue;
     if (snap.call->model != kNoSymbol) {
-      checkGap(cx, snap, snap.call->model, {snap.file, snap.anchorArg->range});
+      checkGap(cx, snap, snap.call->model, {snap.file, snap.anchorArg->range()});
       continue;
     }
     if (!arrivalsMade) arrivals = modelsReachingParameters(program);

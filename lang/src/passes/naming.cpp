@@ -24,7 +24,7 @@ void reportUpperCaseParameters(PassContext& cx, FileId file, const ast::RuleDecl
           if (arg)
             ast::forEachExpr(*arg, [&](const ast::Expr& e) {
               if (e.name == p.name && (e.kind == ast::ExprKind::Name || e.kind == ast::ExprKind::Anchor))
-                fix.edits.push_back({{file, e.nameRange}, fixed});
+                fix.edits.push_back({{file, e.nameRange()}, fixed});
             });
       }
     // The body may mean a model or rule of that name: renaming its uses is then a guess.

@@ -56,7 +56,7 @@ std::map<ParameterKey, Needs> neededAnchors(const Program& program) {
       if (call.modelParameter != ast::kNoIndex && !call.anchor.empty())
         for (const auto& arg : call.args)
           if (arg && arg->kind == ast::ExprKind::Anchor && arg->parameter == call.modelParameter)
-            needs[{rule, call.modelParameter}].emplace(call.anchor, NeededAnchor{{file, arg->range}, arg->name + "." + arg->member});
+            needs[{rule, call.modelParameter}].emplace(call.anchor, NeededAnchor{{file, arg->range()}, arg->name + "." + arg->member});
       const ast::Expr* args = ruleArgument(call);
       const ast::RuleDecl* callee = args ? ruleDecl(program, call.rule) : nullptr;
       if (!callee || callee->params.size() != args->operands.size()) continue;
@@ -112,7 +112,7 @@ std::map<std::pair<SymbolId, std::uint32_t>, std::vector<ModelArrival>> modelsRe
         const Key to{site.call->rule, static_cast<std::uint32_t>(i)};
         const Symbol* model = program.symbol(operand->symbol);
         if (operand->kind == ast::ExprKind::Name && model && model->kind == SymbolKind::Model)
-          arrivals[to].push_back({operand->symbol, rule, {file, operand->range}, {}});
+          arrivals[to].push_back({operand->symbol, rule, {file, operand->range()}, {}});
         else if (operand->role == ast::VariableRole::Parameter)
           forwards.push_back({{rule, operand->parameter}, to});
       }
@@ -172,7 +172,7 @@ void runParametersPass(PassContext& cx) {
             it->second.message += names.empty() ? " (it has no anchors)" : " (its anchors: " + joinQuoted(names) + ")";
             it->second.need = need;
           }
-          it->second.offences.push_back({file, operand->range, model->name});
+          it->second.offences.push_back({file, operand->range(), model->name});
         }
       }
     }

@@ -77,7 +77,7 @@ Diagnostic& PassContext::report(Code code, FileId file, TextRange range, std::st
 TextRange ruleArgRange(const ast::Call& call, SymbolId rule) {
   for (const auto& arg : call.args)
     if (arg && arg->symbol == rule && (arg->kind == ast::ExprKind::Name || arg->kind == ast::ExprKind::Variable))
-      return arg->nameRange;
+      return arg->nameRange();
   return call.calleeRange;
 }
 

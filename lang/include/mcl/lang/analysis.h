@@ -144,7 +144,7 @@ class Program {
   // order: the edited declaration and the bodies resolved again) and the definition of
   // `declared` become `uses` and its definition now, and every name from `movedFrom` on moves by
   // `delta`. Linear in the names but without rebuilding or sorting them; the result equals what
-  // positions() builds.
+  // positions() builds. It takes the earlier program's index over, which is left empty.
   friend class detail::Analyzer;
   void takePositionsOver(Program& earlier, const std::vector<TextRange>& replaced, std::uint32_t movedFrom,
                          std::int64_t delta, SymbolId declared, const std::vector<std::pair<SymbolId, SourceLocation>>& uses);

@@ -45,16 +45,27 @@ const char* opSpelling(UnaryOp op);
 enum class VariableRole : std::uint8_t { Unresolved, Attribute, Index, Count, ShapeKeyName, Parameter, EnumValue };
 inline constexpr std::uint32_t kNoIndex = ~std::uint32_t{0};
 
+// An expression's ranges are byte offsets into the file, read through range() and its kin. Once
+// its declaration is anchored (anchorNodes), they are stored relative to the declaration's
+// `nodeBase`: a declaration moved by an edit then moves by one number, whatever its size.
+// An empty range {0, 0} is one the node does not have, and stays {0, 0}.
 struct Expr {
-  // The ranges and the operands first, together: reparse moves every node after an edit, and
-  // then touches one cache line of each instead of three.
   ExprKind kind = ExprKind::Error;
   UnaryOp unaryOp = UnaryOp::Negate;
   BinaryOp binaryOp = BinaryOp::Add;
-  TextRange range;
-  TextRange nameRange;
-  TextRange memberRange;
-  TextRange opRange;     // the operator token of Unary and Binary
+
+  TextRange range() const { return placed(range_); }
+  TextRange nameRange() const { return placed(nameRange_); }
+  TextRange memberRange() const { return placed(memberRange_); }
+  TextRange opRange() const { return placed(opRange_); }  // the operator token of Unary and Binary
+  // The setters are the parser's: they take file offsets, before the node is anchored.
+  void setRange(TextRange r) { range_ = stored(r); }
+  void setNameRange(TextRange r) { nameRange_ = stored(r); }
+  void setMemberRange(TextRange r) { memberRange_ = stored(r); }
+  void setOpRange(TextRange r) { opRange_ = stored(r); }
+  // Makes the ranges relative to `*base` (a declaration's nodeBase), which must be 0 now.
+  void anchorTo(const std::uint32_t* base) { base_ = base; }
+
   std::vector<std::unique_ptr<Expr>> operands;
   double number = 0;     // Number
   bool boolean = false;  // Bool
@@ -67,6 +78,21 @@ struct Expr {
   const MathFunction* function = nullptr;    // Call
   std::uint32_t parameter = kNoIndex;        // role Parameter, or an Anchor on a model parameter
   std::uint32_t enumValue = kNoIndex;        // role EnumValue
+
+ private:
+  TextRange placed(TextRange r) const {
+    if (!base_ || (r.begin | r.end) == 0) return r;
+    return {r.begin + *base_, r.end + *base_};
+  }
+  TextRange stored(TextRange r) const {
+    if (!base_ || (r.begin | r.end) == 0) return r;
+    return {r.begin - *base_, r.end - *base_};
+  }
+  TextRange range_;
+  TextRange nameRange_;
+  TextRange memberRange_;
+  TextRange opRange_;
+  const std::uint32_t* base_ = nullptr;  // the declaration's nodeBase once anchored
 };
 
 // A built-in call in a rule body: container, snap_container, render, mirror, shape.
@@ -119,6 +145,10 @@ struct Decl {
   std::string name;
   TextRange nameRange;
   std::string doc;  // text of the `//` or `/* */` comment block directly above, markers removed
+  // What the ranges of its expressions are relative to, once anchored (see Expr): how far the
+  // declaration has moved since it was parsed, modulo 2^32.
+  std::uint32_t nodeBase = 0;
+  bool nodesAnchored = false;
   explicit Decl(DeclKind k) : kind(k) {}
   virtual ~Decl() = default;
 };
@@ -188,6 +218,10 @@ template <> inline const ModelDecl* as(const Decl& d) { return d.kind == DeclKin
 template <> inline const IncludeDecl* as(const Decl& d) { return d.kind == DeclKind::Include ? static_cast<const IncludeDecl*>(&d) : nullptr; }
 template <> inline const StartDecl* as(const Decl& d) { return d.kind == DeclKind::Start ? static_cast<const StartDecl*>(&d) : nullptr; }
 template <> inline const RuleDecl* as(const Decl& d) { return d.kind == DeclKind::Rule ? static_cast<const RuleDecl*>(&d) : nullptr; }
+
+// Anchors every expression of `decl` to its nodeBase (see Expr), once: from then on moving the
+// declaration by `delta` is `nodeBase += delta` for its expressions.
+void anchorNodes(Decl& decl);
 
 // A stable, human-readable dump of the tree with byte ranges, for golden tests and debugging:
 // one node per line, indented, e.g. `rule Car [12,40) name=[12,15)`.
