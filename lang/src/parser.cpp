@@ -88,7 +88,8 @@ constexpr int kMaxNesting = 256;
 
 }  // namespace
 
-ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk, bool directParser) {
+namespace {
+ChunkResult parseChunkUnanchored(FileId file, std::string_view text, TextRange chunk, bool directParser) {
   ChunkResult result;
   std::string_view chunkText = text.substr(chunk.begin, chunk.size());
   SyntaxSink sink{file, &result.diagnostics, chunk.end};
@@ -169,6 +170,14 @@ ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk, bool
     if (auto decl = buildDeclaration(sink, text, declaration, extra)) result.decls.push_back(std::move(decl));
   }
   for (auto& d : extra) result.diagnostics.push_back(std::move(d));
+  return result;
+}
+}  // namespace
+
+ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk, bool directParser) {
+  ChunkResult result = parseChunkUnanchored(file, text, chunk, directParser);
+  // Anchored now, while the nodes are in cache, rather than on the first edit that moves them.
+  for (auto& decl : result.decls) ast::anchorNodes(*decl);
   return result;
 }
 

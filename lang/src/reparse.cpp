@@ -28,7 +28,8 @@ void shiftBranch(ast::Branch& b, std::uint32_t delta) {
 void shiftDecl(ast::Decl& decl, std::int64_t signedDelta) {
   if (signedDelta == 0) return;
   const auto delta = static_cast<std::uint32_t>(signedDelta);
-  // Its expressions move with nodeBase, not one by one (see ast::Expr).
+  // Its expressions move with nodeBase, not one by one (see ast::Expr). The parser anchored
+  // them; a tree built otherwise is anchored here, before its first move.
   ast::anchorNodes(decl);
   decl.nodeBase += delta;
   shiftRange(decl.range, delta);

@@ -11,6 +11,10 @@
 
 namespace mcl::lsp {
 
+namespace {
+constexpr std::size_t kTypingRoom = 4096;  // bytes reserved past an opened text
+}  // namespace
+
 namespace walk {
 
 void forEachExprIn(const ast::RuleDecl& rule, const std::function<void(const ast::Expr&)>& fn) {
@@ -127,6 +131,8 @@ std::string Workspace::open(const std::string& path, std::string text, std::int6
   auto& slot = documents_[path];
   if (!slot) slot = std::make_unique<Document>();
   slot->path = path;
+  // Room to type in: edits change the text in place (change()).
+  text.reserve(text.size() + kTypingRoom);
   setTextWithinLimits(*slot, std::move(text));
   slot->version = version;
   fileChangedOnDisk(path);  // every program that read this file from disk now reads the buffer
@@ -148,15 +154,18 @@ bool Workspace::change(const std::string& path, const std::vector<TextChange>& c
     std::uint32_t end = doc->lines.toOffset(*c.end, unit_);
     if (end < begin) std::swap(begin, end);  // a reversed range is read as the range it spans
     const std::size_t nextBytes = doc->text.size() - (end - begin) + c.text.size();
-    if (nextBytes > options_.maxDocumentBytes) {  // refused before it is built
+    std::size_t others = 0;
+    for (const auto& entry : documents_)
+      if (entry.second.get() != doc) others += entry.second->text.size();
+    if (nextBytes > options_.maxDocumentBytes || others + nextBytes > options_.maxOpenBytes) {  // refused before it is built
       doc->refusedBytes = nextBytes;
       doc->setText(std::string());
       continue;
     }
-    std::string next;
-    next.reserve(nextBytes);
-    next.append(doc->text, 0, begin).append(c.text).append(doc->text, end, std::string::npos);
-    setTextWithinLimits(*doc, std::move(next));
+    // In place: a keystroke moves the text after it, where a new buffer for the whole text would
+    // be fresh memory (page faults) whenever the heap has no block of that size free.
+    doc->text.replace(begin, end - begin, c.text);
+    doc->lines = LineIndex(doc->text);
   }
   doc->version = version;
   fileChangedOnDisk(path);
@@ -236,8 +245,13 @@ void Workspace::analyse(Document& doc) {
   // (or that depend on what it changed) are resolved again.
   std::unique_ptr<Program> earlier = std::move(doc.program);
   if (earlier) earlier->diagnostics = std::move(doc.analysisFindings);
+  const bool opened = !earlier;
   doc.program = reanalyze(earlier.get(), doc.path, *loader_, options);
   retire(std::move(earlier));
+  // The index behind symbolAt() is built on its first use; a patch carries an earlier built one
+  // over. Built now for a document just opened, the first keystroke's patch carries it over
+  // instead of the hover after it building and sorting it anew.
+  if (opened) doc.program->symbolAt(0, 0);
   doc.analysisFindings = doc.program->diagnostics;
   // The step every tool runs, so that the editor shows what mcl-check reports and the preview
   // refuses what mcl-gen refuses.

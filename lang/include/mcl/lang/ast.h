@@ -53,7 +53,16 @@ struct Expr {
   ExprKind kind = ExprKind::Error;
   UnaryOp unaryOp = UnaryOp::Negate;
   BinaryOp binaryOp = BinaryOp::Add;
+  bool boolean = false;  // Bool (beside the other single bytes, where the node has room)
 
+ private:
+  TextRange range_;
+  TextRange nameRange_;
+  TextRange memberRange_;
+  TextRange opRange_;
+  const std::uint32_t* base_ = nullptr;  // the declaration's nodeBase once anchored
+
+ public:
   TextRange range() const { return placed(range_); }
   TextRange nameRange() const { return placed(nameRange_); }
   TextRange memberRange() const { return placed(memberRange_); }
@@ -68,7 +77,6 @@ struct Expr {
 
   std::vector<std::unique_ptr<Expr>> operands;
   double number = 0;     // Number
-  bool boolean = false;  // Bool
   std::string name;      // Variable, Name, Anchor (model), Call (function)
   std::string member;    // Anchor (anchor name), ParentField (width|height|length)
 
@@ -88,11 +96,6 @@ struct Expr {
     if (!base_ || (r.begin | r.end) == 0) return r;
     return {r.begin - *base_, r.end - *base_};
   }
-  TextRange range_;
-  TextRange nameRange_;
-  TextRange memberRange_;
-  TextRange opRange_;
-  const std::uint32_t* base_ = nullptr;  // the declaration's nodeBase once anchored
 };
 
 // A built-in call in a rule body: container, snap_container, render, mirror, shape.
@@ -141,14 +144,14 @@ const char* paramTypeName(ParamType type);
 
 struct Decl {
   DeclKind kind;
+  // What the ranges of its expressions are relative to, once anchored (see Expr): how far the
+  // declaration has moved since it was parsed, modulo 2^32. (Placed where the layout has room.)
+  bool nodesAnchored = false;
   TextRange range;  // first token through ';' (or as far as the parser got)
+  std::uint32_t nodeBase = 0;
   std::string name;
   TextRange nameRange;
   std::string doc;  // text of the `//` or `/* */` comment block directly above, markers removed
-  // What the ranges of its expressions are relative to, once anchored (see Expr): how far the
-  // declaration has moved since it was parsed, modulo 2^32.
-  std::uint32_t nodeBase = 0;
-  bool nodesAnchored = false;
   explicit Decl(DeclKind k) : kind(k) {}
   virtual ~Decl() = default;
 };
