@@ -34,15 +34,24 @@ const char* paramTypeName(ParamType type) {
 }
 
 namespace {
+// Recursive to a bounded depth; deeper operands wait in `deeper` (a chain `a + b + c …` nests as
+// deep as it is long), which stays unallocated for ordinary expressions.
+constexpr unsigned kAnchorRecursion = 32;
+void anchorTree(Expr& e, const std::uint32_t* base, unsigned depth, std::vector<Expr*>& deeper) {
+  e.anchorTo(base);
+  for (auto& child : e.operands) {
+    if (!child) continue;
+    if (depth < kAnchorRecursion) anchorTree(*child, base, depth + 1, deeper);
+    else deeper.push_back(child.get());
+  }
+}
 void anchorTree(Expr& root, const std::uint32_t* base) {
-  // Iterative: a chain `a + b + c …` nests as deep as it is long.
-  std::vector<Expr*> pending{&root};
-  while (!pending.empty()) {
-    Expr* e = pending.back();
-    pending.pop_back();
-    e->anchorTo(base);
-    for (auto& child : e->operands)
-      if (child) pending.push_back(child.get());
+  std::vector<Expr*> deeper;
+  anchorTree(root, base, 0, deeper);
+  while (!deeper.empty()) {
+    Expr* e = deeper.back();
+    deeper.pop_back();
+    anchorTree(*e, base, 0, deeper);
   }
 }
 }  // namespace

@@ -12,7 +12,11 @@
 namespace mcl::lsp {
 
 namespace {
-constexpr std::size_t kTypingRoom = 4096;  // bytes reserved past an opened text
+// A document this large gets room to type in (change() edits it in place) and its position
+// index built when opened: for it, a new buffer or a first index build is milliseconds of fresh
+// memory that the first keystroke would wait for. A smaller one is not worth the memory.
+constexpr std::size_t kLargeDocument = 256u << 10;
+constexpr std::size_t kTypingRoom = 4096;  // bytes reserved past a large document's text
 }  // namespace
 
 namespace walk {
@@ -131,8 +135,7 @@ std::string Workspace::open(const std::string& path, std::string text, std::int6
   auto& slot = documents_[path];
   if (!slot) slot = std::make_unique<Document>();
   slot->path = path;
-  // Room to type in: edits change the text in place (change()).
-  text.reserve(text.size() + kTypingRoom);
+  if (text.size() >= kLargeDocument) text.reserve(text.size() + kTypingRoom);
   setTextWithinLimits(*slot, std::move(text));
   slot->version = version;
   fileChangedOnDisk(path);  // every program that read this file from disk now reads the buffer
@@ -245,13 +248,13 @@ void Workspace::analyse(Document& doc) {
   // (or that depend on what it changed) are resolved again.
   std::unique_ptr<Program> earlier = std::move(doc.program);
   if (earlier) earlier->diagnostics = std::move(doc.analysisFindings);
-  const bool opened = !earlier;
+  const bool openedLarge = !earlier && doc.text.size() >= kLargeDocument;
   doc.program = reanalyze(earlier.get(), doc.path, *loader_, options);
   retire(std::move(earlier));
   // The index behind symbolAt() is built on its first use; a patch carries an earlier built one
-  // over. Built now for a document just opened, the first keystroke's patch carries it over
-  // instead of the hover after it building and sorting it anew.
-  if (opened) doc.program->symbolAt(0, 0);
+  // over. Built now for a large document just opened, the first keystroke's patch carries it
+  // over instead of the hover after it building and sorting it anew.
+  if (openedLarge) doc.program->symbolAt(0, 0);
   doc.analysisFindings = doc.program->diagnostics;
   // The step every tool runs, so that the editor shows what mcl-check reports and the preview
   // refuses what mcl-gen refuses.
