@@ -278,9 +278,8 @@ void walkExpr(const ast::Expr& root, Fn&& fn) {
 // Whether a rule declares parameters or passes arguments to one (1.2): what the argument checks
 // of other rules (passes/parameters.cpp) read of a body, which a patch does not track.
 bool usesParameters(const ast::RuleDecl& rule);
-// Whether a rule of `program` declares a number or bool parameter (analysis_param_values.cpp).
-bool hasValueParameters(const Program& program);
-bool declaresValueParameters(const ast::Decl& decl);  // a rule with a number or bool parameter
+// Whether `decl` is a rule with a number or bool parameter (analysis_param_values.cpp).
+bool declaresValueParameters(const ast::Decl& decl);
 
 inline bool isBuiltinSize(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
 bool hasErrorNode(const ast::Expr& expr);
@@ -486,6 +485,7 @@ class Analyzer {
   // The attributes' and parameters' ranges that explain a finding about `expr`, or "".
   std::string rangesOf(const ast::Expr& expr, const Scope& scope) const;
   std::vector<std::vector<ParameterValue>> parameterValues_;  // by rule SymbolId, per parameter
+  bool anyValueParameter_ = false;  // a rule has a number or bool parameter (computeParameterValues)
   std::vector<ParameterValue> parameterValuesOf(SymbolId rule) const {
     return rule < parameterValues_.size() ? parameterValues_[rule] : std::vector<ParameterValue>{};
   }

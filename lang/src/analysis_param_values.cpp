@@ -89,13 +89,6 @@ bool declaresValueParameters(const ast::Decl& decl) {
                              [](const ast::Parameter& p) { return p.type != ast::ParamType::Model; });
 }
 
-// Whether a rule of `program` declares a number or bool parameter.
-bool hasValueParameters(const Program& program) {
-  for (const Symbol& s : program.symbols)
-    if (s.kind == SymbolKind::Rule && s.decl && declaresValueParameters(*s.decl)) return true;
-  return false;
-}
-
 void Analyzer::computeParameterValues() {
   parameterValues_.assign(program_.symbols.size(), {});
   std::size_t valued = 0;  // number and bool parameters
@@ -106,6 +99,7 @@ void Analyzer::computeParameterValues() {
     parameterValues_[id].resize(decl->params.size());
     for (const auto& p : decl->params) valued += holdsValue(p.type);
   }
+  anyValueParameter_ = valued > 0;
   if (valued == 0) return;  // a 1.1 program, or models only: nothing to compute
   const std::size_t roundLimit = kRoundsBeforeWidening + 3 * valued + 2;
   for (std::size_t round = 0;; ++round) {

@@ -244,7 +244,8 @@ bool Analyzer::patchableFindings() const {
 }
 
 bool Analyzer::patchable() const {
-  if (!patchableFindings() || hasValueParameters(program_)) return false;
+  // (patchable() follows a full analysis, whose computeParameterValues() counted them.)
+  if (!patchableFindings() || anyValueParameter_) return false;
   // An include that could not be read would be tried again by a full analysis.
   for (const auto& decl : program_.trees[0].decls)
     if (decl->kind == ast::DeclKind::Include) return false;
