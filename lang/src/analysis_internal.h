@@ -278,8 +278,8 @@ void walkExpr(const ast::Expr& root, Fn&& fn) {
 // Whether a rule declares parameters or passes arguments to one (1.2): what the argument checks
 // of other rules (passes/parameters.cpp) read of a body, which a patch does not track.
 bool usesParameters(const ast::RuleDecl& rule);
-// Whether a rule of `program` declares a number or bool parameter (analysis_param_values.cpp).
-bool hasValueParameters(const Program& program);
+// Whether `decl` is a rule with a number or bool parameter (analysis_param_values.cpp).
+bool declaresValueParameters(const ast::Decl& decl);
 
 inline bool isBuiltinSize(const std::string& name) { return name == "width" || name == "height" || name == "length"; }
 bool hasErrorNode(const ast::Expr& expr);
@@ -338,8 +338,8 @@ struct AnalysisMemo {
   // patch starts from every finding of the earlier program (Analyzer::restoreDroppedFindings).
   std::vector<Diagnostic> droppedFindings;
   std::vector<std::size_t> cappedAt;  // indexes into Program::diagnostics
-  // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes
-  // (syntax errors are checked there: all in the edited rule).
+  // The next reanalysis may patch this program (Analyzer::tryPatch): one file, no includes, no
+  // number or bool parameters (syntax errors are checked there: all in the edited rule).
   bool patchable = false;
   bool patched = false;  // this analysis patched the earlier program instead of rebuilding it
   // The check passes this analysis ran (by name; all of them unless it patched the program).
@@ -433,7 +433,10 @@ class Analyzer {
   void commitPatchedPositions(Patch& p);  // definitions, uses, anchors moved; the rule's own replaced
   void commitPatchedMemo(Patch& p);       // the memo, the passes that run again, the cap
   static void moveAfter(const Patch& p, SourceLocation& at);  // by the edit's length, if after the rule
+  // Whether the next reanalysis may patch this program: patchableFindings(), no include and no
+  // number or bool parameter (what calls pass to those is computed over the whole program).
   bool patchable() const;
+  bool patchableFindings() const;
   // Clears what analysis filled into the root's declarations taken over without their facts:
   // deferred past tryPatch(), which keeps the earlier resolution of every declaration.
   void forgetStaleResolutions();
@@ -493,6 +496,7 @@ class Analyzer {
   // The attributes' and parameters' ranges that explain a finding about `expr`, or "".
   std::string rangesOf(const ast::Expr& expr, const Scope& scope) const;
   std::vector<std::vector<ParameterValue>> parameterValues_;  // by rule SymbolId, per parameter
+  bool anyValueParameter_ = false;  // a rule has a number or bool parameter (computeParameterValues)
   std::vector<ParameterValue> parameterValuesOf(SymbolId rule) const {
     return rule < parameterValues_.size() ? parameterValues_[rule] : std::vector<ParameterValue>{};
   }

@@ -83,15 +83,10 @@ bool usesParameters(const ast::RuleDecl& rule) {
   return false;
 }
 
-// Whether a rule of `program` declares a number or bool parameter.
-bool hasValueParameters(const Program& program) {
-  for (const Symbol& s : program.symbols) {
-    const auto* decl = s.kind == SymbolKind::Rule && s.decl ? ast::as<ast::RuleDecl>(*s.decl) : nullptr;
-    if (decl && std::any_of(decl->params.begin(), decl->params.end(),
-                            [](const ast::Parameter& p) { return p.type != ast::ParamType::Model; }))
-      return true;
-  }
-  return false;
+bool declaresValueParameters(const ast::Decl& decl) {
+  const auto* rule = ast::as<ast::RuleDecl>(decl);
+  return rule && std::any_of(rule->params.begin(), rule->params.end(),
+                             [](const ast::Parameter& p) { return p.type != ast::ParamType::Model; });
 }
 
 void Analyzer::computeParameterValues() {
@@ -104,6 +99,7 @@ void Analyzer::computeParameterValues() {
     parameterValues_[id].resize(decl->params.size());
     for (const auto& p : decl->params) valued += holdsValue(p.type);
   }
+  anyValueParameter_ = valued > 0;
   if (valued == 0) return;  // a 1.1 program, or models only: nothing to compute
   const std::size_t roundLimit = kRoundsBeforeWidening + 3 * valued + 2;
   for (std::size_t round = 0;; ++round) {

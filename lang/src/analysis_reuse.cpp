@@ -335,9 +335,15 @@ void Analyzer::forgetStaleResolutions() {
   staleResolutions_.clear();
 }
 
+bool Analyzer::patchableFindings() const {
+  // Findings the per-file cap dropped are kept in the memo (restoreDroppedFindings), so a capped
+  // program may be patched too.
+  return program_.files.size() == 1 && suggestionsMade_ < suggestionLimit();
+}
+
 bool Analyzer::patchable() const {
-  if (program_.files.size() != 1 || suggestionsMade_ >= suggestionLimit())
-    return false;
+  // (patchable() follows a full analysis, whose computeParameterValues() counted them.)
+  if (!patchableFindings() || anyValueParameter_) return false;
   // An include that could not be read would be tried again by a full analysis.
   for (const auto& decl : program_.trees[0].decls)
     if (decl->kind == ast::DeclKind::Include) return false;

@@ -33,6 +33,52 @@ const char* paramTypeName(ParamType type) {
   return names[static_cast<std::size_t>(type)];
 }
 
+namespace {
+// Recursive to a bounded depth; deeper operands wait in `deeper` (a chain `a + b + c …` nests as
+// deep as it is long), which stays unallocated for ordinary expressions.
+constexpr unsigned kAnchorRecursion = 32;
+void anchorTree(Expr& e, const std::uint32_t* base, unsigned depth, std::vector<Expr*>& deeper) {
+  e.anchorTo(base);
+  for (auto& child : e.operands) {
+    if (!child) continue;
+    if (depth < kAnchorRecursion) anchorTree(*child, base, depth + 1, deeper);
+    else deeper.push_back(child.get());
+  }
+}
+void anchorTree(Expr& root, const std::uint32_t* base) {
+  std::vector<Expr*> deeper;
+  anchorTree(root, base, 0, deeper);
+  while (!deeper.empty()) {
+    Expr* e = deeper.back();
+    deeper.pop_back();
+    anchorTree(*e, base, 0, deeper);
+  }
+}
+}  // namespace
+
+void anchorNodes(Decl& decl) {
+  if (decl.nodesAnchored) return;
+  decl.nodesAnchored = true;
+  const std::uint32_t* base = &decl.nodeBase;
+  auto anchor = [&](std::unique_ptr<Expr>& e) {
+    if (e) anchorTree(*e, base);
+  };
+  if (decl.kind == DeclKind::Attr) {
+    auto& attr = static_cast<AttrDecl&>(decl);
+    for (auto& arg : attr.args) anchor(arg);
+    anchor(attr.assigned);
+  } else if (decl.kind == DeclKind::Rule) {
+    for (auto& item : static_cast<RuleDecl&>(decl).items) {
+      anchor(item.condition);
+      for (Branch* branch : {&item.then, item.otherwise ? &*item.otherwise : nullptr}) {
+        if (!branch) continue;
+        for (auto& arg : branch->call.args) anchor(arg);
+        anchor(branch->quantity);
+      }
+    }
+  }
+}
+
 }  // namespace mcl::ast
 
 #include <sstream>
@@ -60,7 +106,7 @@ void dumpExpr(std::ostringstream& out, const Expr& e, int depth) {
     case ExprKind::Error: out << "error"; break;
   }
   out << ' ';
-  put(out, e.range);
+  put(out, e.range());
   out << '\n';
   for (const auto& child : e.operands)
     if (child) dumpExpr(out, *child, depth + 1);
