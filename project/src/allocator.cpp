@@ -22,8 +22,24 @@ void keepFreedMemoryForReuse() {
 #endif
 }
 
+// Under AddressSanitizer malloc is the sanitizer's, not glibc's heap: nothing to arrange.
+#if defined(__SANITIZE_ADDRESS__)
+#define MCL_GLIBC_HEAP 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MCL_GLIBC_HEAP 0
+#endif
+#endif
+#ifndef MCL_GLIBC_HEAP
+#define MCL_GLIBC_HEAP 1
+#endif
+
+namespace {
+void* keptHead = nullptr;  // held here, so that a leak checker sees it is kept on purpose
+}  // namespace
+
 bool startHeapOnHugePages() {
-#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+#if defined(__GLIBC__) && defined(MADV_HUGEPAGE) && MCL_GLIBC_HEAP
   constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
   constexpr std::size_t kSpan = std::size_t{2} * kHugePage;
   // A block this large comes from the top of glibc's heap (brk): it reserves the span, aligned,
@@ -39,7 +55,7 @@ bool startHeapOnHugePages() {
   // the blocks that follow are carved from the span. A block of n bytes takes n + 8 in steps of
   // 16, at least 32; freeing it instead could merge it with free blocks before it.
   const std::size_t head = std::max<std::size_t>(aligned - begin + 16, 32);
-  [[maybe_unused]] void* const kept = std::realloc(probe, head - 8);  // shrinks in place; kept for good
+  keptHead = std::realloc(probe, head - 8);  // shrinks in place; kept for good
   return marked;
 #else
   return false;
