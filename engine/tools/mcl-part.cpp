@@ -1,13 +1,14 @@
 // mcl-part: what a part (COLLADA or glTF) exposes to the rules and where its anchors land, at
 // chosen shape-key weights. Part authors use it to see what the generator will see, and to
 // convert a part to glTF (--convert).
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <iostream>
+#include <cstdio>
+#include <optional>
+#include <string_view>
 
 #include "mcl/engine/part_file.h"
 #include "mcl/engine/part_writer.h"
@@ -22,6 +23,16 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
+
+void print(const std::string& text) { std::fwrite(text.data(), 1, text.size(), stdout); }
+void printError(const std::string& text) { std::fwrite(text.data(), 1, text.size(), stderr); }
+
+// A weight as the text output shows it: up to six significant digits, as printf's %g.
+std::string number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
 
 // The part's materials as the generator reads them (docs/parts.md, "Materials"), with the
 // triangles of each; an empty list for a part without materials (all paint).
@@ -51,7 +62,7 @@ int reportLoadError(const mcl::engine::LoadError& error) {
   const mcl::Code code = error.notFound  ? mcl::codes::ModelFileNotFound
                          : error.refused ? mcl::codes::PathOutsideWorkspace
                                          : mcl::codes::ModelFileUnreadable;
-  mcl::project::renderFinding(std::cerr, error.location(), code.severity(), code.code(), error.message);
+  printError(mcl::project::findingLine(error.location(), code.severity(), code.code(), error.message));
   return 1;
 }
 
@@ -68,25 +79,120 @@ std::string extensionOf(const std::string& path) {
 int convert(const std::string& input, const std::string& output) {
   const std::string extension = extensionOf(output);
   if (extension != "glb" && extension != "gltf") {
-    std::cerr << "mcl-part: error: cannot convert to '" << output << "': the output must be a .glb or .gltf file\n";
+    printError("mcl-part: error: cannot convert to '" + output + "': the output must be a .glb or .gltf file\n");
     return 1;
   }
   mcl::engine::LoadError loadError;
   const auto part = mcl::engine::loadPartFile(input, loadError);
   if (!part) return reportLoadError(loadError);
   for (const std::string& loss : mcl::engine::partGltfLosses(*part))
-    std::cerr << input << ": warning: " << loss << '\n';
+    printError(input + ": warning: " + loss + "\n");
   std::string bytes, writeError;
   if (extension == "glb") mcl::engine::writePartGlb(*part, bytes);
   else mcl::engine::writePartGltf(*part, bytes);
   if (!mcl::writeFileAtomically(output, bytes, writeError)) {
-    std::cerr << "mcl-part: error: " << writeError << '\n';
+    printError("mcl-part: error: " + writeError + "\n");
     return 1;
   }
-  std::cerr << "mcl-part: wrote " << output << ": " << part->positions.size() << " vertices, " << part->triangleCount()
-            << " triangles, " << part->shapeKeys.size() << " shape keys, "
-            << part->colorAnchors.size() + part->staticAnchors.size() << " anchors\n";
+  printError("mcl-part: wrote " + output + ": " + std::to_string(part->positions.size()) + " vertices, " +
+             std::to_string(part->triangleCount()) + " triangles, " + std::to_string(part->shapeKeys.size()) +
+             " shape keys, " + std::to_string(part->colorAnchors.size() + part->staticAnchors.size()) + " anchors\n");
   return 0;
+}
+
+// The command line. mcl-part runs once per part in asset pipelines and editors, where start-up
+// is most of its time: it parses its few options itself and writes with stdio, so that the
+// program starts without the stream library's initialisation (docs/performance.md).
+struct CommandLine {
+  std::string path, output;
+  std::vector<std::string> weights;
+  bool fileWeights = false, json = false, convert = false;
+};
+
+constexpr const char* kUsage =
+    "Shows a part's shape keys, anchors and bounds (Y-up metres) at given shape-key weights, or converts the part to "
+    "glTF.\n"
+    "Usage:\n"
+    "  mcl-part PART [--weight key=value]... [--file-weights] [--json]\n"
+    "  mcl-part --convert PART -o OUT.glb|OUT.gltf\n"
+    "\n"
+    "Arguments:\n"
+    "  PART                    the part: .dae (COLLADA), .glb or .gltf\n"
+    "\n"
+    "Options:\n"
+    "  -w, --weight key=value  shape-key weight (any real number); repeatable\n"
+    "  --file-weights          start from the weights stored in the file (default: all 0)\n"
+    "  --json                  print JSON\n"
+    "  --convert               write the part as a glTF part (same shape keys, anchors and paint) to -o\n"
+    "  -o, --output FILE       with --convert: the file to write, .glb or .gltf\n"
+    "  -h, --help              print this help and exit\n"
+    "  --version               print the version and exit\n";
+
+// A usage error: what is wrong, on stderr, and exit status 2.
+int usageError(const std::string& message) {
+  const std::string text = "mcl-part: error: " + message + "\nRun with --help for more information.\n";
+  std::fputs(text.c_str(), stderr);
+  return 2;
+}
+
+// Parses argv into `line`; returns -1 to go on, else the exit status (help, version, an error).
+int parseCommandLine(int argc, char** argv, CommandLine& line) {
+  bool onlyPositionals = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (onlyPositionals || arg.empty() || arg[0] != '-' || arg == "-") {
+      if (!line.path.empty()) return usageError("unexpected argument '" + std::string(arg) + "': give one part");
+      line.path = arg;
+      continue;
+    }
+    // "--name=value" and "-wvalue" carry their value; otherwise it is the next argument.
+    std::string_view name = arg;
+    std::optional<std::string> attached;
+    if (const auto equals = arg.find('='); arg.rfind("--", 0) == 0 && equals != std::string_view::npos) {
+      name = arg.substr(0, equals);
+      attached = std::string(arg.substr(equals + 1));
+    } else if (arg.size() > 2 && arg[1] != '-' && (arg[1] == 'w' || arg[1] == 'o')) {
+      name = arg.substr(0, 2);
+      attached = std::string(arg.substr(2));
+    }
+    auto value = [&](std::string& into) {
+      if (attached) into = *attached;
+      else if (i + 1 < argc) into = argv[++i];
+      else return false;
+      return true;
+    };
+    auto flag = [&](bool& into) {
+      if (attached) return false;
+      into = true;
+      return true;
+    };
+    if (name == "--") {
+      onlyPositionals = true;
+    } else if (name == "-h" || name == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (name == "--version") {
+      std::printf("mcl-part %s\n", mcl::project::kVersion);
+      return 0;
+    } else if (name == "-w" || name == "--weight") {
+      std::string weight;
+      if (!value(weight)) return usageError(std::string(name) + " needs a value key=value");
+      line.weights.push_back(std::move(weight));
+    } else if (name == "-o" || name == "--output") {
+      if (!value(line.output)) return usageError(std::string(name) + " needs a file name");
+    } else if (name == "--file-weights" || name == "--json" || name == "--convert") {
+      bool& option = name == "--json" ? line.json : name == "--convert" ? line.convert : line.fileWeights;
+      if (!flag(option)) return usageError(std::string(name) + " takes no value");
+    } else {
+      return usageError("unknown option '" + std::string(arg) + "'");
+    }
+  }
+  if (line.path.empty()) return usageError("no part given");
+  if (line.convert && line.output.empty()) return usageError("--convert needs --output");
+  if (!line.convert && !line.output.empty()) return usageError("--output is only for --convert");
+  if (line.convert && (line.json || line.fileWeights || !line.weights.empty()))
+    return usageError("--convert writes the part: it takes no --weight, --file-weights or --json");
+  return -1;
 }
 
 }  // namespace
@@ -94,28 +200,13 @@ int convert(const std::string& input, const std::string& output) {
 int main(int argc, char** argv) {
   mcl::project::keepFreedMemoryForReuse();
   mcl::project::startHeapOnHugePages();
-  CLI::App app{"Shows a part's shape keys, anchors and bounds (Y-up metres) at given shape-key weights, or converts "
-                "the part to glTF.\n"
-                "  mcl-part PART [--weight key=value]... [--file-weights] [--json]\n"
-                "  mcl-part --convert PART -o OUT.glb|OUT.gltf"};
-  std::string path, output;
-  std::vector<std::string> weightArgs;
-  bool fileWeights = false, json = false, convertPart = false;
-  app.add_option("part", path, "the part: .dae (COLLADA), .glb or .gltf")->required();
-  auto* weightOption =
-      app.add_option("--weight,-w", weightArgs, "shape-key weight key=value (any real number); repeatable");
-  auto* fileWeightsOption =
-      app.add_flag("--file-weights", fileWeights, "start from the weights stored in the file (default: all 0)");
-  auto* jsonOption = app.add_flag("--json", json, "print JSON");
-  auto* convertOption = app.add_flag("--convert", convertPart,
-                                     "write the part as a glTF part (same shape keys, anchors and paint) to -o");
-  auto* outputOption = app.add_option("--output,-o", output, "with --convert: the file to write, .glb or .gltf");
-  convertOption->needs(outputOption)->excludes(weightOption)->excludes(fileWeightsOption)->excludes(jsonOption);
-  outputOption->needs(convertOption);
-  app.set_version_flag("--version", std::string("mcl-part ") + mcl::project::kVersion);
-  CLI11_PARSE(app, argc, argv);
+  CommandLine line;
+  if (const int status = parseCommandLine(argc, argv, line); status >= 0) return status;
+  const std::string& path = line.path;
+  const std::vector<std::string>& weightArgs = line.weights;
+  const bool fileWeights = line.fileWeights, json = line.json;
 
-  if (convertPart) return convert(path, output);
+  if (line.convert) return convert(path, line.output);
 
   mcl::engine::LoadError error;
   const auto part = mcl::engine::loadPartFile(path, error);
@@ -130,19 +221,19 @@ int main(int argc, char** argv) {
     const char* end = arg.c_str() + arg.size();
     const auto parsed = begin ? std::from_chars(begin, end, value) : std::from_chars_result{end, std::errc::invalid_argument};
     if (!begin || parsed.ec != std::errc() || parsed.ptr != end || !std::isfinite(value)) {
-      std::cerr << "mcl-part: --weight '" << arg << "' must be key=number\n";
+      printError("mcl-part: --weight '" + arg + "' must be key=number\n");
       return 1;
     }
     std::size_t index = 0;
     while (index < part->shapeKeys.size() && part->shapeKeys[index].name != key) ++index;
     if (index == part->shapeKeys.size()) {
-      std::cerr << path << ": error: the part has no shape key '" << key << "'";
+      std::string message = path + ": error: the part has no shape key '" + key + "'";
       if (!part->shapeKeys.empty()) {
-        std::cerr << " (shape keys:";
-        for (const auto& k : part->shapeKeys) std::cerr << ' ' << k.name;
-        std::cerr << ')';
+        message += " (shape keys:";
+        for (const auto& k : part->shapeKeys) message += " " + k.name;
+        message += ')';
       }
-      std::cerr << '\n';
+      printError(message + "\n");
       return 1;
     }
     weights[index] = value;
@@ -172,21 +263,20 @@ int main(int argc, char** argv) {
   out["materials"] = materialsJson(*part);
 
   if (json) {
-    std::cout << out.dump(2) << '\n';
+    print(out.dump(2) + "\n");
     return 0;
   }
   auto text = [](const Json& v) { return v.dump(); };
-  std::cout << path << ": " << part->positions.size() << " vertices, " << part->triangleCount() << " triangles\n";
-  std::cout << "shape keys:";
-  for (std::size_t k = 0; k < part->shapeKeys.size(); ++k)
-    std::cout << ' ' << part->shapeKeys[k].name << '=' << weights[k];
-  std::cout << (part->shapeKeys.empty() ? " none\n" : "\n");
-  for (const auto& [name, at] : out["anchors"].items()) std::cout << "anchor " << name << ' ' << text(at) << '\n';
-  for (const auto& [name, at] : out["static_anchors"].items())
-    std::cout << "static anchor " << name << ' ' << text(at) << '\n';
-  std::cout << "bbox " << text(out["bbox"]["min"]) << " .. " << text(out["bbox"]["max"]) << '\n';
+  std::string report = path + ": " + std::to_string(part->positions.size()) + " vertices, " +
+                       std::to_string(part->triangleCount()) + " triangles\nshape keys:";
+  for (std::size_t k = 0; k < part->shapeKeys.size(); ++k) report += " " + part->shapeKeys[k].name + "=" + number(weights[k]);
+  report += part->shapeKeys.empty() ? " none\n" : "\n";
+  for (const auto& [name, at] : out["anchors"].items()) report += "anchor " + name + " " + text(at) + "\n";
+  for (const auto& [name, at] : out["static_anchors"].items()) report += "static anchor " + name + " " + text(at) + "\n";
+  report += "bbox " + text(out["bbox"]["min"]) + " .. " + text(out["bbox"]["max"]) + "\n";
   for (const auto& m : out["materials"])
-    std::cout << "material " << m["name"].get<std::string>() << " (" << m["class"].get<std::string>() << "): "
-              << m["triangles"] << " triangles" << (m.contains("note") ? "; " + m["note"].get<std::string>() : "") << '\n';
+    report += "material " + m["name"].get<std::string>() + " (" + m["class"].get<std::string>() + "): " +
+              m["triangles"].dump() + " triangles" + (m.contains("note") ? "; " + m["note"].get<std::string>() : "") + "\n";
+  print(report);
   return 0;
 }

@@ -99,7 +99,11 @@ void renderDiagnostic(std::ostream& out, const Diagnostic& d, const FileLookup& 
 
 void renderFinding(std::ostream& out, std::string_view where, Severity severity, std::string_view code,
                    std::string_view message) {
-  out << printable(where) << ": " << severityName(severity) << "[" << code << "]: " << printable(message) << "\n";
+  out << findingLine(where, severity, code, message);
+}
+
+std::string findingLine(std::string_view where, Severity severity, std::string_view code, std::string_view message) {
+  return printable(where) + ": " + severityName(severity) + "[" + std::string(code) + "]: " + printable(message) + "\n";
 }
 
 std::string displayPath(const std::string& path, const std::string& base) {

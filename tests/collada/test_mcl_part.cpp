@@ -85,3 +85,51 @@ TEST_CASE("mcl-part reports load errors as MCL011 with file, line and column", "
   CHECK(missing.err.find("error[MCL010]") != std::string::npos);
 }
 #endif
+
+#ifdef MCL_PART_EXE
+TEST_CASE("mcl-part's command line: text output, option forms, help and usage errors", "[collada][mcl-part]") {
+  const std::string part = "\"" + fixture("blender_morph.dae") + "\"";
+  // The text report, with the weights as given (attached values and -w too).
+  const Run text = runPart(part + " -w Long=2 --weight=Tall=-0.5");
+  REQUIRE(text.exitCode == 0);
+  CHECK(text.out.find("shape keys: Long=2 Tall=-0.5\n") != std::string::npos);
+  CHECK(text.out.find("anchor wheel_front [0.0,0.0,4.0]\n") != std::string::npos);
+  CHECK(text.out.find("static anchor exhaust [0.0,0.5,-3.0]\n") != std::string::npos);
+  CHECK(text.out.find("bbox ") != std::string::npos);
+  const Run attached = runPart(part + " -wLong=2 --json");
+  REQUIRE(attached.exitCode == 0);
+  CHECK(nlohmann::json::parse(attached.out)["anchors"]["wheel_front"][2].get<float>() == Approx(4.0f));
+
+  const Run help = runPart("--help");
+  CHECK(help.exitCode == 0);
+  CHECK(help.out.find("mcl-part --convert PART -o OUT.glb|OUT.gltf") != std::string::npos);
+  CHECK(help.out.find("--file-weights") != std::string::npos);
+  const Run version = runPart("--version");
+  CHECK(version.exitCode == 0);
+  CHECK(version.out.rfind("mcl-part ", 0) == 0);
+
+  // Every usage error: exit status 2 and what is wrong, never a load attempt.
+  const std::pair<std::string, std::string> wrong[] = {
+      {"", "no part given"},
+      {part + " --bogus", "unknown option '--bogus'"},
+      {part + " other.dae", "unexpected argument 'other.dae'"},
+      {part + " --weight", "--weight needs a value"},
+      {part + " --json=yes", "--json takes no value"},
+      {"--convert " + part, "--convert needs --output"},
+      {part + " -o out.glb", "--output is only for --convert"},
+      {"--convert " + part + " -o out.glb --json", "--convert writes the part"},
+  };
+  for (const auto& [arguments, message] : wrong) {
+    INFO("mcl-part " << arguments);
+    const Run run = runPart(arguments);
+    CHECK(run.exitCode == 2);
+    CHECK(run.out.empty());
+    CHECK(run.err.rfind("mcl-part: error: " + message, 0) == 0);
+    CHECK(run.err.find("Run with --help") != std::string::npos);
+  }
+  // "--" ends the options: a part whose name starts with a dash is still a part.
+  const Run dashed = runPart("-- -absent.dae");
+  CHECK(dashed.exitCode == 1);
+  CHECK(dashed.err.find("error[MCL010]") != std::string::npos);
+}
+#endif

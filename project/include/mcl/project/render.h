@@ -36,6 +36,8 @@ void renderDiagnostic(std::ostream& out, const Diagnostic& d, const FileLookup& 
 // "path:line:col", or a tool name).
 void renderFinding(std::ostream& out, std::string_view where, Severity severity, std::string_view code,
                    std::string_view message);
+// The same line as a string, for a tool that writes without streams.
+std::string findingLine(std::string_view where, Severity severity, std::string_view code, std::string_view message);
 
 // `path` relative to `base` when it lies below it, else unchanged.
 std::string displayPath(const std::string& path, const std::string& base);
