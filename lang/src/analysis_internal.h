@@ -575,6 +575,7 @@ class Analyzer {
   // name one that came (sorted).
   std::vector<SymbolId> renumbered_;
   std::vector<const ast::RuleDecl*> namingNewRules_;
+  std::vector<ast::Expr*> renumberStack_;  // renumberFacts' scratch
   std::vector<std::pair<SymbolId, SourceLocation>>* recordingUses_ = nullptr;  // while recording facts
   // The last reparse of the root: the one declaration it parsed afresh when it took every other
   // over (null otherwise).

@@ -32,9 +32,12 @@ void Analyzer::resolveRules() {
   program_.callsOf.assign(program_.symbols.size(), {});
   facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
   if (memo_) memo_->rules.reserve(ruleSymbols_.size());
-  if (reuseFacts_ && renumbered_.empty())  // the same symbols as before: expect as many uses of each
-    for (SymbolId id = 0; id < program_.symbols.size(); ++id)
-      program_.symbols[id].uses.reserve(earlier_->symbols[id].uses.size());
+  // The same symbols as before, or renumbered: expect as many uses of each (replayRule adds
+  // them one body at a time).
+  if (reuseFacts_)
+    for (SymbolId was = 0; was < earlier_->symbols.size(); ++was)
+      if (const SymbolId is = renumbered_.empty() ? was : renumbered_[was]; is != kNoSymbol)
+        program_.symbols[is].uses.reserve(earlier_->symbols[was].uses.size());
   std::size_t nthRule = 0;  // rule declarations come in declareAll()'s order
   for (FileId file = 0; file < program_.trees.size(); ++file) {
     for (auto& decl : program_.trees[file].decls) {

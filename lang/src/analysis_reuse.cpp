@@ -178,9 +178,18 @@ bool Analyzer::renumberSymbols() {
   changedValues_.clear();
   renumbered_.assign(before.symbols.size(), kNoSymbol);
   std::vector<bool> matched(program_.symbols.size(), false);
+  // One rule more or less moves every later symbol by the same step: try that place first, then
+  // the same one, before the table by name.
+  const std::int64_t step = std::int64_t(program_.symbols.size()) - std::int64_t(before.symbols.size());
+  auto at = [&](std::int64_t j, const Symbol& a) {
+    return j >= 0 && j < std::int64_t(program_.symbols.size()) && program_.symbols[j].kind == a.kind &&
+           program_.symbols[j].name == a.name;
+  };
   for (SymbolId i = 0; i < before.symbols.size(); ++i) {
     const Symbol& a = before.symbols[i];
-    const SymbolId j = program_.lookup(a.kind, a.name);
+    const SymbolId j = at(std::int64_t(i) + step, a) ? SymbolId(std::int64_t(i) + step)
+                       : at(i, a)                    ? i
+                                                     : program_.lookup(a.kind, a.name);
     if (j == kNoSymbol) {
       if (a.kind != SymbolKind::Rule) return false;
       continue;
@@ -229,8 +238,10 @@ bool Analyzer::renumberFacts(ast::RuleDecl& rule, RuleFacts& facts) {
   for (auto& snap : facts.snaps) kept = kept && renumber(snap.rule);
   for (auto& anchor : facts.anchors) kept = kept && renumber(anchor.model);
   if (!kept || !renumber(facts.symbol)) return false;
-  // The body's syntax tree keeps its resolution: its symbols are renumbered too.
-  std::vector<ast::Expr*> pending;
+  // The body's syntax tree keeps its resolution: its symbols are renumbered too (the walk's
+  // stack is kept across bodies: every body of the file comes here when a rule came or went).
+  std::vector<ast::Expr*>& pending = renumberStack_;
+  pending.clear();
   auto renumberCall = [&](ast::Call& call) {
     kept = kept && renumber(call.rule) && renumber(call.model);
     for (auto& arg : call.args)
