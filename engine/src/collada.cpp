@@ -257,7 +257,8 @@ using collada_detail::ReusedBuffer;
 // failure fills `error` and gives a default-constructed result.
 template <class Take>
 auto loadText(std::string_view text, const std::string& path, LoadError& error, const LoadLimits& limits,
-              Take take, bool describeOnly) -> decltype(take(std::declval<Loader&>())) {
+              Take take, bool describeOnly, PartDetail detail = PartDetail::Full)
+    -> decltype(take(std::declval<Loader&>())) {
   error = LoadError{};
   error.path = path;
   std::string converted;
@@ -267,7 +268,7 @@ auto loadText(std::string_view text, const std::string& path, LoadError& error, 
     return {};
   }
   try {
-    Loader loader(utf8, path, limits, describeOnly);
+    Loader loader(utf8, path, limits, describeOnly, detail);
     loader.run();
     return take(loader);
   } catch (const LoadFailure& failure) {
@@ -288,8 +289,8 @@ std::shared_ptr<ModelInfo> takeDescription(Loader& loader) { return std::make_sh
 }  // namespace
 
 std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& path, LoadError& error,
-                                      const LoadLimits& limits) {
-  return loadText(text, path, error, limits, takePart, false);
+                                      const LoadLimits& limits, PartDetail detail) {
+  return loadText(text, path, error, limits, takePart, false, detail);
 }
 
 std::shared_ptr<ModelInfo> describeColladaText(std::string_view text, const std::string& path, LoadError& error,
@@ -297,9 +298,11 @@ std::shared_ptr<ModelInfo> describeColladaText(std::string_view text, const std:
   return loadText(text, path, error, limits, takeDescription, true);
 }
 
-std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
+std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits,
+                                      PartDetail detail) {
   ReusedBuffer<FileBytes> bytes;
-  return readPartFile(path, error, limits, bytes.text()) ? loadColladaText(bytes.text(), path, error, limits) : nullptr;
+  return readPartFile(path, error, limits, bytes.text()) ? loadColladaText(bytes.text(), path, error, limits, detail)
+                                                         : nullptr;
 }
 
 std::shared_ptr<ModelInfo> describeColladaFile(const std::string& path, LoadError& error, const LoadLimits& limits) {

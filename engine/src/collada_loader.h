@@ -120,8 +120,9 @@ inline bool isWhite(const glm::vec4& c) {
 class Loader {
  public:
   // `describeOnly`: describe() will be asked, part() not; render vertices are not welded then.
-  Loader(std::string_view text, const std::string& path, const LoadLimits& limits, bool describeOnly = false)
-      : text_(text), path_(path), limits_(limits), describeOnly_(describeOnly) {}
+  Loader(std::string_view text, const std::string& path, const LoadLimits& limits, bool describeOnly = false,
+         PartDetail detail = PartDetail::Full)
+      : text_(text), path_(path), limits_(limits), describeOnly_(describeOnly), detail_(detail) {}
 
   // Parses and validates the whole document; every LoadFailure is thrown from here.
   void run();
@@ -235,6 +236,7 @@ class Loader {
   std::vector<std::uint32_t> indices_;
   bool anyTexcoord_ = false;
   const bool describeOnly_;
+  const PartDetail detail_;  // part(): whether the shape keys' normals are built
   std::vector<bool> positionUsed_;  // describeOnly_: positions that some triangle corner uses
   std::size_t triangles_ = 0;       // describeOnly_: triangles seen
   std::vector<PartKey> keys_;

@@ -240,7 +240,7 @@ void Loader::finish(Part& part) {
     for (std::size_t v = 0; v < n; ++v) shapeKey.positionDeltas[v] = perPosition[part.positionIndex[v]];
     part.shapeKeys.push_back(std::move(shapeKey));
   }
-  addNormalDeltas(part);
+  if (detail_ == PartDetail::Full) addNormalDeltas(part);
   for (const std::string& name : anchorOrder_) {
     ColorAnchor anchor;
     anchor.name = name;

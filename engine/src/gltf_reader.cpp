@@ -116,8 +116,8 @@ class GltfReader {
  public:
   // `forDescription`: only describePart() will read the part, so the normals the keys turn are
   // not computed.
-  GltfReader(GltfDocument& doc, const LoadLimits& limits, bool forDescription)
-      : doc_(doc), limits_(limits), forDescription_(forDescription) {}
+  GltfReader(GltfDocument& doc, const LoadLimits& limits, bool forDescription, PartDetail detail)
+      : doc_(doc), limits_(limits), forDescription_(forDescription), detail_(detail) {}
 
   std::shared_ptr<Part> run() {
     collectJoints();
@@ -566,7 +566,7 @@ class GltfReader {
       shapeKey.positionDeltas = std::move(key.deltas);
       part->shapeKeys.push_back(std::move(shapeKey));
     }
-    if (!forDescription_) addNormalDeltas(*part);
+    if (!forDescription_ && detail_ == PartDetail::Full) addNormalDeltas(*part);
     for (std::size_t a = 0; a < anchorNames_.size(); ++a) {
       ColorAnchor anchor;
       anchor.name = anchorNames_[a];
@@ -593,6 +593,7 @@ class GltfReader {
   GltfDocument& doc_;
   LoadLimits limits_;
   bool forDescription_ = false;
+  PartDetail detail_ = PartDetail::Full;
   std::unordered_set<std::size_t> joints_;
   std::vector<std::size_t> path_;
   std::vector<bool> reached_;  // by node index
@@ -620,14 +621,14 @@ class GltfReader {
 namespace {
 
 std::shared_ptr<Part> readGltf(std::string_view bytes, const std::string& path, LoadError& error,
-                               const LoadLimits& limits, bool forDescription) {
+                               const LoadLimits& limits, bool forDescription, PartDetail detail = PartDetail::Full) {
   error = LoadError{};
   error.path = path;
   try {
     if (bytes.size() > limits.maxFileBytes)
       fail("the file is " + std::to_string(bytes.size()) + " bytes, more than the limit of " + std::to_string(limits.maxFileBytes));
     GltfDocument doc(bytes, path, limits);
-    GltfReader reader(doc, limits, forDescription);
+    GltfReader reader(doc, limits, forDescription, detail);
     return reader.run();
   } catch (const GltfFailure& failure) {
     error.message = failure.message;
@@ -643,8 +644,8 @@ std::shared_ptr<Part> readGltf(std::string_view bytes, const std::string& path, 
 }  // namespace
 
 std::shared_ptr<Part> loadGltfBytes(std::string_view bytes, const std::string& path, LoadError& error,
-                                    const LoadLimits& limits) {
-  return readGltf(bytes, path, error, limits, false);
+                                    const LoadLimits& limits, PartDetail detail) {
+  return readGltf(bytes, path, error, limits, false, detail);
 }
 
 // The file's bytes are needed only while its part is read: one buffer per thread, reused, so that
@@ -656,10 +657,11 @@ std::string& partBytes() {
 }
 }  // namespace
 
-std::shared_ptr<Part> loadGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
+std::shared_ptr<Part> loadGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits,
+                                   PartDetail detail) {
   std::string& bytes = partBytes();
   if (!readPartFile(path, error, limits, bytes)) return nullptr;
-  return readGltf(bytes, path, error, limits, false);
+  return readGltf(bytes, path, error, limits, false, detail);
 }
 
 std::shared_ptr<ModelInfo> describeGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits) {

@@ -28,15 +28,16 @@ std::vector<std::string> partFileCandidates(const std::string& extensionless) {
   return {extensionless + ".glb", extensionless + ".gltf", extensionless + ".dae"};
 }
 
-std::shared_ptr<Part> loadPartFile(const std::string& path, LoadError& error, const LoadLimits& limits) {
-  return partFormatOf(path) == PartFormat::Gltf ? loadGltfFile(path, error, limits)
-                                                : loadColladaFile(path, error, limits);
+std::shared_ptr<Part> loadPartFile(const std::string& path, LoadError& error, const LoadLimits& limits,
+                                   PartDetail detail) {
+  return partFormatOf(path) == PartFormat::Gltf ? loadGltfFile(path, error, limits, detail)
+                                                : loadColladaFile(path, error, limits, detail);
 }
 
 std::shared_ptr<Part> loadPartBytes(std::string_view bytes, const std::string& path, LoadError& error,
-                                    const LoadLimits& limits) {
-  return partFormatOf(path) == PartFormat::Gltf ? loadGltfBytes(bytes, path, error, limits)
-                                                : loadColladaText(bytes, path, error, limits);
+                                    const LoadLimits& limits, PartDetail detail) {
+  return partFormatOf(path) == PartFormat::Gltf ? loadGltfBytes(bytes, path, error, limits, detail)
+                                                : loadColladaText(bytes, path, error, limits, detail);
 }
 
 std::shared_ptr<ModelInfo> describePartFile(const std::string& path, LoadError& error, const LoadLimits& limits) {

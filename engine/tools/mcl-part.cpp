@@ -209,7 +209,8 @@ int main(int argc, char** argv) {
   if (line.convert) return convert(path, line.output);
 
   mcl::engine::LoadError error;
-  const auto part = mcl::engine::loadPartFile(path, error);
+  // The report reads positions, anchors, bounds and materials, never the normals the keys turn.
+  const auto part = mcl::engine::loadPartFile(path, error, {}, mcl::engine::PartDetail::WithoutKeyNormals);
   if (!part) return reportLoadError(error);
 
   std::vector<float> weights = fileWeights ? part->fileWeights() : std::vector<float>(part->shapeKeys.size(), 0.0f);

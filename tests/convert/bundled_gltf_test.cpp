@@ -135,3 +135,44 @@ TEST_CASE("every glTF part the project ships passes glTF-Validator without error
   // Zero warnings as well: the summary line of every file says so.
   CHECK(mcl::test::countCleanFiles(outcome) == files.size());
 }
+
+TEST_CASE("a part loaded without its keys' normals is the same part but for those", "[gltf][bundled]") {
+  // mcl-part's report loads so (PartDetail::WithoutKeyNormals): whatever it prints must not change.
+  std::size_t withMovingKeys = 0;
+  for (const fs::path& glbPath : bundledGlbParts()) {
+    for (const fs::path& path : {glbPath, fs::path(glbPath).replace_extension(".dae")}) {
+      if (!fs::exists(path)) continue;
+      INFO(path.filename().string());
+      mcl::engine::LoadError error;
+      const auto full = mcl::engine::loadPartFile(path.string(), error);
+      const auto lean = mcl::engine::loadPartFile(path.string(), error, {}, mcl::engine::PartDetail::WithoutKeyNormals);
+      REQUIRE(full);
+      REQUIRE(lean);
+      CHECK(lean->positions == full->positions);
+      CHECK(lean->normals == full->normals);
+      CHECK(lean->colors == full->colors);
+      CHECK(lean->indices == full->indices);
+      CHECK(lean->materials.size() == full->materials.size());
+      CHECK(lean->colorAnchors.size() == full->colorAnchors.size());
+      CHECK(lean->staticAnchors.size() == full->staticAnchors.size());
+      REQUIRE(lean->shapeKeys.size() == full->shapeKeys.size());
+      bool anyNormals = false;
+      for (std::size_t k = 0; k < full->shapeKeys.size(); ++k) {
+        CHECK(lean->shapeKeys[k].name == full->shapeKeys[k].name);
+        CHECK(lean->shapeKeys[k].positionDeltas == full->shapeKeys[k].positionDeltas);
+        CHECK(lean->shapeKeys[k].normalDeltas.empty());
+        anyNormals = anyNormals || !full->shapeKeys[k].normalDeltas.empty();
+      }
+      // The anchors land at the same places at a weight set that moves every key.
+      const std::vector<float> weights(full->shapeKeys.size(), 0.75f);
+      for (const auto& anchor : full->colorAnchors) {
+        glm::vec3 a, b;
+        REQUIRE(full->anchorPosition(anchor.name, weights, a));
+        REQUIRE(lean->anchorPosition(anchor.name, weights, b));
+        CHECK(a == b);
+      }
+      withMovingKeys += anyNormals;
+    }
+  }
+  CHECK(withMovingKeys >= 20);  // the comparison covered parts whose keys do turn normals
+}

@@ -41,11 +41,11 @@ struct LoadLimits {
 
 // Loads `path`. On failure returns nullptr and fills `error`.
 std::shared_ptr<Part> loadColladaFile(const std::string& path, LoadError& error,
-                                      const LoadLimits& limits = {});
+                                      const LoadLimits& limits = {}, PartDetail detail = PartDetail::Full);
 
 // Loads a document held in memory; `path` is only used in messages and as Part::path.
 std::shared_ptr<Part> loadColladaText(std::string_view text, const std::string& path, LoadError& error,
-                                      const LoadLimits& limits = {});
+                                      const LoadLimits& limits = {}, PartDetail detail = PartDetail::Full);
 
 // What the front end needs of the part (ModelInfo: shape keys, anchors and the keys that move
 // them, counts, bounds), equal to describePart(*loadColladaFile(path)) but without building the

@@ -19,12 +19,13 @@ namespace mcl::engine {
 
 // Loads `path` (.glb or .gltf, told apart by content, not by name). External buffers are
 // resolved relative to `path`. On failure returns nullptr and fills `error`.
-std::shared_ptr<Part> loadGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits = {});
+std::shared_ptr<Part> loadGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits = {},
+                                   PartDetail detail = PartDetail::Full);
 
 // Loads a file held in memory; `path` is used in messages, as Part::path and to resolve
 // external buffers (which are read from disk beside it).
 std::shared_ptr<Part> loadGltfBytes(std::string_view bytes, const std::string& path, LoadError& error,
-                                    const LoadLimits& limits = {});
+                                    const LoadLimits& limits = {}, PartDetail detail = PartDetail::Full);
 
 // describePart(*loadGltfFile(path)), or the load error.
 std::shared_ptr<ModelInfo> describeGltfFile(const std::string& path, LoadError& error, const LoadLimits& limits = {});

@@ -14,6 +14,14 @@ namespace mcl::engine {
 
 enum class MorphMethod { Normalized, Relative };
 
+// What a load builds of a part (loadPartFile and the format loaders).
+enum class PartDetail {
+  Full,  // everything the generator and mcl-part --convert read
+  // Without ShapeKey::normalDeltas, which are derived from the triangles (about a quarter of
+  // reading a small part): enough for positions at any weights, anchors, bounds and materials.
+  WithoutKeyNormals,
+};
+
 struct ShapeKey {
   std::string name;
   // Per vertex (parallel to Part::positions): how far weight 1 moves it. For NORMALIZED morphs

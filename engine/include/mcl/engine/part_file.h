@@ -22,12 +22,13 @@ const char* partFormatName(PartFormat format);  // "COLLADA", "glTF"
 // The files an extensionless model path may name, in the order they are tried.
 std::vector<std::string> partFileCandidates(const std::string& extensionless);
 
-std::shared_ptr<Part> loadPartFile(const std::string& path, LoadError& error, const LoadLimits& limits = {});
+std::shared_ptr<Part> loadPartFile(const std::string& path, LoadError& error, const LoadLimits& limits = {},
+                                   PartDetail detail = PartDetail::Full);
 // A part file held in memory (an embedder's loader supplied it): the format is chosen by `path`'s
 // extension as for loadPartFile; `path` names the part in messages and, for glTF, is where
 // external buffers are resolved from (they are read from disk beside it).
 std::shared_ptr<Part> loadPartBytes(std::string_view bytes, const std::string& path, LoadError& error,
-                                    const LoadLimits& limits = {});
+                                    const LoadLimits& limits = {}, PartDetail detail = PartDetail::Full);
 // Metadata only where the format's loader has such a path (COLLADA), else describePart of a load.
 std::shared_ptr<ModelInfo> describePartFile(const std::string& path, LoadError& error, const LoadLimits& limits = {});
 
