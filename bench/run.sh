@@ -256,9 +256,14 @@ if gl:
             sums["assimp"] / sums["proc"] >= 5)
         row("… the same parts as .dae in process (reported)", fmt(sums["dae"] * to_ms, 2) + " ms", "",
             "the .glb in process", fmt(sums["glb"] * to_ms, 2) + " ms", "%.1f× slower" % (sums["dae"] / sums["glb"]), None)
+        under = sum(1 for line in per_part if float(line.split("|")[7].strip().rstrip("×")) < 5)
         notes.append("### glTF parts (medians; in process in %s, processes in ms: the child's CPU time)\n\n"
+                     "The ≥ 5× targets are read over the parts together, the sum of the per-file times: a process "
+                     "on a small part takes 1–3 ms, most of it the system starting and ending it, and a single "
+                     "part's ratio swings with the load of the host. As processes, %d of the %d parts are under "
+                     "5× in this run.\n\n" % (gu, under, len(per_part)) +
                      "| part | loadGltfFile .glb | loadColladaFile .dae | .dae ÷ .glb | mcl-part .glb | assimp info .glb "
-                     "| assimp ÷ mcl-part |\n|---|---|---|---|---|---|---|\n" % gu + "\n".join(per_part))
+                     "| assimp ÷ mcl-part |\n|---|---|---|---|---|---|---|\n" + "\n".join(per_part))
 
 # --- front end: language server figures (proxy) and linear scaling
 fe, _ = load("bench_frontend")
