@@ -102,7 +102,7 @@ int convert(const std::string& input, const std::string& output) {
 
 // The command line. mcl-part runs once per part in asset pipelines and editors, where start-up
 // is most of its time: it parses its few options itself and writes with stdio, so that the
-// program starts without the stream library's initialisation (docs/performance.md).
+// program starts without the stream library's initialisation (docs/architecture.md).
 struct CommandLine {
   std::string path, output;
   std::vector<std::string> weights;
@@ -202,19 +202,16 @@ int main(int argc, char** argv) {
   mcl::project::startHeapOnHugePages();
   CommandLine line;
   if (const int status = parseCommandLine(argc, argv, line); status >= 0) return status;
-  const std::string& path = line.path;
-  const std::vector<std::string>& weightArgs = line.weights;
-  const bool fileWeights = line.fileWeights, json = line.json;
-
-  if (line.convert) return convert(path, line.output);
+  if (line.convert) return convert(line.path, line.output);
 
   mcl::engine::LoadError error;
   // The report reads positions, anchors, bounds and materials, never the normals the keys turn.
-  const auto part = mcl::engine::loadPartFile(path, error, {}, mcl::engine::PartDetail::WithoutKeyNormals);
+  const auto part = mcl::engine::loadPartFile(line.path, error, {}, mcl::engine::PartDetail::WithoutKeyNormals);
   if (!part) return reportLoadError(error);
 
-  std::vector<float> weights = fileWeights ? part->fileWeights() : std::vector<float>(part->shapeKeys.size(), 0.0f);
-  for (const std::string& arg : weightArgs) {
+  const std::string& path = line.path;
+  std::vector<float> weights = line.fileWeights ? part->fileWeights() : std::vector<float>(part->shapeKeys.size(), 0.0f);
+  for (const std::string& arg : line.weights) {
     const auto equals = arg.find('=');
     const std::string key = arg.substr(0, equals);
     float value = 0;
@@ -263,7 +260,7 @@ int main(int argc, char** argv) {
   out["triangles"] = part->triangleCount();
   out["materials"] = materialsJson(*part);
 
-  if (json) {
+  if (line.json) {
     print(out.dump(2) + "\n");
     return 0;
   }

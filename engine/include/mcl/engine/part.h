@@ -17,7 +17,7 @@ enum class MorphMethod { Normalized, Relative };
 // What a load builds of a part (loadPartFile and the format loaders).
 enum class PartDetail {
   Full,  // everything the generator and mcl-part --convert read
-  // Without ShapeKey::normalDeltas, which are derived from the triangles (about a quarter of
+  // Without ShapeKey::normalDeltas, which are derived from the triangles (about a third of
   // reading a small part): enough for positions at any weights, anchors, bounds and materials.
   WithoutKeyNormals,
 };
