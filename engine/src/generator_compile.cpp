@@ -151,10 +151,20 @@ class Compiler {
   static constexpr float kWhite = 0.99f, kBlack = 0.01f;
 
   void compileModelsAndRules() {
+    // In declaration order, not by symbol id: a patched analysis keeps ids where a fresh one
+    // numbers them anew, and what is compiled in which order (rule and model indices, rand()
+    // sites and so the numbers drawn) must not depend on how the program was analysed.
+    std::vector<SymbolId> rules;
+    for (SymbolId id = 0; id < program_.symbols.size(); ++id)
+      if (program_.symbols[id].kind == SymbolKind::Rule && program_.symbols[id].decl) rules.push_back(id);
+    std::sort(rules.begin(), rules.end(), [&](SymbolId a, SymbolId b) {
+      const SourceLocation& x = program_.symbols[a].definition;
+      const SourceLocation& y = program_.symbols[b].definition;
+      return x.file != y.file ? x.file < y.file : x.range.begin < y.range.begin;
+    });
     // Rules first get their indices, so calls can refer to rules compiled later.
-    for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    for (const SymbolId id : rules) {
       const Symbol& s = program_.symbols[id];
-      if (s.kind != SymbolKind::Rule || !s.decl) continue;
       CompiledRule rule;
       rule.name = s.name;
       rule.nameLocation = s.definition;
@@ -170,7 +180,7 @@ class Compiler {
     if (program_.startDecl) data_->startLocation = {fileOfDecl(program_.startDecl), program_.startDecl->range};
     else data_->startLocation = data_->rules[data_->startRule].nameLocation;
 
-    for (SymbolId id = 0; id < program_.symbols.size(); ++id) {
+    for (const SymbolId id : rules) {
       const auto found = ruleOfSymbol_.find(id);
       if (found == ruleOfSymbol_.end()) continue;
       const auto* decl = ast::as<ast::RuleDecl>(*program_.symbols[id].decl);

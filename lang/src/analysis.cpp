@@ -362,15 +362,17 @@ const Program::PositionIndex& Program::positions() const {
 }
 
 void Program::takePositionsOver(Program& earlier, const std::vector<TextRange>& replaced, std::uint32_t movedFrom,
-                                std::int64_t delta, SymbolId declared,
+                                std::int64_t delta, const std::vector<SymbolId>& redefined,
+                                const std::vector<std::pair<SymbolId, SymbolId>>& renumbered,
                                 const std::vector<std::pair<SymbolId, SourceLocation>>& uses) {
   if (!earlier.positionsReady_ || files.size() != 1 || earlier.positions_.names.size() != 1) return;
   // The replaced names, in the order positions() gives them: by offset, then by symbol, the
   // definition before the uses.
   std::vector<NameRef> fresh;
-  fresh.reserve(uses.size() + 1);
-  if (declared < symbols.size() && symbols[declared].definition.file == 0)
-    fresh.push_back({symbols[declared].definition.range, declared, true});
+  fresh.reserve(uses.size() + redefined.size());
+  for (const SymbolId declared : redefined)
+    if (declared < symbols.size() && symbols[declared].definition.file == 0)
+      fresh.push_back({symbols[declared].definition.range, declared, true});
   for (const auto& use : uses)
     if (use.second.file == 0) fresh.push_back({use.second.range, use.first, false});
   std::stable_sort(fresh.begin(), fresh.end(), [](const NameRef& a, const NameRef& b) {
@@ -387,8 +389,13 @@ void Program::takePositionsOver(Program& earlier, const std::vector<TextRange>& 
   std::size_t kept = 0, range = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     NameRef ref = names[i];
+    if (!renumbered.empty()) {
+      auto to = std::find_if(renumbered.begin(), renumbered.end(), [&](const auto& r) { return r.first == ref.symbol; });
+      if (to != renumbered.end() && (ref.symbol = to->second) == kNoSymbol) continue;
+    }
     while (range < replaced.size() && replaced[range].end <= ref.range.begin) ++range;
-    const bool replacedName = !ref.isDefinition || ref.symbol == declared;  // other definitions stay
+    // Other definitions (of the bodies resolved again) stay.
+    const bool replacedName = !ref.isDefinition || std::binary_search(redefined.begin(), redefined.end(), ref.symbol);
     if (range < replaced.size() && ref.range.begin >= replaced[range].begin && replacedName) continue;
     if (ref.range.begin >= movedFrom) {
       ref.range.begin = static_cast<std::uint32_t>(ref.range.begin + delta);

@@ -417,12 +417,24 @@ class Analyzer {
   // An edit inside an attribute's declaration that keeps its name and type does the same for
   // every rule that uses the attribute. Returns false, having changed nothing, when the edit
   // needs the whole analysis.
+  // When rules came or went (a run of rules replaced by another, all else taken over), patches
+  // the symbol table too (analysis_patch_run.cpp).
   bool tryPatch();
-  struct Patch;  // what tryPatch() works with (analysis_reuse.cpp)
+  struct Patch;  // what tryPatch() works with (analysis_patch.h)
+  bool applyPatch(Patch& p);  // resolves, then commits or undoes
+  bool patchPreconditions(const Patch& p) const;  // one file, the same options and part descriptions
   bool patchApplies(Patch& p);        // the edit is one a patch can take, no finding stands in the way
   bool bodiesUsingAttribute(Patch& p);  // the rules an edited attribute's uses lie in, if a patch can take it
   bool renameApplies(const Patch& p) const;  // the edited rule's new name is free, nothing else names it
-  bool bodiesNamingRenamed(Patch& p);  // the rules that name a renamed rule's old or new name, if a patch can take it
+  // Adds the rules that write one of `names` or searched for a "did you mean" (besides the
+  // `searchesInEdit` of the edited rules), if a patch can take them.
+  bool bodiesNaming(Patch& p, const std::vector<const std::string*>& names, std::size_t searchesInEdit);
+  bool runPatchApplies(Patch& p);  // the fresh run of rules is one a patch can take
+  bool removalsRenumberFew(const Patch& p) const;  // each symbol moved into a removed one's slot is used in few rules
+  void declareRun(Patch& p);       // the run's symbols: kept, added, removed, duplicates
+  void removeRuleSymbol(Patch& p, SymbolId removed);  // the last symbol takes its slot
+  // Renumbers `map`'s symbols in a rule's facts, and in its syntax tree if `tree`.
+  static void renumberRule(ast::RuleDecl* tree, RuleFacts& facts, const std::vector<std::pair<SymbolId, SymbolId>>& map);
   void renameSymbol(Patch& p, const std::string& from, const std::string& to);  // the renamed rule's symbol
   bool findingsAllowPatch(Patch& p);    // no earlier finding outside the replaced bodies points into them
   void resolvePatchedRule(Patch& p);  // the new bodies against the earlier symbol table; which passes run again
@@ -578,8 +590,12 @@ class Analyzer {
   std::vector<ast::Expr*> renumberStack_;  // renumberFacts' scratch
   std::vector<std::pair<SymbolId, SourceLocation>>* recordingUses_ = nullptr;  // while recording facts
   // The last reparse of the root: the one declaration it parsed afresh when it took every other
-  // over (null otherwise).
+  // over (null otherwise); the declarations it parsed afresh when they are one short run and
+  // every other was taken over, unmoved before the run and moved by the edit after it.
   ast::Decl* onlyFreshDecl_ = nullptr;
+  static constexpr std::size_t kNoRun = ~std::size_t{0};
+  std::size_t freshRunAt_ = kNoRun;  // the index of the run's first declaration (or where deleted ones were)
+  std::vector<ast::Decl*> freshRun_;
   std::vector<ast::Decl*> staleResolutions_;
 
   std::unordered_map<std::string, FileId> fileByPath_;

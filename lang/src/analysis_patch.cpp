@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "analysis_internal.h"
+#include "analysis_patch.h"
 #include "analysis_reuse_support.h"
 #include "passes/pass.h"
 
@@ -38,55 +39,17 @@ unsigned changedFacts(const RuleFacts& before, const RuleFacts& after) {
 
 }  // namespace
 
-// What tryPatch() works with, from the checks to the commit. The edited declaration is a rule or
-// an attribute; the bodies resolved again are that rule, or the rules that use that attribute
-// (what resolution reads of an attribute is read through a use).
-struct Analyzer::Patch {
-  Patch(Program& earlier, AnalysisMemo& memo) : before(earlier), old(memo) {}
-  Program& before;
-  AnalysisMemo& old;
-  ast::Decl* fresh = nullptr;     // the edited declaration as parsed now
-  ast::Decl* replaced = nullptr;  // the declaration it replaces, in the earlier program
-  SymbolId declared = kNoSymbol;  // their symbol
-  bool renamed = false;           // a rule under a new name: its symbol keeps its slot
-  TextRange was, now;       // the edited declaration's range before and after the edit
-  std::int64_t delta = 0;   // how far everything after it moves
-  bool syntaxErrors = false;  // before or after, in the edited rule
-  struct Body {
-    ast::RuleDecl* rule = nullptr;  // as it is now (the fresh rule, or a rule taken over)
-    RuleFacts* oldFacts = nullptr;
-    SymbolId symbol = kNoSymbol;
-    TextRange was;                  // where it was in the earlier text
-    std::size_t findingsInside = 0;  // its earlier findings (replaced)
-    std::vector<CallSite> oldCalls;
-    RuleFacts facts;                 // of its new resolution
-  };
-  std::vector<Body> bodies;  // in source order
-  std::vector<TextRange> replacedRanges;  // the edited declaration's and every body's, earlier text, in order
-  // An edited attribute: what it was, and the findings of its declaration now.
-  Symbol attributeBefore;
-  bool unknownRangeBefore = false;
-  std::vector<Diagnostic> declarationFindings;
-  std::vector<bool> rerun;         // by check pass: runs again after the patch
-  bool anyRerun = false;
-  std::vector<Diagnostic> parseFindings;
-  std::vector<std::uint32_t> newUses;   // by symbol: uses the new bodies added
-  // Whether `at` (earlier text) lies in the edited declaration or in a body resolved again.
-  bool inReplaced(const SourceLocation& at) const {
-    auto it = std::upper_bound(replacedRanges.begin(), replacedRanges.end(), at.range.begin,
-                               [](std::uint32_t offset, const TextRange& r) { return offset < r.begin; });
-    return it != replacedRanges.begin() && inside(at, 0, *std::prev(it));
-  }
-  Body* bodyHolding(const SourceLocation& at) {
-    auto it = std::upper_bound(bodies.begin(), bodies.end(), at.range.begin,
-                               [](std::uint32_t offset, const Body& b) { return offset < b.was.begin; });
-    return it != bodies.begin() && inside(at, 0, std::prev(it)->was) ? &*std::prev(it) : nullptr;
-  }
-};
-
 bool Analyzer::tryPatch() {
+  {
+    Patch p(*earlier_, *earlier_->memo);
+    if (patchApplies(p)) return applyPatch(p);
+  }
+  // The edit is no edit inside one declaration: maybe rules came or went.
   Patch p(*earlier_, *earlier_->memo);
-  if (!patchApplies(p)) return false;
+  return runPatchApplies(p) && applyPatch(p);
+}
+
+bool Analyzer::applyPatch(Patch& p) {
   resolvePatchedRule(p);
   bool local = suggestionsMade_ < suggestionLimit();
   for (const auto& body : p.bodies) local = local && factsInside(body.facts, 0, body.rule->range);
@@ -100,14 +63,32 @@ bool Analyzer::tryPatch() {
   return true;
 }
 
+bool Analyzer::patchPreconditions(const Patch& p) const {
+  const Program& before = p.before;
+  const AnalysisMemo& old = p.old;
+  if (!old.patchable || before.files.size() != 1 || before.trees.size() != 1 || old.models != options_.models ||
+      old.maxDiagnosticsPerFile != options_.maxDiagnosticsPerFile || old.paths.confine != options_.paths.confine ||
+      old.paths.allowedRoots != options_.paths.allowedRoots || before.files[0]->path != program_.files[0]->path)
+    return false;
+  // Part metadata must be the very descriptions the earlier analysis used, of the same files: a
+  // path without an extension names another file once a part of another format appears.
+  for (const Symbol& s : before.symbols) {
+    if (s.kind != SymbolKind::Model || s.resolvedPath.empty() || !options_.models) continue;
+    if (options_.models->describe(s.resolvedPath) != s.info) return false;
+    const auto* decl = static_cast<const ast::ModelDecl*>(s.decl);
+    const std::string& written = decl->path;
+    if (written.substr(written.rfind('/') + 1).find('.') == std::string::npos &&
+        options_.models->locate(s.resolvedPath.substr(0, s.resolvedPath.rfind('.'))) != s.resolvedPath)
+      return false;
+  }
+  return true;
+}
+
 bool Analyzer::patchApplies(Patch& p) {
   Program& before = p.before;
   AnalysisMemo& old = p.old;
-  if (!old.patchable || !onlyFreshDecl_ || before.files.size() != 1 || before.trees.size() != 1 ||
-      before.trees[0].decls.size() != 1 || before.trees[0].decls[0]->kind != onlyFreshDecl_->kind ||
-      old.models != options_.models || old.maxDiagnosticsPerFile != options_.maxDiagnosticsPerFile ||
-      old.paths.confine != options_.paths.confine || old.paths.allowedRoots != options_.paths.allowedRoots ||
-      before.files[0]->path != program_.files[0]->path)
+  if (!onlyFreshDecl_ || before.trees.size() != 1 || before.trees[0].decls.size() != 1 ||
+      before.trees[0].decls[0]->kind != onlyFreshDecl_->kind || !patchPreconditions(p))
     return false;
   const bool rule = onlyFreshDecl_->kind == ast::DeclKind::Rule;
   if (!rule && onlyFreshDecl_->kind != ast::DeclKind::Attr) return false;
@@ -131,25 +112,14 @@ bool Analyzer::patchApplies(Patch& p) {
   if ((moved != 0 && moved != p.delta) || std::int64_t(now.end) != std::int64_t(was.end) + p.delta ||
       (!p.renamed && p.fresh->nameRange != nameNow))
     return false;
-  // Part metadata must be the very descriptions the earlier analysis used, of the same files: a
-  // path without an extension names another file once a part of another format appears.
-  for (const Symbol& s : before.symbols) {
-    if (s.kind != SymbolKind::Model || s.resolvedPath.empty() || !options_.models) continue;
-    if (options_.models->describe(s.resolvedPath) != s.info) return false;
-    const auto* decl = static_cast<const ast::ModelDecl*>(s.decl);
-    const std::string& written = decl->path;
-    if (written.substr(written.rfind('/') + 1).find('.') == std::string::npos &&
-        options_.models->locate(s.resolvedPath.substr(0, s.resolvedPath.rfind('.'))) != s.resolvedPath)
-      return false;
-  }
   if (rule) {
     auto* fresh = static_cast<ast::RuleDecl*>(p.fresh);
     RuleFacts* facts = old.factsOf(static_cast<const ast::RuleDecl&>(*p.replaced));
     if (!facts || !facts->local || usesParameters(*fresh) ||
         usesParameters(static_cast<const ast::RuleDecl&>(*p.replaced)))
       return false;
-    p.bodies.push_back({fresh, facts, p.declared, was, 0, {}, {}});
-    if (p.renamed && !bodiesNamingRenamed(p)) return false;
+    p.bodies.push_back({fresh, facts, p.declared, was, 0, {}, {}, true});
+    if (p.renamed && !bodiesNaming(p, {&p.replaced->name, &p.fresh->name}, facts->suggestions)) return false;
   } else if (!bodiesUsingAttribute(p)) {
     return false;
   }
@@ -213,20 +183,21 @@ bool Analyzer::renameApplies(const Patch& p) const {
   return true;
 }
 
-bool Analyzer::bodiesNamingRenamed(Patch& p) {
-  // A body resolves a name differently after a rename only if it writes the old name (a use of
-  // the rule, unknown now) or the new one (a call that was unknown, resolved now), or if it
-  // searched the names for a "did you mean", whose candidates changed. Names are found in the
-  // text: a word in a comment only resolves a body again for nothing.
+bool Analyzer::bodiesNaming(Patch& p, const std::vector<const std::string*>& names, std::size_t searchesInEdit) {
+  // A body resolves a name differently when a rule is renamed, comes or goes only if it writes
+  // one of those names (a use of the rule, unknown now, or a call that was unknown, resolved
+  // now), or if it searched the names for a "did you mean", whose candidates changed. Names are
+  // found in the text: a word in a comment only resolves a body again for nothing.
   const std::string& text = program_.files[0]->text;
   const auto& decls = program_.trees[0].decls;
   std::vector<ast::RuleDecl*> rules;
   auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-  for (const std::string* name : {&p.replaced->name, &p.fresh->name}) {
+  for (const std::string* name : names) {
+    if (name->empty()) continue;
     for (std::size_t at = text.find(*name); at != std::string::npos; at = text.find(*name, at + 1)) {
       const std::size_t end = at + name->size();
       if ((at > 0 && isWordChar(text[at - 1])) || (end < text.size() && isWordChar(text[end]))) continue;
-      if (at >= p.now.begin && at < p.now.end) continue;  // the renamed rule itself
+      if (at >= p.now.begin && at < p.now.end) continue;  // the edited rules themselves
       auto it = std::upper_bound(decls.begin(), decls.end(), at,
                                  [](std::size_t offset, const std::unique_ptr<ast::Decl>& d) { return offset < d->range.begin; });
       if (it == decls.begin() || at >= (*std::prev(it))->range.end) continue;  // between declarations: a comment
@@ -235,10 +206,10 @@ bool Analyzer::bodiesNamingRenamed(Patch& p) {
     }
   }
   // Every search made must be a body's (none outside them, whose findings would not be redone).
-  std::size_t searches = p.bodies.front().oldFacts->suggestions;
+  std::size_t searches = searchesInEdit;
   if (p.old.suggestions > searches)
     for (const auto& decl : decls)
-      if (decl->kind == ast::DeclKind::Rule && decl.get() != p.fresh)
+      if (decl->kind == ast::DeclKind::Rule && !(decl->range.begin >= p.now.begin && decl->range.end <= p.now.end))
         if (const RuleFacts* facts = p.old.factsOf(static_cast<const ast::RuleDecl&>(*decl)); facts && facts->suggestions > 0) {
           rules.push_back(static_cast<ast::RuleDecl*>(decl.get()));
           searches += facts->suggestions;
@@ -254,7 +225,7 @@ bool Analyzer::bodiesNamingRenamed(Patch& p) {
     if (wasAt.begin >= p.now.end) shift(wasAt, -p.delta);
     p.bodies.push_back({rule, facts, facts->symbol, wasAt, 0, {}, {}});
   }
-  std::sort(p.bodies.begin(), p.bodies.end(), [](const Patch::Body& a, const Patch::Body& b) { return a.was.begin < b.was.begin; });
+  std::stable_sort(p.bodies.begin(), p.bodies.end(), [](const Patch::Body& a, const Patch::Body& b) { return a.was.begin < b.was.begin; });
   return true;
 }
 
@@ -280,7 +251,7 @@ bool Analyzer::findingsAllowPatch(Patch& p) {
   // they change what the passes read (a broken rule may render anything, names in its text
   // count as used), so those run again.
   const TextRange was = p.was, now = p.now;
-  const bool rule = p.fresh->kind == ast::DeclKind::Rule;
+  const bool rule = p.isRun() || p.fresh->kind == ast::DeclKind::Rule;
   p.syntaxErrors = !program_.diagnostics.empty();
   auto insideWith = [](const Diagnostic& d, const TextRange& range) {
     if (!inside(d.where, 0, range)) return false;
@@ -322,12 +293,16 @@ bool Analyzer::findingsAllowPatch(Patch& p) {
     }
     if (hasCode(d, codes::SyntaxError) && inside(d.where, 0, was)) continue;  // the parser's, not the body's
     if (!rule && inside(d.where, 0, was)) continue;  // the attribute declaration's own: checked again
+    // A run's rules are declared and resolved again: whatever lies in it is made again. A second
+    // definition elsewhere may change with the names the run declares.
+    if (p.isRun() && inside(d.where, 0, was)) continue;
+    if (p.isRun() && hasCode(d, codes::DuplicateDefinition)) return false;
     Patch::Body* body = p.bodyHolding(d.where);
     if (body) ++body->findingsInside;
     else if (pointsIntoReplaced(d)) return false;
   }
   for (const auto& body : p.bodies)
-    if (body.findingsInside != body.oldFacts->diagnostics.size()) return false;
+    if (!(p.isRun() && body.fresh) && body.findingsInside != body.oldFacts->diagnostics.size()) return false;
   return true;
 }
 
@@ -347,6 +322,7 @@ void Analyzer::resolvePatchedRule(Patch& p) {
   unknownRange_ = old.unknownRange;
   suggestionsMade_ = old.suggestions;
   for (const auto& body : p.bodies) suggestionsMade_ -= body.oldFacts->suggestions;
+  for (const RuleFacts* retired : p.run.retired) suggestionsMade_ -= retired->suggestions;
   facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
   for (const Symbol& s : program_.symbols)
     if (s.kind == SymbolKind::Model && s.info && s.info->status == ModelInfo::Status::Ok)
@@ -354,7 +330,10 @@ void Analyzer::resolvePatchedRule(Patch& p) {
   p.parseFindings = std::move(program_.diagnostics);
   program_.diagnostics.clear();
   collectBrokenDeclarations();
-  if (p.fresh->kind == ast::DeclKind::Attr) {
+  if (p.isRun()) {
+    declareRun(p);
+    facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
+  } else if (p.fresh->kind == ast::DeclKind::Attr) {
     redeclarePatchedAttribute(p);
     // A body reads of an attribute its type and interval (attributeValue), not its default: a
     // default typed leaves every body using it as it was, and none is resolved again.
@@ -372,9 +351,10 @@ void Analyzer::resolvePatchedRule(Patch& p) {
     }
   // A broken rule may render anything, names in its text count as used; a renamed rule changes
   // the symbol table every pass reads names from.
-  unsigned changed = (p.syntaxErrors ? kSyntax : 0u) | (p.renamed ? kSymbols : 0u);
+  // A run changes the symbol table and may change anything the passes read: they all run again.
+  unsigned changed = (p.syntaxErrors ? kSyntax : 0u) | (p.renamed ? kSymbols : 0u) | (p.isRun() ? ~0u : 0u);
   for (auto& body : p.bodies) {
-    if (body.rule != p.fresh) clearResolution(*body.rule);  // taken over with its earlier resolution
+    if (!body.fresh) clearResolution(*body.rule);  // taken over with its earlier resolution
     RuleFacts& facts = body.facts;
     const std::size_t suggestions = suggestionsMade_, unknownVariables = facts_.unknownVariables;
     recordingUses_ = &facts.uses;
@@ -401,7 +381,8 @@ void Analyzer::resolvePatchedRule(Patch& p) {
   std::vector<std::int32_t> useChange(program_.symbols.size(), 0);
   p.newUses.assign(program_.symbols.size(), 0);
   for (const auto& body : p.bodies) {
-    for (const auto& use : body.oldFacts->uses) --useChange[use.first];
+    for (const auto& use : body.oldFacts->uses)
+      if (use.first != kNoSymbol) --useChange[use.first];  // (a run's removed symbols are kNoSymbol)
     for (const auto& use : body.facts.uses) {
       ++useChange[use.first];
       ++p.newUses[use.first];
@@ -462,12 +443,17 @@ void Analyzer::undoPatch(Patch& p) {
     for (auto it = body->facts.uses.rbegin(); it != body->facts.uses.rend(); ++it) program_.symbols[it->first].uses.pop_back();
     if (body->symbol != kNoSymbol) program_.callsOf[body->symbol] = std::move(body->oldCalls);
     // Its tree now holds the new resolution, not the one its earlier facts describe.
-    if (body->rule != p.fresh) {
+    if (!body->fresh) {
       clearResolution(*body->rule);
       body->oldFacts->reusable = false;
     }
   }
-  if (p.fresh->kind == ast::DeclKind::Attr) {
+  // A run changed the earlier symbol table (added, removed and renumbered symbols) in ways not
+  // undone here: the full analysis matches its symbols by name, and resolves every body afresh.
+  if (p.isRun()) {
+    for (auto& facts : p.old.rules) facts.reusable = false;
+    for (ast::RuleDecl* rule : p.run.fresh) clearResolution(*rule);
+  } else if (p.fresh->kind == ast::DeclKind::Attr) {
     Symbol& symbol = program_.symbols[p.declared];
     symbol.type = p.attributeBefore.type;
     symbol.hasRange = p.attributeBefore.hasRange;
@@ -493,7 +479,7 @@ void Analyzer::undoPatch(Patch& p) {
   std::vector<std::vector<TextRange>> syntaxErrors = std::move(facts_.syntaxErrors);  // the parse's, kept
   facts_ = Facts();
   facts_.syntaxErrors = std::move(syntaxErrors);
-  clearResolution(*p.fresh);
+  if (p.fresh) clearResolution(*p.fresh);
 }
 
 void Analyzer::commitPatchedFindings(Patch& p) {
@@ -526,10 +512,15 @@ void Analyzer::commitPatchedPositions(Patch& p) {
   // The symbols whose uses the replaced bodies held, earlier or now; every other symbol's uses
   // only move.
   std::vector<bool> touched(program_.symbols.size(), false);
+  auto touch = [&](const RuleFacts& facts) {
+    for (const auto& use : facts.uses)
+      if (use.first != kNoSymbol) touched[use.first] = true;
+  };
   for (const auto& body : p.bodies) {
-    for (const auto& use : body.oldFacts->uses) touched[use.first] = true;
-    for (const auto& use : body.facts.uses) touched[use.first] = true;
+    touch(*body.oldFacts);
+    touch(body.facts);
   }
+  for (const RuleFacts* retired : p.run.retired) touch(*retired);
   auto inOrder = [](const SourceLocation& a, const SourceLocation& b) {
     return a.file != b.file ? a.file < b.file : a.range.begin < b.range.begin;
   };
@@ -539,7 +530,7 @@ void Analyzer::commitPatchedPositions(Patch& p) {
     if (id == p.declared) {
       s.decl = p.fresh;
       s.definition.range = p.fresh->nameRange;
-    } else {
+    } else if (!p.isRedefined(id)) {  // (a run's were declared anew)
       moveAfter(p, s.definition);
     }
     auto& uses = s.uses;
@@ -590,25 +581,44 @@ void Analyzer::commitPatchedPositions(Patch& p) {
   program_.anchorRefs = std::move(anchors);
   std::vector<std::pair<SymbolId, SourceLocation>> newNames;
   for (const auto& body : p.bodies) newNames.insert(newNames.end(), body.facts.uses.begin(), body.facts.uses.end());
-  program_.takePositionsOver(p.before, p.replacedRanges, p.was.end, p.delta, p.declared, newNames);
+  if (p.declared != kNoSymbol) p.redefined.assign(1, p.declared);
+  program_.takePositionsOver(p.before, p.replacedRanges, p.was.end, p.delta, p.redefined, p.renumbered, newNames);
 }
 
 void Analyzer::commitPatchedMemo(Patch& p) {
   // Every rule keeps its facts (positions fixed when next taken over), the replaced bodies anew.
+  // A run's replaced rules that no fresh one took over leave their slots empty; its new rules
+  // take those first.
   memo_->rules = std::move(p.old.rules);
   for (auto& kept : memo_->rules) kept.takenOver = false;
+  std::vector<std::uint32_t> emptied;
+  for (RuleFacts* retired : p.run.retired) {
+    emptied.push_back(retired->rule->factsSlot);
+    *retired = RuleFacts();
+  }
   for (auto& body : p.bodies) {
     RuleFacts& facts = body.facts;
     facts.local = true;
     facts.reusable = !facts_.overlapsSyntaxError(0, body.rule->range);
     facts.recordedAt = body.rule->range.begin;
     facts.symbol = body.symbol;
-    const std::uint32_t slot = body.rule == p.fresh ? static_cast<ast::RuleDecl*>(p.replaced)->factsSlot : body.rule->factsSlot;
+    std::uint32_t slot = body.rule == p.fresh ? static_cast<ast::RuleDecl*>(p.replaced)->factsSlot
+                         : p.isRun() && body.fresh ? body.slot
+                                                   : body.rule->factsSlot;
+    if (slot == Patch::kNewSlot) {
+      if (!emptied.empty()) {
+        slot = emptied.back();
+        emptied.pop_back();
+      } else {
+        slot = static_cast<std::uint32_t>(memo_->rules.size());
+        memo_->rules.emplace_back();
+      }
+    }
     facts.rule = body.rule;
     body.rule->factsSlot = slot;
     memo_->rules[slot] = std::move(facts);
   }
-  memo_->rulesTakenOver = memo_->rules.size() - p.bodies.size();
+  memo_->rulesTakenOver = memo_->rules.size() - p.bodies.size() - emptied.size();
 
   // Passes that read the bodies' graph facts read every rule's edges, renders and snaps in
   // declaration order, as the full analysis adds them; their findings point at the syntax tree,
@@ -644,7 +654,8 @@ void Analyzer::commitPatchedMemo(Patch& p) {
   memo_->paths = options_.paths;
   // Of what patchable() scans the file for, only the edited declaration is new: it replaced one
   // of its own kind (a rule or an attribute, not an include) in a program without parameter values.
-  memo_->patchable = patchableFindings() && !declaresValueParameters(*p.fresh);
+  memo_->patchable = patchableFindings() && (!p.fresh || !declaresValueParameters(*p.fresh));
+  for (const ast::RuleDecl* rule : p.run.fresh) memo_->patchable = memo_->patchable && !declaresValueParameters(*rule);
   memo_->patched = true;
 }
 

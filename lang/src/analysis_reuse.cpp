@@ -111,13 +111,41 @@ ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const Pa
   ParseResult parsed = reparse(id, source.text,
                                {earlier_->file(*before).text, &earlier_->trees[*before], &earlier_->memo->chunks[*before]},
                                options);
-  // The one declaration parsed afresh, if every other one was taken over (tryPatch's case).
+  // The one declaration parsed afresh, if every other one was taken over (tryPatch's case), and
+  // the declarations parsed afresh if they are one short run replacing a short run (a rule came
+  // or went), with nothing moved before them and everything after them by the edit.
   onlyFreshDecl_ = nullptr;
-  if (id == 0 && parsed.reused.size() + 1 == parsed.tree.decls.size() && earlier_->trees[*before].decls.size() == 1) {
+  freshRun_.clear();
+  freshRunAt_ = kNoRun;
+  const auto& decls = parsed.tree.decls;
+  const std::size_t replaced = earlier_->trees[*before].decls.size();
+  const std::size_t fresh = decls.size() - parsed.reused.size();
+  if (fresh == 1 && replaced == 1 && id == 0) {
     std::size_t r = 0;
-    for (auto& decl : parsed.tree.decls) {
+    for (auto& decl : decls) {
       if (r < parsed.reused.size() && parsed.reused[r].decl == decl.get()) ++r;
       else onlyFreshDecl_ = decl.get();
+    }
+  }
+  const std::int64_t delta = std::int64_t(source.text.size()) - std::int64_t(earlier_->file(*before).text.size());
+  if (id == 0 && fresh <= 4 && replaced <= 4 && fresh + replaced > 0 && (fresh > 0 || delta != 0)) {
+    // Where the run is: its first fresh declaration, or (rules deleted) the first one moved.
+    std::size_t at = kNoRun;
+    for (std::size_t i = 0, r = 0; i < decls.size() && at == kNoRun; ++i) {
+      const bool taken = r < parsed.reused.size() && parsed.reused[r].decl == decls[i].get();
+      if (taken ? fresh == 0 && parsed.reused[r].shift != 0 : fresh > 0) at = i;
+      r += taken;
+    }
+    if (at == kNoRun) at = decls.size();
+    bool oneRun = true;
+    for (std::size_t i = 0, r = 0; i < decls.size() && oneRun; ++i) {
+      const bool taken = r < parsed.reused.size() && parsed.reused[r].decl == decls[i].get();
+      if (taken) oneRun = (i < at || i >= at + fresh) && parsed.reused[r++].shift == (i < at ? 0 : delta);
+      else oneRun = i >= at && i < at + fresh;
+    }
+    if (oneRun) {
+      freshRunAt_ = at;
+      for (std::size_t i = at; i < at + fresh; ++i) freshRun_.push_back(decls[i].get());
     }
   }
   for (const auto& reused : parsed.reused) {
@@ -230,40 +258,9 @@ bool Analyzer::renumberFacts(ast::RuleDecl& rule, RuleFacts& facts) {
     id = renumbered_[id];
     return id != kNoSymbol;
   };
-  bool kept = true;
-  for (auto& use : facts.uses) kept = kept && renumber(use.first);
-  for (auto& call : facts.calls) kept = kept && renumber(call.caller);
-  for (auto& edge : facts.edges) kept = kept && renumber(edge.from) && renumber(edge.to);
-  for (auto& render : facts.renders) kept = kept && renumber(render.rule) && renumber(render.model);
-  for (auto& snap : facts.snaps) kept = kept && renumber(snap.rule);
-  for (auto& anchor : facts.anchors) kept = kept && renumber(anchor.model);
-  if (!kept || !renumber(facts.symbol)) return false;
   // The body's syntax tree keeps its resolution: its symbols are renumbered too (the walk's
   // stack is kept across bodies: every body of the file comes here when a rule came or went).
-  std::vector<ast::Expr*>& pending = renumberStack_;
-  pending.clear();
-  auto renumberCall = [&](ast::Call& call) {
-    kept = kept && renumber(call.rule) && renumber(call.model);
-    for (auto& arg : call.args)
-      if (arg) pending.push_back(arg.get());
-  };
-  for (auto& item : rule.items) {
-    if (item.condition) pending.push_back(item.condition.get());
-    renumberCall(item.then.call);
-    if (item.then.quantity) pending.push_back(item.then.quantity.get());
-    if (item.otherwise) {
-      renumberCall(item.otherwise->call);
-      if (item.otherwise->quantity) pending.push_back(item.otherwise->quantity.get());
-    }
-  }
-  while (!pending.empty() && kept) {
-    ast::Expr* e = pending.back();
-    pending.pop_back();
-    kept = renumber(e->symbol);
-    for (auto& child : e->operands)
-      if (child) pending.push_back(child.get());
-  }
-  return kept;
+  return forEachSymbolIn(facts, renumber) && forEachSymbolIn(rule, renumberStack_, renumber);
 }
 
 bool Analyzer::replayRule(FileId file, ast::RuleDecl& rule, SymbolId ruleSymbol, RuleFacts* earlier) {

@@ -187,8 +187,22 @@ struct Candidates {
   template <class Fn>
   void symbolsOf(SymbolKind kind, Fn&& fn) {
     if (!prog) return;
+    if (kind != SymbolKind::Rule) {
+      for (const auto& s : prog->symbols)
+        if (s.kind == kind) fn(s);
+      return;
+    }
+    // Rules in declaration order: a patched analysis adds a new rule's symbol at the end of the
+    // table, and which items are kept past the cap must not depend on that.
+    std::vector<const Symbol*> rules;
     for (const auto& s : prog->symbols)
-      if (s.kind == kind) fn(s);
+      if (s.kind == kind) rules.push_back(&s);
+    auto declaredBefore = [](const Symbol* a, const Symbol* b) {
+      return a->definition.file != b->definition.file ? a->definition.file < b->definition.file
+                                                      : a->definition.range.begin < b->definition.range.begin;
+    };
+    if (!std::is_sorted(rules.begin(), rules.end(), declaredBefore)) std::sort(rules.begin(), rules.end(), declaredBefore);
+    for (const Symbol* s : rules) fn(*s);
   }
   void rules() {
     symbolsOf(SymbolKind::Rule, [&](const Symbol& s) {

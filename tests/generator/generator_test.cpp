@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "generator_support.h"
+#include "memory_loader.h"
 #include "gltf_validator.h"
 #include "mcl/engine/export.h"
 
@@ -222,6 +223,47 @@ TEST_CASE("same program, values and seed give byte-identical .glb; threads agree
   for (auto& thread : threads) thread.join();
   CHECK(failures == 0);
   for (const auto& bytes : results) CHECK(bytes == first);
+}
+
+TEST_CASE("a vehicle does not depend on how its program was analysed", "[generator]") {
+  // The language server patches its analysis: a rule typed in gets its symbol at the end of the
+  // table, out of declaration order. Compiled from there, the rand() draws (numbered in compile
+  // order) and so the vehicle must be those of a fresh analysis, which mcl-gen makes.
+  mcl::test::MemoryLoader files;
+  const std::string path = mcl::test::fixturePath("edited.mcl");  // beside parts/wheel; held in memory only
+  std::string& text = files.files[path];
+  text = "model Tyre \"parts/wheel\";\nstart Car;\n"
+         "Car -> container(rand(0.2, 1), 1, 1, Left, Front), container(Back);\n"
+         "Front -> container(rand(0.2, 1), 1, rand(0.2, 1), Left, Wheel);\n"
+         "Back -> container(rand(0.5, 2), 1, 1, Left, Wheel);\n"
+         "Wheel -> render(Tyre);\n";
+  engine::PartCache parts;
+  AnalysisOptions options;
+  options.models = &parts;
+  auto program = reanalyze(nullptr, path, files, options);
+  text.insert(text.find("Back ->"), "Middle -> container(rand(0.1, 3), 1, 1, Left, Wheel);\n");
+  program = reanalyze(program.get(), path, files, options);
+  text.replace(text.find("container(Back);"), 16, "container(Middle), container(Back);");
+  program = reanalyze(program.get(), path, files, options);
+  // Patched (a fresh analysis numbers the rules in declaration order):
+  REQUIRE(program->lookup(SymbolKind::Rule, "Middle") > program->lookup(SymbolKind::Rule, "Back"));
+  const auto fresh = analyze(path, files, options);
+  REQUIRE(fresh->lookup(SymbolKind::Rule, "Middle") < fresh->lookup(SymbolKind::Rule, "Back"));
+  auto glbOf = [&](const Program& analysed) {
+    std::vector<Diagnostic> errors;
+    const auto compiled = engine::CompiledProgram::compile(analysed, engine::partSource(parts), errors);
+    INFO(mcl::test::describe(errors));
+    REQUIRE(compiled);
+    Generator generator(compiled);
+    Scene scene;
+    GenerationRequest request;
+    request.seed = 11;
+    REQUIRE(generator.generate(request, scene, errors));
+    std::string bytes;
+    writeGlb(scene, {}, bytes);
+    return bytes;
+  };
+  CHECK(glbOf(*program) == glbOf(*fresh));
 }
 
 TEST_CASE("randomize draws each attribute within its range", "[generator]") {

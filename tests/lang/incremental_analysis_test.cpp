@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "analysis_internal.h"
 #include "mcl/lang/analysis.h"
@@ -39,26 +40,40 @@ std::string where(const mcl::SourceLocation& at) {
   return std::to_string(at.file) + ":" + std::to_string(at.range.begin) + "-" + std::to_string(at.range.end);
 }
 
-void describe(std::ostringstream& out, const mcl::ast::Expr& e) {
+// A symbol as the description names it: by kind and name, not by id. A patched program keeps
+// its symbols' ids where a fresh analysis numbers them in declaration order (a rule that came is
+// added at the end; docs/architecture.md, "Symbol ids").
+struct SymbolNames {
+  const mcl::Program* program = nullptr;
+  std::string operator()(mcl::SymbolId id) const {
+    if (id == mcl::kNoSymbol) return "-";
+    if (id >= program->symbols.size()) return "bad" + std::to_string(id);
+    const auto& s = program->symbols[id];
+    return std::to_string(int(s.kind)) + ":" + s.name;
+  }
+};
+
+void describe(std::ostringstream& out, const mcl::ast::Expr& e, const SymbolNames& name) {
   mcl::ast::forEachExpr(e, [&](const mcl::ast::Expr& x) {
-    out << " e" << x.range().begin << ":" << static_cast<int>(x.role) << "/" << x.symbol << "/" << (x.function != nullptr)
+    out << " e" << x.range().begin << ":" << static_cast<int>(x.role) << "/" << name(x.symbol) << "/" << (x.function != nullptr)
         << "/" << x.parameter << "/" << x.enumValue;
   });
 }
 
-void describe(std::ostringstream& out, const mcl::ast::Branch& b) {
+void describe(std::ostringstream& out, const mcl::ast::Branch& b, const SymbolNames& name) {
   const auto& c = b.call;
-  out << " call " << c.callee << "@" << c.range.begin << " o=" << (c.overload ? c.overload->label() : "-") << " r=" << c.rule
-      << " m=" << c.model << " a=" << c.anchor << " al=" << int(c.align[0]) << int(c.align[1]) << int(c.align[2])
+  out << " call " << c.callee << "@" << c.range.begin << " o=" << (c.overload ? c.overload->label() : "-") << " r=" << name(c.rule)
+      << " m=" << name(c.model) << " a=" << c.anchor << " al=" << int(c.align[0]) << int(c.align[1]) << int(c.align[2])
       << " " << int(c.firstAlignArg) << "+" << int(c.alignCount) << " mp=" << c.modelParameter << " ra=" << c.ruleArg;
   for (const auto& arg : c.args)
-    if (arg) describe(out, *arg);
-  if (b.quantity) describe(out, *b.quantity);
+    if (arg) describe(out, *arg, name);
+  if (b.quantity) describe(out, *b.quantity, name);
 }
 
 // Everything analysis produces, as text, so that two programs compare with one CHECK.
 std::string describe(const mcl::Program& program) {
   std::ostringstream out;
+  const SymbolNames name{&program};
   for (const auto& d : program.diagnostics) {
     out << d.code << " " << where(d.where) << " " << d.message << "\n";
     for (const auto& n : d.notes) out << "  note " << (n.where.file == mcl::kNoFile ? "-" : where(n.where)) << " " << n.message << "\n";
@@ -68,28 +83,39 @@ std::string describe(const mcl::Program& program) {
       out << "\n";
     }
   }
-  for (std::size_t id = 0; id < program.symbols.size(); ++id) {
+  // In declaration order (built-ins, which have no place, first; shape keys, which have none
+  // either, last, by name): the order of a fresh analysis.
+  std::vector<std::size_t> order(program.symbols.size());
+  for (std::size_t id = 0; id < order.size(); ++id) order[id] = id;
+  auto key = [&](std::size_t id) {
     const auto& s = program.symbols[id];
-    out << "symbol " << id << " " << s.name << " " << int(s.kind) << " def " << where(s.definition) << " values";
+    const int group = s.origin == mcl::AttrOrigin::BuiltIn ? 0 : s.origin == mcl::AttrOrigin::ShapeKey ? 2 : 1;
+    return std::make_tuple(group, s.definition.file, s.definition.range.begin, s.name);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  for (const std::size_t id : order) {
+    const auto& s = program.symbols[id];
+    out << "symbol " << name(mcl::SymbolId(id)) << " def " << where(s.definition) << " values";
     for (const auto& value : s.enumValues) out << " " << value;
     out << " uses";
     for (const auto& use : s.uses) out << " " << where(use);
     out << " reachable " << (id < program.reachable.size() && program.reachable[id]) << " calls";
     if (id < program.callsOf.size())
-      for (const auto& site : program.callsOf[id]) out << " " << site.call->callee << "@" << site.call->range.begin;
+      for (const auto& site : program.callsOf[id]) out << " " << site.call->callee << "@" << site.call->range.begin << " by " << name(site.caller);
     out << "\n";
   }
+  out << "start " << name(program.start) << " tables " << (program.callsOf.size() == program.symbols.size()) << "\n";
   for (const auto& tree : program.trees) {
     out << "file " << tree.file << "\n" << mcl::ast::dump(tree);
     for (const auto& decl : tree.decls) {
-      if (const auto* start = mcl::ast::as<mcl::ast::StartDecl>(*decl)) out << "start -> " << start->rule << "\n";
+      if (const auto* start = mcl::ast::as<mcl::ast::StartDecl>(*decl)) out << "start -> " << name(start->rule) << "\n";
       if (const auto* attr = mcl::ast::as<mcl::ast::AttrDecl>(*decl))
-        for (const auto& arg : attr->args) describe(out, *arg);
+        for (const auto& arg : attr->args) describe(out, *arg, name);
       if (const auto* rule = mcl::ast::as<mcl::ast::RuleDecl>(*decl)) {
         for (const auto& item : rule->items) {
-          if (item.condition) describe(out, *item.condition);
-          describe(out, item.then);
-          if (item.otherwise) describe(out, *item.otherwise);
+          if (item.condition) describe(out, *item.condition, name);
+          describe(out, item.then, name);
+          if (item.otherwise) describe(out, *item.otherwise, name);
         }
         out << "\n";
       }
@@ -97,7 +123,7 @@ std::string describe(const mcl::Program& program) {
   }
   for (std::size_t f = 0; f < program.files.size(); ++f) {
     for (std::uint32_t offset = 0; offset < program.files[f]->text.size(); offset += 7) {
-      if (auto hit = program.symbolAt(static_cast<mcl::FileId>(f), offset)) out << "at " << offset << " " << hit->symbol;
+      if (auto hit = program.symbolAt(static_cast<mcl::FileId>(f), offset)) out << "at " << offset << " " << name(hit->symbol);
       if (auto anchor = program.anchorAt(static_cast<mcl::FileId>(f), offset)) out << "anchor " << offset << " " << anchor->anchor;
     }
   }
@@ -494,18 +520,24 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   CHECK(edit("shape(round, power", "shape(round power", 3));
   CHECK(program->memo->ran("graph"));
   CHECK(program->memo->ran("unused"));
-  // While one rule is broken, an edit in another one takes the whole analysis.
-  CHECK_FALSE(edit("render(Wheel) * seats", "render(Wheel) * * seats", 4));
-  CHECK_FALSE(edit("shape(round power", "shape(round, power", 3));
+  // A broken rule is parsed again at every edit: with an edit in the rule after it, the two are
+  // one run of rules, patched together.
+  CHECK(edit("render(Wheel) * seats", "render(Wheel) * * seats", 4));
+  CHECK(edit("shape(round power", "shape(round, power", 3));
   CHECK(edit("render(Wheel) * * seats", "render(Wheel) * seats", 4));
   // A parenthesis left open, and closed again.
   CHECK(edit("container(R5),", "container(R5,", 4));
   CHECK(edit("container(R5,", "container(R5),", 4));
-  // Two broken rules: the second error is not in the rule edited, so the whole analysis runs.
+  // Two broken rules, two apart: the run from one to the other (at most four rules) is patched.
   CHECK(edit("render(Body)", "render(Body", 6));
-  CHECK_FALSE(edit("render(Body)", "render(Body", 8));
-  CHECK_FALSE(edit("render(Body", "render(Body)", 6));
+  CHECK(edit("render(Body)", "render(Body", 8));
+  CHECK(edit("render(Body", "render(Body)", 6));
   CHECK(edit("render(Body", "render(Body)", 8));
+  // Farther apart, the second error is in no rule parsed again: the whole analysis runs.
+  CHECK(edit("render(Body)", "render(Body", 6));
+  CHECK_FALSE(edit("render(Body)", "render(Body", 16));
+  CHECK_FALSE(edit("render(Body", "render(Body)", 6));
+  CHECK(edit("render(Body", "render(Body)", 16));
   CHECK(edit("0.3", "0.4", 33));
   // A name that was unused gets its first use, and loses it again (MCL103 goes and comes back).
   text.insert(text.find("attr bool sporty"), "attr float spare (0, 1, 0.5);\n");
@@ -565,8 +597,9 @@ TEST_CASE("an edit inside one rule body patches the earlier program", "[analysis
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
   CHECK(program->memo->rulesTakenOver < program->memo->rules.size());
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
-  // Facts taken over after patches still land where their rules are now.
-  text.insert(text.find("R30 ->"), "R99 -> render(Body);\n");
+  // Facts taken over after patches still land where their rules are now (a new attribute
+  // declaration takes the whole analysis).
+  text.insert(text.find("R30 ->"), "attr float later (0, 1, 0.5);\n");
   program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
   CHECK_FALSE(program->memo->patched);
   REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
@@ -620,7 +653,7 @@ TEST_CASE("a renamed rule patches the earlier program, the rules naming it resol
   CHECK(rename("R31", "Spare"));
   // A rule nothing calls is unreachable under its old name and its new one.
   replaceFirst(text, "Leaf ->", "Orphan -> render(Body);\nLeaf ->");
-  CHECK_FALSE(reanalyse("a rule added"));
+  CHECK(reanalyse("a rule added"));  // a run of rules: the new one and the one it was typed before
   CHECK(findingsWithCode(*program, "MCL101") == 1);
   CHECK(rename("Orphan", "Lonely"));
   CHECK(findingsWithCode(*program, "MCL101") == 1);
@@ -652,10 +685,10 @@ TEST_CASE("a renamed rule patches the earlier program, the rules naming it resol
            {"\nR15 ->", "\nR1 5 ->"}, {"\nR17 ->", "\nR17 x->"}, {"\nR18 ->", "\nR18 - >"},
            {"container(R23),\n    shape(round, power / seats);", "container(R23),\n    shape(round, power / seats);x"}}) {
     replaceFirst(text, from, to);
-    reanalyse("'" + from + "' -> '" + to + "'");
+    CHECK(reanalyse("'" + from + "' -> '" + to + "'"));
     CHECK(program->memo->rulesTakenOver + 4 >= program->memo->rules.size());
     replaceFirst(text, to, from);
-    reanalyse("'" + to + "' -> '" + from + "'");
+    CHECK(reanalyse("'" + to + "' -> '" + from + "'"));
     CHECK(program->memo->rulesTakenOver + 4 >= program->memo->rules.size());
   }
   CHECK(edit("0.3", "0.35", 35));
@@ -844,4 +877,75 @@ TEST_CASE("a patch runs again exactly the passes whose facts changed, and equals
   CHECK(findingsWithCode(*program, "MCL021") == 0);
   for (const auto& pass : mcl::analysisPasses())
     if (pass.name != "resolve") CHECK(reruns[pass.name] > 0);
+}
+
+// A rule that comes or goes is a patch too: symbols keep their ids, a new rule's symbol is added
+// at the end of the table, and the table's last symbol (here the shape key `bulge`, used in every
+// rule) takes the slot of one that went, renumbered where it is used.
+TEST_CASE("rules that come and go are patched with stable symbol ids", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  MemoryParts parts;
+  mcl::AnalysisOptions options;
+  options.models = &parts;
+  std::string& text = buffers.files["/p/main.mcl"];
+  text = everyPassProgram(12);
+  auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers, options);
+  auto reanalyse = [&](const std::string& from, const std::string& to) {
+    replaceFirst(text, from, to);
+    program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers, options);
+    INFO("'" << from << "' -> '" << to << "'");
+    REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers, options));
+    return program->memo->patched;
+  };
+  const std::size_t symbols = program->symbols.size();
+  const mcl::SymbolId r5 = program->lookup(mcl::SymbolKind::Rule, "R5");
+  const mcl::SymbolId bulge = program->lookup(mcl::SymbolKind::Attribute, "bulge");
+  REQUIRE(bulge == symbols - 1);  // shape keys come last in a fresh analysis
+  // Text after a rule's ';' is a rule header of its own: `x` is added at the end.
+  CHECK(reanalyse("shape(bulge, power / seats);\nR6 ->", "shape(bulge, power / seats);x\nR6 ->"));
+  CHECK(program->lookup(mcl::SymbolKind::Rule, "x") == symbols);
+  CHECK(program->lookup(mcl::SymbolKind::Rule, "R5") == r5);
+  CHECK(findingsWithCode(*program, "MCL001") == 1);
+  CHECK(reanalyse("shape(bulge, power / seats);x\nR6 ->", "shape(bulge, power / seats);\nR6 ->"));
+  CHECK(program->symbols.size() == symbols);
+  // A word between a rule's name and its arrow: two rules, the first without a body.
+  CHECK(reanalyse("\nR7 ->", "\nR7 y->"));
+  CHECK(program->lookup(mcl::SymbolKind::Rule, "y") == symbols);
+  CHECK(reanalyse("\nR7 y->", "\nR7 ->"));
+  // A rename to a taken name: R5 goes (a second definition of R1 now, MCL008), calls of R5 are
+  // unknown; `bulge` moves into R5's slot, renumbered in the 12 rules that use it.
+  CHECK(reanalyse("\nR5 ->", "\nR1 ->"));
+  CHECK(program->lookup(mcl::SymbolKind::Rule, "R5") == mcl::kNoSymbol);
+  CHECK(program->lookup(mcl::SymbolKind::Attribute, "bulge") == r5);
+  CHECK(findingsWithCode(*program, "MCL008") == 1);
+  CHECK(findingsWithCode(*program, "MCL002") > 0);
+  // Its undo: R5 comes back, at the end.
+  CHECK(reanalyse("\nR1 -> power > 0.3 ? render(Body) : container(R6)", "\nR5 -> power > 0.3 ? render(Body) : container(R6)"));
+  CHECK(program->lookup(mcl::SymbolKind::Rule, "R5") == symbols - 1);
+  CHECK(findingsWithCode(*program, "MCL008") == 0);
+  // Rules pasted and deleted, several at once.
+  CHECK(reanalyse("\nR9 ->", "\nA -> render(Wheel);\nB -> container(A);\nR9 ->"));
+  CHECK(reanalyse("\nA -> render(Wheel);\nB -> container(A);\nR9 ->", "\nR9 ->"));
+  CHECK(reanalyse("0.3", "0.35"));
+}
+
+// The symbol that would take a removed one's slot is used in more rules than a patch renumbers:
+// the whole analysis numbers the symbols anew.
+TEST_CASE("a rule that goes takes the whole analysis when the last symbol is used everywhere", "[analysis][incremental]") {
+  mcl::test::MemoryLoader buffers;
+  MemoryParts parts;
+  mcl::AnalysisOptions options;
+  options.models = &parts;
+  std::string& text = buffers.files["/p/main.mcl"];
+  text = everyPassProgram(80);
+  auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers, options);
+  replaceFirst(text, "\nR5 ->", "\nR1 ->");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers, options);
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers, options));
+  CHECK_FALSE(program->memo->patched);
+  // Its undo adds a rule: patched.
+  replaceFirst(text, "\nR1 -> power > 0.3 ? render(Body) : container(R6)", "\nR5 -> power > 0.3 ? render(Body) : container(R6)");
+  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers, options);
+  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers, options));
+  CHECK(program->memo->patched);
 }

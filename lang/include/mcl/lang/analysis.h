@@ -85,6 +85,10 @@ class Program {
   // Files: [0] is the root, then includes in the order they were first reached.
   std::vector<std::unique_ptr<SourceFile>> files;
   std::vector<ast::File> trees;  // parallel to files
+  // By SymbolId. analyze() numbers them in declaration order (built-ins, declarations, shape
+  // keys); a patching reanalyze() keeps ids, so a rule that came is at the end and the last
+  // symbol may have moved into the slot of one that went. What needs an order reads the
+  // declarations (Symbol::definition), not the ids.
   std::vector<Symbol> symbols;
   SymbolId start = kNoSymbol;
   const ast::StartDecl* startDecl = nullptr;
@@ -151,8 +155,12 @@ class Program {
   // `delta`. Linear in the names but without rebuilding or sorting them; the result equals what
   // positions() builds. It takes the earlier program's index over, which is left empty.
   friend class detail::Analyzer;
+  // `redefined` (sorted): the symbols whose definitions lie in `replaced` and are given anew;
+  // `renumbered`: earlier ids that changed (to kNoSymbol: gone).
   void takePositionsOver(Program& earlier, const std::vector<TextRange>& replaced, std::uint32_t movedFrom,
-                         std::int64_t delta, SymbolId declared, const std::vector<std::pair<SymbolId, SourceLocation>>& uses);
+                         std::int64_t delta, const std::vector<SymbolId>& redefined,
+                         const std::vector<std::pair<SymbolId, SymbolId>>& renumbered,
+                         const std::vector<std::pair<SymbolId, SourceLocation>>& uses);
   mutable std::once_flag positionsBuilt_;
   mutable bool positionsReady_ = false;  // set once positions_ holds the index
   mutable PositionIndex positions_;
