@@ -244,6 +244,7 @@ void Analyzer::run(const std::string& rootPath, Program* earlier, bool keepMemo)
     memo_->maxDiagnosticsPerFile = options_.maxDiagnosticsPerFile;
     memo_->paths = options_.paths;
     memo_->patchable = patchable();
+    if (memo_->patchable) keepGraphFacts();
   }
 }
 

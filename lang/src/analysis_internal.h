@@ -243,6 +243,18 @@ struct RuleFacts {
   std::vector<ParameterValue> parameterValues;
 };
 
+// The graph facts of a whole one-file program (Facts::edges, renders, snaps) in declaration
+// order, each entry with where its rule begins: a patch splices the replaced bodies' entries out
+// and their new ones in (Analyzer::spliceGraphFacts) instead of gathering every rule's again.
+struct GraphFacts {
+  bool valid = false;
+  std::vector<CallEdge> edges;
+  std::vector<RenderSite> renders;
+  std::vector<SnapSite> snaps;
+  std::vector<std::uint32_t> edgeRule, renderRule, snapRule;  // the begin of each entry's rule
+  std::size_t unknownVariables = 0;
+};
+
 // Expressions nest at most this deep; a deeper one gets one MCL001 (an error, so nothing generates
 // from it) and is not analysed, so that no recursion over it can exhaust the stack.
 inline constexpr std::size_t kMaxExpressionDepth = 256;
@@ -319,6 +331,10 @@ struct AnalysisMemo {
   std::vector<bool> unknownRange;  // Analyzer::unknownRange_
   const ModelProvider* models = nullptr;
   std::vector<detail::RuleFacts> rules;  // indexed by RuleDecl::factsSlot
+  // Slots of `rules` a patch emptied (a rule that went), taken first by rules that come; `rules`
+  // keeps room for more, since growing it moves every rule's facts (milliseconds at 20 000).
+  std::vector<std::uint32_t> freeSlots;
+  detail::GraphFacts graph;  // of the program, for the next patch
   // Analyzer::namesOfKind's lists for the symbol table, if they were built (null otherwise).
   std::shared_ptr<const std::vector<std::string>> namesByKind[3];
   // The facts kept for `rule`, or null.
@@ -444,14 +460,18 @@ class Analyzer {
   void commitPatchedFindings(Patch& p);
   void commitPatchedPositions(Patch& p);  // definitions, uses, anchors moved; the rule's own replaced
   void commitPatchedMemo(Patch& p);       // the memo, the passes that run again, the cap
+  void spliceGraphFacts(Patch& p);        // facts_'s graph facts from the earlier ones and the new bodies'
+  void keepGraphFacts();                  // the memo's graph facts, after a full analysis
   static void moveAfter(const Patch& p, SourceLocation& at);  // by the edit's length, if after the rule
   // Whether the next reanalysis may patch this program: patchableFindings(), no include and no
   // number or bool parameter (what calls pass to those is computed over the whole program).
   bool patchable() const;
   bool patchableFindings() const;
-  // Clears what analysis filled into the root's declarations taken over without their facts:
-  // deferred past tryPatch(), which keeps the earlier resolution of every declaration.
+  // Clears what analysis filled into the root's declarations taken over without their facts, and
+  // marks the facts of the others taken over: deferred past tryPatch(), which keeps the earlier
+  // resolution of every declaration.
   void forgetStaleResolutions();
+  void takeOver(const std::vector<ParseResult::Reused>& reused, bool sameFile);
 
   // --- resolve (analysis_resolve.cpp)
   void resolveRules();
@@ -596,7 +616,8 @@ class Analyzer {
   static constexpr std::size_t kNoRun = ~std::size_t{0};
   std::size_t freshRunAt_ = kNoRun;  // the index of the run's first declaration (or where deleted ones were)
   std::vector<ast::Decl*> freshRun_;
-  std::vector<ast::Decl*> staleResolutions_;
+  std::vector<ast::Decl*> rootTakenOver_;  // the root's declarations the reparse took over …
+  bool rootTakenOverFromRoot_ = false;     // … from the earlier root (not from another file)
 
   std::unordered_map<std::string, FileId> fileByPath_;
   std::unique_ptr<PathConfinement> paths_;  // made in run(), from the root file

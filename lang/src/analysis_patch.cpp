@@ -295,7 +295,7 @@ bool Analyzer::findingsAllowPatch(Patch& p) {
     if (!rule && inside(d.where, 0, was)) continue;  // the attribute declaration's own: checked again
     // A run's rules are declared and resolved again: whatever lies in it is made again. A second
     // definition elsewhere may change with the names the run declares.
-    if (p.isRun() && inside(d.where, 0, was)) continue;
+    if (p.isRun() && !p.run.replaced.empty() && inside(d.where, 0, was)) continue;
     if (p.isRun() && hasCode(d, codes::DuplicateDefinition)) return false;
     Patch::Body* body = p.bodyHolding(d.where);
     if (body) ++body->findingsInside;
@@ -322,7 +322,10 @@ void Analyzer::resolvePatchedRule(Patch& p) {
   unknownRange_ = old.unknownRange;
   suggestionsMade_ = old.suggestions;
   for (const auto& body : p.bodies) suggestionsMade_ -= body.oldFacts->suggestions;
-  for (const RuleFacts* retired : p.run.retired) suggestionsMade_ -= retired->suggestions;
+  for (const RuleFacts* retired : p.run.retired) {
+    suggestionsMade_ -= retired->suggestions;
+    p.unknownVariablesAdded -= std::int64_t(retired->unknownVariables);
+  }
   facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
   for (const Symbol& s : program_.symbols)
     if (s.kind == SymbolKind::Model && s.info && s.info->status == ModelInfo::Status::Ok)
@@ -373,6 +376,7 @@ void Analyzer::resolvePatchedRule(Patch& p) {
     facts_.anchorUses.clear();
     facts.suggestions = suggestionsMade_ - suggestions;
     facts.unknownVariables = facts_.unknownVariables - unknownVariables;
+    p.unknownVariablesAdded += std::int64_t(facts.unknownVariables) - std::int64_t(body.oldFacts->unknownVariables);
     changed |= changedFacts(*body.oldFacts, facts);
   }
 
@@ -587,11 +591,11 @@ void Analyzer::commitPatchedPositions(Patch& p) {
 
 void Analyzer::commitPatchedMemo(Patch& p) {
   // Every rule keeps its facts (positions fixed when next taken over), the replaced bodies anew.
-  // A run's replaced rules that no fresh one took over leave their slots empty; its new rules
-  // take those first.
+  // A run's replaced rules that no fresh one took over leave their slots empty; new rules take
+  // empty slots (of this patch or earlier ones) first.
   memo_->rules = std::move(p.old.rules);
-  for (auto& kept : memo_->rules) kept.takenOver = false;
-  std::vector<std::uint32_t> emptied;
+  std::vector<std::uint32_t>& emptied = memo_->freeSlots;
+  emptied = std::move(p.old.freeSlots);
   for (RuleFacts* retired : p.run.retired) {
     emptied.push_back(retired->rule->factsSlot);
     *retired = RuleFacts();
@@ -611,6 +615,7 @@ void Analyzer::commitPatchedMemo(Patch& p) {
         emptied.pop_back();
       } else {
         slot = static_cast<std::uint32_t>(memo_->rules.size());
+        if (memo_->rules.size() == memo_->rules.capacity()) memo_->rules.reserve(memo_->rules.size() * 9 / 8 + 64);
         memo_->rules.emplace_back();
       }
     }
@@ -622,8 +627,12 @@ void Analyzer::commitPatchedMemo(Patch& p) {
 
   // Passes that read the bodies' graph facts read every rule's edges, renders and snaps in
   // declaration order, as the full analysis adds them; their findings point at the syntax tree,
-  // which is current. (The naming pass, say, reads only the symbols.)
-  if (passesRead(p.rerun, kCallGraph | kRenders | kSnaps | kUsePresence)) {
+  // which is current. (The naming pass, say, reads only the symbols.) They are the earlier
+  // program's with the replaced bodies' spliced out and the new ones in (kept for the next
+  // patch too), or, without those, every rule's gathered again.
+  if (p.old.graph.valid) {
+    spliceGraphFacts(p);
+  } else if (passesRead(p.rerun, kCallGraph | kRenders | kSnaps | kUsePresence)) {
     facts_.edges.clear();
     facts_.renders.clear();
     facts_.snaps.clear();
@@ -642,6 +651,11 @@ void Analyzer::commitPatchedMemo(Patch& p) {
     }
   }
   if (p.anyRerun) runPasses(p.rerun);
+  if (memo_->graph.valid) {
+    memo_->graph.edges = std::move(facts_.edges);
+    memo_->graph.renders = std::move(facts_.renders);
+    memo_->graph.snaps = std::move(facts_.snaps);
+  }
   sortDiagnostics(program_.diagnostics);
   capFindings();
   memo_->startIsValid = facts_.startIsValid;
@@ -657,6 +671,101 @@ void Analyzer::commitPatchedMemo(Patch& p) {
   memo_->patchable = patchableFindings() && (!p.fresh || !declaresValueParameters(*p.fresh));
   for (const ast::RuleDecl* rule : p.run.fresh) memo_->patchable = memo_->patchable && !declaresValueParameters(*rule);
   memo_->patched = true;
+}
+
+namespace {
+
+// `out` (and the rule begin of each entry in `outRules`): the earlier entries but those of the
+// replaced ranges, moved and renumbered, merged with the new bodies' in declaration order.
+template <class Patched, class T, class EntriesOf, class Renumber>
+void splice(const Patched& p, AnalysisMemo& memo, const std::vector<T>& earlier,
+            const std::vector<std::uint32_t>& earlierRules, std::vector<T>& out, std::vector<std::uint32_t>& outRules,
+            EntriesOf entriesOf, Renumber renumber) {
+  out.clear();
+  outRules.clear();
+  out.reserve(earlier.size() + 16);
+  outRules.reserve(earlier.size() + 16);
+  std::size_t b = 0;
+  auto bodiesBefore = [&](std::uint32_t at) {
+    for (; b < p.bodies.size() && p.bodies[b].rule->range.begin < at; ++b)
+      if (const RuleFacts* facts = memo.factsOf(*p.bodies[b].rule))
+        for (const T& entry : entriesOf(*facts)) {
+          out.push_back(entry);
+          outRules.push_back(p.bodies[b].rule->range.begin);
+        }
+  };
+  std::size_t r = 0;  // the entries are in order, as are the replaced ranges
+  auto replaced = [&](std::uint32_t at) {  // a rule that begins where another one ends is not replaced
+    while (r < p.replacedRanges.size() && p.replacedRanges[r].end <= at) ++r;
+    return r < p.replacedRanges.size() && at >= p.replacedRanges[r].begin;
+  };
+  for (std::size_t i = 0; i < earlier.size(); ++i) {
+    std::uint32_t at = earlierRules[i];
+    if (replaced(at)) continue;
+    if (at >= p.was.end) at = static_cast<std::uint32_t>(at + p.delta);
+    bodiesBefore(at);
+    out.push_back(earlier[i]);
+    renumber(out.back());
+    outRules.push_back(at);
+  }
+  bodiesBefore(~std::uint32_t{0});
+}
+
+}  // namespace
+
+void Analyzer::spliceGraphFacts(Patch& p) {
+  const GraphFacts& was = p.old.graph;
+  GraphFacts& now = memo_->graph;
+  auto id = [&](SymbolId& symbol) {
+    for (const auto& [from, to] : p.renumbered)
+      if (symbol == from) {
+        symbol = to;
+        return;
+      }
+  };
+  splice(p, *memo_, was.edges, was.edgeRule, facts_.edges, now.edgeRule,
+         [](const RuleFacts& f) -> const std::vector<CallEdge>& { return f.edges; }, [&](CallEdge& e) {
+           id(e.from);
+           id(e.to);
+         });
+  splice(p, *memo_, was.renders, was.renderRule, facts_.renders, now.renderRule,
+         [](const RuleFacts& f) -> const std::vector<RenderSite>& { return f.renders; }, [&](RenderSite& r) {
+           id(r.rule);
+           id(r.model);
+         });
+  splice(p, *memo_, was.snaps, was.snapRule, facts_.snaps, now.snapRule,
+         [](const RuleFacts& f) -> const std::vector<SnapSite>& { return f.snaps; }, [&](SnapSite& s) { id(s.rule); });
+  facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
+  for (const auto& render : facts_.renders)
+    if (render.model != kNoSymbol) ++facts_.renderCountOfModel[render.model];
+  now.unknownVariables = static_cast<std::size_t>(std::int64_t(was.unknownVariables) + p.unknownVariablesAdded);
+  facts_.unknownVariables = now.unknownVariables;
+  now.valid = true;
+}
+
+void Analyzer::keepGraphFacts() {
+  GraphFacts& graph = memo_->graph;
+  graph = GraphFacts();
+  if (program_.trees.size() != 1) return;
+  for (const auto& decl : program_.trees[0].decls) {
+    if (decl->kind != ast::DeclKind::Rule) continue;
+    const RuleFacts* kept = memo_->factsOf(static_cast<const ast::RuleDecl&>(*decl));
+    if (!kept) continue;
+    graph.edgeRule.insert(graph.edgeRule.end(), kept->edges.size(), decl->range.begin);
+    graph.renderRule.insert(graph.renderRule.end(), kept->renders.size(), decl->range.begin);
+    graph.snapRule.insert(graph.snapRule.end(), kept->snaps.size(), decl->range.begin);
+  }
+  // The rules' facts add up to the program's (resolveRules adds them in declaration order).
+  if (graph.edgeRule.size() != facts_.edges.size() || graph.renderRule.size() != facts_.renders.size() ||
+      graph.snapRule.size() != facts_.snaps.size()) {
+    graph = GraphFacts();
+    return;
+  }
+  graph.edges = std::move(facts_.edges);
+  graph.renders = std::move(facts_.renders);
+  graph.snaps = std::move(facts_.snaps);
+  graph.unknownVariables = facts_.unknownVariables;
+  graph.valid = true;
 }
 
 }  // namespace mcl::detail

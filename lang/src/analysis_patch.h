@@ -49,6 +49,7 @@ struct Analyzer::Patch {
   bool anyRerun = false;
   std::vector<Diagnostic> parseFindings;
   std::vector<std::uint32_t> newUses;   // by symbol: uses the new bodies added
+  std::int64_t unknownVariablesAdded = 0;  // by the new bodies, less the replaced ones'
 
   // A run of rules replaced by a run of rules. Symbols keep their ids across patches: a rule that
   // came is added at the end of the table, the slot of one that went is taken by the last symbol

@@ -45,19 +45,23 @@ bool Analyzer::runPatchApplies(Patch& p) {
   }
   run.active = true;
   restoreDroppedFindings(before);
-  // The run reaches from the end of the declaration before it to the start of the one after it:
-  // the text between declarations holds nothing that analysis finds.
+  // The run's extent, before and after: its rules' ranges (analysis finds nothing in the space
+  // between declarations). No rule replaced (a rule pasted) or none fresh (rules deleted): the
+  // empty range where the next declaration begins, which replaces nothing (the positions from
+  // there on move by the edit).
   const auto& decls = program_.trees[0].decls;
   const std::size_t first = freshRunAt_;
   const std::size_t after = first + run.fresh.size();
   const std::size_t textNow = program_.files[0]->text.size();
   p.delta = std::int64_t(textNow) - std::int64_t(before.files[0]->text.size());
-  const std::uint32_t begin = first == 0 ? 0 : decls[first - 1]->range.end;
-  const std::uint32_t endNow = after < decls.size() ? decls[after]->range.begin : static_cast<std::uint32_t>(textNow);
-  p.now = {begin, endNow};
-  p.was = {begin, static_cast<std::uint32_t>(std::int64_t(endNow) - p.delta)};
-  if (!run.replaced.empty() && (run.replaced.front()->range.begin < p.was.begin || run.replaced.back()->range.end > p.was.end))
-    return false;
+  const std::uint32_t gapBegin = first == 0 ? 0 : decls[first - 1]->range.end;
+  const std::uint32_t gapEndNow = after < decls.size() ? decls[after]->range.begin : static_cast<std::uint32_t>(textNow);
+  const auto gapEndBefore = static_cast<std::uint32_t>(std::int64_t(gapEndNow) - p.delta);
+  p.was = run.replaced.empty() ? TextRange{gapEndBefore, gapEndBefore}
+                               : TextRange{run.replaced.front()->range.begin, run.replaced.back()->range.end};
+  p.now = run.fresh.empty() ? TextRange{gapEndNow, gapEndNow}
+                            : TextRange{run.fresh.front()->range.begin, run.fresh.back()->range.end};
+  if (p.was.begin < gapBegin || p.was.end > gapEndBefore) return false;
 
   // The earlier rule symbol each replaced rule defined (none for a second definition).
   std::vector<SymbolId> owned;
@@ -121,7 +125,7 @@ bool Analyzer::runPatchApplies(Patch& p) {
   for (const auto& body : p.bodies) searches += body.oldFacts->suggestions;
   for (const RuleFacts* retired : run.retired) searches += retired->suggestions;
   if (!bodiesNaming(p, names, searches)) return false;
-  p.replacedRanges.push_back(p.was);
+  if (!run.replaced.empty()) p.replacedRanges.push_back(p.was);
   for (const auto& body : p.bodies)
     if (!body.fresh) p.replacedRanges.push_back(body.was);
   std::sort(p.replacedRanges.begin(), p.replacedRanges.end(), [](const TextRange& a, const TextRange& b) { return a.begin < b.begin; });

@@ -31,7 +31,7 @@ const char* article(ValueKind kind) { return kind == ValueKind::Alignment ? "an"
 void Analyzer::resolveRules() {
   program_.callsOf.assign(program_.symbols.size(), {});
   facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
-  if (memo_) memo_->rules.reserve(ruleSymbols_.size());
+  if (memo_) memo_->rules.reserve(ruleSymbols_.size() + ruleSymbols_.size() / 8 + 64);  // room for rules that come
   // The same symbols as before, or renumbered: expect as many uses of each (replayRule adds
   // them one body at a time).
   if (reuseFacts_)

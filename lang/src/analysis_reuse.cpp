@@ -148,17 +148,28 @@ ParseResult Analyzer::parseReusing(FileId id, const SourceFile& source, const Pa
       for (std::size_t i = at; i < at + fresh; ++i) freshRun_.push_back(decls[i].get());
     }
   }
-  for (const auto& reused : parsed.reused) {
-    // A rule body in the same file may keep its resolution (resolveOrReuse decides); everything
-    // else is resolved again.
-    RuleFacts* facts = reused.decl->kind == ast::DeclKind::Rule && *before == id
-                           ? earlier_->memo->factsOf(static_cast<const ast::RuleDecl&>(*reused.decl))
-                           : nullptr;
-    if (facts) facts->takenOver = true;
-    else if (id == 0) staleResolutions_.push_back(reused.decl);  // tryPatch() may keep it
-    else clearResolution(*reused.decl);
+  // The root's are taken over after tryPatch(), which keeps the earlier resolution of every
+  // declaration and reads no mark (visiting 20 000 rules' facts costs a patch a millisecond).
+  if (id == 0) {
+    rootTakenOver_.clear();
+    for (const auto& reused : parsed.reused) rootTakenOver_.push_back(reused.decl);
+    rootTakenOverFromRoot_ = *before == id;
+  } else {
+    takeOver(parsed.reused, *before == id);
   }
   return parsed;
+}
+
+void Analyzer::takeOver(const std::vector<ParseResult::Reused>& reused, bool sameFile) {
+  for (const auto& taken : reused) {
+    // A rule body in the same file may keep its resolution (resolveOrReuse decides); everything
+    // else is resolved again.
+    RuleFacts* facts = taken.decl->kind == ast::DeclKind::Rule && sameFile
+                           ? earlier_->memo->factsOf(static_cast<const ast::RuleDecl&>(*taken.decl))
+                           : nullptr;
+    if (facts) facts->takenOver = true;
+    else clearResolution(*taken.decl);
+  }
 }
 
 bool Analyzer::sameDependencies() {
@@ -206,32 +217,41 @@ bool Analyzer::renumberSymbols() {
   changedValues_.clear();
   renumbered_.assign(before.symbols.size(), kNoSymbol);
   std::vector<bool> matched(program_.symbols.size(), false);
+  std::vector<const std::string*> gone;  // names of the rules that went
   // One rule more or less moves every later symbol by the same step: try that place first, then
   // the same one, before the table by name.
   const std::int64_t step = std::int64_t(program_.symbols.size()) - std::int64_t(before.symbols.size());
-  auto at = [&](std::int64_t j, const Symbol& a) {
+  auto holds = [&](std::int64_t j, const Symbol& a) {
     return j >= 0 && j < std::int64_t(program_.symbols.size()) && program_.symbols[j].kind == a.kind &&
            program_.symbols[j].name == a.name;
   };
   for (SymbolId i = 0; i < before.symbols.size(); ++i) {
     const Symbol& a = before.symbols[i];
-    const SymbolId j = at(std::int64_t(i) + step, a) ? SymbolId(std::int64_t(i) + step)
-                       : at(i, a)                    ? i
+    const SymbolId j = holds(std::int64_t(i) + step, a) ? SymbolId(std::int64_t(i) + step)
+                       : holds(i, a)                    ? i
                                                      : program_.lookup(a.kind, a.name);
     if (j == kNoSymbol) {
       if (a.kind != SymbolKind::Rule) return false;
+      gone.push_back(&a.name);
       continue;
     }
     if (!sameSymbol(i, j)) return false;
     renumbered_[i] = j;
     matched[j] = true;
   }
-  namingNewRules_.clear();
-  auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  // The bodies that write the name of a rule that came or went (found in the text) are resolved
+  // again: a call that was unknown may resolve, and what a finding says of a name (an unknown
+  // function's hint that a rule of that name exists) may change.
+  std::vector<const std::string*> names = std::move(gone);
   for (SymbolId j = 0; j < program_.symbols.size(); ++j) {
     if (matched[j]) continue;
     if (program_.symbols[j].kind != SymbolKind::Rule) return false;
-    const std::string& name = program_.symbols[j].name;
+    names.push_back(&program_.symbols[j].name);
+  }
+  namingNewRules_.clear();
+  auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const std::string* written : names) {
+    const std::string& name = *written;
     for (FileId f = 0; f < program_.trees.size(); ++f) {
       const std::string& text = program_.file(f).text;
       const auto& decls = program_.trees[f].decls;
@@ -339,8 +359,11 @@ void Analyzer::resolveOrReuse(FileId file, ast::RuleDecl& rule, SymbolId ruleSym
 }
 
 void Analyzer::forgetStaleResolutions() {
-  for (ast::Decl* decl : staleResolutions_) clearResolution(*decl);
-  staleResolutions_.clear();
+  std::vector<ParseResult::Reused> reused;
+  reused.reserve(rootTakenOver_.size());
+  for (ast::Decl* decl : rootTakenOver_) reused.push_back({decl, 0});
+  rootTakenOver_.clear();
+  takeOver(reused, rootTakenOverFromRoot_);
 }
 
 bool Analyzer::patchableFindings() const {

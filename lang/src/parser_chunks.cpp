@@ -1,7 +1,9 @@
 // Declaration splitting: the file is cut into chunks, each ending after a ';' or right before a
 // token that can only start a declaration, and after an edit it is cut again only from the
 // first changed chunk until a boundary meets an earlier one.
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstring>
 
 #include "mcl/lang/incremental.h"
@@ -160,6 +162,29 @@ std::vector<TextRange> resplit(std::string_view text, std::string_view earlierTe
   std::size_t kept = 0;
   while (kept < earlier.size() && earlier[kept].range.end < firstChange) ++kept;
   if (kept > 0) --kept;
+  // A boundary before `Name (…) ->` is decided by a look past the parameter list, which may hold
+  // boundaries of its own (`model a model b` reads as a model declaration): keep none whose look
+  // reached the change.
+  auto decidedBy = [&](std::size_t at) {  // how far, in the earlier text, the cut at `at` read
+    auto word = [&](std::size_t i) {
+      return i < earlierText.size() && (std::isalnum(static_cast<unsigned char>(earlierText[i])) || earlierText[i] == '_');
+    };
+    auto space = [&](std::size_t i) { return i < earlierText.size() && std::isspace(static_cast<unsigned char>(earlierText[i])); };
+    std::size_t i = at;
+    while (word(i)) ++i;
+    while (space(i)) ++i;
+    std::size_t next = i;  // `model name ,`: the word after and what follows it
+    while (word(next)) ++next;
+    while (space(next)) ++next;
+    if (i < earlierText.size() && earlierText[i] == '(') {
+      ++i;
+      while (word(i) || space(i) || (i < earlierText.size() && earlierText[i] == ',')) ++i;
+      if (i < earlierText.size() && earlierText[i] == ')') ++i;
+      while (space(i)) ++i;
+    }
+    return std::max(i, next) + 2;
+  };
+  while (kept > 0 && decidedBy(earlier[kept].range.begin) >= firstChange) --kept;
   for (std::size_t k = 0; k < kept; ++k) chunks.push_back(earlier[k].range);
   const std::uint32_t from = kept < earlier.size() ? earlier[kept].range.begin : 0;
 

@@ -232,7 +232,17 @@ class PlainErrorStrategy : public antlr4::DefaultErrorStrategy {
     TextRange next = sink_.rangeOf(found);
     return next.size() > 0 ? next : at;
   }
-  void report(antlr4::Parser*, antlr4::Token* found, std::string message) { sink_.report(sink_.rangeOf(found), std::move(message)); }
+  void report(antlr4::Parser* parser, antlr4::Token* found, std::string message) {
+    // "Found the end of the declaration" points right after its last token, inside the
+    // declaration it breaks: where the chunk ends, the next declaration begins.
+    if (found && found->getType() == antlr4::Token::EOF && parser)
+      if (antlr4::Token* last = parser->getTokenStream()->LT(-1); last && last->getType() != antlr4::Token::EOF) {
+        const TextRange after = sink_.rangeOf(last);
+        sink_.report({after.end, after.end}, std::move(message));
+        return;
+      }
+    sink_.report(sink_.rangeOf(found), std::move(message));
+  }
   SyntaxSink& sink_;
 };
 

@@ -361,3 +361,21 @@ TEST_CASE("re-parsing after random edits equals a full parse, chunk for chunk", 
     earlier = std::move(again);
   }
 }
+
+// A boundary before `Name (…) ->` is decided by looking past the parameter list, which may cut
+// chunks of its own (`model a model b` reads as a model declaration). An edit inside that list
+// changes the decision: found by the random reanalysis of the pickup example.
+TEST_CASE("re-parsing re-decides a boundary whose look past a parameter list reaches the edit", "[parser][incremental]") {
+  const std::string text = "start Car;\nCar -> render(A);\nbar\nEnd(model section model lamp, model bumper, bool bed) ->\n"
+                           "  render(section);\nTail -> render(A);\n";
+  const ParseResult earlier = parse(0, text);
+  std::string edited = text;
+  edited.replace(edited.find("model bumper"), 12, "R5 -> render(Body);\n bumper");
+  ParseResult copy = parse(0, text);
+  ParseResult again = reparse(0, edited, {text, &copy.tree, &copy.chunks});
+  ParseResult full = parse(0, edited);
+  REQUIRE(again.chunks.size() == full.chunks.size());
+  for (std::size_t i = 0; i < full.chunks.size(); ++i) CHECK(again.chunks[i].range == full.chunks[i].range);
+  CHECK(ast::dump(again.tree) == ast::dump(full.tree));
+  CHECK(earlier.chunks.size() != full.chunks.size());  // the edit does move boundaries
+}

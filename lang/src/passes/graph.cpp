@@ -19,8 +19,12 @@ void checkReachability(PassContext& cx) {
   if (!facts.startIsValid) return;  // without a start every rule would be "unreachable": MCL009 says it
   std::vector<SymbolId> queue{program.start};
   program.reachable[program.start] = true;
-  bool reachesUnknown = false;  // a reachable call of an unknown rule may reach any rule
-  for (std::size_t head = 0; head < queue.size(); ++head)
+  // A reachable call of an unknown rule may reach any rule; so may a reachable rule whose text a
+  // syntax error cost (the call lost, or the header broken, may have named any rule).
+  bool reachesUnknown = false;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Symbol& rule = program.symbols[queue[head]];
+    if (rule.decl && facts.overlapsSyntaxError(rule.definition.file, rule.decl->range)) reachesUnknown = true;
     for (std::size_t e : facts.outEdges[queue[head]]) {
       const SymbolId to = facts.edges[e].to;
       if (to == kNoSymbol) {
@@ -30,6 +34,7 @@ void checkReachability(PassContext& cx) {
         queue.push_back(to);
       }
     }
+  }
   if (reachesUnknown) return;
   const std::string& startName = program.symbols[program.start].name;
   for (SymbolId id = 0; id < program.symbols.size(); ++id) {
