@@ -675,46 +675,54 @@ void Analyzer::commitPatchedMemo(Patch& p) {
 
 namespace {
 
-// `out` (and the rule begin of each entry in `outRules`): the earlier entries but those of the
-// replaced ranges, moved and renumbered, merged with the new bodies' in declaration order.
+// The earlier entries (`entries`, with the begin of each entry's rule in `rules`), patched in
+// place: the entries of each replaced range give way to the new ones of the bodies resolved
+// there, in declaration order, and the others move with the edit and are renumbered. No new
+// buffer: fresh memory for 60 000 edges costs page faults.
 template <class Patched, class T, class EntriesOf, class Renumber>
-void splice(const Patched& p, AnalysisMemo& memo, const std::vector<T>& earlier,
-            const std::vector<std::uint32_t>& earlierRules, std::vector<T>& out, std::vector<std::uint32_t>& outRules,
+void splice(const Patched& p, AnalysisMemo& memo, std::vector<T>& entries, std::vector<std::uint32_t>& rules,
             EntriesOf entriesOf, Renumber renumber) {
-  out.clear();
-  outRules.clear();
-  out.reserve(earlier.size() + 16);
-  outRules.reserve(earlier.size() + 16);
-  std::size_t b = 0;
-  auto bodiesBefore = [&](std::uint32_t at) {
-    for (; b < p.bodies.size() && p.bodies[b].rule->range.begin < at; ++b)
-      if (const RuleFacts* facts = memo.factsOf(*p.bodies[b].rule))
-        for (const T& entry : entriesOf(*facts)) {
-          out.push_back(entry);
-          outRules.push_back(p.bodies[b].rule->range.begin);
-        }
+  struct Place {
+    TextRange range;  // earlier text
+    std::size_t from, to;  // its entries
   };
-  std::size_t r = 0;  // the entries are in order, as are the replaced ranges
-  auto replaced = [&](std::uint32_t at) {  // a rule that begins where another one ends is not replaced
-    while (r < p.replacedRanges.size() && p.replacedRanges[r].end <= at) ++r;
-    return r < p.replacedRanges.size() && at >= p.replacedRanges[r].begin;
-  };
-  for (std::size_t i = 0; i < earlier.size(); ++i) {
-    std::uint32_t at = earlierRules[i];
-    if (replaced(at)) continue;
-    if (at >= p.was.end) at = static_cast<std::uint32_t>(at + p.delta);
-    bodiesBefore(at);
-    out.push_back(earlier[i]);
-    renumber(out.back());
-    outRules.push_back(at);
+  std::vector<Place> places;
+  for (const TextRange& range : p.replacedRanges) places.push_back({range, 0, 0});
+  if (p.isRun() && p.run.replaced.empty()) places.push_back({p.was, 0, 0});  // a rule pasted: replaces nothing
+  std::sort(places.begin(), places.end(), [](const Place& a, const Place& b) { return a.range.begin < b.range.begin; });
+  for (Place& place : places) {
+    place.from = static_cast<std::size_t>(std::lower_bound(rules.begin(), rules.end(), place.range.begin) - rules.begin());
+    place.to = std::max(place.from, static_cast<std::size_t>(std::lower_bound(rules.begin(), rules.end(), place.range.end) - rules.begin()));
   }
-  bodiesBefore(~std::uint32_t{0});
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (rules[i] >= p.was.end) rules[i] = static_cast<std::uint32_t>(rules[i] + p.delta);
+    renumber(entries[i]);
+  }
+  std::vector<T> fresh;
+  std::vector<std::uint32_t> freshRules;
+  for (std::size_t k = places.size(); k-- > 0;) {  // from the last, so that the earlier places stay where they are
+    const Place& place = places[k];
+    fresh.clear();
+    freshRules.clear();
+    for (const auto& body : p.bodies)
+      if (body.was.begin == place.range.begin && body.was.end == place.range.end)
+        if (const RuleFacts* facts = memo.factsOf(*body.rule))
+          for (const T& entry : entriesOf(*facts)) {
+            fresh.push_back(entry);
+            freshRules.push_back(body.rule->range.begin);
+          }
+    const auto from = static_cast<std::ptrdiff_t>(place.from), to = static_cast<std::ptrdiff_t>(place.to);
+    entries.erase(entries.begin() + from, entries.begin() + to);
+    entries.insert(entries.begin() + from, fresh.begin(), fresh.end());
+    rules.erase(rules.begin() + from, rules.begin() + to);
+    rules.insert(rules.begin() + from, freshRules.begin(), freshRules.end());
+  }
 }
 
 }  // namespace
 
 void Analyzer::spliceGraphFacts(Patch& p) {
-  const GraphFacts& was = p.old.graph;
+  GraphFacts& was = p.old.graph;
   GraphFacts& now = memo_->graph;
   auto id = [&](SymbolId& symbol) {
     for (const auto& [from, to] : p.renumbered)
@@ -723,18 +731,24 @@ void Analyzer::spliceGraphFacts(Patch& p) {
         return;
       }
   };
-  splice(p, *memo_, was.edges, was.edgeRule, facts_.edges, now.edgeRule,
-         [](const RuleFacts& f) -> const std::vector<CallEdge>& { return f.edges; }, [&](CallEdge& e) {
+  facts_.edges = std::move(was.edges);
+  facts_.renders = std::move(was.renders);
+  facts_.snaps = std::move(was.snaps);
+  now.edgeRule = std::move(was.edgeRule);
+  now.renderRule = std::move(was.renderRule);
+  now.snapRule = std::move(was.snapRule);
+  splice(p, *memo_, facts_.edges, now.edgeRule, [](const RuleFacts& f) -> const std::vector<CallEdge>& { return f.edges; },
+         [&](CallEdge& e) {
            id(e.from);
            id(e.to);
          });
-  splice(p, *memo_, was.renders, was.renderRule, facts_.renders, now.renderRule,
+  splice(p, *memo_, facts_.renders, now.renderRule,
          [](const RuleFacts& f) -> const std::vector<RenderSite>& { return f.renders; }, [&](RenderSite& r) {
            id(r.rule);
            id(r.model);
          });
-  splice(p, *memo_, was.snaps, was.snapRule, facts_.snaps, now.snapRule,
-         [](const RuleFacts& f) -> const std::vector<SnapSite>& { return f.snaps; }, [&](SnapSite& s) { id(s.rule); });
+  splice(p, *memo_, facts_.snaps, now.snapRule, [](const RuleFacts& f) -> const std::vector<SnapSite>& { return f.snaps; },
+         [&](SnapSite& s) { id(s.rule); });
   facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
   for (const auto& render : facts_.renders)
     if (render.model != kNoSymbol) ++facts_.renderCountOfModel[render.model];

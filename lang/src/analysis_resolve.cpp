@@ -29,6 +29,7 @@ const char* article(ValueKind kind) { return kind == ValueKind::Alignment ? "an"
 }  // namespace
 
 void Analyzer::resolveRules() {
+  program_.callsOf.reserve(program_.symbols.capacity());  // room for rules a patch adds, as the table has
   program_.callsOf.assign(program_.symbols.size(), {});
   facts_.renderCountOfModel.assign(program_.symbols.size(), 0);
   if (memo_) memo_->rules.reserve(ruleSymbols_.size() + ruleSymbols_.size() / 8 + 64);  // room for rules that come

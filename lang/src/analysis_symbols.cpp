@@ -82,8 +82,11 @@ bool Analyzer::reportDuplicate(SymbolKind kind, const std::string& name, FileId 
 void Analyzer::declareAll() {
   std::size_t declarations = 0;
   for (const auto& tree : program_.trees) declarations += tree.decls.size();
-  program_.symbols.reserve(program_.symbols.size() + declarations);
-  program_.symbolsByName[static_cast<int>(SymbolKind::Rule)].reserve(declarations);
+  // With room for rules that come: a patch adds their symbols at the end (moving 20 000 symbols,
+  // or rehashing their names, costs milliseconds).
+  const std::size_t room = declarations / 8 + 16;
+  program_.symbols.reserve(program_.symbols.size() + declarations + room);
+  program_.symbolsByName[static_cast<int>(SymbolKind::Rule)].reserve(declarations + room);
   ruleSymbols_.reserve(declarations);
   for (FileId file = 0; file < program_.trees.size(); ++file) {
     for (auto& decl : program_.trees[file].decls) {
@@ -269,7 +272,8 @@ void Analyzer::declareShapeKeyAttributes() {
   std::size_t keys = 0;
   for (const Symbol& s : program_.symbols)
     if (s.kind == SymbolKind::Model && s.info) keys += s.info->shapeKeys.size();
-  program_.symbols.reserve(modelCount + keys);  // one move of the table at most
+  if (program_.symbols.capacity() < modelCount + keys)  // one move of the table at most, with room as above
+    program_.symbols.reserve(modelCount + keys + modelCount / 8 + 16);
   for (SymbolId id = 0; id < modelCount; ++id) {
     // Hold the part metadata itself: addSymbol() below may move the symbol table.
     const std::shared_ptr<const ModelInfo> info =

@@ -240,9 +240,22 @@ std::string docCommentFor(std::string_view text, const std::vector<ast::Comment>
 
 }  // namespace
 
-void assemble(ParseResult& result, std::string_view text, const ParseOptions& options) {
-  std::size_t cursor = 0;
-  for (auto& decl : result.tree.decls) decl->doc = docCommentFor(text, result.tree.comments, cursor, decl->range.begin);
+void assemble(ParseResult& result, std::string_view text, const ParseOptions& options, std::size_t firstDoc,
+              std::size_t endDoc) {
+  endDoc = std::min(endDoc, result.tree.decls.size());
+  const auto& comments = result.tree.comments;
+  if (firstDoc < endDoc) {
+    // The comments before the first declaration whose doc comment is read, found by bisection.
+    const std::uint32_t begin = result.tree.decls[firstDoc]->range.begin;
+    std::size_t cursor = static_cast<std::size_t>(
+        std::lower_bound(comments.begin(), comments.end(), begin,
+                         [](const ast::Comment& c, std::uint32_t at) { return c.range.end <= at; }) -
+        comments.begin());
+    for (std::size_t d = firstDoc; d < endDoc; ++d) {
+      auto& decl = result.tree.decls[d];
+      decl->doc = docCommentFor(text, comments, cursor, decl->range.begin);
+    }
+  }
   if (result.diagnostics.size() > options.maxSyntaxErrors) {
     std::size_t dropped = result.diagnostics.size() - options.maxSyntaxErrors;
     result.diagnostics.resize(options.maxSyntaxErrors);
@@ -279,7 +292,8 @@ ParseResult parse(FileId file, std::string_view text, const ParseOptions& option
   result.chunks.reserve(chunks.size());
   for (std::size_t k = 0; k < parts.size(); ++k) {
     auto& part = parts[k];
-    result.chunks.push_back({chunks[k], part.diagnostics.empty()});
+    result.chunks.push_back({chunks[k], part.diagnostics.empty(), static_cast<std::uint32_t>(part.decls.size()),
+                             static_cast<std::uint32_t>(part.comments.size())});
     for (auto& d : part.decls) result.tree.decls.push_back(std::move(d));
     for (auto& c : part.comments) result.tree.comments.push_back(c);
     for (auto& d : part.diagnostics) result.diagnostics.push_back(std::move(d));

@@ -23,8 +23,10 @@ struct ChunkResult {
 // Lexes and parses the chunk `text.substr(chunk)`; every range is a byte offset into `text`.
 ChunkResult parseChunk(FileId file, std::string_view text, TextRange chunk, bool directParser);
 
-// Doc comments, and the cap on syntax errors per file with its note.
-void assemble(ParseResult& result, std::string_view text, const ParseOptions& options);
+// Doc comments (of the declarations [firstDoc, endDoc): reparse() keeps the others'), and the
+// cap on syntax errors per file with its note.
+void assemble(ParseResult& result, std::string_view text, const ParseOptions& options, std::size_t firstDoc = 0,
+              std::size_t endDoc = ~std::size_t{0});
 
 // The chunks of `text`, given those of `earlierText`: the chunks before the first changed byte
 // are kept, the text is split again from there until a boundary meets an earlier one in the

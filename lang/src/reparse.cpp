@@ -69,6 +69,14 @@ void shiftDecl(ast::Decl& decl, std::int64_t signedDelta) {
 ParseResult reparse(FileId file, std::string_view text, EarlierParse earlier, const ParseOptions& options) {
   if (!earlier.tree || !earlier.chunks) return parse(file, text, options);
   const std::vector<ParsedChunk>& before = *earlier.chunks;
+  // The chunks must account for the tree (they do when both come from one parse).
+  std::size_t declsInChunks = 0, commentsInChunks = 0;
+  for (const ParsedChunk& chunk : before) {
+    declsInChunks += chunk.decls;
+    commentsInChunks += chunk.comments;
+  }
+  if (declsInChunks != earlier.tree->decls.size() || commentsInChunks != earlier.tree->comments.size())
+    return parse(file, text, options);
   std::vector<TextRange> chunks = parser_detail::resplit(text, earlier.text, before);
   auto same = [&](const ParsedChunk& old, TextRange now) {
     return old.clean && old.range.size() == now.size() && old.range.end <= earlier.text.size() &&
@@ -86,42 +94,51 @@ ParseResult reparse(FileId file, std::string_view text, EarlierParse earlier, co
   result.tree.decls.reserve(earlier.tree->decls.size() + 1);
   result.reused.reserve(earlier.tree->decls.size());
   result.tree.comments.reserve(earlier.tree->comments.size() + 1);
-  // The earlier declarations and comments of each earlier chunk taken over, found by cursors
-  // that pass once over both lists (they are in order, as the chunks are).
+  // The earlier declarations and comments of each earlier chunk taken over, by the counts each
+  // chunk keeps: cursors that pass once over both lists (in order, as the chunks are), reading no
+  // declaration that does not move.
   std::size_t nextDecl = 0, nextComment = 0;
   auto take = [&](std::size_t old, TextRange now) {
-    const TextRange was = before[old].range;
-    const std::int64_t delta = static_cast<std::int64_t>(now.begin) - was.begin;
+    const ParsedChunk& was = before[old];
+    const std::int64_t delta = static_cast<std::int64_t>(now.begin) - was.range.begin;
     auto& decls = earlier.tree->decls;
-    while (nextDecl < decls.size() && decls[nextDecl]->range.begin < was.begin) ++nextDecl;
-    for (; nextDecl < decls.size() && decls[nextDecl]->range.begin < was.end; ++nextDecl) {
+    for (const std::size_t end = nextDecl + was.decls; nextDecl < end; ++nextDecl) {
       auto& decl = decls[nextDecl];
       shiftDecl(*decl, delta);
       result.reused.push_back({decl.get(), delta});
       result.tree.decls.push_back(std::move(decl));
     }
     const auto& comments = earlier.tree->comments;
-    while (nextComment < comments.size() && comments[nextComment].range.begin < was.begin) ++nextComment;
-    for (; nextComment < comments.size() && comments[nextComment].range.begin < was.end; ++nextComment) {
+    for (const std::size_t end = nextComment + was.comments; nextComment < end; ++nextComment) {
       ast::Comment comment = comments[nextComment];
       shiftRange(comment.range, static_cast<std::uint32_t>(delta));
       result.tree.comments.push_back(comment);
     }
-    result.chunks.push_back({now, true});
+    result.chunks.push_back({now, true, was.decls, was.comments});
   };
   for (std::size_t k = 0; k < prefix; ++k) take(k, chunks[k]);
+  // The earlier chunks parsed again: their declarations stay behind.
+  for (std::size_t k = prefix; k < n - suffix; ++k) {
+    nextDecl += before[k].decls;
+    nextComment += before[k].comments;
+  }
+  const std::size_t firstFresh = result.tree.decls.size();
   for (std::size_t k = prefix; k < m - suffix; ++k) {
     ChunkResult part = parser_detail::parseChunk(file, text, chunks[k], options.directParser);
-    result.chunks.push_back({chunks[k], part.diagnostics.empty()});
+    result.chunks.push_back({chunks[k], part.diagnostics.empty(), static_cast<std::uint32_t>(part.decls.size()),
+                             static_cast<std::uint32_t>(part.comments.size())});
     for (auto& d : part.decls) result.tree.decls.push_back(std::move(d));
     for (auto& c : part.comments) result.tree.comments.push_back(c);
     for (auto& d : part.diagnostics) result.diagnostics.push_back(std::move(d));
   }
+  const std::size_t endFresh = result.tree.decls.size();
   for (std::size_t k = m - suffix; k < m; ++k) take(n - (m - k), chunks[k]);
   // What was not taken stays behind, in order, without the holes the moves left.
   auto& rest = earlier.tree->decls;
   rest.erase(std::remove(rest.begin(), rest.end(), nullptr), rest.end());
-  parser_detail::assemble(result, text, options);
+  // A declaration taken over keeps its doc comment: it lies in its own chunk, unchanged, but for
+  // the first one after those parsed again (a comment before it may lie in the last of them).
+  parser_detail::assemble(result, text, options, firstFresh, endFresh + 1);
   return result;
 }
 

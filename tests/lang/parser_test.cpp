@@ -353,8 +353,12 @@ TEST_CASE("re-parsing after random edits equals a full parse, chunk for chunk", 
     for (std::size_t i = 0; i < full.chunks.size(); ++i) {
       REQUIRE(again.chunks[i].range == full.chunks[i].range);
       REQUIRE(again.chunks[i].clean == full.chunks[i].clean);
+      REQUIRE(again.chunks[i].decls == full.chunks[i].decls);
+      REQUIRE(again.chunks[i].comments == full.chunks[i].comments);
     }
     REQUIRE(ast::dump(again.tree) == ast::dump(full.tree));
+    REQUIRE(again.tree.decls.size() == full.tree.decls.size());
+    for (std::size_t i = 0; i < full.tree.decls.size(); ++i) REQUIRE(again.tree.decls[i]->doc == full.tree.decls[i]->doc);
     REQUIRE(again.diagnostics.size() == full.diagnostics.size());
     checkNodesInsideTheirDeclarations(full.tree);
     text = std::move(edited);

@@ -20,6 +20,10 @@ struct ParseOptions {
 struct ParsedChunk {
   TextRange range;
   bool clean = true;  // no syntax error in it
+  // How many of the tree's declarations and comments it holds (in order): reparse() takes the
+  // unchanged chunks' over by count, without reading each declaration.
+  std::uint32_t decls = 0;
+  std::uint32_t comments = 0;
 };
 
 struct ParseResult {
