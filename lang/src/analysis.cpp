@@ -77,10 +77,12 @@ std::string Analyzer::textOf(FileId file, TextRange range) const {
 const std::vector<std::string>& Analyzer::namesOfKind(SymbolKind kind) {
   const int k = static_cast<int>(kind);
   if (!namesByKind_[k]) {
+    // In table order, unsorted: "did you mean" ranks its candidates itself (nearestNames), and a
+    // sort of 20 000 names costs a keystroke milliseconds.
     auto names = std::make_shared<std::vector<std::string>>();
     names->reserve(program_.symbolsByName[k].size());
-    for (const auto& entry : program_.symbolsByName[k]) names->push_back(entry.first);
-    std::sort(names->begin(), names->end());
+    for (const Symbol& s : program_.symbols)
+      if (s.kind == kind) names->push_back(s.name);
     namesByKind_[k] = std::move(names);
   }
   return *namesByKind_[k];

@@ -386,7 +386,7 @@ class Analyzer {
                FileId file, TextRange range);
   std::size_t suggestionLimit() const { return std::max<std::size_t>(1000, options_.maxDiagnosticsPerFile); }
   std::string textOf(FileId file, TextRange range) const;
-  // Sorted names of one kind; computed once, when the symbol table is complete.
+  // The names of one kind, unsorted; computed once, when the symbol table is complete.
   const std::vector<std::string>& namesOfKind(SymbolKind kind);
 
  private:
@@ -630,8 +630,8 @@ class Analyzer {
   SymbolId currentRuleSymbol_ = kNoSymbol;
   std::vector<std::uint32_t> parameterUses_;     // uses of each parameter of currentRule_
   std::size_t suggestionsMade_ = 0;
-  // Sorted names by kind, built on the first "did you mean"; shared with the memo, since a patch
-  // keeps the symbol table and so the lists (copying and sorting 20 000 names costs milliseconds).
+  // Names by kind, built on the first "did you mean"; shared with the memo, since a patch keeps
+  // the symbol table and so the lists (copying 20 000 names costs a millisecond).
   std::shared_ptr<const std::vector<std::string>> namesByKind_[3];
 };
 

@@ -231,8 +231,8 @@ bool Analyzer::bodiesNaming(Patch& p, const std::vector<const std::string*>& nam
 
 void Analyzer::renameSymbol(Patch& p, const std::string& from, const std::string& to) {
   // The symbol keeps its slot (a fresh analysis declares it at the same place); its name moves
-  // in the table by name and in the sorted list "did you mean" searches (a copy: the earlier
-  // program shares it).
+  // in the table by name and in the list "did you mean" searches (a copy: the earlier program
+  // shares it).
   constexpr int kRules = static_cast<int>(SymbolKind::Rule);
   auto& byName = program_.symbolsByName[kRules];
   byName.erase(from);
@@ -240,8 +240,8 @@ void Analyzer::renameSymbol(Patch& p, const std::string& from, const std::string
   program_.symbols[p.declared].name = to;
   if (!namesByKind_[kRules]) return;
   auto names = std::make_shared<std::vector<std::string>>(*namesByKind_[kRules]);
-  if (auto was = std::lower_bound(names->begin(), names->end(), from); was != names->end() && *was == from) names->erase(was);
-  names->insert(std::lower_bound(names->begin(), names->end(), to), to);
+  if (auto was = std::find(names->begin(), names->end(), from); was != names->end()) *was = to;
+  else names->push_back(to);
   namesByKind_[kRules] = std::move(names);
 }
 

@@ -192,12 +192,15 @@ void Analyzer::declareRun(Patch& p) {
   std::sort(p.redefined.begin(), p.redefined.end());
   p.declarationFindings = std::move(program_.diagnostics);
   program_.diagnostics.clear();
-  // The sorted names "did you mean" searches (a copy: the earlier program shares the list).
+  // The names "did you mean" searches (a copy: the earlier program shares the list).
   if (namesByKind_[kRules] && (!removedNames.empty() || !run.added.empty())) {
     auto names = std::make_shared<std::vector<std::string>>(*namesByKind_[kRules]);
     for (const auto& name : removedNames)
-      if (auto at = std::lower_bound(names->begin(), names->end(), name); at != names->end() && *at == name) names->erase(at);
-    for (const auto& name : run.added) names->insert(std::lower_bound(names->begin(), names->end(), name), name);
+      if (auto at = std::find(names->begin(), names->end(), name); at != names->end()) {
+        *at = std::move(names->back());
+        names->pop_back();
+      }
+    names->insert(names->end(), run.added.begin(), run.added.end());
     namesByKind_[kRules] = std::move(names);
   }
 }

@@ -108,11 +108,11 @@ std::string parameterList(const ast::RuleDecl& rule) {
 
 std::optional<LocalName> localNameAt(const Program& program, FileId file, std::uint32_t offset) {
   if (file >= program.trees.size()) return std::nullopt;
-  for (const auto& decl : program.trees[file].decls) {
-    if (decl->range.begin > offset) break;
+  // The declarations that may hold `offset`, found by bisection: a walk from the file's start
+  // would read every declaration before it.
+  for (const ast::Decl* decl : walk::declarationsAt(program.trees[file], offset))
     if (const auto* rule = ast::as<ast::RuleDecl>(*decl); rule && !rule->params.empty() && rule->range.touches(offset))
       if (auto found = parameterAt(file, *rule, offset)) return found;
-  }
   return enumValueAt(program, file, offset);
 }
 
