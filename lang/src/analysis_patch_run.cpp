@@ -258,10 +258,10 @@ void Analyzer::removeRuleSymbol(Patch& p, SymbolId removed) {
   if (unknownRange_.size() > program_.symbols.size()) unknownRange_.resize(program_.symbols.size());
   for (auto& body : p.bodies) body.symbol = renumbered(body.symbol, map);
   // Composed with the earlier removals, for the position index: earlier id → id now.
-  for (const auto& [from, to] : map) {
-    auto entry = std::find_if(p.renumbered.begin(), p.renumbered.end(), [&](const auto& e) { return e.second == from; });
-    if (entry != p.renumbered.end()) entry->second = to;
-    else p.renumbered.push_back({from, to});
+  for (const auto& step : map) {
+    auto entry = std::find_if(p.renumbered.begin(), p.renumbered.end(), [&](const auto& e) { return e.second == step.first; });
+    if (entry != p.renumbered.end()) entry->second = step.second;
+    else p.renumbered.push_back(step);
   }
 }
 
