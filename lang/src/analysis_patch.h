@@ -24,7 +24,7 @@ struct Analyzer::Patch {
   ast::Decl* replaced = nullptr;  // the declaration it replaces, in the earlier program
   SymbolId declared = kNoSymbol;  // their symbol
   bool renamed = false;           // a rule under a new name: its symbol keeps its slot
-  TextRange was, now;       // the edited declaration's range (a run's: from the end of the declaration before it) before and after the edit
+  TextRange was, now;       // the edited declaration's range (a run's: from its first rule to its last) before and after the edit
   std::int64_t delta = 0;   // how far everything after it moves
   bool syntaxErrors = false;  // before or after, in the edited rule
   static constexpr std::uint32_t kNewSlot = ~std::uint32_t{0};

@@ -203,18 +203,26 @@ std::string firstDifference(const std::string& a, const std::string& b) {
   } while (false)
 
 // A one-file program reanalysed after each edit of its text, as the language server does.
+// `models`, if given, describes the parts.
 struct EditedProgram {
-  explicit EditedProgram(std::string source) {
+  explicit EditedProgram(std::string source, mcl::ModelProvider* models = nullptr) {
+    options.models = models;
     text = std::move(source);
-    program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers);
+    program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers, options);
   }
   // Reanalyses the text as it is now, requires a fresh analysis' result, says whether it patched.
   bool reanalyse(const std::string& what) {
-    program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers);
+    program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers, options);
     INFO(what);
-    REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers));
+    REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers, options));
     return program->memo->patched;
   }
+  // The first `from` in the text becomes `to`, then as reanalyse().
+  bool edit(const std::string& from, const std::string& to) {
+    replaceFirst(text, from, to);
+    return reanalyse("'" + from + "' -> '" + to + "'");
+  }
+  mcl::AnalysisOptions options;
   mcl::test::MemoryLoader buffers;
   std::string& text = buffers.files["/p/main.mcl"];
   std::unique_ptr<mcl::Program> program;
@@ -883,20 +891,10 @@ TEST_CASE("a patch runs again exactly the passes whose facts changed, and equals
 // at the end of the table, and the table's last symbol (here the shape key `bulge`, used in every
 // rule) takes the slot of one that went, renumbered where it is used.
 TEST_CASE("rules that come and go are patched with stable symbol ids", "[analysis][incremental]") {
-  mcl::test::MemoryLoader buffers;
   MemoryParts parts;
-  mcl::AnalysisOptions options;
-  options.models = &parts;
-  std::string& text = buffers.files["/p/main.mcl"];
-  text = everyPassProgram(12);
-  auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers, options);
-  auto reanalyse = [&](const std::string& from, const std::string& to) {
-    replaceFirst(text, from, to);
-    program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers, options);
-    INFO("'" << from << "' -> '" << to << "'");
-    REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers, options));
-    return program->memo->patched;
-  };
+  EditedProgram edited(everyPassProgram(12), &parts);
+  const auto& program = edited.program;
+  auto reanalyse = [&](const std::string& from, const std::string& to) { return edited.edit(from, to); };
   const std::size_t symbols = program->symbols.size();
   const mcl::SymbolId r5 = program->lookup(mcl::SymbolKind::Rule, "R5");
   const mcl::SymbolId bulge = program->lookup(mcl::SymbolKind::Attribute, "bulge");
@@ -932,20 +930,9 @@ TEST_CASE("rules that come and go are patched with stable symbol ids", "[analysi
 // The symbol that would take a removed one's slot is used in more rules than a patch renumbers:
 // the whole analysis numbers the symbols anew.
 TEST_CASE("a rule that goes takes the whole analysis when the last symbol is used everywhere", "[analysis][incremental]") {
-  mcl::test::MemoryLoader buffers;
   MemoryParts parts;
-  mcl::AnalysisOptions options;
-  options.models = &parts;
-  std::string& text = buffers.files["/p/main.mcl"];
-  text = everyPassProgram(80);
-  auto program = mcl::reanalyze(nullptr, "/p/main.mcl", buffers, options);
-  replaceFirst(text, "\nR5 ->", "\nR1 ->");
-  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers, options);
-  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers, options));
-  CHECK_FALSE(program->memo->patched);
+  EditedProgram edited(everyPassProgram(80), &parts);
+  CHECK_FALSE(edited.edit("\nR5 ->", "\nR1 ->"));
   // Its undo adds a rule: patched.
-  replaceFirst(text, "\nR1 -> power > 0.3 ? render(Body) : container(R6)", "\nR5 -> power > 0.3 ? render(Body) : container(R6)");
-  program = mcl::reanalyze(program.get(), "/p/main.mcl", buffers, options);
-  REQUIRE_SAME_AS_FRESH(*program, *mcl::analyze("/p/main.mcl", buffers, options));
-  CHECK(program->memo->patched);
+  CHECK(edited.edit("\nR1 -> power > 0.3 ? render(Body) : container(R6)", "\nR5 -> power > 0.3 ? render(Body) : container(R6)"));
 }
